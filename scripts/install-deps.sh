@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian packages gaitsweep needs to build, test and run.
+# Idempotent: on a machine that already has them it only checks and returns.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libbullet-dev          # physics (double precision via bullet-float64)
+  liburdfdom-dev         # URDF parsing
+  libeigen3-dev          # linear algebra for gaits/
+  libtbb-dev             # job scheduler
+  nlohmann-json3-dev     # JSON specs and results
+  libcli11-dev           # command line
+  libgtest-dev           # unit tests
+  libbenchmark-dev       # micro-benchmarks
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+
+echo "installing: ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+"${sudo_cmd[@]}" apt-get update -qq
+"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

@@ -1,0 +1,257 @@
+#include "sim/a1_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <memory>
+#include <sstream>
+
+#include <btBulletCollisionCommon.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include "sim/model_error.hpp"
+
+namespace gaitsweep::sim {
+namespace {
+
+// PyBullet's URDF importer margin (gUrdfDefaultCollisionMargin) used for shapes and the link compound.
+constexpr double kUrdfMargin = 0.001;
+// The importer approximates a URDF cylinder by the convex hull of a 32-gon prism.
+constexpr int kCylinderHullSides = 32;
+
+constexpr std::array<const char*, 4> kLegNames = {"FR", "FL", "RR", "RL"};
+constexpr std::array<const char*, 3> kJointSuffix = {"_hip_joint", "_thigh_joint", "_calf_joint"};
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
+  X.linear() =
+      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
+  return X;
+}
+
+btTransform to_bt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
+  const Eigen::Vector3d& p = X.translation();
+  return btTransform(basis, btVector3(p.x(), p.y(), p.z()));
+}
+
+// Diagonal inertia of a solid box the size of the collision compound's AABB in the COM frame, as PyBullet computes
+// it when URDF_USE_INERTIA_FROM_FILE is not given (btCompoundShape::calculateLocalInertia).
+Eigen::Matrix3d aabb_box_inertia(const ModelLink& link) {
+  btCompoundShape compound;
+  compound.setMargin(kUrdfMargin);
+  std::vector<std::unique_ptr<btCollisionShape>> children;
+  Eigen::Isometry3d X_com_link = Eigen::Isometry3d::Identity();
+  X_com_link.translation() = -link.p_link_com;
+  for (const CollisionShape& s : link.shapes) {
+    std::unique_ptr<btCollisionShape> child;
+    switch (s.kind) {
+      case CollisionShape::Kind::box:
+        child = std::make_unique<btBoxShape>(btVector3(s.size.x() / 2, s.size.y() / 2, s.size.z() / 2));
+        child->setMargin(kUrdfMargin);
+        break;
+      case CollisionShape::Kind::sphere:
+        child = std::make_unique<btSphereShape>(s.size.x());
+        break;
+      case CollisionShape::Kind::cylinder: {
+        auto hull = std::make_unique<btConvexHullShape>();
+        const double r = s.size.x(), half = s.size.y() / 2;
+        for (int i = 0; i < kCylinderHullSides; ++i) {
+          const double a = 2.0 * M_PI * i / kCylinderHullSides;
+          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), -half), false);
+          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), half), false);
+        }
+        hull->setMargin(kUrdfMargin);
+        hull->recalcLocalAabb();
+        child = std::move(hull);
+        break;
+      }
+    }
+    compound.addChildShape(to_bt(X_com_link * s.X_link_shape), child.get());
+    children.push_back(std::move(child));
+  }
+  Eigen::Vector3d L;
+  if (link.shapes.empty()) {
+    L.setConstant(2 * kUrdfMargin);  // an empty compound's AABB is its margin on every side
+  } else {
+    btVector3 lo, hi;
+    compound.getAabb(btTransform::getIdentity(), lo, hi);
+    L = Eigen::Vector3d(hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z());
+  }
+  const double m = link.mass;
+  return Eigen::Vector3d(m / 12 * (L.y() * L.y() + L.z() * L.z()), m / 12 * (L.x() * L.x() + L.z() * L.z()),
+                         m / 12 * (L.x() * L.x() + L.y() * L.y()))
+      .asDiagonal();
+}
+
+CollisionShape to_shape(const urdf::Collision& c, const std::string& link_name) {
+  CollisionShape s;
+  s.X_link_shape = to_isometry(c.origin);
+  if (!c.geometry) throw ModelError("model: link '" + link_name + "' has a collision without geometry");
+  switch (c.geometry->type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(*c.geometry);
+      s.kind = CollisionShape::Kind::box;
+      s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z);
+      break;
+    }
+    case urdf::Geometry::SPHERE:
+      s.kind = CollisionShape::Kind::sphere;
+      s.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(*c.geometry).radius, 0, 0);
+      break;
+    case urdf::Geometry::CYLINDER: {
+      const auto& cy = static_cast<const urdf::Cylinder&>(*c.geometry);
+      s.kind = CollisionShape::Kind::cylinder;
+      s.size = Eigen::Vector3d(cy.radius, cy.length, 0);
+      break;
+    }
+    default:
+      throw ModelError("model: link '" + link_name +
+                       "' uses a mesh collision; only box, sphere and cylinder primitives are supported");
+  }
+  if ((s.size.array() < 0).any() || !s.size.allFinite())
+    throw ModelError("model: link '" + link_name + "' has a collision shape with a negative or non-finite size");
+  return s;
+}
+
+}  // namespace
+
+double A1Model::total_mass() const {
+  double m = 0;
+  for (const ModelLink& l : links) m += l.mass;
+  return m;
+}
+
+int A1Model::link_index(std::string_view name) const {
+  for (std::size_t i = 0; i < links.size(); ++i)
+    if (links[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
+  const std::string xml(urdf_xml);
+  urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
+  if (!urdf_model) throw ModelError("model: the URDF text could not be parsed (malformed XML or URDF structure)");
+  urdf::LinkConstSharedPtr root = urdf_model->getRoot();
+  if (!root) throw ModelError("model: the URDF has no root link");
+
+  // urdfdom keeps joints in a std::map, so children come out sorted by name. PyBullet numbers links depth-first
+  // in file order; restore that order from each joint's position in the text.
+  auto file_position = [&xml](const std::string& joint_name) {
+    const std::size_t at = xml.find("name=\"" + joint_name + "\"");
+    return at == std::string::npos ? xml.size() : at;
+  };
+
+  A1Model model;
+  model.inertia_mode = mode;
+  std::function<void(const urdf::Link&, int)> visit = [&](const urdf::Link& link, int parent) {
+    ModelLink out;
+    out.name = link.name;
+    out.parent = parent;
+    if (const urdf::JointConstSharedPtr j = link.parent_joint) {
+      out.joint_name = j->name;
+      out.X_parent_joint = to_isometry(j->parent_to_joint_origin_transform);
+      if (j->type == urdf::Joint::REVOLUTE) {
+        out.joint_type = JointType::revolute;
+        Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+        if (axis.norm() < 1e-12) throw ModelError("model: joint '" + j->name + "' has a zero axis");
+        out.axis = axis.normalized();
+        if (!j->limits) throw ModelError("model: revolute joint '" + j->name + "' has no <limit>");
+        out.lower = j->limits->lower;
+        out.upper = j->limits->upper;
+        out.effort = j->limits->effort;
+      } else if (j->type == urdf::Joint::FIXED) {
+        out.joint_type = JointType::fixed;
+      } else {
+        throw ModelError("model: joint '" + j->name + "' has an unsupported type; accepted: revolute, fixed");
+      }
+    }
+    if (link.inertial) {
+      out.mass = link.inertial->mass;
+      if (!(out.mass > 0) || !std::isfinite(out.mass))
+        throw ModelError("model: link '" + link.name + "' has mass " + std::to_string(out.mass) +
+                         "; expected a positive finite mass [kg]");
+      const Eigen::Isometry3d X_link_inertial = to_isometry(link.inertial->origin);
+      out.p_link_com = X_link_inertial.translation();
+      const auto& in = *link.inertial;
+      Eigen::Matrix3d I;
+      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+      out.I_com = X_link_inertial.linear() * I * X_link_inertial.linear().transpose();
+    } else {
+      throw ModelError("model: link '" + link.name + "' has no <inertial>; every link needs a mass");
+    }
+    for (const urdf::CollisionSharedPtr& c : link.collision_array) out.shapes.push_back(to_shape(*c, link.name));
+
+    const int self = static_cast<int>(model.links.size());
+    model.links.push_back(std::move(out));
+    std::vector<urdf::LinkSharedPtr> children = link.child_links;
+    std::sort(children.begin(), children.end(), [&](const auto& a, const auto& b) {
+      return file_position(a->parent_joint->name) < file_position(b->parent_joint->name);
+    });
+    for (const auto& c : children) visit(*c, self);
+  };
+  visit(*root, -1);
+
+  if (mode == InertiaMode::pybullet)
+    for (ModelLink& l : model.links) l.I_com = aabb_box_inertia(l);
+  for (const ModelLink& l : model.links)
+    if ((l.I_com.diagonal().array() < 0).any())
+      throw ModelError("model: link '" + l.name + "' has a negative principal inertia");
+
+  for (int leg = 0; leg < 4; ++leg) {
+    for (int j = 0; j < 3; ++j) {
+      const std::string joint = std::string(kLegNames[leg]) + kJointSuffix[j];
+      int found = -1;
+      for (std::size_t i = 0; i < model.links.size(); ++i)
+        if (model.links[i].joint_name == joint) found = static_cast<int>(i);
+      if (found < 0) throw ModelError("model: no joint named '" + joint + "'; the A1 needs FR/FL/RR/RL hip, thigh, calf");
+      if (model.links[found].joint_type != JointType::revolute)
+        throw ModelError("model: joint '" + joint + "' must be revolute");
+      model.motor_links[leg * 3 + j] = found;
+    }
+    const std::string foot = std::string(kLegNames[leg]) + "_foot";
+    model.foot_links[leg] = model.link_index(foot);
+    if (model.foot_links[leg] < 0) throw ModelError("model: no link named '" + foot + "'");
+  }
+  model.trunk_link = model.link_index("trunk");
+  if (model.trunk_link < 0) throw ModelError("model: no link named 'trunk'");
+  return model;
+}
+
+A1Model load_a1_model(const std::filesystem::path& urdf_path, InertiaMode mode) {
+  std::ifstream in(urdf_path);
+  if (!in) throw ModelError("model: cannot open '" + urdf_path.string() + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  try {
+    return parse_a1_model(text.str(), mode);
+  } catch (const ModelError& e) {
+    throw ModelError(urdf_path.string() + ": " + e.what());
+  }
+}
+
+A1Model default_a1_model(InertiaMode mode) { return parse_a1_model(embedded_a1_urdf(), mode); }
+
+A1Model with_payload(const A1Model& model, const Payload& payload) {
+  if (!(payload.mass >= 0) || !std::isfinite(payload.mass))
+    throw ModelError("payload: mass = " + std::to_string(payload.mass) + " is invalid; expected 0 <= mass [kg]");
+  if (!payload.p_trunk.allFinite()) throw ModelError("payload: offset must be finite");
+  A1Model out = model;
+  if (payload.mass == 0) return out;
+  ModelLink& trunk = out.links[out.trunk_link];
+  const double m = trunk.mass + payload.mass;
+  const Eigen::Vector3d c = (trunk.mass * trunk.p_link_com + payload.mass * payload.p_trunk) / m;
+  // Parallel-axis theorem for both bodies about the combined COM: I += m (|d|^2 E - d d^T).
+  auto shift = [](double mass, const Eigen::Vector3d& d) {
+    return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  };
+  trunk.I_com = trunk.I_com + shift(trunk.mass, trunk.p_link_com - c) + shift(payload.mass, payload.p_trunk - c);
+  trunk.mass = m;
+  trunk.p_link_com = c;
+  return out;
+}
+
+}  // namespace gaitsweep::sim

@@ -1,0 +1,42 @@
+#pragma once
+// What the simulation exposes after each step: plain values, no Bullet types.
+
+#include <array>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "sim/types.hpp"
+
+namespace gaitsweep::sim {
+
+struct FootState {
+  bool contact = false;                               ///< any contact point with the ground or a terrain box
+  double normal_force = 0.0;                          ///< summed normal force of those points [N]
+  Eigen::Vector3d p_world = Eigen::Vector3d::Zero();  ///< foot-sphere centre in the world frame [m]
+};
+
+struct SimState {
+  double t = 0.0;  ///< simulated time since the end of settling [s]
+  JointVector q = JointVector::Zero();    ///< joint angles [rad]
+  JointVector qd = JointVector::Zero();   ///< joint velocities [rad/s]
+  JointVector tau = JointVector::Zero();  ///< torques applied in the last step, after clipping [N m]
+
+  Eigen::Vector3d p_world_base = Eigen::Vector3d::Zero();  ///< trunk frame origin in the world [m]
+  Eigen::Quaterniond quat_world_base = Eigen::Quaterniond::Identity();
+  Eigen::Matrix3d R_world_base = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();              ///< roll, pitch, yaw (x-y-z Euler, as PyBullet) [rad]
+  Eigen::Vector3d v_world = Eigen::Vector3d::Zero();          ///< trunk origin linear velocity, world frame [m/s]
+  Eigen::Vector3d omega_world = Eigen::Vector3d::Zero();      ///< angular velocity, world frame [rad/s]
+  Eigen::Vector3d v_base = Eigen::Vector3d::Zero();           ///< linear velocity in the base frame [m/s]
+  Eigen::Vector3d omega_base = Eigen::Vector3d::Zero();       ///< angular velocity in the base frame [rad/s]
+
+  std::array<FootState, kNumLegs> feet{};  ///< FR, FL, RR, RL
+
+  /// Framework fall rule: R22 < 0.85 or trunk z < 0.18 m.
+  [[nodiscard]] bool fallen_framework() const { return R_world_base(2, 2) < 0.85 || p_world_base.z() < 0.18; }
+  /// Seed eq. 18 fall rule: trunk z < 0.13 m or z > 0.65 m.
+  [[nodiscard]] bool fallen_eq18() const { return p_world_base.z() < 0.13 || p_world_base.z() > 0.65; }
+};
+
+}  // namespace gaitsweep::sim

@@ -1,0 +1,390 @@
+#include "sim/world.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include <BulletDynamics/Featherstone/btMultiBody.h>
+#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
+#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
+#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
+#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <btBulletDynamicsCommon.h>
+#include <Eigen/Eigenvalues>
+
+#include "sim/model_error.hpp"
+
+namespace gaitsweep::sim {
+namespace {
+
+constexpr double kUrdfMargin = 0.001;  // PyBullet's shape margin
+constexpr int kCylinderHullSides = 32;
+constexpr double kExplodedSpeed = 50.0;  // [m/s] a trunk faster than this is a numerical blow-up
+
+btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
+Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
+
+btTransform bt(const Eigen::Isometry3d& X) {
+  const Eigen::Matrix3d& R = X.linear();
+  return btTransform(btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+                     bt(Eigen::Vector3d(X.translation())));
+}
+
+btQuaternion bt_quat(const Eigen::Matrix3d& R) {
+  const Eigen::Quaterniond q(R);
+  return btQuaternion(q.x(), q.y(), q.z(), q.w());
+}
+
+// COM frame of a link (btMultiBody link frames are principal COM frames) and its diagonal inertia.
+struct ComFrame {
+  Eigen::Isometry3d X_link_com = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();
+};
+
+ComFrame principal_com_frame(const ModelLink& link) {
+  ComFrame f;
+  f.X_link_com.translation() = link.p_link_com;
+  const Eigen::Matrix3d& I = link.I_com;
+  const double off = std::abs(I(0, 1)) + std::abs(I(0, 2)) + std::abs(I(1, 2));
+  if (off == 0.0) {  // already diagonal: keep the link axes (a degenerate spectrum would give arbitrary axes)
+    f.inertia = I.diagonal();
+    return f;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig_solver(I);
+  Eigen::Matrix3d R = eig_solver.eigenvectors();
+  if (R.determinant() < 0) R.col(2) = -R.col(2);
+  f.X_link_com.linear() = R;
+  f.inertia = eig_solver.eigenvalues();
+  return f;
+}
+
+}  // namespace
+
+void validate(const WorldConfig& c) {
+  auto fail = [](const std::string& field, double v, const std::string& accepted) {
+    std::ostringstream s;
+    s << "world: " << field << " = " << v << " is invalid; expected " << accepted;
+    throw ModelError(s.str());
+  };
+  if (!(c.dt > 0) || !std::isfinite(c.dt)) fail("dt", c.dt, "0 < dt [s]");
+  if (!std::isfinite(c.gravity)) fail("gravity", c.gravity, "a finite value [m/s^2]");
+  if (c.solver.iterations < 1) fail("solver.iterations", c.solver.iterations, ">= 1");
+  if (!(c.solver.residual_threshold >= 0)) fail("solver.residual_threshold", c.solver.residual_threshold, ">= 0");
+  if (!(c.robot_friction >= 0) || !std::isfinite(c.robot_friction)) fail("robot_friction", c.robot_friction, ">= 0");
+  if (!(c.ground_friction >= 0) || !std::isfinite(c.ground_friction))
+    fail("ground_friction", c.ground_friction, ">= 0");
+  if (!(c.torque_limit > 0)) fail("torque_limit", c.torque_limit, "> 0 [N m]");
+  if (!(c.max_coordinate_velocity > 0)) fail("max_coordinate_velocity", c.max_coordinate_velocity, "> 0");
+  if (!(c.payload.mass >= 0) || c.payload.mass > 100) fail("payload.mass", c.payload.mass, "0 <= mass <= 100 [kg]");
+  for (const TerrainBox& b : c.terrain.boxes)
+    if (!((b.half_extents.array() > 0).all()) || !b.center.allFinite() || !b.rpy.allFinite())
+      throw ModelError("world: terrain box with non-positive size or non-finite pose");
+}
+
+struct World::Impl {
+  WorldConfig config;
+  A1Model model;  // with the payload merged
+
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher{&collision_config};
+  btDbvtBroadphase broadphase;
+  btMultiBodyConstraintSolver solver;
+  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+
+  std::unique_ptr<btMultiBody> body;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
+  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<btCollisionObject>> statics;
+
+  std::vector<ComFrame> com;          // per model link
+  std::array<int, 12> motor_mb{};     // btMultiBody link index per motor
+  std::array<int, 4> foot_mb{};       // btMultiBody link index per foot
+  std::array<Eigen::Vector3d, 4> p_com_foot{};  // foot-sphere centre (link origin) in the foot's COM frame
+  Eigen::Isometry3d X_com_base = Eigen::Isometry3d::Identity();  // base link frame in the base COM frame
+
+  SimState state;
+  int last_iterations = -1;
+  btAlignedObjectArray<btQuaternion> scratch_q;
+  btAlignedObjectArray<btVector3> scratch_m;
+  btAlignedObjectArray<btSolverAnalyticsData> analytics;
+
+  Impl(const A1Model& m, const WorldConfig& c) : config(c), model(with_payload(m, c.payload)) {
+    validate(c);
+    configure_solver();
+    build_ground();
+    build_robot();
+    read_state();
+    state.t = 0.0;
+  }
+
+  ~Impl() {
+    for (auto& l : limits) world.removeMultiBodyConstraint(l.get());
+    if (body) world.removeMultiBody(body.get());
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    for (auto& s : statics) world.removeCollisionObject(s.get());
+  }
+
+  void configure_solver() {
+    btContactSolverInfo& info = world.getSolverInfo();
+    info.m_numIterations = config.solver.iterations;
+    info.m_erp2 = config.solver.erp2;
+    info.m_frictionERP = config.solver.friction_erp;
+    info.m_warmstartingFactor = config.solver.warmstarting_factor;
+    info.m_leastSquaresResidualThreshold = config.solver.residual_threshold;
+    info.m_linearSlop = config.solver.linear_slop;
+    info.m_minimumSolverBatchSize = 0;
+    info.m_reportSolverAnalytics = config.count_solver_iterations ? 1 : 0;
+    broadphase.setVelocityPrediction(0);
+    world.setGravity(btVector3(0, 0, config.gravity));
+  }
+
+  btCollisionShape* own(std::unique_ptr<btCollisionShape> s) {
+    shapes.push_back(std::move(s));
+    return shapes.back().get();
+  }
+
+  void add_static_box(const Eigen::Vector3d& center, const Eigen::Vector3d& half, const Eigen::Vector3d& rpy) {
+    auto* shape = own(std::make_unique<btBoxShape>(bt(half)));
+    shape->setMargin(kUrdfMargin);
+    auto obj = std::make_unique<btCollisionObject>();
+    obj->setCollisionShape(shape);
+    const Eigen::Matrix3d R = (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+                               Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()))
+                                  .toRotationMatrix();
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = R;
+    X.translation() = center;
+    obj->setWorldTransform(bt(X));
+    obj->setFriction(config.ground_friction);
+    obj->setRestitution(0);
+    world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
+                             btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    statics.push_back(std::move(obj));
+  }
+
+  void build_ground() {
+    // The framework's plane.urdf at (80, 0, 0): a 200 x 200 x 10 m box whose top face is z = 0.
+    add_static_box({80, 0, -5}, {100, 100, 5}, Eigen::Vector3d::Zero());
+    for (const TerrainBox& b : config.terrain.boxes) add_static_box(b.center, b.half_extents, b.rpy);
+  }
+
+  std::unique_ptr<btCollisionShape> make_shape(const CollisionShape& s) {
+    switch (s.kind) {
+      case CollisionShape::Kind::box: {
+        auto b = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.size / 2)));
+        b->setMargin(kUrdfMargin);
+        return b;
+      }
+      case CollisionShape::Kind::sphere:
+        return std::make_unique<btSphereShape>(s.size.x());
+      case CollisionShape::Kind::cylinder: {
+        auto hull = std::make_unique<btConvexHullShape>();
+        const double r = s.size.x(), half = s.size.y() / 2;
+        for (int i = 0; i < kCylinderHullSides; ++i) {
+          const double a = 2.0 * M_PI * i / kCylinderHullSides;
+          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), -half), false);
+          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), half), false);
+        }
+        hull->setMargin(kUrdfMargin);
+        hull->recalcLocalAabb();
+        return hull;
+      }
+    }
+    return nullptr;
+  }
+
+  void build_robot() {
+    const int n = static_cast<int>(model.links.size());
+    com.resize(n);
+    for (int k = 0; k < n; ++k) com[k] = principal_com_frame(model.links[k]);
+
+    const ModelLink& root = model.links[0];
+    body = std::make_unique<btMultiBody>(n - 1, root.mass, bt(com[0].inertia), false, false);
+    for (int k = 1; k < n; ++k) {
+      const ModelLink& l = model.links[k];
+      const int p = l.parent;
+      const Eigen::Isometry3d offset_a = com[p].X_link_com.inverse() * l.X_parent_joint;  // joint in parent COM
+      const Eigen::Isometry3d offset_b = com[k].X_link_com.inverse();                     // link in own COM
+      const btQuaternion rot_parent_to_this =
+          bt_quat(offset_b.linear() * offset_a.linear().transpose());
+      const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(offset_a.translation()));
+      const btVector3 pivot_to_com = bt(Eigen::Vector3d(-offset_b.translation()));
+      if (l.joint_type == JointType::revolute) {
+        body->setupRevolute(k - 1, l.mass, bt(com[k].inertia), p - 1, rot_parent_to_this,
+                            bt(Eigen::Vector3d(offset_b.linear() * l.axis)), parent_com_to_pivot, pivot_to_com,
+                            true);
+      } else {
+        body->setupFixed(k - 1, l.mass, bt(com[k].inertia), p - 1, rot_parent_to_this, parent_com_to_pivot,
+                         pivot_to_com);
+      }
+    }
+    body->finalizeMultiDof();
+    body->setLinearDamping(0);
+    body->setAngularDamping(0);
+    body->setMaxCoordinateVelocity(config.max_coordinate_velocity);
+    body->setHasSelfCollision(config.self_collision);
+    body->setCanSleep(false);
+
+    X_com_base = com[0].X_link_com.inverse();
+    Eigen::Isometry3d X_world_base = Eigen::Isometry3d::Identity();
+    X_world_base.translation() = config.init_position;
+    body->setBaseWorldTransform(bt(Eigen::Isometry3d(X_world_base * com[0].X_link_com)));
+
+    for (int i = 0; i < 12; ++i) motor_mb[i] = model.motor_links[i] - 1;
+    for (int f = 0; f < 4; ++f) {
+      foot_mb[f] = model.foot_links[f] - 1;
+      p_com_foot[f] = com[model.foot_links[f]].X_link_com.inverse().translation();
+    }
+    for (int leg = 0; leg < 4; ++leg)
+      for (int j = 0; j < 3; ++j) body->setJointPos(motor_mb[leg * 3 + j], config.init_leg_q[j]);
+
+    world.addMultiBody(body.get());
+
+    for (int k = 0; k < n; ++k) {
+      const ModelLink& l = model.links[k];
+      if (l.shapes.empty()) continue;
+      auto compound = std::make_unique<btCompoundShape>();
+      compound->setMargin(kUrdfMargin);
+      for (const CollisionShape& s : l.shapes) {
+        btCollisionShape* child = own(make_shape(s));
+        compound->addChildShape(bt(Eigen::Isometry3d(com[k].X_link_com.inverse() * s.X_link_shape)), child);
+      }
+      btCollisionShape* shape = own(std::move(compound));
+      auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), k - 1);
+      col->setCollisionShape(shape);
+      col->setFriction(config.robot_friction);
+      col->setRestitution(0);
+      if (k == 0)
+        body->setBaseCollider(col.get());
+      else
+        body->getLink(k - 1).m_collider = col.get();
+      colliders.push_back(std::move(col));
+    }
+    body->forwardKinematics(scratch_q, scratch_m);
+    body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+    for (auto& c : colliders)
+      world.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+
+    for (int k = 1; k < n; ++k) {
+      const ModelLink& l = model.links[k];
+      if (l.joint_type != JointType::revolute || !(l.lower <= l.upper)) continue;
+      auto c = std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), k - 1, l.lower, l.upper);
+      world.addMultiBodyConstraint(c.get());
+      limits.push_back(std::move(c));
+    }
+  }
+
+  void read_state() {
+    SimState& s = state;
+    for (int i = 0; i < 12; ++i) {
+      s.q[i] = body->getJointPos(motor_mb[i]);
+      s.qd[i] = body->getJointVel(motor_mb[i]);
+    }
+    // btMultiBody's getter is world -> base; the base orientation is its inverse.
+    const btQuaternion q_wb = body->getWorldToBaseRot().inverse();
+    const Eigen::Quaterniond quat_world_com(q_wb.w(), q_wb.x(), q_wb.y(), q_wb.z());
+    const Eigen::Matrix3d R_world_com = quat_world_com.toRotationMatrix();
+    const Eigen::Vector3d p_world_com = eig(body->getBasePos());
+    s.R_world_base = R_world_com * X_com_base.linear();
+    s.quat_world_base = Eigen::Quaterniond(s.R_world_base);
+    s.p_world_base = p_world_com + R_world_com * X_com_base.translation();
+    s.omega_world = eig(body->getBaseOmega());
+    s.v_world = eig(body->getBaseVel()) + s.omega_world.cross(s.p_world_base - p_world_com);
+    s.v_base = s.R_world_base.transpose() * s.v_world;
+    s.omega_base = s.R_world_base.transpose() * s.omega_world;
+    const Eigen::Quaterniond& e = s.quat_world_base;
+    const double sinp = std::clamp(2.0 * (e.w() * e.y() - e.z() * e.x()), -1.0, 1.0);
+    s.rpy = Eigen::Vector3d(std::atan2(2.0 * (e.w() * e.x() + e.y() * e.z()), 1.0 - 2.0 * (e.x() * e.x() + e.y() * e.y())),
+                            std::asin(sinp),
+                            std::atan2(2.0 * (e.w() * e.z() + e.x() * e.y()), 1.0 - 2.0 * (e.y() * e.y() + e.z() * e.z())));
+
+    for (int f = 0; f < 4; ++f) {
+      const btMultiBodyLinkCollider* col = body->getLink(foot_mb[f]).m_collider;
+      s.feet[f].p_world = eig(col->getWorldTransform() * bt(p_com_foot[f]));
+      s.feet[f].contact = false;
+      s.feet[f].normal_force = 0.0;
+    }
+    const int manifolds = dispatcher.getNumManifolds();
+    for (int i = 0; i < manifolds; ++i) {
+      const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+      const int points = m->getNumContacts();
+      if (points == 0) continue;
+      const auto* a = btMultiBodyLinkCollider::upcast(m->getBody0());
+      const auto* b = btMultiBodyLinkCollider::upcast(m->getBody1());
+      const btMultiBodyLinkCollider* robot = a ? a : b;
+      if ((a != nullptr) == (b != nullptr)) continue;  // robot-robot or static-static: not a foot-ground contact
+      for (int f = 0; f < 4; ++f) {
+        if (robot->m_link != foot_mb[f]) continue;
+        s.feet[f].contact = true;
+        for (int j = 0; j < points; ++j) s.feet[f].normal_force += m->getContactPoint(j).getAppliedImpulse() / config.dt;
+      }
+    }
+  }
+
+  std::optional<SimFailure> check() const {
+    const SimState& s = state;
+    auto fail = [&](const char* what) {
+      std::ostringstream o;
+      o << what << " at t = " << s.t << " s";
+      return SimFailure{o.str()};
+    };
+    if (!s.q.allFinite()) return fail("non-finite joint angle");
+    if (!s.qd.allFinite()) return fail("non-finite joint velocity");
+    if (!s.p_world_base.allFinite()) return fail("non-finite base position");
+    if (!s.v_world.allFinite() || !s.omega_world.allFinite()) return fail("non-finite base velocity");
+    if (s.v_world.norm() > kExplodedSpeed) return fail("simulation blew up (trunk speed above 50 m/s)");
+    return std::nullopt;
+  }
+
+  std::optional<SimFailure> step(const JointVector& tau) {
+    const double lim = config.torque_limit;
+    for (int i = 0; i < 12; ++i) {
+      const double t = std::isfinite(tau[i]) ? std::clamp(tau[i], -lim, lim) : 0.0;
+      if (!std::isfinite(tau[i])) {
+        state.tau[i] = t;
+        std::ostringstream o;
+        o << "non-finite torque command on motor " << i << " at t = " << state.t << " s";
+        return SimFailure{o.str()};
+      }
+      state.tau[i] = t;
+      body->addJointTorque(motor_mb[i], t);
+    }
+    world.stepSimulation(config.dt, 0);
+    if (config.count_solver_iterations) {
+      world.getAnalyticsData(analytics);
+      last_iterations = 0;
+      for (int i = 0; i < analytics.size(); ++i)
+        last_iterations = std::max(last_iterations, analytics[i].m_numIterationsUsed);
+    }
+    state.t += config.dt;
+    read_state();
+    return check();
+  }
+};
+
+World::World(const A1Model& model, const WorldConfig& config) : impl_(std::make_unique<Impl>(model, config)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+std::optional<SimFailure> World::settle(const Settling& settling) {
+  JointVector q_target;
+  for (int leg = 0; leg < 4; ++leg) q_target.segment<3>(3 * leg) = impl_->config.init_leg_q;
+  for (int i = 0; i < settling.steps; ++i) {
+    const SimState& s = impl_->state;
+    const JointVector tau = settling.kp * (q_target - s.q) - settling.kd * s.qd;
+    if (auto failure = impl_->step(tau)) return failure;
+  }
+  impl_->state.t = 0.0;
+  return std::nullopt;
+}
+
+std::optional<SimFailure> World::step(const JointVector& tau) { return impl_->step(tau); }
+const SimState& World::state() const { return impl_->state; }
+const WorldConfig& World::config() const { return impl_->config; }
+int World::last_solver_iterations() const { return impl_->last_iterations; }
+double World::robot_mass() const { return impl_->model.total_mass(); }
+
+}  // namespace gaitsweep::sim
