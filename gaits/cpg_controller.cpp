@@ -1,0 +1,51 @@
+#include "gaits/cpg_controller.hpp"
+
+#include "gaits/foot_mapping.hpp"
+#include "gaits/leg_kinematics.hpp"
+#include "gaits/pd_control.hpp"
+#include "gaits/vmc.hpp"
+
+namespace gaitsweep::gaits {
+
+CpgController::CpgController(const GaitParams& params, const HopfState& initial, double dt)
+    : params_(params), dt_(dt), cpg_(initial), rates_(hopf_rates(params.hopf, params.phi, initial)) {}
+
+const ControllerOutput& CpgController::update(const ControllerInput& in) {
+  cpg_ = hopf_step(params_.hopf, params_.phi, cpg_, dt_, params_.integrator);
+  rates_ = hopf_rates(params_.hopf, params_.phi, cpg_);
+
+  const bool use_joint = params_.controller != ControllerKind::cartesian;
+  const bool use_cartesian = params_.controller != ControllerKind::joint;
+  const bool vmc_wanted = params_.k_att > 0 || params_.heading_control;
+  out_.vmc_applied = vmc_wanted && vmc_active(in.contact);
+  PerLeg<Eigen::Vector3d> f_att{}, f_head{};
+  if (out_.vmc_applied && params_.k_att > 0) f_att = vmc_attitude_forces(in.R_world_base, params_.k_att);
+  if (out_.vmc_applied && params_.heading_control)
+    f_head = vmc_heading_forces(params_.psi_target, in.yaw, params_.k_heading);
+
+  out_.ik_clamped = 0;
+  const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
+  for (int leg = 0; leg < kNumLegs; ++leg) {
+    const double s = kSideSign[leg];
+    const Eigen::Vector3d q = in.q.segment<3>(3 * leg);
+    const Eigen::Vector3d q_dot = in.q_dot.segment<3>(3 * leg);
+    const Eigen::Vector3d p_d = foot_position(params_.foot, cpg_.r[leg], cpg_.theta[leg], s);
+    const IkResult ik = leg_ik(p_d, s);
+    out_.ik_clamped += ik.reachable ? 0 : 1;
+    const Eigen::Matrix3d J = leg_jacobian(q, s);
+    const Eigen::Vector3d p = leg_fk(q, s);
+
+    Eigen::Vector3d tau = Eigen::Vector3d::Zero();
+    if (use_joint) tau += joint_pd(params_.joint_gains, ik.q, q, zero, q_dot);                     // eq. 13
+    if (use_cartesian) tau += cartesian_pd(params_.cartesian_gains, J, p_d, p, zero, J * q_dot);  // eq. 14-15
+    if (out_.vmc_applied && in.contact[leg]) tau += vmc_torque(J, f_att[leg] + f_head[leg]);       // eq. 23-26
+
+    out_.tau.segment<3>(3 * leg) = tau;
+    out_.q_desired.segment<3>(3 * leg) = ik.q;
+    out_.p_desired[leg] = p_d;
+    out_.p_actual[leg] = p;
+  }
+  return out_;
+}
+
+}  // namespace gaitsweep::gaits

@@ -1,0 +1,157 @@
+#include "gaits/gait_params.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "gaits/config_error.hpp"
+#include "gaits/leg_kinematics.hpp"
+
+namespace gaitsweep::gaits {
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+[[noreturn]] void out_of_range(std::string_view field, double value, double lo, double hi, std::string_view unit) {
+  std::ostringstream s;
+  s << field << " = " << value << " is out of range; expected " << lo << " <= " << field << " <= " << hi;
+  if (!unit.empty()) s << " [" << unit << "]";
+  throw ConfigError(s.str());
+}
+
+void check(std::string_view field, double value, double lo, double hi, std::string_view unit) {
+  if (!(value >= lo && value <= hi)) out_of_range(field, value, lo, hi, unit);
+}
+}  // namespace
+
+std::string_view to_string(ControllerKind k) {
+  switch (k) {
+    case ControllerKind::joint: return "joint";
+    case ControllerKind::cartesian: return "cartesian";
+    case ControllerKind::both: return "both";
+  }
+  return "cartesian";
+}
+
+ControllerKind controller_from_string(std::string_view name) {
+  for (ControllerKind k : {ControllerKind::joint, ControllerKind::cartesian, ControllerKind::both})
+    if (to_string(k) == name) return k;
+  throw ConfigError("controller = '" + std::string(name) + "' is unknown; accepted: joint, cartesian, both");
+}
+
+const std::vector<ParamInfo>& param_table() {
+  static const std::vector<ParamInfo> table = {
+      {"omega_swing", "rad/s", 0.0, 100 * kPi, "swing frequency of the oscillators"},
+      {"omega_stance", "rad/s", 0.0, 100 * kPi, "stance frequency of the oscillators"},
+      {"mu", "-", 1e-3, 4.0, "squared target amplitude"},
+      {"alpha", "1/s", 0.0, 1000.0, "convergence rate to the limit cycle"},
+      {"w", "1/s", 0.0, 10.0, "coupling weight"},
+      {"d_step", "m", 0.0, 0.15, "step length"},
+      {"h", "m", 0.1, 0.35, "nominal robot height"},
+      {"g_c", "m", 0.0, 0.15, "ground clearance in swing"},
+      {"g_p", "m", 0.0, 0.1, "ground penetration in stance"},
+      {"G_p_joint", "N m/rad", 0.0, 2000.0, "simplified joint stiffness: K_p = [2G, G, G]"},
+      {"G_d_joint", "N m s/rad", 0.0, 100.0, "simplified joint damping: K_d = [G, G/4, G/4]"},
+      {"G_p_cart", "N/m", 0.0, 20000.0, "simplified Cartesian stiffness: K_p = 2G I"},
+      {"G_d_cart", "N s/m", 0.0, 1000.0, "simplified Cartesian damping: K_d = G I"},
+      {"k_att", "N/m", 0.0, 2000.0, "attitude VMC stiffness (0 = off)"},
+      {"psi_target", "rad", -kPi, kPi, "heading VMC target yaw"},
+      {"k_heading", "N", 0.0, 200.0, "heading VMC force amplitude"},
+      {"dir_alpha", "-", -1.0, 1.0, "eq. 11 forward weight (diagonal direction)"},
+      {"dir_beta", "-", -1.0, 1.0, "eq. 11 lateral weight (diagonal direction)"},
+      {"r0_min", "-", 0.0, 2.0, "lower bound of the initial amplitudes"},
+      {"r0_max", "-", 0.0, 2.0, "upper bound of the initial amplitudes"},
+  };
+  return table;
+}
+
+const ParamInfo& param_info(std::string_view name) {
+  for (const ParamInfo& p : param_table())
+    if (p.name == name) return p;
+  std::string names;
+  for (const ParamInfo& p : param_table()) names += (names.empty() ? "" : ", ") + std::string(p.name);
+  throw ConfigError("parameter '" + std::string(name) + "' is unknown; accepted: " + names);
+}
+
+void set_param(GaitParams& p, std::string_view name, double v) {
+  const ParamInfo& info = param_info(name);
+  check(info.name, v, info.min, info.max, info.unit);
+  if (name == "omega_swing") p.hopf.omega_swing = v;
+  else if (name == "omega_stance") p.hopf.omega_stance = v;
+  else if (name == "mu") p.hopf.mu = v;
+  else if (name == "alpha") p.hopf.alpha = v;
+  else if (name == "w") p.hopf.w = v;
+  else if (name == "d_step") p.foot.d_step = v;
+  else if (name == "h") p.foot.h = v;
+  else if (name == "g_c") p.foot.g_c = v;
+  else if (name == "g_p") p.foot.g_p = v;
+  else if (name == "G_p_joint") p.joint_gains.kp = simplified_joint_gains(v, 0).kp;
+  else if (name == "G_d_joint") p.joint_gains.kd = simplified_joint_gains(0, v).kd;
+  else if (name == "G_p_cart") p.cartesian_gains.kp = simplified_cartesian_gains(v, 0).kp;
+  else if (name == "G_d_cart") p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd;
+  else if (name == "k_att") p.k_att = v;
+  else if (name == "psi_target") p.psi_target = v;
+  else if (name == "k_heading") p.k_heading = v;
+  else if (name == "dir_alpha") p.foot.dir_alpha = v;
+  else if (name == "dir_beta") p.foot.dir_beta = v;
+  else if (name == "r0_min") p.r0_min = v;
+  else if (name == "r0_max") p.r0_max = v;
+}
+
+double get_param(const GaitParams& p, std::string_view name) {
+  (void)param_info(name);
+  if (name == "omega_swing") return p.hopf.omega_swing;
+  if (name == "omega_stance") return p.hopf.omega_stance;
+  if (name == "mu") return p.hopf.mu;
+  if (name == "alpha") return p.hopf.alpha;
+  if (name == "w") return p.hopf.w;
+  if (name == "d_step") return p.foot.d_step;
+  if (name == "h") return p.foot.h;
+  if (name == "g_c") return p.foot.g_c;
+  if (name == "g_p") return p.foot.g_p;
+  if (name == "G_p_joint") return p.joint_gains.kp[1];
+  if (name == "G_d_joint") return p.joint_gains.kd[0];
+  if (name == "G_p_cart") return p.cartesian_gains.kp[0] / 2;
+  if (name == "G_d_cart") return p.cartesian_gains.kd[0];
+  if (name == "k_att") return p.k_att;
+  if (name == "psi_target") return p.psi_target;
+  if (name == "k_heading") return p.k_heading;
+  if (name == "dir_alpha") return p.foot.dir_alpha;
+  if (name == "dir_beta") return p.foot.dir_beta;
+  if (name == "r0_min") return p.r0_min;
+  return p.r0_max;
+}
+
+void validate(const GaitParams& p) {
+  for (const ParamInfo& info : param_table()) check(info.name, get_param(p, info.name), info.min, info.max, info.unit);
+  if (p.r0_min > p.r0_max) {
+    std::ostringstream s;
+    s << "r0_min = " << p.r0_min << " exceeds r0_max = " << p.r0_max << "; expected r0_min <= r0_max";
+    throw ConfigError(s.str());
+  }
+  const char* gain_names[3] = {"hip", "thigh", "calf"};
+  for (int j = 0; j < 3; ++j) {
+    check(std::string("kp_joint.") + gain_names[j], p.joint_gains.kp[j], 0, 4000, "N m/rad");
+    check(std::string("kd_joint.") + gain_names[j], p.joint_gains.kd[j], 0, 200, "N m s/rad");
+    check(std::string("kp_cart.") + "xyz"[j], p.cartesian_gains.kp[j], 0, 40000, "N/m");
+    check(std::string("kd_cart.") + "xyz"[j], p.cartesian_gains.kd[j], 0, 1000, "N s/m");
+  }
+  validate_phase_offsets(p.phi);
+
+  // Every foot target over one cycle at the limit-cycle amplitude must lie in the leg's workspace.
+  const double r = std::sqrt(p.hopf.mu);
+  for (int leg = 0; leg < kNumLegs; ++leg)
+    for (int k = 0; k < 64; ++k) {
+      const double theta = 2 * kPi * k / 64;
+      const Eigen::Vector3d target = foot_position(p.foot, r, theta, kSideSign[leg]);
+      const IkResult ik = leg_ik(target, kSideSign[leg]);
+      if (!ik.reachable || ik.q[2] > kCalfUpper + 1e-9 || ik.q[2] < kCalfLower - 1e-9) {
+        std::ostringstream s;
+        s << "foot target (" << target.x() << ", " << target.y() << ", " << target.z() << ") m of leg "
+          << kLegNames[leg] << " at theta = " << theta
+          << " rad is out of reach; lower h, d_step, g_c or g_p (the leg reaches 0.089..0.359 m from the thigh joint)";
+        throw ConfigError(s.str());
+      }
+    }
+}
+
+}  // namespace gaitsweep::gaits

@@ -1,0 +1,60 @@
+#include "gaits/hopf.hpp"
+
+#include <numbers>
+
+#include "gaits/random.hpp"
+
+namespace gaitsweep::gaits {
+
+double natural_frequency(const HopfParams& p, double theta) {
+  return theta < std::numbers::pi ? p.omega_swing : p.omega_stance;
+}
+
+HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s) {
+  HopfRates d;
+  for (int i = 0; i < 4; ++i) {
+    d.r_dot[i] = p.alpha * (p.mu - s.r[i] * s.r[i]) * s.r[i];
+    double coupling = 0.0;
+    for (int j = 0; j < 4; ++j)
+      if (j != i) coupling += s.r[j] * p.w * std::sin(s.theta[j] - s.theta[i] - phi(i, j));
+    d.theta_dot[i] = natural_frequency(p, wrap_2pi(s.theta[i])) + coupling;
+  }
+  return d;
+}
+
+HopfState hopf_step(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s, double dt,
+                    Integrator integrator) {
+  HopfState next;
+  if (integrator == Integrator::euler) {
+    const HopfRates k = hopf_rates(p, phi, s);
+    next.r = s.r + dt * k.r_dot;
+    next.theta = s.theta + dt * k.theta_dot;
+  } else {
+    auto advance = [&](const HopfRates& k, double h) {
+      HopfState x;
+      x.r = s.r + h * k.r_dot;
+      x.theta = s.theta + h * k.theta_dot;
+      return x;
+    };
+    const HopfRates k1 = hopf_rates(p, phi, s);
+    const HopfRates k2 = hopf_rates(p, phi, advance(k1, dt / 2));
+    const HopfRates k3 = hopf_rates(p, phi, advance(k2, dt / 2));
+    const HopfRates k4 = hopf_rates(p, phi, advance(k3, dt));
+    next.r = s.r + dt / 6 * (k1.r_dot + 2 * k2.r_dot + 2 * k3.r_dot + k4.r_dot);
+    next.theta = s.theta + dt / 6 * (k1.theta_dot + 2 * k2.theta_dot + 2 * k3.theta_dot + k4.theta_dot);
+  }
+  for (int i = 0; i < 4; ++i) next.theta[i] = wrap_2pi(next.theta[i]);
+  return next;
+}
+
+HopfState initial_hopf_state(const PhaseOffsets& phi, std::uint64_t seed, double r_min, double r_max) {
+  SplitMix64 rng(seed);
+  HopfState s;
+  for (int i = 0; i < 4; ++i) {
+    s.r[i] = rng.uniform(r_min, r_max);
+    s.theta[i] = wrap_2pi(phi(0, i));
+  }
+  return s;
+}
+
+}  // namespace gaitsweep::gaits
