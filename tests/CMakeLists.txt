@@ -1,1 +1,22 @@
-# placeholder
+# GoogleTest suites, one file per source file they test, mirroring the source tree.
+include(GoogleTest)
+
+# Reference material outside the repository (present on the developers' machines, absent in a user's clone):
+# tests that compare against it skip themselves when it is missing.
+get_filename_component(GAITSWEEP_SHARED_DIR ${GAITSWEEP_SOURCE_DIR}/../shared ABSOLUTE)
+
+function(gaitsweep_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE GTest::gtest_main ${GAITSWEEP_TEST_LIBS})
+  target_compile_definitions(${name} PRIVATE GAITSWEEP_SHARED_DIR="${GAITSWEEP_SHARED_DIR}"
+                                             GAITSWEEP_SOURCE_DIR="${GAITSWEEP_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+set(GAITSWEEP_TEST_LIBS gaitsweep_sim TBB::tbb)
+gaitsweep_test(sim_tests sim/a1_model_test.cpp sim/world_test.cpp)
+
+set(GAITSWEEP_TEST_LIBS gaitsweep_gaits)
+gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_mapping_test.cpp
+               gaits/leg_kinematics_test.cpp gaits/vmc_test.cpp gaits/gait_params_test.cpp
+               gaits/cpg_controller_test.cpp)

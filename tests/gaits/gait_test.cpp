@@ -1,0 +1,86 @@
+#include "gaits/gait.hpp"
+
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "gaits/config_error.hpp"
+
+namespace gaitsweep::gaits {
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+TEST(Gait, PresetsEqualTheSeedMatricesModulo2Pi) {
+  // Eq. 2 (trot) and eq. 7 (gallop), entered as printed in the seed.
+  PhaseOffsets trot;
+  trot << 0, kPi, kPi, 0, -kPi, 0, 0, -kPi, -kPi, 0, 0, -kPi, 0, kPi, kPi, 0;
+  PhaseOffsets gallop;
+  gallop << 0, -kPi / 5, -6 * kPi / 5, -kPi, kPi / 5, 0, -kPi, -4 * kPi / 5, 6 * kPi / 5, kPi, 0, kPi / 5, kPi,
+      4 * kPi / 5, -kPi / 5, 0;
+  PhaseOffsets walk;
+  walk << 0, kPi, 3 * kPi / 2, kPi / 2, -kPi, 0, kPi / 2, -kPi / 2, -3 * kPi / 2, -kPi / 2, 0, -kPi, -kPi / 2,
+      kPi / 2, kPi, 0;
+  for (auto [g, m] : {std::pair{Gait::trot, trot}, std::pair{Gait::gallop, gallop}, std::pair{Gait::walk, walk}}) {
+    const PhaseOffsets p = phase_offsets(g);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) EXPECT_NEAR(wrap_pi(p(i, j) - m(i, j)), 0.0, 1e-12) << to_string(g) << i << j;
+    EXPECT_NO_THROW(validate_phase_offsets(m));
+  }
+}
+
+TEST(Gait, EverySeedGaitIsConsistent) {
+  for (Gait g : kSeedGaits) EXPECT_NO_THROW(validate_phase_offsets(phase_offsets(g))) << to_string(g);
+}
+
+TEST(Gait, NonAntisymmetricMatrixIsRefused) {
+  PhaseOffsets p = phase_offsets(Gait::trot);
+  p(1, 0) = 0.5;
+  try {
+    validate_phase_offsets(p);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("antisymmetric"), std::string::npos);
+  }
+}
+
+TEST(Gait, InconsistentMatrixIsRefused) {
+  PhaseOffsets p = phase_offsets(Gait::walk);
+  p(0, 3) += 0.3;
+  p(3, 0) -= 0.3;  // still antisymmetric, no longer consistent
+  try {
+    validate_phase_offsets(p);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("inconsistent"), std::string::npos);
+  }
+}
+
+TEST(Gait, UnknownNameListsTheAcceptedOnes) {
+  try {
+    (void)gait_from_string("canter");
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("'canter'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("trot, walk, bound, pace, pronk, gallop"), std::string::npos);
+  }
+  EXPECT_EQ(gait_from_string("gallop"), Gait::gallop);
+}
+
+TEST(Gait, SynchronizedPairsFollowTheFootfallPatterns) {
+  EXPECT_EQ(synchronized_groups(Gait::trot), (std::vector<std::vector<int>>{{0, 3}, {1, 2}}));
+  EXPECT_EQ(synchronized_groups(Gait::pace), (std::vector<std::vector<int>>{{0, 2}, {1, 3}}));
+  EXPECT_TRUE(synchronized_groups(Gait::walk).empty());
+  // A synchronised pair has a zero phase offset in its gait matrix.
+  for (Gait g : kSeedGaits)
+    for (const auto& group : synchronized_groups(g))
+      for (int leg : group) EXPECT_NEAR(wrap_pi(phase_offsets(g)(group[0], leg)), 0.0, 1e-12);
+}
+
+TEST(Gait, WrapKeepsAnglesInRange) {
+  EXPECT_DOUBLE_EQ(wrap_2pi(-0.5), 2 * kPi - 0.5);
+  EXPECT_DOUBLE_EQ(wrap_2pi(2 * kPi), 0.0);
+  EXPECT_NEAR(wrap_pi(3 * kPi / 2), -kPi / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace gaitsweep::gaits

@@ -1,0 +1,89 @@
+#include "gaits/hopf.hpp"
+
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "gaits/random.hpp"
+
+namespace gaitsweep::gaits {
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+HopfState run(const HopfParams& p, const PhaseOffsets& phi, HopfState s, double seconds, Integrator integ,
+              double dt = 0.001) {
+  const int n = static_cast<int>(seconds / dt + 0.5);
+  for (int i = 0; i < n; ++i) s = hopf_step(p, phi, s, dt, integ);
+  return s;
+}
+
+// From random amplitudes in [0, 1] and random phases, every seed gait locks to its offsets within 10 s
+// (equal swing and stance frequencies, so the lock is exact) and r converges to sqrt(mu).
+TEST(Hopf, ConvergesToAmplitudeAndPhaseOffsetsOfEveryGait) {
+  HopfParams p{.mu = 2.0, .alpha = 50, .w = 1.0, .omega_swing = 8 * kPi, .omega_stance = 8 * kPi};
+  SplitMix64 rng(7);
+  for (Gait g : kSeedGaits) {
+    const PhaseOffsets phi = phase_offsets(g);
+    for (int trial = 0; trial < 5; ++trial) {
+      HopfState s;
+      for (int i = 0; i < 4; ++i) {
+        s.r[i] = rng.uniform(0.05, 1.0);
+        s.theta[i] = rng.uniform(0, 2 * kPi);
+      }
+      for (Integrator integ : {Integrator::euler, Integrator::rk4}) {
+        const HopfState end = run(p, phi, s, 10.0, integ);
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_NEAR(end.r[i], std::sqrt(2.0), 1e-9) << to_string(g);
+          EXPECT_GE(end.theta[i], 0.0);
+          EXPECT_LT(end.theta[i], 2 * kPi);
+          for (int j = 0; j < 4; ++j)
+            EXPECT_NEAR(wrap_pi(end.theta[j] - end.theta[i] - phi(i, j)), 0.0, 1e-3) << to_string(g) << i << j;
+        }
+      }
+    }
+  }
+}
+
+// One uncoupled oscillator spends time in stance and swing in the ratio omega_swing / omega_stance.
+TEST(Hopf, StanceOverSwingTimeIsTheFrequencyRatio) {
+  for (auto [sw, st] : {std::pair{16 * kPi, 8 * kPi}, std::pair{16 * kPi, 4 * kPi}, std::pair{18 * kPi, 6 * kPi}}) {
+    HopfParams p{.mu = 1.0, .alpha = 50, .w = 0.0, .omega_swing = sw, .omega_stance = st};
+    HopfState s;
+    s.r.setOnes();
+    int swing = 0, stance = 0;
+    const double dt = 1e-4;
+    for (int i = 0; i < 200000; ++i) {
+      s = hopf_step(p, PhaseOffsets::Zero(), s, dt, Integrator::rk4);
+      (s.theta[0] < kPi ? swing : stance)++;
+    }
+    EXPECT_NEAR(static_cast<double>(stance) / swing, sw / st, 0.01 * sw / st);
+  }
+}
+
+TEST(Hopf, RatesAreEquationOne) {
+  HopfParams p{.mu = 1.0, .alpha = 60, .w = 1.2, .omega_swing = 16 * kPi, .omega_stance = 8 * kPi};
+  const PhaseOffsets phi = phase_offsets(Gait::trot);
+  HopfState s;
+  s.r << 0.5, 1.0, 0.2, 0.9;
+  s.theta << 0.3, 4.0, 1.0, 5.5;
+  const HopfRates d = hopf_rates(p, phi, s);
+  EXPECT_DOUBLE_EQ(d.r_dot[0], 60 * (1 - 0.25) * 0.5);
+  double expected = 8 * kPi;  // theta_1 = 4.0 is in stance
+  for (int j : {0, 2, 3}) expected += s.r[j] * 1.2 * std::sin(s.theta[j] - s.theta[1] - phi(1, j));
+  EXPECT_NEAR(d.theta_dot[1], expected, 1e-12);
+  EXPECT_DOUBLE_EQ(natural_frequency(p, 0.3), 16 * kPi);
+}
+
+TEST(Hopf, InitialStateIsSeededAndStartsOnRowZero) {
+  const PhaseOffsets phi = phase_offsets(Gait::walk);
+  const HopfState a = initial_hopf_state(phi, 42);
+  const HopfState b = initial_hopf_state(phi, 42);
+  const HopfState c = initial_hopf_state(phi, 43);
+  EXPECT_EQ(a.r, b.r);
+  EXPECT_NE(a.r, c.r);
+  EXPECT_TRUE((a.r.array() >= 0).all() && (a.r.array() < 0.1).all());
+  EXPECT_NEAR(a.theta[2], 3 * kPi / 2, 1e-12);
+}
+
+}  // namespace
+}  // namespace gaitsweep::gaits

@@ -1,0 +1,160 @@
+#include "sim/a1_model.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "sim/model_error.hpp"
+
+namespace gaitsweep::sim {
+namespace {
+
+std::string shipped_urdf() { return std::string(embedded_a1_urdf()); }
+
+TEST(A1Model, TotalMassIsTheFactSheetSum) {
+  const A1Model m = default_a1_model();
+  EXPECT_NEAR(m.total_mass(), 12.45401, 1e-6);
+  EXPECT_EQ(m.links.size(), 19u);
+}
+
+TEST(A1Model, LinksFollowPyBulletDepthFirstFileOrder) {
+  const A1Model m = default_a1_model();
+  // PyBullet link index i is links[i + 1]; fact sheet §1.1.
+  EXPECT_EQ(m.links[0].name, "base");
+  EXPECT_EQ(m.links[1].name, "trunk");
+  EXPECT_EQ(m.links[2].name, "imu_link");
+  EXPECT_EQ(m.links[3].name, "FR_hip");
+  EXPECT_EQ(m.links[7].name, "FL_hip");
+  EXPECT_EQ(m.links[11].name, "RR_hip");
+  EXPECT_EQ(m.links[15].name, "RL_hip");
+  const std::array<int, 4> feet = {6, 10, 14, 18};
+  EXPECT_EQ(m.foot_links, feet);
+  EXPECT_EQ(m.motor_links[0], 3);
+  EXPECT_EQ(m.motor_links[11], 17);
+}
+
+TEST(A1Model, PyBulletInertiaIsTheAabbBoxOfTheFactSheet) {
+  const A1Model m = default_a1_model(InertiaMode::pybullet);
+  struct Row {
+    const char* link;
+    double ixx, iyy, izz;
+  };
+  // Fact sheet §1.3 table.
+  const Row rows[] = {{"trunk", 2.0373e-02, 3.3705e-02, 4.3508e-02}, {"FR_hip", 6.7976e-04, 1.11406e-03, 6.7976e-04},
+                      {"RL_thigh", 3.5038e-03, 3.5539e-03, 1.6869e-04}, {"FL_calf", 5.6894e-04, 5.6894e-04, 8.964e-06},
+                      {"RR_foot", 1.764e-05, 1.764e-05, 1.764e-05}};
+  for (const Row& r : rows) {
+    const ModelLink& l = m.links[m.link_index(r.link)];
+    EXPECT_NEAR(l.I_com(0, 0) / r.ixx, 1.0, 1e-4) << r.link;
+    EXPECT_NEAR(l.I_com(1, 1) / r.iyy, 1.0, 1e-4) << r.link;
+    EXPECT_NEAR(l.I_com(2, 2) / r.izz, 1.0, 1e-4) << r.link;
+    EXPECT_EQ(l.I_com(0, 1), 0.0);
+  }
+}
+
+TEST(A1Model, UrdfInertiaKeepsTheFileTensor) {
+  const A1Model m = default_a1_model(InertiaMode::urdf);
+  const ModelLink& trunk = m.links[m.trunk_link];
+  EXPECT_DOUBLE_EQ(trunk.I_com(0, 0), 0.01683993);
+  EXPECT_DOUBLE_EQ(trunk.I_com(0, 2), 0.000597679);
+  EXPECT_DOUBLE_EQ(trunk.I_com(2, 2), 0.064713601);
+}
+
+TEST(A1Model, JointFramesAndLimitsMatchTheFactSheet) {
+  const A1Model m = default_a1_model();
+  const ModelLink& fr_hip = m.links[m.link_index("FR_hip")];
+  EXPECT_EQ(fr_hip.joint_name, "FR_hip_joint");
+  EXPECT_TRUE(fr_hip.X_parent_joint.translation().isApprox(Eigen::Vector3d(0.183, -0.047, 0)));
+  EXPECT_NEAR(fr_hip.upper, 0.802851455917, 1e-12);
+  const ModelLink& rl_thigh = m.links[m.link_index("RL_thigh")];
+  EXPECT_TRUE(rl_thigh.X_parent_joint.translation().isApprox(Eigen::Vector3d(0, 0.0838, 0)));
+  EXPECT_TRUE(rl_thigh.axis.isApprox(Eigen::Vector3d::UnitY()));
+  const ModelLink& calf = m.links[m.link_index("FL_calf")];
+  EXPECT_NEAR(calf.lower, -2.69653369433, 1e-12);
+  EXPECT_NEAR(calf.upper, -0.916297857297, 1e-12);
+}
+
+// The project's model is written from the fact sheet; where the original course file is available, every mass,
+// COM, inertia tensor, joint origin, axis and limit must agree with it.
+TEST(A1Model, AgreesWithTheOriginalCourseFile) {
+  const std::filesystem::path original = std::filesystem::path(GAITSWEEP_SHARED_DIR) / "reference" / "a1.urdf";
+  if (!std::filesystem::exists(original)) GTEST_SKIP() << "reference URDF not present (user clone)";
+  for (InertiaMode mode : {InertiaMode::urdf, InertiaMode::pybullet}) {
+    const A1Model ours = default_a1_model(mode);
+    const A1Model theirs = load_a1_model(original, mode);
+    ASSERT_EQ(ours.links.size(), theirs.links.size());
+    for (std::size_t i = 0; i < ours.links.size(); ++i) {
+      const ModelLink& a = ours.links[i];
+      const ModelLink& b = theirs.links[i];
+      EXPECT_EQ(a.name, b.name);
+      EXPECT_EQ(a.parent, b.parent);
+      EXPECT_NEAR(a.mass, b.mass, 1e-12) << a.name;
+      EXPECT_TRUE(a.p_link_com.isApprox(b.p_link_com, 1e-9) || (a.p_link_com - b.p_link_com).norm() < 1e-12) << a.name;
+      EXPECT_LT((a.I_com - b.I_com).norm(), 1e-12) << a.name;
+      EXPECT_LT((a.X_parent_joint.matrix() - b.X_parent_joint.matrix()).norm(), 1e-12) << a.name;
+      EXPECT_TRUE(a.axis.isApprox(b.axis)) << a.name;
+      EXPECT_NEAR(a.lower, b.lower, 1e-12) << a.name;
+      EXPECT_NEAR(a.upper, b.upper, 1e-12) << a.name;
+      ASSERT_EQ(a.shapes.size(), b.shapes.size()) << a.name;
+      for (std::size_t s = 0; s < a.shapes.size(); ++s) {
+        EXPECT_EQ(a.shapes[s].kind, b.shapes[s].kind) << a.name;
+        EXPECT_LT((a.shapes[s].size - b.shapes[s].size).norm(), 1e-12) << a.name;
+        EXPECT_LT((a.shapes[s].X_link_shape.matrix() - b.shapes[s].X_link_shape.matrix()).norm(), 1e-9) << a.name;
+      }
+    }
+  }
+}
+
+TEST(A1Model, PayloadAddsMassAndMovesTheTrunkCom) {
+  const A1Model m = default_a1_model();
+  const A1Model loaded = with_payload(m, Payload{2.0, Eigen::Vector3d(0.1, 0, 0)});
+  EXPECT_NEAR(loaded.total_mass(), m.total_mass() + 2.0, 1e-12);
+  const ModelLink& t0 = m.links[m.trunk_link];
+  const ModelLink& t1 = loaded.links[loaded.trunk_link];
+  EXPECT_NEAR(t1.p_link_com.x(), (t0.mass * t0.p_link_com.x() + 2.0 * 0.1) / (t0.mass + 2.0), 1e-12);
+  EXPECT_GT(t1.I_com(1, 1), t0.I_com(1, 1));  // a mass off the y axis adds pitch inertia
+  EXPECT_THROW((void)with_payload(m, Payload{-1.0, Eigen::Vector3d::Zero()}), ModelError);
+}
+
+std::string error_of(const std::string& urdf) {
+  try {
+    (void)parse_a1_model(urdf);
+  } catch (const ModelError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(A1Model, MissingFileNamesThePath) {
+  try {
+    (void)load_a1_model("/nonexistent/robot.urdf");
+    FAIL() << "expected ModelError";
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/robot.urdf"), std::string::npos);
+  }
+}
+
+TEST(A1Model, MalformedXmlIsRefused) {
+  const std::string text = shipped_urdf().substr(0, 2000);  // cut mid-document
+  EXPECT_NE(error_of(text).find("could not be parsed"), std::string::npos);
+}
+
+TEST(A1Model, UnknownJointNameIsNamed) {
+  const std::string text = std::regex_replace(shipped_urdf(), std::regex("\"FR_hip_joint\""), "\"FR_hip_pivot\"");
+  EXPECT_NE(error_of(text).find("FR_hip_joint"), std::string::npos) << error_of(text);
+}
+
+TEST(A1Model, NegativeMassIsNamed) {
+  const std::string text =
+      std::regex_replace(shipped_urdf(), std::regex("<mass value=\"1.013\"/>"), "<mass value=\"-1.013\"/>",
+                         std::regex_constants::format_first_only);
+  const std::string err = error_of(text);
+  EXPECT_NE(err.find("FR_thigh"), std::string::npos) << err;
+  EXPECT_NE(err.find("mass"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace gaitsweep::sim
