@@ -1,1 +1,9 @@
-# placeholder
+# engine/cli/: the gaitsweep command, the one place that sees every other folder.
+add_executable(gaitsweep
+  main.cpp
+  commands.hpp
+  run_command.cpp)
+target_link_libraries(gaitsweep PRIVATE gaitsweep_engine)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(gaitsweep PRIVATE CLI11::CLI11)
+endif()

@@ -1,0 +1,32 @@
+// gaitsweep: find, score and benchmark gaits for the Unitree A1 in headless Bullet simulation.
+
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+
+#include "engine/cli/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace gaitsweep::cli;
+  CLI::App app{"gaitsweep: find, score and benchmark A1 gaits in headless Bullet simulation"};
+  app.require_subcommand(1);
+  int exit_code = kExitOk;
+  add_run_command(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {  // ConfigError, ModelError: bad input
+    std::cerr << "gaitsweep: error: " << e.what() << '\n';
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "gaitsweep: failed: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return exit_code;
+}

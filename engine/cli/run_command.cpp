@@ -1,0 +1,169 @@
+// gaitsweep run: one complete run, printed as a short summary and optionally written as JSON and a CSV trace.
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/cli/commands.hpp"
+#include "engine/config_error.hpp"
+#include "engine/params_json.hpp"
+#include "engine/presets.hpp"
+#include "engine/run.hpp"
+#include "engine/run_result_json.hpp"
+#include "sim/a1_model.hpp"
+
+namespace gaitsweep::cli {
+namespace {
+
+struct RunOptions {
+  std::string gait = "trot";
+  std::string controller;
+  std::optional<double> vmc_attitude;
+  std::optional<double> heading;
+  std::string direction;
+  std::optional<double> alpha, beta;
+  std::string terrain = "flat";
+  double payload = 0.0;
+  double friction = 1.0;
+  double duration = 10.0;
+  std::uint64_t seed = 0;
+  int iterations = 300;
+  bool stop_on_fall = false;
+  std::vector<std::string> sets;
+  std::string params_file;
+  std::string trace_file;
+  int trace_every = 1;
+  std::string json_file;
+  std::string model_file;
+  std::string inertia = "pybullet";
+};
+
+engine::Scenario build_scenario(const RunOptions& o) {
+  engine::Scenario s;
+  s.preset = o.gait;
+  s.params = engine::preset_params(o.gait);
+  if (!o.params_file.empty()) {
+    std::ifstream in(o.params_file);
+    if (!in) throw engine::ConfigError("--params: cannot open '" + o.params_file + "'");
+    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) throw engine::ConfigError(o.params_file + ": not valid JSON");
+    engine::apply_params_json(s.params, j, o.params_file);
+  }
+  if (!o.controller.empty()) s.params.controller = gaits::controller_from_string(o.controller);
+  if (!o.direction.empty()) s.params.foot.direction = gaits::direction_from_string(o.direction);
+  if (o.alpha || o.beta) {
+    if (s.params.foot.direction != gaits::Direction::diagonal && !o.direction.empty() && o.direction != "diagonal")
+      throw engine::ConfigError("--alpha/--beta apply to --direction diagonal only; got --direction " + o.direction);
+    s.params.foot.direction = gaits::Direction::diagonal;
+    if (o.alpha) gaits::set_param(s.params, "dir_alpha", *o.alpha);
+    if (o.beta) gaits::set_param(s.params, "dir_beta", *o.beta);
+  }
+  if (o.vmc_attitude) gaits::set_param(s.params, "k_att", *o.vmc_attitude);
+  if (o.heading) {
+    s.params.heading_control = true;
+    gaits::set_param(s.params, "psi_target", *o.heading);
+  }
+  for (const std::string& kv : o.sets) {
+    const std::size_t eq = kv.find('=');
+    if (eq == std::string::npos) throw engine::ConfigError("--set " + kv + ": expected name=value");
+    const std::string name = kv.substr(0, eq);
+    nlohmann::json value = nlohmann::json::parse(kv.substr(eq + 1), nullptr, false);
+    if (value.is_discarded()) value = kv.substr(eq + 1);  // "16pi" and friends
+    try {
+      engine::apply_params_json(s.params, nlohmann::json{{name, value}}, "--set");
+    } catch (const std::invalid_argument& e) {
+      throw engine::ConfigError(e.what());
+    }
+  }
+  s.terrain = engine::terrain_from_string(o.terrain);
+  s.payload_mass = o.payload;
+  s.ground_friction = o.friction;
+  s.duration = o.duration;
+  s.seed = o.seed;
+  s.solver_iterations = o.iterations;
+  s.stop_on_fall = o.stop_on_fall;
+  engine::validate(s);
+  return s;
+}
+
+std::string fmt(const std::optional<double>& v, const char* f = "%.3f") {
+  if (!v) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, *v);
+  return buf;
+}
+
+int execute(const RunOptions& o) {
+  const engine::Scenario s = build_scenario(o);
+  const sim::InertiaMode inertia = o.inertia == "urdf" ? sim::InertiaMode::urdf : sim::InertiaMode::pybullet;
+  const sim::A1Model model = o.model_file.empty() ? sim::default_a1_model(inertia) : sim::load_a1_model(o.model_file, inertia);
+
+  std::ofstream trace_out;
+  std::unique_ptr<engine::TraceWriter> trace;
+  if (!o.trace_file.empty()) {
+    trace_out.open(o.trace_file);
+    if (!trace_out) throw std::runtime_error("cannot write trace '" + o.trace_file + "'");
+    trace = std::make_unique<engine::TraceWriter>(trace_out, o.trace_every);
+  }
+  const engine::RunResult r = engine::run_scenario(model, s, trace.get());
+
+  std::printf("%s, %s PD%s, %s, %.1f s: %s\n", o.gait.c_str(), std::string(gaits::to_string(s.params.controller)).c_str(),
+              s.params.k_att > 0 || s.params.heading_control ? " + VMC" : "",
+              std::string(gaits::to_string(s.params.foot.direction)).c_str(), r.t_end,
+              std::string(engine::to_string(r.status)).c_str());
+  if (r.status == engine::RunStatus::failed) std::printf("  failure: %s\n", r.failure.c_str());
+  std::printf("  v_base %.3f m/s  forward %.3f m  drift %.3f m  yaw %.3f rad\n", r.v_base, r.displacement_x,
+              r.displacement_y, r.final_yaw);
+  std::printf("  CoT %s  duty cycle T %s s  duty ratio D %s  objective %.2f\n", fmt(r.cot).c_str(),
+              fmt(r.duty_cycle).c_str(), fmt(r.duty_ratio).c_str(), r.objective);
+  if (r.fallen) std::printf("  fell at t = %.3f s (framework rule)\n", *r.fall_time);
+
+  if (!o.json_file.empty()) {
+    nlohmann::json j = {{"scenario", engine::to_json(s)}, {"result", engine::to_json(r)}};
+    std::ofstream out(o.json_file);
+    if (!out) throw std::runtime_error("cannot write '" + o.json_file + "'");
+    out << j.dump(2) << '\n';
+  }
+  return r.status == engine::RunStatus::failed ? kExitFailure : kExitOk;
+}
+
+}  // namespace
+
+void add_run_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* cmd = app.add_subcommand("run", "Run one scenario and measure it as the seed does");
+  cmd->add_option("--gait", o->gait, "preset: trot, walk, bound, pace, pronk, gallop, or GAIT/VARIANT (grid-best, hand, fast, slow)")
+      ->capture_default_str();
+  cmd->add_option("--controller", o->controller, "joint | cartesian | both (default: the preset's)");
+  cmd->add_option("--vmc-attitude", o->vmc_attitude, "attitude VMC stiffness k_att [N/m] (seed: 80)");
+  cmd->add_option("--heading", o->heading, "heading VMC target yaw psi_target [rad]");
+  cmd->add_option("--direction", o->direction, "forward | backward | left | right | diagonal");
+  cmd->add_option("--alpha", o->alpha, "eq. 11 forward weight in [-1, 1] (diagonal)");
+  cmd->add_option("--beta", o->beta, "eq. 11 lateral weight in [-1, 1] (diagonal; +1 = left)");
+  cmd->add_option("--terrain", o->terrain, "flat | boxes (the framework's random box field, from --seed)")
+      ->capture_default_str();
+  cmd->add_option("--payload", o->payload, "payload mass [kg], 0..8, at a seeded offset on the trunk")
+      ->capture_default_str();
+  cmd->add_option("--friction", o->friction, "ground friction (product rule with the robot's 1.0)")
+      ->capture_default_str();
+  cmd->add_option("--duration", o->duration, "simulated seconds after the 1 s settling [s]")->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the CPG start, terrain and payload draws")->capture_default_str();
+  cmd->add_option("--iterations", o->iterations, "solver iterations per step")->capture_default_str();
+  cmd->add_flag("--stop-on-fall", o->stop_on_fall, "end the run when eq. 18 fires (objective 0)");
+  cmd->add_option("--set", o->sets, "override a parameter, name=value (repeatable; e.g. g_c=0.05, omega_swing=16pi)");
+  cmd->add_option("--params", o->params_file, "JSON file of parameters applied on top of the preset");
+  cmd->add_option("--trace", o->trace_file, "write a per-step CSV trace");
+  cmd->add_option("--trace-every", o->trace_every, "write every k-th step to the trace")->capture_default_str();
+  cmd->add_option("--json", o->json_file, "write the scenario and every metric as JSON");
+  cmd->add_option("--model", o->model_file, "URDF of the robot (default: the shipped sim/models/a1.urdf)");
+  cmd->add_option("--inertia", o->inertia, "pybullet | urdf")->check(CLI::IsMember({"pybullet", "urdf"}))
+      ->capture_default_str();
+  cmd->callback([o, &exit_code] { exit_code = execute(*o); });
+}
+
+}  // namespace gaitsweep::cli

@@ -1,0 +1,32 @@
+#pragma once
+// The job scheduler: fans runs over a fixed number of threads (a oneTBB task_arena, so the cap holds for this sweep
+// only, with no global state). Each run builds its own world inside its task; nothing mutable is shared.
+
+#include <atomic>
+#include <vector>
+
+#include "engine/run_result.hpp"
+#include "engine/scenario.hpp"
+#include "sim/a1_model.hpp"
+
+namespace gaitsweep::engine {
+
+class Scheduler {
+ public:
+  /// threads <= 0 means every core.
+  explicit Scheduler(int threads = 0);
+
+  [[nodiscard]] int threads() const { return threads_; }
+
+  /// Runs every scenario and returns results[i] for scenarios[i], whatever the thread count or finishing order.
+  /// A run that throws is recorded as failed with the exception text; the others go on. When `stop` becomes true,
+  /// runs not yet started are skipped and their slots left empty (ran[i] == false).
+  [[nodiscard]] std::vector<RunResult> run_batch(const sim::A1Model& model, const std::vector<Scenario>& scenarios,
+                                                 const std::atomic<bool>* stop = nullptr,
+                                                 std::vector<bool>* ran = nullptr) const;
+
+ private:
+  int threads_;
+};
+
+}  // namespace gaitsweep::engine

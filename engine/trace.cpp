@@ -1,0 +1,90 @@
+#include "engine/trace.hpp"
+
+#include <charconv>
+#include <vector>
+
+#include "gaits/legs.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+
+constexpr const char* kJointNames[3] = {"hip", "thigh", "calf"};
+
+std::vector<std::string> make_columns() {
+  std::vector<std::string> c = {"t"};
+  for (const char* leg : gaits::kLegNames)
+    for (const char* q : {"r", "theta", "r_dot", "theta_dot"}) c.push_back(std::string(q) + "_" + leg);
+  for (const char* leg : gaits::kLegNames)
+    for (const char* what : {"p_des", "p"})
+      for (const char* axis : {"x", "y", "z"}) c.push_back(std::string(what) + "_" + leg + "_" + axis);
+  for (const char* leg : gaits::kLegNames)
+    for (const char* what : {"q_des", "q"})
+      for (const char* j : kJointNames) c.push_back(std::string(what) + "_" + leg + "_" + j);
+  for (const char* leg : gaits::kLegNames) c.push_back(std::string("contact_") + leg);
+  for (const char* leg : gaits::kLegNames) c.push_back(std::string("force_") + leg);
+  for (const char* b : {"base_x", "base_y", "base_z", "roll", "pitch", "yaw", "v_x", "v_y", "v_z", "omega_x",
+                        "omega_y", "omega_z"})
+    c.emplace_back(b);
+  for (const char* leg : gaits::kLegNames)
+    for (const char* j : kJointNames) c.push_back(std::string("tau_") + leg + "_" + j);
+  c.emplace_back("vmc");
+  return c;
+}
+
+void append(std::string& line, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  line.push_back(',');
+  line.append(buf, res.ptr);
+}
+
+}  // namespace
+
+const std::vector<std::string>& TraceWriter::columns() {
+  static const std::vector<std::string> c = make_columns();
+  return c;
+}
+
+TraceWriter::TraceWriter(std::ostream& out, int every) : out_(out), every_(every < 1 ? 1 : every) {
+  std::string header;
+  for (const std::string& c : columns()) header += (header.empty() ? "" : ",") + c;
+  out_ << header << '\n';
+  line_.reserve(4096);
+}
+
+void TraceWriter::record(long step, const gaits::CpgController& c, const sim::SimState& s) {
+  if (step % every_ != 0) return;
+  line_.clear();
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, s.t);
+  line_.append(buf, res.ptr);
+  const gaits::HopfState& h = c.cpg_state();
+  const gaits::HopfRates& d = c.cpg_rates();
+  for (int leg = 0; leg < 4; ++leg) {
+    append(line_, h.r[leg]);
+    append(line_, h.theta[leg]);
+    append(line_, d.r_dot[leg]);
+    append(line_, d.theta_dot[leg]);
+  }
+  const gaits::ControllerOutput& o = c.output();
+  for (int leg = 0; leg < 4; ++leg) {
+    for (int a = 0; a < 3; ++a) append(line_, o.p_desired[leg][a]);
+    for (int a = 0; a < 3; ++a) append(line_, o.p_actual[leg][a]);
+  }
+  for (int leg = 0; leg < 4; ++leg) {
+    for (int j = 0; j < 3; ++j) append(line_, o.q_desired[3 * leg + j]);
+    for (int j = 0; j < 3; ++j) append(line_, s.q[3 * leg + j]);
+  }
+  for (int leg = 0; leg < 4; ++leg) append(line_, s.feet[leg].contact ? 1 : 0);
+  for (int leg = 0; leg < 4; ++leg) append(line_, s.feet[leg].normal_force);
+  for (int a = 0; a < 3; ++a) append(line_, s.p_world_base[a]);
+  for (int a = 0; a < 3; ++a) append(line_, s.rpy[a]);
+  for (int a = 0; a < 3; ++a) append(line_, s.v_world[a]);
+  for (int a = 0; a < 3; ++a) append(line_, s.omega_world[a]);
+  for (int i = 0; i < 12; ++i) append(line_, s.tau[i]);
+  append(line_, o.vmc_applied ? 1 : 0);
+  line_.push_back('\n');
+  out_ << line_;
+}
+
+}  // namespace gaitsweep::engine

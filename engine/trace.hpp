@@ -1,0 +1,28 @@
+#pragma once
+// A per-step CSV trace of a run: everything the seed's Figures 7-11 and 26-28 plot. Only written when asked.
+
+#include <ostream>
+#include <string>
+
+#include "gaits/cpg_controller.hpp"
+#include "sim/sim_state.hpp"
+
+namespace gaitsweep::engine {
+
+class TraceWriter {
+ public:
+  /// Writes the header at once; then every `every`-th step is a row.
+  TraceWriter(std::ostream& out, int every = 1);
+
+  void record(long step, const gaits::CpgController& controller, const sim::SimState& state);
+
+  /// The column names, in order.
+  [[nodiscard]] static const std::vector<std::string>& columns();
+
+ private:
+  std::ostream& out_;
+  int every_;
+  std::string line_;
+};
+
+}  // namespace gaitsweep::engine
