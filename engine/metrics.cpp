@@ -155,7 +155,7 @@ RunResult MetricsRecorder::finish(const sim::SimState& last) const {
   r.fallen_eq18 = eq18_time_ >= 0;
   if (r.fallen_eq18) r.eq18_time = eq18_time_;
   r.w_fall = r.fallen_eq18 ? 0.0 : 1.0;  // eq. 18
-  r.objective = objective_eq16(scenario_.objective, r.w_fb, r.o_bv, r.o_fw, r.o_fb, r.w_fall);
+  r.objective = r.w_fall == 0.0 ? 0.0 : objective_eq16(scenario_.objective, r.w_fb, r.o_bv, r.o_fw, r.o_fb, r.w_fall);
 
   r.fallen = fall_time_ >= 0;
   if (r.fallen) r.fall_time = fall_time_;

@@ -20,3 +20,7 @@ set(GAITSWEEP_TEST_LIBS gaitsweep_gaits)
 gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_mapping_test.cpp
                gaits/leg_kinematics_test.cpp gaits/vmc_test.cpp gaits/gait_params_test.cpp
                gaits/cpg_controller_test.cpp)
+
+set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
+gaitsweep_test(engine_tests engine/run_test.cpp engine/metrics_test.cpp engine/params_json_test.cpp
+               engine/results_log_test.cpp engine/scheduler_test.cpp)

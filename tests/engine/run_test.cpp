@@ -1,0 +1,174 @@
+#include "engine/run.hpp"
+
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "engine/presets.hpp"
+#include "engine/run_result_json.hpp"
+#include "gaits/cpg_controller.hpp"
+#include "gaits/leg_kinematics.hpp"
+#include "sim/world.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+
+const sim::A1Model& model() {
+  static const sim::A1Model m = sim::default_a1_model();
+  return m;
+}
+
+Scenario scenario(const std::string& preset, double duration = 10.0) {
+  Scenario s;
+  s.preset = preset;
+  s.params = preset_params(preset);
+  s.duration = duration;
+  return s;
+}
+
+// Seed Tables I, III, V, VII (Cartesian PD column): v_base of the hand-modified presets.
+TEST(Run, SeedPresetsWalkWithoutFallingAtTheSeedsSpeed) {
+  const std::pair<const char*, double> seed_speed[] = {{"trot", 0.6561}, {"pace", 0.3471}, {"bound", 0.300},
+                                                       {"walk", 0.4905}};
+  for (auto [preset, v_seed] : seed_speed) {
+    const RunResult r = run_scenario(model(), scenario(preset));
+    EXPECT_EQ(r.status, RunStatus::finished) << preset;
+    EXPECT_FALSE(r.fallen_eq18) << preset;
+    EXPECT_GT(r.displacement_x, 0.5) << preset;
+    EXPECT_GT(r.v_base, v_seed / 2) << preset;
+    EXPECT_LT(r.v_base, v_seed * 2) << preset;
+    ASSERT_TRUE(r.cot.has_value()) << preset;
+    EXPECT_GT(*r.cot, 0.3) << preset;
+    EXPECT_GT(r.objective, 0.0) << preset;
+  }
+}
+
+TEST(Run, GallopWithJointAndCartesianPdDoesNotFall) {
+  const Scenario s = scenario("gallop");
+  ASSERT_EQ(s.params.controller, gaits::ControllerKind::both);
+  const RunResult r = run_scenario(model(), s);
+  EXPECT_EQ(r.status, RunStatus::finished);
+  EXPECT_GT(r.displacement_x, 1.0);
+}
+
+TEST(Run, TrotMovesInTheCommandedDirection) {
+  auto run_dir = [](gaits::Direction d, double a = 1, double b = 0) {
+    Scenario s = scenario("trot", 5.0);
+    s.params.foot.direction = d;
+    s.params.foot.dir_alpha = a;
+    s.params.foot.dir_beta = b;
+    return run_scenario(model(), s);
+  };
+  const RunResult back = run_dir(gaits::Direction::backward);
+  EXPECT_LT(back.displacement_x, -2.0);
+  EXPECT_LT(std::abs(back.displacement_y), 1.0);
+  const RunResult left = run_dir(gaits::Direction::left);
+  EXPECT_GT(left.displacement_y, 2.0);
+  EXPECT_LT(std::abs(left.displacement_x), 1.0);
+  const RunResult right = run_dir(gaits::Direction::right);
+  EXPECT_LT(right.displacement_y, -2.0);
+  const RunResult diag = run_dir(gaits::Direction::diagonal, 1, 1);
+  EXPECT_GT(diag.displacement_x, 1.0);
+  EXPECT_GT(diag.displacement_y, 1.0);
+  for (const RunResult* r : {&back, &left, &right, &diag}) EXPECT_EQ(r->status, RunStatus::finished);
+}
+
+TEST(Run, HeadingVmcReachesTheTargetYaw) {
+  // The seed's unit forces (eq. 24) with psi_target = pi/8.
+  Scenario s = scenario("trot", 8.0);
+  s.params.heading_control = true;
+  s.params.psi_target = std::numbers::pi / 8;
+  const RunResult r = run_scenario(model(), s);
+  ASSERT_TRUE(r.heading_settle_time.has_value());
+  EXPECT_LT(*r.heading_settle_time, 5.0);
+  EXPECT_LT(*r.yaw_error_final, 0.05);
+  EXPECT_GT(r.vmc_fraction, 0.5);
+  // Against the trot's own leftward yaw drift the unit forces are too weak; a gain k_heading = 80 turns it right.
+  s.params.psi_target = -std::numbers::pi / 8;
+  s.params.k_heading = 80;
+  const RunResult right = run_scenario(model(), s);
+  ASSERT_TRUE(right.heading_settle_time.has_value());
+  EXPECT_LT(*right.heading_settle_time, 5.0);
+  Scenario plain = scenario("trot", 8.0);
+  const RunResult free_run = run_scenario(model(), plain);
+  EXPECT_GT(free_run.final_yaw, right.final_yaw + 0.3);
+}
+
+// Attitude VMC (k_att) on a trunk standing with one foot on a 4 cm box: the springs level the trunk.
+TEST(Run, AttitudeVmcLevelsATiltedTrunk) {
+  auto tilt = [](double k_att) {
+    sim::WorldConfig wc;
+    wc.terrain.boxes.push_back(sim::TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02), Eigen::Vector3d(0.05, 0.05, 0.02),
+                                               Eigen::Vector3d::Zero()});
+    sim::World w(model(), wc);
+    EXPECT_FALSE(w.settle().has_value());
+    gaits::GaitParams p;
+    p.foot = gaits::FootMappingParams{.d_step = 0, .h = 0.27, .g_c = 0, .g_p = 0};
+    p.hopf.omega_swing = p.hopf.omega_stance = 1.0;
+    p.cartesian_gains = gaits::simplified_cartesian_gains(1000, 40);
+    p.k_att = k_att;
+    gaits::CpgController c(p, gaits::initial_hopf_state(p.phi, 0, 1, 1), 0.001);
+    gaits::ControllerInput in;
+    for (int i = 0; i < 3000; ++i) {
+      const sim::SimState& s = w.state();
+      in.q = s.q;
+      in.q_dot = s.qd;
+      in.R_world_base = s.R_world_base;
+      for (int f = 0; f < 4; ++f) in.contact[f] = s.feet[f].contact;
+      EXPECT_FALSE(w.step(c.update(in).tau).has_value());
+    }
+    return w.state().rpy.head<2>().norm();
+  };
+  const double without = tilt(0), with = tilt(300);
+  EXPECT_GT(without, 0.08);
+  EXPECT_LT(with, 0.5 * without);
+}
+
+// gaits/ FK of the simulated joint angles, placed with the simulated trunk pose, lands on the simulated feet.
+TEST(Run, GaitsKinematicsAgreeWithTheSimulatedFeet) {
+  const Scenario s = scenario("trot", 2.0);
+  sim::World w(model(), world_config(s));
+  ASSERT_FALSE(w.settle().has_value());
+  gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, 0), s.dt);
+  gaits::ControllerInput in;
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const sim::SimState& st = w.state();
+    in.q = st.q;
+    in.q_dot = st.qd;
+    for (int f = 0; f < 4; ++f) in.contact[f] = st.feet[f].contact;
+    ASSERT_FALSE(w.step(c.update(in).tau).has_value());
+    const sim::SimState& now = w.state();
+    for (int leg = 0; leg < 4; ++leg) {
+      const Eigen::Vector3d p_leg = gaits::leg_fk(now.q.segment<3>(3 * leg), gaits::kSideSign[leg]);
+      const Eigen::Vector3d p_world = now.p_world_base + now.R_world_base * (gaits::hip_offsets()[leg] + p_leg);
+      worst = std::max(worst, (p_world - now.feet[leg].p_world).norm());
+    }
+  }
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Run, SameScenarioGivesIdenticalJson) {
+  Scenario s = scenario("walk", 3.0);
+  s.seed = 11;
+  s.terrain = TerrainKind::boxes;
+  s.payload_mass = 2.0;
+  const std::string a = to_json(run_scenario(model(), s)).dump();
+  const std::string b = to_json(run_scenario(model(), s)).dump();
+  EXPECT_EQ(a, b);
+  s.seed = 12;
+  EXPECT_NE(to_json(run_scenario(model(), s)).dump(), a);
+}
+
+TEST(Run, StopOnFallEndsEarlyWithZeroObjective) {
+  Scenario s = scenario("pronk", 5.0);  // the hand-tuned pronk flips over in our simulation
+  s.stop_on_fall = true;
+  const RunResult r = run_scenario(model(), s);
+  EXPECT_TRUE(r.fallen_eq18);
+  EXPECT_LT(r.t_end, 5.0);
+  EXPECT_EQ(r.objective, 0.0);
+  EXPECT_EQ(r.w_fall, 0.0);
+}
+
+}  // namespace
+}  // namespace gaitsweep::engine
