@@ -1,1 +1,8 @@
-# placeholder
+# reports/: JSON/CSV output, comparison tables, plots.
+add_library(gaitsweep_reports
+  sorted_results.cpp
+  flatten.cpp
+  results_csv.cpp
+  summary.cpp)
+target_include_directories(gaitsweep_reports PUBLIC ${GAITSWEEP_SOURCE_DIR})
+target_link_libraries(gaitsweep_reports PUBLIC gaitsweep_engine)

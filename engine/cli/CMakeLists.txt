@@ -2,8 +2,10 @@
 add_executable(gaitsweep
   main.cpp
   commands.hpp
-  run_command.cpp)
-target_link_libraries(gaitsweep PRIVATE gaitsweep_engine)
+  run_command.cpp
+  search_command.cpp
+  merge_command.cpp)
+target_link_libraries(gaitsweep PRIVATE gaitsweep_engine gaitsweep_search gaitsweep_reports)
 if(TARGET CLI11::CLI11)
   target_link_libraries(gaitsweep PRIVATE CLI11::CLI11)
 endif()

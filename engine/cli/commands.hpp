@@ -1,7 +1,11 @@
 #pragma once
 // Each subcommand registers itself on the app; its callback sets the exit code.
 
+#include <filesystem>
+
 #include <CLI/CLI.hpp>
+
+#include "search/search_spec.hpp"
 
 namespace gaitsweep::cli {
 
@@ -12,5 +16,10 @@ inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInterrupted = 130;
 
 void add_run_command(CLI::App& app, int& exit_code);
+void add_search_command(CLI::App& app, int& exit_code);
+void add_merge_command(CLI::App& app, int& exit_code);
+
+/// results.csv and summary.json of a finished search folder, and the per-gait table on stdout.
+void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet);
 
 }  // namespace gaitsweep::cli

@@ -1,0 +1,207 @@
+// gaitsweep search: the parallel, resumable, shardable search over a parameter space.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+
+#include "engine/cli/commands.hpp"
+#include "engine/config_error.hpp"
+#include "engine/results_log.hpp"
+#include "engine/run.hpp"
+#include "engine/scheduler.hpp"
+#include "reports/results_csv.hpp"
+#include "reports/summary.hpp"
+#include "search/candidate.hpp"
+#include "search/sampler.hpp"
+#include "search/sweep.hpp"
+
+namespace gaitsweep::cli {
+namespace {
+
+// The one piece of process-wide state: a signal handler can only reach a static flag.
+std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+extern "C" void on_signal(int) { stop_requested().store(true); }
+
+struct SearchOptions {
+  std::string spec_file;
+  std::string preset;
+  std::string out;
+  int threads = 0;
+  std::string sampler;
+  std::uint64_t trials = 0;
+  std::string shard = "0/1";
+  bool dry_run = false;
+  bool quiet = false;
+};
+
+std::string duration_text(double seconds) {
+  char buf[64];
+  if (seconds < 90) std::snprintf(buf, sizeof buf, "%.0fs", seconds);
+  else if (seconds < 5400) std::snprintf(buf, sizeof buf, "%.0fm%02.0fs", std::floor(seconds / 60), std::fmod(seconds, 60));
+  else std::snprintf(buf, sizeof buf, "%.1fh", seconds / 3600);
+  return buf;
+}
+
+nlohmann::json load_spec_json(const SearchOptions& o, std::string& where) {
+  nlohmann::json j;
+  if (!o.spec_file.empty()) {
+    where = o.spec_file;
+    std::ifstream in(o.spec_file);
+    if (!in) throw engine::ConfigError("--spec: cannot open '" + o.spec_file + "'");
+    j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded()) throw engine::ConfigError(o.spec_file + ": not valid JSON");
+  } else {
+    where = "preset " + o.preset;
+    j = search::search_preset(o.preset);
+  }
+  if (!o.sampler.empty()) j["sampler"] = o.sampler;
+  if (o.trials > 0) j["trials"] = o.trials;
+  return j;
+}
+
+// Single-thread steps per second of the space's first candidate, over one simulated second.
+double calibrate(const sim::A1Model& model, const search::SearchSpec& spec) {
+  std::unique_ptr<search::Sampler> sampler = search::make_sampler(spec);
+  const search::Candidate c = *sampler->ask();
+  engine::Scenario s = search::scenario_for(spec, search::base_scenario(spec, c.gait_index), c);
+  s.duration = 1.0;
+  s.stop_on_fall = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  const engine::RunResult r = engine::run_scenario(model, s);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return (r.steps + 1000.0) / wall;  // settling steps count too
+}
+
+int execute(const SearchOptions& o) {
+  std::string where;
+  const search::SearchSpec spec = search::parse_search_spec(load_spec_json(o, where), where);
+  const search::Shard shard = search::parse_shard(o.shard);
+  const sim::A1Model model = sim::default_a1_model();
+  const engine::Scheduler scheduler(o.threads);
+  const std::uint64_t runs = search::shard_runs(spec, shard);
+
+  if (o.dry_run) {
+    const engine::Scenario base = search::base_scenario(spec, 0);
+    const double steps_per_run = 1000.0 + base.duration / base.dt;
+    const double rate = calibrate(model, spec);
+    const double efficiency = 0.95;
+    const double seconds = runs * steps_per_run / (rate * scheduler.threads() * efficiency);
+    std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", static_cast<unsigned long long>(runs),
+                static_cast<unsigned long long>(spec.runs_per_gait()), spec.gaits.size(), shard.to_string().c_str());
+    std::printf("calibration: %.0f steps/s on one thread; %d threads\n", rate, scheduler.threads());
+    std::printf("estimated time: at most %s (every run lasting its full %.1f s; falls stop earlier)\n",
+                duration_text(seconds).c_str(), base.duration);
+    return kExitOk;
+  }
+
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const bool tty = ::isatty(STDERR_FILENO);
+  auto last_line = std::chrono::steady_clock::now();
+  search::SweepOptions opt;
+  opt.out_dir = o.out;
+  opt.threads = o.threads;
+  opt.shard = shard;
+  opt.stop = &stop_requested();
+  opt.on_progress = [&](const search::SweepProgress& p) {
+    if (o.quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (!tty && now - last_line < std::chrono::seconds(5) && p.done < p.total) return;
+    last_line = now;
+    const double rate = p.elapsed > 0 ? p.ran / p.elapsed : 0;
+    const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
+    std::string best;
+    for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
+      char buf[96];
+      if (p.best[g]) std::snprintf(buf, sizeof buf, " %s %.1f", spec.gaits[g].c_str(), *p.best[g]);
+      else std::snprintf(buf, sizeof buf, " %s -", spec.gaits[g].c_str());
+      best += buf;
+    }
+    const int width = 24;
+    const int filled = p.total ? static_cast<int>(width * p.done / p.total) : width;
+    char line[512];
+    std::snprintf(line, sizeof line, "[%s%s] %llu/%llu runs  %.1f runs/s  ETA %s  best:%s",
+                  std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
+                  static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total), rate,
+                  duration_text(eta).c_str(), best.c_str());
+    if (tty) std::fprintf(stderr, "\r%s\033[K", line);
+    else std::fprintf(stderr, "%s\n", line);
+  };
+  const search::SweepOutcome outcome = search::run_sweep(model, spec, opt);
+  if (tty && !o.quiet) std::fprintf(stderr, "\n");
+  if (outcome.torn_lines > 0 && !o.quiet)
+    std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in the results log\n", outcome.torn_lines);
+  if (outcome.interrupted) {
+    std::fprintf(stderr, "gaitsweep: interrupted after %llu of %llu runs; every finished run is saved in %s.\n"
+                         "Run the same command again to resume.\n",
+                 static_cast<unsigned long long>(outcome.progress.done),
+                 static_cast<unsigned long long>(outcome.progress.total), o.out.c_str());
+    return kExitInterrupted;
+  }
+  write_search_outputs(o.out, spec, o.quiet);
+  return kExitOk;
+}
+
+}  // namespace
+
+void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet) {
+  std::vector<std::string> dims;
+  for (const search::Dimension& d : spec.dimensions) dims.push_back(d.name);
+  reports::write_results_csv(dir / "results.jsonl", dir / "results.csv", dims);
+  const nlohmann::json summary = reports::search_summary(dir / "results.jsonl", spec.gaits);
+  {
+    std::ofstream out(dir / "summary.json");
+    out << summary.dump(2) << '\n';
+  }
+  if (quiet) return;
+  std::printf("%llu runs in %s\n", static_cast<unsigned long long>(summary["runs"].get<std::uint64_t>()),
+              dir.string().c_str());
+  std::printf("%-18s %6s %8s %6s %6s %10s %8s %7s  best parameters\n", "gait", "runs", "finished", "fallen", "failed",
+              "objective", "v_base", "CoT");
+  for (const nlohmann::json& g : summary["by_gait"]) {
+    const nlohmann::json& b = g["best"];
+    std::string point;
+    if (!b.is_null())
+      for (const auto& [k, v] : b["point"].items()) point += (point.empty() ? "" : " ") + k + "=" + v.dump();
+    std::printf("%-18s %6llu %8llu %6llu %6llu %10.2f %8.3f %7s  %s\n", g["gait"].get<std::string>().c_str(),
+                static_cast<unsigned long long>(g["runs"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(g["finished"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(g["fallen"].get<std::uint64_t>()),
+                static_cast<unsigned long long>(g["failed"].get<std::uint64_t>()),
+                b.is_null() ? 0.0 : b["objective"].get<double>(), b.is_null() ? 0.0 : b["v_base"].get<double>(),
+                b.is_null() || b["cot"].is_null() ? "-" : std::to_string(b["cot"].get<double>()).substr(0, 5).c_str(),
+                point.c_str());
+  }
+  std::printf("wrote %s, %s, %s\n", (dir / "results.jsonl").string().c_str(), (dir / "results.csv").string().c_str(),
+              (dir / "summary.json").string().c_str());
+}
+
+void add_search_command(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SearchOptions>();
+  CLI::App* cmd = app.add_subcommand("search", "Run a parameter search over every core, resumable and shardable");
+  auto* spec = cmd->add_option("--spec", o->spec_file, "search specification (JSON)");
+  auto* preset = cmd->add_option("--preset", o->preset, "a shipped specification: smoke, seed-grid");
+  spec->excludes(preset);
+  cmd->add_option("--out", o->out, "output folder; running again on it resumes")->required();
+  cmd->add_option("--threads", o->threads, "worker threads (default: all cores; results do not depend on it)");
+  cmd->add_option("--sampler", o->sampler, "grid | random (default: the specification's)")
+      ->check(CLI::IsMember({"grid", "random"}));
+  cmd->add_option("--trials", o->trials, "random sampler: points per gait");
+  cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")->capture_default_str();
+  cmd->add_flag("--dry-run", o->dry_run, "print the number of runs and an estimated time, then stop");
+  cmd->add_flag("--quiet", o->quiet, "no progress output");
+  cmd->callback([o, &exit_code] {
+    if (o->spec_file.empty() && o->preset.empty()) throw engine::ConfigError("search: give --spec FILE or --preset NAME");
+    exit_code = execute(*o);
+  });
+}
+
+}  // namespace gaitsweep::cli
