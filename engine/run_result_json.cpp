@@ -144,7 +144,8 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
     } else if (key == "dt") {
       s.dt = number(v, key);
     } else if (key == "seed") {
-      if (!v.is_number_unsigned()) throw ConfigError(at + "seed must be a non-negative integer; got " + v.dump());
+      if (!v.is_number_integer() || (v.is_number_integer() && !v.is_number_unsigned() && v.get<std::int64_t>() < 0))
+        throw ConfigError(at + "seed must be a non-negative integer; got " + v.dump());
       s.seed = v.get<std::uint64_t>();
     } else if (key == "stop_on_fall") {
       if (!v.is_boolean()) throw ConfigError(at + "stop_on_fall must be true or false");

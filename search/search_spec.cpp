@@ -100,11 +100,12 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
       else if (v == "random") s.sampler = SamplerKind::random;
       else throw ConfigError(where + ": sampler = " + v.dump() + " is unknown; accepted: grid, random");
     } else if (key == "trials") {
-      if (!v.is_number_unsigned() || v.get<std::uint64_t>() == 0)
+      if (!v.is_number_integer() || v.get<std::int64_t>() <= 0)
         throw ConfigError(where + ": trials must be a positive integer; got " + v.dump());
       s.trials = v.get<std::uint64_t>();
     } else if (key == "seed") {
-      if (!v.is_number_unsigned()) throw ConfigError(where + ": seed must be a non-negative integer; got " + v.dump());
+      if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
+        throw ConfigError(where + ": seed must be a non-negative integer; got " + v.dump());
       s.seed = v.get<std::uint64_t>();
     } else {
       throw ConfigError(where + ": key '" + key +

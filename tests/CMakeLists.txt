@@ -24,3 +24,11 @@ gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_ma
 set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
 gaitsweep_test(engine_tests engine/run_test.cpp engine/metrics_test.cpp engine/params_json_test.cpp
                engine/results_log_test.cpp engine/scheduler_test.cpp)
+
+set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
+gaitsweep_test(search_tests search/search_spec_test.cpp search/sweep_test.cpp)
+
+set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
+gaitsweep_test(cli_tests cli/cli_test.cpp)
+target_compile_definitions(cli_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
+add_dependencies(cli_tests gaitsweep)

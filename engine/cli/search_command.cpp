@@ -40,6 +40,7 @@ struct SearchOptions {
   std::string shard = "0/1";
   bool dry_run = false;
   bool quiet = false;
+  std::size_t batch = 0;
 };
 
 std::string duration_text(double seconds) {
@@ -109,6 +110,7 @@ int execute(const SearchOptions& o) {
   search::SweepOptions opt;
   opt.out_dir = o.out;
   opt.threads = o.threads;
+  opt.batch_size = o.batch;
   opt.shard = shard;
   opt.stop = &stop_requested();
   opt.on_progress = [&](const search::SweepProgress& p) {
@@ -198,6 +200,8 @@ void add_search_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")->capture_default_str();
   cmd->add_flag("--dry-run", o->dry_run, "print the number of runs and an estimated time, then stop");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
+  cmd->add_option("--batch", o->batch, "runs dispatched together; results are synced to disk after each batch "
+                                       "(default: 32 per thread; results do not depend on it)");
   cmd->callback([o, &exit_code] {
     if (o->spec_file.empty() && o->preset.empty()) throw engine::ConfigError("search: give --spec FILE or --preset NAME");
     exit_code = execute(*o);

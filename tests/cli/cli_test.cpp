@@ -1,0 +1,182 @@
+// End-to-end tests of the gaitsweep binary: exit codes, messages, files, kill-and-resume.
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "gaits/random.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path work_dir() {
+  const fs::path d = fs::temp_directory_path() / ("gaitsweep_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+Outcome gaitsweep(const std::string& args) {
+  const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
+  const std::string cmd = std::string(GAITSWEEP_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream o(p);
+  o << text;
+}
+
+TEST(Cli, UnknownGaitIsBadInput) {
+  const Outcome o = gaitsweep("run --gait canter");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("'canter' is unknown"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("trot/grid-best"), std::string::npos) << o.err;
+}
+
+TEST(Cli, OutOfRangeValuesAreBadInput) {
+  Outcome o = gaitsweep("run --alpha 3");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("dir_alpha = 3 is out of range; expected -1 <= dir_alpha <= 1"), std::string::npos) << o.err;
+  o = gaitsweep("run --duration -1");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("duration = -1 is out of range"), std::string::npos) << o.err;
+  o = gaitsweep("run --set step_length=0.1");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("'step_length' is unknown; accepted:"), std::string::npos) << o.err;
+  o = gaitsweep("run --controller mpc");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("accepted: joint, cartesian, both"), std::string::npos) << o.err;
+  o = gaitsweep("run --duration");
+  EXPECT_EQ(o.code, 2);
+}
+
+TEST(Cli, MalformedParamsFileIsBadInput) {
+  const fs::path p = work_dir() / "bad_params.json";
+  write(p, "{\"g_c\": 0.05,,}");
+  Outcome o = gaitsweep("run --params " + p.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("not valid JSON"), std::string::npos) << o.err;
+  write(p, "{\"g_c\": \"high\"}");
+  o = gaitsweep("run --params " + p.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("g_c"), std::string::npos) << o.err;
+}
+
+TEST(Cli, RunWritesTheSeedsMetricsAsJsonAndATrace) {
+  const fs::path json = work_dir() / "run.json", trace = work_dir() / "trace.csv";
+  const Outcome o = gaitsweep("run --gait trot --duration 2 --json " + json.string() + " --trace " + trace.string() +
+                              " --trace-every 10");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("v_base"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  const nlohmann::json& r = j["result"];
+  for (const char* key : {"v_base", "cot", "duty_cycle", "duty_ratio", "objective", "stance_time", "swing_time"})
+    EXPECT_TRUE(r[key].is_number()) << key;
+  EXPECT_EQ(r["fallen"], false);
+  EXPECT_GT(r["v_base"].get<double>(), 0.3);
+  EXPECT_EQ(j["scenario"]["params"]["gait"], "trot");
+  const std::string csv = slurp(trace);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 200);
+  EXPECT_EQ(csv.rfind("t,r_FR,theta_FR,r_dot_FR,theta_dot_FR", 0), 0u);
+}
+
+const char* kSmallSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
+  "gaits": ["trot", "walk"],
+  "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.27]}]})";
+
+TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
+  const fs::path spec = work_dir() / "bad_spec.json", out = work_dir() / "bad_out";
+  fs::remove_all(out);
+  write(spec, R"({"gaits": ["trot"], "dimensions": [{"name": "g_c", "min": 0.06, "max": 0.04, "step": 0.01}]})");
+  const Outcome o = gaitsweep("search --spec " + spec.string() + " --out " + out.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("min = 0.06 > max = 0.04"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(out / "results.jsonl"));
+}
+
+TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
+  const fs::path spec = work_dir() / "small.json";
+  write(spec, kSmallSpec);
+  const fs::path whole = work_dir() / "whole";
+  fs::remove_all(whole);
+  ASSERT_EQ(gaitsweep("search --spec " + spec.string() + " --out " + whole.string() + " --quiet").code, 0);
+  const std::string expected = slurp(whole / "results.csv");
+  ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 13);
+
+  gaitsweep::gaits::SplitMix64 rng(static_cast<std::uint64_t>(::getpid()));
+  int cut_short = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const fs::path dir = work_dir() / ("killed" + std::to_string(attempt));
+    fs::remove_all(dir);
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      ::execl(GAITSWEEP_BIN, GAITSWEEP_BIN, "search", "--spec", spec.c_str(), "--out", dir.c_str(), "--quiet",
+              "--batch", "2", "--threads", "2", static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(60 + static_cast<int>(rng.uniform(0, 300))));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    const std::string partial = slurp(dir / "results.jsonl");
+    cut_short += std::count(partial.begin(), partial.end(), '\n') < 12 ? 1 : 0;
+    const Outcome resumed = gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_EQ(slurp(dir / "results.csv"), expected) << "attempt " << attempt;
+  }
+  EXPECT_GT(cut_short, 0) << "no kill landed before the search finished";
+}
+
+TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {
+  const fs::path spec = work_dir() / "small_int.json";
+  write(spec, kSmallSpec);
+  const fs::path dir = work_dir() / "interrupted";
+  fs::remove_all(dir);
+  const fs::path err = work_dir() / "sigint_err.txt";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::freopen(err.c_str(), "w", stderr);
+    ::execl(GAITSWEEP_BIN, GAITSWEEP_BIN, "search", "--spec", spec.c_str(), "--out", dir.c_str(), "--quiet", "--batch",
+            "1", "--threads", "1", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_NE(slurp(err).find("Run the same command again to resume"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "results.csv"));
+}
+
+TEST(Cli, DryRunCountsTheSeedGrid) {
+  const Outcome o = gaitsweep("search --preset seed-grid --out " + (work_dir() / "dry").string() + " --dry-run");
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("472392 runs (78732 per gait x 6 gaits"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("estimated time"), std::string::npos);
+}
+
+}  // namespace

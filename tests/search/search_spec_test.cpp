@@ -1,0 +1,152 @@
+#include "search/search_spec.hpp"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "search/grid_sampler.hpp"
+#include "search/random_sampler.hpp"
+#include "search/shard.hpp"
+
+namespace gaitsweep::search {
+namespace {
+
+std::string error_of(const nlohmann::json& j) {
+  try {
+    (void)parse_search_spec(j, "spec.json");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+nlohmann::json small() {
+  return nlohmann::json::parse(R"({"base": {"controller": "both", "duration": 10}, "gaits": ["trot", "pace"],
+    "dimensions": [{"name": "g_c", "min": 0.04, "max": 0.06, "step": 0.01}, {"name": "w", "values": [0.8, 1.0, 1.2]}]})");
+}
+
+TEST(SearchSpec, RangeIncludesItsMax) {
+  EXPECT_EQ(range_values(0.04, 0.06, 0.01), (std::vector<double>{0.04, 0.05, 0.06}));
+  EXPECT_EQ(range_values(0.8, 1.2, 0.2), (std::vector<double>{0.8, 1.0, 1.2}));
+  EXPECT_EQ(range_values(2400, 2500, 50).size(), 3u);
+  EXPECT_EQ(range_values(0.23, 0.28, 0.01).size(), 6u);
+}
+
+TEST(SearchSpec, SeedGridIs78732PointsPerGait) {
+  const SearchSpec s = parse_search_spec(search_preset("seed-grid"), "seed-grid");
+  EXPECT_EQ(s.runs_per_gait(), 78732u);
+  EXPECT_EQ(s.gaits.size(), 6u);
+  EXPECT_EQ(s.total_runs(), 6u * 78732u);
+}
+
+TEST(GridSampler, EnumeratesTheCartesianProductOnceInAStableOrder) {
+  const SearchSpec s = parse_search_spec(small(), "x");
+  GridSampler g(s);
+  ASSERT_EQ(g.size(), 18u);
+  std::set<std::pair<std::size_t, std::vector<double>>> seen;
+  std::vector<Candidate> order;
+  while (auto c = g.ask()) {
+    EXPECT_TRUE(seen.insert({c->gait_index, c->values}).second) << "duplicate at " << c->index;
+    order.push_back(*c);
+  }
+  EXPECT_EQ(order.size(), 18u);
+  // The last dimension varies fastest; gaits are the outermost loop.
+  EXPECT_EQ(order[0].values, (std::vector<double>{0.04, 0.8}));
+  EXPECT_EQ(order[1].values, (std::vector<double>{0.04, 1.0}));
+  EXPECT_EQ(order[3].values, (std::vector<double>{0.05, 0.8}));
+  EXPECT_EQ(order[9].gait_index, 1u);
+  GridSampler again(s);
+  for (const Candidate& c : order) EXPECT_EQ(again.ask()->values, c.values);
+}
+
+TEST(Shard, UnionOfShardsIsTheWholeSpaceExactly) {
+  const SearchSpec s = parse_search_spec(small(), "x");
+  for (std::uint64_t n : {1u, 2u, 3u, 5u, 18u, 40u}) {
+    std::multiset<std::uint64_t> all;
+    for (std::uint64_t i = 0; i < n; ++i) {
+      const Shard sh{i, n};
+      GridSampler g(s);
+      while (auto c = g.ask())
+        if (sh.owns(c->index)) all.insert(c->index);
+    }
+    ASSERT_EQ(all.size(), 18u) << n;
+    for (std::uint64_t k = 0; k < 18; ++k) EXPECT_EQ(all.count(k), 1u);
+  }
+}
+
+TEST(Shard, Parsing) {
+  EXPECT_EQ(parse_shard("2/5").index, 2u);
+  EXPECT_THROW((void)parse_shard("5/5"), std::invalid_argument);
+  EXPECT_THROW((void)parse_shard("a/b"), std::invalid_argument);
+  ::setenv("SLURM_ARRAY_TASK_ID", "3", 1);
+  ::setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
+  ::setenv("SLURM_ARRAY_TASK_MIN", "0", 1);
+  EXPECT_EQ(parse_shard("auto").to_string(), "3/4");
+  ::unsetenv("SLURM_ARRAY_TASK_ID");
+  EXPECT_THROW((void)parse_shard("auto"), std::invalid_argument);
+}
+
+TEST(RandomSampler, SameSeedSamePointsOtherSeedOthers) {
+  nlohmann::json j = small();
+  j["sampler"] = "random";
+  j["trials"] = 20;
+  j["dimensions"][0] = {{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}};
+  j["dimensions"].push_back({{"name", "G_p_cart"}, {"min", 1000}, {"max", 5000}, {"log", true}});
+  const SearchSpec a = parse_search_spec(j, "x");
+  j["seed"] = 1;
+  const SearchSpec b = parse_search_spec(j, "x");
+  RandomSampler ra(a), ra2(a), rb(b);
+  EXPECT_EQ(ra.size(), 40u);
+  int differ = 0;
+  while (auto c = ra.ask()) {
+    EXPECT_EQ(ra2.ask()->values, c->values);
+    differ += rb.ask()->values != c->values;
+    EXPECT_GE(c->values[0], 0.04);
+    EXPECT_LT(c->values[0], 0.06);
+    EXPECT_TRUE(c->values[1] == 0.8 || c->values[1] == 1.0 || c->values[1] == 1.2);
+    EXPECT_GE(c->values[2], 1000);
+    EXPECT_LE(c->values[2], 5000);
+  }
+  EXPECT_EQ(differ, 40);
+  EXPECT_EQ(RandomSampler(a).at(17).values, ra2.at(17).values);
+}
+
+TEST(SearchSpec, MalformedSpecificationsNameTheField) {
+  auto with_dim = [](nlohmann::json d) {
+    nlohmann::json j = small();
+    j["dimensions"][0] = d;
+    return j;
+  };
+  EXPECT_NE(error_of(with_dim({{"name", "g_cc"}, {"values", {1}}})).find("'g_cc' is unknown"), std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"values", nlohmann::json::array()}})).find("non-empty"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}, {"step", 0}})).find("step = 0"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"min", 0.06}, {"max", 0.04}, {"step", 0.01}})).find("min = 0.06 > max"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"values", {0.05, 0.5}}})).find("0.5 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"values", {"high"}}})).find("not a number"), std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}})).find("no values for a grid"),
+            std::string::npos);
+  // Each h and g_p is fine alone; together the deepest stance target is out of the leg's reach.
+  nlohmann::json reach = small();
+  reach["dimensions"] = {{{"name", "h"}, {"values", {0.25, 0.345}}}, {{"name", "g_p"}, {"values", {0.01, 0.03}}}};
+  EXPECT_NE(error_of(reach).find("out of reach"), std::string::npos) << error_of(reach);
+  nlohmann::json j = small();
+  j["dimension"] = j["dimensions"];
+  EXPECT_NE(error_of(j).find("'dimension' is unknown"), std::string::npos);
+  j = small();
+  j["gaits"] = {"trot", "canter"};
+  EXPECT_NE(error_of(j).find("'canter' is unknown"), std::string::npos);
+  j = small();
+  j["base"]["duration"] = "long";
+  EXPECT_NE(error_of(j).find("duration"), std::string::npos);
+  j = small();
+  j["base"]["duration"] = -1;
+  EXPECT_NE(error_of(j).find("duration = -1 is out of range"), std::string::npos);
+  EXPECT_EQ(error_of(small()), "");
+}
+
+}  // namespace
+}  // namespace gaitsweep::search

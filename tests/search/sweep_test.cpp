@@ -1,0 +1,152 @@
+#include "search/sweep.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "engine/results_log.hpp"
+#include "engine/run.hpp"
+#include "reports/results_csv.hpp"
+#include "search/candidate.hpp"
+#include "search/merge.hpp"
+
+namespace gaitsweep::search {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("gaitsweep_sweep_" + std::to_string(::getpid())) / name;
+  fs::remove_all(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const sim::A1Model& model() {
+  static const sim::A1Model m = sim::default_a1_model();
+  return m;
+}
+
+SearchSpec trot_grid() {
+  return parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 1.5, "stop_on_fall": true},
+    "gaits": ["trot", "bound"],
+    "dimensions": [{"name": "g_c", "values": [0.04, 0.05]}, {"name": "d_step", "values": [0.03, 0.04, 0.05]}]})"),
+                           "test");
+}
+
+std::string csv_of(const fs::path& dir) {
+  reports::write_results_csv(dir / "results.jsonl", dir / "results.csv", {"g_c", "d_step"});
+  return slurp(dir / "results.csv");
+}
+
+TEST(Sweep, ThreadCountDoesNotChangeTheResults) {
+  const SearchSpec spec = trot_grid();
+  std::string reference;
+  for (int threads : {1, 2, 4}) {
+    SweepOptions o;
+    o.out_dir = fresh_dir("threads" + std::to_string(threads));
+    o.threads = threads;
+    o.batch_size = 5;  // several batches
+    const SweepOutcome out = run_sweep(model(), spec, o);
+    EXPECT_EQ(out.progress.done, 12u);
+    EXPECT_FALSE(out.interrupted);
+    const std::string csv = csv_of(o.out_dir);
+    if (reference.empty()) reference = csv;
+    EXPECT_EQ(csv, reference) << threads << " threads";
+  }
+  EXPECT_EQ(std::count(reference.begin(), reference.end(), '\n'), 13);
+}
+
+TEST(Sweep, ResumeSkipsFinishedRunsAndLosesNothing) {
+  const SearchSpec spec = trot_grid();
+  SweepOptions full;
+  full.out_dir = fresh_dir("full");
+  (void)run_sweep(model(), spec, full);
+
+  // Stop after the first batch, as SIGINT would, then resume.
+  SweepOptions part;
+  part.out_dir = fresh_dir("resumed");
+  part.batch_size = 4;
+  std::atomic<bool> stop{false};
+  part.stop = &stop;
+  part.on_progress = [&](const SweepProgress&) { stop = true; };
+  const SweepOutcome first = run_sweep(model(), spec, part);
+  EXPECT_TRUE(first.interrupted);
+  EXPECT_EQ(first.progress.done, 4u);
+  // A torn line, as a kill during a write leaves it.
+  {
+    std::ofstream log(part.out_dir / "results.jsonl", std::ios::app);
+    log << R"({"run_id":"dead)";
+  }
+  stop = false;
+  part.on_progress = nullptr;
+  const SweepOutcome second = run_sweep(model(), spec, part);
+  EXPECT_FALSE(second.interrupted);
+  EXPECT_EQ(second.torn_lines, 1);
+  EXPECT_EQ(second.progress.resumed, 4u);
+  EXPECT_EQ(second.progress.ran, 8u);
+  EXPECT_EQ(engine::read_results_log(part.out_dir / "results.jsonl").size(), 12u);
+  EXPECT_EQ(csv_of(part.out_dir), csv_of(full.out_dir));
+}
+
+TEST(Sweep, ADifferentSpecificationOnTheSameFolderIsRefused) {
+  SweepOptions o;
+  o.out_dir = fresh_dir("refuse");
+  (void)run_sweep(model(), trot_grid(), o);
+  nlohmann::json other = to_json(trot_grid());
+  other["dimensions"][0]["values"] = {0.04, 0.06};
+  try {
+    (void)run_sweep(model(), parse_search_spec(other, "other"), o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("different search"), std::string::npos);
+  }
+}
+
+TEST(Sweep, ShardsMergeIntoTheUnshardedSearch) {
+  const SearchSpec spec = trot_grid();
+  SweepOptions full;
+  full.out_dir = fresh_dir("unsharded");
+  (void)run_sweep(model(), spec, full);
+  std::vector<fs::path> shards;
+  for (std::uint64_t i = 0; i < 3; ++i) {
+    SweepOptions o;
+    o.out_dir = fresh_dir("shard" + std::to_string(i));
+    o.shard = Shard{i, 3};
+    EXPECT_EQ(run_sweep(model(), spec, o).progress.done, 4u);
+    shards.push_back(o.out_dir);
+  }
+  const fs::path merged = fresh_dir("merged");
+  EXPECT_EQ(merge_searches(shards, merged), 12u);
+  EXPECT_EQ(csv_of(merged), csv_of(full.out_dir));
+  // A missing shard and a duplicated shard are both refused.
+  EXPECT_THROW((void)merge_searches({shards[0], shards[1]}, fresh_dir("m2")), std::invalid_argument);
+  EXPECT_THROW((void)merge_searches({shards[0], shards[1], shards[2], shards[2]}, fresh_dir("m3")),
+               std::invalid_argument);
+}
+
+// Around the trot preset: a grid that contains the preset's own point scores at least what the preset scores alone.
+TEST(Sweep, BestOfAGridAroundThePresetIsAtLeastThePreset) {
+  const SearchSpec spec = parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 3, "stop_on_fall": true},
+    "gaits": ["trot"], "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]},
+                                      {"name": "d_step", "values": [0.035, 0.04, 0.045]}]})"),
+                                            "around");
+  SweepOptions o;
+  o.out_dir = fresh_dir("around");
+  const SweepOutcome out = run_sweep(model(), spec, o);
+  ASSERT_TRUE(out.progress.best[0].has_value());
+  engine::Scenario preset = base_scenario(spec, 0);
+  const double own = engine::run_scenario(model(), preset).objective;
+  EXPECT_GE(*out.progress.best[0], own);
+  EXPECT_GT(own, 0.0);
+}
+
+}  // namespace
+}  // namespace gaitsweep::search
