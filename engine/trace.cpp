@@ -59,7 +59,7 @@ void TraceWriter::record(long step, const gaits::CpgController& c, const sim::Si
   const auto res = std::to_chars(buf, buf + sizeof buf, s.t);
   line_.append(buf, res.ptr);
   const gaits::HopfState& h = c.cpg_state();
-  const gaits::HopfRates& d = c.cpg_rates();
+  const gaits::HopfRates d = c.cpg_rates();
   for (int leg = 0; leg < 4; ++leg) {
     append(line_, h.r[leg]);
     append(line_, h.theta[leg]);

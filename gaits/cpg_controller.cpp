@@ -8,11 +8,10 @@
 namespace gaitsweep::gaits {
 
 CpgController::CpgController(const GaitParams& params, const HopfState& initial, double dt)
-    : params_(params), dt_(dt), cpg_(initial), rates_(hopf_rates(params.hopf, params.phi, initial)) {}
+    : params_(params), dt_(dt), cpg_(initial) {}
 
 const ControllerOutput& CpgController::update(const ControllerInput& in) {
   cpg_ = hopf_step(params_.hopf, params_.phi, cpg_, dt_, params_.integrator);
-  rates_ = hopf_rates(params_.hopf, params_.phi, cpg_);
 
   const bool use_joint = params_.controller != ControllerKind::cartesian;
   const bool use_cartesian = params_.controller != ControllerKind::joint;
@@ -32,8 +31,9 @@ const ControllerOutput& CpgController::update(const ControllerInput& in) {
     const Eigen::Vector3d p_d = foot_position(params_.foot, cpg_.r[leg], cpg_.theta[leg], s);
     const IkResult ik = leg_ik(p_d, s);
     out_.ik_clamped += ik.reachable ? 0 : 1;
-    const Eigen::Matrix3d J = leg_jacobian(q, s);
-    const Eigen::Vector3d p = leg_fk(q, s);
+    const LegFkJacobian kin = leg_fk_jacobian(q, s);
+    const Eigen::Matrix3d& J = kin.J;
+    const Eigen::Vector3d& p = kin.p;
 
     Eigen::Vector3d tau = Eigen::Vector3d::Zero();
     if (use_joint) tau += joint_pd(params_.joint_gains, ik.q, q, zero, q_dot);                     // eq. 13

@@ -38,7 +38,8 @@ class CpgController {
   const ControllerOutput& update(const ControllerInput& in);
 
   [[nodiscard]] const HopfState& cpg_state() const { return cpg_; }
-  [[nodiscard]] const HopfRates& cpg_rates() const { return rates_; }
+  /// Eq. 1 rates at the current state (computed on request: only traces need them).
+  [[nodiscard]] HopfRates cpg_rates() const { return hopf_rates(params_.hopf, params_.phi, cpg_); }
   [[nodiscard]] const ControllerOutput& output() const { return out_; }
   [[nodiscard]] const GaitParams& params() const { return params_; }
 
@@ -46,7 +47,6 @@ class CpgController {
   GaitParams params_;
   double dt_;
   HopfState cpg_;
-  HopfRates rates_;
   ControllerOutput out_;
 };
 

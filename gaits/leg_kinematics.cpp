@@ -7,27 +7,24 @@
 
 namespace gaitsweep::gaits {
 
-Eigen::Vector3d leg_fk(const Eigen::Vector3d& q, double s) {
+LegFkJacobian leg_fk_jacobian(const Eigen::Vector3d& q, double s) {
   constexpr double l1 = kHipLength, l2 = kThighLength, l3 = kCalfLength;
   const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
   const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
   const double s23 = std::sin(q[1] + q[2]), c23 = std::cos(q[1] + q[2]);
-  const double sagittal = l2 * c2 + l3 * c23;  // length of the thigh-calf chain projected on the leg's vertical
-  return {-l2 * s2 - l3 * s23, s * l1 * c1 + s1 * sagittal, s * l1 * s1 - c1 * sagittal};
+  const double a = l2 * c2 + l3 * c23;  // the thigh-calf chain projected on the leg's vertical
+  const double b = l2 * s2 + l3 * s23;  // ... and on the leg's forward axis
+  LegFkJacobian out;
+  out.p = Eigen::Vector3d(-b, s * l1 * c1 + s1 * a, s * l1 * s1 - c1 * a);
+  out.J << 0, -a, -l3 * c23,                          //
+      -s * l1 * s1 + c1 * a, -s1 * b, -l3 * s23 * s1,  //
+      s * l1 * c1 + s1 * a, c1 * b, l3 * s23 * c1;     // eq. 12
+  return out;
 }
 
-Eigen::Matrix3d leg_jacobian(const Eigen::Vector3d& q, double s) {
-  constexpr double l1 = kHipLength, l2 = kThighLength, l3 = kCalfLength;
-  const double s1 = std::sin(q[0]), c1 = std::cos(q[0]);
-  const double s2 = std::sin(q[1]), c2 = std::cos(q[1]);
-  const double s23 = std::sin(q[1] + q[2]), c23 = std::cos(q[1] + q[2]);
-  const double a = l2 * c2 + l3 * c23, b = l2 * s2 + l3 * s23;
-  Eigen::Matrix3d J;
-  J << 0, -a, -l3 * c23,                          //
-      -s * l1 * s1 + c1 * a, -s1 * b, -l3 * s23 * s1,  //
-      s * l1 * c1 + s1 * a, c1 * b, l3 * s23 * c1;
-  return J;
-}
+Eigen::Vector3d leg_fk(const Eigen::Vector3d& q, double s) { return leg_fk_jacobian(q, s).p; }
+
+Eigen::Matrix3d leg_jacobian(const Eigen::Vector3d& q, double s) { return leg_fk_jacobian(q, s).J; }
 
 IkResult leg_ik(const Eigen::Vector3d& p, double s) {
   constexpr double l1 = kHipLength, l2 = kThighLength, l3 = kCalfLength;

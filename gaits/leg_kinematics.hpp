@@ -13,6 +13,14 @@ namespace gaitsweep::gaits {
 /// Eq. 12: J = dp/dq, so that v = J q_dot.
 [[nodiscard]] Eigen::Matrix3d leg_jacobian(const Eigen::Vector3d& q, double side_sign);
 
+struct LegFkJacobian {
+  Eigen::Vector3d p;  ///< leg_fk(q)
+  Eigen::Matrix3d J;  ///< leg_jacobian(q)
+};
+
+/// Both at once, sharing the trigonometry (the controller's per-step call).
+[[nodiscard]] LegFkJacobian leg_fk_jacobian(const Eigen::Vector3d& q, double side_sign);
+
 struct IkResult {
   Eigen::Vector3d q = Eigen::Vector3d::Zero();
   bool reachable = true;  ///< false when the target was outside the workspace and clamped to its boundary

@@ -180,3 +180,39 @@ TEST(Cli, DryRunCountsTheSeedGrid) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliBench, GaitSuitePassesTheShippedExpectationsAndWritesJunit) {
+  const fs::path junit = work_dir() / "bench.xml", json = work_dir() / "bench.json";
+  const Outcome o = gaitsweep("bench --suite gaits --junit " + junit.string() + " --json " + json.string());
+  EXPECT_EQ(o.code, 0) << o.out << o.err;
+  const std::string xml = slurp(junit);
+  EXPECT_NE(xml.find("name=\"trot.v_base\""), std::string::npos);
+  EXPECT_EQ(xml.find("<failure"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  EXPECT_GE(j["gait_checks"].size(), 20u);
+}
+
+TEST(CliBench, AGaitLeavingItsBandFailsTheRunAndTheJunitCase) {
+  const fs::path exp = work_dir() / "expectations.json", junit = work_dir() / "bench_fail.xml";
+  write(exp, R"({"duration": 2.0, "checks": [{"preset": "trot", "fallen": false, "v_base": [5.0, 6.0]}]})");
+  const Outcome o = gaitsweep("bench --suite gaits --expectations " + exp.string() + " --junit " + junit.string());
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.out.find("trot.v_base: v_base = "), std::string::npos) << o.out;
+  const std::string xml = slurp(junit);
+  EXPECT_NE(xml.find("<failure message=\"v_base = "), std::string::npos) << xml;
+  EXPECT_NE(xml.find("failures=\"1\""), std::string::npos);
+}
+
+TEST(CliBench, ThroughputBelowTheBaselineFails) {
+  const fs::path base = work_dir() / "baseline.json";
+  write(base, R"({"figures": {"standing_steps_per_s_300": {"median": 1e12}, "controller_update_ns": {"median": 1e-3}}})");
+  const Outcome o = gaitsweep("bench --quick --suite throughput --compare " + base.string() + " --tolerance 10");
+  EXPECT_EQ(o.code, 1);
+  EXPECT_NE(o.out.find("standing_steps_per_s_300 = "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("controller_update_ns = "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("2 check(s) failed"), std::string::npos) << o.out;
+}
+
+}  // namespace

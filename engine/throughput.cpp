@@ -1,0 +1,119 @@
+#include "engine/throughput.hpp"
+
+#include <chrono>
+
+#include "engine/presets.hpp"
+#include "engine/metrics.hpp"
+#include "engine/run.hpp"
+#include "engine/scheduler.hpp"
+#include "gaits/cpg_controller.hpp"
+#include "gaits/random.hpp"
+#include "sim/world.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSettings& solver, int steps) {
+  sim::WorldConfig c;
+  c.solver = solver;
+  sim::World w(model, c);
+  (void)w.settle();
+  sim::JointVector q0;
+  for (int leg = 0; leg < 4; ++leg) q0.segment<3>(3 * leg) = c.init_leg_q;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
+  return steps / since(t0);
+}
+
+TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver, double seconds) {
+  Scenario s;
+  s.params = preset_params("trot");
+  s.duration = seconds;
+  s.solver_iterations = solver.iterations;
+  sim::WorldConfig wc = world_config(s);
+  wc.solver = solver;
+  const long steps = static_cast<long>(seconds / s.dt + 0.5);
+  std::vector<sim::JointVector> torques;
+  torques.reserve(static_cast<std::size_t>(steps));
+
+  TrotTiming t;
+  {
+    sim::World w(model, wc);
+    (void)w.settle();
+    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)), s.dt);
+    MetricsRecorder m(s, w.state(), wc.torque_limit);
+    gaits::ControllerInput in;
+    const auto t0 = Clock::now();
+    for (long k = 0; k < steps; ++k) {
+      const sim::SimState& now = w.state();
+      in.q = now.q;
+      in.q_dot = now.qd;
+      in.R_world_base = now.R_world_base;
+      in.yaw = now.rpy.z();
+      for (int leg = 0; leg < 4; ++leg) in.contact[leg] = now.feet[leg].contact;
+      const gaits::ControllerOutput& out = c.update(in);
+      (void)w.step(out.tau);
+      m.record(out, w.state());
+    }
+    t.run_steps_per_second = steps / since(t0);
+    (void)m.finish(w.state());
+    // Record the torques outside the timed loop: a second identical run.
+    sim::World w2(model, wc);
+    (void)w2.settle();
+    gaits::CpgController c2(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)), s.dt);
+    for (long k = 0; k < steps; ++k) {
+      const sim::SimState& now = w2.state();
+      in.q = now.q;
+      in.q_dot = now.qd;
+      in.R_world_base = now.R_world_base;
+      in.yaw = now.rpy.z();
+      for (int leg = 0; leg < 4; ++leg) in.contact[leg] = now.feet[leg].contact;
+      torques.push_back(c2.update(in).tau);
+      (void)w2.step(torques.back());
+    }
+  }
+  sim::World w(model, wc);
+  (void)w.settle();
+  const auto t0 = Clock::now();
+  for (const sim::JointVector& tau : torques) (void)w.step(tau);
+  t.replay_steps_per_second = steps / since(t0);
+  return t;
+}
+
+double controller_update_ns(int updates) {
+  gaits::GaitParams p = preset_params("trot");
+  p.heading_control = true;
+  p.psi_target = 0.3;
+  gaits::CpgController c(p, gaits::initial_hopf_state(p.phi, 1), 0.001);
+  gaits::ControllerInput in;
+  for (int leg = 0; leg < 4; ++leg) in.q.segment<3>(3 * leg) = Eigen::Vector3d(0.02, 0.8, -1.6);
+  in.q_dot.setConstant(0.1);
+  in.contact = {true, false, false, true};
+  double sink = 0;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < updates; ++i) sink += c.update(in).tau[i % 12];
+  const double ns = since(t0) * 1e9 / updates;
+  return sink == 12345.678 ? ns + 1 : ns;  // keep the loop observable
+}
+
+double runs_per_second(const sim::A1Model& model, int threads, int runs, double seconds) {
+  std::vector<Scenario> batch;
+  for (int i = 0; i < runs; ++i) {
+    Scenario s;
+    s.params = preset_params("trot");
+    s.duration = seconds;
+    s.seed = static_cast<std::uint64_t>(i);
+    batch.push_back(s);
+  }
+  const Scheduler scheduler(threads);
+  const auto t0 = Clock::now();
+  (void)scheduler.run_batch(model, batch);
+  return runs / since(t0);
+}
+
+}  // namespace gaitsweep::engine
