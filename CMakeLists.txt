@@ -23,6 +23,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 QUIET)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 # Where the shipped data (model, presets) live in the source tree; the binary embeds what it needs.
 set(GAITSWEEP_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,9 @@ add_library(gaitsweep_reports
   sorted_results.cpp
   flatten.cpp
   results_csv.cpp
-  summary.cpp)
+  summary.cpp
+  figure.cpp
+  trace_csv.cpp
+  trace_plots.cpp)
 target_include_directories(gaitsweep_reports PUBLIC ${GAITSWEEP_SOURCE_DIR})
-target_link_libraries(gaitsweep_reports PUBLIC gaitsweep_engine)
+target_link_libraries(gaitsweep_reports PUBLIC gaitsweep_engine PRIVATE PkgConfig::PLPLOT)

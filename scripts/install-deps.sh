@@ -13,6 +13,8 @@ packages=(
   libcli11-dev           # command line
   libgtest-dev           # unit tests
   libbenchmark-dev       # micro-benchmarks
+  libplplot-dev          # plots (PLplot C++ API)
+  plplot-driver-cairo    # PLplot's PNG driver
 )
 
 missing=()

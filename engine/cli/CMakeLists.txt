@@ -5,7 +5,8 @@ add_executable(gaitsweep
   run_command.cpp
   search_command.cpp
   merge_command.cpp
-  bench_command.cpp)
+  bench_command.cpp
+  plot_command.cpp)
 target_link_libraries(gaitsweep PRIVATE gaitsweep_engine gaitsweep_search gaitsweep_reports)
 if(TARGET CLI11::CLI11)
   target_link_libraries(gaitsweep PRIVATE CLI11::CLI11)

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   add_search_command(app, exit_code);
   add_merge_command(app, exit_code);
   add_bench_command(app, exit_code);
+  add_plot_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

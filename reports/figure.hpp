@@ -1,0 +1,54 @@
+#pragma once
+// A figure as data: panels of labelled series. Building a figure (from a trace, from a search) is pure and testable;
+// render() draws it with PLplot into PNG and SVG.
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gaitsweep::reports {
+
+enum class Color { blue, orange, green, red, purple, brown, grey, black };
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  Color color = Color::blue;
+  bool dashed = false;
+  bool points = false;  ///< mark the points as well as joining them
+};
+
+/// Horizontal bars [x0, x1) on row `row` (a footfall diagram's stance phases).
+struct Bars {
+  std::string label;
+  int row = 0;
+  std::vector<std::pair<double, double>> spans;
+  Color color = Color::blue;
+};
+
+struct Panel {
+  std::string title, xlabel, ylabel;
+  std::vector<Series> series;
+  std::vector<Bars> bars;
+  std::vector<std::string> row_names;  ///< y tick labels for bar rows (bottom to top)
+  std::optional<std::pair<double, double>> y_range;
+};
+
+struct Figure {
+  std::string title;
+  int rows = 1, cols = 1;
+  int width = 1200, height = 800;  ///< [px]
+  std::vector<Panel> panels;       ///< row-major
+};
+
+/// The data range of a panel: x and y extents of every series and bar.
+struct Extent {
+  double x_min, x_max, y_min, y_max;
+};
+[[nodiscard]] Extent extent(const Panel& p);
+
+/// Writes <stem>.png and <stem>.svg. Throws std::runtime_error when the PLplot drivers are missing.
+void render(const Figure& f, const std::filesystem::path& stem);
+
+}  // namespace gaitsweep::reports
