@@ -12,30 +12,34 @@ namespace gaitsweep::engine {
 
 Scheduler::Scheduler(int threads) : threads_(threads > 0 ? threads : tbb::info::default_concurrency()) {}
 
+void Scheduler::for_each(std::size_t n, const std::function<void(std::size_t)>& body) const {
+  tbb::task_arena arena(threads_);
+  arena.execute([&] {
+    // One index per task: runs differ in length (falls stop early), so let TBB balance them one by one.
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, n, 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t i = range.begin(); i != range.end(); ++i) body(i);
+        },
+        tbb::simple_partitioner());
+  });
+}
+
 std::vector<RunResult> Scheduler::run_batch(const sim::A1Model& model, const std::vector<Scenario>& scenarios,
                                             const std::atomic<bool>* stop, std::vector<bool>* ran) const {
   std::vector<RunResult> results(scenarios.size());
   std::vector<char> done(scenarios.size(), 0);
-  tbb::task_arena arena(threads_);
-  arena.execute([&] {
-    // One run per task: runs differ in length (falls stop early), so let TBB balance them one by one.
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, scenarios.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t i = range.begin(); i != range.end(); ++i) {
-            if (stop && stop->load(std::memory_order_relaxed)) continue;
-            try {
-              results[i] = run_scenario(model, scenarios[i]);
-            } catch (const std::exception& e) {  // one exception must not cancel the whole sweep
-              results[i] = RunResult{};
-              results[i].status = RunStatus::failed;
-              results[i].failure = e.what();
-              results[i].w_fall = 0.0;
-            }
-            done[i] = 1;
-          }
-        },
-        tbb::simple_partitioner());
+  for_each(scenarios.size(), [&](std::size_t i) {
+    if (stop && stop->load(std::memory_order_relaxed)) return;
+    try {
+      results[i] = run_scenario(model, scenarios[i]);
+    } catch (const std::exception& e) {  // one exception must not cancel the whole sweep
+      results[i] = RunResult{};
+      results[i].status = RunStatus::failed;
+      results[i].failure = e.what();
+      results[i].w_fall = 0.0;
+    }
+    done[i] = 1;
   });
   if (ran) ran->assign(done.begin(), done.end());
   return results;

@@ -3,6 +3,7 @@
 // only, with no global state). Each run builds its own world inside its task; nothing mutable is shared.
 
 #include <atomic>
+#include <functional>
 #include <vector>
 
 #include "engine/run_result.hpp"
@@ -17,6 +18,10 @@ class Scheduler {
   explicit Scheduler(int threads = 0);
 
   [[nodiscard]] int threads() const { return threads_; }
+
+  /// Calls body(i) for i in [0, n) on the scheduler's threads, one index per task (tasks differ in length).
+  /// body must not throw.
+  void for_each(std::size_t n, const std::function<void(std::size_t)>& body) const;
 
   /// Runs every scenario and returns results[i] for scenarios[i], whatever the thread count or finishing order.
   /// A run that throws is recorded as failed with the exception text; the others go on. When `stop` becomes true,

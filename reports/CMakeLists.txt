@@ -6,6 +6,8 @@ add_library(gaitsweep_reports
   summary.cpp
   figure.cpp
   trace_csv.cpp
-  trace_plots.cpp)
+  trace_plots.cpp
+  seed_tables.cpp
+  search_report.cpp)
 target_include_directories(gaitsweep_reports PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_reports PUBLIC gaitsweep_engine PRIVATE PkgConfig::PLPLOT)

@@ -6,7 +6,9 @@ add_executable(gaitsweep
   search_command.cpp
   merge_command.cpp
   bench_command.cpp
-  plot_command.cpp)
+  plot_command.cpp
+  report_command.cpp
+  tables_command.cpp)
 target_link_libraries(gaitsweep PRIVATE gaitsweep_engine gaitsweep_search gaitsweep_reports)
 if(TARGET CLI11::CLI11)
   target_link_libraries(gaitsweep PRIVATE CLI11::CLI11)

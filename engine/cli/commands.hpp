@@ -20,6 +20,8 @@ void add_search_command(CLI::App& app, int& exit_code);
 void add_merge_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_plot_command(CLI::App& app, int& exit_code);
+void add_report_command(CLI::App& app, int& exit_code);
+void add_tables_command(CLI::App& app, int& exit_code);
 
 /// results.csv and summary.json of a finished search folder, and the per-gait table on stdout.
 void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet);

@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   add_merge_command(app, exit_code);
   add_bench_command(app, exit_code);
   add_plot_command(app, exit_code);
+  add_report_command(app, exit_code);
+  add_tables_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,45 @@
+// gaitsweep report: report.md (outcomes, top runs, sensitivity with plots) for a search folder.
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/cli/commands.hpp"
+#include "engine/config_error.hpp"
+#include "reports/search_report.hpp"
+#include "search/search_spec.hpp"
+
+namespace gaitsweep::cli {
+
+void add_report_command(CLI::App& app, int& exit_code) {
+  struct Options {
+    std::string dir;
+    std::size_t top = 5;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand("report", "Write report.md for a search folder: outcomes, top runs, sensitivity");
+  cmd->add_option("dir", o->dir, "a search folder (gaitsweep search --out DIR)")->required();
+  cmd->add_option("--top", o->top, "runs listed per gait")->capture_default_str();
+  cmd->callback([o, &exit_code] {
+    const std::filesystem::path dir = o->dir;
+    std::ifstream in(dir / "search.json");
+    if (!in) throw engine::ConfigError("report: " + o->dir + " has no search.json; is it a search folder?");
+    const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
+    if (record.is_discarded() || !record.contains("spec"))
+      throw engine::ConfigError("report: " + (dir / "search.json").string() + " is not a valid search record");
+    const search::SearchSpec spec = search::parse_search_spec(record["spec"], (dir / "search.json").string());
+    std::vector<reports::ReportAxis> axes;
+    for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
+    const reports::SearchReport r = reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top);
+    const std::string title =
+        "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);
+    reports::write_search_report(r, dir, title);
+    std::printf("wrote %s and %zu plot(s) in %s\n", (dir / "report.md").string().c_str(), axes.size(),
+                (dir / "plots").string().c_str());
+    exit_code = kExitOk;
+  });
+}
+
+}  // namespace gaitsweep::cli

@@ -1,0 +1,164 @@
+#include "reports/search_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "reports/figure.hpp"
+#include "reports/sorted_results.hpp"
+
+namespace gaitsweep::reports {
+namespace {
+
+constexpr int kBins = 10;
+
+std::size_t slot(const ReportAxis& a, double v) {
+  if (!a.values.empty()) {
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < a.values.size(); ++i)
+      if (std::abs(a.values[i] - v) < std::abs(a.values[best] - v)) best = i;
+    return best;
+  }
+  const double f = a.max > a.min ? (v - a.min) / (a.max - a.min) : 0.0;
+  return static_cast<std::size_t>(std::clamp(static_cast<int>(f * kBins), 0, kBins - 1));
+}
+
+std::string num(double v, const char* f = "%.4g") {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string opt_num(const nlohmann::json& v) { return v.is_number() ? num(v.get<double>()) : "—"; }
+
+}  // namespace
+
+SearchReport build_search_report(const std::filesystem::path& log, const std::vector<std::string>& gaits,
+                                 const std::vector<ReportAxis>& axes, std::size_t top_n) {
+  SearchReport r;
+  r.gaits = gaits;
+  r.axes = axes;
+  r.outcomes.resize(gaits.size());
+  r.top.resize(gaits.size());
+  r.sensitivity.resize(axes.size());
+  for (std::size_t a = 0; a < axes.size(); ++a) {
+    const std::size_t n = axes[a].values.empty() ? kBins : axes[a].values.size();
+    r.sensitivity[a].assign(gaits.size(), std::vector<SensitivityCell>(n));
+    for (auto& per_gait : r.sensitivity[a])
+      for (std::size_t k = 0; k < n; ++k)
+        per_gait[k].value = axes[a].values.empty()
+                                ? axes[a].min + (k + 0.5) * (axes[a].max - axes[a].min) / kBins
+                                : axes[a].values[k];
+  }
+  for_each_result_sorted(log, [&](const nlohmann::json& line) {
+    const std::size_t g = line.value("gait_index", std::size_t{0});
+    if (g >= gaits.size()) return;
+    const std::string status = line.value("status", "failed");
+    auto& o = r.outcomes[g];
+    ++o.runs;
+    if (status == "finished") ++o.finished;
+    else if (status == "fallen") ++o.fallen;
+    else ++o.failed;
+    const double objective = status != "failed" && line["objective"].is_number() ? line["objective"].get<double>() : 0.0;
+    for (std::size_t a = 0; a < axes.size(); ++a) {
+      const nlohmann::json& v = line["point"][axes[a].name];
+      if (!v.is_number()) continue;
+      SensitivityCell& c = r.sensitivity[a][g][slot(axes[a], v.get<double>())];
+      c.best = c.runs == 0 ? objective : std::max(c.best, objective);
+      c.mean += (objective - c.mean) / static_cast<double>(++c.runs);
+    }
+    if (status == "failed") return;
+    std::vector<nlohmann::json>& top = r.top[g];
+    nlohmann::json slim = line;
+    slim.erase("legs");
+    slim.erase("tau_mean_abs");
+    slim.erase("tau_peak");
+    top.push_back(std::move(slim));
+    std::stable_sort(top.begin(), top.end(), [](const nlohmann::json& x, const nlohmann::json& y) {
+      return x["objective"].get<double>() > y["objective"].get<double>();
+    });
+    if (top.size() > top_n) top.pop_back();
+  });
+  return r;
+}
+
+std::string search_report_markdown(const SearchReport& r, const std::string& title) {
+  std::ostringstream md;
+  md << "# " << title << "\n\n";
+  md << "## Outcomes\n\n| gait | runs | finished | fallen | failed |\n|---|---:|---:|---:|---:|\n";
+  for (std::size_t g = 0; g < r.gaits.size(); ++g) {
+    const auto& o = r.outcomes[g];
+    md << "| " << r.gaits[g] << " | " << o.runs << " | " << o.finished << " | " << o.fallen << " | " << o.failed << " |\n";
+  }
+  md << "\nFinished: walked the whole duration. Fallen: the framework's rule fired (tilt over 31.8° or trunk below "
+        "0.18 m). Failed: the simulation blew up (see the failure column of results.csv).\n\n";
+  md << "## Top runs per gait\n\n";
+  for (std::size_t g = 0; g < r.gaits.size(); ++g) {
+    md << "### " << r.gaits[g] << "\n\n| rank | run id |";
+    for (const ReportAxis& a : r.axes) md << " " << a.name << " |";
+    md << " objective | v_base [m/s] | CoT | D | status |\n|---:|---|";
+    for (std::size_t a = 0; a < r.axes.size(); ++a) md << "---:|";
+    md << "---:|---:|---:|---:|---|\n";
+    for (std::size_t k = 0; k < r.top[g].size(); ++k) {
+      const nlohmann::json& l = r.top[g][k];
+      md << "| " << k + 1 << " | `" << l.value("run_id", "") << "` |";
+      for (const ReportAxis& a : r.axes) md << " " << opt_num(l["point"][a.name]) << " |";
+      md << " " << opt_num(l["objective"]) << " | " << opt_num(l["v_base"]) << " | " << opt_num(l["cot"]) << " | "
+         << opt_num(l["duty_ratio"]) << " | " << l.value("status", "") << " |\n";
+    }
+    md << "\n";
+  }
+  md << "## Sensitivity: objective (eq. 16) by parameter value\n\nMean and best objective over every run with that "
+        "value (failed runs count as 0).\n\n";
+  for (std::size_t a = 0; a < r.axes.size(); ++a) {
+    md << "### " << r.axes[a].name << "\n\n![objective against " << r.axes[a].name << "](plots/sensitivity_"
+       << r.axes[a].name << ".png)\n\n| " << r.axes[a].name << " |";
+    for (const std::string& g : r.gaits) md << " " << g << " mean | " << g << " best | runs |";
+    md << "\n|---:|";
+    for (std::size_t g = 0; g < r.gaits.size(); ++g) md << "---:|---:|---:|";
+    md << "\n";
+    const std::size_t n = r.sensitivity[a].empty() ? 0 : r.sensitivity[a][0].size();
+    for (std::size_t k = 0; k < n; ++k) {
+      md << "| " << num(r.sensitivity[a][0][k].value) << " |";
+      for (std::size_t g = 0; g < r.gaits.size(); ++g) {
+        const SensitivityCell& c = r.sensitivity[a][g][k];
+        md << " " << (c.runs ? num(c.mean, "%.2f") : "—") << " | " << (c.runs ? num(c.best, "%.2f") : "—") << " | "
+           << c.runs << " |";
+      }
+      md << "\n";
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+void write_search_report(const SearchReport& r, const std::filesystem::path& dir, const std::string& title) {
+  const Color colors[] = {Color::blue, Color::orange, Color::green, Color::red, Color::purple, Color::brown};
+  for (std::size_t a = 0; a < r.axes.size(); ++a) {
+    Figure f;
+    f.width = 900;
+    f.height = 520;
+    Panel p{"Objective against " + r.axes[a].name, r.axes[a].name, "objective (eq. 16)", {}, {}, {}, {}};
+    for (std::size_t g = 0; g < r.gaits.size(); ++g) {
+      Series mean{r.gaits[g] + " mean", {}, {}, colors[g % 6], false, true};
+      Series best{r.gaits[g] + " best", {}, {}, colors[g % 6], true, true};
+      for (const SensitivityCell& c : r.sensitivity[a][g]) {
+        if (c.runs == 0) continue;
+        mean.x.push_back(c.value);
+        mean.y.push_back(c.mean);
+        best.x.push_back(c.value);
+        best.y.push_back(c.best);
+      }
+      p.series.push_back(mean);
+      p.series.push_back(best);
+    }
+    f.panels.push_back(p);
+    render(f, dir / "plots" / ("sensitivity_" + r.axes[a].name));
+  }
+  std::ofstream out(dir / "report.md");
+  out << search_report_markdown(r, title);
+}
+
+}  // namespace gaitsweep::reports

@@ -1,0 +1,48 @@
+#pragma once
+// report.md of a search folder: outcomes per gait, the top runs per gait, and for each parameter the mean and best
+// objective per value (a sensitivity table) with a plot.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace gaitsweep::reports {
+
+/// One varied parameter, as the report groups it: by value for a grid, in bins over [min, max] otherwise.
+struct ReportAxis {
+  std::string name;
+  std::vector<double> values;  ///< the grid values; empty for a continuous range
+  double min = 0.0, max = 0.0;
+};
+
+struct SensitivityCell {
+  double value = 0.0;   ///< the grid value, or the bin centre
+  std::uint64_t runs = 0;
+  double mean = 0.0;    ///< mean objective (failed runs count as 0)
+  double best = 0.0;
+};
+
+struct SearchReport {
+  std::vector<std::string> gaits;
+  std::vector<ReportAxis> axes;
+  struct GaitOutcomes {
+    std::uint64_t runs = 0, finished = 0, fallen = 0, failed = 0;
+  };
+  std::vector<GaitOutcomes> outcomes;                             ///< per gait
+  std::vector<std::vector<nlohmann::json>> top;                   ///< per gait, best first
+  std::vector<std::vector<std::vector<SensitivityCell>>> sensitivity;  ///< [axis][gait][value]
+};
+
+/// Reads the log in candidate order (memory: the top runs and one accumulator per value).
+[[nodiscard]] SearchReport build_search_report(const std::filesystem::path& log, const std::vector<std::string>& gaits,
+                                               const std::vector<ReportAxis>& axes, std::size_t top_n = 5);
+
+/// The Markdown text (plots referenced as plots/sensitivity_<name>.png).
+[[nodiscard]] std::string search_report_markdown(const SearchReport& r, const std::string& title);
+
+/// Writes dir/report.md and dir/plots/sensitivity_<name>.{png,svg}.
+void write_search_report(const SearchReport& r, const std::filesystem::path& dir, const std::string& title);
+
+}  // namespace gaitsweep::reports
