@@ -38,3 +38,6 @@ if(benchmark_FOUND AND GAITSWEEP_BUILD_BENCHMARKS)
   add_executable(gaitsweep_micro_bench bench/micro_bench.cpp)
   target_link_libraries(gaitsweep_micro_bench PRIVATE gaitsweep_engine benchmark::benchmark)
 endif()
+
+set(GAITSWEEP_TEST_LIBS gaitsweep_reports)
+gaitsweep_test(reports_tests reports/reports_test.cpp)

@@ -1,0 +1,188 @@
+// Golden tests of the report outputs on small fixed inputs: CSV columns and cells, summary, Markdown layouts, the
+// data the plots draw.
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "reports/figure.hpp"
+#include "reports/flatten.hpp"
+#include "reports/results_csv.hpp"
+#include "reports/search_report.hpp"
+#include "reports/seed_tables.hpp"
+#include "reports/summary.hpp"
+#include "reports/trace_plots.hpp"
+
+namespace gaitsweep::reports {
+namespace {
+namespace fs = std::filesystem;
+
+fs::path dir() {
+  const fs::path d = fs::temp_directory_path() / ("gaitsweep_reports_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Three runs of two gaits, written out of order (as a resumed search leaves them), plus a torn tail.
+fs::path fixed_log() {
+  const fs::path p = dir() / "results.jsonl";
+  std::ofstream o(p);
+  o << R"({"run_id":"b2","index":2,"gait":"walk","gait_index":1,"seed":0,"point":{"g_c":0.05},"status":"fallen","objective":0.0,"v_base":0.1,"cot":5.0,"duty_ratio":null,"legs":[{"leg":"FR","stance_time":0.1}],"tau_peak":[1,2]})"
+    << "\n"
+    << R"({"run_id":"a0","index":0,"gait":"trot","gait_index":0,"seed":0,"point":{"g_c":0.04},"status":"finished","objective":120.5,"v_base":0.8,"cot":1.5,"duty_ratio":1.5,"legs":[{"leg":"FR","stance_time":0.09}],"tau_peak":[3,4]})"
+    << "\n"
+    << R"({"run_id":"a1","index":1,"gait":"trot","gait_index":0,"seed":0,"point":{"g_c":0.05},"status":"finished","objective":130.25,"v_base":0.85,"cot":1.4,"duty_ratio":1.4,"legs":[{"leg":"FR","stance_time":0.08}],"tau_peak":[5,6]})"
+    << "\n"
+    << R"({"run_id":"c3","index":3,"gait":"walk","gait_index":1,"seed":0,"point":{"g_c":0.04},"status":"failed","failure":"blew up, badly","objective":0.0})"
+    << "\n"
+    << R"({"run_id":"torn","ind)";
+  return p;
+}
+
+TEST(Flatten, NamesNestedFieldsAndLegs) {
+  const Columns c = flatten(nlohmann::json::parse(R"({"a":1,"p":{"g_c":0.05},"legs":[{"leg":"FR","s":2}],"t":[7,8]})"));
+  ASSERT_EQ(c.size(), 5u);
+  EXPECT_EQ(c[0].first, "a");
+  EXPECT_EQ(c[1].first, "legs.FR.s");
+  EXPECT_EQ(c[2].first, "p.g_c");
+  EXPECT_EQ(c[4].first, "t.1");
+  EXPECT_EQ(csv_field("x,y"), "\"x,y\"");
+  EXPECT_EQ(csv_field(nullptr), "");
+  EXPECT_EQ(csv_field(0.1), "0.1");
+}
+
+TEST(ResultsCsv, RowsInIndexOrderWithEveryColumn) {
+  const fs::path csv = dir() / "results.csv";
+  EXPECT_EQ(write_results_csv(fixed_log(), csv, {"g_c"}), 4u);
+  std::istringstream text(slurp(csv));
+  std::string header, row0, row1, row2, row3;
+  std::getline(text, header);
+  std::getline(text, row0);
+  std::getline(text, row1);
+  std::getline(text, row2);
+  std::getline(text, row3);
+  EXPECT_EQ(header.rfind("run_id,index,gait,seed,g_c,status,failure,cot,", 0), 0u) << header;
+  EXPECT_NE(header.find(",legs.FR.stance_time,"), std::string::npos);
+  EXPECT_NE(header.find(",objective,"), std::string::npos);
+  EXPECT_EQ(row0.rfind("a0,0,trot,0,0.04,finished,,1.5,", 0), 0u) << row0;
+  EXPECT_EQ(row1.rfind("a1,1,trot,0,0.05,finished,,1.4,", 0), 0u) << row1;
+  EXPECT_EQ(row2.rfind("b2,2,walk,0,0.05,fallen,,5.0,", 0), 0u) << row2;
+  EXPECT_EQ(row3.rfind("c3,3,walk,0,0.04,failed,\"blew up, badly\",", 0), 0u) << row3;
+  // Every row has as many fields as the header (the quoted comma is one field).
+  const auto fields = [](const std::string& l) {
+    int n = 1;
+    bool q = false;
+    for (char c : l) {
+      if (c == '"') q = !q;
+      n += c == ',' && !q;
+    }
+    return n;
+  };
+  EXPECT_EQ(fields(row0), fields(header));
+  EXPECT_EQ(fields(row3), fields(header));
+}
+
+TEST(Summary, BestRunAndOutcomesPerGait) {
+  const nlohmann::json s = search_summary(fixed_log(), {"trot", "walk"});
+  EXPECT_EQ(s["runs"], 4);
+  EXPECT_EQ(s["by_gait"][0]["best"]["run_id"], "a1");
+  EXPECT_EQ(s["by_gait"][0]["finished"], 2);
+  EXPECT_EQ(s["by_gait"][1]["fallen"], 1);
+  EXPECT_EQ(s["by_gait"][1]["failed"], 1);
+  EXPECT_EQ(s["by_gait"][1]["best"]["run_id"], "b2");  // a fall scores 0 but still beats a failure
+}
+
+TEST(SearchReport, SensitivityMeansAndBestsPerValue) {
+  const SearchReport r = build_search_report(fixed_log(), {"trot", "walk"}, {{"g_c", {0.04, 0.05}, 0, 0}});
+  ASSERT_EQ(r.sensitivity.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.sensitivity[0][0][0].mean, 120.5);
+  EXPECT_DOUBLE_EQ(r.sensitivity[0][0][1].best, 130.25);
+  EXPECT_EQ(r.sensitivity[0][1][0].runs, 1u);  // the failed walk run counts, as 0
+  EXPECT_EQ(r.top[0][0]["run_id"], "a1");
+  const std::string md = search_report_markdown(r, "T");
+  EXPECT_NE(md.find("| trot | 2 | 2 | 0 | 0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | `a1` | 0.05 | 130.2 | 0.85 | 1.4 | 1.4 | finished |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 0.04 | 120.50 | 120.50 | 1 | 0.00 | 0.00 | 1 |"), std::string::npos) << md;
+}
+
+TEST(SeedTables, MarkdownLaysOursBesideTheSeeds) {
+  SeedTable t{"X", "A table", {{"Cartesian PD", "trot", std::nullopt}}, {{"v_base [m/s]", "v_base", {0.5}}, {"CoT [-]", "cot", {2.0}}}};
+  const engine::Scenario s = scenario_of(t.columns[0], 1.0);
+  const TableResults results = {{nlohmann::json{{"v_base", 0.55}, {"cot", 1.0}}}};
+  const std::string md = tables_markdown({t}, results, {{s}});
+  EXPECT_EQ(md,
+            "### A table\n\n|  | Cartesian PD (ours) | seed | Δ |\n|---|---:|---:|---:|\n"
+            "| v_base [m/s] | 0.55 | 0.5 | +10 % |\n| CoT [-] | 1 | 2 | -50 % |\n\n");
+  EXPECT_EQ(tables_csv({t}, results, {{s}}),
+            "table,column,row,ours,seed,rel_diff\nX,Cartesian PD,v_base [m/s],0.55,0.5,0.10000000000000009\n"
+            "X,Cartesian PD,CoT [-],1.0,2.0,-0.5\n");
+}
+
+TEST(SeedTables, EverySeedTableHasItsNumbers) {
+  const std::vector<SeedTable> t = seed_tables();
+  ASSERT_EQ(t.size(), 11u);
+  EXPECT_EQ(t[0].id, "I");
+  EXPECT_DOUBLE_EQ(*t[0].rows[6].seed[1], 0.6561);  // Table I, v_base, Cartesian PD
+  EXPECT_DOUBLE_EQ(*t[8].rows[1].seed[0], 1.672);   // Table IX, D with VMC
+  for (const SeedTable& table : t)
+    for (const TableRow& r : table.rows) EXPECT_EQ(r.seed.size(), table.columns.size()) << table.id << r.label;
+}
+
+Trace synthetic_trace() {
+  const fs::path p = dir() / "trace.csv";
+  {
+    std::ofstream o(p);
+    o << "t,r_FR,theta_FR,contact_FR,contact_FL,contact_RR,contact_RL,roll,pitch,yaw,vmc\n";
+    for (int i = 0; i < 100; ++i)
+      o << i * 0.01 << ',' << 0.5 + i * 0.005 << ',' << (i % 20) * 0.3 << ',' << ((i / 10) % 2) << ",1,0," << (i < 50)
+        << ',' << 0.001 * i << ',' << -0.002 * i << ',' << 0.004 * i << ',' << (i % 2) << '\n';
+  }
+  return read_trace(p);
+}
+
+TEST(TracePlots, PlottedDataMatchesTheTrace) {
+  const Trace t = synthetic_trace();
+  const Figure att = attitude_figure(t, "run");
+  const Extent roll = extent(att.panels[0]);
+  EXPECT_DOUBLE_EQ(roll.x_min, 0.0);
+  EXPECT_DOUBLE_EQ(roll.x_max, 0.99);
+  EXPECT_DOUBLE_EQ(roll.y_max, 0.099);
+  EXPECT_DOUBLE_EQ(extent(att.panels[1]).y_min, -0.198);
+  const Figure foot = footfall_figure(t, {0.0});
+  const Panel& p = foot.panels[0];
+  ASSERT_EQ(p.bars.size(), 4u);
+  EXPECT_EQ(p.bars[0].spans.size(), 5u);  // FR in contact on 5 of the 10 blocks of 10 rows
+  EXPECT_EQ(p.bars[1].spans.size(), 1u);  // FL always
+  EXPECT_TRUE(p.bars[2].spans.empty());   // RR never
+  EXPECT_NEAR(p.bars[3].spans[0].second, 0.5, 1e-9);  // RL until t = 0.49 + dt
+  const Figure yaw = yaw_figure(t, 0.3);
+  EXPECT_DOUBLE_EQ(yaw.panels[1].series[0].y.front(), 0.3);
+  EXPECT_DOUBLE_EQ(extent(yaw.panels[1]).y_max, 0.396);
+}
+
+TEST(TracePlots, RenderWritesPngAndSvgWithTheData) {
+  const Trace t = synthetic_trace();
+  const fs::path stem = dir() / "plots" / "attitude";
+  render(attitude_figure(t, "open loop"), stem);
+  ASSERT_TRUE(fs::exists(stem.string() + ".png"));
+  EXPECT_GT(fs::file_size(stem.string() + ".png"), 5000u);
+  const std::string png = slurp(stem.string() + ".png");
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+  const std::string svg = slurp(stem.string() + ".svg");
+  EXPECT_NE(svg.find("<svg"), std::string::npos);
+  EXPECT_NE(svg.find("polyline"), std::string::npos);
+  EXPECT_THROW((void)read_trace(dir() / "missing.csv"), std::invalid_argument);
+  EXPECT_THROW((void)t.column("tau_FR_hip"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitsweep::reports
