@@ -216,3 +216,37 @@ TEST(CliBench, ThroughputBelowTheBaselineFails) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CliReports, ReportOfASearchFolder) {
+  const fs::path spec = work_dir() / "report_spec.json", out = work_dir() / "report_search";
+  fs::remove_all(out);
+  write(spec, kSmallSpec);
+  ASSERT_EQ(gaitsweep("search --quiet --spec " + spec.string() + " --out " + out.string()).code, 0);
+  const Outcome o = gaitsweep("report " + out.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("| trot | 6 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("![objective against g_c](plots/sensitivity_g_c.png)"), std::string::npos);
+  EXPECT_GT(fs::file_size(out / "plots" / "sensitivity_h.png"), 5000u);
+  EXPECT_EQ(gaitsweep("report " + (work_dir() / "nowhere").string()).code, 2);
+}
+
+TEST(CliReports, TablesBesideTheSeedsNumbers) {
+  const fs::path out = work_dir() / "tables";
+  const Outcome o = gaitsweep("tables --duration 2 --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string md = slurp(out / "tables.md");
+  EXPECT_NE(md.find("### Seed Table I: trot"), std::string::npos);
+  EXPECT_NE(md.find("| v_base [m/s] |"), std::string::npos);
+  EXPECT_NE(md.find("| 0.6561 |"), std::string::npos);  // the seed's Table I Cartesian PD speed
+  EXPECT_NE(md.find("Froude"), std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(slurp(out / "tables.json"));
+  EXPECT_EQ(j.size(), 11u);
+  EXPECT_TRUE(j[0]["cells"][6]["ours"].is_number());
+  for (const char* f : {"fig10_cpg_states_trot", "fig11_footfall_trot", "fig26_heading", "fig27_attitude_boxes"})
+    EXPECT_GT(fs::file_size(out / "plots" / (std::string(f) + ".png")), 5000u) << f;
+}
+
+}  // namespace
