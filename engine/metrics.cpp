@@ -8,14 +8,18 @@ namespace gaitsweep::engine {
 
 std::string_view to_string(RunStatus s) {
   switch (s) {
-    case RunStatus::finished: return "finished";
-    case RunStatus::fallen: return "fallen";
-    case RunStatus::failed: return "failed";
+    case RunStatus::finished:
+      return "finished";
+    case RunStatus::fallen:
+      return "fallen";
+    case RunStatus::failed:
+      return "failed";
   }
   return "failed";
 }
 
-double objective_eq16(const ObjectiveWeights& w, double w_fb, double o_bv, double o_fw, double o_fb, double w_fall) {
+double objective_eq16(const ObjectiveWeights& w, double w_fb, double o_bv, double o_fw, double o_fb,
+                      double w_fall) {
   return (w.w_bv * o_bv + w.w_fw * o_fw + w_fb * o_fb) * w_fall;
 }
 
@@ -155,13 +159,16 @@ RunResult MetricsRecorder::finish(const sim::SimState& last) const {
   r.fallen_eq18 = eq18_time_ >= 0;
   if (r.fallen_eq18) r.eq18_time = eq18_time_;
   r.w_fall = r.fallen_eq18 ? 0.0 : 1.0;  // eq. 18
-  r.objective = r.w_fall == 0.0 ? 0.0 : objective_eq16(scenario_.objective, r.w_fb, r.o_bv, r.o_fw, r.o_fb, r.w_fall);
+  r.objective =
+      r.w_fall == 0.0 ? 0.0 : objective_eq16(scenario_.objective, r.w_fb, r.o_bv, r.o_fw, r.o_fb, r.w_fall);
 
   r.fallen = fall_time_ >= 0;
   if (r.fallen) r.fall_time = fall_time_;
   r.status = r.fallen ? RunStatus::fallen : RunStatus::finished;
 
-  auto stdev = [n](double sum, double sq) { return std::sqrt(std::max(sq / n - (sum / n) * (sum / n), 0.0)); };
+  auto stdev = [n](double sum, double sq) {
+    return std::sqrt(std::max(sq / n - (sum / n) * (sum / n), 0.0));
+  };
   r.roll_mean = roll_sum_ / n;
   r.roll_std = stdev(roll_sum_, roll_sq_);
   r.roll_max_abs = roll_max_;

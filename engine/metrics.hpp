@@ -50,7 +50,7 @@ class MetricsRecorder {
 };
 
 /// Eq. 16-18: (w_bv o_bv + w_fw o_fw + w_fb o_fb) w_fall.
-[[nodiscard]] double objective_eq16(const ObjectiveWeights& w, double w_fb, double o_bv, double o_fw, double o_fb,
-                                    double w_fall);
+[[nodiscard]] double objective_eq16(const ObjectiveWeights& w, double w_fb, double o_bv, double o_fw,
+                                    double o_fb, double w_fall);
 
 }  // namespace gaitsweep::engine

@@ -12,11 +12,15 @@ namespace {
 
 Eigen::Vector3d vector3(const nlohmann::json& v, const std::string& field) {
   if (!v.is_array() || v.size() != 3)
-    throw ConfigError(field + " must be an array of 3 numbers (hip, thigh, calf or x, y, z); got " + v.dump());
-  return {json_number(v[0], field + "[0]"), json_number(v[1], field + "[1]"), json_number(v[2], field + "[2]")};
+    throw ConfigError(field + " must be an array of 3 numbers (hip, thigh, calf or x, y, z); got " +
+                      v.dump());
+  return {json_number(v[0], field + "[0]"), json_number(v[1], field + "[1]"),
+          json_number(v[2], field + "[2]")};
 }
 
-nlohmann::json to_json(const Eigen::Vector3d& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+nlohmann::json to_json(const Eigen::Vector3d& v) {
+  return nlohmann::json::array({v.x(), v.y(), v.z()});
+}
 
 }  // namespace
 
@@ -56,11 +60,16 @@ void apply_params_json(gaits::GaitParams& p, const nlohmann::json& object, std::
       } else if (key == "controller" || key == "direction" || key == "integrator") {
         if (!value.is_string()) throw ConfigError(key + " must be a string");
         const std::string v = value.get<std::string>();
-        if (key == "controller") p.controller = gaits::controller_from_string(v);
-        else if (key == "direction") p.foot.direction = gaits::direction_from_string(v);
-        else if (v == "euler") p.integrator = gaits::Integrator::euler;
-        else if (v == "rk4") p.integrator = gaits::Integrator::rk4;
-        else throw ConfigError("integrator = '" + v + "' is unknown; accepted: euler, rk4");
+        if (key == "controller")
+          p.controller = gaits::controller_from_string(v);
+        else if (key == "direction")
+          p.foot.direction = gaits::direction_from_string(v);
+        else if (v == "euler")
+          p.integrator = gaits::Integrator::euler;
+        else if (v == "rk4")
+          p.integrator = gaits::Integrator::rk4;
+        else
+          throw ConfigError("integrator = '" + v + "' is unknown; accepted: euler, rk4");
       } else if (key == "heading_control") {
         if (!value.is_boolean()) throw ConfigError("heading_control must be true or false");
         p.heading_control = value.get<bool>();
@@ -73,12 +82,14 @@ void apply_params_json(gaits::GaitParams& p, const nlohmann::json& object, std::
       } else if (key == "kd_cart") {
         p.cartesian_gains.kd = vector3(value, key);
       } else if (key == "phi") {
-        if (!value.is_array() || value.size() != 4) throw ConfigError("phi must be a 4x4 array of phase offsets [rad]");
+        if (!value.is_array() || value.size() != 4)
+          throw ConfigError("phi must be a 4x4 array of phase offsets [rad]");
         for (int i = 0; i < 4; ++i) {
           if (!value[i].is_array() || value[i].size() != 4)
             throw ConfigError("phi must be a 4x4 array of phase offsets [rad]");
           for (int j = 0; j < 4; ++j)
-            p.phi(i, j) = json_number(value[i][j], "phi[" + std::to_string(i) + "][" + std::to_string(j) + "]");
+            p.phi(i, j) =
+                json_number(value[i][j], "phi[" + std::to_string(i) + "][" + std::to_string(j) + "]");
         }
       } else {
         (void)gaits::param_info(key);  // unknown keys: the error lists every accepted name

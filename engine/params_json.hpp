@@ -4,7 +4,8 @@
 //   {"gait": "trot", "controller": "cartesian", "omega_swing": "16pi", "h": 0.27,
 //    "kp_joint": [320, 160, 160], "kd_cart": [44, 44, 44], "phi": [[...4x4...]], "heading_control": true}
 //
-// Scalars are any name of gaits::param_table(); a number may be written "16pi" or "pi/8". Unknown keys are errors.
+// Scalars are any name of gaits::param_table(); a number may be written "16pi" or "pi/8". Unknown keys are
+// errors.
 
 #include <string_view>
 

@@ -47,7 +47,8 @@ std::vector<std::string> preset_names() {
   for (const auto& [stem, text] : embedded_preset_files()) {
     const nlohmann::json file = nlohmann::json::parse(text);
     names.emplace_back(stem);
-    for (const auto& [variant, body] : file["variants"].items()) names.push_back(std::string(stem) + "/" + variant);
+    for (const auto& [variant, body] : file["variants"].items())
+      names.push_back(std::string(stem) + "/" + variant);
   }
   std::sort(names.begin(), names.end());
   return names;

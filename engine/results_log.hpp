@@ -1,6 +1,6 @@
 #pragma once
-// The results log: one self-contained JSON line per finished run, appended by a single writer and synced to disk in
-// batches. A line torn by a crash is detected, ignored on read and cut off before the next append.
+// The results log: one self-contained JSON line per finished run, appended by a single writer and synced to
+// disk in batches. A line torn by a crash is detected, ignored on read and cut off before the next append.
 
 #include <cstdio>
 #include <filesystem>
@@ -11,9 +11,10 @@
 
 namespace gaitsweep::engine {
 
-/// Reads every complete line of a log. A last line without its newline, or one that is not valid JSON, is a torn
-/// write: it is skipped and counted in *torn.
-[[nodiscard]] std::vector<nlohmann::json> read_results_log(const std::filesystem::path& path, int* torn = nullptr);
+/// Reads every complete line of a log. A last line without its newline, or one that is not valid JSON, is a
+/// torn write: it is skipped and counted in *torn.
+[[nodiscard]] std::vector<nlohmann::json> read_results_log(const std::filesystem::path& path,
+                                                           int* torn = nullptr);
 
 class ResultsLog {
  public:

@@ -1,6 +1,7 @@
 #pragma once
-// Everything one run measured, in the seed's terms (section II.D, eq. 16-18 and 27). A quantity that is undefined
-// for a run (a duty ratio without a complete swing, a CoT without displacement) is empty, never NaN.
+// Everything one run measured, in the seed's terms (section II.D, eq. 16-18 and 27). A quantity that is
+// undefined for a run (a duty ratio without a complete swing, a CoT without displacement) is empty, never
+// NaN.
 
 #include <optional>
 #include <string>
@@ -21,13 +22,14 @@ enum class RunStatus {
 struct LegTiming {
   std::optional<double> stance;  ///< mean stance duration T_stance [s]
   std::optional<double> swing;   ///< mean swing duration T_swing [s]
-  int stance_count = 0, swing_count = 0;  ///< complete phases measured (partial first and last ones are dropped)
+  int stance_count = 0,
+      swing_count = 0;  ///< complete phases measured (partial first and last ones are dropped)
 };
 
 struct RunResult {
   RunStatus status = RunStatus::finished;
-  std::string failure;                       ///< reason when status == failed
-  double t_end = 0.0;                        ///< simulated time reached [s]
+  std::string failure;  ///< reason when status == failed
+  double t_end = 0.0;   ///< simulated time reached [s]
   long steps = 0;
 
   // Motion of the trunk origin.
@@ -45,16 +47,16 @@ struct RunResult {
   std::optional<double> duty_ratio;               ///< D = T_stance / T_swing, mean over legs [-]
 
   // Energy.
-  std::optional<double> cot;      ///< eq. 27 [-]
-  double cot_mass = 12.0;         ///< m used in eq. 27 [kg]
-  double cot_g = 9.81;            ///< g used in eq. 27 [m/s^2]
-  double energy = 0.0;            ///< sum |q_dot tau| dt [J]
-  double mean_power = 0.0;        ///< [W]
+  std::optional<double> cot;  ///< eq. 27 [-]
+  double cot_mass = 12.0;     ///< m used in eq. 27 [kg]
+  double cot_g = 9.81;        ///< g used in eq. 27 [m/s^2]
+  double energy = 0.0;        ///< sum |q_dot tau| dt [J]
+  double mean_power = 0.0;    ///< [W]
 
   // Tracking: mean absolute error over time.
-  Eigen::Vector3d foot_error_L0 = Eigen::Vector3d::Zero();    ///< (dx, dy, dz) of L0 [m]
-  Eigen::Vector3d foot_error_mean = Eigen::Vector3d::Zero();  ///< averaged over legs [m]
-  Eigen::Vector3d joint_error_L0 = Eigen::Vector3d::Zero();   ///< (dq0, dq1, dq2) of L0 [rad]
+  Eigen::Vector3d foot_error_L0 = Eigen::Vector3d::Zero();     ///< (dx, dy, dz) of L0 [m]
+  Eigen::Vector3d foot_error_mean = Eigen::Vector3d::Zero();   ///< averaged over legs [m]
+  Eigen::Vector3d joint_error_L0 = Eigen::Vector3d::Zero();    ///< (dq0, dq1, dq2) of L0 [rad]
   Eigen::Vector3d joint_error_mean = Eigen::Vector3d::Zero();  ///< [rad]
 
   // Objective (eq. 16-18).
@@ -64,10 +66,10 @@ struct RunResult {
   double objective = 0.0;
 
   // Falls.
-  bool fallen = false;                 ///< framework rule
-  std::optional<double> fall_time;     ///< first time it fired [s]
-  bool fallen_eq18 = false;            ///< z < 0.13 or z > 0.65 at some step
-  std::optional<double> eq18_time;     ///< [s]
+  bool fallen = false;              ///< framework rule
+  std::optional<double> fall_time;  ///< first time it fired [s]
+  bool fallen_eq18 = false;         ///< z < 0.13 or z > 0.65 at some step
+  std::optional<double> eq18_time;  ///< [s]
 
   // Attitude and heading.
   double roll_mean = 0, roll_std = 0, roll_max_abs = 0;     ///< [rad]
@@ -80,8 +82,8 @@ struct RunResult {
   // Actuation.
   gaits::Vector12d tau_mean_abs = gaits::Vector12d::Zero();  ///< [N m]
   gaits::Vector12d tau_peak = gaits::Vector12d::Zero();      ///< [N m]
-  double saturation_time = 0.0;  ///< time any motor sat at the torque limit [s]
-  long ik_clamped_steps = 0;     ///< steps with at least one foot target out of reach
+  double saturation_time = 0.0;                              ///< time any motor sat at the torque limit [s]
+  long ik_clamped_steps = 0;  ///< steps with at least one foot target out of reach
 };
 
 }  // namespace gaitsweep::engine

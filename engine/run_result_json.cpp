@@ -12,7 +12,9 @@ namespace {
 nlohmann::json opt(const std::optional<double>& v) {
   return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
-nlohmann::json finite(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+nlohmann::json finite(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
 nlohmann::json vec(const Eigen::VectorXd& v) {
   nlohmann::json a = nlohmann::json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(finite(v[i]));
@@ -111,7 +113,8 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
       throw ConfigError(at + e.what());
     }
   };
-  // A preset resets the parameters; then "params" and any flat parameter keys ("controller", "g_c", ...) apply.
+  // A preset resets the parameters; then "params" and any flat parameter keys ("controller", "g_c", ...)
+  // apply.
   if (o.contains("preset")) {
     if (!o["preset"].is_string()) throw ConfigError(at + "preset must be a string");
     s.preset = o["preset"].get<std::string>();
@@ -144,7 +147,8 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
     } else if (key == "dt") {
       s.dt = number(v, key);
     } else if (key == "seed") {
-      if (!v.is_number_integer() || (v.is_number_integer() && !v.is_number_unsigned() && v.get<std::int64_t>() < 0))
+      if (!v.is_number_integer() ||
+          (v.is_number_integer() && !v.is_number_unsigned() && v.get<std::int64_t>() < 0))
         throw ConfigError(at + "seed must be a non-negative integer; got " + v.dump());
       s.seed = v.get<std::uint64_t>();
     } else if (key == "stop_on_fall") {
@@ -153,17 +157,24 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
     } else if (key == "objective") {
       if (!v.is_object()) throw ConfigError(at + "objective must be an object {w_bv, w_fw, w_fb}");
       for (const auto& [k, w] : v.items()) {
-        if (k == "w_bv") s.objective.w_bv = number(w, "objective.w_bv");
-        else if (k == "w_fw") s.objective.w_fw = number(w, "objective.w_fw");
-        else if (k == "w_fb") s.objective.w_fb = number(w, "objective.w_fb");
-        else throw ConfigError(at + "objective." + k + " is unknown; accepted: w_bv, w_fw, w_fb");
+        if (k == "w_bv")
+          s.objective.w_bv = number(w, "objective.w_bv");
+        else if (k == "w_fw")
+          s.objective.w_fw = number(w, "objective.w_fw");
+        else if (k == "w_fb")
+          s.objective.w_fb = number(w, "objective.w_fb");
+        else
+          throw ConfigError(at + "objective." + k + " is unknown; accepted: w_bv, w_fw, w_fb");
       }
     } else if (key == "cot") {
       if (!v.is_object()) throw ConfigError(at + "cot must be an object {mass, g}");
       for (const auto& [k, w] : v.items()) {
-        if (k == "mass") s.cot.mass = number(w, "cot.mass");
-        else if (k == "g") s.cot.g = number(w, "cot.g");
-        else throw ConfigError(at + "cot." + k + " is unknown; accepted: mass, g");
+        if (k == "mass")
+          s.cot.mass = number(w, "cot.mass");
+        else if (k == "g")
+          s.cot.g = number(w, "cot.g");
+        else
+          throw ConfigError(at + "cot." + k + " is unknown; accepted: mass, g");
       }
     } else if (key == "params") {
       apply_params_json(s.params, v, std::string(where) + " params");

@@ -20,7 +20,9 @@ void check(std::string_view field, double v, double lo, double hi, std::string_v
 
 }  // namespace
 
-std::string_view to_string(TerrainKind t) { return t == TerrainKind::flat ? "flat" : "boxes"; }
+std::string_view to_string(TerrainKind t) {
+  return t == TerrainKind::flat ? "flat" : "boxes";
+}
 
 TerrainKind terrain_from_string(std::string_view name) {
   if (name == "flat") return TerrainKind::flat;

@@ -1,6 +1,6 @@
 #pragma once
-// A scenario: everything one run needs besides the robot model — the gait parameters, the world, how long, which seed,
-// and how the run is scored.
+// A scenario: everything one run needs besides the robot model — the gait parameters, the world, how long,
+// which seed, and how the run is scored.
 
 #include <cstdint>
 #include <string>
@@ -15,11 +15,12 @@ enum class TerrainKind { flat, boxes };
 [[nodiscard]] std::string_view to_string(TerrainKind t);
 [[nodiscard]] TerrainKind terrain_from_string(std::string_view name);  ///< throws ConfigError
 
-/// Eq. 16-17 weights. w_fb applies only to gaits with synchronised legs (zero for walk, gallop and custom, eq. 17).
+/// Eq. 16-17 weights. w_fb applies only to gaits with synchronised legs (zero for walk, gallop and custom,
+/// eq. 17).
 struct ObjectiveWeights {
-  double w_bv = 50.0;     ///< base velocity weight
-  double w_fw = 50.0;     ///< forward displacement weight
-  double w_fb = 1e-3;     ///< foot-synchrony counter weight
+  double w_bv = 50.0;  ///< base velocity weight
+  double w_fw = 50.0;  ///< forward displacement weight
+  double w_fb = 1e-3;  ///< foot-synchrony counter weight
 };
 
 /// The constants of eq. 27. The seed uses m = 12 kg and g = 9.81; the model weighs 12.454 kg under g = 9.8.
@@ -29,16 +30,16 @@ struct CotConstants {
 };
 
 struct Scenario {
-  std::string preset = "trot";      ///< the preset the parameters started from (informational)
-  gaits::GaitParams params;         ///< what the controller runs
+  std::string preset = "trot";  ///< the preset the parameters started from (informational)
+  gaits::GaitParams params;     ///< what the controller runs
   TerrainKind terrain = TerrainKind::flat;
-  double payload_mass = 0.0;        ///< [kg], 0..8, at an offset drawn from the seed within ±(0.15, 0.05, 0.05) m
-  double ground_friction = 1.0;     ///< [-]
+  double payload_mass = 0.0;  ///< [kg], 0..8, at an offset drawn from the seed within ±(0.15, 0.05, 0.05) m
+  double ground_friction = 1.0;  ///< [-]
   int solver_iterations = 300;
-  double duration = 10.0;           ///< simulated seconds after the 1 s settling [s]
-  double dt = 0.001;                ///< [s]
-  std::uint64_t seed = 0;           ///< CPG initial amplitudes, terrain and payload draws
-  bool stop_on_fall = false;        ///< end the run when eq. 18 fires (the objective is then exactly 0)
+  double duration = 10.0;     ///< simulated seconds after the 1 s settling [s]
+  double dt = 0.001;          ///< [s]
+  std::uint64_t seed = 0;     ///< CPG initial amplitudes, terrain and payload draws
+  bool stop_on_fall = false;  ///< end the run when eq. 18 fires (the objective is then exactly 0)
   ObjectiveWeights objective;
   CotConstants cot;
 };
@@ -46,7 +47,8 @@ struct Scenario {
 /// Throws ConfigError naming the first invalid field, its value and what is accepted.
 void validate(const Scenario& s);
 
-/// The world a scenario runs in: the framework's settings plus terrain, payload and friction from the scenario.
+/// The world a scenario runs in: the framework's settings plus terrain, payload and friction from the
+/// scenario.
 [[nodiscard]] sim::WorldConfig world_config(const Scenario& s);
 
 }  // namespace gaitsweep::engine

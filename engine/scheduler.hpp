@@ -1,6 +1,7 @@
 #pragma once
-// The job scheduler: fans runs over a fixed number of threads (a oneTBB task_arena, so the cap holds for this sweep
-// only, with no global state). Each run builds its own world inside its task; nothing mutable is shared.
+// The job scheduler: fans runs over a fixed number of threads (a oneTBB task_arena, so the cap holds for this
+// sweep only, with no global state). Each run builds its own world inside its task; nothing mutable is
+// shared.
 
 #include <atomic>
 #include <functional>
@@ -23,10 +24,11 @@ class Scheduler {
   /// body must not throw.
   void for_each(std::size_t n, const std::function<void(std::size_t)>& body) const;
 
-  /// Runs every scenario and returns results[i] for scenarios[i], whatever the thread count or finishing order.
-  /// A run that throws is recorded as failed with the exception text; the others go on. When `stop` becomes true,
-  /// runs not yet started are skipped and their slots left empty (ran[i] == false).
-  [[nodiscard]] std::vector<RunResult> run_batch(const sim::A1Model& model, const std::vector<Scenario>& scenarios,
+  /// Runs every scenario and returns results[i] for scenarios[i], whatever the thread count or finishing
+  /// order. A run that throws is recorded as failed with the exception text; the others go on. When `stop`
+  /// becomes true, runs not yet started are skipped and their slots left empty (ran[i] == false).
+  [[nodiscard]] std::vector<RunResult> run_batch(const sim::A1Model& model,
+                                                 const std::vector<Scenario>& scenarios,
                                                  const std::atomic<bool>* stop = nullptr,
                                                  std::vector<bool>* ran = nullptr) const;
 

@@ -19,7 +19,8 @@ sim::Terrain random_box_field(std::uint64_t seed) {
     t.boxes.push_back(b);
   }
   for (double y : {-3.0, 3.0})
-    t.boxes.push_back(sim::TerrainBox{Eigen::Vector3d(10, y, 0.5), Eigen::Vector3d(10, 0.5, 0.5), Eigen::Vector3d::Zero()});
+    t.boxes.push_back(
+        sim::TerrainBox{Eigen::Vector3d(10, y, 0.5), Eigen::Vector3d(10, 0.5, 0.5), Eigen::Vector3d::Zero()});
   return t;
 }
 

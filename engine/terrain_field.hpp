@@ -7,8 +7,8 @@
 
 namespace gaitsweep::engine {
 
-/// 100 boxes with x in [0.5, 20] m, y in [-3, 3] m, sides 0.1..1 m, heights 0.005..0.04 m, roll and pitch within
-/// ±0.01 rad, yaw uniform; resting on the ground. Plus two walls 20 x 1 x 1 m centred at y = ±3.
+/// 100 boxes with x in [0.5, 20] m, y in [-3, 3] m, sides 0.1..1 m, heights 0.005..0.04 m, roll and pitch
+/// within ±0.01 rad, yaw uniform; resting on the ground. Plus two walls 20 x 1 x 1 m centred at y = ±3.
 [[nodiscard]] sim::Terrain random_box_field(std::uint64_t seed);
 
 }  // namespace gaitsweep::engine

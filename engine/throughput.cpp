@@ -2,8 +2,8 @@
 
 #include <chrono>
 
-#include "engine/presets.hpp"
 #include "engine/metrics.hpp"
+#include "engine/presets.hpp"
 #include "engine/run.hpp"
 #include "engine/scheduler.hpp"
 #include "gaits/cpg_controller.hpp"
@@ -14,7 +14,9 @@ namespace gaitsweep::engine {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 }  // namespace
 
@@ -45,7 +47,8 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
   {
     sim::World w(model, wc);
     (void)w.settle();
-    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)), s.dt);
+    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)),
+                           s.dt);
     MetricsRecorder m(s, w.state(), wc.torque_limit);
     gaits::ControllerInput in;
     const auto t0 = Clock::now();
@@ -65,7 +68,8 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
     // Record the torques outside the timed loop: a second identical run.
     sim::World w2(model, wc);
     (void)w2.settle();
-    gaits::CpgController c2(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)), s.dt);
+    gaits::CpgController c2(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)),
+                            s.dt);
     for (long k = 0; k < steps; ++k) {
       const sim::SimState& now = w2.state();
       in.q = now.q;

@@ -1,6 +1,7 @@
 #pragma once
-// Throughput measurements: physics steps per second, the cost of control and metrics on top of physics, the cost of
-// one controller update, runs per second over threads. Wall-clock figures: quote them as ratios from one process.
+// Throughput measurements: physics steps per second, the cost of control and metrics on top of physics, the
+// cost of one controller update, runs per second over threads. Wall-clock figures: quote them as ratios from
+// one process.
 
 #include <string>
 #include <vector>
@@ -11,7 +12,8 @@
 namespace gaitsweep::engine {
 
 /// Steps per second of the standing robot (joint PD at the start pose) on one thread, after settling.
-[[nodiscard]] double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSettings& solver, int steps);
+[[nodiscard]] double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSettings& solver,
+                                               int steps);
 
 struct TrotTiming {
   double run_steps_per_second = 0;     ///< full run loop: sense, control, clip, step, metrics
@@ -19,8 +21,8 @@ struct TrotTiming {
   [[nodiscard]] double overhead() const { return replay_steps_per_second / run_steps_per_second - 1.0; }
 };
 
-/// Times the trot preset for `seconds` of simulated time, then replays its exact torque sequence on a fresh world.
-/// The replay is bit-identical physics, so the difference is the cost of control and metrics.
+/// Times the trot preset for `seconds` of simulated time, then replays its exact torque sequence on a fresh
+/// world. The replay is bit-identical physics, so the difference is the cost of control and metrics.
 [[nodiscard]] TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver,
                                             double seconds);
 

@@ -18,7 +18,8 @@ const ControllerOutput& CpgController::update(const ControllerInput& in) {
   const bool vmc_wanted = params_.k_att > 0 || params_.heading_control;
   out_.vmc_applied = vmc_wanted && vmc_active(in.contact);
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
-  PerLeg<Eigen::Vector3d> f_att = {zero, zero, zero, zero}, f_head = f_att;  // Eigen's {} leaves them uninitialised
+  PerLeg<Eigen::Vector3d> f_att = {zero, zero, zero, zero},
+                          f_head = f_att;  // Eigen's {} leaves them uninitialised
   if (out_.vmc_applied && params_.k_att > 0) f_att = vmc_attitude_forces(in.R_world_base, params_.k_att);
   if (out_.vmc_applied && params_.heading_control)
     f_head = vmc_heading_forces(params_.psi_target, in.yaw, params_.k_heading);
@@ -36,9 +37,9 @@ const ControllerOutput& CpgController::update(const ControllerInput& in) {
     const Eigen::Vector3d& p = kin.p;
 
     Eigen::Vector3d tau = Eigen::Vector3d::Zero();
-    if (use_joint) tau += joint_pd(params_.joint_gains, ik.q, q, zero, q_dot);                     // eq. 13
+    if (use_joint) tau += joint_pd(params_.joint_gains, ik.q, q, zero, q_dot);                    // eq. 13
     if (use_cartesian) tau += cartesian_pd(params_.cartesian_gains, J, p_d, p, zero, J * q_dot);  // eq. 14-15
-    if (out_.vmc_applied && in.contact[leg]) tau += vmc_torque(J, f_att[leg] + f_head[leg]);       // eq. 23-26
+    if (out_.vmc_applied && in.contact[leg]) tau += vmc_torque(J, f_att[leg] + f_head[leg]);      // eq. 23-26
 
     out_.tau.segment<3>(3 * leg) = tau;
     out_.q_desired.segment<3>(3 * leg) = ik.q;

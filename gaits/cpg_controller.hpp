@@ -1,6 +1,7 @@
 #pragma once
 // The controller that joins the gait math: CPG -> foot targets -> joint/Cartesian PD (+ VMC) -> 12 torques.
-// It owns no simulator: it is given the sensed state each step and returns torques plus what metrics and plots need.
+// It owns no simulator: it is given the sensed state each step and returns torques plus what metrics and
+// plots need.
 
 #include <Eigen/Core>
 
@@ -12,21 +13,21 @@ namespace gaitsweep::gaits {
 
 /// What the controller senses each step.
 struct ControllerInput {
-  Vector12d q = Vector12d::Zero();       ///< joint angles [rad]
-  Vector12d q_dot = Vector12d::Zero();   ///< joint velocities [rad/s]
+  Vector12d q = Vector12d::Zero();      ///< joint angles [rad]
+  Vector12d q_dot = Vector12d::Zero();  ///< joint velocities [rad/s]
   Eigen::Matrix3d R_world_base = Eigen::Matrix3d::Identity();
-  double yaw = 0.0;                      ///< base yaw [rad]
-  PerLeg<bool> contact{};                ///< feet in contact with the ground
+  double yaw = 0.0;        ///< base yaw [rad]
+  PerLeg<bool> contact{};  ///< feet in contact with the ground
 };
 
 /// What the controller produced in its last update.
 struct ControllerOutput {
-  Vector12d tau = Vector12d::Zero();          ///< total torque, eq. 26, before the actuator clip [N m]
-  Vector12d q_desired = Vector12d::Zero();    ///< IK of the desired foot positions [rad]
-  PerLeg<Eigen::Vector3d> p_desired{};        ///< desired foot positions, leg frame [m]
-  PerLeg<Eigen::Vector3d> p_actual{};         ///< FK of the sensed joint angles, leg frame [m]
-  bool vmc_applied = false;                   ///< VMC forces acted this step
-  int ik_clamped = 0;                         ///< legs whose target was out of reach this step
+  Vector12d tau = Vector12d::Zero();        ///< total torque, eq. 26, before the actuator clip [N m]
+  Vector12d q_desired = Vector12d::Zero();  ///< IK of the desired foot positions [rad]
+  PerLeg<Eigen::Vector3d> p_desired{};      ///< desired foot positions, leg frame [m]
+  PerLeg<Eigen::Vector3d> p_actual{};       ///< FK of the sensed joint angles, leg frame [m]
+  bool vmc_applied = false;                 ///< VMC forces acted this step
+  int ik_clamped = 0;                       ///< legs whose target was out of reach this step
 };
 
 class CpgController {

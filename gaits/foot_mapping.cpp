@@ -10,17 +10,23 @@ namespace gaitsweep::gaits {
 
 std::string_view to_string(Direction d) {
   switch (d) {
-    case Direction::forward: return "forward";
-    case Direction::backward: return "backward";
-    case Direction::left: return "left";
-    case Direction::right: return "right";
-    case Direction::diagonal: return "diagonal";
+    case Direction::forward:
+      return "forward";
+    case Direction::backward:
+      return "backward";
+    case Direction::left:
+      return "left";
+    case Direction::right:
+      return "right";
+    case Direction::diagonal:
+      return "diagonal";
   }
   return "forward";
 }
 
 Direction direction_from_string(std::string_view name) {
-  for (Direction d : {Direction::forward, Direction::backward, Direction::left, Direction::right, Direction::diagonal})
+  for (Direction d :
+       {Direction::forward, Direction::backward, Direction::left, Direction::right, Direction::diagonal})
     if (to_string(d) == name) return d;
   throw ConfigError("direction = '" + std::string(name) +
                     "' is unknown; accepted: forward, backward, left, right, diagonal");
@@ -28,21 +34,26 @@ Direction direction_from_string(std::string_view name) {
 
 Eigen::Vector2d direction_weights(const FootMappingParams& p) {
   switch (p.direction) {
-    case Direction::forward: return {1.0, 0.0};
-    case Direction::backward: return {-1.0, 0.0};
-    case Direction::left: return {0.0, 1.0};
-    case Direction::right: return {0.0, -1.0};
-    case Direction::diagonal: return {p.dir_alpha, p.dir_beta};
+    case Direction::forward:
+      return {1.0, 0.0};
+    case Direction::backward:
+      return {-1.0, 0.0};
+    case Direction::left:
+      return {0.0, 1.0};
+    case Direction::right:
+      return {0.0, -1.0};
+    case Direction::diagonal:
+      return {p.dir_alpha, p.dir_beta};
   }
   return {1.0, 0.0};
 }
 
 Eigen::Vector3d foot_position(const FootMappingParams& p, double r, double theta, double side_sign) {
-  const double x_forward = -p.d_step * r * std::cos(theta);                                          // eq. 8
+  const double x_forward = -p.d_step * r * std::cos(theta);  // eq. 8
   const double s = std::sin(theta);
-  const double z = s > 0 ? -p.h + p.g_c * s : -p.h + p.g_p * s;                                      // eq. 8
+  const double z = s > 0 ? -p.h + p.g_c * s : -p.h + p.g_p * s;  // eq. 8
   const Eigen::Vector2d ab = direction_weights(p);
-  return {ab.x() * x_forward, side_sign * kHipLength + ab.y() * x_forward, z};                        // eq. 9-11
+  return {ab.x() * x_forward, side_sign * kHipLength + ab.y() * x_forward, z};  // eq. 9-11
 }
 
 }  // namespace gaitsweep::gaits

@@ -27,8 +27,9 @@ struct FootMappingParams {
 /// right (0, -1), diagonal as given.
 [[nodiscard]] Eigen::Vector2d direction_weights(const FootMappingParams& p);
 
-/// Eq. 8-11: desired foot position in the leg frame for amplitude r and phase theta of a leg with side sign s.
-/// The lateral offset is s * 0.0838 (the framework's sign; the seed's eq. 8 wording has it the other way).
-[[nodiscard]] Eigen::Vector3d foot_position(const FootMappingParams& p, double r, double theta, double side_sign);
+/// Eq. 8-11: desired foot position in the leg frame for amplitude r and phase theta of a leg with side sign
+/// s. The lateral offset is s * 0.0838 (the framework's sign; the seed's eq. 8 wording has it the other way).
+[[nodiscard]] Eigen::Vector3d foot_position(const FootMappingParams& p, double r, double theta,
+                                            double side_sign);
 
 }  // namespace gaitsweep::gaits

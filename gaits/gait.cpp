@@ -22,13 +22,20 @@ PhaseOffsets from_row0(double p1, double p2, double p3) {
 
 std::string_view to_string(Gait g) {
   switch (g) {
-    case Gait::trot: return "trot";
-    case Gait::walk: return "walk";
-    case Gait::bound: return "bound";
-    case Gait::pace: return "pace";
-    case Gait::pronk: return "pronk";
-    case Gait::gallop: return "gallop";
-    case Gait::custom: return "custom";
+    case Gait::trot:
+      return "trot";
+    case Gait::walk:
+      return "walk";
+    case Gait::bound:
+      return "bound";
+    case Gait::pace:
+      return "pace";
+    case Gait::pronk:
+      return "pronk";
+    case Gait::gallop:
+      return "gallop";
+    case Gait::custom:
+      return "custom";
   }
   return "custom";
 }
@@ -43,13 +50,20 @@ Gait gait_from_string(std::string_view name) {
 
 PhaseOffsets phase_offsets(Gait g) {
   switch (g) {
-    case Gait::trot: return from_row0(kPi, kPi, 0);                              // eq. 2
-    case Gait::walk: return from_row0(kPi, 3 * kPi / 2, kPi / 2);                // eq. 3
-    case Gait::bound: return from_row0(0, -kPi, -kPi);                           // eq. 4
-    case Gait::pace: return from_row0(kPi, 0, kPi);                              // eq. 5
-    case Gait::pronk: return from_row0(0, 0, 0);                                 // eq. 6
-    case Gait::gallop: return from_row0(-kPi / 5, -6 * kPi / 5, -kPi);           // eq. 7
-    case Gait::custom: break;
+    case Gait::trot:
+      return from_row0(kPi, kPi, 0);  // eq. 2
+    case Gait::walk:
+      return from_row0(kPi, 3 * kPi / 2, kPi / 2);  // eq. 3
+    case Gait::bound:
+      return from_row0(0, -kPi, -kPi);  // eq. 4
+    case Gait::pace:
+      return from_row0(kPi, 0, kPi);  // eq. 5
+    case Gait::pronk:
+      return from_row0(0, 0, 0);  // eq. 6
+    case Gait::gallop:
+      return from_row0(-kPi / 5, -6 * kPi / 5, -kPi);  // eq. 7
+    case Gait::custom:
+      break;
   }
   throw ConfigError("gait = 'custom' has no preset phase offsets; give phi explicitly");
 }
@@ -74,15 +88,16 @@ void validate_phase_offsets(const PhaseOffsets& phi) {
     for (int j = 0; j < 4; ++j) {
       if (off(phi(i, j) + phi(j, i)) > tol) {
         std::ostringstream s;
-        s << "phi(" << i << "," << j << ") = " << phi(i, j) << " and phi(" << j << "," << i << ") = " << phi(j, i)
-          << " are not antisymmetric modulo 2π; expected phi_ij = -phi_ji";
+        s << "phi(" << i << "," << j << ") = " << phi(i, j) << " and phi(" << j << "," << i
+          << ") = " << phi(j, i) << " are not antisymmetric modulo 2π; expected phi_ij = -phi_ji";
         throw ConfigError(s.str());
       }
       for (int k = 0; k < 4; ++k)
         if (off(phi(i, k) - phi(i, j) - phi(j, k)) > tol) {
           std::ostringstream s;
-          s << "phi is inconsistent: phi(" << i << "," << k << ") = " << phi(i, k) << " but phi(" << i << "," << j
-            << ") + phi(" << j << "," << k << ") = " << phi(i, j) + phi(j, k) << " (mod 2π); expected phi_ik = phi_ij + phi_jk";
+          s << "phi is inconsistent: phi(" << i << "," << k << ") = " << phi(i, k) << " but phi(" << i << ","
+            << j << ") + phi(" << j << "," << k << ") = " << phi(i, j) + phi(j, k)
+            << " (mod 2π); expected phi_ik = phi_ij + phi_jk";
           throw ConfigError(s.str());
         }
     }
@@ -90,11 +105,16 @@ void validate_phase_offsets(const PhaseOffsets& phi) {
 
 std::vector<std::vector<int>> synchronized_groups(Gait g) {
   switch (g) {
-    case Gait::trot: return {{0, 3}, {1, 2}};
-    case Gait::bound: return {{0, 1}, {2, 3}};
-    case Gait::pace: return {{0, 2}, {1, 3}};
-    case Gait::pronk: return {{0, 1, 2, 3}};
-    default: return {};
+    case Gait::trot:
+      return {{0, 3}, {1, 2}};
+    case Gait::bound:
+      return {{0, 1}, {2, 3}};
+    case Gait::pace:
+      return {{0, 2}, {1, 3}};
+    case Gait::pronk:
+      return {{0, 1, 2, 3}};
+    default:
+      return {};
   }
 }
 

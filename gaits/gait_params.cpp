@@ -11,7 +11,8 @@ namespace gaitsweep::gaits {
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-[[noreturn]] void out_of_range(std::string_view field, double value, double lo, double hi, std::string_view unit) {
+[[noreturn]] void out_of_range(std::string_view field, double value, double lo, double hi,
+                               std::string_view unit) {
   std::ostringstream s;
   s << field << " = " << value << " is out of range; expected " << lo << " <= " << field << " <= " << hi;
   if (!unit.empty()) s << " [" << unit << "]";
@@ -25,9 +26,12 @@ void check(std::string_view field, double value, double lo, double hi, std::stri
 
 std::string_view to_string(ControllerKind k) {
   switch (k) {
-    case ControllerKind::joint: return "joint";
-    case ControllerKind::cartesian: return "cartesian";
-    case ControllerKind::both: return "both";
+    case ControllerKind::joint:
+      return "joint";
+    case ControllerKind::cartesian:
+      return "cartesian";
+    case ControllerKind::both:
+      return "both";
   }
   return "cartesian";
 }
@@ -75,26 +79,46 @@ const ParamInfo& param_info(std::string_view name) {
 void set_param(GaitParams& p, std::string_view name, double v) {
   const ParamInfo& info = param_info(name);
   check(info.name, v, info.min, info.max, info.unit);
-  if (name == "omega_swing") p.hopf.omega_swing = v;
-  else if (name == "omega_stance") p.hopf.omega_stance = v;
-  else if (name == "mu") p.hopf.mu = v;
-  else if (name == "alpha") p.hopf.alpha = v;
-  else if (name == "w") p.hopf.w = v;
-  else if (name == "d_step") p.foot.d_step = v;
-  else if (name == "h") p.foot.h = v;
-  else if (name == "g_c") p.foot.g_c = v;
-  else if (name == "g_p") p.foot.g_p = v;
-  else if (name == "G_p_joint") p.joint_gains.kp = simplified_joint_gains(v, 0).kp;
-  else if (name == "G_d_joint") p.joint_gains.kd = simplified_joint_gains(0, v).kd;
-  else if (name == "G_p_cart") p.cartesian_gains.kp = simplified_cartesian_gains(v, 0).kp;
-  else if (name == "G_d_cart") p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd;
-  else if (name == "k_att") p.k_att = v;
-  else if (name == "psi_target") p.psi_target = v;
-  else if (name == "k_heading") p.k_heading = v;
-  else if (name == "dir_alpha") p.foot.dir_alpha = v;
-  else if (name == "dir_beta") p.foot.dir_beta = v;
-  else if (name == "r0_min") p.r0_min = v;
-  else if (name == "r0_max") p.r0_max = v;
+  if (name == "omega_swing")
+    p.hopf.omega_swing = v;
+  else if (name == "omega_stance")
+    p.hopf.omega_stance = v;
+  else if (name == "mu")
+    p.hopf.mu = v;
+  else if (name == "alpha")
+    p.hopf.alpha = v;
+  else if (name == "w")
+    p.hopf.w = v;
+  else if (name == "d_step")
+    p.foot.d_step = v;
+  else if (name == "h")
+    p.foot.h = v;
+  else if (name == "g_c")
+    p.foot.g_c = v;
+  else if (name == "g_p")
+    p.foot.g_p = v;
+  else if (name == "G_p_joint")
+    p.joint_gains.kp = simplified_joint_gains(v, 0).kp;
+  else if (name == "G_d_joint")
+    p.joint_gains.kd = simplified_joint_gains(0, v).kd;
+  else if (name == "G_p_cart")
+    p.cartesian_gains.kp = simplified_cartesian_gains(v, 0).kp;
+  else if (name == "G_d_cart")
+    p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd;
+  else if (name == "k_att")
+    p.k_att = v;
+  else if (name == "psi_target")
+    p.psi_target = v;
+  else if (name == "k_heading")
+    p.k_heading = v;
+  else if (name == "dir_alpha")
+    p.foot.dir_alpha = v;
+  else if (name == "dir_beta")
+    p.foot.dir_beta = v;
+  else if (name == "r0_min")
+    p.r0_min = v;
+  else if (name == "r0_max")
+    p.r0_max = v;
 }
 
 double get_param(const GaitParams& p, std::string_view name) {
@@ -122,7 +146,8 @@ double get_param(const GaitParams& p, std::string_view name) {
 }
 
 void validate(const GaitParams& p) {
-  for (const ParamInfo& info : param_table()) check(info.name, get_param(p, info.name), info.min, info.max, info.unit);
+  for (const ParamInfo& info : param_table())
+    check(info.name, get_param(p, info.name), info.min, info.max, info.unit);
   if (p.r0_min > p.r0_max) {
     std::ostringstream s;
     s << "r0_min = " << p.r0_min << " exceeds r0_max = " << p.r0_max << "; expected r0_min <= r0_max";
@@ -148,7 +173,8 @@ void validate(const GaitParams& p) {
         std::ostringstream s;
         s << "foot target (" << target.x() << ", " << target.y() << ", " << target.z() << ") m of leg "
           << kLegNames[leg] << " at theta = " << theta
-          << " rad is out of reach; lower h, d_step, g_c or g_p (the leg reaches 0.089..0.359 m from the thigh joint)";
+          << " rad is out of reach; lower h, d_step, g_c or g_p (the leg reaches 0.089..0.359 m from the "
+             "thigh joint)";
         throw ConfigError(s.str());
       }
     }

@@ -52,8 +52,8 @@ void set_param(GaitParams& p, std::string_view name, double value);
 /// Reads a named parameter; for simplified gains returns the G the current vectors correspond to.
 [[nodiscard]] double get_param(const GaitParams& p, std::string_view name);
 
-/// Throws ConfigError naming the first field that is out of range, the value and the accepted range; also rejects an
-/// inconsistent phi and foot targets the leg cannot reach.
+/// Throws ConfigError naming the first field that is out of range, the value and the accepted range; also
+/// rejects an inconsistent phi and foot targets the leg cannot reach.
 void validate(const GaitParams& p);
 
 }  // namespace gaitsweep::gaits

@@ -32,7 +32,8 @@ enum class Integrator { euler, rk4 };
 /// omega_i of eq. 1: omega_swing in swing (0 <= theta < π), omega_stance otherwise.
 [[nodiscard]] double natural_frequency(const HopfParams& p, double theta);
 
-/// Eq. 1: r_dot_i = alpha (mu - r_i^2) r_i;  theta_dot_i = omega_i + sum_j r_j w sin(theta_j - theta_i - phi_ij).
+/// Eq. 1: r_dot_i = alpha (mu - r_i^2) r_i;  theta_dot_i = omega_i + sum_j r_j w sin(theta_j - theta_i -
+/// phi_ij).
 [[nodiscard]] HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s);
 
 /// One step of length dt (forward Euler as the course framework, or classic RK4); theta wrapped to [0, 2π).

@@ -16,15 +16,19 @@ LegFkJacobian leg_fk_jacobian(const Eigen::Vector3d& q, double s) {
   const double b = l2 * s2 + l3 * s23;  // ... and on the leg's forward axis
   LegFkJacobian out;
   out.p = Eigen::Vector3d(-b, s * l1 * c1 + s1 * a, s * l1 * s1 - c1 * a);
-  out.J << 0, -a, -l3 * c23,                          //
+  out.J << 0, -a, -l3 * c23,                           //
       -s * l1 * s1 + c1 * a, -s1 * b, -l3 * s23 * s1,  //
       s * l1 * c1 + s1 * a, c1 * b, l3 * s23 * c1;     // eq. 12
   return out;
 }
 
-Eigen::Vector3d leg_fk(const Eigen::Vector3d& q, double s) { return leg_fk_jacobian(q, s).p; }
+Eigen::Vector3d leg_fk(const Eigen::Vector3d& q, double s) {
+  return leg_fk_jacobian(q, s).p;
+}
 
-Eigen::Matrix3d leg_jacobian(const Eigen::Vector3d& q, double s) { return leg_fk_jacobian(q, s).J; }
+Eigen::Matrix3d leg_jacobian(const Eigen::Vector3d& q, double s) {
+  return leg_fk_jacobian(q, s).J;
+}
 
 IkResult leg_ik(const Eigen::Vector3d& p, double s) {
   constexpr double l1 = kHipLength, l2 = kThighLength, l3 = kCalfLength;

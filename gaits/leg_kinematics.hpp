@@ -6,7 +6,8 @@
 
 namespace gaitsweep::gaits {
 
-/// Foot-sphere centre for joint angles q = (hip, thigh, calf), from the chain R_x(q0)[(0, s l1, 0) + R_y(q1)((0,0,-l2)
+/// Foot-sphere centre for joint angles q = (hip, thigh, calf), from the chain R_x(q0)[(0, s l1, 0) +
+/// R_y(q1)((0,0,-l2)
 /// + R_y(q2)(0,0,-l3))].
 [[nodiscard]] Eigen::Vector3d leg_fk(const Eigen::Vector3d& q, double side_sign);
 
@@ -26,8 +27,8 @@ struct IkResult {
   bool reachable = true;  ///< false when the target was outside the workspace and clamped to its boundary
 };
 
-/// Analytic IK, knee-backward branch (q2 <= 0). A target out of reach is clamped to the workspace boundary and
-/// flagged; the result is always finite.
+/// Analytic IK, knee-backward branch (q2 <= 0). A target out of reach is clamped to the workspace boundary
+/// and flagged; the result is always finite.
 [[nodiscard]] IkResult leg_ik(const Eigen::Vector3d& p, double side_sign);
 
 }  // namespace gaitsweep::gaits

@@ -29,8 +29,9 @@ inline constexpr double kCalfUpper = -0.916297857297;
 
 /// Hip (abduction) joint positions in the trunk frame [m].
 inline const PerLeg<Eigen::Vector3d>& hip_offsets() {
-  static const PerLeg<Eigen::Vector3d> offsets = {Eigen::Vector3d(0.183, -0.047, 0), Eigen::Vector3d(0.183, 0.047, 0),
-                                                  Eigen::Vector3d(-0.183, -0.047, 0), Eigen::Vector3d(-0.183, 0.047, 0)};
+  static const PerLeg<Eigen::Vector3d> offsets = {
+      Eigen::Vector3d(0.183, -0.047, 0), Eigen::Vector3d(0.183, 0.047, 0), Eigen::Vector3d(-0.183, -0.047, 0),
+      Eigen::Vector3d(-0.183, 0.047, 0)};
   return offsets;
 }
 

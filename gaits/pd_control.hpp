@@ -21,12 +21,13 @@ struct CartesianGains {
 [[nodiscard]] CartesianGains simplified_cartesian_gains(double G_p, double G_d);
 
 /// Eq. 13: tau = K_p * (q_d - q) + K_d * (q_dot_d - q_dot), element-wise.
-[[nodiscard]] Eigen::Vector3d joint_pd(const JointGains& g, const Eigen::Vector3d& q_d, const Eigen::Vector3d& q,
-                                       const Eigen::Vector3d& q_dot_d, const Eigen::Vector3d& q_dot);
+[[nodiscard]] Eigen::Vector3d joint_pd(const JointGains& g, const Eigen::Vector3d& q_d,
+                                       const Eigen::Vector3d& q, const Eigen::Vector3d& q_dot_d,
+                                       const Eigen::Vector3d& q_dot);
 
 /// Eq. 14: tau = J^T [K_p (p_d - p) + K_d (v_d - v)].
-[[nodiscard]] Eigen::Vector3d cartesian_pd(const CartesianGains& g, const Eigen::Matrix3d& J, const Eigen::Vector3d& p_d,
-                                           const Eigen::Vector3d& p, const Eigen::Vector3d& v_d,
-                                           const Eigen::Vector3d& v);
+[[nodiscard]] Eigen::Vector3d cartesian_pd(const CartesianGains& g, const Eigen::Matrix3d& J,
+                                           const Eigen::Vector3d& p_d, const Eigen::Vector3d& p,
+                                           const Eigen::Vector3d& v_d, const Eigen::Vector3d& v);
 
 }  // namespace gaitsweep::gaits

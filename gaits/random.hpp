@@ -1,6 +1,6 @@
 #pragma once
-// A specified, portable random stream: SplitMix64 with our own uniform mapping, so the same seed gives the same
-// numbers on every platform and standard library (std distributions are not specified).
+// A specified, portable random stream: SplitMix64 with our own uniform mapping, so the same seed gives the
+// same numbers on every platform and standard library (std distributions are not specified).
 
 #include <cstdint>
 

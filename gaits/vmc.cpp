@@ -33,6 +33,8 @@ bool vmc_active(const PerLeg<bool>& stance) {
   return n > 1;
 }
 
-Eigen::Vector3d vmc_torque(const Eigen::Matrix3d& J, const Eigen::Vector3d& F) { return -J.transpose() * F; }
+Eigen::Vector3d vmc_torque(const Eigen::Matrix3d& J, const Eigen::Vector3d& F) {
+  return -J.transpose() * F;
+}
 
 }  // namespace gaitsweep::gaits

@@ -11,9 +11,11 @@ namespace gaitsweep::reports {
 namespace {
 
 // Colour map 0: index 0 is the background, 1 the axes and text, then one colour per Color.
-constexpr int kRgb[][3] = {{255, 255, 255}, {30, 30, 30},   {31, 119, 180}, {255, 127, 14}, {44, 160, 44},
+constexpr int kRgb[][3] = {{255, 255, 255}, {30, 30, 30},    {31, 119, 180}, {255, 127, 14},  {44, 160, 44},
                            {214, 39, 40},   {148, 103, 189}, {140, 86, 75},  {127, 127, 127}, {0, 0, 0}};
-int index_of(Color c) { return 2 + static_cast<int>(c); }
+int index_of(Color c) {
+  return 2 + static_cast<int>(c);
+}
 
 void draw(plstream& pls, const Figure& f, const std::string& device, const std::string& file) {
   pls.sdev(device.c_str());
@@ -44,7 +46,8 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
     }
     const double pad = 0.05 * (e.y_max - e.y_min);
     const bool has_rows = !p.row_names.empty();
-    pls.wind(e.x_min, e.x_max, has_rows ? -0.5 : e.y_min - pad, has_rows ? p.row_names.size() - 0.5 : e.y_max + pad);
+    pls.wind(e.x_min, e.x_max, has_rows ? -0.5 : e.y_min - pad,
+             has_rows ? p.row_names.size() - 0.5 : e.y_max + pad);
     pls.col0(index_of(Color::grey));
     pls.lsty(3);
     pls.box("g", 0, 0, has_rows ? "" : "g", 0, 0);  // light dotted grid under the data
@@ -58,7 +61,8 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
     for (const Bars& bar : p.bars) {
       pls.col0(index_of(bar.color));
       for (const auto& [x0, x1] : bar.spans) {
-        PLFLT xs[4] = {x0, x1, x1, x0}, ys[4] = {bar.row - 0.35, bar.row - 0.35, bar.row + 0.35, bar.row + 0.35};
+        PLFLT xs[4] = {x0, x1, x1, x0},
+              ys[4] = {bar.row - 0.35, bar.row - 0.35, bar.row + 0.35, bar.row + 0.35};
         pls.fill(4, xs, ys);
       }
     }
@@ -85,17 +89,19 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
       symbol_numbers.push_back(1);
       symbols.push_back("");
     }
-    const bool labelled = std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return !s.label.empty(); });
+    const bool labelled =
+        std::any_of(p.series.begin(), p.series.end(), [](const Series& s) { return !s.label.empty(); });
     if (labelled && !texts.empty()) {
       PLFLT lw, lh;
       std::vector<PLINT> zeros(texts.size(), 0);
       std::vector<PLFLT> fzeros(texts.size(), 0.0);
       pls.col0(1);
-      pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX, PL_POSITION_TOP | PL_POSITION_RIGHT |
-                 PL_POSITION_INSIDE, 0.01, 0.01, 0.08, 0, 1, 1, 0, 0, static_cast<PLINT>(texts.size()), opts.data(),
-                 1.0, 0.7, 1.6, 0.0, colors.data(), texts.data(), zeros.data(), zeros.data(), fzeros.data(),
-                 fzeros.data(), colors.data(), styles.data(), widths.data(), symbol_colors.data(), scales.data(),
-                 symbol_numbers.data(), symbols.data());
+      pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
+                 PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.01, 0.08, 0, 1, 1, 0, 0,
+                 static_cast<PLINT>(texts.size()), opts.data(), 1.0, 0.7, 1.6, 0.0, colors.data(),
+                 texts.data(), zeros.data(), zeros.data(), fzeros.data(), fzeros.data(), colors.data(),
+                 styles.data(), widths.data(), symbol_colors.data(), scales.data(), symbol_numbers.data(),
+                 symbols.data());
     }
   }
 }
@@ -133,8 +139,8 @@ void render(const Figure& f, const std::filesystem::path& stem) {
       draw(pls, f, device, file);
     }  // the stream writes its file when it ends
     if (!std::filesystem::exists(file) || std::filesystem::file_size(file) == 0)
-      throw std::runtime_error("plot: PLplot did not write " + file +
-                               " (is the PLplot " + device + " driver installed? see scripts/install-deps.sh)");
+      throw std::runtime_error("plot: PLplot did not write " + file + " (is the PLplot " + device +
+                               " driver installed? see scripts/install-deps.sh)");
   }
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// A figure as data: panels of labelled series. Building a figure (from a trace, from a search) is pure and testable;
-// render() draws it with PLplot into PNG and SVG.
+// A figure as data: panels of labelled series. Building a figure (from a trace, from a search) is pure and
+// testable; render() draws it with PLplot into PNG and SVG.
 
 #include <filesystem>
 #include <optional>

@@ -13,7 +13,8 @@ Columns flatten(const nlohmann::json& v, const std::string& prefix) {
   } else if (v.is_array()) {
     for (std::size_t i = 0; i < v.size(); ++i) {
       // Per-leg objects are named by their leg, not their position.
-      const std::string key = v[i].is_object() && v[i].contains("leg") ? v[i]["leg"].get<std::string>() : std::to_string(i);
+      const std::string key =
+          v[i].is_object() && v[i].contains("leg") ? v[i]["leg"].get<std::string>() : std::to_string(i);
       nlohmann::json x = v[i];
       if (x.is_object()) x.erase("leg");
       Columns sub = flatten(x, join(key));

@@ -31,7 +31,9 @@ std::string num(double v, const char* f = "%.4g") {
   return buf;
 }
 
-std::string opt_num(const nlohmann::json& v) { return v.is_number() ? num(v.get<double>()) : "—"; }
+std::string opt_num(const nlohmann::json& v) {
+  return v.is_number() ? num(v.get<double>()) : "—";
+}
 
 }  // namespace
 
@@ -58,10 +60,14 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
     const std::string status = line.value("status", "failed");
     auto& o = r.outcomes[g];
     ++o.runs;
-    if (status == "finished") ++o.finished;
-    else if (status == "fallen") ++o.fallen;
-    else ++o.failed;
-    const double objective = status != "failed" && line["objective"].is_number() ? line["objective"].get<double>() : 0.0;
+    if (status == "finished")
+      ++o.finished;
+    else if (status == "fallen")
+      ++o.fallen;
+    else
+      ++o.failed;
+    const double objective =
+        status != "failed" && line["objective"].is_number() ? line["objective"].get<double>() : 0.0;
     for (std::size_t a = 0; a < axes.size(); ++a) {
       const nlohmann::json& v = line["point"][axes[a].name];
       if (!v.is_number()) continue;
@@ -90,9 +96,11 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
   md << "## Outcomes\n\n| gait | runs | finished | fallen | failed |\n|---|---:|---:|---:|---:|\n";
   for (std::size_t g = 0; g < r.gaits.size(); ++g) {
     const auto& o = r.outcomes[g];
-    md << "| " << r.gaits[g] << " | " << o.runs << " | " << o.finished << " | " << o.fallen << " | " << o.failed << " |\n";
+    md << "| " << r.gaits[g] << " | " << o.runs << " | " << o.finished << " | " << o.fallen << " | "
+       << o.failed << " |\n";
   }
-  md << "\nFinished: walked the whole duration. Fallen: the framework's rule fired (tilt over 31.8° or trunk below "
+  md << "\nFinished: walked the whole duration. Fallen: the framework's rule fired (tilt over 31.8° or trunk "
+        "below "
         "0.18 m). Failed: the simulation blew up (see the failure column of results.csv).\n\n";
   md << "## Top runs per gait\n\n";
   for (std::size_t g = 0; g < r.gaits.size(); ++g) {
@@ -105,12 +113,13 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
       const nlohmann::json& l = r.top[g][k];
       md << "| " << k + 1 << " | `" << l.value("run_id", "") << "` |";
       for (const ReportAxis& a : r.axes) md << " " << opt_num(l["point"][a.name]) << " |";
-      md << " " << opt_num(l["objective"]) << " | " << opt_num(l["v_base"]) << " | " << opt_num(l["cot"]) << " | "
-         << opt_num(l["duty_ratio"]) << " | " << l.value("status", "") << " |\n";
+      md << " " << opt_num(l["objective"]) << " | " << opt_num(l["v_base"]) << " | " << opt_num(l["cot"])
+         << " | " << opt_num(l["duty_ratio"]) << " | " << l.value("status", "") << " |\n";
     }
     md << "\n";
   }
-  md << "## Sensitivity: objective (eq. 16) by parameter value\n\nMean and best objective over every run with that "
+  md << "## Sensitivity: objective (eq. 16) by parameter value\n\nMean and best objective over every run "
+        "with that "
         "value (failed runs count as 0).\n\n";
   for (std::size_t a = 0; a < r.axes.size(); ++a) {
     md << "### " << r.axes[a].name << "\n\n![objective against " << r.axes[a].name << "](plots/sensitivity_"
@@ -124,8 +133,8 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
       md << "| " << num(r.sensitivity[a][0][k].value) << " |";
       for (std::size_t g = 0; g < r.gaits.size(); ++g) {
         const SensitivityCell& c = r.sensitivity[a][g][k];
-        md << " " << (c.runs ? num(c.mean, "%.2f") : "—") << " | " << (c.runs ? num(c.best, "%.2f") : "—") << " | "
-           << c.runs << " |";
+        md << " " << (c.runs ? num(c.mean, "%.2f") : "—") << " | " << (c.runs ? num(c.best, "%.2f") : "—")
+           << " | " << c.runs << " |";
       }
       md << "\n";
     }

@@ -1,6 +1,6 @@
 #pragma once
-// report.md of a search folder: outcomes per gait, the top runs per gait, and for each parameter the mean and best
-// objective per value (a sensitivity table) with a plot.
+// report.md of a search folder: outcomes per gait, the top runs per gait, and for each parameter the mean and
+// best objective per value (a sensitivity table) with a plot.
 
 #include <filesystem>
 #include <string>
@@ -18,9 +18,9 @@ struct ReportAxis {
 };
 
 struct SensitivityCell {
-  double value = 0.0;   ///< the grid value, or the bin centre
+  double value = 0.0;  ///< the grid value, or the bin centre
   std::uint64_t runs = 0;
-  double mean = 0.0;    ///< mean objective (failed runs count as 0)
+  double mean = 0.0;  ///< mean objective (failed runs count as 0)
   double best = 0.0;
 };
 
@@ -30,13 +30,14 @@ struct SearchReport {
   struct GaitOutcomes {
     std::uint64_t runs = 0, finished = 0, fallen = 0, failed = 0;
   };
-  std::vector<GaitOutcomes> outcomes;                             ///< per gait
-  std::vector<std::vector<nlohmann::json>> top;                   ///< per gait, best first
+  std::vector<GaitOutcomes> outcomes;                                  ///< per gait
+  std::vector<std::vector<nlohmann::json>> top;                        ///< per gait, best first
   std::vector<std::vector<std::vector<SensitivityCell>>> sensitivity;  ///< [axis][gait][value]
 };
 
 /// Reads the log in candidate order (memory: the top runs and one accumulator per value).
-[[nodiscard]] SearchReport build_search_report(const std::filesystem::path& log, const std::vector<std::string>& gaits,
+[[nodiscard]] SearchReport build_search_report(const std::filesystem::path& log,
+                                               const std::vector<std::string>& gaits,
                                                const std::vector<ReportAxis>& axes, std::size_t top_n = 5);
 
 /// The Markdown text (plots referenced as plots/sensitivity_<name>.png).

@@ -14,13 +14,17 @@ using gaits::ControllerKind;
 using std::nullopt;
 using Opt = std::optional<double>;
 
-SeedTable controllers_table(const std::string& id, const std::string& gait, std::vector<std::vector<Opt>> seed) {
-  SeedTable t{id, "Seed Table " + id + ": " + gait + ", joint PD vs Cartesian PD vs both (tracking errors of L0)", {}, {}};
+SeedTable controllers_table(const std::string& id, const std::string& gait,
+                            std::vector<std::vector<Opt>> seed) {
+  SeedTable t{id,
+              "Seed Table " + id + ": " + gait + ", joint PD vs Cartesian PD vs both (tracking errors of L0)",
+              {},
+              {}};
   t.columns = {{"Joint PD", gait, ControllerKind::joint},
                {"Cartesian PD", gait, ControllerKind::cartesian},
                {"Both", gait, ControllerKind::both}};
-  const char* labels[8][2] = {{"Δx [m]", "dx_L0"},   {"Δy [m]", "dy_L0"},   {"Δz [m]", "dz_L0"},
-                              {"Δq0 [rad]", "dq0_L0"}, {"Δq1 [rad]", "dq1_L0"}, {"Δq2 [rad]", "dq2_L0"},
+  const char* labels[8][2] = {{"Δx [m]", "dx_L0"},        {"Δy [m]", "dy_L0"},     {"Δz [m]", "dz_L0"},
+                              {"Δq0 [rad]", "dq0_L0"},    {"Δq1 [rad]", "dq1_L0"}, {"Δq2 [rad]", "dq2_L0"},
                               {"v_base [m/s]", "v_base"}, {"CoT [-]", "cot"}};
   for (int r = 0; r < 8; ++r) t.rows.push_back({labels[r][0], labels[r][1], seed[r]});
   return t;
@@ -28,10 +32,14 @@ SeedTable controllers_table(const std::string& id, const std::string& gait, std:
 
 SeedTable speeds_table(const std::string& id, const std::string& gait, std::vector<std::vector<Opt>> seed) {
   SeedTable t{id, "Seed Table " + id + ": " + gait + ", fastest and slowest (Cartesian PD)", {}, {}};
-  t.columns = {{"Fast", gait + "/fast", ControllerKind::cartesian}, {"Slow", gait + "/slow", ControllerKind::cartesian}};
-  const char* labels[6][2] = {{"ω_swing [π rad/s]", "omega_swing_pi"}, {"ω_stance [π rad/s]", "omega_stance_pi"},
-                              {"T [s]", "duty_cycle"},                {"D [-]", "duty_ratio"},
-                              {"v_base [m/s]", "v_base"},             {"CoT [-]", "cot"}};
+  t.columns = {{"Fast", gait + "/fast", ControllerKind::cartesian},
+               {"Slow", gait + "/slow", ControllerKind::cartesian}};
+  const char* labels[6][2] = {{"ω_swing [π rad/s]", "omega_swing_pi"},
+                              {"ω_stance [π rad/s]", "omega_stance_pi"},
+                              {"T [s]", "duty_cycle"},
+                              {"D [-]", "duty_ratio"},
+                              {"v_base [m/s]", "v_base"},
+                              {"CoT [-]", "cot"}};
   for (int r = 0; r < 6; ++r) t.rows.push_back({labels[r][0], labels[r][1], seed[r]});
   return t;
 }
@@ -66,25 +74,53 @@ bool has_seed(const SeedTable& t) {
 
 std::vector<SeedTable> seed_tables() {
   std::vector<SeedTable> t;
-  t.push_back(controllers_table("I", "trot", {{0.01, 0, 0}, {0.006, 0.002, 0.003}, {0.015, 0.01, 0.008},
-                                              {0.015, 0.0075, 0.01}, {0.05, 0, 0}, {0.08, 0.06, 0.04},
-                                              {0.4087, 0.6561, 0.6283}, {3.7604, 1.7699, 2.0536}}));
-  t.push_back(speeds_table("II", "trot", {{32, 8}, {16, 4}, {0.09, 0.366}, {1.24, 1.18}, {1.308, 0.26}, {2.74, 2.15}}));
-  t.push_back(controllers_table("III", "pace", {{0.016, 0, 0}, {0.005, 0.004, 0.003}, {0.015, 0.01, 0.01},
-                                                {0.03, 0.025, 0.02}, {0.07, 0, 0}, {0.09, 0.09, 0.08},
-                                                {0.2484, 0.3471, 0.3306}, {3.2630, 1.6609, 1.9649}}));
-  t.push_back(speeds_table("IV", "pace", {{48, 16}, {12, 4}, {0.105, 0.243}, {0.692, 1.102}, {0.8725, 0.3471},
-                                          {3.10, 1.66}}));
-  t.push_back(controllers_table("V", "bound", {{0.015, 0.007, 0}, {0.002, 0, 0.0007}, {0.01, 0.01, 0.006},
-                                               {0.008, 0.0035, 0.0035}, {0.07, 0.015, 0}, {0.02, 0.05, 0.03},
-                                               {0.276, 0.300, 0.250}, {4.095, 2.123, 2.946}}));
-  t.push_back(speeds_table("VI", "bound", {{48, 16}, {12, 4}, {0.11, 0.23}, {4.46, 0.67}, {0.863, 0.300}, {2.74, 2.15}}));
-  t.push_back(controllers_table("VII", "walk", {{0.016, 0, 0}, {0.007, 0.003, 0.003}, {0.015, 0.01, 0.008},
-                                                {0.01, 0.009, 0.01}, {0.075, 0, 0}, {0.03, 0.05, 0.04},
-                                                {0.1555, 0.4905, 0.2877}, {11.4158, 2.3282, 4.5875}}));
-  t.push_back(speeds_table("VIII", "walk", {{54, 16}, {18, 4}, {0.066, 0.215}, {1.74, 0.564}, {0.79, 0.49}, {9.15, 2.31}}));
+  t.push_back(controllers_table("I", "trot",
+                                {{0.01, 0, 0},
+                                 {0.006, 0.002, 0.003},
+                                 {0.015, 0.01, 0.008},
+                                 {0.015, 0.0075, 0.01},
+                                 {0.05, 0, 0},
+                                 {0.08, 0.06, 0.04},
+                                 {0.4087, 0.6561, 0.6283},
+                                 {3.7604, 1.7699, 2.0536}}));
+  t.push_back(speeds_table("II", "trot",
+                           {{32, 8}, {16, 4}, {0.09, 0.366}, {1.24, 1.18}, {1.308, 0.26}, {2.74, 2.15}}));
+  t.push_back(controllers_table("III", "pace",
+                                {{0.016, 0, 0},
+                                 {0.005, 0.004, 0.003},
+                                 {0.015, 0.01, 0.01},
+                                 {0.03, 0.025, 0.02},
+                                 {0.07, 0, 0},
+                                 {0.09, 0.09, 0.08},
+                                 {0.2484, 0.3471, 0.3306},
+                                 {3.2630, 1.6609, 1.9649}}));
+  t.push_back(speeds_table(
+      "IV", "pace", {{48, 16}, {12, 4}, {0.105, 0.243}, {0.692, 1.102}, {0.8725, 0.3471}, {3.10, 1.66}}));
+  t.push_back(controllers_table("V", "bound",
+                                {{0.015, 0.007, 0},
+                                 {0.002, 0, 0.0007},
+                                 {0.01, 0.01, 0.006},
+                                 {0.008, 0.0035, 0.0035},
+                                 {0.07, 0.015, 0},
+                                 {0.02, 0.05, 0.03},
+                                 {0.276, 0.300, 0.250},
+                                 {4.095, 2.123, 2.946}}));
+  t.push_back(speeds_table("VI", "bound",
+                           {{48, 16}, {12, 4}, {0.11, 0.23}, {4.46, 0.67}, {0.863, 0.300}, {2.74, 2.15}}));
+  t.push_back(controllers_table("VII", "walk",
+                                {{0.016, 0, 0},
+                                 {0.007, 0.003, 0.003},
+                                 {0.015, 0.01, 0.008},
+                                 {0.01, 0.009, 0.01},
+                                 {0.075, 0, 0},
+                                 {0.03, 0.05, 0.04},
+                                 {0.1555, 0.4905, 0.2877},
+                                 {11.4158, 2.3282, 4.5875}}));
+  t.push_back(speeds_table("VIII", "walk",
+                           {{54, 16}, {18, 4}, {0.066, 0.215}, {1.74, 0.564}, {0.79, 0.49}, {9.15, 2.31}}));
 
-  SeedTable ix{"IX", "Seed Table IX: trot (Cartesian PD) with and without heading VMC, ψ_target = π/8", {}, {}};
+  SeedTable ix{
+      "IX", "Seed Table IX: trot (Cartesian PD) with and without heading VMC, ψ_target = π/8", {}, {}};
   ix.columns = {{"With VMC", "trot", ControllerKind::cartesian, true, std::numbers::pi / 8},
                 {"Without VMC", "trot", ControllerKind::cartesian}};
   ix.rows = {{"T [s]", "duty_cycle", {0.192, 0.186}},
@@ -95,22 +131,37 @@ std::vector<SeedTable> seed_tables() {
              {"heading settled after [s]", "heading_settle_time", {nullopt, nullopt}}};
   t.push_back(ix);
 
-  SeedTable att{"attitude", "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD (seed section II.E.2.b)",
-                {}, {}};
+  SeedTable att{
+      "attitude",
+      "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD (seed section II.E.2.b)",
+      {},
+      {}};
   att.columns = {{"With VMC", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes},
                  {"Without VMC", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes}};
-  for (const auto& [label, key] : std::vector<std::pair<std::string, std::string>>{
-           {"roll std [rad]", "roll_std"}, {"pitch std [rad]", "pitch_std"}, {"max |roll| [rad]", "roll_max_abs"},
-           {"max |pitch| [rad]", "pitch_max_abs"}, {"v_base [m/s]", "v_base"}, {"CoT [-]", "cot"},
-           {"VMC active [fraction]", "vmc_fraction"}, {"fell (1) or not (0)", "fell"}})
+  for (const auto& [label, key] :
+       std::vector<std::pair<std::string, std::string>>{{"roll std [rad]", "roll_std"},
+                                                        {"pitch std [rad]", "pitch_std"},
+                                                        {"max |roll| [rad]", "roll_max_abs"},
+                                                        {"max |pitch| [rad]", "pitch_max_abs"},
+                                                        {"v_base [m/s]", "v_base"},
+                                                        {"CoT [-]", "cot"},
+                                                        {"VMC active [fraction]", "vmc_fraction"},
+                                                        {"fell (1) or not (0)", "fell"}})
     att.rows.push_back({label, key, {nullopt, nullopt}});
   t.push_back(att);
 
-  SeedTable six{"gaits", "All six gaits side by side (the seed's hand-tuned presets, their own controllers)", {}, {}};
-  for (const char* g : {"trot", "pace", "bound", "walk", "pronk", "gallop"}) six.columns.push_back({g, g, nullopt});
-  for (const auto& [label, key] : std::vector<std::pair<std::string, std::string>>{
-           {"v_base [m/s]", "v_base"}, {"CoT [-]", "cot"}, {"T [s]", "duty_cycle"}, {"D [-]", "duty_ratio"},
-           {"Froude number v²/(g h) [-]", "froude"}, {"fell (1) or not (0)", "fell"}, {"objective (eq. 16)", "objective"}})
+  SeedTable six{
+      "gaits", "All six gaits side by side (the seed's hand-tuned presets, their own controllers)", {}, {}};
+  for (const char* g : {"trot", "pace", "bound", "walk", "pronk", "gallop"})
+    six.columns.push_back({g, g, nullopt});
+  for (const auto& [label, key] :
+       std::vector<std::pair<std::string, std::string>>{{"v_base [m/s]", "v_base"},
+                                                        {"CoT [-]", "cot"},
+                                                        {"T [s]", "duty_cycle"},
+                                                        {"D [-]", "duty_ratio"},
+                                                        {"Froude number v²/(g h) [-]", "froude"},
+                                                        {"fell (1) or not (0)", "fell"},
+                                                        {"objective (eq. 16)", "objective"}})
     six.rows.push_back({label, key, std::vector<Opt>(6, nullopt)});
   t.push_back(six);
   return t;
@@ -149,7 +200,8 @@ std::string tables_markdown(const std::vector<SeedTable>& tables, const TableRes
     const SeedTable& t = tables[i];
     const bool seed = has_seed(t);
     md << "### " << t.title << "\n\n|  |";
-    for (const TableColumn& c : t.columns) md << (seed ? " " + c.label + " (ours) | seed | Δ |" : " " + c.label + " |");
+    for (const TableColumn& c : t.columns)
+      md << (seed ? " " + c.label + " (ours) | seed | Δ |" : " " + c.label + " |");
     md << "\n|---|";
     for (std::size_t c = 0; c < t.columns.size(); ++c) md << (seed ? "---:|---:|---:|" : "---:|");
     md << "\n";
@@ -157,8 +209,11 @@ std::string tables_markdown(const std::vector<SeedTable>& tables, const TableRes
       md << "| " << row.label << " |";
       for (std::size_t c = 0; c < t.columns.size(); ++c) {
         const Opt ours = table_value(row, results[i][c], scenarios[i][c]);
-        if (seed) md << " " << number(ours) << " | " << number(row.seed[c]) << " | " << percent(rel_diff(ours, row.seed[c])) << " |";
-        else md << " " << number(ours) << " |";
+        if (seed)
+          md << " " << number(ours) << " | " << number(row.seed[c]) << " | "
+             << percent(rel_diff(ours, row.seed[c])) << " |";
+        else
+          md << " " << number(ours) << " |";
       }
       md << "\n";
     }
@@ -177,8 +232,8 @@ std::string tables_csv(const std::vector<SeedTable>& tables, const TableResults&
         const Opt ours = table_value(row, results[i][c], scenarios[i][c]);
         const Opt d = rel_diff(ours, row.seed[c]);
         auto field = [](const Opt& v) { return v ? nlohmann::json(*v).dump() : std::string(); };
-        csv << tables[i].id << ',' << csv_field(tables[i].columns[c].label) << ',' << csv_field(row.label) << ','
-            << field(ours) << ',' << field(row.seed[c]) << ',' << field(d) << '\n';
+        csv << tables[i].id << ',' << csv_field(tables[i].columns[c].label) << ',' << csv_field(row.label)
+            << ',' << field(ours) << ',' << field(row.seed[c]) << ',' << field(d) << '\n';
       }
   return csv.str();
 }

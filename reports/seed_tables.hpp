@@ -1,7 +1,7 @@
 #pragma once
-// The seed's result tables (I-IX) as data: which scenarios each column runs, which metric each row reads, and the
-// numbers the seed published, so that every number of ours stands next to the seed's. Plus two tables the seed
-// never made: attitude VMC on the box field, and all six gaits side by side.
+// The seed's result tables (I-IX) as data: which scenarios each column runs, which metric each row reads, and
+// the numbers the seed published, so that every number of ours stands next to the seed's. Plus two tables the
+// seed never made: attitude VMC on the box field, and all six gaits side by side.
 
 #include <optional>
 #include <string>
@@ -31,7 +31,7 @@ struct TableRow {
 };
 
 struct SeedTable {
-  std::string id;     ///< "I", "II", ..., "attitude", "gaits"
+  std::string id;  ///< "I", "II", ..., "attitude", "gaits"
   std::string title;
   std::vector<TableColumn> columns;
   std::vector<TableRow> rows;

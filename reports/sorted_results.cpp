@@ -28,7 +28,8 @@ std::size_t for_each_result_sorted(const std::filesystem::path& log,
     }
     at = next;
   }
-  std::stable_sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) { return a.index < b.index; });
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.index < b.index; });
   in.clear();
   for (const Entry& e : entries) {
     in.seekg(e.offset);

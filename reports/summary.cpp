@@ -21,11 +21,15 @@ nlohmann::json search_summary(const std::filesystem::path& log, const std::vecto
     ++total;
     ++t.runs;
     const std::string status = line.value("status", "failed");
-    if (status == "finished") ++t.finished;
-    else if (status == "fallen") ++t.fallen;
-    else ++t.failed;
+    if (status == "finished")
+      ++t.finished;
+    else if (status == "fallen")
+      ++t.fallen;
+    else
+      ++t.failed;
     if (status == "failed" || !line["objective"].is_number()) return;
-    if (t.best.is_null() || line["objective"].get<double>() > t.best["objective"].get<double>()) t.best = line;
+    if (t.best.is_null() || line["objective"].get<double>() > t.best["objective"].get<double>())
+      t.best = line;
   });
   nlohmann::json by_gait = nlohmann::json::array();
   for (std::size_t g = 0; g < gaits.size(); ++g) {

@@ -1,6 +1,6 @@
 #pragma once
-// summary.json of a search folder: per gait the run counts by outcome and the best run (highest objective, failed
-// runs excluded; ties go to the lower index) with its parameters and metrics.
+// summary.json of a search folder: per gait the run counts by outcome and the best run (highest objective,
+// failed runs excluded; ties go to the lower index) with its parameters and metrics.
 
 #include <filesystem>
 #include <string>
@@ -10,7 +10,8 @@
 
 namespace gaitsweep::reports {
 
-[[nodiscard]] nlohmann::json search_summary(const std::filesystem::path& log, const std::vector<std::string>& gaits);
+[[nodiscard]] nlohmann::json search_summary(const std::filesystem::path& log,
+                                            const std::vector<std::string>& gaits);
 
 void write_summary(const std::filesystem::path& log, const std::filesystem::path& out,
                    const std::vector<std::string>& gaits);

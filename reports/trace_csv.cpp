@@ -11,7 +11,8 @@ namespace gaitsweep::reports {
 const std::vector<double>& Trace::column(const std::string& name) const {
   const auto it = columns.find(name);
   if (it == columns.end())
-    throw engine::ConfigError(source + ": the trace has no column '" + name + "' (write it with gaitsweep run --trace)");
+    throw engine::ConfigError(source + ": the trace has no column '" + name +
+                              "' (write it with gaitsweep run --trace)");
   return it->second;
 }
 
@@ -44,8 +45,9 @@ Trace read_trace(const std::filesystem::path& csv) {
       p = res.ptr;
       if (c + 1 < cols.size()) {
         if (p >= end || *p != ',')
-          throw engine::ConfigError(t.source + ": row " + std::to_string(row) + " has " + std::to_string(c + 1) +
-                                    " fields; the header has " + std::to_string(cols.size()));
+          throw engine::ConfigError(t.source + ": row " + std::to_string(row) + " has " +
+                                    std::to_string(c + 1) + " fields; the header has " +
+                                    std::to_string(cols.size()));
         ++p;
       }
     }

@@ -23,7 +23,8 @@ std::vector<double> slice(const std::vector<double>& v, Rows r) {
   return std::vector<double>(v.begin() + static_cast<long>(r.first), v.begin() + static_cast<long>(r.last));
 }
 
-Series series(const Trace& t, const std::string& col, Rows r, const std::string& label, Color c, bool dashed = false) {
+Series series(const Trace& t, const std::string& col, Rows r, const std::string& label, Color c,
+              bool dashed = false) {
   return Series{label, slice(t.column("t"), r), slice(t.column(col), r), c, dashed, false};
 }
 
@@ -56,7 +57,8 @@ Figure footfall_figure(const Trace& t, Window w) {
   f.height = 420;
   Panel p{"Foot contacts (bars: stance)", "t [s]", "", {}, {}, {}, {}};
   // Bottom to top: RL, RR, FL, FR, so FR reads first as in the seed's Figure 11.
-  for (int leg = 3; leg >= 0; --leg) p.row_names.push_back(std::string(gaits::kLegNames[leg]) + " (L" + std::to_string(leg) + ")");
+  for (int leg = 3; leg >= 0; --leg)
+    p.row_names.push_back(std::string(gaits::kLegNames[leg]) + " (L" + std::to_string(leg) + ")");
   const Color colors[4] = {Color::blue, Color::orange, Color::green, Color::red};
   for (int leg = 0; leg < 4; ++leg) {
     const std::vector<double>& c = t.column(std::string("contact_") + gaits::kLegNames[leg]);
@@ -114,7 +116,8 @@ Figure yaw_figure(const Trace& t, double psi_target) {
   return f;
 }
 
-Figure attitude_figure(const Trace& t, const std::string& label, const Trace* other, const std::string& other_label) {
+Figure attitude_figure(const Trace& t, const std::string& label, const Trace* other,
+                       const std::string& other_label) {
   Figure f;
   f.rows = 1;
   f.cols = 3;
@@ -127,7 +130,8 @@ Figure attitude_figure(const Trace& t, const std::string& label, const Trace* ot
     const Rows r = rows_of(tr, {});
     roll.series.push_back(series(tr, "roll", r, lab, c));
     pitch.series.push_back(series(tr, "pitch", r, lab, c));
-    phase.series.push_back(Series{lab, slice(tr.column("roll"), r), slice(tr.column("pitch"), r), c, false, false});
+    phase.series.push_back(
+        Series{lab, slice(tr.column("roll"), r), slice(tr.column("pitch"), r), c, false, false});
   };
   add(t, label, Color::blue);
   if (other) add(*other, other_label, Color::orange);
@@ -135,8 +139,8 @@ Figure attitude_figure(const Trace& t, const std::string& label, const Trace* ot
   return f;
 }
 
-std::vector<std::filesystem::path> plot_trace(const Trace& t, const std::filesystem::path& dir, double psi_target,
-                                              bool heading) {
+std::vector<std::filesystem::path> plot_trace(const Trace& t, const std::filesystem::path& dir,
+                                              double psi_target, bool heading) {
   std::vector<std::filesystem::path> out;
   auto emit = [&](const Figure& f, const std::string& name) {
     render(f, dir / name);

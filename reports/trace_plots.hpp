@@ -1,6 +1,7 @@
 #pragma once
-// The seed's figures built from a run trace: CPG states (Fig. 10), footfall diagram (Fig. 11), desired vs actual
-// foot position and joint angles of a leg (Fig. 7-9), yaw vs target (Fig. 26), roll and pitch (Fig. 27-28).
+// The seed's figures built from a run trace: CPG states (Fig. 10), footfall diagram (Fig. 11), desired vs
+// actual foot position and joint angles of a leg (Fig. 7-9), yaw vs target (Fig. 26), roll and pitch (Fig.
+// 27-28).
 
 #include <filesystem>
 #include <string>
@@ -24,8 +25,8 @@ struct Window {
 [[nodiscard]] Figure attitude_figure(const Trace& t, const std::string& label, const Trace* other = nullptr,
                                      const std::string& other_label = "");
 
-/// Renders every figure a single trace supports into dir: cpg_states, footfall, tracking_L0, attitude, and yaw when
-/// the trace ran heading control. Returns the stems written.
+/// Renders every figure a single trace supports into dir: cpg_states, footfall, tracking_L0, attitude, and
+/// yaw when the trace ran heading control. Returns the stems written.
 std::vector<std::filesystem::path> plot_trace(const Trace& t, const std::filesystem::path& dir,
                                               double psi_target = 0.0, bool heading = false);
 

@@ -9,7 +9,8 @@ namespace gaitsweep::search {
 
 engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& gait_base, const Candidate& c) {
   engine::Scenario s = gait_base;
-  for (std::size_t i = 0; i < spec.dimensions.size(); ++i) gaits::set_param(s.params, spec.dimensions[i].name, c.values[i]);
+  for (std::size_t i = 0; i < spec.dimensions.size(); ++i)
+    gaits::set_param(s.params, spec.dimensions[i].name, c.values[i]);
   return s;
 }
 

@@ -43,8 +43,8 @@ Dimension parse_dimension(const nlohmann::json& j, const std::string& where) {
         throw ConfigError("key '" + key + "' is unknown; accepted: name, values, min, max, step, log");
     auto in_range = [&](double v) {
       if (!(v >= info.min && v <= info.max))
-        throw ConfigError("value " + str(v) + " is out of range; expected " + str(info.min) + " <= " + d.name +
-                          " <= " + str(info.max) + " [" + std::string(info.unit) + "]");
+        throw ConfigError("value " + str(v) + " is out of range; expected " + str(info.min) +
+                          " <= " + d.name + " <= " + str(info.max) + " [" + std::string(info.unit) + "]");
     };
     if (j.contains("values")) {
       if (j.contains("min") || j.contains("max") || j.contains("step"))
@@ -58,10 +58,12 @@ Dimension parse_dimension(const nlohmann::json& j, const std::string& where) {
       }
       return d;
     }
-    if (!j.contains("min") || !j.contains("max")) throw ConfigError("needs \"values\", or \"min\" and \"max\"");
+    if (!j.contains("min") || !j.contains("max"))
+      throw ConfigError("needs \"values\", or \"min\" and \"max\"");
     d.min = engine::json_number(j["min"], "min");
     d.max = engine::json_number(j["max"], "max");
-    if (d.min > d.max) throw ConfigError("min = " + str(d.min) + " > max = " + str(d.max) + "; expected min <= max");
+    if (d.min > d.max)
+      throw ConfigError("min = " + str(d.min) + " > max = " + str(d.max) + "; expected min <= max");
     in_range(d.min);
     in_range(d.max);
     if (j.contains("log")) {

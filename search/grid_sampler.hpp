@@ -4,8 +4,8 @@
 
 namespace gaitsweep::search {
 
-/// The Cartesian product of every dimension's values, for each gait: a lazy mixed-radix count (the last dimension
-/// varies fastest), so the order is stable and memory does not depend on the grid size.
+/// The Cartesian product of every dimension's values, for each gait: a lazy mixed-radix count (the last
+/// dimension varies fastest), so the order is stable and memory does not depend on the grid size.
 class GridSampler final : public Sampler {
  public:
   explicit GridSampler(const SearchSpec& spec);

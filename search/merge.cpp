@@ -12,7 +12,8 @@
 
 namespace gaitsweep::search {
 
-std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out) {
+std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
+                             const std::filesystem::path& out) {
   namespace fs = std::filesystem;
   using engine::ConfigError;
   if (dirs.empty()) throw ConfigError("merge: give at least one search folder");
@@ -30,23 +31,24 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs, con
       spec = record["spec"];
       total = record.value("total_runs", std::uint64_t{0});
     } else if (record["spec"] != spec) {
-      throw ConfigError("merge: " + d.string() + " holds a different specification from " + dirs.front().string());
+      throw ConfigError("merge: " + d.string() + " holds a different specification from " +
+                        dirs.front().string());
     }
     for (nlohmann::json& line : engine::read_results_log(d / "results.jsonl")) {
       const std::string id = line.value("run_id", "");
       const std::uint64_t index = line.value("index", std::uint64_t{0});
       if (!ids.insert(id).second || by_index.count(index))
-        throw ConfigError("merge: run " + id + " (index " + std::to_string(index) + ") appears twice; found again in " +
-                          d.string());
+        throw ConfigError("merge: run " + id + " (index " + std::to_string(index) +
+                          ") appears twice; found again in " + d.string());
       by_index.emplace(index, std::move(line));
     }
   }
   if (by_index.size() != total) {
     std::uint64_t first_missing = 0;
     while (by_index.count(first_missing)) ++first_missing;
-    throw ConfigError("merge: " + std::to_string(total - std::min<std::uint64_t>(total, by_index.size())) + " of " +
-                      std::to_string(total) + " runs are missing (the first is index " + std::to_string(first_missing) +
-                      "); run or resume the missing shards first");
+    throw ConfigError("merge: " + std::to_string(total - std::min<std::uint64_t>(total, by_index.size())) +
+                      " of " + std::to_string(total) + " runs are missing (the first is index " +
+                      std::to_string(first_missing) + "); run or resume the missing shards first");
   }
   fs::create_directories(out);
   if (fs::exists(out / "results.jsonl")) fs::remove(out / "results.jsonl");

@@ -7,8 +7,9 @@
 namespace gaitsweep::search {
 
 /// Checks that every folder holds the same specification, that no run is duplicated and none is missing, then
-/// writes out/search.json and out/results.jsonl (sorted by candidate index). Throws ConfigError naming the problem.
-/// Returns the number of runs.
-std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs, const std::filesystem::path& out);
+/// writes out/search.json and out/results.jsonl (sorted by candidate index). Throws ConfigError naming the
+/// problem. Returns the number of runs.
+std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
+                             const std::filesystem::path& out);
 
 }  // namespace gaitsweep::search

@@ -15,7 +15,8 @@ Candidate RandomSampler::at(std::uint64_t index) const {
   gaits::SplitMix64 rng(gaits::derive_seed(spec_.seed, index));
   for (const Dimension& d : spec_.dimensions) {
     if (d.discrete()) {
-      c.values.push_back(d.values[static_cast<std::size_t>(rng.uniform01() * d.values.size()) % d.values.size()]);
+      c.values.push_back(
+          d.values[static_cast<std::size_t>(rng.uniform01() * d.values.size()) % d.values.size()]);
     } else if (d.log) {
       c.values.push_back(std::exp(rng.uniform(std::log(d.min), std::log(d.max))));
     } else {

@@ -4,9 +4,9 @@
 
 namespace gaitsweep::search {
 
-/// `trials` points per gait, drawn uniformly (log-uniformly for log dimensions; uniformly among the values of a
-/// discrete one). Candidate i is drawn from its own stream derive_seed(seed, i), so any subset (a shard, a resume)
-/// sees exactly the points of the full search.
+/// `trials` points per gait, drawn uniformly (log-uniformly for log dimensions; uniformly among the values of
+/// a discrete one). Candidate i is drawn from its own stream derive_seed(seed, i), so any subset (a shard, a
+/// resume) sees exactly the points of the full search.
 class RandomSampler final : public Sampler {
  public:
   explicit RandomSampler(const SearchSpec& spec);

@@ -1,6 +1,6 @@
 #pragma once
-// Samplers in the ask/tell shape: a sampler proposes candidates and is told each finished run's result, in index
-// order, so an adaptive sampler stays independent of the thread count. The sweep owns the loop.
+// Samplers in the ask/tell shape: a sampler proposes candidates and is told each finished run's result, in
+// index order, so an adaptive sampler stays independent of the thread count. The sweep owns the loop.
 
 #include <cstdint>
 #include <memory>

@@ -19,8 +19,9 @@ using engine::ConfigError;
 void check_space(const SearchSpec& s, const std::string& where) {
   const std::size_t n = s.dimensions.size();
   auto corner_value = [](const Dimension& d, bool high) {
-    if (d.discrete()) return high ? *std::max_element(d.values.begin(), d.values.end())
-                                  : *std::min_element(d.values.begin(), d.values.end());
+    if (d.discrete())
+      return high ? *std::max_element(d.values.begin(), d.values.end())
+                  : *std::min_element(d.values.begin(), d.values.end());
     return high ? d.max : d.min;
   };
   for (std::size_t g = 0; g < s.gaits.size(); ++g) {
@@ -57,7 +58,9 @@ std::uint64_t SearchSpec::runs_per_gait() const {
   return n;
 }
 
-std::uint64_t SearchSpec::total_runs() const { return runs_per_gait() * gaits.size(); }
+std::uint64_t SearchSpec::total_runs() const {
+  return runs_per_gait() * gaits.size();
+}
 
 engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index) {
   engine::Scenario sc;
@@ -76,12 +79,15 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
       s.description = v.get<std::string>();
     } else if (key == "base") {
       if (!v.is_object()) throw ConfigError(where + ": base must be an object of scenario keys");
-      if (v.contains("preset")) throw ConfigError(where + ": base.preset is not allowed; list presets in \"gaits\"");
+      if (v.contains("preset"))
+        throw ConfigError(where + ": base.preset is not allowed; list presets in \"gaits\"");
       s.base = v;
     } else if (key == "gaits") {
-      if (!v.is_array() || v.empty()) throw ConfigError(where + ": gaits must be a non-empty array of preset names");
+      if (!v.is_array() || v.empty())
+        throw ConfigError(where + ": gaits must be a non-empty array of preset names");
       for (const auto& g : v) {
-        if (!g.is_string()) throw ConfigError(where + ": gaits must hold preset names (strings); got " + g.dump());
+        if (!g.is_string())
+          throw ConfigError(where + ": gaits must hold preset names (strings); got " + g.dump());
         (void)engine::preset_params(g.get<std::string>());  // unknown names fail here, listing the known ones
         if (std::find(s.gaits.begin(), s.gaits.end(), g.get<std::string>()) != s.gaits.end())
           throw ConfigError(where + ": gait " + g.get<std::string>() + " is listed twice");
@@ -96,9 +102,12 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
         s.dimensions.push_back(std::move(d));
       }
     } else if (key == "sampler") {
-      if (v == "grid") s.sampler = SamplerKind::grid;
-      else if (v == "random") s.sampler = SamplerKind::random;
-      else throw ConfigError(where + ": sampler = " + v.dump() + " is unknown; accepted: grid, random");
+      if (v == "grid")
+        s.sampler = SamplerKind::grid;
+      else if (v == "random")
+        s.sampler = SamplerKind::random;
+      else
+        throw ConfigError(where + ": sampler = " + v.dump() + " is unknown; accepted: grid, random");
     } else if (key == "trials") {
       if (!v.is_number_integer() || v.get<std::int64_t>() <= 0)
         throw ConfigError(where + ": trials must be a positive integer; got " + v.dump());
@@ -108,16 +117,19 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
         throw ConfigError(where + ": seed must be a non-negative integer; got " + v.dump());
       s.seed = v.get<std::uint64_t>();
     } else {
-      throw ConfigError(where + ": key '" + key +
-                        "' is unknown; accepted: description, base, gaits, dimensions, sampler, trials, seed");
+      throw ConfigError(
+          where + ": key '" + key +
+          "' is unknown; accepted: description, base, gaits, dimensions, sampler, trials, seed");
     }
   }
-  if (s.gaits.empty()) throw ConfigError(where + ": gaits is missing; list at least one preset, e.g. [\"trot\"]");
+  if (s.gaits.empty())
+    throw ConfigError(where + ": gaits is missing; list at least one preset, e.g. [\"trot\"]");
   if (s.sampler == SamplerKind::grid) {
     for (const Dimension& d : s.dimensions)
       if (!d.discrete())
-        throw ConfigError(where + ": dimension " + d.name +
-                          " has no values for a grid; give \"values\" or a \"step\" (or use the random sampler)");
+        throw ConfigError(
+            where + ": dimension " + d.name +
+            " has no values for a grid; give \"values\" or a \"step\" (or use the random sampler)");
   } else if (s.trials == 0) {
     throw ConfigError(where + ": the random sampler needs \"trials\" (points per gait)");
   }

@@ -1,9 +1,10 @@
 #pragma once
-// A search specification: a base scenario, the gaits to run it for, the dimensions to vary and how to sample them.
+// A search specification: a base scenario, the gaits to run it for, the dimensions to vary and how to sample
+// them.
 //
 //   {"base": {"controller": "both", "duration": 10}, "gaits": ["trot", "pace"],
-//    "dimensions": [{"name": "g_c", "min": 0.04, "max": 0.06, "step": 0.01}, {"name": "w", "values": [0.8, 1.0]}],
-//    "sampler": "grid" | "random", "trials": 100, "seed": 0}
+//    "dimensions": [{"name": "g_c", "min": 0.04, "max": 0.06, "step": 0.01}, {"name": "w", "values":
+//    [0.8, 1.0]}], "sampler": "grid" | "random", "trials": 100, "seed": 0}
 
 #include <cstdint>
 #include <string>
@@ -34,8 +35,8 @@ struct SearchSpec {
 };
 
 /// Parses and validates a specification; everything that can be checked before a run starts is checked here
-/// (unknown keys, unknown parameters, empty ranges, bad steps, wrong types, values the validator rejects at the
-/// corners of the space). Throws ConfigError naming `where` and the field.
+/// (unknown keys, unknown parameters, empty ranges, bad steps, wrong types, values the validator rejects at
+/// the corners of the space). Throws ConfigError naming `where` and the field.
 [[nodiscard]] SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where);
 
 /// The normalised specification (what search.json records and resume compares).
@@ -46,6 +47,7 @@ struct SearchSpec {
 
 /// Shipped specifications: "smoke", "seed-grid".
 [[nodiscard]] std::vector<std::string> search_preset_names();
-[[nodiscard]] nlohmann::json search_preset(const std::string& name);  ///< throws ConfigError for an unknown name
+[[nodiscard]] nlohmann::json search_preset(
+    const std::string& name);  ///< throws ConfigError for an unknown name
 
 }  // namespace gaitsweep::search

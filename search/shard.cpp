@@ -22,9 +22,11 @@ Shard parse_shard(const std::string& text) {
     const char* count = std::getenv("SLURM_ARRAY_TASK_COUNT");
     const char* min = std::getenv("SLURM_ARRAY_TASK_MIN");
     std::uint64_t base = 0;
-    if (!id || !count || !parse_u64(id, s.index) || !parse_u64(count, s.count) || (min && !parse_u64(min, base)))
+    if (!id || !count || !parse_u64(id, s.index) || !parse_u64(count, s.count) ||
+        (min && !parse_u64(min, base)))
       throw engine::ConfigError(
-          "--shard auto needs SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT in the environment (a Slurm job array)");
+          "--shard auto needs SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT in the environment (a Slurm job "
+          "array)");
     s.index -= base;
   } else {
     const std::size_t slash = text.find('/');

@@ -13,8 +13,8 @@ struct Shard {
   [[nodiscard]] std::string to_string() const { return std::to_string(index) + "/" + std::to_string(count); }
 };
 
-/// "i/N" with 0 <= i < N, or "auto": a Slurm array's SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN, if set) and
-/// SLURM_ARRAY_TASK_COUNT. Throws ConfigError naming the value and the accepted forms.
+/// "i/N" with 0 <= i < N, or "auto": a Slurm array's SLURM_ARRAY_TASK_ID (minus SLURM_ARRAY_TASK_MIN, if set)
+/// and SLURM_ARRAY_TASK_COUNT. Throws ConfigError naming the value and the accepted forms.
 [[nodiscard]] Shard parse_shard(const std::string& text);
 
 }  // namespace gaitsweep::search

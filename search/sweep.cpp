@@ -59,9 +59,10 @@ SweepOutcome run_sweep(const sim::A1Model& model, const SearchSpec& spec, const 
     const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
     if (old.is_discarded() || old.value("spec", nlohmann::json()) != record["spec"] ||
         old.value("shard", "") != record["shard"])
-      throw engine::ConfigError(opt.out_dir.string() +
-                                " holds a different search (its search.json does not match this specification and "
-                                "shard); choose another --out or remove that folder");
+      throw engine::ConfigError(
+          opt.out_dir.string() +
+          " holds a different search (its search.json does not match this specification and "
+          "shard); choose another --out or remove that folder");
   } else {
     std::ofstream out(record_path);
     out << record.dump(2) << '\n';
@@ -91,7 +92,8 @@ SweepOutcome run_sweep(const sim::A1Model& model, const SearchSpec& spec, const 
   std::unique_ptr<Sampler> sampler = make_sampler(spec);
   std::vector<engine::Scenario> bases;
   for (std::size_t g = 0; g < spec.gaits.size(); ++g) bases.push_back(base_scenario(spec, g));
-  const std::size_t batch_size = opt.batch_size ? opt.batch_size : 32 * static_cast<std::size_t>(scheduler.threads());
+  const std::size_t batch_size =
+      opt.batch_size ? opt.batch_size : 32 * static_cast<std::size_t>(scheduler.threads());
   std::vector<Candidate> batch;
   std::vector<engine::Scenario> scenarios;
   std::vector<std::string> ids;

@@ -7,6 +7,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 
 add_library(gaitsweep_sim
   a1_model.cpp
+  bullet_shapes.cpp
   world.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp)
 target_include_directories(gaitsweep_sim PUBLIC ${GAITSWEEP_SOURCE_DIR})

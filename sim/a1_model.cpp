@@ -10,15 +10,11 @@
 #include <btBulletCollisionCommon.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include "sim/bullet_shapes.hpp"
 #include "sim/model_error.hpp"
 
 namespace gaitsweep::sim {
 namespace {
-
-// PyBullet's URDF importer margin (gUrdfDefaultCollisionMargin) used for shapes and the link compound.
-constexpr double kUrdfMargin = 0.001;
-// The importer approximates a URDF cylinder by the convex hull of a 32-gon prism.
-constexpr int kCylinderHullSides = 32;
 
 constexpr std::array<const char*, 4> kLegNames = {"FR", "FL", "RR", "RL"};
 constexpr std::array<const char*, 3> kJointSuffix = {"_hip_joint", "_thigh_joint", "_calf_joint"};
@@ -26,56 +22,27 @@ constexpr std::array<const char*, 3> kJointSuffix = {"_hip_joint", "_thigh_joint
 Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.translation() = Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z);
-  X.linear() =
-      Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z).toRotationMatrix();
+  X.linear() = Eigen::Quaterniond(pose.rotation.w, pose.rotation.x, pose.rotation.y, pose.rotation.z)
+                   .toRotationMatrix();
   return X;
 }
 
-btTransform to_bt(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  btMatrix3x3 basis(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2));
-  const Eigen::Vector3d& p = X.translation();
-  return btTransform(basis, btVector3(p.x(), p.y(), p.z()));
-}
-
-// Diagonal inertia of a solid box the size of the collision compound's AABB in the COM frame, as PyBullet computes
-// it when URDF_USE_INERTIA_FROM_FILE is not given (btCompoundShape::calculateLocalInertia).
+// Diagonal inertia of a solid box the size of the collision compound's AABB in the COM frame, as PyBullet
+// computes it when URDF_USE_INERTIA_FROM_FILE is not given (btCompoundShape::calculateLocalInertia).
 Eigen::Matrix3d aabb_box_inertia(const ModelLink& link) {
   btCompoundShape compound;
-  compound.setMargin(kUrdfMargin);
+  compound.setMargin(detail::kUrdfMargin);
   std::vector<std::unique_ptr<btCollisionShape>> children;
   Eigen::Isometry3d X_com_link = Eigen::Isometry3d::Identity();
   X_com_link.translation() = -link.p_link_com;
   for (const CollisionShape& s : link.shapes) {
-    std::unique_ptr<btCollisionShape> child;
-    switch (s.kind) {
-      case CollisionShape::Kind::box:
-        child = std::make_unique<btBoxShape>(btVector3(s.size.x() / 2, s.size.y() / 2, s.size.z() / 2));
-        child->setMargin(kUrdfMargin);
-        break;
-      case CollisionShape::Kind::sphere:
-        child = std::make_unique<btSphereShape>(s.size.x());
-        break;
-      case CollisionShape::Kind::cylinder: {
-        auto hull = std::make_unique<btConvexHullShape>();
-        const double r = s.size.x(), half = s.size.y() / 2;
-        for (int i = 0; i < kCylinderHullSides; ++i) {
-          const double a = 2.0 * M_PI * i / kCylinderHullSides;
-          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), -half), false);
-          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), half), false);
-        }
-        hull->setMargin(kUrdfMargin);
-        hull->recalcLocalAabb();
-        child = std::move(hull);
-        break;
-      }
-    }
-    compound.addChildShape(to_bt(X_com_link * s.X_link_shape), child.get());
+    std::unique_ptr<btCollisionShape> child = detail::make_bullet_shape(s);
+    compound.addChildShape(detail::to_bullet(X_com_link * s.X_link_shape), child.get());
     children.push_back(std::move(child));
   }
   Eigen::Vector3d L;
   if (link.shapes.empty()) {
-    L.setConstant(2 * kUrdfMargin);  // an empty compound's AABB is its margin on every side
+    L.setConstant(2 * detail::kUrdfMargin);  // an empty compound's AABB is its margin on every side
   } else {
     btVector3 lo, hi;
     compound.getAabb(btTransform::getIdentity(), lo, hi);
@@ -113,7 +80,8 @@ CollisionShape to_shape(const urdf::Collision& c, const std::string& link_name) 
                        "' uses a mesh collision; only box, sphere and cylinder primitives are supported");
   }
   if ((s.size.array() < 0).any() || !s.size.allFinite())
-    throw ModelError("model: link '" + link_name + "' has a collision shape with a negative or non-finite size");
+    throw ModelError("model: link '" + link_name +
+                     "' has a collision shape with a negative or non-finite size");
   return s;
 }
 
@@ -134,12 +102,13 @@ int A1Model::link_index(std::string_view name) const {
 A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
   const std::string xml(urdf_xml);
   urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
-  if (!urdf_model) throw ModelError("model: the URDF text could not be parsed (malformed XML or URDF structure)");
+  if (!urdf_model)
+    throw ModelError("model: the URDF text could not be parsed (malformed XML or URDF structure)");
   urdf::LinkConstSharedPtr root = urdf_model->getRoot();
   if (!root) throw ModelError("model: the URDF has no root link");
 
-  // urdfdom keeps joints in a std::map, so children come out sorted by name. PyBullet numbers links depth-first
-  // in file order; restore that order from each joint's position in the text.
+  // urdfdom keeps joints in a std::map, so children come out sorted by name. PyBullet numbers links
+  // depth-first in file order; restore that order from each joint's position in the text.
   auto file_position = [&xml](const std::string& joint_name) {
     const std::size_t at = xml.find("name=\"" + joint_name + "\"");
     return at == std::string::npos ? xml.size() : at;
@@ -183,7 +152,8 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
     } else {
       throw ModelError("model: link '" + link.name + "' has no <inertial>; every link needs a mass");
     }
-    for (const urdf::CollisionSharedPtr& c : link.collision_array) out.shapes.push_back(to_shape(*c, link.name));
+    for (const urdf::CollisionSharedPtr& c : link.collision_array)
+      out.shapes.push_back(to_shape(*c, link.name));
 
     const int self = static_cast<int>(model.links.size());
     model.links.push_back(std::move(out));
@@ -207,7 +177,8 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
       int found = -1;
       for (std::size_t i = 0; i < model.links.size(); ++i)
         if (model.links[i].joint_name == joint) found = static_cast<int>(i);
-      if (found < 0) throw ModelError("model: no joint named '" + joint + "'; the A1 needs FR/FL/RR/RL hip, thigh, calf");
+      if (found < 0)
+        throw ModelError("model: no joint named '" + joint + "'; the A1 needs FR/FL/RR/RL hip, thigh, calf");
       if (model.links[found].joint_type != JointType::revolute)
         throw ModelError("model: joint '" + joint + "' must be revolute");
       model.motor_links[leg * 3 + j] = found;
@@ -233,11 +204,14 @@ A1Model load_a1_model(const std::filesystem::path& urdf_path, InertiaMode mode) 
   }
 }
 
-A1Model default_a1_model(InertiaMode mode) { return parse_a1_model(embedded_a1_urdf(), mode); }
+A1Model default_a1_model(InertiaMode mode) {
+  return parse_a1_model(embedded_a1_urdf(), mode);
+}
 
 A1Model with_payload(const A1Model& model, const Payload& payload) {
   if (!(payload.mass >= 0) || !std::isfinite(payload.mass))
-    throw ModelError("payload: mass = " + std::to_string(payload.mass) + " is invalid; expected 0 <= mass [kg]");
+    throw ModelError("payload: mass = " + std::to_string(payload.mass) +
+                     " is invalid; expected 0 <= mass [kg]");
   if (!payload.p_trunk.allFinite()) throw ModelError("payload: offset must be finite");
   A1Model out = model;
   if (payload.mass == 0) return out;
@@ -248,7 +222,8 @@ A1Model with_payload(const A1Model& model, const Payload& payload) {
   auto shift = [](double mass, const Eigen::Vector3d& d) {
     return mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
   };
-  trunk.I_com = trunk.I_com + shift(trunk.mass, trunk.p_link_com - c) + shift(payload.mass, payload.p_trunk - c);
+  trunk.I_com =
+      trunk.I_com + shift(trunk.mass, trunk.p_link_com - c) + shift(payload.mass, payload.p_trunk - c);
   trunk.mass = m;
   trunk.p_link_com = c;
   return out;

@@ -22,7 +22,8 @@ enum class InertiaMode {
 struct CollisionShape {
   enum class Kind { box, sphere, cylinder };
   Kind kind = Kind::box;
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();  ///< box: full edge lengths; sphere: (r, 0, 0); cylinder: (r, length, 0) [m]
+  Eigen::Vector3d size =
+      Eigen::Vector3d::Zero();  ///< box: full edge lengths; sphere: (r, 0, 0); cylinder: (r, length, 0) [m]
   Eigen::Isometry3d X_link_shape = Eigen::Isometry3d::Identity();  ///< shape frame in the link frame
 };
 
@@ -30,16 +31,18 @@ enum class JointType { fixed, revolute };
 
 struct ModelLink {
   std::string name;
-  int parent = -1;                 ///< index of the parent link in A1Model::links, -1 for the root
-  std::string joint_name;          ///< joint from the parent; empty for the root
+  int parent = -1;         ///< index of the parent link in A1Model::links, -1 for the root
+  std::string joint_name;  ///< joint from the parent; empty for the root
   JointType joint_type = JointType::fixed;
-  Eigen::Isometry3d X_parent_joint = Eigen::Isometry3d::Identity();  ///< joint (= this link) frame in the parent link frame
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();                   ///< revolute axis in this link's frame
-  double lower = 0.0, upper = 0.0;                                    ///< joint limits [rad]
-  double effort = 0.0;                                                ///< torque limit from the file [N m]
-  double mass = 0.0;                                                  ///< [kg]
-  Eigen::Vector3d p_link_com = Eigen::Vector3d::Zero();               ///< centre of mass in the link frame [m]
-  Eigen::Matrix3d I_com = Eigen::Matrix3d::Zero();  ///< inertia about the COM, link axes [kg m^2], per InertiaMode
+  Eigen::Isometry3d X_parent_joint =
+      Eigen::Isometry3d::Identity();                ///< joint (= this link) frame in the parent link frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< revolute axis in this link's frame
+  double lower = 0.0, upper = 0.0;                  ///< joint limits [rad]
+  double effort = 0.0;                              ///< torque limit from the file [N m]
+  double mass = 0.0;                                ///< [kg]
+  Eigen::Vector3d p_link_com = Eigen::Vector3d::Zero();  ///< centre of mass in the link frame [m]
+  Eigen::Matrix3d I_com =
+      Eigen::Matrix3d::Zero();  ///< inertia about the COM, link axes [kg m^2], per InertiaMode
   std::vector<CollisionShape> shapes;
 };
 
@@ -60,7 +63,8 @@ struct A1Model {
 [[nodiscard]] A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode = InertiaMode::pybullet);
 
 /// Reads and parses a URDF file. Throws ModelError when the file is missing or invalid.
-[[nodiscard]] A1Model load_a1_model(const std::filesystem::path& urdf_path, InertiaMode mode = InertiaMode::pybullet);
+[[nodiscard]] A1Model load_a1_model(const std::filesystem::path& urdf_path,
+                                    InertiaMode mode = InertiaMode::pybullet);
 
 /// The model shipped in sim/models/a1.urdf (embedded in the library at build time). Parse it once per sweep.
 [[nodiscard]] A1Model default_a1_model(InertiaMode mode = InertiaMode::pybullet);
@@ -70,8 +74,8 @@ struct A1Model {
 
 /// A rigid payload fixed to the trunk.
 struct Payload {
-  double mass = 0.0;                                     ///< [kg], 0..8 in the framework's randomisation
-  Eigen::Vector3d p_trunk = Eigen::Vector3d::Zero();     ///< position in the trunk frame [m]
+  double mass = 0.0;                                  ///< [kg], 0..8 in the framework's randomisation
+  Eigen::Vector3d p_trunk = Eigen::Vector3d::Zero();  ///< position in the trunk frame [m]
 };
 
 /// The model with a point-mass payload merged into the trunk's mass, COM and inertia (a rigid attachment).

@@ -17,7 +17,7 @@ struct FootState {
 };
 
 struct SimState {
-  double t = 0.0;  ///< simulated time since the end of settling [s]
+  double t = 0.0;                         ///< simulated time since the end of settling [s]
   JointVector q = JointVector::Zero();    ///< joint angles [rad]
   JointVector qd = JointVector::Zero();   ///< joint velocities [rad/s]
   JointVector tau = JointVector::Zero();  ///< torques applied in the last step, after clipping [N m]
@@ -25,11 +25,11 @@ struct SimState {
   Eigen::Vector3d p_world_base = Eigen::Vector3d::Zero();  ///< trunk frame origin in the world [m]
   Eigen::Quaterniond quat_world_base = Eigen::Quaterniond::Identity();
   Eigen::Matrix3d R_world_base = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();              ///< roll, pitch, yaw (x-y-z Euler, as PyBullet) [rad]
-  Eigen::Vector3d v_world = Eigen::Vector3d::Zero();          ///< trunk origin linear velocity, world frame [m/s]
-  Eigen::Vector3d omega_world = Eigen::Vector3d::Zero();      ///< angular velocity, world frame [rad/s]
-  Eigen::Vector3d v_base = Eigen::Vector3d::Zero();           ///< linear velocity in the base frame [m/s]
-  Eigen::Vector3d omega_base = Eigen::Vector3d::Zero();       ///< angular velocity in the base frame [rad/s]
+  Eigen::Vector3d rpy = Eigen::Vector3d::Zero();      ///< roll, pitch, yaw (x-y-z Euler, as PyBullet) [rad]
+  Eigen::Vector3d v_world = Eigen::Vector3d::Zero();  ///< trunk origin linear velocity, world frame [m/s]
+  Eigen::Vector3d omega_world = Eigen::Vector3d::Zero();  ///< angular velocity, world frame [rad/s]
+  Eigen::Vector3d v_base = Eigen::Vector3d::Zero();       ///< linear velocity in the base frame [m/s]
+  Eigen::Vector3d omega_base = Eigen::Vector3d::Zero();   ///< angular velocity in the base frame [rad/s]
 
   std::array<FootState, kNumLegs> feet{};  ///< FR, FL, RR, RL
 

@@ -12,23 +12,16 @@
 #include <btBulletDynamicsCommon.h>
 #include <Eigen/Eigenvalues>
 
+#include "sim/bullet_shapes.hpp"
 #include "sim/model_error.hpp"
 
 namespace gaitsweep::sim {
 namespace {
 
-constexpr double kUrdfMargin = 0.001;  // PyBullet's shape margin
-constexpr int kCylinderHullSides = 32;
+using detail::kUrdfMargin;
+using detail::to_bullet;
+using detail::to_eigen;
 constexpr double kExplodedSpeed = 50.0;  // [m/s] a trunk faster than this is a numerical blow-up
-
-btVector3 bt(const Eigen::Vector3d& v) { return btVector3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d eig(const btVector3& v) { return Eigen::Vector3d(v.x(), v.y(), v.z()); }
-
-btTransform bt(const Eigen::Isometry3d& X) {
-  const Eigen::Matrix3d& R = X.linear();
-  return btTransform(btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
-                     bt(Eigen::Vector3d(X.translation())));
-}
 
 btQuaternion bt_quat(const Eigen::Matrix3d& R) {
   const Eigen::Quaterniond q(R);
@@ -69,13 +62,16 @@ void validate(const WorldConfig& c) {
   if (!(c.dt > 0) || !std::isfinite(c.dt)) fail("dt", c.dt, "0 < dt [s]");
   if (!std::isfinite(c.gravity)) fail("gravity", c.gravity, "a finite value [m/s^2]");
   if (c.solver.iterations < 1) fail("solver.iterations", c.solver.iterations, ">= 1");
-  if (!(c.solver.residual_threshold >= 0)) fail("solver.residual_threshold", c.solver.residual_threshold, ">= 0");
-  if (!(c.robot_friction >= 0) || !std::isfinite(c.robot_friction)) fail("robot_friction", c.robot_friction, ">= 0");
+  if (!(c.solver.residual_threshold >= 0))
+    fail("solver.residual_threshold", c.solver.residual_threshold, ">= 0");
+  if (!(c.robot_friction >= 0) || !std::isfinite(c.robot_friction))
+    fail("robot_friction", c.robot_friction, ">= 0");
   if (!(c.ground_friction >= 0) || !std::isfinite(c.ground_friction))
     fail("ground_friction", c.ground_friction, ">= 0");
   if (!(c.torque_limit > 0)) fail("torque_limit", c.torque_limit, "> 0 [N m]");
   if (!(c.max_coordinate_velocity > 0)) fail("max_coordinate_velocity", c.max_coordinate_velocity, "> 0");
-  if (!(c.payload.mass >= 0) || c.payload.mass > 100) fail("payload.mass", c.payload.mass, "0 <= mass <= 100 [kg]");
+  if (!(c.payload.mass >= 0) || c.payload.mass > 100)
+    fail("payload.mass", c.payload.mass, "0 <= mass <= 100 [kg]");
   for (const TerrainBox& b : c.terrain.boxes)
     if (!((b.half_extents.array() > 0).all()) || !b.center.allFinite() || !b.rpy.allFinite())
       throw ModelError("world: terrain box with non-positive size or non-finite pose");
@@ -97,9 +93,9 @@ struct World::Impl {
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
 
-  std::vector<ComFrame> com;          // per model link
-  std::array<int, 12> motor_mb{};     // btMultiBody link index per motor
-  std::array<int, 4> foot_mb{};       // btMultiBody link index per foot
+  std::vector<ComFrame> com;                    // per model link
+  std::array<int, 12> motor_mb{};               // btMultiBody link index per motor
+  std::array<int, 4> foot_mb{};                 // btMultiBody link index per foot
   std::array<Eigen::Vector3d, 4> p_com_foot{};  // foot-sphere centre (link origin) in the foot's COM frame
   Eigen::Isometry3d X_com_base = Eigen::Isometry3d::Identity();  // base link frame in the base COM frame
 
@@ -144,8 +140,9 @@ struct World::Impl {
     return shapes.back().get();
   }
 
-  void add_static_box(const Eigen::Vector3d& center, const Eigen::Vector3d& half, const Eigen::Vector3d& rpy) {
-    auto* shape = own(std::make_unique<btBoxShape>(bt(half)));
+  void add_static_box(const Eigen::Vector3d& center, const Eigen::Vector3d& half,
+                      const Eigen::Vector3d& rpy) {
+    auto* shape = own(std::make_unique<btBoxShape>(to_bullet(half)));
     shape->setMargin(kUrdfMargin);
     auto obj = std::make_unique<btCollisionObject>();
     obj->setCollisionShape(shape);
@@ -156,7 +153,7 @@ struct World::Impl {
     Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
     X.linear() = R;
     X.translation() = center;
-    obj->setWorldTransform(bt(X));
+    obj->setWorldTransform(to_bullet(X));
     obj->setFriction(config.ground_friction);
     obj->setRestitution(0);
     world.addCollisionObject(obj.get(), btBroadphaseProxy::StaticFilter,
@@ -170,54 +167,29 @@ struct World::Impl {
     for (const TerrainBox& b : config.terrain.boxes) add_static_box(b.center, b.half_extents, b.rpy);
   }
 
-  std::unique_ptr<btCollisionShape> make_shape(const CollisionShape& s) {
-    switch (s.kind) {
-      case CollisionShape::Kind::box: {
-        auto b = std::make_unique<btBoxShape>(bt(Eigen::Vector3d(s.size / 2)));
-        b->setMargin(kUrdfMargin);
-        return b;
-      }
-      case CollisionShape::Kind::sphere:
-        return std::make_unique<btSphereShape>(s.size.x());
-      case CollisionShape::Kind::cylinder: {
-        auto hull = std::make_unique<btConvexHullShape>();
-        const double r = s.size.x(), half = s.size.y() / 2;
-        for (int i = 0; i < kCylinderHullSides; ++i) {
-          const double a = 2.0 * M_PI * i / kCylinderHullSides;
-          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), -half), false);
-          hull->addPoint(btVector3(r * std::sin(a), r * std::cos(a), half), false);
-        }
-        hull->setMargin(kUrdfMargin);
-        hull->recalcLocalAabb();
-        return hull;
-      }
-    }
-    return nullptr;
-  }
-
   void build_robot() {
     const int n = static_cast<int>(model.links.size());
     com.resize(n);
     for (int k = 0; k < n; ++k) com[k] = principal_com_frame(model.links[k]);
 
     const ModelLink& root = model.links[0];
-    body = std::make_unique<btMultiBody>(n - 1, root.mass, bt(com[0].inertia), false, false);
+    body = std::make_unique<btMultiBody>(n - 1, root.mass, to_bullet(com[0].inertia), false, false);
     for (int k = 1; k < n; ++k) {
       const ModelLink& l = model.links[k];
       const int p = l.parent;
-      const Eigen::Isometry3d offset_a = com[p].X_link_com.inverse() * l.X_parent_joint;  // joint in parent COM
-      const Eigen::Isometry3d offset_b = com[k].X_link_com.inverse();                     // link in own COM
-      const btQuaternion rot_parent_to_this =
-          bt_quat(offset_b.linear() * offset_a.linear().transpose());
-      const btVector3 parent_com_to_pivot = bt(Eigen::Vector3d(offset_a.translation()));
-      const btVector3 pivot_to_com = bt(Eigen::Vector3d(-offset_b.translation()));
+      const Eigen::Isometry3d offset_a =
+          com[p].X_link_com.inverse() * l.X_parent_joint;              // joint in parent COM
+      const Eigen::Isometry3d offset_b = com[k].X_link_com.inverse();  // link in own COM
+      const btQuaternion rot_parent_to_this = bt_quat(offset_b.linear() * offset_a.linear().transpose());
+      const btVector3 parent_com_to_pivot = to_bullet(Eigen::Vector3d(offset_a.translation()));
+      const btVector3 pivot_to_com = to_bullet(Eigen::Vector3d(-offset_b.translation()));
       if (l.joint_type == JointType::revolute) {
-        body->setupRevolute(k - 1, l.mass, bt(com[k].inertia), p - 1, rot_parent_to_this,
-                            bt(Eigen::Vector3d(offset_b.linear() * l.axis)), parent_com_to_pivot, pivot_to_com,
-                            true);
+        body->setupRevolute(k - 1, l.mass, to_bullet(com[k].inertia), p - 1, rot_parent_to_this,
+                            to_bullet(Eigen::Vector3d(offset_b.linear() * l.axis)), parent_com_to_pivot,
+                            pivot_to_com, true);
       } else {
-        body->setupFixed(k - 1, l.mass, bt(com[k].inertia), p - 1, rot_parent_to_this, parent_com_to_pivot,
-                         pivot_to_com);
+        body->setupFixed(k - 1, l.mass, to_bullet(com[k].inertia), p - 1, rot_parent_to_this,
+                         parent_com_to_pivot, pivot_to_com);
       }
     }
     body->finalizeMultiDof();
@@ -230,7 +202,7 @@ struct World::Impl {
     X_com_base = com[0].X_link_com.inverse();
     Eigen::Isometry3d X_world_base = Eigen::Isometry3d::Identity();
     X_world_base.translation() = config.init_position;
-    body->setBaseWorldTransform(bt(Eigen::Isometry3d(X_world_base * com[0].X_link_com)));
+    body->setBaseWorldTransform(to_bullet(Eigen::Isometry3d(X_world_base * com[0].X_link_com)));
 
     for (int i = 0; i < 12; ++i) motor_mb[i] = model.motor_links[i] - 1;
     for (int f = 0; f < 4; ++f) {
@@ -248,8 +220,9 @@ struct World::Impl {
       auto compound = std::make_unique<btCompoundShape>();
       compound->setMargin(kUrdfMargin);
       for (const CollisionShape& s : l.shapes) {
-        btCollisionShape* child = own(make_shape(s));
-        compound->addChildShape(bt(Eigen::Isometry3d(com[k].X_link_com.inverse() * s.X_link_shape)), child);
+        btCollisionShape* child = own(detail::make_bullet_shape(s));
+        compound->addChildShape(to_bullet(Eigen::Isometry3d(com[k].X_link_com.inverse() * s.X_link_shape)),
+                                child);
       }
       btCollisionShape* shape = own(std::move(compound));
       auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), k - 1);
@@ -286,23 +259,24 @@ struct World::Impl {
     const btQuaternion q_wb = body->getWorldToBaseRot().inverse();
     const Eigen::Quaterniond quat_world_com(q_wb.w(), q_wb.x(), q_wb.y(), q_wb.z());
     const Eigen::Matrix3d R_world_com = quat_world_com.toRotationMatrix();
-    const Eigen::Vector3d p_world_com = eig(body->getBasePos());
+    const Eigen::Vector3d p_world_com = to_eigen(body->getBasePos());
     s.R_world_base = R_world_com * X_com_base.linear();
     s.quat_world_base = Eigen::Quaterniond(s.R_world_base);
     s.p_world_base = p_world_com + R_world_com * X_com_base.translation();
-    s.omega_world = eig(body->getBaseOmega());
-    s.v_world = eig(body->getBaseVel()) + s.omega_world.cross(s.p_world_base - p_world_com);
+    s.omega_world = to_eigen(body->getBaseOmega());
+    s.v_world = to_eigen(body->getBaseVel()) + s.omega_world.cross(s.p_world_base - p_world_com);
     s.v_base = s.R_world_base.transpose() * s.v_world;
     s.omega_base = s.R_world_base.transpose() * s.omega_world;
     const Eigen::Quaterniond& e = s.quat_world_base;
     const double sinp = std::clamp(2.0 * (e.w() * e.y() - e.z() * e.x()), -1.0, 1.0);
-    s.rpy = Eigen::Vector3d(std::atan2(2.0 * (e.w() * e.x() + e.y() * e.z()), 1.0 - 2.0 * (e.x() * e.x() + e.y() * e.y())),
-                            std::asin(sinp),
-                            std::atan2(2.0 * (e.w() * e.z() + e.x() * e.y()), 1.0 - 2.0 * (e.y() * e.y() + e.z() * e.z())));
+    s.rpy = Eigen::Vector3d(
+        std::atan2(2.0 * (e.w() * e.x() + e.y() * e.z()), 1.0 - 2.0 * (e.x() * e.x() + e.y() * e.y())),
+        std::asin(sinp),
+        std::atan2(2.0 * (e.w() * e.z() + e.x() * e.y()), 1.0 - 2.0 * (e.y() * e.y() + e.z() * e.z())));
 
     for (int f = 0; f < 4; ++f) {
       const btMultiBodyLinkCollider* col = body->getLink(foot_mb[f]).m_collider;
-      s.feet[f].p_world = eig(col->getWorldTransform() * bt(p_com_foot[f]));
+      s.feet[f].p_world = to_eigen(col->getWorldTransform() * to_bullet(p_com_foot[f]));
       s.feet[f].contact = false;
       s.feet[f].normal_force = 0.0;
     }
@@ -314,11 +288,13 @@ struct World::Impl {
       const auto* a = btMultiBodyLinkCollider::upcast(m->getBody0());
       const auto* b = btMultiBodyLinkCollider::upcast(m->getBody1());
       const btMultiBodyLinkCollider* robot = a ? a : b;
-      if ((a != nullptr) == (b != nullptr)) continue;  // robot-robot or static-static: not a foot-ground contact
+      if ((a != nullptr) == (b != nullptr))
+        continue;  // robot-robot or static-static: not a foot-ground contact
       for (int f = 0; f < 4; ++f) {
         if (robot->m_link != foot_mb[f]) continue;
         s.feet[f].contact = true;
-        for (int j = 0; j < points; ++j) s.feet[f].normal_force += m->getContactPoint(j).getAppliedImpulse() / config.dt;
+        for (int j = 0; j < points; ++j)
+          s.feet[f].normal_force += m->getContactPoint(j).getAppliedImpulse() / config.dt;
       }
     }
   }
@@ -364,7 +340,8 @@ struct World::Impl {
   }
 };
 
-World::World(const A1Model& model, const WorldConfig& config) : impl_(std::make_unique<Impl>(model, config)) {}
+World::World(const A1Model& model, const WorldConfig& config)
+    : impl_(std::make_unique<Impl>(model, config)) {}
 World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
@@ -381,10 +358,20 @@ std::optional<SimFailure> World::settle(const Settling& settling) {
   return std::nullopt;
 }
 
-std::optional<SimFailure> World::step(const JointVector& tau) { return impl_->step(tau); }
-const SimState& World::state() const { return impl_->state; }
-const WorldConfig& World::config() const { return impl_->config; }
-int World::last_solver_iterations() const { return impl_->last_iterations; }
-double World::robot_mass() const { return impl_->model.total_mass(); }
+std::optional<SimFailure> World::step(const JointVector& tau) {
+  return impl_->step(tau);
+}
+const SimState& World::state() const {
+  return impl_->state;
+}
+const WorldConfig& World::config() const {
+  return impl_->config;
+}
+int World::last_solver_iterations() const {
+  return impl_->last_iterations;
+}
+double World::robot_mass() const {
+  return impl_->model.total_mass();
+}
 
 }  // namespace gaitsweep::sim

@@ -1,6 +1,6 @@
 #pragma once
-// One headless Bullet world holding one A1 on flat ground (plus optional terrain). Owns all its Bullet objects:
-// build one World per run, inside the task that uses it, and share nothing between threads.
+// One headless Bullet world holding one A1 on flat ground (plus optional terrain). Owns all its Bullet
+// objects: build one World per run, inside the task that uses it, and share nothing between threads.
 
 #include <memory>
 #include <optional>

@@ -8,6 +8,7 @@ get_filename_component(GAITSWEEP_SHARED_DIR ${GAITSWEEP_SOURCE_DIR}/../shared AB
 function(gaitsweep_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE GTest::gtest_main ${GAITSWEEP_TEST_LIBS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE GAITSWEEP_SHARED_DIR="${GAITSWEEP_SHARED_DIR}"
                                              GAITSWEEP_SOURCE_DIR="${GAITSWEEP_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)

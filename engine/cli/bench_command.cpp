@@ -1,4 +1,5 @@
-// gaitsweep bench: throughput and gait-quality benchmarks for users' CI, with baseline comparison and JUnit output.
+// gaitsweep bench: throughput and gait-quality benchmarks for users' CI, with baseline comparison and JUnit
+// output.
 
 #include <algorithm>
 #include <cmath>
@@ -7,8 +8,8 @@
 #include <iostream>
 #include <memory>
 
-#include <nlohmann/json.hpp>
 #include <tbb/info.h>
+#include <nlohmann/json.hpp>
 
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
@@ -96,19 +97,24 @@ void write_junit(const std::string& path, const std::vector<Check>& checks) {
   auto esc = [](const std::string& s) {
     std::string o;
     for (char c : s) {
-      if (c == '&') o += "&amp;";
-      else if (c == '<') o += "&lt;";
-      else if (c == '>') o += "&gt;";
-      else if (c == '"') o += "&quot;";
-      else o += c;
+      if (c == '&')
+        o += "&amp;";
+      else if (c == '<')
+        o += "&lt;";
+      else if (c == '>')
+        o += "&gt;";
+      else if (c == '"')
+        o += "&quot;";
+      else
+        o += c;
     }
     return o;
   };
   std::ofstream out(path);
   if (!out) throw std::runtime_error("cannot write '" + path + "'");
   const auto failures = std::count_if(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"gaitsweep bench\" tests=\"" << checks.size()
-      << "\" failures=\"" << failures << "\">\n";
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"gaitsweep bench\" tests=\""
+      << checks.size() << "\" failures=\"" << failures << "\">\n";
   for (const std::string suite : {"throughput", "gaits"}) {
     std::vector<const Check*> in;
     for (const Check& c : checks)
@@ -118,8 +124,10 @@ void write_junit(const std::string& path, const std::vector<Check>& checks) {
     out << "  <testsuite name=\"" << suite << "\" tests=\"" << in.size() << "\" failures=\"" << f << "\">\n";
     for (const Check* c : in) {
       out << "    <testcase classname=\"gaitsweep.bench." << suite << "\" name=\"" << esc(c->name) << "\"";
-      if (c->passed) out << "/>\n";
-      else out << ">\n      <failure message=\"" << esc(c->message) << "\"/>\n    </testcase>\n";
+      if (c->passed)
+        out << "/>\n";
+      else
+        out << ">\n      <failure message=\"" << esc(c->message) << "\"/>\n    </testcase>\n";
     }
     out << "  </testsuite>\n";
   }
@@ -130,7 +138,8 @@ int execute(const BenchOptions& o) {
   if (o.suite != "all" && o.suite != "throughput" && o.suite != "gaits")
     throw engine::ConfigError("--suite " + o.suite + " is unknown; accepted: all, throughput, gaits");
   if (!(o.tolerance >= 0 && o.tolerance < 100))
-    throw engine::ConfigError("--tolerance " + std::to_string(o.tolerance) + " is out of range; expected 0 <= PCT < 100");
+    throw engine::ConfigError("--tolerance " + std::to_string(o.tolerance) +
+                              " is out of range; expected 0 <= PCT < 100");
   nlohmann::json baseline;
   if (!o.compare_file.empty()) {
     std::ifstream in(o.compare_file);
@@ -155,13 +164,16 @@ int execute(const BenchOptions& o) {
   nlohmann::json report = {{"threads", threads}, {"quick", o.quick}, {"figures", nlohmann::json::object()}};
   std::vector<Check> checks;
   if (o.suite != "gaits") {
-    std::fprintf(text, "%-40s %12s %12s %12s  %s\n", "throughput (one process, compare as ratios)", "median", "min",
-                 "max", "unit");
+    std::fprintf(text, "%-40s %12s %12s %12s  %s\n", "throughput (one process, compare as ratios)", "median",
+                 "min", "max", "unit");
     for (const Figure& f : throughput(model, o, threads)) {
       std::fprintf(text, "%-40s %12.1f %12.1f %12.1f  %s\n", f.name.c_str(), f.median(), f.min(), f.max(),
                    f.unit.c_str());
-      report["figures"][f.name] = {{"median", f.median()}, {"min", f.min()},       {"max", f.max()},
-                                   {"unit", f.unit},       {"higher_is_better", f.higher_is_better},
+      report["figures"][f.name] = {{"median", f.median()},
+                                   {"min", f.min()},
+                                   {"max", f.max()},
+                                   {"unit", f.unit},
+                                   {"higher_is_better", f.higher_is_better},
                                    {"samples", f.samples}};
       if (baseline.contains("figures") && baseline["figures"].contains(f.name)) {
         const double base = baseline["figures"][f.name]["median"].get<double>();
@@ -169,8 +181,8 @@ int execute(const BenchOptions& o) {
         c.passed = f.higher_is_better ? f.median() >= base * (1 - tol) : f.median() <= base * (1 + tol);
         if (!c.passed) {
           char m[256];
-          std::snprintf(m, sizeof m, "%s = %.1f %s against a baseline of %.1f (tolerance %.0f %%)", f.name.c_str(),
-                        f.median(), f.unit.c_str(), base, o.tolerance);
+          std::snprintf(m, sizeof m, "%s = %.1f %s against a baseline of %.1f (tolerance %.0f %%)",
+                        f.name.c_str(), f.median(), f.unit.c_str(), base, o.tolerance);
           c.message = m;
         }
         checks.push_back(c);
@@ -180,11 +192,14 @@ int execute(const BenchOptions& o) {
   if (o.suite != "throughput") {
     std::fprintf(text, "\n%-28s %10s %20s  %s\n", "gait check", "value", "band", "result");
     nlohmann::json gait_json = nlohmann::json::array();
-    for (const engine::GaitCheck& g : engine::run_gait_checks(model, expectations, threads, o.compare_file.empty() ? 0.0 : tol)) {
+    for (const engine::GaitCheck& g :
+         engine::run_gait_checks(model, expectations, threads, o.compare_file.empty() ? 0.0 : tol)) {
       char band[64];
       std::snprintf(band, sizeof band, "[%.3g, %.3g]", g.lo, g.hi);
-      std::fprintf(text, "%-28s %10.3f %20s  %s\n", g.name.c_str(), g.value, band, g.passed ? "ok" : g.message.c_str());
-      gait_json.push_back({{"name", g.name}, {"value", g.value}, {"lo", g.lo}, {"hi", g.hi}, {"passed", g.passed}});
+      std::fprintf(text, "%-28s %10.3f %20s  %s\n", g.name.c_str(), g.value, band,
+                   g.passed ? "ok" : g.message.c_str());
+      gait_json.push_back(
+          {{"name", g.name}, {"value", g.value}, {"lo", g.lo}, {"hi", g.hi}, {"passed", g.passed}});
       checks.push_back({"gaits", g.name, g.message, g.passed});
     }
     report["gait_checks"] = gait_json;
@@ -213,15 +228,19 @@ int execute(const BenchOptions& o) {
 
 void add_bench_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<BenchOptions>();
-  CLI::App* cmd = app.add_subcommand("bench", "Throughput and gait-quality benchmarks, with baseline comparison");
+  CLI::App* cmd =
+      app.add_subcommand("bench", "Throughput and gait-quality benchmarks, with baseline comparison");
   cmd->add_flag("--quick", o->quick, "fewer and shorter repetitions (under a minute)");
   cmd->add_option("--suite", o->suite, "all | throughput | gaits")->capture_default_str();
   cmd->add_option("--json", o->json_file, "write the figures and checks as JSON (- for one line on stdout)");
-  cmd->add_option("--compare", o->compare_file, "a previous --json file: fail when a figure drops beyond --tolerance");
-  cmd->add_option("--tolerance", o->tolerance, "allowed drop of a throughput figure, and widening of gait bands [%]")
+  cmd->add_option("--compare", o->compare_file,
+                  "a previous --json file: fail when a figure drops beyond --tolerance");
+  cmd->add_option("--tolerance", o->tolerance,
+                  "allowed drop of a throughput figure, and widening of gait bands [%]")
       ->capture_default_str();
   cmd->add_option("--junit", o->junit_file, "write a JUnit XML file with one test case per check");
-  cmd->add_option("--expectations", o->expectations_file, "gait expectations JSON (default: the shipped one)");
+  cmd->add_option("--expectations", o->expectations_file,
+                  "gait expectations JSON (default: the shipped one)");
   cmd->add_option("--threads", o->threads, "threads for the all-threads figures (default: all cores)");
   cmd->callback([o, &exit_code] { exit_code = execute(*o); });
 }

@@ -19,7 +19,8 @@ void add_merge_command(CLI::App& app, int& exit_code) {
     bool quiet = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("merge", "Join shard folders of one search, checking nothing is missing or twice");
+  CLI::App* cmd =
+      app.add_subcommand("merge", "Join shard folders of one search, checking nothing is missing or twice");
   cmd->add_option("dirs", o->dirs, "the shard folders")->required();
   cmd->add_option("--out", o->out, "the merged folder")->required();
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");

@@ -15,7 +15,8 @@ void add_plot_command(CLI::App& app, int& exit_code) {
     std::optional<double> heading;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("plot", "Plot a run trace: CPG states, footfalls, tracking of L0, attitude, yaw");
+  CLI::App* cmd =
+      app.add_subcommand("plot", "Plot a run trace: CPG states, footfalls, tracking of L0, attitude, yaw");
   cmd->add_option("trace", o->trace, "a CSV written by gaitsweep run --trace")->required();
   cmd->add_option("--out", o->out, "folder for the PNG and SVG files")->capture_default_str();
   cmd->add_option("--heading", o->heading, "the run's psi_target [rad]: adds the yaw-vs-target figure");

@@ -19,7 +19,8 @@ void add_report_command(CLI::App& app, int& exit_code) {
     std::size_t top = 5;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("report", "Write report.md for a search folder: outcomes, top runs, sensitivity");
+  CLI::App* cmd =
+      app.add_subcommand("report", "Write report.md for a search folder: outcomes, top runs, sensitivity");
   cmd->add_option("dir", o->dir, "a search folder (gaitsweep search --out DIR)")->required();
   cmd->add_option("--top", o->top, "runs listed per gait")->capture_default_str();
   cmd->callback([o, &exit_code] {
@@ -28,11 +29,13 @@ void add_report_command(CLI::App& app, int& exit_code) {
     if (!in) throw engine::ConfigError("report: " + o->dir + " has no search.json; is it a search folder?");
     const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
     if (record.is_discarded() || !record.contains("spec"))
-      throw engine::ConfigError("report: " + (dir / "search.json").string() + " is not a valid search record");
+      throw engine::ConfigError("report: " + (dir / "search.json").string() +
+                                " is not a valid search record");
     const search::SearchSpec spec = search::parse_search_spec(record["spec"], (dir / "search.json").string());
     std::vector<reports::ReportAxis> axes;
     for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
-    const reports::SearchReport r = reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top);
+    const reports::SearchReport r =
+        reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top);
     const std::string title =
         "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);
     reports::write_search_report(r, dir, title);

@@ -57,8 +57,10 @@ engine::Scenario build_scenario(const RunOptions& o) {
   if (!o.controller.empty()) s.params.controller = gaits::controller_from_string(o.controller);
   if (!o.direction.empty()) s.params.foot.direction = gaits::direction_from_string(o.direction);
   if (o.alpha || o.beta) {
-    if (s.params.foot.direction != gaits::Direction::diagonal && !o.direction.empty() && o.direction != "diagonal")
-      throw engine::ConfigError("--alpha/--beta apply to --direction diagonal only; got --direction " + o.direction);
+    if (s.params.foot.direction != gaits::Direction::diagonal && !o.direction.empty() &&
+        o.direction != "diagonal")
+      throw engine::ConfigError("--alpha/--beta apply to --direction diagonal only; got --direction " +
+                                o.direction);
     s.params.foot.direction = gaits::Direction::diagonal;
     if (o.alpha) gaits::set_param(s.params, "dir_alpha", *o.alpha);
     if (o.beta) gaits::set_param(s.params, "dir_beta", *o.beta);
@@ -101,7 +103,8 @@ std::string fmt(const std::optional<double>& v, const char* f = "%.3f") {
 int execute(const RunOptions& o) {
   const engine::Scenario s = build_scenario(o);
   const sim::InertiaMode inertia = o.inertia == "urdf" ? sim::InertiaMode::urdf : sim::InertiaMode::pybullet;
-  const sim::A1Model model = o.model_file.empty() ? sim::default_a1_model(inertia) : sim::load_a1_model(o.model_file, inertia);
+  const sim::A1Model model =
+      o.model_file.empty() ? sim::default_a1_model(inertia) : sim::load_a1_model(o.model_file, inertia);
 
   std::ofstream trace_out;
   std::unique_ptr<engine::TraceWriter> trace;
@@ -112,7 +115,8 @@ int execute(const RunOptions& o) {
   }
   const engine::RunResult r = engine::run_scenario(model, s, trace.get());
 
-  std::printf("%s, %s PD%s, %s, %.1f s: %s\n", o.gait.c_str(), std::string(gaits::to_string(s.params.controller)).c_str(),
+  std::printf("%s, %s PD%s, %s, %.1f s: %s\n", o.gait.c_str(),
+              std::string(gaits::to_string(s.params.controller)).c_str(),
               s.params.k_att > 0 || s.params.heading_control ? " + VMC" : "",
               std::string(gaits::to_string(s.params.foot.direction)).c_str(), r.t_end,
               std::string(engine::to_string(r.status)).c_str());
@@ -137,7 +141,9 @@ int execute(const RunOptions& o) {
 void add_run_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "Run one scenario and measure it as the seed does");
-  cmd->add_option("--gait", o->gait, "preset: trot, walk, bound, pace, pronk, gallop, or GAIT/VARIANT (grid-best, hand, fast, slow)")
+  cmd->add_option(
+         "--gait", o->gait,
+         "preset: trot, walk, bound, pace, pronk, gallop, or GAIT/VARIANT (grid-best, hand, fast, slow)")
       ->capture_default_str();
   cmd->add_option("--controller", o->controller, "joint | cartesian | both (default: the preset's)");
   cmd->add_option("--vmc-attitude", o->vmc_attitude, "attitude VMC stiffness k_att [N/m] (seed: 80)");
@@ -151,17 +157,22 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--friction", o->friction, "ground friction (product rule with the robot's 1.0)")
       ->capture_default_str();
-  cmd->add_option("--duration", o->duration, "simulated seconds after the 1 s settling [s]")->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the CPG start, terrain and payload draws")->capture_default_str();
+  cmd->add_option("--duration", o->duration, "simulated seconds after the 1 s settling [s]")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the CPG start, terrain and payload draws")
+      ->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "solver iterations per step")->capture_default_str();
   cmd->add_flag("--stop-on-fall", o->stop_on_fall, "end the run when eq. 18 fires (objective 0)");
-  cmd->add_option("--set", o->sets, "override a parameter, name=value (repeatable; e.g. g_c=0.05, omega_swing=16pi)");
+  cmd->add_option("--set", o->sets,
+                  "override a parameter, name=value (repeatable; e.g. g_c=0.05, omega_swing=16pi)");
   cmd->add_option("--params", o->params_file, "JSON file of parameters applied on top of the preset");
   cmd->add_option("--trace", o->trace_file, "write a per-step CSV trace");
-  cmd->add_option("--trace-every", o->trace_every, "write every k-th step to the trace")->capture_default_str();
+  cmd->add_option("--trace-every", o->trace_every, "write every k-th step to the trace")
+      ->capture_default_str();
   cmd->add_option("--json", o->json_file, "write the scenario and every metric as JSON");
   cmd->add_option("--model", o->model_file, "URDF of the robot (default: the shipped sim/models/a1.urdf)");
-  cmd->add_option("--inertia", o->inertia, "pybullet | urdf")->check(CLI::IsMember({"pybullet", "urdf"}))
+  cmd->add_option("--inertia", o->inertia, "pybullet | urdf")
+      ->check(CLI::IsMember({"pybullet", "urdf"}))
       ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = execute(*o); });
 }

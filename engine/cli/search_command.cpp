@@ -28,7 +28,9 @@ std::atomic<bool>& stop_requested() {
   static std::atomic<bool> flag{false};
   return flag;
 }
-extern "C" void on_signal(int) { stop_requested().store(true); }
+extern "C" void on_signal(int) {
+  stop_requested().store(true);
+}
 
 struct SearchOptions {
   std::string spec_file;
@@ -45,9 +47,12 @@ struct SearchOptions {
 
 std::string duration_text(double seconds) {
   char buf[64];
-  if (seconds < 90) std::snprintf(buf, sizeof buf, "%.0fs", seconds);
-  else if (seconds < 5400) std::snprintf(buf, sizeof buf, "%.0fm%02.0fs", std::floor(seconds / 60), std::fmod(seconds, 60));
-  else std::snprintf(buf, sizeof buf, "%.1fh", seconds / 3600);
+  if (seconds < 90)
+    std::snprintf(buf, sizeof buf, "%.0fs", seconds);
+  else if (seconds < 5400)
+    std::snprintf(buf, sizeof buf, "%.0fm%02.0fs", std::floor(seconds / 60), std::fmod(seconds, 60));
+  else
+    std::snprintf(buf, sizeof buf, "%.1fh", seconds / 3600);
   return buf;
 }
 
@@ -96,7 +101,8 @@ int execute(const SearchOptions& o) {
     const double efficiency = 0.95;
     const double seconds = runs * steps_per_run / (rate * scheduler.threads() * efficiency);
     std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", static_cast<unsigned long long>(runs),
-                static_cast<unsigned long long>(spec.runs_per_gait()), spec.gaits.size(), shard.to_string().c_str());
+                static_cast<unsigned long long>(spec.runs_per_gait()), spec.gaits.size(),
+                shard.to_string().c_str());
     std::printf("calibration: %.0f steps/s on one thread; %d threads\n", rate, scheduler.threads());
     std::printf("estimated time: at most %s (every run lasting its full %.1f s; falls stop earlier)\n",
                 duration_text(seconds).c_str(), base.duration);
@@ -123,8 +129,10 @@ int execute(const SearchOptions& o) {
     std::string best;
     for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
       char buf[96];
-      if (p.best[g]) std::snprintf(buf, sizeof buf, " %s %.1f", spec.gaits[g].c_str(), *p.best[g]);
-      else std::snprintf(buf, sizeof buf, " %s -", spec.gaits[g].c_str());
+      if (p.best[g])
+        std::snprintf(buf, sizeof buf, " %s %.1f", spec.gaits[g].c_str(), *p.best[g]);
+      else
+        std::snprintf(buf, sizeof buf, " %s -", spec.gaits[g].c_str());
       best += buf;
     }
     const int width = 24;
@@ -134,16 +142,19 @@ int execute(const SearchOptions& o) {
                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
                   static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total), rate,
                   duration_text(eta).c_str(), best.c_str());
-    if (tty) std::fprintf(stderr, "\r%s\033[K", line);
-    else std::fprintf(stderr, "%s\n", line);
+    if (tty)
+      std::fprintf(stderr, "\r%s\033[K", line);
+    else
+      std::fprintf(stderr, "%s\n", line);
   };
   const search::SweepOutcome outcome = search::run_sweep(model, spec, opt);
   if (tty && !o.quiet) std::fprintf(stderr, "\n");
   if (outcome.torn_lines > 0 && !o.quiet)
     std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in the results log\n", outcome.torn_lines);
   if (outcome.interrupted) {
-    std::fprintf(stderr, "gaitsweep: interrupted after %llu of %llu runs; every finished run is saved in %s.\n"
-                         "Run the same command again to resume.\n",
+    std::fprintf(stderr,
+                 "gaitsweep: interrupted after %llu of %llu runs; every finished run is saved in %s.\n"
+                 "Run the same command again to resume.\n",
                  static_cast<unsigned long long>(outcome.progress.done),
                  static_cast<unsigned long long>(outcome.progress.total), o.out.c_str());
     return kExitInterrupted;
@@ -166,44 +177,50 @@ void write_search_outputs(const std::filesystem::path& dir, const search::Search
   if (quiet) return;
   std::printf("%llu runs in %s\n", static_cast<unsigned long long>(summary["runs"].get<std::uint64_t>()),
               dir.string().c_str());
-  std::printf("%-18s %6s %8s %6s %6s %10s %8s %7s  best parameters\n", "gait", "runs", "finished", "fallen", "failed",
-              "objective", "v_base", "CoT");
+  std::printf("%-18s %6s %8s %6s %6s %10s %8s %7s  best parameters\n", "gait", "runs", "finished", "fallen",
+              "failed", "objective", "v_base", "CoT");
   for (const nlohmann::json& g : summary["by_gait"]) {
     const nlohmann::json& b = g["best"];
     std::string point;
     if (!b.is_null())
       for (const auto& [k, v] : b["point"].items()) point += (point.empty() ? "" : " ") + k + "=" + v.dump();
-    std::printf("%-18s %6llu %8llu %6llu %6llu %10.2f %8.3f %7s  %s\n", g["gait"].get<std::string>().c_str(),
-                static_cast<unsigned long long>(g["runs"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(g["finished"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(g["fallen"].get<std::uint64_t>()),
-                static_cast<unsigned long long>(g["failed"].get<std::uint64_t>()),
-                b.is_null() ? 0.0 : b["objective"].get<double>(), b.is_null() ? 0.0 : b["v_base"].get<double>(),
-                b.is_null() || b["cot"].is_null() ? "-" : std::to_string(b["cot"].get<double>()).substr(0, 5).c_str(),
-                point.c_str());
+    std::printf(
+        "%-18s %6llu %8llu %6llu %6llu %10.2f %8.3f %7s  %s\n", g["gait"].get<std::string>().c_str(),
+        static_cast<unsigned long long>(g["runs"].get<std::uint64_t>()),
+        static_cast<unsigned long long>(g["finished"].get<std::uint64_t>()),
+        static_cast<unsigned long long>(g["fallen"].get<std::uint64_t>()),
+        static_cast<unsigned long long>(g["failed"].get<std::uint64_t>()),
+        b.is_null() ? 0.0 : b["objective"].get<double>(), b.is_null() ? 0.0 : b["v_base"].get<double>(),
+        b.is_null() || b["cot"].is_null() ? "-" : std::to_string(b["cot"].get<double>()).substr(0, 5).c_str(),
+        point.c_str());
   }
-  std::printf("wrote %s, %s, %s\n", (dir / "results.jsonl").string().c_str(), (dir / "results.csv").string().c_str(),
-              (dir / "summary.json").string().c_str());
+  std::printf("wrote %s, %s, %s\n", (dir / "results.jsonl").string().c_str(),
+              (dir / "results.csv").string().c_str(), (dir / "summary.json").string().c_str());
 }
 
 void add_search_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<SearchOptions>();
-  CLI::App* cmd = app.add_subcommand("search", "Run a parameter search over every core, resumable and shardable");
+  CLI::App* cmd =
+      app.add_subcommand("search", "Run a parameter search over every core, resumable and shardable");
   auto* spec = cmd->add_option("--spec", o->spec_file, "search specification (JSON)");
   auto* preset = cmd->add_option("--preset", o->preset, "a shipped specification: smoke, seed-grid");
   spec->excludes(preset);
   cmd->add_option("--out", o->out, "output folder; running again on it resumes")->required();
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores; results do not depend on it)");
+  cmd->add_option("--threads", o->threads,
+                  "worker threads (default: all cores; results do not depend on it)");
   cmd->add_option("--sampler", o->sampler, "grid | random (default: the specification's)")
       ->check(CLI::IsMember({"grid", "random"}));
   cmd->add_option("--trials", o->trials, "random sampler: points per gait");
-  cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")->capture_default_str();
+  cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")
+      ->capture_default_str();
   cmd->add_flag("--dry-run", o->dry_run, "print the number of runs and an estimated time, then stop");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
-  cmd->add_option("--batch", o->batch, "runs dispatched together; results are synced to disk after each batch "
-                                       "(default: 32 per thread; results do not depend on it)");
+  cmd->add_option("--batch", o->batch,
+                  "runs dispatched together; results are synced to disk after each batch "
+                  "(default: 32 per thread; results do not depend on it)");
   cmd->callback([o, &exit_code] {
-    if (o->spec_file.empty() && o->preset.empty()) throw engine::ConfigError("search: give --spec FILE or --preset NAME");
+    if (o->spec_file.empty() && o->preset.empty())
+      throw engine::ConfigError("search: give --spec FILE or --preset NAME");
     exit_code = execute(*o);
   });
 }

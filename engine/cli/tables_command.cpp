@@ -1,5 +1,5 @@
-// gaitsweep tables: the scenarios behind the seed's result tables, run in parallel, written in the seed's layout next
-// to the seed's published numbers, with the matching figures.
+// gaitsweep tables: the scenarios behind the seed's result tables, run in parallel, written in the seed's
+// layout next to the seed's published numbers, with the matching figures.
 
 #include <chrono>
 #include <cstdio>
@@ -32,7 +32,8 @@ void add_tables_command(CLI::App& app, int& exit_code) {
     double duration = 10.0;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = app.add_subcommand("tables", "Reproduce the seed's tables I-IX (and two more) with the figures");
+  CLI::App* cmd =
+      app.add_subcommand("tables", "Reproduce the seed's tables I-IX (and two more) with the figures");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores)");
   cmd->add_option("--duration", o->duration, "simulated seconds per run [s]")->capture_default_str();
@@ -62,7 +63,8 @@ void add_tables_command(CLI::App& app, int& exit_code) {
     std::size_t k = 0;
     for (const reports::SeedTable& t : tables) {
       table_results.emplace_back();
-      for (std::size_t c = 0; c < t.columns.size(); ++c) table_results.back().push_back(engine::to_json(results[k++]));
+      for (std::size_t c = 0; c < t.columns.size(); ++c)
+        table_results.back().push_back(engine::to_json(results[k++]));
     }
 
     // The runs behind the figures, traced.
@@ -72,7 +74,8 @@ void add_tables_command(CLI::App& app, int& exit_code) {
         {"trot_both", {"", "trot", ControllerKind::both}},
         {"trot_heading", {"", "trot", ControllerKind::cartesian, true, std::numbers::pi / 8}},
         {"trot_boxes_vmc", {"", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes}},
-        {"trot_boxes_open_loop", {"", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes}},
+        {"trot_boxes_open_loop",
+         {"", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes}},
         {"trot_flat_vmc", {"", "trot", ControllerKind::cartesian, false, 0, 80}},
     };
     scheduler.for_each(traced.size(), [&](std::size_t i) {
@@ -80,14 +83,19 @@ void add_tables_command(CLI::App& app, int& exit_code) {
       engine::TraceWriter writer(csv, 2);
       (void)engine::run_scenario(model, reports::scenario_of(traced[i].column, o->duration), &writer);
     });
-    auto trace = [&](const std::string& name) { return reports::read_trace(out / "traces" / (name + ".csv")); };
+    auto trace = [&](const std::string& name) {
+      return reports::read_trace(out / "traces" / (name + ".csv"));
+    };
     const reports::Trace cart = trace("trot_cartesian");
     reports::render(reports::cpg_states_figure(cart, {2.0}), out / "plots" / "fig10_cpg_states_trot");
     reports::render(reports::footfall_figure(cart, {1.0}), out / "plots" / "fig11_footfall_trot");
-    reports::render(reports::tracking_figure(trace("trot_joint"), 0, {0.6}), out / "plots" / "fig7_tracking_joint_pd");
+    reports::render(reports::tracking_figure(trace("trot_joint"), 0, {0.6}),
+                    out / "plots" / "fig7_tracking_joint_pd");
     reports::render(reports::tracking_figure(cart, 0, {0.6}), out / "plots" / "fig8_tracking_cartesian_pd");
-    reports::render(reports::tracking_figure(trace("trot_both"), 0, {0.6}), out / "plots" / "fig9_tracking_both");
-    reports::render(reports::yaw_figure(trace("trot_heading"), std::numbers::pi / 8), out / "plots" / "fig26_heading");
+    reports::render(reports::tracking_figure(trace("trot_both"), 0, {0.6}),
+                    out / "plots" / "fig9_tracking_both");
+    reports::render(reports::yaw_figure(trace("trot_heading"), std::numbers::pi / 8),
+                    out / "plots" / "fig26_heading");
     const reports::Trace boxes_vmc = trace("trot_boxes_vmc"), boxes_open = trace("trot_boxes_open_loop");
     reports::render(reports::attitude_figure(boxes_open, "open loop", &boxes_vmc, "attitude VMC"),
                     out / "plots" / "fig27_attitude_boxes");
@@ -98,25 +106,30 @@ void add_tables_command(CLI::App& app, int& exit_code) {
     std::ostringstream md;
     md << "# The seed's result tables, reproduced by gaitsweep\n\n"
        << "Each run: the seed's hand-tuned preset, " << o->duration
-       << " s after 1 s of settling, flat ground unless stated, seed 0. Our value, the seed's published value and "
-          "the relative difference (ours - seed) / |seed| stand side by side. Tracking errors are mean absolute "
+       << " s after 1 s of settling, flat ground unless stated, seed 0. Our value, the seed's published "
+          "value and "
+          "the relative difference (ours - seed) / |seed| stand side by side. Tracking errors are mean "
+          "absolute "
           "errors of leg L0 (FR); CoT is eq. 27 with m = 12 kg, g = 9.81 as in the seed.\n\n"
-       << reports::tables_markdown(tables, table_results, scenarios)
-       << "## Figures\n\n"
+       << reports::tables_markdown(tables, table_results, scenarios) << "## Figures\n\n"
        << "![Fig. 10: CPG states, trot, Cartesian PD](plots/fig10_cpg_states_trot.png)\n\n"
        << "![Fig. 11: foot contacts, trot](plots/fig11_footfall_trot.png)\n\n"
        << "![Fig. 7: tracking of L0 with joint PD](plots/fig7_tracking_joint_pd.png)\n\n"
        << "![Fig. 8: tracking of L0 with Cartesian PD](plots/fig8_tracking_cartesian_pd.png)\n\n"
        << "![Fig. 9: tracking of L0 with both](plots/fig9_tracking_both.png)\n\n"
        << "![Fig. 26: heading VMC, psi_target = pi/8](plots/fig26_heading.png)\n\n"
-       << "![Fig. 27: roll and pitch on the box field, open loop vs attitude VMC](plots/fig27_attitude_boxes.png)\n\n"
-       << "![Fig. 28: roll and pitch on flat ground, open loop vs attitude VMC](plots/fig28_attitude_flat.png)\n";
+       << "![Fig. 27: roll and pitch on the box field, open loop vs attitude "
+          "VMC](plots/fig27_attitude_boxes.png)\n\n"
+       << "![Fig. 28: roll and pitch on flat ground, open loop vs attitude "
+          "VMC](plots/fig28_attitude_flat.png)\n";
     std::ofstream(out / "tables.md") << md.str();
     std::ofstream(out / "tables.csv") << reports::tables_csv(tables, table_results, scenarios);
-    std::ofstream(out / "tables.json") << reports::tables_json(tables, table_results, scenarios).dump(2) << '\n';
+    std::ofstream(out / "tables.json")
+        << reports::tables_json(tables, table_results, scenarios).dump(2) << '\n';
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%zu runs and %zu traced runs in %.1f s on %d threads\nwrote %s, tables.csv, tables.json, plots/\n",
-                flat.size(), traced.size(), wall, scheduler.threads(), (out / "tables.md").string().c_str());
+    std::printf(
+        "%zu runs and %zu traced runs in %.1f s on %d threads\nwrote %s, tables.csv, tables.json, plots/\n",
+        flat.size(), traced.size(), wall, scheduler.threads(), (out / "tables.md").string().c_str());
     exit_code = kExitOk;
   });
 }

@@ -1,5 +1,5 @@
-// Google Benchmark micro-benchmarks of the per-step pieces: one controller update, its parts, one physics step.
-// Build target gaitsweep_micro_bench; not run by ctest (speed is measured, never asserted).
+// Google Benchmark micro-benchmarks of the per-step pieces: one controller update, its parts, one physics
+// step. Build target gaitsweep_micro_bench; not run by ctest (speed is measured, never asserted).
 
 #include <benchmark/benchmark.h>
 

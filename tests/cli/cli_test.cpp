@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gaits/random.hpp"
+#include "test_support.hpp"
 
 namespace {
 namespace fs = std::filesystem;
@@ -24,21 +25,14 @@ struct Outcome {
 };
 
 fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / ("gaitsweep_cli_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  return gaitsweep::testing::scratch_dir("cli");
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using gaitsweep::testing::slurp;
 
 Outcome gaitsweep(const std::string& args) {
   const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
-  const std::string cmd = std::string(GAITSWEEP_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string cmd =
+      std::string(GAITSWEEP_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -58,7 +52,8 @@ TEST(Cli, UnknownGaitIsBadInput) {
 TEST(Cli, OutOfRangeValuesAreBadInput) {
   Outcome o = gaitsweep("run --alpha 3");
   EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.err.find("dir_alpha = 3 is out of range; expected -1 <= dir_alpha <= 1"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("dir_alpha = 3 is out of range; expected -1 <= dir_alpha <= 1"), std::string::npos)
+      << o.err;
   o = gaitsweep("run --duration -1");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("duration = -1 is out of range"), std::string::npos) << o.err;
@@ -86,13 +81,14 @@ TEST(Cli, MalformedParamsFileIsBadInput) {
 
 TEST(Cli, RunWritesTheSeedsMetricsAsJsonAndATrace) {
   const fs::path json = work_dir() / "run.json", trace = work_dir() / "trace.csv";
-  const Outcome o = gaitsweep("run --gait trot --duration 2 --json " + json.string() + " --trace " + trace.string() +
-                              " --trace-every 10");
+  const Outcome o = gaitsweep("run --gait trot --duration 2 --json " + json.string() + " --trace " +
+                              trace.string() + " --trace-every 10");
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("v_base"), std::string::npos);
   const nlohmann::json j = nlohmann::json::parse(slurp(json));
   const nlohmann::json& r = j["result"];
-  for (const char* key : {"v_base", "cot", "duty_cycle", "duty_ratio", "objective", "stance_time", "swing_time"})
+  for (const char* key :
+       {"v_base", "cot", "duty_cycle", "duty_ratio", "objective", "stance_time", "swing_time"})
     EXPECT_TRUE(r[key].is_number()) << key;
   EXPECT_EQ(r["fallen"], false);
   EXPECT_GT(r["v_base"].get<double>(), 0.3);
@@ -109,7 +105,8 @@ const char* kSmallSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
 TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
   const fs::path spec = work_dir() / "bad_spec.json", out = work_dir() / "bad_out";
   fs::remove_all(out);
-  write(spec, R"({"gaits": ["trot"], "dimensions": [{"name": "g_c", "min": 0.06, "max": 0.04, "step": 0.01}]})");
+  write(spec,
+        R"({"gaits": ["trot"], "dimensions": [{"name": "g_c", "min": 0.06, "max": 0.04, "step": 0.01}]})");
   const Outcome o = gaitsweep("search --spec " + spec.string() + " --out " + out.string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("min = 0.06 > max = 0.04"), std::string::npos) << o.err;
@@ -142,7 +139,8 @@ TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
     ::waitpid(pid, &status, 0);
     const std::string partial = slurp(dir / "results.jsonl");
     cut_short += std::count(partial.begin(), partial.end(), '\n') < 12 ? 1 : 0;
-    const Outcome resumed = gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
+    const Outcome resumed =
+        gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
     ASSERT_EQ(resumed.code, 0) << resumed.err;
     EXPECT_EQ(slurp(dir / "results.csv"), expected) << "attempt " << attempt;
   }
@@ -158,8 +156,8 @@ TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     std::freopen(err.c_str(), "w", stderr);
-    ::execl(GAITSWEEP_BIN, GAITSWEEP_BIN, "search", "--spec", spec.c_str(), "--out", dir.c_str(), "--quiet", "--batch",
-            "1", "--threads", "1", static_cast<char*>(nullptr));
+    ::execl(GAITSWEEP_BIN, GAITSWEEP_BIN, "search", "--spec", spec.c_str(), "--out", dir.c_str(), "--quiet",
+            "--batch", "1", "--threads", "1", static_cast<char*>(nullptr));
     ::_exit(127);
   }
   std::this_thread::sleep_for(std::chrono::milliseconds(400));
@@ -173,7 +171,8 @@ TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {
 }
 
 TEST(Cli, DryRunCountsTheSeedGrid) {
-  const Outcome o = gaitsweep("search --preset seed-grid --out " + (work_dir() / "dry").string() + " --dry-run");
+  const Outcome o =
+      gaitsweep("search --preset seed-grid --out " + (work_dir() / "dry").string() + " --dry-run");
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("472392 runs (78732 per gait x 6 gaits"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("estimated time"), std::string::npos);
@@ -197,7 +196,8 @@ TEST(CliBench, GaitSuitePassesTheShippedExpectationsAndWritesJunit) {
 TEST(CliBench, AGaitLeavingItsBandFailsTheRunAndTheJunitCase) {
   const fs::path exp = work_dir() / "expectations.json", junit = work_dir() / "bench_fail.xml";
   write(exp, R"({"duration": 2.0, "checks": [{"preset": "trot", "fallen": false, "v_base": [5.0, 6.0]}]})");
-  const Outcome o = gaitsweep("bench --suite gaits --expectations " + exp.string() + " --junit " + junit.string());
+  const Outcome o =
+      gaitsweep("bench --suite gaits --expectations " + exp.string() + " --junit " + junit.string());
   EXPECT_EQ(o.code, 1);
   EXPECT_NE(o.out.find("trot.v_base: v_base = "), std::string::npos) << o.out;
   const std::string xml = slurp(junit);
@@ -207,8 +207,11 @@ TEST(CliBench, AGaitLeavingItsBandFailsTheRunAndTheJunitCase) {
 
 TEST(CliBench, ThroughputBelowTheBaselineFails) {
   const fs::path base = work_dir() / "baseline.json";
-  write(base, R"({"figures": {"standing_steps_per_s_300": {"median": 1e12}, "controller_update_ns": {"median": 1e-3}}})");
-  const Outcome o = gaitsweep("bench --quick --suite throughput --compare " + base.string() + " --tolerance 10");
+  write(
+      base,
+      R"({"figures": {"standing_steps_per_s_300": {"median": 1e12}, "controller_update_ns": {"median": 1e-3}}})");
+  const Outcome o =
+      gaitsweep("bench --quick --suite throughput --compare " + base.string() + " --tolerance 10");
   EXPECT_EQ(o.code, 1);
   EXPECT_NE(o.out.find("standing_steps_per_s_300 = "), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("controller_update_ns = "), std::string::npos) << o.out;
@@ -245,7 +248,8 @@ TEST(CliReports, TablesBesideTheSeedsNumbers) {
   const nlohmann::json j = nlohmann::json::parse(slurp(out / "tables.json"));
   EXPECT_EQ(j.size(), 11u);
   EXPECT_TRUE(j[0]["cells"][6]["ours"].is_number());
-  for (const char* f : {"fig10_cpg_states_trot", "fig11_footfall_trot", "fig26_heading", "fig27_attitude_boxes"})
+  for (const char* f :
+       {"fig10_cpg_states_trot", "fig11_footfall_trot", "fig26_heading", "fig27_attitude_boxes"})
     EXPECT_GT(fs::file_size(out / "plots" / (std::string(f) + ".png")), 5000u) << f;
 }
 

@@ -5,8 +5,9 @@
 namespace gaitsweep::engine {
 namespace {
 
-// A synthetic run: every leg alternates 30 steps of stance and 20 of swing (FR and RL in phase, FL and RR opposite,
-// a perfect trot), the trunk moves at 0.5 m/s along x, every joint has q_dot = 1 rad/s and tau = 2 N m.
+// A synthetic run: every leg alternates 30 steps of stance and 20 of swing (FR and RL in phase, FL and RR
+// opposite, a perfect trot), the trunk moves at 0.5 m/s along x, every joint has q_dot = 1 rad/s and tau = 2
+// N m.
 struct Synthetic {
   Scenario scenario;
   sim::SimState state;

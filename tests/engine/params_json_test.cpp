@@ -42,7 +42,8 @@ TEST(ParamsJson, RoundTrip) {
 }
 
 TEST(ParamsJson, ErrorsNameTheFileTheKeyAndTheAcceptedValues) {
-  EXPECT_NE(error_of({{"g_cc", 0.05}}).find("params.json: parameter 'g_cc' is unknown; accepted:"), std::string::npos);
+  EXPECT_NE(error_of({{"g_cc", 0.05}}).find("params.json: parameter 'g_cc' is unknown; accepted:"),
+            std::string::npos);
   EXPECT_NE(error_of({{"g_c", -1}}).find("g_c = -1 is out of range"), std::string::npos);
   EXPECT_NE(error_of({{"gait", "canter"}}).find("'canter'"), std::string::npos);
   EXPECT_NE(error_of({{"kp_joint", {1, 2}}}).find("kp_joint must be an array of 3"), std::string::npos);
@@ -77,7 +78,8 @@ TEST(Presets, TrotHandSetIsTheSeedsTableISet) {
 
 TEST(ScenarioJson, FlatParameterKeysAndUnknownKeys) {
   Scenario s;
-  apply_scenario_json(s, {{"preset", "pace"}, {"controller", "both"}, {"duration", 3}, {"g_c", 0.05}}, "spec");
+  apply_scenario_json(s, {{"preset", "pace"}, {"controller", "both"}, {"duration", 3}, {"g_c", 0.05}},
+                      "spec");
   EXPECT_EQ(s.params.gait, gaits::Gait::pace);
   EXPECT_EQ(s.params.controller, gaits::ControllerKind::both);
   EXPECT_DOUBLE_EQ(s.params.foot.g_c, 0.05);

@@ -53,7 +53,9 @@ TEST(ResultsLog, CorruptMiddleLineIsSkipped) {
   const auto path = temp_file("mid.jsonl");
   {
     std::ofstream out(path);
-    out << R"({"run_id":"a"})" << "\n{garbage\n" << R"({"run_id":"c"})" << '\n';
+    out << R"({"run_id":"a"})"
+        << "\n{garbage\n"
+        << R"({"run_id":"c"})" << '\n';
   }
   int torn = 0;
   EXPECT_EQ(read_results_log(path, &torn).size(), 2u);

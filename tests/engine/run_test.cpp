@@ -28,8 +28,8 @@ Scenario scenario(const std::string& preset, double duration = 10.0) {
 
 // Seed Tables I, III, V, VII (Cartesian PD column): v_base of the hand-modified presets.
 TEST(Run, SeedPresetsWalkWithoutFallingAtTheSeedsSpeed) {
-  const std::pair<const char*, double> seed_speed[] = {{"trot", 0.6561}, {"pace", 0.3471}, {"bound", 0.300},
-                                                       {"walk", 0.4905}};
+  const std::pair<const char*, double> seed_speed[] = {
+      {"trot", 0.6561}, {"pace", 0.3471}, {"bound", 0.300}, {"walk", 0.4905}};
   for (auto [preset, v_seed] : seed_speed) {
     const RunResult r = run_scenario(model(), scenario(preset));
     EXPECT_EQ(r.status, RunStatus::finished) << preset;
@@ -83,7 +83,8 @@ TEST(Run, HeadingVmcReachesTheTargetYaw) {
   EXPECT_LT(*r.heading_settle_time, 5.0);
   EXPECT_LT(*r.yaw_error_final, 0.05);
   EXPECT_GT(r.vmc_fraction, 0.5);
-  // Against the trot's own leftward yaw drift the unit forces are too weak; a gain k_heading = 80 turns it right.
+  // Against the trot's own leftward yaw drift the unit forces are too weak; a gain k_heading = 80 turns it
+  // right.
   s.params.psi_target = -std::numbers::pi / 8;
   s.params.k_heading = 80;
   const RunResult right = run_scenario(model(), s);
@@ -98,8 +99,8 @@ TEST(Run, HeadingVmcReachesTheTargetYaw) {
 TEST(Run, AttitudeVmcLevelsATiltedTrunk) {
   auto tilt = [](double k_att) {
     sim::WorldConfig wc;
-    wc.terrain.boxes.push_back(sim::TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02), Eigen::Vector3d(0.05, 0.05, 0.02),
-                                               Eigen::Vector3d::Zero()});
+    wc.terrain.boxes.push_back(sim::TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02),
+                                               Eigen::Vector3d(0.05, 0.05, 0.02), Eigen::Vector3d::Zero()});
     sim::World w(model(), wc);
     EXPECT_FALSE(w.settle().has_value());
     gaits::GaitParams p;
@@ -141,7 +142,8 @@ TEST(Run, GaitsKinematicsAgreeWithTheSimulatedFeet) {
     const sim::SimState& now = w.state();
     for (int leg = 0; leg < 4; ++leg) {
       const Eigen::Vector3d p_leg = gaits::leg_fk(now.q.segment<3>(3 * leg), gaits::kSideSign[leg]);
-      const Eigen::Vector3d p_world = now.p_world_base + now.R_world_base * (gaits::hip_offsets()[leg] + p_leg);
+      const Eigen::Vector3d p_world =
+          now.p_world_base + now.R_world_base * (gaits::hip_offsets()[leg] + p_leg);
       worst = std::max(worst, (p_world - now.feet[leg].p_world).norm());
     }
   }

@@ -30,7 +30,8 @@ TEST(Scheduler, ResultsDoNotDependOnTheThreadCount) {
   for (int threads : {1, 2, 4}) {
     const std::vector<RunResult> r = Scheduler(threads).run_batch(model, scenarios);
     ASSERT_EQ(r.size(), scenarios.size());
-    for (std::size_t i = 0; i < r.size(); ++i) EXPECT_EQ(to_json(r[i]).dump(), serial[i]) << threads << " " << i;
+    for (std::size_t i = 0; i < r.size(); ++i)
+      EXPECT_EQ(to_json(r[i]).dump(), serial[i]) << threads << " " << i;
   }
 }
 

@@ -12,7 +12,10 @@ namespace {
 
 GaitParams trot(ControllerKind kind) {
   GaitParams p;
-  p.hopf = HopfParams{.mu = 1, .alpha = 70, .w = 1.2, .omega_swing = 16 * std::numbers::pi,
+  p.hopf = HopfParams{.mu = 1,
+                      .alpha = 70,
+                      .w = 1.2,
+                      .omega_swing = 16 * std::numbers::pi,
                       .omega_stance = 8 * std::numbers::pi};
   p.foot.h = 0.27;
   p.controller = kind;
@@ -46,7 +49,8 @@ TEST(CpgController, DesiredAnglesAreTheIkOfTheDesiredFeet) {
   for (int i = 0; i < 100; ++i) {
     const ControllerOutput& out = c.update(standing());
     for (int leg = 0; leg < 4; ++leg) {
-      EXPECT_LT((leg_fk(out.q_desired.segment<3>(3 * leg), kSideSign[leg]) - out.p_desired[leg]).norm(), 1e-9);
+      EXPECT_LT((leg_fk(out.q_desired.segment<3>(3 * leg), kSideSign[leg]) - out.p_desired[leg]).norm(),
+                1e-9);
       EXPECT_LT((out.p_actual[leg] - leg_fk(Eigen::Vector3d(0, 0.8, -1.6), kSideSign[leg])).norm(), 1e-12);
     }
     EXPECT_EQ(out.ik_clamped, 0);
@@ -69,8 +73,8 @@ TEST(CpgController, VmcAddsNothingWithFewerThanTwoFeetDown) {
   in.contact = {true, true, false, false};
   const Vector12d diff = vmc.update(in).tau - plain.update(in).tau;
   EXPECT_TRUE(vmc.output().vmc_applied);
-  EXPECT_GT(diff.segment<3>(0).norm(), 0.1);   // FR in stance gets VMC torque
-  EXPECT_EQ(diff.segment<3>(6).norm(), 0.0);   // RR in swing gets none
+  EXPECT_GT(diff.segment<3>(0).norm(), 0.1);  // FR in stance gets VMC torque
+  EXPECT_EQ(diff.segment<3>(6).norm(), 0.0);  // RR in swing gets none
 }
 
 TEST(CpgController, TracksTheCpgItIntegrates) {

@@ -29,7 +29,7 @@ TEST(FootMapping, ForwardStanceMovesTheFootBackwards) {
     const Eigen::Vector3d f = foot_position(p, 1.0, th, -1);
     EXPECT_LT(f.x(), last_x);
     last_x = f.x();
-    EXPECT_LE(f.z(), -0.27);          // stance: penetration below h
+    EXPECT_LE(f.z(), -0.27);           // stance: penetration below h
     EXPECT_DOUBLE_EQ(f.y(), -0.0838);  // right leg at -hip length
   }
   const Eigen::Vector3d swing_top = foot_position(p, 1.0, kPi / 2, 1);

@@ -15,15 +15,17 @@ TEST(Gait, PresetsEqualTheSeedMatricesModulo2Pi) {
   PhaseOffsets trot;
   trot << 0, kPi, kPi, 0, -kPi, 0, 0, -kPi, -kPi, 0, 0, -kPi, 0, kPi, kPi, 0;
   PhaseOffsets gallop;
-  gallop << 0, -kPi / 5, -6 * kPi / 5, -kPi, kPi / 5, 0, -kPi, -4 * kPi / 5, 6 * kPi / 5, kPi, 0, kPi / 5, kPi,
-      4 * kPi / 5, -kPi / 5, 0;
+  gallop << 0, -kPi / 5, -6 * kPi / 5, -kPi, kPi / 5, 0, -kPi, -4 * kPi / 5, 6 * kPi / 5, kPi, 0, kPi / 5,
+      kPi, 4 * kPi / 5, -kPi / 5, 0;
   PhaseOffsets walk;
   walk << 0, kPi, 3 * kPi / 2, kPi / 2, -kPi, 0, kPi / 2, -kPi / 2, -3 * kPi / 2, -kPi / 2, 0, -kPi, -kPi / 2,
       kPi / 2, kPi, 0;
-  for (auto [g, m] : {std::pair{Gait::trot, trot}, std::pair{Gait::gallop, gallop}, std::pair{Gait::walk, walk}}) {
+  for (auto [g, m] :
+       {std::pair{Gait::trot, trot}, std::pair{Gait::gallop, gallop}, std::pair{Gait::walk, walk}}) {
     const PhaseOffsets p = phase_offsets(g);
     for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) EXPECT_NEAR(wrap_pi(p(i, j) - m(i, j)), 0.0, 1e-12) << to_string(g) << i << j;
+      for (int j = 0; j < 4; ++j)
+        EXPECT_NEAR(wrap_pi(p(i, j) - m(i, j)), 0.0, 1e-12) << to_string(g) << i << j;
     EXPECT_NO_THROW(validate_phase_offsets(m));
   }
 }

@@ -37,7 +37,8 @@ TEST(Hopf, ConvergesToAmplitudeAndPhaseOffsetsOfEveryGait) {
           EXPECT_GE(end.theta[i], 0.0);
           EXPECT_LT(end.theta[i], 2 * kPi);
           for (int j = 0; j < 4; ++j)
-            EXPECT_NEAR(wrap_pi(end.theta[j] - end.theta[i] - phi(i, j)), 0.0, 1e-3) << to_string(g) << i << j;
+            EXPECT_NEAR(wrap_pi(end.theta[j] - end.theta[i] - phi(i, j)), 0.0, 1e-3)
+                << to_string(g) << i << j;
         }
       }
     }
@@ -46,7 +47,8 @@ TEST(Hopf, ConvergesToAmplitudeAndPhaseOffsetsOfEveryGait) {
 
 // One uncoupled oscillator spends time in stance and swing in the ratio omega_swing / omega_stance.
 TEST(Hopf, StanceOverSwingTimeIsTheFrequencyRatio) {
-  for (auto [sw, st] : {std::pair{16 * kPi, 8 * kPi}, std::pair{16 * kPi, 4 * kPi}, std::pair{18 * kPi, 6 * kPi}}) {
+  for (auto [sw, st] :
+       {std::pair{16 * kPi, 8 * kPi}, std::pair{16 * kPi, 4 * kPi}, std::pair{18 * kPi, 6 * kPi}}) {
     HopfParams p{.mu = 1.0, .alpha = 50, .w = 0.0, .omega_swing = sw, .omega_stance = st};
     HopfState s;
     s.r.setOnes();

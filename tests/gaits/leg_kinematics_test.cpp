@@ -30,7 +30,8 @@ TEST(LegKinematics, IkInvertsFkOverTheJointGrid) {
       for (double q1 = -1.0; q1 <= 1.5; q1 += 0.1)
         for (double q2 = -2.69; q2 <= -0.92; q2 += 0.1) {
           const Eigen::Vector3d q(q0, q1, q2);
-          if (kThighLength * std::cos(q1) + kCalfLength * std::cos(q1 + q2) < 0.01) continue;  // foot above hip
+          if (kThighLength * std::cos(q1) + kCalfLength * std::cos(q1 + q2) < 0.01)
+            continue;  // foot above hip
           const IkResult ik = leg_ik(leg_fk(q, s), s);
           ASSERT_TRUE(ik.reachable);
           ASSERT_LT((ik.q - q).norm(), 1e-9) << q.transpose() << " side " << s;
@@ -72,8 +73,8 @@ TEST(LegKinematics, JacobianIsTheFiniteDifferenceOfFk) {
 }
 
 TEST(LegKinematics, OutOfReachIsFlaggedAndFinite) {
-  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0.0838, -0.6), Eigen::Vector3d(0, 0.0, 0.0),
-                                   Eigen::Vector3d(0.5, 0.5, 0.5)}) {
+  for (const Eigen::Vector3d& p :
+       {Eigen::Vector3d(0, 0.0838, -0.6), Eigen::Vector3d(0, 0.0, 0.0), Eigen::Vector3d(0.5, 0.5, 0.5)}) {
     const IkResult ik = leg_ik(p, 1);
     EXPECT_FALSE(ik.reachable) << p.transpose();
     EXPECT_TRUE(ik.q.allFinite());

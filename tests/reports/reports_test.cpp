@@ -1,5 +1,5 @@
-// Golden tests of the report outputs on small fixed inputs: CSV columns and cells, summary, Markdown layouts, the
-// data the plots draw.
+// Golden tests of the report outputs on small fixed inputs: CSV columns and cells, summary, Markdown layouts,
+// the data the plots draw.
 
 #include <filesystem>
 #include <fstream>
@@ -14,23 +14,16 @@
 #include "reports/seed_tables.hpp"
 #include "reports/summary.hpp"
 #include "reports/trace_plots.hpp"
+#include "test_support.hpp"
 
 namespace gaitsweep::reports {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path dir() {
-  const fs::path d = fs::temp_directory_path() / ("gaitsweep_reports_" + std::to_string(::getpid()));
-  fs::create_directories(d);
-  return d;
+  return testing::scratch_dir("reports");
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 // Three runs of two gaits, written out of order (as a resumed search leaves them), plus a torn tail.
 fs::path fixed_log() {
@@ -49,7 +42,8 @@ fs::path fixed_log() {
 }
 
 TEST(Flatten, NamesNestedFieldsAndLegs) {
-  const Columns c = flatten(nlohmann::json::parse(R"({"a":1,"p":{"g_c":0.05},"legs":[{"leg":"FR","s":2}],"t":[7,8]})"));
+  const Columns c =
+      flatten(nlohmann::json::parse(R"({"a":1,"p":{"g_c":0.05},"legs":[{"leg":"FR","s":2}],"t":[7,8]})"));
   ASSERT_EQ(c.size(), 5u);
   EXPECT_EQ(c[0].first, "a");
   EXPECT_EQ(c[1].first, "legs.FR.s");
@@ -115,7 +109,10 @@ TEST(SearchReport, SensitivityMeansAndBestsPerValue) {
 }
 
 TEST(SeedTables, MarkdownLaysOursBesideTheSeeds) {
-  SeedTable t{"X", "A table", {{"Cartesian PD", "trot", std::nullopt}}, {{"v_base [m/s]", "v_base", {0.5}}, {"CoT [-]", "cot", {2.0}}}};
+  SeedTable t{"X",
+              "A table",
+              {{"Cartesian PD", "trot", std::nullopt}},
+              {{"v_base [m/s]", "v_base", {0.5}}, {"CoT [-]", "cot", {2.0}}}};
   const engine::Scenario s = scenario_of(t.columns[0], 1.0);
   const TableResults results = {{nlohmann::json{{"v_base", 0.55}, {"cot", 1.0}}}};
   const std::string md = tables_markdown({t}, results, {{s}});
@@ -134,7 +131,8 @@ TEST(SeedTables, EverySeedTableHasItsNumbers) {
   EXPECT_DOUBLE_EQ(*t[0].rows[6].seed[1], 0.6561);  // Table I, v_base, Cartesian PD
   EXPECT_DOUBLE_EQ(*t[8].rows[1].seed[0], 1.672);   // Table IX, D with VMC
   for (const SeedTable& table : t)
-    for (const TableRow& r : table.rows) EXPECT_EQ(r.seed.size(), table.columns.size()) << table.id << r.label;
+    for (const TableRow& r : table.rows)
+      EXPECT_EQ(r.seed.size(), table.columns.size()) << table.id << r.label;
 }
 
 Trace synthetic_trace() {
@@ -143,8 +141,8 @@ Trace synthetic_trace() {
     std::ofstream o(p);
     o << "t,r_FR,theta_FR,contact_FR,contact_FL,contact_RR,contact_RL,roll,pitch,yaw,vmc\n";
     for (int i = 0; i < 100; ++i)
-      o << i * 0.01 << ',' << 0.5 + i * 0.005 << ',' << (i % 20) * 0.3 << ',' << ((i / 10) % 2) << ",1,0," << (i < 50)
-        << ',' << 0.001 * i << ',' << -0.002 * i << ',' << 0.004 * i << ',' << (i % 2) << '\n';
+      o << i * 0.01 << ',' << 0.5 + i * 0.005 << ',' << (i % 20) * 0.3 << ',' << ((i / 10) % 2) << ",1,0,"
+        << (i < 50) << ',' << 0.001 * i << ',' << -0.002 * i << ',' << 0.004 * i << ',' << (i % 2) << '\n';
   }
   return read_trace(p);
 }
@@ -160,9 +158,9 @@ TEST(TracePlots, PlottedDataMatchesTheTrace) {
   const Figure foot = footfall_figure(t, {0.0});
   const Panel& p = foot.panels[0];
   ASSERT_EQ(p.bars.size(), 4u);
-  EXPECT_EQ(p.bars[0].spans.size(), 5u);  // FR in contact on 5 of the 10 blocks of 10 rows
-  EXPECT_EQ(p.bars[1].spans.size(), 1u);  // FL always
-  EXPECT_TRUE(p.bars[2].spans.empty());   // RR never
+  EXPECT_EQ(p.bars[0].spans.size(), 5u);              // FR in contact on 5 of the 10 blocks of 10 rows
+  EXPECT_EQ(p.bars[1].spans.size(), 1u);              // FL always
+  EXPECT_TRUE(p.bars[2].spans.empty());               // RR never
   EXPECT_NEAR(p.bars[3].spans[0].second, 0.5, 1e-9);  // RL until t = 0.49 + dt
   const Figure yaw = yaw_figure(t, 0.3);
   EXPECT_DOUBLE_EQ(yaw.panels[1].series[0].y.front(), 0.3);

@@ -117,21 +117,25 @@ TEST(SearchSpec, MalformedSpecificationsNameTheField) {
     j["dimensions"][0] = d;
     return j;
   };
-  EXPECT_NE(error_of(with_dim({{"name", "g_cc"}, {"values", {1}}})).find("'g_cc' is unknown"), std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_cc"}, {"values", {1}}})).find("'g_cc' is unknown"),
+            std::string::npos);
   EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"values", nlohmann::json::array()}})).find("non-empty"),
             std::string::npos);
   EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}, {"step", 0}})).find("step = 0"),
             std::string::npos);
-  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"min", 0.06}, {"max", 0.04}, {"step", 0.01}})).find("min = 0.06 > max"),
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"min", 0.06}, {"max", 0.04}, {"step", 0.01}}))
+                .find("min = 0.06 > max"),
             std::string::npos);
   EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"values", {0.05, 0.5}}})).find("0.5 is out of range"),
             std::string::npos);
-  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"values", {"high"}}})).find("not a number"), std::string::npos);
+  EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"values", {"high"}}})).find("not a number"),
+            std::string::npos);
   EXPECT_NE(error_of(with_dim({{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}})).find("no values for a grid"),
             std::string::npos);
   // Each h and g_p is fine alone; together the deepest stance target is out of the leg's reach.
   nlohmann::json reach = small();
-  reach["dimensions"] = {{{"name", "h"}, {"values", {0.25, 0.345}}}, {{"name", "g_p"}, {"values", {0.01, 0.03}}}};
+  reach["dimensions"] = {{{"name", "h"}, {"values", {0.25, 0.345}}},
+                         {{"name", "g_p"}, {"values", {0.01, 0.03}}}};
   EXPECT_NE(error_of(reach).find("out of reach"), std::string::npos) << error_of(reach);
   nlohmann::json j = small();
   j["dimension"] = j["dimensions"];

@@ -11,23 +11,18 @@
 #include "reports/results_csv.hpp"
 #include "search/candidate.hpp"
 #include "search/merge.hpp"
+#include "test_support.hpp"
 
 namespace gaitsweep::search {
 namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("gaitsweep_sweep_" + std::to_string(::getpid())) / name;
+  const fs::path d = testing::scratch_dir("sweep") / name;
   fs::remove_all(d);
   return d;
 }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 const sim::A1Model& model() {
   static const sim::A1Model m = sim::default_a1_model();
@@ -132,12 +127,14 @@ TEST(Sweep, ShardsMergeIntoTheUnshardedSearch) {
                std::invalid_argument);
 }
 
-// Around the trot preset: a grid that contains the preset's own point scores at least what the preset scores alone.
+// Around the trot preset: a grid that contains the preset's own point scores at least what the preset scores
+// alone.
 TEST(Sweep, BestOfAGridAroundThePresetIsAtLeastThePreset) {
-  const SearchSpec spec = parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 3, "stop_on_fall": true},
+  const SearchSpec spec =
+      parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 3, "stop_on_fall": true},
     "gaits": ["trot"], "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]},
                                       {"name": "d_step", "values": [0.035, 0.04, 0.045]}]})"),
-                                            "around");
+                        "around");
   SweepOptions o;
   o.out_dir = fresh_dir("around");
   const SweepOutcome out = run_sweep(model(), spec, o);

@@ -12,7 +12,9 @@
 namespace gaitsweep::sim {
 namespace {
 
-std::string shipped_urdf() { return std::string(embedded_a1_urdf()); }
+std::string shipped_urdf() {
+  return std::string(embedded_a1_urdf());
+}
 
 TEST(A1Model, TotalMassIsTheFactSheetSum) {
   const A1Model m = default_a1_model();
@@ -43,8 +45,10 @@ TEST(A1Model, PyBulletInertiaIsTheAabbBoxOfTheFactSheet) {
     double ixx, iyy, izz;
   };
   // Fact sheet §1.3 table.
-  const Row rows[] = {{"trunk", 2.0373e-02, 3.3705e-02, 4.3508e-02}, {"FR_hip", 6.7976e-04, 1.11406e-03, 6.7976e-04},
-                      {"RL_thigh", 3.5038e-03, 3.5539e-03, 1.6869e-04}, {"FL_calf", 5.6894e-04, 5.6894e-04, 8.964e-06},
+  const Row rows[] = {{"trunk", 2.0373e-02, 3.3705e-02, 4.3508e-02},
+                      {"FR_hip", 6.7976e-04, 1.11406e-03, 6.7976e-04},
+                      {"RL_thigh", 3.5038e-03, 3.5539e-03, 1.6869e-04},
+                      {"FL_calf", 5.6894e-04, 5.6894e-04, 8.964e-06},
                       {"RR_foot", 1.764e-05, 1.764e-05, 1.764e-05}};
   for (const Row& r : rows) {
     const ModelLink& l = m.links[m.link_index(r.link)];
@@ -77,10 +81,11 @@ TEST(A1Model, JointFramesAndLimitsMatchTheFactSheet) {
   EXPECT_NEAR(calf.upper, -0.916297857297, 1e-12);
 }
 
-// The project's model is written from the fact sheet; where the original course file is available, every mass,
-// COM, inertia tensor, joint origin, axis and limit must agree with it.
+// The project's model is written from the fact sheet; where the original course file is available, every
+// mass, COM, inertia tensor, joint origin, axis and limit must agree with it.
 TEST(A1Model, AgreesWithTheOriginalCourseFile) {
-  const std::filesystem::path original = std::filesystem::path(GAITSWEEP_SHARED_DIR) / "reference" / "a1.urdf";
+  const std::filesystem::path original =
+      std::filesystem::path(GAITSWEEP_SHARED_DIR) / "reference" / "a1.urdf";
   if (!std::filesystem::exists(original)) GTEST_SKIP() << "reference URDF not present (user clone)";
   for (InertiaMode mode : {InertiaMode::urdf, InertiaMode::pybullet}) {
     const A1Model ours = default_a1_model(mode);
@@ -92,7 +97,8 @@ TEST(A1Model, AgreesWithTheOriginalCourseFile) {
       EXPECT_EQ(a.name, b.name);
       EXPECT_EQ(a.parent, b.parent);
       EXPECT_NEAR(a.mass, b.mass, 1e-12) << a.name;
-      EXPECT_TRUE(a.p_link_com.isApprox(b.p_link_com, 1e-9) || (a.p_link_com - b.p_link_com).norm() < 1e-12) << a.name;
+      EXPECT_TRUE(a.p_link_com.isApprox(b.p_link_com, 1e-9) || (a.p_link_com - b.p_link_com).norm() < 1e-12)
+          << a.name;
       EXPECT_LT((a.I_com - b.I_com).norm(), 1e-12) << a.name;
       EXPECT_LT((a.X_parent_joint.matrix() - b.X_parent_joint.matrix()).norm(), 1e-12) << a.name;
       EXPECT_TRUE(a.axis.isApprox(b.axis)) << a.name;
@@ -102,7 +108,8 @@ TEST(A1Model, AgreesWithTheOriginalCourseFile) {
       for (std::size_t s = 0; s < a.shapes.size(); ++s) {
         EXPECT_EQ(a.shapes[s].kind, b.shapes[s].kind) << a.name;
         EXPECT_LT((a.shapes[s].size - b.shapes[s].size).norm(), 1e-12) << a.name;
-        EXPECT_LT((a.shapes[s].X_link_shape.matrix() - b.shapes[s].X_link_shape.matrix()).norm(), 1e-9) << a.name;
+        EXPECT_LT((a.shapes[s].X_link_shape.matrix() - b.shapes[s].X_link_shape.matrix()).norm(), 1e-9)
+            << a.name;
       }
     }
   }
@@ -143,7 +150,8 @@ TEST(A1Model, MalformedXmlIsRefused) {
 }
 
 TEST(A1Model, UnknownJointNameIsNamed) {
-  const std::string text = std::regex_replace(shipped_urdf(), std::regex("\"FR_hip_joint\""), "\"FR_hip_pivot\"");
+  const std::string text =
+      std::regex_replace(shipped_urdf(), std::regex("\"FR_hip_joint\""), "\"FR_hip_pivot\"");
   EXPECT_NE(error_of(text).find("FR_hip_joint"), std::string::npos) << error_of(text);
 }
 

@@ -36,8 +36,8 @@ TEST(World, StartPoseFeetAreWhereTheFactSheetSays) {
     EXPECT_NEAR(std::abs(p.x()), 0.183, 1e-9);
     EXPECT_NEAR(std::abs(p.y()), 0.1308, 1e-9);
     EXPECT_NEAR(p.z(), -0.28284, 1e-5);
-    EXPECT_EQ(p.x() > 0, f < 2);   // FR, FL in front
-    EXPECT_EQ(p.y() > 0, f % 2);   // FL, RL on the left
+    EXPECT_EQ(p.x() > 0, f < 2);  // FR, FL in front
+    EXPECT_EQ(p.y() > 0, f % 2);  // FL, RL on the left
   }
   EXPECT_NEAR(s.p_world_base.z(), 0.305, 1e-12);
 }
@@ -96,8 +96,9 @@ TEST(World, JointLimitsHoldTheCalf) {
   JointVector tau = JointVector::Zero();
   for (int leg = 0; leg < 4; ++leg) tau[3 * leg + 2] = -33.5;  // drive every knee into its lower limit
   for (int i = 0; i < 1500; ++i) ASSERT_FALSE(w.step(tau).has_value());
-  // The limit is a soft constraint (ERP 0.2): a full motor torque presses about 0.1 rad into it, and the knee comes
-  // stays there. Without the limit nothing would stop the calf (thigh-calf contact is a parent-child pair).
+  // The limit is a soft constraint (ERP 0.2): a full motor torque presses about 0.1 rad into it, and the knee
+  // comes stays there. Without the limit nothing would stop the calf (thigh-calf contact is a parent-child
+  // pair).
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_GT(w.state().q[3 * leg + 2], -2.69653369433 - 0.15);
     EXPECT_LT(w.state().q[3 * leg + 2], -2.69653369433 + 0.05);
@@ -127,7 +128,8 @@ TEST(World, FrictionCombinesAsAProduct) {
   EXPECT_LT(foot_slide(0.5, 0.5), slip_robot);  // 0.25 is still grip
 }
 
-// Standing with a payload: the feet carry the extra weight, and moving the payload forward moves load to the front.
+// Standing with a payload: the feet carry the extra weight, and moving the payload forward moves load to the
+// front.
 SimState stand_with_payload(double x) {
   WorldConfig c;
   c.payload = Payload{5.0, Eigen::Vector3d(x, 0.0, 0.0)};
@@ -146,15 +148,16 @@ TEST(World, PayloadIsCarriedByTheFeet) {
   EXPECT_NEAR(sum, (model().total_mass() + 5.0) * 9.8, 0.02 * sum);
   auto front_share = [](const SimState& s) {
     return (s.feet[0].normal_force + s.feet[1].normal_force) /
-           (s.feet[0].normal_force + s.feet[1].normal_force + s.feet[2].normal_force + s.feet[3].normal_force);
+           (s.feet[0].normal_force + s.feet[1].normal_force + s.feet[2].normal_force +
+            s.feet[3].normal_force);
   };
   EXPECT_GT(front_share(front), front_share(rear) + 0.1);
 }
 
 TEST(World, TerrainBoxLiftsTheFootStandingOnIt) {
   WorldConfig c;
-  c.terrain.boxes.push_back(TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02), Eigen::Vector3d(0.05, 0.05, 0.02),
-                                       Eigen::Vector3d::Zero()});
+  c.terrain.boxes.push_back(TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02),
+                                       Eigen::Vector3d(0.05, 0.05, 0.02), Eigen::Vector3d::Zero()});
   World w(model(), c);
   ASSERT_FALSE(w.settle().has_value());
   EXPECT_TRUE(w.state().feet[0].contact);
@@ -220,7 +223,8 @@ TEST(World, SolverEarlyExitKeepsStandingCheap) {
     ASSERT_FALSE(w.step(stand_pd(w.state())).has_value());
     total += w.last_solver_iterations();
   }
-  EXPECT_LT(total / 500.0, 20.0);  // far below the 300 allowed: the 1e-7 residual exit works in double precision
+  EXPECT_LT(total / 500.0,
+            20.0);  // far below the 300 allowed: the 1e-7 residual exit works in double precision
   EXPECT_GT(total / 500.0, 1.0);
 }
 
