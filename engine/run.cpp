@@ -1,6 +1,7 @@
 #include "engine/run.hpp"
 
 #include "engine/metrics.hpp"
+#include "engine/sensing.hpp"
 #include "gaits/cpg_controller.hpp"
 #include "gaits/random.hpp"
 #include "sim/world.hpp"
@@ -29,12 +30,7 @@ RunResult run_scenario(const sim::A1Model& model, const Scenario& s, TraceWriter
   const long steps = static_cast<long>(s.duration / s.dt + 0.5);
   gaits::ControllerInput in;
   for (long k = 0; k < steps; ++k) {
-    const sim::SimState& now = world.state();
-    in.q = now.q;
-    in.q_dot = now.qd;
-    in.R_world_base = now.R_world_base;
-    in.yaw = now.rpy.z();
-    for (int leg = 0; leg < gaits::kNumLegs; ++leg) in.contact[leg] = now.feet[leg].contact;
+    sense(world.state(), in);
     const gaits::ControllerOutput& out = controller.update(in);
     if (auto f = world.step(out.tau)) {
       RunResult r = failed(*f);

@@ -6,6 +6,7 @@
 #include "engine/presets.hpp"
 #include "engine/run.hpp"
 #include "engine/scheduler.hpp"
+#include "engine/sensing.hpp"
 #include "gaits/cpg_controller.hpp"
 #include "gaits/random.hpp"
 #include "sim/world.hpp"
@@ -47,39 +48,19 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
   {
     sim::World w(model, wc);
     (void)w.settle();
-    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)),
-                           s.dt);
+    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)), s.dt);
     MetricsRecorder m(s, w.state(), wc.torque_limit);
     gaits::ControllerInput in;
     const auto t0 = Clock::now();
-    for (long k = 0; k < steps; ++k) {
-      const sim::SimState& now = w.state();
-      in.q = now.q;
-      in.q_dot = now.qd;
-      in.R_world_base = now.R_world_base;
-      in.yaw = now.rpy.z();
-      for (int leg = 0; leg < 4; ++leg) in.contact[leg] = now.feet[leg].contact;
+    for (long k = 0; k < steps; ++k) {  // the run loop of run_scenario, recording the torques as it goes
+      sense(w.state(), in);
       const gaits::ControllerOutput& out = c.update(in);
       (void)w.step(out.tau);
       m.record(out, w.state());
+      torques.push_back(out.tau);
     }
     t.run_steps_per_second = steps / since(t0);
     (void)m.finish(w.state());
-    // Record the torques outside the timed loop: a second identical run.
-    sim::World w2(model, wc);
-    (void)w2.settle();
-    gaits::CpgController c2(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)),
-                            s.dt);
-    for (long k = 0; k < steps; ++k) {
-      const sim::SimState& now = w2.state();
-      in.q = now.q;
-      in.q_dot = now.qd;
-      in.R_world_base = now.R_world_base;
-      in.yaw = now.rpy.z();
-      for (int leg = 0; leg < 4; ++leg) in.contact[leg] = now.feet[leg].contact;
-      torques.push_back(c2.update(in).tau);
-      (void)w2.step(torques.back());
-    }
   }
   sim::World w(model, wc);
   (void)w.settle();

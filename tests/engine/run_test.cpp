@@ -6,6 +6,7 @@
 
 #include "engine/presets.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/sensing.hpp"
 #include "gaits/cpg_controller.hpp"
 #include "gaits/leg_kinematics.hpp"
 #include "sim/world.hpp"
@@ -111,11 +112,7 @@ TEST(Run, AttitudeVmcLevelsATiltedTrunk) {
     gaits::CpgController c(p, gaits::initial_hopf_state(p.phi, 0, 1, 1), 0.001);
     gaits::ControllerInput in;
     for (int i = 0; i < 3000; ++i) {
-      const sim::SimState& s = w.state();
-      in.q = s.q;
-      in.q_dot = s.qd;
-      in.R_world_base = s.R_world_base;
-      for (int f = 0; f < 4; ++f) in.contact[f] = s.feet[f].contact;
+      sense(w.state(), in);
       EXPECT_FALSE(w.step(c.update(in).tau).has_value());
     }
     return w.state().rpy.head<2>().norm();
@@ -134,10 +131,7 @@ TEST(Run, GaitsKinematicsAgreeWithTheSimulatedFeet) {
   gaits::ControllerInput in;
   double worst = 0;
   for (int i = 0; i < 2000; ++i) {
-    const sim::SimState& st = w.state();
-    in.q = st.q;
-    in.q_dot = st.qd;
-    for (int f = 0; f < 4; ++f) in.contact[f] = st.feet[f].contact;
+    sense(w.state(), in);
     ASSERT_FALSE(w.step(c.update(in).tau).has_value());
     const sim::SimState& now = w.state();
     for (int leg = 0; leg < 4; ++leg) {
