@@ -25,3 +25,8 @@ add_library(gaitsweep_engine
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb)
+
+if(TARGET gaitsweep_sim_mujoco)
+  add_library(gaitsweep_engine_mujoco mujoco_peer.cpp)
+  target_link_libraries(gaitsweep_engine_mujoco PUBLIC gaitsweep_engine gaitsweep_sim_mujoco)
+endif()

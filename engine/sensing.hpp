@@ -1,6 +1,6 @@
 #pragma once
-// What the controller senses of the simulated robot each step: joint angles and rates, base orientation and yaw,
-// foot contacts. The one place that maps sim::SimState to gaits::ControllerInput.
+// What the controller senses of the simulated robot each step: joint angles and rates, base orientation and
+// yaw, foot contacts. The one place that maps sim::SimState to gaits::ControllerInput.
 
 #include "gaits/cpg_controller.hpp"
 #include "sim/sim_state.hpp"

@@ -48,7 +48,8 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
   {
     sim::World w(model, wc);
     (void)w.settle();
-    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)), s.dt);
+    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)),
+                           s.dt);
     MetricsRecorder m(s, w.state(), wc.torque_limit);
     gaits::ControllerInput in;
     const auto t0 = Clock::now();

@@ -15,6 +15,7 @@ packages=(
   libbenchmark-dev       # micro-benchmarks
   libplplot-dev          # plots (PLplot C++ API)
   plplot-driver-cairo    # PLplot's PNG driver
+  libmujoco-dev          # the optional MuJoCo peer of `gaitsweep bench --peer mujoco`
 )
 
 missing=()

@@ -12,3 +12,13 @@ add_library(gaitsweep_sim
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp)
 target_include_directories(gaitsweep_sim PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM)
+
+# The optional MuJoCo peer (Debian's libmujoco-dev), for side-by-side benchmarks.
+find_package(mujoco QUIET)
+if(mujoco_FOUND)
+  add_library(gaitsweep_sim_mujoco mujoco/mujoco_world.cpp)
+  target_include_directories(gaitsweep_sim_mujoco PUBLIC ${GAITSWEEP_SOURCE_DIR})
+  target_link_libraries(gaitsweep_sim_mujoco PUBLIC gaitsweep_sim PRIVATE mujoco::mujoco)
+  target_compile_definitions(gaitsweep_sim_mujoco PUBLIC GAITSWEEP_HAVE_MUJOCO=1)
+  message(STATUS "gaitsweep: MuJoCo ${mujoco_VERSION} found; building the peer")
+endif()

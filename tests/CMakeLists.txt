@@ -42,3 +42,8 @@ endif()
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_reports)
 gaitsweep_test(reports_tests reports/reports_test.cpp)
+
+if(TARGET gaitsweep_engine_mujoco)
+  set(GAITSWEEP_TEST_LIBS gaitsweep_engine_mujoco)
+  gaitsweep_test(mujoco_tests engine/mujoco_peer_test.cpp)
+endif()

@@ -13,3 +13,7 @@ target_link_libraries(gaitsweep PRIVATE gaitsweep_engine gaitsweep_search gaitsw
 if(TARGET CLI11::CLI11)
   target_link_libraries(gaitsweep PRIVATE CLI11::CLI11)
 endif()
+
+if(TARGET gaitsweep_engine_mujoco)
+  target_link_libraries(gaitsweep PRIVATE gaitsweep_engine_mujoco)
+endif()

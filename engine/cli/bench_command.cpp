@@ -15,6 +15,9 @@
 #include "engine/config_error.hpp"
 #include "engine/gait_checks.hpp"
 #include "engine/throughput.hpp"
+#ifdef GAITSWEEP_HAVE_MUJOCO
+#include "engine/mujoco_peer.hpp"
+#endif
 
 namespace gaitsweep::cli {
 namespace {
@@ -28,6 +31,7 @@ struct BenchOptions {
   std::string junit_file;
   std::string expectations_file;
   int threads = 0;
+  std::string peer;
 };
 
 struct Figure {
@@ -204,6 +208,39 @@ int execute(const BenchOptions& o) {
     }
     report["gait_checks"] = gait_json;
   }
+  if (!o.peer.empty()) {
+    if (o.peer != "mujoco") throw engine::ConfigError("--peer " + o.peer + " is unknown; accepted: mujoco");
+#ifdef GAITSWEEP_HAVE_MUJOCO
+    const int steps = o.quick ? 3000 : 10000;
+    const double seconds = o.quick ? 3.0 : 10.0;
+    const engine::PeerFigures peer = engine::mujoco_peer(steps, seconds);
+    const double ours_standing = engine::standing_steps_per_second(model, sim::SolverSettings{}, steps);
+    const double ours_trot =
+        engine::trot_run_vs_replay(model, sim::SolverSettings{}, seconds).run_steps_per_second;
+    std::fprintf(text, "\npeer: MuJoCo %s (same URDF, free base, torque motors, default Newton solver)\n",
+                 peer.version.c_str());
+    std::fprintf(text, "%-28s %14s %14s %10s\n", "", "gaitsweep", "MuJoCo", "ratio");
+    std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "standing steps/s", ours_standing,
+                 peer.standing_steps_per_s, ours_standing / peer.standing_steps_per_s);
+    std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "trot run steps/s", ours_trot, peer.trot_steps_per_s,
+                 ours_trot / peer.trot_steps_per_s);
+    std::fprintf(text, "MuJoCo trot: v_base %.3f m/s, %s\n", peer.trot_v_base,
+                 peer.trot_fell ? "fell" : "did not fall");
+    report["peer"] = {{"name", "mujoco"},
+                      {"version", peer.version},
+                      {"standing_steps_per_s", peer.standing_steps_per_s},
+                      {"trot_steps_per_s", peer.trot_steps_per_s},
+                      {"trot_v_base", peer.trot_v_base},
+                      {"trot_fell", peer.trot_fell},
+                      {"ours_standing_steps_per_s", ours_standing},
+                      {"ours_trot_steps_per_s", ours_trot},
+                      {"standing_ratio", ours_standing / peer.standing_steps_per_s},
+                      {"trot_ratio", ours_trot / peer.trot_steps_per_s}};
+#else
+    throw std::runtime_error(
+        "--peer mujoco: this gaitsweep was built without MuJoCo (install libmujoco-dev, rebuild)");
+#endif
+  }
   if (!o.json_file.empty()) {
     if (to_stdout) {
       std::cout << report.dump() << '\n';
@@ -242,6 +279,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--expectations", o->expectations_file,
                   "gait expectations JSON (default: the shipped one)");
   cmd->add_option("--threads", o->threads, "threads for the all-threads figures (default: all cores)");
+  cmd->add_option("--peer", o->peer, "also time the same model and scenarios in another engine: mujoco");
   cmd->callback([o, &exit_code] { exit_code = execute(*o); });
 }
 
