@@ -73,17 +73,22 @@ nlohmann::json load_spec_json(const SearchOptions& o, std::string& where) {
   return j;
 }
 
-// Single-thread steps per second of the space's first candidate, over one simulated second.
+// Single-thread steps per second of the space's first candidate over one simulated second (settling included),
+// best of two so that the first run's warm-up does not count.
 double calibrate(const sim::A1Model& model, const search::SearchSpec& spec) {
   std::unique_ptr<search::Sampler> sampler = search::make_sampler(spec);
   const search::Candidate c = *sampler->ask();
   engine::Scenario s = search::scenario_for(spec, search::base_scenario(spec, c.gait_index), c);
   s.duration = 1.0;
   s.stop_on_fall = false;
-  const auto t0 = std::chrono::steady_clock::now();
-  const engine::RunResult r = engine::run_scenario(model, s);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return (r.steps + 1000.0) / wall;  // settling steps count too
+  double best = 0;
+  for (int i = 0; i < 2; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const engine::RunResult r = engine::run_scenario(model, s);
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    best = std::max(best, (r.steps + 1000.0) / wall);
+  }
+  return best;
 }
 
 int execute(const SearchOptions& o) {
