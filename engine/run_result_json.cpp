@@ -98,6 +98,7 @@ nlohmann::json to_json(const Scenario& s) {
           {"dt", s.dt},
           {"seed", s.seed},
           {"stop_on_fall", s.stop_on_fall},
+          {"merge_fixed_links", s.merge_fixed_links},
           {"objective", {{"w_bv", s.objective.w_bv}, {"w_fw", s.objective.w_fw}, {"w_fb", s.objective.w_fb}}},
           {"cot", {{"mass", s.cot.mass}, {"g", s.cot.g}}},
           {"params", params_to_json(s.params)}};
@@ -154,6 +155,9 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
     } else if (key == "stop_on_fall") {
       if (!v.is_boolean()) throw ConfigError(at + "stop_on_fall must be true or false");
       s.stop_on_fall = v.get<bool>();
+    } else if (key == "merge_fixed_links") {
+      if (!v.is_boolean()) throw ConfigError(at + "merge_fixed_links must be true or false");
+      s.merge_fixed_links = v.get<bool>();
     } else if (key == "objective") {
       if (!v.is_object()) throw ConfigError(at + "objective must be an object {w_bv, w_fw, w_fb}");
       for (const auto& [k, w] : v.items()) {
@@ -187,7 +191,7 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string(e.what()) +
                       " (scenario keys: preset, terrain, payload, friction, iterations, duration, dt, seed, "
-                      "stop_on_fall, objective, cot, params)");
+                      "stop_on_fall, merge_fixed_links, objective, cot, params)");
   }
 }
 

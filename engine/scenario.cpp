@@ -49,6 +49,7 @@ sim::WorldConfig world_config(const Scenario& s) {
   c.dt = s.dt;
   c.solver.iterations = s.solver_iterations;
   c.ground_friction = s.ground_friction;
+  c.merge_fixed_links = s.merge_fixed_links;
   gaits::SplitMix64 rng(gaits::derive_seed(s.seed, 1));
   if (s.terrain == TerrainKind::boxes) c.terrain = random_box_field(gaits::derive_seed(s.seed, 2));
   if (s.payload_mass > 0) {

@@ -21,9 +21,11 @@ double since(Clock::time_point t0) {
 
 }  // namespace
 
-double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSettings& solver, int steps) {
+double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSettings& solver, int steps,
+                                 bool merge_fixed_links) {
   sim::WorldConfig c;
   c.solver = solver;
+  c.merge_fixed_links = merge_fixed_links;
   sim::World w(model, c);
   (void)w.settle();
   sim::JointVector q0;
@@ -33,11 +35,13 @@ double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSet
   return steps / since(t0);
 }
 
-TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver, double seconds) {
+TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver, double seconds,
+                              bool merge_fixed_links) {
   Scenario s;
   s.params = preset_params("trot");
   s.duration = seconds;
   s.solver_iterations = solver.iterations;
+  s.merge_fixed_links = merge_fixed_links;
   sim::WorldConfig wc = world_config(s);
   wc.solver = solver;
   const long steps = static_cast<long>(seconds / s.dt + 0.5);

@@ -13,7 +13,7 @@ namespace gaitsweep::engine {
 
 /// Steps per second of the standing robot (joint PD at the start pose) on one thread, after settling.
 [[nodiscard]] double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSettings& solver,
-                                               int steps);
+                                               int steps, bool merge_fixed_links = false);
 
 struct TrotTiming {
   double run_steps_per_second = 0;     ///< full run loop: sense, control, clip, step, metrics
@@ -24,7 +24,7 @@ struct TrotTiming {
 /// Times the trot preset for `seconds` of simulated time, then replays its exact torque sequence on a fresh
 /// world. The replay is bit-identical physics, so the difference is the cost of control and metrics.
 [[nodiscard]] TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver,
-                                            double seconds);
+                                            double seconds, bool merge_fixed_links = false);
 
 /// Nanoseconds per CpgController::update (trot preset, Cartesian PD with heading VMC).
 [[nodiscard]] double controller_update_ns(int updates);

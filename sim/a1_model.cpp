@@ -152,8 +152,10 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
     } else {
       throw ModelError("model: link '" + link.name + "' has no <inertial>; every link needs a mass");
     }
-    for (const urdf::CollisionSharedPtr& c : link.collision_array)
+    for (const urdf::CollisionSharedPtr& c : link.collision_array) {
       out.shapes.push_back(to_shape(*c, link.name));
+      out.shapes.back().source_link = link.name;
+    }
 
     const int self = static_cast<int>(model.links.size());
     model.links.push_back(std::move(out));
@@ -186,6 +188,10 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
     const std::string foot = std::string(kLegNames[leg]) + "_foot";
     model.foot_links[leg] = model.link_index(foot);
     if (model.foot_links[leg] < 0) throw ModelError("model: no link named '" + foot + "'");
+    const ModelLink& f = model.links[model.foot_links[leg]];
+    if (f.shapes.size() != 1 || f.shapes[0].kind != CollisionShape::Kind::sphere)
+      throw ModelError("model: link '" + foot + "' must have exactly one sphere collision");
+    model.foot_shapes[leg] = 0;
   }
   model.trunk_link = model.link_index("trunk");
   if (model.trunk_link < 0) throw ModelError("model: no link named 'trunk'");
@@ -226,6 +232,78 @@ A1Model with_payload(const A1Model& model, const Payload& payload) {
       trunk.I_com + shift(trunk.mass, trunk.p_link_com - c) + shift(payload.mass, payload.p_trunk - c);
   trunk.mass = m;
   trunk.p_link_com = c;
+  return out;
+}
+
+}  // namespace gaitsweep::sim
+
+namespace gaitsweep::sim {
+
+A1Model merge_fixed_links(const A1Model& model) {
+  struct Member {
+    double mass;
+    Eigen::Vector3d com;  // in the merged link's frame
+    Eigen::Matrix3d I;    // about the member's COM, merged link's axes
+  };
+  A1Model out;
+  out.inertia_mode = model.inertia_mode;
+  std::vector<int> new_index(model.links.size());
+  std::vector<Eigen::Isometry3d> X_new_old(model.links.size());
+  std::vector<std::vector<Member>> members;
+  for (std::size_t k = 0; k < model.links.size(); ++k) {
+    const ModelLink& l = model.links[k];
+    const bool keeps_joint = l.parent < 0 || l.joint_type == JointType::revolute;
+    if (keeps_joint) {
+      ModelLink n = l;
+      n.shapes.clear();
+      if (l.parent >= 0) {
+        n.parent = new_index[l.parent];
+        n.X_parent_joint = X_new_old[l.parent] * l.X_parent_joint;
+      }
+      new_index[k] = static_cast<int>(out.links.size());
+      X_new_old[k] = Eigen::Isometry3d::Identity();
+      out.links.push_back(std::move(n));
+      members.emplace_back();
+    } else {
+      new_index[k] = new_index[l.parent];
+      X_new_old[k] = X_new_old[l.parent] * l.X_parent_joint;
+    }
+    const Eigen::Isometry3d& X = X_new_old[k];
+    members[new_index[k]].push_back(
+        {l.mass, X * l.p_link_com, X.linear() * l.I_com * X.linear().transpose()});
+    for (CollisionShape shape : l.shapes) {
+      shape.X_link_shape = X * shape.X_link_shape;
+      out.links[new_index[k]].shapes.push_back(std::move(shape));
+    }
+  }
+  for (std::size_t n = 0; n < out.links.size(); ++n) {
+    const std::vector<Member>& ms = members[n];
+    if (ms.size() == 1) continue;  // nothing merged: keep the link's own values exactly
+    double m = 0;
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (const Member& x : ms) {
+      m += x.mass;
+      c += x.mass * x.com;
+    }
+    c /= m;
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (const Member& x : ms) {
+      const Eigen::Vector3d d = x.com - c;
+      I += x.I + x.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    out.links[n].mass = m;
+    out.links[n].p_link_com = c;
+    out.links[n].I_com = I;
+  }
+  for (int i = 0; i < 12; ++i) out.motor_links[i] = new_index[model.motor_links[i]];
+  out.trunk_link = new_index[model.trunk_link];
+  for (int f = 0; f < 4; ++f) {
+    const int foot = model.foot_links[f];
+    out.foot_links[f] = new_index[foot];
+    const std::vector<CollisionShape>& shapes = out.links[out.foot_links[f]].shapes;
+    for (std::size_t i = 0; i < shapes.size(); ++i)
+      if (shapes[i].source_link == model.links[foot].name) out.foot_shapes[f] = static_cast<int>(i);
+  }
   return out;
 }
 

@@ -25,6 +25,7 @@ struct CollisionShape {
   Eigen::Vector3d size =
       Eigen::Vector3d::Zero();  ///< box: full edge lengths; sphere: (r, 0, 0); cylinder: (r, length, 0) [m]
   Eigen::Isometry3d X_link_shape = Eigen::Isometry3d::Identity();  ///< shape frame in the link frame
+  std::string source_link;  ///< the URDF link it belongs to (differs from its link's name after merging)
 };
 
 enum class JointType { fixed, revolute };
@@ -51,7 +52,8 @@ struct ModelLink {
 struct A1Model {
   std::vector<ModelLink> links;
   std::array<int, 12> motor_links{};  ///< link index of each motor, order FR(hip, thigh, calf), FL, RR, RL
-  std::array<int, 4> foot_links{};    ///< link index of each foot sphere, order FR, FL, RR, RL
+  std::array<int, 4> foot_links{};    ///< link index carrying each foot sphere, order FR, FL, RR, RL
+  std::array<int, 4> foot_shapes{};   ///< index of the foot sphere in that link's shapes
   int trunk_link = 0;
   InertiaMode inertia_mode = InertiaMode::pybullet;
 
@@ -80,5 +82,11 @@ struct Payload {
 
 /// The model with a point-mass payload merged into the trunk's mass, COM and inertia (a rigid attachment).
 [[nodiscard]] A1Model with_payload(const A1Model& model, const Payload& payload);
+
+/// The model with every fixed joint removed: each fixed child is merged into its parent (mass, COM and
+/// inertia by the parallel-axis theorem, shapes moved into the parent's frame). For the A1: base + trunk +
+/// imu become one root, each foot joins its calf; 13 links instead of 19, the same physics (the prototype
+/// measured +20 % speed).
+[[nodiscard]] A1Model merge_fixed_links(const A1Model& model);
 
 }  // namespace gaitsweep::sim

@@ -96,7 +96,8 @@ struct World::Impl {
   std::vector<ComFrame> com;                    // per model link
   std::array<int, 12> motor_mb{};               // btMultiBody link index per motor
   std::array<int, 4> foot_mb{};                 // btMultiBody link index per foot
-  std::array<Eigen::Vector3d, 4> p_com_foot{};  // foot-sphere centre (link origin) in the foot's COM frame
+  std::array<int, 4> foot_child{};              // the foot sphere's index in its link's compound
+  std::array<Eigen::Vector3d, 4> p_com_foot{};  // foot-sphere centre in its link's COM frame
   Eigen::Isometry3d X_com_base = Eigen::Isometry3d::Identity();  // base link frame in the base COM frame
 
   SimState state;
@@ -105,7 +106,10 @@ struct World::Impl {
   btAlignedObjectArray<btVector3> scratch_m;
   btAlignedObjectArray<btSolverAnalyticsData> analytics;
 
-  Impl(const A1Model& m, const WorldConfig& c) : config(c), model(with_payload(m, c.payload)) {
+  Impl(const A1Model& m, const WorldConfig& c)
+      : config(c),
+        model(c.merge_fixed_links ? merge_fixed_links(with_payload(m, c.payload))
+                                  : with_payload(m, c.payload)) {
     validate(c);
     configure_solver();
     build_ground();
@@ -206,8 +210,11 @@ struct World::Impl {
 
     for (int i = 0; i < 12; ++i) motor_mb[i] = model.motor_links[i] - 1;
     for (int f = 0; f < 4; ++f) {
+      const ModelLink& carrier = model.links[model.foot_links[f]];
       foot_mb[f] = model.foot_links[f] - 1;
-      p_com_foot[f] = com[model.foot_links[f]].X_link_com.inverse().translation();
+      foot_child[f] = model.foot_shapes[f];
+      p_com_foot[f] = com[model.foot_links[f]].X_link_com.inverse() *
+                      carrier.shapes[model.foot_shapes[f]].X_link_shape.translation();
     }
     for (int leg = 0; leg < 4; ++leg)
       for (int j = 0; j < 3; ++j) body->setJointPos(motor_mb[leg * 3 + j], config.init_leg_q[j]);
@@ -292,9 +299,13 @@ struct World::Impl {
         continue;  // robot-robot or static-static: not a foot-ground contact
       for (int f = 0; f < 4; ++f) {
         if (robot->m_link != foot_mb[f]) continue;
-        s.feet[f].contact = true;
-        for (int j = 0; j < points; ++j)
-          s.feet[f].normal_force += m->getContactPoint(j).getAppliedImpulse() / config.dt;
+        for (int j = 0; j < points; ++j) {
+          const btManifoldPoint& pt = m->getContactPoint(j);
+          // Which child of the link's compound touched: the foot sphere, or (merged links) the calf box.
+          if ((a ? pt.m_index0 : pt.m_index1) != foot_child[f]) continue;
+          s.feet[f].contact = true;
+          s.feet[f].normal_force += pt.getAppliedImpulse() / config.dt;
+        }
       }
     }
   }

@@ -35,6 +35,7 @@ struct WorldConfig {
   Terrain terrain;
   Payload payload;
   bool count_solver_iterations = false;  ///< record the iterations each step used (slower)
+  bool merge_fixed_links = false;  ///< simulate merge_fixed_links(model): faster, not PyBullet's link layout
 };
 
 /// Throws ModelError naming the first invalid field.

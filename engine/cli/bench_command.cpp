@@ -56,45 +56,45 @@ std::vector<Figure> throughput(const sim::A1Model& model, const BenchOptions& o,
   const int reps = o.quick ? 3 : 5;
   const int steps = o.quick ? 3000 : 10000;
   const double trot_seconds = o.quick ? 3.0 : 10.0;
-  std::vector<Figure> f = {
-      {"standing_steps_per_s_300", "steps/s", true, {}},
-      {"standing_steps_per_s_50", "steps/s", true, {}},
-      {"standing_steps_per_s_300_no_early_exit", "steps/s", true, {}},
-      {"standing_steps_per_s_50_no_early_exit", "steps/s", true, {}},
-      {"trot_run_steps_per_s_300", "steps/s", true, {}},
-      {"trot_physics_only_steps_per_s_300", "steps/s", true, {}},
-      {"trot_control_overhead_pct", "%", false, {}},
-      {"trot_run_steps_per_s_50", "steps/s", true, {}},
-      {"controller_update_ns", "ns", false, {}},
-      {"runs_per_s_1_thread", "runs/s", true, {}},
-      {"runs_per_s_all_threads", "runs/s", true, {}},
-      {"parallel_efficiency_pct", "%", true, {}},
-  };
+  const int runs = o.quick ? 2 * threads : 4 * threads;
+  const double run_seconds = o.quick ? 1.0 : 3.0;
   sim::SolverSettings s300, s50, s300x, s50x;
   s50.iterations = 50;
   s300x.residual_threshold = 0;
   s50x.iterations = 50;
   s50x.residual_threshold = 0;
-  const int runs = o.quick ? 2 * threads : 4 * threads;
-  const double run_seconds = o.quick ? 1.0 : 3.0;
+  std::vector<Figure> figures;
+  auto sample = [&](const std::string& name, const std::string& unit, bool higher_is_better, double value) {
+    auto it = std::find_if(figures.begin(), figures.end(), [&](const Figure& f) { return f.name == name; });
+    if (it == figures.end()) it = figures.insert(figures.end(), Figure{name, unit, higher_is_better, {}});
+    it->samples.push_back(value);
+  };
   for (int r = 0; r < reps; ++r) {
-    f[0].samples.push_back(engine::standing_steps_per_second(model, s300, steps));
-    f[1].samples.push_back(engine::standing_steps_per_second(model, s50, steps));
-    f[2].samples.push_back(engine::standing_steps_per_second(model, s300x, steps / 5));
-    f[3].samples.push_back(engine::standing_steps_per_second(model, s50x, steps / 5));
+    sample("standing_steps_per_s_300", "steps/s", true,
+           engine::standing_steps_per_second(model, s300, steps));
+    sample("standing_steps_per_s_50", "steps/s", true, engine::standing_steps_per_second(model, s50, steps));
+    sample("standing_steps_per_s_300_no_early_exit", "steps/s", true,
+           engine::standing_steps_per_second(model, s300x, steps / 5));
+    sample("standing_steps_per_s_50_no_early_exit", "steps/s", true,
+           engine::standing_steps_per_second(model, s50x, steps / 5));
+    sample("standing_steps_per_s_300_merged_links", "steps/s", true,
+           engine::standing_steps_per_second(model, s300, steps, true));
     const engine::TrotTiming t = engine::trot_run_vs_replay(model, s300, trot_seconds);
-    f[4].samples.push_back(t.run_steps_per_second);
-    f[5].samples.push_back(t.replay_steps_per_second);
-    f[6].samples.push_back(100.0 * t.overhead());
-    f[7].samples.push_back(engine::trot_run_vs_replay(model, s50, trot_seconds).run_steps_per_second);
-    f[8].samples.push_back(engine::controller_update_ns(o.quick ? 200000 : 1000000));
+    sample("trot_run_steps_per_s_300", "steps/s", true, t.run_steps_per_second);
+    sample("trot_physics_only_steps_per_s_300", "steps/s", true, t.replay_steps_per_second);
+    sample("trot_control_overhead_pct", "%", false, 100.0 * t.overhead());
+    sample("trot_run_steps_per_s_50", "steps/s", true,
+           engine::trot_run_vs_replay(model, s50, trot_seconds).run_steps_per_second);
+    sample("trot_run_steps_per_s_300_merged_links", "steps/s", true,
+           engine::trot_run_vs_replay(model, s300, trot_seconds, true).run_steps_per_second);
+    sample("controller_update_ns", "ns", false, engine::controller_update_ns(o.quick ? 200000 : 1000000));
     const double one = engine::runs_per_second(model, 1, runs / threads + 1, run_seconds);
     const double all = engine::runs_per_second(model, threads, runs, run_seconds);
-    f[9].samples.push_back(one);
-    f[10].samples.push_back(all);
-    f[11].samples.push_back(100.0 * all / (one * threads));
+    sample("runs_per_s_1_thread", "runs/s", true, one);
+    sample("runs_per_s_all_threads", "runs/s", true, all);
+    sample("parallel_efficiency_pct", "%", true, 100.0 * all / (one * threads));
   }
-  return f;
+  return figures;
 }
 
 void write_junit(const std::string& path, const std::vector<Check>& checks) {

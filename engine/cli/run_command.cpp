@@ -34,6 +34,7 @@ struct RunOptions {
   std::uint64_t seed = 0;
   int iterations = 300;
   bool stop_on_fall = false;
+  bool merge = false;
   std::vector<std::string> sets;
   std::string params_file;
   std::string trace_file;
@@ -89,6 +90,7 @@ engine::Scenario build_scenario(const RunOptions& o) {
   s.seed = o.seed;
   s.solver_iterations = o.iterations;
   s.stop_on_fall = o.stop_on_fall;
+  s.merge_fixed_links = o.merge;
   engine::validate(s);
   return s;
 }
@@ -163,6 +165,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--iterations", o->iterations, "solver iterations per step")->capture_default_str();
   cmd->add_flag("--stop-on-fall", o->stop_on_fall, "end the run when eq. 18 fires (objective 0)");
+  cmd->add_flag("--merge-fixed-links", o->merge,
+                "simulate the model with fixed links merged (faster, same physics to ~3 digits)");
   cmd->add_option("--set", o->sets,
                   "override a parameter, name=value (repeatable; e.g. g_c=0.05, omega_swing=16pi)");
   cmd->add_option("--params", o->params_file, "JSON file of parameters applied on top of the preset");

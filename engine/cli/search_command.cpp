@@ -73,8 +73,8 @@ nlohmann::json load_spec_json(const SearchOptions& o, std::string& where) {
   return j;
 }
 
-// Single-thread steps per second of the space's first candidate over one simulated second (settling included),
-// best of two so that the first run's warm-up does not count.
+// Single-thread steps per second of the space's first candidate over one simulated second (settling
+// included), best of two so that the first run's warm-up does not count.
 double calibrate(const sim::A1Model& model, const search::SearchSpec& spec) {
   std::unique_ptr<search::Sampler> sampler = search::make_sampler(spec);
   const search::Candidate c = *sampler->ask();

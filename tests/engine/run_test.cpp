@@ -168,3 +168,20 @@ TEST(Run, StopOnFallEndsEarlyWithZeroObjective) {
 
 }  // namespace
 }  // namespace gaitsweep::engine
+
+namespace gaitsweep::engine {
+namespace {
+
+TEST(Run, MergedFixedLinksGiveTheSameTrot) {
+  Scenario s = scenario("trot", 5.0);
+  const RunResult kept = run_scenario(model(), s);
+  s.merge_fixed_links = true;
+  const RunResult merged = run_scenario(model(), s);
+  EXPECT_NEAR(merged.v_base, kept.v_base, 0.01 * kept.v_base);
+  ASSERT_TRUE(merged.duty_ratio && kept.duty_ratio);
+  EXPECT_NEAR(*merged.duty_ratio, *kept.duty_ratio, 0.05 * *kept.duty_ratio);
+  EXPECT_NEAR(*merged.cot, *kept.cot, 0.02 * *kept.cot);
+}
+
+}  // namespace
+}  // namespace gaitsweep::engine

@@ -166,3 +166,30 @@ TEST(A1Model, NegativeMassIsNamed) {
 
 }  // namespace
 }  // namespace gaitsweep::sim
+
+namespace gaitsweep::sim {
+namespace {
+
+TEST(A1Model, MergingFixedLinksKeepsMassAndCentreOfMass) {
+  const A1Model m = default_a1_model();
+  const A1Model merged = merge_fixed_links(m);
+  EXPECT_EQ(merged.links.size(), 13u);  // root (base + trunk + imu) and 4 x (hip, thigh, calf + foot)
+  EXPECT_NEAR(merged.total_mass(), m.total_mass(), 1e-12);
+  for (const ModelLink& l : merged.links)
+    EXPECT_TRUE(l.parent < 0 || l.joint_type == JointType::revolute) << l.name;
+  const ModelLink& calf = merged.links[merged.foot_links[0]];
+  EXPECT_EQ(calf.name, "FR_calf");
+  EXPECT_NEAR(calf.mass, 0.166 + 0.06, 1e-12);
+  const CollisionShape& foot = calf.shapes[merged.foot_shapes[0]];
+  EXPECT_EQ(foot.kind, CollisionShape::Kind::sphere);
+  EXPECT_EQ(foot.source_link, "FR_foot");
+  EXPECT_TRUE(foot.X_link_shape.translation().isApprox(Eigen::Vector3d(0, 0, -0.2)));
+  // The merged calf's COM is the mass-weighted mean of calf and foot.
+  const Eigen::Vector3d expected =
+      (0.166 * Eigen::Vector3d(0.006435, 0, -0.107388) + 0.06 * Eigen::Vector3d(0, 0, -0.2)) / 0.226;
+  EXPECT_TRUE(calf.p_link_com.isApprox(expected, 1e-12));
+  EXPECT_EQ(merged.motor_links[0], merged.link_index("FR_hip"));
+}
+
+}  // namespace
+}  // namespace gaitsweep::sim

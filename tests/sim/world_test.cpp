@@ -230,3 +230,39 @@ TEST(World, SolverEarlyExitKeepsStandingCheap) {
 
 }  // namespace
 }  // namespace gaitsweep::sim
+
+namespace gaitsweep::sim {
+namespace {
+
+// The merged model is the same robot: same start feet, same standing, foot contacts still found on the
+// sphere.
+TEST(World, MergedFixedLinksSimulateTheSameRobot) {
+  WorldConfig merged_config;
+  merged_config.merge_fixed_links = true;
+  World merged(default_a1_model(), merged_config);
+  World kept(default_a1_model(), WorldConfig{});
+  for (int f = 0; f < 4; ++f)
+    EXPECT_LT((merged.state().feet[f].p_world - kept.state().feet[f].p_world).norm(), 1e-9);
+  ASSERT_FALSE(merged.settle().has_value());
+  ASSERT_FALSE(kept.settle().has_value());
+  for (int i = 0; i < 2000; ++i) {
+    ASSERT_FALSE(merged.step(stand_pd(merged.state())).has_value());
+    ASSERT_FALSE(kept.step(stand_pd(kept.state())).has_value());
+  }
+  EXPECT_NEAR(merged.state().p_world_base.z(), kept.state().p_world_base.z(), 1e-3);
+  double sum = 0;
+  for (const FootState& f : merged.state().feet) {
+    EXPECT_TRUE(f.contact);
+    sum += f.normal_force;
+  }
+  EXPECT_NEAR(sum, model().total_mass() * 9.8, 0.01 * sum);
+  // A calf lying on the ground is not a foot contact: zero torque folds the legs onto the calves.
+  World folded(default_a1_model(), merged_config);
+  for (int i = 0; i < 3000; ++i) ASSERT_FALSE(folded.step(JointVector::Zero()).has_value());
+  World folded_kept(default_a1_model(), WorldConfig{});
+  for (int i = 0; i < 3000; ++i) ASSERT_FALSE(folded_kept.step(JointVector::Zero()).has_value());
+  for (int f = 0; f < 4; ++f) EXPECT_EQ(folded.state().feet[f].contact, folded_kept.state().feet[f].contact);
+}
+
+}  // namespace
+}  // namespace gaitsweep::sim
