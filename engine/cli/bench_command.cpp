@@ -56,8 +56,8 @@ std::vector<Figure> throughput(const sim::A1Model& model, const BenchOptions& o,
   const int reps = o.quick ? 3 : 5;
   const int steps = o.quick ? 3000 : 10000;
   const double trot_seconds = o.quick ? 3.0 : 10.0;
-  const int runs = o.quick ? 2 * threads : 4 * threads;
-  const double run_seconds = o.quick ? 1.0 : 3.0;
+  const int runs = 4 * threads;  // a whole number of runs per thread: no tail in the all-threads figure
+  const double run_seconds = o.quick ? 2.0 : 3.0;
   sim::SolverSettings s300, s50, s300x, s50x;
   s50.iterations = 50;
   s300x.residual_threshold = 0;
@@ -88,7 +88,7 @@ std::vector<Figure> throughput(const sim::A1Model& model, const BenchOptions& o,
     sample("trot_run_steps_per_s_300_merged_links", "steps/s", true,
            engine::trot_run_vs_replay(model, s300, trot_seconds, true).run_steps_per_second);
     sample("controller_update_ns", "ns", false, engine::controller_update_ns(o.quick ? 200000 : 1000000));
-    const double one = engine::runs_per_second(model, 1, runs / threads + 1, run_seconds);
+    const double one = engine::runs_per_second(model, 1, 4, run_seconds);
     const double all = engine::runs_per_second(model, threads, runs, run_seconds);
     sample("runs_per_s_1_thread", "runs/s", true, one);
     sample("runs_per_s_all_threads", "runs/s", true, all);
