@@ -12,6 +12,7 @@ inline void sense(const sim::SimState& s, gaits::ControllerInput& in) {
   in.q_dot = s.qd;
   in.R_world_base = s.R_world_base;
   in.yaw = s.rpy.z();
+  in.omega_base = s.omega_base;
   for (int leg = 0; leg < gaits::kNumLegs; ++leg) in.contact[leg] = s.feet[leg].contact;
 }
 

@@ -15,12 +15,14 @@ const ControllerOutput& CpgController::update(const ControllerInput& in) {
 
   const bool use_joint = params_.controller != ControllerKind::cartesian;
   const bool use_cartesian = params_.controller != ControllerKind::joint;
-  const bool vmc_wanted = params_.k_att > 0 || params_.heading_control;
+  const bool attitude = params_.k_att > 0 || params_.d_att > 0;
+  const bool vmc_wanted = attitude || params_.heading_control;
   out_.vmc_applied = vmc_wanted && vmc_active(in.contact);
   const Eigen::Vector3d zero = Eigen::Vector3d::Zero();
   PerLeg<Eigen::Vector3d> f_att = {zero, zero, zero, zero},
                           f_head = f_att;  // Eigen's {} leaves them uninitialised
-  if (out_.vmc_applied && params_.k_att > 0) f_att = vmc_attitude_forces(in.R_world_base, params_.k_att);
+  if (out_.vmc_applied && attitude)
+    f_att = vmc_attitude_forces(in.R_world_base, params_.k_att, in.omega_base, params_.d_att);
   if (out_.vmc_applied && params_.heading_control)
     f_head = vmc_heading_forces(params_.psi_target, in.yaw, params_.k_heading);
 

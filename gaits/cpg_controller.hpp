@@ -16,8 +16,9 @@ struct ControllerInput {
   Vector12d q = Vector12d::Zero();      ///< joint angles [rad]
   Vector12d q_dot = Vector12d::Zero();  ///< joint velocities [rad/s]
   Eigen::Matrix3d R_world_base = Eigen::Matrix3d::Identity();
-  double yaw = 0.0;        ///< base yaw [rad]
-  PerLeg<bool> contact{};  ///< feet in contact with the ground
+  double yaw = 0.0;                                      ///< base yaw [rad]
+  Eigen::Vector3d omega_base = Eigen::Vector3d::Zero();  ///< base angular velocity, base frame [rad/s] (gyro)
+  PerLeg<bool> contact{};                                ///< feet in contact with the ground
 };
 
 /// What the controller produced in its last update.

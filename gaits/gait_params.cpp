@@ -58,6 +58,7 @@ const std::vector<ParamInfo>& param_table() {
       {"G_p_cart", "N/m", 0.0, 20000.0, "simplified Cartesian stiffness: K_p = 2G I"},
       {"G_d_cart", "N s/m", 0.0, 1000.0, "simplified Cartesian damping: K_d = G I"},
       {"k_att", "N/m", 0.0, 2000.0, "attitude VMC stiffness (0 = off)"},
+      {"d_att", "N s/m", 0.0, 2000.0, "attitude VMC damping (our extension; 0 = the seed's springs only)"},
       {"psi_target", "rad", -kPi, kPi, "heading VMC target yaw"},
       {"k_heading", "N", 0.0, 200.0, "heading VMC force amplitude"},
       {"dir_alpha", "-", -1.0, 1.0, "eq. 11 forward weight (diagonal direction)"},
@@ -107,6 +108,8 @@ void set_param(GaitParams& p, std::string_view name, double v) {
     p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd;
   else if (name == "k_att")
     p.k_att = v;
+  else if (name == "d_att")
+    p.d_att = v;
   else if (name == "psi_target")
     p.psi_target = v;
   else if (name == "k_heading")
@@ -137,6 +140,7 @@ double get_param(const GaitParams& p, std::string_view name) {
   if (name == "G_p_cart") return p.cartesian_gains.kp[0] / 2;
   if (name == "G_d_cart") return p.cartesian_gains.kd[0];
   if (name == "k_att") return p.k_att;
+  if (name == "d_att") return p.d_att;
   if (name == "psi_target") return p.psi_target;
   if (name == "k_heading") return p.k_heading;
   if (name == "dir_alpha") return p.foot.dir_alpha;

@@ -28,7 +28,8 @@ struct GaitParams {
   ControllerKind controller = ControllerKind::cartesian;
   JointGains joint_gains;
   CartesianGains cartesian_gains;
-  double k_att = 0.0;            ///< attitude VMC spring stiffness k_att,z [N/m]; 0 switches it off
+  double k_att = 0.0;  ///< attitude VMC spring stiffness k_att,z [N/m]; 0 switches it off
+  double d_att = 0.0;  ///< attitude VMC damper in parallel with the springs [N s/m] (our extension; seed: 0)
   bool heading_control = false;  ///< heading VMC (eq. 24) on/off
   double psi_target = 0.0;       ///< target yaw [rad]
   double k_heading = 1.0;        ///< amplitude of the eq. 24 forces [N] (seed: 1)

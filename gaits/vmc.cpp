@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
+
 #include "gaits/gait.hpp"
 
 namespace gaitsweep::gaits {
@@ -15,9 +17,17 @@ Eigen::Matrix<double, 3, 4> vmc_h_points() {
 }
 
 PerLeg<Eigen::Vector3d> vmc_attitude_forces(const Eigen::Matrix3d& R_world_base, double k_att) {
+  return vmc_attitude_forces(R_world_base, k_att, Eigen::Vector3d::Zero(), 0.0);
+}
+
+PerLeg<Eigen::Vector3d> vmc_attitude_forces(const Eigen::Matrix3d& R_world_base, double k_att,
+                                            const Eigen::Vector3d& omega_base, double d_att) {
   const Eigen::Matrix<double, 3, 4> G = R_world_base.transpose() * vmc_h_points();  // eq. 20
   PerLeg<Eigen::Vector3d> F;
-  for (int i = 0; i < kNumLegs; ++i) F[i] = Eigen::Vector3d(0, 0, k_att * G(2, i));  // eq. 21-22
+  for (int i = 0; i < kNumLegs; ++i) {
+    const Eigen::Vector3d G_dot = -omega_base.cross(G.col(i));
+    F[i] = Eigen::Vector3d(0, 0, k_att * G(2, i) + d_att * G_dot.z());  // eq. 21-22 (+ damper)
+  }
   return F;
 }
 

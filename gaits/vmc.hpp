@@ -18,6 +18,13 @@ namespace gaitsweep::gaits {
 /// test).
 [[nodiscard]] PerLeg<Eigen::Vector3d> vmc_attitude_forces(const Eigen::Matrix3d& R_world_base, double k_att);
 
+/// Our extension of eq. 21: the same vertical springs with a virtual damper in parallel,
+/// F_z,i = k_att (G_i)_z + d_att d/dt (G_i)_z with dG/dt = -omega_base x G (omega_base: base angular velocity
+/// in the base frame). The seed's springs alone barely change a trot's roll and pitch; the damper lowers
+/// both.
+[[nodiscard]] PerLeg<Eigen::Vector3d> vmc_attitude_forces(const Eigen::Matrix3d& R_world_base, double k_att,
+                                                          const Eigen::Vector3d& omega_base, double d_att);
+
 /// Eq. 24: F_0 = F_1 = k (cos dpsi, sin dpsi, 0), F_2 = F_3 = -F_0, dpsi = psi_target - psi wrapped to (-π,
 /// π]. The seed uses unit forces (k = 1).
 [[nodiscard]] PerLeg<Eigen::Vector3d> vmc_heading_forces(double psi_target, double psi,

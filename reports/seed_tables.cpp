@@ -133,21 +133,25 @@ std::vector<SeedTable> seed_tables() {
 
   SeedTable att{
       "attitude",
-      "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD (seed section II.E.2.b)",
+      "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD, 4 s (seed section II.E.2.b)",
       {},
       {}};
-  att.columns = {{"With VMC", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes},
-                 {"Without VMC", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes}};
+  // 4 s: the trot's sideways drift reaches the field's side walls after about 5 s.
+  att.columns = {
+      {"With VMC", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes, 0, 4},
+      {"Without VMC", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes, 0, 4},
+      {"VMC + damper d_att 100 (ours)", "trot", ControllerKind::cartesian, false, 0, 80,
+       engine::TerrainKind::boxes, 100, 4}};
   for (const auto& [label, key] :
        std::vector<std::pair<std::string, std::string>>{{"roll std [rad]", "roll_std"},
                                                         {"pitch std [rad]", "pitch_std"},
-                                                        {"max |roll| [rad]", "roll_max_abs"},
-                                                        {"max |pitch| [rad]", "pitch_max_abs"},
+                                                        {"max abs roll [rad]", "roll_max_abs"},
+                                                        {"max abs pitch [rad]", "pitch_max_abs"},
                                                         {"v_base [m/s]", "v_base"},
                                                         {"CoT [-]", "cot"},
                                                         {"VMC active [fraction]", "vmc_fraction"},
                                                         {"fell (1) or not (0)", "fell"}})
-    att.rows.push_back({label, key, {nullopt, nullopt}});
+    att.rows.push_back({label, key, {nullopt, nullopt, nullopt}});
   t.push_back(att);
 
   SeedTable six{
@@ -175,8 +179,9 @@ engine::Scenario scenario_of(const TableColumn& c, double duration) {
   s.params.heading_control = c.heading;
   s.params.psi_target = c.psi_target;
   s.params.k_att = c.k_att;
+  s.params.d_att = c.d_att;
   s.terrain = c.terrain;
-  s.duration = duration;
+  s.duration = c.duration > 0 ? c.duration : duration;
   return s;
 }
 

@@ -22,6 +22,8 @@ struct TableColumn {
   double psi_target = 0.0;
   double k_att = 0.0;
   engine::TerrainKind terrain = engine::TerrainKind::flat;
+  double d_att = 0.0;     ///< attitude damper (our extension)
+  double duration = 0.0;  ///< [s]; 0 = the table run's duration
 };
 
 struct TableRow {

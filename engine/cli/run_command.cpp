@@ -24,6 +24,7 @@ struct RunOptions {
   std::string gait = "trot";
   std::string controller;
   std::optional<double> vmc_attitude;
+  std::optional<double> vmc_damping;
   std::optional<double> heading;
   std::string direction;
   std::optional<double> alpha, beta;
@@ -67,6 +68,7 @@ engine::Scenario build_scenario(const RunOptions& o) {
     if (o.beta) gaits::set_param(s.params, "dir_beta", *o.beta);
   }
   if (o.vmc_attitude) gaits::set_param(s.params, "k_att", *o.vmc_attitude);
+  if (o.vmc_damping) gaits::set_param(s.params, "d_att", *o.vmc_damping);
   if (o.heading) {
     s.params.heading_control = true;
     gaits::set_param(s.params, "psi_target", *o.heading);
@@ -119,7 +121,7 @@ int execute(const RunOptions& o) {
 
   std::printf("%s, %s PD%s, %s, %.1f s: %s\n", o.gait.c_str(),
               std::string(gaits::to_string(s.params.controller)).c_str(),
-              s.params.k_att > 0 || s.params.heading_control ? " + VMC" : "",
+              s.params.k_att > 0 || s.params.d_att > 0 || s.params.heading_control ? " + VMC" : "",
               std::string(gaits::to_string(s.params.foot.direction)).c_str(), r.t_end,
               std::string(engine::to_string(r.status)).c_str());
   if (r.status == engine::RunStatus::failed) std::printf("  failure: %s\n", r.failure.c_str());
@@ -149,6 +151,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--controller", o->controller, "joint | cartesian | both (default: the preset's)");
   cmd->add_option("--vmc-attitude", o->vmc_attitude, "attitude VMC stiffness k_att [N/m] (seed: 80)");
+  cmd->add_option("--vmc-damping", o->vmc_damping,
+                  "attitude VMC damper d_att [N s/m] in parallel with the springs (our extension; try 100)");
   cmd->add_option("--heading", o->heading, "heading VMC target yaw psi_target [rad]");
   cmd->add_option("--direction", o->direction, "forward | backward | left | right | diagonal");
   cmd->add_option("--alpha", o->alpha, "eq. 11 forward weight in [-1, 1] (diagonal)");

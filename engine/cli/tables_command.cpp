@@ -73,9 +73,13 @@ void add_tables_command(CLI::App& app, int& exit_code) {
         {"trot_joint", {"", "trot", ControllerKind::joint}},
         {"trot_both", {"", "trot", ControllerKind::both}},
         {"trot_heading", {"", "trot", ControllerKind::cartesian, true, std::numbers::pi / 8}},
-        {"trot_boxes_vmc", {"", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes}},
+        // 4 s on the box field: after about 5 s the trot's sideways drift reaches the side walls.
+        {"trot_boxes_vmc",
+         {"", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes, 0, 4}},
         {"trot_boxes_open_loop",
-         {"", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes}},
+         {"", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes, 0, 4}},
+        {"trot_boxes_vmc_damped",
+         {"", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes, 100, 4}},
         {"trot_flat_vmc", {"", "trot", ControllerKind::cartesian, false, 0, 80}},
     };
     scheduler.for_each(traced.size(), [&](std::size_t i) {
@@ -99,6 +103,9 @@ void add_tables_command(CLI::App& app, int& exit_code) {
     const reports::Trace boxes_vmc = trace("trot_boxes_vmc"), boxes_open = trace("trot_boxes_open_loop");
     reports::render(reports::attitude_figure(boxes_open, "open loop", &boxes_vmc, "attitude VMC"),
                     out / "plots" / "fig27_attitude_boxes");
+    const reports::Trace boxes_damped = trace("trot_boxes_vmc_damped");
+    reports::render(reports::attitude_figure(boxes_open, "open loop", &boxes_damped, "VMC + damper"),
+                    out / "plots" / "fig27b_attitude_boxes_damped");
     const reports::Trace flat_vmc = trace("trot_flat_vmc");
     reports::render(reports::attitude_figure(cart, "open loop", &flat_vmc, "attitude VMC"),
                     out / "plots" / "fig28_attitude_flat");
@@ -120,6 +127,8 @@ void add_tables_command(CLI::App& app, int& exit_code) {
        << "![Fig. 26: heading VMC, psi_target = pi/8](plots/fig26_heading.png)\n\n"
        << "![Fig. 27: roll and pitch on the box field, open loop vs attitude "
           "VMC](plots/fig27_attitude_boxes.png)\n\n"
+       << "![Fig. 27 (ours): the same with the attitude damper d_att = "
+          "100](plots/fig27b_attitude_boxes_damped.png)\n\n"
        << "![Fig. 28: roll and pitch on flat ground, open loop vs attitude "
           "VMC](plots/fig28_attitude_flat.png)\n";
     std::ofstream(out / "tables.md") << md.str();

@@ -185,3 +185,31 @@ TEST(Run, MergedFixedLinksGiveTheSameTrot) {
 
 }  // namespace
 }  // namespace gaitsweep::engine
+
+namespace gaitsweep::engine {
+namespace {
+
+// The seed's springs alone do not calm the trot on the box field in our simulation; with the virtual damper
+// of our extension, roll and pitch fluctuate less (mean over three terrain seeds, 4 s before the side walls).
+TEST(Run, DampedAttitudeVmcLowersRollAndPitchOnTheBoxField) {
+  auto mean_std = [](double k_att, double d_att) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+      Scenario s = scenario("trot", 4.0);
+      s.terrain = TerrainKind::boxes;
+      s.seed = seed;
+      s.params.k_att = k_att;
+      s.params.d_att = d_att;
+      const RunResult r = run_scenario(model(), s);
+      EXPECT_EQ(r.status, RunStatus::finished);
+      sum += Eigen::Vector2d(r.roll_std, r.pitch_std);
+    }
+    return Eigen::Vector2d(sum / 3);
+  };
+  const Eigen::Vector2d open = mean_std(0, 0), damped = mean_std(80, 100);
+  EXPECT_LT(damped.x(), 0.95 * open.x());
+  EXPECT_LT(damped.y(), 0.8 * open.y());
+}
+
+}  // namespace
+}  // namespace gaitsweep::engine

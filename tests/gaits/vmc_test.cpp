@@ -66,3 +66,24 @@ TEST(Vmc, TorqueIsMinusJacobianTransposeTimesForce) {
 
 }  // namespace
 }  // namespace gaitsweep::gaits
+
+namespace gaitsweep::gaits {
+namespace {
+
+TEST(Vmc, AttitudeDamperOpposesTheTiltRate) {
+  // Level trunk pitching nose-down (positive rate about y) and rolling (about x): the damper alone pushes
+  // back.
+  for (const Eigen::Vector3d& omega : {Eigen::Vector3d(0, 0.5, 0), Eigen::Vector3d(-0.4, 0, 0)}) {
+    const Eigen::Vector3d m =
+        moment_on_trunk(vmc_attitude_forces(Eigen::Matrix3d::Identity(), 0, omega, 100));
+    EXPECT_LT(m.dot(omega), 0) << omega.transpose();
+  }
+  // d_att = 0 is the seed's springs exactly.
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const PerLeg<Eigen::Vector3d> a = vmc_attitude_forces(R, 80),
+                                b = vmc_attitude_forces(R, 80, Eigen::Vector3d(1, 2, 3), 0);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(a[i], b[i]);
+}
+
+}  // namespace
+}  // namespace gaitsweep::gaits
