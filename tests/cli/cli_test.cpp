@@ -102,6 +102,20 @@ const char* kSmallSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
   "gaits": ["trot", "walk"],
   "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.27]}]})";
 
+// Waits (up to 20 s) until the search writing into `dir` has logged its first run, so that a signal lands
+// mid-search whatever the machine's load.
+void wait_for_first_result(const fs::path& dir) {
+  for (int i = 0; i < 2000; ++i) {
+    if (fs::exists(dir / "results.jsonl") && fs::file_size(dir / "results.jsonl") > 0) return;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+// Twice the runs of kSmallSpec, twice as long: about a second of work to interrupt.
+const char* kKillSpec = R"({"base": {"duration": 2.0, "stop_on_fall": true},
+  "gaits": ["trot", "walk"],
+  "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.26, 0.27, 0.28]}]})";
+
 TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
   const fs::path spec = work_dir() / "bad_spec.json", out = work_dir() / "bad_out";
   fs::remove_all(out);
@@ -114,13 +128,13 @@ TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
 }
 
 TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
-  const fs::path spec = work_dir() / "small.json";
-  write(spec, kSmallSpec);
+  const fs::path spec = work_dir() / "kill.json";
+  write(spec, kKillSpec);
   const fs::path whole = work_dir() / "whole";
   fs::remove_all(whole);
   ASSERT_EQ(gaitsweep("search --spec " + spec.string() + " --out " + whole.string() + " --quiet").code, 0);
   const std::string expected = slurp(whole / "results.csv");
-  ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 13);
+  ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 25);
 
   gaitsweep::gaits::SplitMix64 rng(static_cast<std::uint64_t>(::getpid()));
   int cut_short = 0;
@@ -133,12 +147,13 @@ TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
               "--batch", "2", "--threads", "2", static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(60 + static_cast<int>(rng.uniform(0, 300))));
+    wait_for_first_result(dir);
+    std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(rng.uniform(0, 400))));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     const std::string partial = slurp(dir / "results.jsonl");
-    cut_short += std::count(partial.begin(), partial.end(), '\n') < 12 ? 1 : 0;
+    cut_short += std::count(partial.begin(), partial.end(), '\n') < 24 ? 1 : 0;
     const Outcome resumed =
         gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
     ASSERT_EQ(resumed.code, 0) << resumed.err;
@@ -160,7 +175,7 @@ TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {
             "--batch", "1", "--threads", "1", static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(400));
+  wait_for_first_result(dir);
   ::kill(pid, SIGINT);
   int status = 0;
   ::waitpid(pid, &status, 0);
