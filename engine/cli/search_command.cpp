@@ -108,6 +108,11 @@ int execute(const SearchOptions& o) {
     std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", static_cast<unsigned long long>(runs),
                 static_cast<unsigned long long>(spec.runs_per_gait()), spec.gaits.size(),
                 shard.to_string().c_str());
+    const std::filesystem::path log = std::filesystem::path(o.out) / "results.jsonl";
+    if (std::filesystem::exists(log)) {
+      const std::size_t done = engine::read_results_log(log).size();
+      std::printf("%zu already finished in %s (a run of this command resumes)\n", done, o.out.c_str());
+    }
     std::printf("calibration: %.0f steps/s on one thread; %d threads\n", rate, scheduler.threads());
     std::printf("estimated time: at most %s (every run lasting its full %.1f s; falls stop earlier)\n",
                 duration_text(seconds).c_str(), base.duration);
