@@ -104,15 +104,17 @@ int execute(const SearchOptions& o) {
     const double steps_per_run = 1000.0 + base.duration / base.dt;
     const double rate = calibrate(model, spec);
     const double efficiency = 0.95;
-    const double seconds = runs * steps_per_run / (rate * scheduler.threads() * efficiency);
+    const std::filesystem::path log = std::filesystem::path(o.out) / "results.jsonl";
+    const std::uint64_t done = std::filesystem::exists(log) ? engine::read_results_log(log).size() : 0;
+    const std::uint64_t remaining = runs > done ? runs - done : 0;
+    const double seconds = remaining * steps_per_run / (rate * scheduler.threads() * efficiency);
     std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", static_cast<unsigned long long>(runs),
                 static_cast<unsigned long long>(spec.runs_per_gait()), spec.gaits.size(),
                 shard.to_string().c_str());
-    const std::filesystem::path log = std::filesystem::path(o.out) / "results.jsonl";
-    if (std::filesystem::exists(log)) {
-      const std::size_t done = engine::read_results_log(log).size();
-      std::printf("%zu already finished in %s (a run of this command resumes)\n", done, o.out.c_str());
-    }
+    if (done > 0)
+      std::printf("%llu already finished in %s; %llu to go (a run of this command resumes)\n",
+                  static_cast<unsigned long long>(done), o.out.c_str(),
+                  static_cast<unsigned long long>(remaining));
     std::printf("calibration: %.0f steps/s on one thread; %d threads\n", rate, scheduler.threads());
     std::printf("estimated time: at most %s (every run lasting its full %.1f s; falls stop earlier)\n",
                 duration_text(seconds).c_str(), base.duration);
