@@ -16,6 +16,7 @@ add_library(gaitsweep_engine
   metrics.cpp
   run.cpp
   run_result_json.cpp
+  scenario_json.cpp
   trace.cpp
   scheduler.cpp
   throughput.cpp

@@ -1,20 +1,12 @@
 #pragma once
-// RunResult and Scenario as JSON, with keys in the seed's symbols (v_base, cot, duty_cycle, duty_ratio,
+// RunResult as JSON, with keys in the seed's symbols (v_base, cot, duty_cycle, duty_ratio,
 // objective, fallen, dx, dq0, ...). Undefined quantities are null; no NaN is ever written.
 
 #include <nlohmann/json.hpp>
 
 #include "engine/run_result.hpp"
-#include "engine/scenario.hpp"
 
 namespace gaitsweep::engine {
 
 [[nodiscard]] nlohmann::json to_json(const RunResult& r);
-[[nodiscard]] nlohmann::json to_json(const Scenario& s);
-
-/// Reads a scenario object (keys of to_json(Scenario); "params" as in params_json.hpp) on top of `base`.
-/// "preset" first loads that preset's parameters; gait-parameter keys may also stand at the top level.
-/// Unknown keys are errors naming `where`.
-void apply_scenario_json(Scenario& base, const nlohmann::json& object, std::string_view where);
-
 }  // namespace gaitsweep::engine

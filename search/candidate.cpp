@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "engine/run_result_json.hpp"
+#include "engine/scenario_json.hpp"
 #include "gaits/gait_params.hpp"
 
 namespace gaitsweep::search {

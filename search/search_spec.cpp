@@ -5,6 +5,7 @@
 #include "engine/config_error.hpp"
 #include "engine/presets.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/scenario_json.hpp"
 #include "gaits/gait_params.hpp"
 
 namespace gaitsweep::search {

@@ -23,7 +23,7 @@ gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_ma
                gaits/cpg_controller_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
-gaitsweep_test(engine_tests engine/run_test.cpp engine/metrics_test.cpp engine/params_json_test.cpp
+gaitsweep_test(engine_tests engine/run_test.cpp engine/metrics_test.cpp engine/params_json_test.cpp engine/scenario_test.cpp
                engine/results_log_test.cpp engine/scheduler_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)

@@ -15,6 +15,7 @@
 #include "engine/presets.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/scenario_json.hpp"
 #include "sim/a1_model.hpp"
 
 namespace gaitsweep::cli {

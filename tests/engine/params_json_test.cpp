@@ -6,6 +6,7 @@
 
 #include "engine/presets.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/scenario_json.hpp"
 #include "gaits/config_error.hpp"
 
 namespace gaitsweep::engine {

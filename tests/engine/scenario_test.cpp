@@ -1,0 +1,54 @@
+#include "engine/scenario.hpp"
+
+#include <gtest/gtest.h>
+
+#include "engine/presets.hpp"
+#include "engine/terrain_field.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+
+TEST(TerrainField, TheFrameworksRandomBoxesAndTwoWalls) {
+  const sim::Terrain t = random_box_field(5);
+  ASSERT_EQ(t.boxes.size(), 102u);
+  for (std::size_t i = 0; i < 100; ++i) {
+    const sim::TerrainBox& b = t.boxes[i];
+    EXPECT_GE(b.center.x(), 0.5);
+    EXPECT_LE(b.center.x(), 20.0);
+    EXPECT_LE(std::abs(b.center.y()), 3.0);
+    EXPECT_GE(2 * b.half_extents.x(), 0.1);
+    EXPECT_LE(2 * b.half_extents.y(), 1.0);
+    EXPECT_GE(2 * b.half_extents.z(), 0.005);
+    EXPECT_LE(2 * b.half_extents.z(), 0.04);
+    EXPECT_DOUBLE_EQ(b.center.z(), b.half_extents.z());  // resting on the ground
+    EXPECT_LE(std::abs(b.rpy.x()), 0.01);
+    EXPECT_LE(std::abs(b.rpy.y()), 0.01);
+  }
+  EXPECT_DOUBLE_EQ(std::abs(t.boxes[100].center.y()), 3.0);  // the walls
+  EXPECT_DOUBLE_EQ(2 * t.boxes[101].half_extents.x(), 20.0);
+  EXPECT_EQ(random_box_field(5).boxes[17].center, t.boxes[17].center);
+  EXPECT_NE(random_box_field(6).boxes[17].center, t.boxes[17].center);
+}
+
+TEST(Scenario, WorldOfAScenarioCarriesTerrainPayloadAndFriction) {
+  Scenario s;
+  s.params = preset_params("trot");
+  EXPECT_TRUE(world_config(s).terrain.boxes.empty());
+  s.terrain = TerrainKind::boxes;
+  s.payload_mass = 3.0;
+  s.ground_friction = 0.8;
+  s.seed = 9;
+  const sim::WorldConfig c = world_config(s);
+  EXPECT_EQ(c.terrain.boxes.size(), 102u);
+  EXPECT_DOUBLE_EQ(c.payload.mass, 3.0);
+  EXPECT_LE(std::abs(c.payload.p_trunk.x()), 0.15);
+  EXPECT_LE(std::abs(c.payload.p_trunk.y()), 0.05);
+  EXPECT_LE(std::abs(c.payload.p_trunk.z()), 0.05);
+  EXPECT_DOUBLE_EQ(c.ground_friction, 0.8);
+  s.payload_mass = 9.0;
+  EXPECT_THROW(validate(s), std::invalid_argument);
+  EXPECT_THROW((void)terrain_from_string("mud"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitsweep::engine
