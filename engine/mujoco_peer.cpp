@@ -20,10 +20,8 @@ PeerFigures mujoco_peer(int steps, double seconds) {
   {
     sim::MujocoWorld w(sim::embedded_a1_urdf(), wc);
     (void)w.settle();
-    sim::JointVector q0;
-    for (int leg = 0; leg < 4; ++leg) q0.segment<3>(3 * leg) = wc.init_leg_q;
     const auto t0 = Clock::now();
-    for (int i = 0; i < steps; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
+    for (int i = 0; i < steps; ++i) (void)w.step(sim::settling_torque({}, wc, w.state()));
     f.standing_steps_per_s = steps / std::chrono::duration<double>(Clock::now() - t0).count();
   }
   Scenario s;

@@ -28,10 +28,8 @@ double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSet
   c.merge_fixed_links = merge_fixed_links;
   sim::World w(model, c);
   (void)w.settle();
-  sim::JointVector q0;
-  for (int leg = 0; leg < 4; ++leg) q0.segment<3>(3 * leg) = c.init_leg_q;
   const auto t0 = Clock::now();
-  for (int i = 0; i < steps; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
+  for (int i = 0; i < steps; ++i) (void)w.step(sim::settling_torque({}, c, w.state()));
   return steps / since(t0);
 }
 

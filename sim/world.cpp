@@ -357,14 +357,15 @@ World::~World() = default;
 World::World(World&&) noexcept = default;
 World& World::operator=(World&&) noexcept = default;
 
-std::optional<SimFailure> World::settle(const Settling& settling) {
+JointVector settling_torque(const Settling& settling, const WorldConfig& config, const SimState& state) {
   JointVector q_target;
-  for (int leg = 0; leg < 4; ++leg) q_target.segment<3>(3 * leg) = impl_->config.init_leg_q;
-  for (int i = 0; i < settling.steps; ++i) {
-    const SimState& s = impl_->state;
-    const JointVector tau = settling.kp * (q_target - s.q) - settling.kd * s.qd;
-    if (auto failure = impl_->step(tau)) return failure;
-  }
+  for (int leg = 0; leg < 4; ++leg) q_target.segment<3>(3 * leg) = config.init_leg_q;
+  return settling.kp * (q_target - state.q) - settling.kd * state.qd;
+}
+
+std::optional<SimFailure> World::settle(const Settling& settling) {
+  for (int i = 0; i < settling.steps; ++i)
+    if (auto failure = impl_->step(settling_torque(settling, impl_->config, impl_->state))) return failure;
   impl_->state.t = 0.0;
   return std::nullopt;
 }

@@ -24,6 +24,11 @@ struct Settling {
   int steps = 1000;  ///< 1 s at dt = 1 ms
 };
 
+/// The framework's motor-model PD towards the start pose (fact sheet §4.1): kp (q0 - q) - kd q_dot, before
+/// the clip. The settling phase and the standing benchmarks hold the robot with it.
+[[nodiscard]] JointVector settling_torque(const Settling& settling, const WorldConfig& config,
+                                          const SimState& state);
+
 class World {
  public:
   /// Builds the world with the robot at config.init_position, legs at config.init_leg_q.

@@ -170,12 +170,8 @@ MujocoWorld::MujocoWorld(std::string_view urdf_xml, const WorldConfig& config)
 MujocoWorld::~MujocoWorld() = default;
 
 std::optional<SimFailure> MujocoWorld::settle(const Settling& settling) {
-  JointVector q_target;
-  for (int leg = 0; leg < 4; ++leg) q_target.segment<3>(3 * leg) = impl_->config.init_leg_q;
-  for (int i = 0; i < settling.steps; ++i) {
-    const SimState& s = impl_->state;
-    if (auto f = impl_->step(settling.kp * (q_target - s.q) - settling.kd * s.qd)) return f;
-  }
+  for (int i = 0; i < settling.steps; ++i)
+    if (auto f = impl_->step(settling_torque(settling, impl_->config, impl_->state))) return f;
   impl_->state.t = 0.0;
   return std::nullopt;
 }

@@ -55,9 +55,7 @@ void BM_PhysicsStepStanding(benchmark::State& state) {
   c.solver.iterations = static_cast<int>(state.range(0));
   sim::World w(model, c);
   (void)w.settle();
-  sim::JointVector q0;
-  for (int leg = 0; leg < 4; ++leg) q0.segment<3>(3 * leg) = c.init_leg_q;
-  for (auto _ : state) benchmark::DoNotOptimize(w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd));
+  for (auto _ : state) benchmark::DoNotOptimize(w.step(sim::settling_torque({}, c, w.state())));
 }
 BENCHMARK(BM_PhysicsStepStanding)->Arg(300)->Arg(50)->ArgName("iterations");
 

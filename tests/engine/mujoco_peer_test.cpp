@@ -15,10 +15,7 @@ TEST(MujocoPeer, StandsAtTheSameHeightAsOurWorld) {
   const sim::WorldConfig c;
   sim::MujocoWorld peer(sim::embedded_a1_urdf(), c);
   ASSERT_FALSE(peer.settle().has_value());
-  sim::JointVector q0;
-  for (int leg = 0; leg < 4; ++leg) q0.segment<3>(3 * leg) = c.init_leg_q;
-  for (int i = 0; i < 2000; ++i)
-    ASSERT_FALSE(peer.step(55.0 * (q0 - peer.state().q) - 0.8 * peer.state().qd));
+  for (int i = 0; i < 2000; ++i) ASSERT_FALSE(peer.step(sim::settling_torque({}, c, peer.state())));
   EXPECT_NEAR(peer.state().p_world_base.z(), 0.29, 0.01);
   double force = 0;
   for (const sim::FootState& f : peer.state().feet) {
