@@ -3,10 +3,10 @@
 #include <chrono>
 
 #include "engine/presets.hpp"
+#include "engine/run.hpp"
 #include "engine/scenario.hpp"
 #include "engine/sensing.hpp"
 #include "gaits/cpg_controller.hpp"
-#include "gaits/random.hpp"
 #include "sim/a1_model.hpp"
 #include "sim/mujoco/mujoco_world.hpp"
 
@@ -29,8 +29,7 @@ PeerFigures mujoco_peer(int steps, double seconds) {
   sim::MujocoWorld w(sim::embedded_a1_urdf(), wc);
   (void)w.settle();
   const Eigen::Vector3d x0 = w.state().p_world_base;
-  gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)),
-                         s.dt);
+  gaits::CpgController c = scenario_controller(s);
   gaits::ControllerInput in;
   const long n = static_cast<long>(seconds / s.dt + 0.5);
   const auto t0 = Clock::now();

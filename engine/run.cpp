@@ -8,6 +8,12 @@
 
 namespace gaitsweep::engine {
 
+gaits::CpgController scenario_controller(const Scenario& s) {
+  const gaits::GaitParams& p = s.params;
+  return gaits::CpgController(
+      p, gaits::initial_hopf_state(p.phi, gaits::derive_seed(s.seed, 0), p.r0_min, p.r0_max), s.dt);
+}
+
 RunResult run_scenario(const sim::A1Model& model, const Scenario& s, TraceWriter* trace) {
   validate(s);
   sim::World world(model, world_config(s));
@@ -22,9 +28,7 @@ RunResult run_scenario(const sim::A1Model& model, const Scenario& s, TraceWriter
   };
   if (auto f = world.settle()) return failed(*f);
 
-  const gaits::GaitParams& p = s.params;
-  gaits::CpgController controller(
-      p, gaits::initial_hopf_state(p.phi, gaits::derive_seed(s.seed, 0), p.r0_min, p.r0_max), s.dt);
+  gaits::CpgController controller = scenario_controller(s);
   MetricsRecorder metrics(s, world.state(), world.config().torque_limit);
 
   const long steps = static_cast<long>(s.duration / s.dt + 0.5);

@@ -8,18 +8,6 @@
 #include "gaits/random.hpp"
 
 namespace gaitsweep::engine {
-namespace {
-
-void check(std::string_view field, double v, double lo, double hi, std::string_view unit) {
-  if (v >= lo && v <= hi) return;
-  std::ostringstream s;
-  s << field << " = " << v << " is out of range; expected " << lo << " <= " << field << " <= " << hi;
-  if (!unit.empty()) s << " [" << unit << "]";
-  throw ConfigError(s.str());
-}
-
-}  // namespace
-
 std::string_view to_string(TerrainKind t) {
   return t == TerrainKind::flat ? "flat" : "boxes";
 }
@@ -32,16 +20,16 @@ TerrainKind terrain_from_string(std::string_view name) {
 
 void validate(const Scenario& s) {
   gaits::validate(s.params);
-  check("duration", s.duration, 1e-3, 3600, "s");
-  check("dt", s.dt, 1e-5, 0.01, "s");
-  check("payload", s.payload_mass, 0, 8, "kg");
-  check("friction", s.ground_friction, 0, 10, "-");
-  check("iterations", s.solver_iterations, 1, 10000, "");
-  check("objective.w_bv", s.objective.w_bv, -1e6, 1e6, "");
-  check("objective.w_fw", s.objective.w_fw, -1e6, 1e6, "");
-  check("objective.w_fb", s.objective.w_fb, -1e6, 1e6, "");
-  check("cot.mass", s.cot.mass, 1e-3, 1e3, "kg");
-  check("cot.g", s.cot.g, 1e-3, 100, "m/s^2");
+  gaits::require_in_range("duration", s.duration, 1e-3, 3600, "s");
+  gaits::require_in_range("dt", s.dt, 1e-5, 0.01, "s");
+  gaits::require_in_range("payload", s.payload_mass, 0, 8, "kg");
+  gaits::require_in_range("friction", s.ground_friction, 0, 10, "-");
+  gaits::require_in_range("iterations", s.solver_iterations, 1, 10000, "");
+  gaits::require_in_range("objective.w_bv", s.objective.w_bv, -1e6, 1e6, "");
+  gaits::require_in_range("objective.w_fw", s.objective.w_fw, -1e6, 1e6, "");
+  gaits::require_in_range("objective.w_fb", s.objective.w_fb, -1e6, 1e6, "");
+  gaits::require_in_range("cot.mass", s.cot.mass, 1e-3, 1e3, "kg");
+  gaits::require_in_range("cot.g", s.cot.g, 1e-3, 100, "m/s^2");
 }
 
 sim::WorldConfig world_config(const Scenario& s) {

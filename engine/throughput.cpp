@@ -8,7 +8,6 @@
 #include "engine/scheduler.hpp"
 #include "engine/sensing.hpp"
 #include "gaits/cpg_controller.hpp"
-#include "gaits/random.hpp"
 #include "sim/world.hpp"
 
 namespace gaitsweep::engine {
@@ -50,8 +49,7 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
   {
     sim::World w(model, wc);
     (void)w.settle();
-    gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, gaits::derive_seed(s.seed, 0)),
-                           s.dt);
+    gaits::CpgController c = scenario_controller(s);
     MetricsRecorder m(s, w.state(), wc.torque_limit);
     gaits::ControllerInput in;
     const auto t0 = Clock::now();

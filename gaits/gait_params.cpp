@@ -11,18 +11,15 @@ namespace gaitsweep::gaits {
 namespace {
 constexpr double kPi = std::numbers::pi;
 
-[[noreturn]] void out_of_range(std::string_view field, double value, double lo, double hi,
-                               std::string_view unit) {
+}  // namespace
+
+void require_in_range(std::string_view field, double value, double lo, double hi, std::string_view unit) {
+  if (value >= lo && value <= hi) return;
   std::ostringstream s;
   s << field << " = " << value << " is out of range; expected " << lo << " <= " << field << " <= " << hi;
   if (!unit.empty()) s << " [" << unit << "]";
   throw ConfigError(s.str());
 }
-
-void check(std::string_view field, double value, double lo, double hi, std::string_view unit) {
-  if (!(value >= lo && value <= hi)) out_of_range(field, value, lo, hi, unit);
-}
-}  // namespace
 
 std::string_view to_string(ControllerKind k) {
   switch (k) {
@@ -79,7 +76,7 @@ const ParamInfo& param_info(std::string_view name) {
 
 void set_param(GaitParams& p, std::string_view name, double v) {
   const ParamInfo& info = param_info(name);
-  check(info.name, v, info.min, info.max, info.unit);
+  require_in_range(info.name, v, info.min, info.max, info.unit);
   if (name == "omega_swing")
     p.hopf.omega_swing = v;
   else if (name == "omega_stance")
@@ -151,7 +148,7 @@ double get_param(const GaitParams& p, std::string_view name) {
 
 void validate(const GaitParams& p) {
   for (const ParamInfo& info : param_table())
-    check(info.name, get_param(p, info.name), info.min, info.max, info.unit);
+    require_in_range(info.name, get_param(p, info.name), info.min, info.max, info.unit);
   if (p.r0_min > p.r0_max) {
     std::ostringstream s;
     s << "r0_min = " << p.r0_min << " exceeds r0_max = " << p.r0_max << "; expected r0_min <= r0_max";
@@ -159,10 +156,10 @@ void validate(const GaitParams& p) {
   }
   const char* gain_names[3] = {"hip", "thigh", "calf"};
   for (int j = 0; j < 3; ++j) {
-    check(std::string("kp_joint.") + gain_names[j], p.joint_gains.kp[j], 0, 4000, "N m/rad");
-    check(std::string("kd_joint.") + gain_names[j], p.joint_gains.kd[j], 0, 200, "N m s/rad");
-    check(std::string("kp_cart.") + "xyz"[j], p.cartesian_gains.kp[j], 0, 40000, "N/m");
-    check(std::string("kd_cart.") + "xyz"[j], p.cartesian_gains.kd[j], 0, 1000, "N s/m");
+    require_in_range(std::string("kp_joint.") + gain_names[j], p.joint_gains.kp[j], 0, 4000, "N m/rad");
+    require_in_range(std::string("kd_joint.") + gain_names[j], p.joint_gains.kd[j], 0, 200, "N m s/rad");
+    require_in_range(std::string("kp_cart.") + "xyz"[j], p.cartesian_gains.kp[j], 0, 40000, "N/m");
+    require_in_range(std::string("kd_cart.") + "xyz"[j], p.cartesian_gains.kd[j], 0, 1000, "N s/m");
   }
   validate_phase_offsets(p.phi);
 

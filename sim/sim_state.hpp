@@ -2,6 +2,7 @@
 // What the simulation exposes after each step: plain values, no Bullet types.
 
 #include <array>
+#include <cmath>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -9,6 +10,14 @@
 #include "sim/types.hpp"
 
 namespace gaitsweep::sim {
+
+/// Roll, pitch, yaw of an orientation as x-y-z Euler angles, as PyBullet's getEulerFromQuaternion [rad].
+[[nodiscard]] inline Eigen::Vector3d roll_pitch_yaw(const Eigen::Quaterniond& e) {
+  const double sinp = 2.0 * (e.w() * e.y() - e.z() * e.x());
+  return {std::atan2(2.0 * (e.w() * e.x() + e.y() * e.z()), 1.0 - 2.0 * (e.x() * e.x() + e.y() * e.y())),
+          std::asin(sinp < -1.0 ? -1.0 : (sinp > 1.0 ? 1.0 : sinp)),
+          std::atan2(2.0 * (e.w() * e.z() + e.x() * e.y()), 1.0 - 2.0 * (e.y() * e.y() + e.z() * e.z()))};
+}
 
 struct FootState {
   bool contact = false;                               ///< any contact point with the ground or a terrain box

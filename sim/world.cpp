@@ -274,12 +274,7 @@ struct World::Impl {
     s.v_world = to_eigen(body->getBaseVel()) + s.omega_world.cross(s.p_world_base - p_world_com);
     s.v_base = s.R_world_base.transpose() * s.v_world;
     s.omega_base = s.R_world_base.transpose() * s.omega_world;
-    const Eigen::Quaterniond& e = s.quat_world_base;
-    const double sinp = std::clamp(2.0 * (e.w() * e.y() - e.z() * e.x()), -1.0, 1.0);
-    s.rpy = Eigen::Vector3d(
-        std::atan2(2.0 * (e.w() * e.x() + e.y() * e.z()), 1.0 - 2.0 * (e.x() * e.x() + e.y() * e.y())),
-        std::asin(sinp),
-        std::atan2(2.0 * (e.w() * e.z() + e.x() * e.y()), 1.0 - 2.0 * (e.y() * e.y() + e.z() * e.z())));
+    s.rpy = roll_pitch_yaw(s.quat_world_base);
 
     for (int f = 0; f < 4; ++f) {
       const btMultiBodyLinkCollider* col = body->getLink(foot_mb[f]).m_collider;

@@ -129,11 +129,7 @@ struct MujocoWorld::Impl {
     s.omega_base = Eigen::Vector3d(data->qvel[3], data->qvel[4], data->qvel[5]);  // MuJoCo: body frame
     s.omega_world = s.R_world_base * s.omega_base;
     s.v_base = s.R_world_base.transpose() * s.v_world;
-    const Eigen::Quaterniond& e = s.quat_world_base;
-    s.rpy = Eigen::Vector3d(
-        std::atan2(2 * (e.w() * e.x() + e.y() * e.z()), 1 - 2 * (e.x() * e.x() + e.y() * e.y())),
-        std::asin(std::clamp(2 * (e.w() * e.y() - e.z() * e.x()), -1.0, 1.0)),
-        std::atan2(2 * (e.w() * e.z() + e.x() * e.y()), 1 - 2 * (e.y() * e.y() + e.z() * e.z())));
+    s.rpy = roll_pitch_yaw(s.quat_world_base);
     for (int f = 0; f < 4; ++f) {
       const mjtNum* p = data->geom_xpos + 3 * foot_geom[f];
       s.feet[f] = FootState{false, 0.0, Eigen::Vector3d(p[0], p[1], p[2])};
