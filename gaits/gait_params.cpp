@@ -40,28 +40,58 @@ ControllerKind controller_from_string(std::string_view name) {
 }
 
 const std::vector<ParamInfo>& param_table() {
+  // One row per name: range, unit, and how to read and write it (simplified gains write whole gain vectors).
   static const std::vector<ParamInfo> table = {
-      {"omega_swing", "rad/s", 0.0, 100 * kPi, "swing frequency of the oscillators"},
-      {"omega_stance", "rad/s", 0.0, 100 * kPi, "stance frequency of the oscillators"},
-      {"mu", "-", 1e-3, 4.0, "squared target amplitude"},
-      {"alpha", "1/s", 0.0, 1000.0, "convergence rate to the limit cycle"},
-      {"w", "1/s", 0.0, 10.0, "coupling weight"},
-      {"d_step", "m", 0.0, 0.15, "step length"},
-      {"h", "m", 0.1, 0.35, "nominal robot height"},
-      {"g_c", "m", 0.0, 0.15, "ground clearance in swing"},
-      {"g_p", "m", 0.0, 0.1, "ground penetration in stance"},
-      {"G_p_joint", "N m/rad", 0.0, 2000.0, "simplified joint stiffness: K_p = [2G, G, G]"},
-      {"G_d_joint", "N m s/rad", 0.0, 100.0, "simplified joint damping: K_d = [G, G/4, G/4]"},
-      {"G_p_cart", "N/m", 0.0, 20000.0, "simplified Cartesian stiffness: K_p = 2G I"},
-      {"G_d_cart", "N s/m", 0.0, 1000.0, "simplified Cartesian damping: K_d = G I"},
-      {"k_att", "N/m", 0.0, 2000.0, "attitude VMC stiffness (0 = off)"},
-      {"d_att", "N s/m", 0.0, 2000.0, "attitude VMC damping (our extension; 0 = the seed's springs only)"},
-      {"psi_target", "rad", -kPi, kPi, "heading VMC target yaw"},
-      {"k_heading", "N", 0.0, 200.0, "heading VMC force amplitude"},
-      {"dir_alpha", "-", -1.0, 1.0, "eq. 11 forward weight (diagonal direction)"},
-      {"dir_beta", "-", -1.0, 1.0, "eq. 11 lateral weight (diagonal direction)"},
-      {"r0_min", "-", 0.0, 2.0, "lower bound of the initial amplitudes"},
-      {"r0_max", "-", 0.0, 2.0, "upper bound of the initial amplitudes"},
+      {"omega_swing", "rad/s", 0.0, 100 * kPi, "swing frequency of the oscillators",
+       [](const GaitParams& p) { return p.hopf.omega_swing; },
+       [](GaitParams& p, double v) { p.hopf.omega_swing = v; }},
+      {"omega_stance", "rad/s", 0.0, 100 * kPi, "stance frequency of the oscillators",
+       [](const GaitParams& p) { return p.hopf.omega_stance; },
+       [](GaitParams& p, double v) { p.hopf.omega_stance = v; }},
+      {"mu", "-", 1e-3, 4.0, "squared target amplitude", [](const GaitParams& p) { return p.hopf.mu; },
+       [](GaitParams& p, double v) { p.hopf.mu = v; }},
+      {"alpha", "1/s", 0.0, 1000.0, "convergence rate to the limit cycle",
+       [](const GaitParams& p) { return p.hopf.alpha; }, [](GaitParams& p, double v) { p.hopf.alpha = v; }},
+      {"w", "1/s", 0.0, 10.0, "coupling weight", [](const GaitParams& p) { return p.hopf.w; },
+       [](GaitParams& p, double v) { p.hopf.w = v; }},
+      {"d_step", "m", 0.0, 0.15, "step length", [](const GaitParams& p) { return p.foot.d_step; },
+       [](GaitParams& p, double v) { p.foot.d_step = v; }},
+      {"h", "m", 0.1, 0.35, "nominal robot height", [](const GaitParams& p) { return p.foot.h; },
+       [](GaitParams& p, double v) { p.foot.h = v; }},
+      {"g_c", "m", 0.0, 0.15, "ground clearance in swing", [](const GaitParams& p) { return p.foot.g_c; },
+       [](GaitParams& p, double v) { p.foot.g_c = v; }},
+      {"g_p", "m", 0.0, 0.1, "ground penetration in stance", [](const GaitParams& p) { return p.foot.g_p; },
+       [](GaitParams& p, double v) { p.foot.g_p = v; }},
+      {"G_p_joint", "N m/rad", 0.0, 2000.0, "simplified joint stiffness: K_p = [2G, G, G]",
+       [](const GaitParams& p) { return p.joint_gains.kp[1]; },
+       [](GaitParams& p, double v) { p.joint_gains.kp = simplified_joint_gains(v, 0).kp; }},
+      {"G_d_joint", "N m s/rad", 0.0, 100.0, "simplified joint damping: K_d = [G, G/4, G/4]",
+       [](const GaitParams& p) { return p.joint_gains.kd[0]; },
+       [](GaitParams& p, double v) { p.joint_gains.kd = simplified_joint_gains(0, v).kd; }},
+      {"G_p_cart", "N/m", 0.0, 20000.0, "simplified Cartesian stiffness: K_p = 2G I",
+       [](const GaitParams& p) { return p.cartesian_gains.kp[0] / 2; },
+       [](GaitParams& p, double v) { p.cartesian_gains.kp = simplified_cartesian_gains(v, 0).kp; }},
+      {"G_d_cart", "N s/m", 0.0, 1000.0, "simplified Cartesian damping: K_d = G I",
+       [](const GaitParams& p) { return p.cartesian_gains.kd[0]; },
+       [](GaitParams& p, double v) { p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd; }},
+      {"k_att", "N/m", 0.0, 2000.0, "attitude VMC stiffness (0 = off)",
+       [](const GaitParams& p) { return p.k_att; }, [](GaitParams& p, double v) { p.k_att = v; }},
+      {"d_att", "N s/m", 0.0, 2000.0, "attitude VMC damping (our extension; 0 = the seed's springs only)",
+       [](const GaitParams& p) { return p.d_att; }, [](GaitParams& p, double v) { p.d_att = v; }},
+      {"psi_target", "rad", -kPi, kPi, "heading VMC target yaw",
+       [](const GaitParams& p) { return p.psi_target; }, [](GaitParams& p, double v) { p.psi_target = v; }},
+      {"k_heading", "N", 0.0, 200.0, "heading VMC force amplitude",
+       [](const GaitParams& p) { return p.k_heading; }, [](GaitParams& p, double v) { p.k_heading = v; }},
+      {"dir_alpha", "-", -1.0, 1.0, "eq. 11 forward weight (diagonal direction)",
+       [](const GaitParams& p) { return p.foot.dir_alpha; },
+       [](GaitParams& p, double v) { p.foot.dir_alpha = v; }},
+      {"dir_beta", "-", -1.0, 1.0, "eq. 11 lateral weight (diagonal direction)",
+       [](const GaitParams& p) { return p.foot.dir_beta; },
+       [](GaitParams& p, double v) { p.foot.dir_beta = v; }},
+      {"r0_min", "-", 0.0, 2.0, "lower bound of the initial amplitudes",
+       [](const GaitParams& p) { return p.r0_min; }, [](GaitParams& p, double v) { p.r0_min = v; }},
+      {"r0_max", "-", 0.0, 2.0, "upper bound of the initial amplitudes",
+       [](const GaitParams& p) { return p.r0_max; }, [](GaitParams& p, double v) { p.r0_max = v; }},
   };
   return table;
 }
@@ -77,78 +107,16 @@ const ParamInfo& param_info(std::string_view name) {
 void set_param(GaitParams& p, std::string_view name, double v) {
   const ParamInfo& info = param_info(name);
   require_in_range(info.name, v, info.min, info.max, info.unit);
-  if (name == "omega_swing")
-    p.hopf.omega_swing = v;
-  else if (name == "omega_stance")
-    p.hopf.omega_stance = v;
-  else if (name == "mu")
-    p.hopf.mu = v;
-  else if (name == "alpha")
-    p.hopf.alpha = v;
-  else if (name == "w")
-    p.hopf.w = v;
-  else if (name == "d_step")
-    p.foot.d_step = v;
-  else if (name == "h")
-    p.foot.h = v;
-  else if (name == "g_c")
-    p.foot.g_c = v;
-  else if (name == "g_p")
-    p.foot.g_p = v;
-  else if (name == "G_p_joint")
-    p.joint_gains.kp = simplified_joint_gains(v, 0).kp;
-  else if (name == "G_d_joint")
-    p.joint_gains.kd = simplified_joint_gains(0, v).kd;
-  else if (name == "G_p_cart")
-    p.cartesian_gains.kp = simplified_cartesian_gains(v, 0).kp;
-  else if (name == "G_d_cart")
-    p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd;
-  else if (name == "k_att")
-    p.k_att = v;
-  else if (name == "d_att")
-    p.d_att = v;
-  else if (name == "psi_target")
-    p.psi_target = v;
-  else if (name == "k_heading")
-    p.k_heading = v;
-  else if (name == "dir_alpha")
-    p.foot.dir_alpha = v;
-  else if (name == "dir_beta")
-    p.foot.dir_beta = v;
-  else if (name == "r0_min")
-    p.r0_min = v;
-  else if (name == "r0_max")
-    p.r0_max = v;
+  info.set(p, v);
 }
 
 double get_param(const GaitParams& p, std::string_view name) {
-  (void)param_info(name);
-  if (name == "omega_swing") return p.hopf.omega_swing;
-  if (name == "omega_stance") return p.hopf.omega_stance;
-  if (name == "mu") return p.hopf.mu;
-  if (name == "alpha") return p.hopf.alpha;
-  if (name == "w") return p.hopf.w;
-  if (name == "d_step") return p.foot.d_step;
-  if (name == "h") return p.foot.h;
-  if (name == "g_c") return p.foot.g_c;
-  if (name == "g_p") return p.foot.g_p;
-  if (name == "G_p_joint") return p.joint_gains.kp[1];
-  if (name == "G_d_joint") return p.joint_gains.kd[0];
-  if (name == "G_p_cart") return p.cartesian_gains.kp[0] / 2;
-  if (name == "G_d_cart") return p.cartesian_gains.kd[0];
-  if (name == "k_att") return p.k_att;
-  if (name == "d_att") return p.d_att;
-  if (name == "psi_target") return p.psi_target;
-  if (name == "k_heading") return p.k_heading;
-  if (name == "dir_alpha") return p.foot.dir_alpha;
-  if (name == "dir_beta") return p.foot.dir_beta;
-  if (name == "r0_min") return p.r0_min;
-  return p.r0_max;
+  return param_info(name).get(p);
 }
 
 void validate(const GaitParams& p) {
   for (const ParamInfo& info : param_table())
-    require_in_range(info.name, get_param(p, info.name), info.min, info.max, info.unit);
+    require_in_range(info.name, info.get(p), info.min, info.max, info.unit);
   if (p.r0_min > p.r0_max) {
     std::ostringstream s;
     s << "r0_min = " << p.r0_min << " exceeds r0_max = " << p.r0_max << "; expected r0_min <= r0_max";

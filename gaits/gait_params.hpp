@@ -35,6 +35,7 @@ struct GaitParams {
   double k_heading = 1.0;        ///< amplitude of the eq. 24 forces [N] (seed: 1)
 };
 
+
 /// A scalar parameter that `--set`, parameter files and search dimensions can name.
 struct ParamInfo {
   std::string_view name;
@@ -42,6 +43,8 @@ struct ParamInfo {
   double min;
   double max;
   std::string_view description;
+  double (*get)(const GaitParams&);
+  void (*set)(GaitParams&, double);  ///< unchecked; set_param checks the range first
 };
 
 /// All nameable parameters, in a stable order.
