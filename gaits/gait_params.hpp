@@ -35,7 +35,6 @@ struct GaitParams {
   double k_heading = 1.0;        ///< amplitude of the eq. 24 forces [N] (seed: 1)
 };
 
-
 /// A scalar parameter that `--set`, parameter files and search dimensions can name.
 struct ParamInfo {
   std::string_view name;
