@@ -23,11 +23,6 @@ Candidate GridSampler::at(std::uint64_t index) const {
   return c;
 }
 
-std::optional<Candidate> GridSampler::ask() {
-  if (next_ >= total_) return std::nullopt;
-  return at(next_++);
-}
-
 std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec) {
   if (spec.sampler == SamplerKind::random) return std::make_unique<RandomSampler>(spec);
   return std::make_unique<GridSampler>(spec);

@@ -26,9 +26,4 @@ Candidate RandomSampler::at(std::uint64_t index) const {
   return c;
 }
 
-std::optional<Candidate> RandomSampler::ask() {
-  if (next_ >= size()) return std::nullopt;
-  return at(next_++);
-}
-
 }  // namespace gaitsweep::search

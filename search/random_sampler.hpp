@@ -7,18 +7,14 @@ namespace gaitsweep::search {
 /// `trials` points per gait, drawn uniformly (log-uniformly for log dimensions; uniformly among the values of
 /// a discrete one). Candidate i is drawn from its own stream derive_seed(seed, i), so any subset (a shard, a
 /// resume) sees exactly the points of the full search.
-class RandomSampler final : public Sampler {
+class RandomSampler final : public IndexedSampler {
  public:
   explicit RandomSampler(const SearchSpec& spec);
-  std::optional<Candidate> ask() override;
-  void tell(const Candidate&, const nlohmann::json&) override {}
   [[nodiscard]] std::uint64_t size() const override { return spec_.trials * spec_.gaits.size(); }
-
-  [[nodiscard]] Candidate at(std::uint64_t index) const;
+  [[nodiscard]] Candidate at(std::uint64_t index) const override;
 
  private:
   const SearchSpec& spec_;
-  std::uint64_t next_ = 0;
 };
 
 }  // namespace gaitsweep::search

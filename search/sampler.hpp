@@ -24,6 +24,22 @@ class Sampler {
   [[nodiscard]] virtual std::uint64_t size() const = 0;
 };
 
+/// A non-adaptive sampler whose candidates are a fixed sequence: ask() walks at(0), at(1), ... and tell() is
+/// ignored. Grid and random sampling are both of this kind, which makes any subset (a shard, a resume) exact.
+class IndexedSampler : public Sampler {
+ public:
+  std::optional<Candidate> ask() final {
+    if (next_ >= size()) return std::nullopt;
+    return at(next_++);
+  }
+  void tell(const Candidate&, const nlohmann::json&) final {}
+  /// The candidate at a position of the sequence, index < size().
+  [[nodiscard]] virtual Candidate at(std::uint64_t index) const = 0;
+
+ private:
+  std::uint64_t next_ = 0;
+};
+
 /// The sampler the specification names.
 [[nodiscard]] std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec);
 
