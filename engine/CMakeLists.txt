@@ -10,24 +10,24 @@ gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp gait
 
 add_library(gaitsweep_engine
   scenario.cpp
+  scenario_fields.cpp
   terrain_field.cpp
   params_json.cpp
   presets.cpp
   metrics.cpp
+  rollout.cpp
   run.cpp
   run_result_json.cpp
+  run_record.cpp
   scenario_json.cpp
   trace.cpp
   scheduler.cpp
+  executor.cpp
   throughput.cpp
   gait_checks.cpp
+  bench_suite.cpp
   results_log.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb)
-
-if(TARGET gaitsweep_sim_mujoco)
-  add_library(gaitsweep_engine_mujoco mujoco_peer.cpp)
-  target_link_libraries(gaitsweep_engine_mujoco PUBLIC gaitsweep_engine gaitsweep_sim_mujoco)
-endif()

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "engine/fall_rules.hpp"
 #include "gaits/gait.hpp"
 
 namespace gaitsweep::engine {
@@ -93,8 +94,8 @@ void MetricsRecorder::record(const gaits::ControllerOutput& out, const sim::SimS
     yaw_err_last_ = e;
     if (e >= 0.05) yaw_last_outside_ = t;
   }
-  if (fall_time_ < 0 && s.fallen_framework()) fall_time_ = t;
-  if (eq18_time_ < 0 && s.fallen_eq18()) eq18_time_ = t;
+  if (fall_time_ < 0 && fallen_framework(s)) fall_time_ = t;
+  if (eq18_time_ < 0 && fallen_eq18(s)) eq18_time_ = t;
 }
 
 RunResult MetricsRecorder::finish(const sim::SimState& last) const {

@@ -1,6 +1,8 @@
 #include "engine/params_json.hpp"
 
 #include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <numbers>
 #include <regex>
 #include <string>
@@ -36,9 +38,18 @@ double json_number(const nlohmann::json& value, std::string_view field) {
     static const std::regex just_pi(R"(^\s*([-+]?)pi\s*$)");
     const std::string s = value.get<std::string>();
     std::smatch m;
-    if (std::regex_match(s, m, times_pi)) return std::stod(m[1]) * std::numbers::pi;
-    if (std::regex_match(s, m, pi_over)) return (m[1] == "-" ? -1 : 1) * std::numbers::pi / std::stod(m[2]);
-    if (std::regex_match(s, m, just_pi)) return (m[1] == "-" ? -1 : 1) * std::numbers::pi;
+    // strtod, not stod: "1e400pi" overflows to inf (refused below) instead of throwing out_of_range.
+    auto real = [](const std::string& t) { return std::strtod(t.c_str(), nullptr); };
+    double v = std::numeric_limits<double>::quiet_NaN();
+    if (std::regex_match(s, m, times_pi))
+      v = real(m[1]) * std::numbers::pi;
+    else if (std::regex_match(s, m, pi_over))
+      v = (m[1] == "-" ? -1 : 1) * std::numbers::pi / real(m[2]);
+    else if (std::regex_match(s, m, just_pi))
+      v = (m[1] == "-" ? -1 : 1) * std::numbers::pi;
+    if (std::isfinite(v)) return v;
+    if (!std::isnan(v) || std::regex_match(s, m, pi_over))
+      throw ConfigError(std::string(field) + " = " + value.dump() + " is not a finite number");
   }
   throw ConfigError(std::string(field) + " = " + value.dump() +
                     " is not a number; expected a number or a multiple of pi such as \"16pi\" or \"pi/8\"");

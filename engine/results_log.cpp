@@ -1,6 +1,8 @@
 #include "engine/results_log.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
@@ -44,6 +46,91 @@ std::vector<nlohmann::json> read_results_log(const std::filesystem::path& path, 
   }
   if (torn) *torn = bad;
   return out;
+}
+
+namespace {
+
+// Calls line(offset, number, text) for every complete line; counts a last line without its newline as torn.
+void for_each_line(const std::filesystem::path& path,
+                   const std::function<void(std::streamoff, std::size_t, const std::string&)>& line,
+                   int& torn) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return;
+  std::string text;
+  std::streamoff at = 0;
+  std::size_t number = 0;
+  while (std::getline(in, text)) {
+    ++number;
+    const bool complete = !in.eof();
+    const std::streamoff next = complete ? static_cast<std::streamoff>(in.tellg()) : at;
+    if (!complete) {
+      if (!text.empty()) ++torn;
+      break;
+    }
+    if (!text.empty()) line(at, number, text);
+    at = next;
+  }
+}
+
+// The record of one line, or empty (with the reason in scan) when it is not one.
+std::optional<RunRecord> parse_line(const std::filesystem::path& path, std::size_t number,
+                                    const std::string& text, LogScan& scan) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    ++scan.torn;
+    return std::nullopt;
+  }
+  const std::string where = path.string() + ":" + std::to_string(number);
+  try {
+    return run_record_from_json(j, where);
+  } catch (const std::invalid_argument& e) {
+    scan.rejected.push_back(e.what());
+    return std::nullopt;
+  }
+}
+
+}  // namespace
+
+LogScan for_each_record(const std::filesystem::path& path,
+                        const std::function<void(const RunRecord&)>& visit) {
+  LogScan scan;
+  for_each_line(
+      path,
+      [&](std::streamoff, std::size_t number, const std::string& text) {
+        if (std::optional<RunRecord> r = parse_line(path, number, text, scan)) visit(*r);
+      },
+      scan.torn);
+  return scan;
+}
+
+std::size_t for_each_record_sorted(const std::filesystem::path& path,
+                                   const std::function<void(const RunRecord&)>& visit, LogScan* scan_out) {
+  struct Entry {
+    std::uint64_t index;
+    std::streamoff offset;
+    std::size_t number;
+  };
+  std::vector<Entry> entries;
+  LogScan scan;
+  for_each_line(
+      path,
+      [&](std::streamoff offset, std::size_t number, const std::string& text) {
+        if (std::optional<RunRecord> r = parse_line(path, number, text, scan))
+          entries.push_back({r->index, offset, number});
+      },
+      scan.torn);
+  std::stable_sort(entries.begin(), entries.end(),
+                   [](const Entry& a, const Entry& b) { return a.index < b.index; });
+  std::ifstream in(path, std::ios::binary);
+  std::string text;
+  LogScan again;
+  for (const Entry& e : entries) {
+    in.seekg(e.offset);
+    std::getline(in, text);
+    if (std::optional<RunRecord> r = parse_line(path, e.number, text, again)) visit(*r);
+  }
+  if (scan_out) *scan_out = scan;
+  return entries.size();
 }
 
 ResultsLog::ResultsLog(const std::filesystem::path& path) : path_(path) {

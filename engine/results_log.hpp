@@ -7,7 +7,11 @@
 #include <string>
 #include <vector>
 
+#include <functional>
+
 #include <nlohmann/json.hpp>
+
+#include "engine/run_record.hpp"
 
 namespace gaitsweep::engine {
 
@@ -15,6 +19,22 @@ namespace gaitsweep::engine {
 /// torn write: it is skipped and counted in *torn.
 [[nodiscard]] std::vector<nlohmann::json> read_results_log(const std::filesystem::path& path,
                                                            int* torn = nullptr);
+
+/// What a pass over a log found besides its records.
+struct LogScan {
+  int torn = 0;                       ///< lines without their newline or not JSON (a cut write)
+  std::vector<std::string> rejected;  ///< "FILE:LINE: why" for JSON lines that are not run records
+};
+
+/// Visits every run record of the log in file order, streaming. Returns what it skipped.
+LogScan for_each_record(const std::filesystem::path& path,
+                        const std::function<void(const RunRecord&)>& visit);
+
+/// Visits every run record in index order (stable for equal indices), holding only file offsets in memory.
+/// Returns how many it visited; *scan (if given) gets what it skipped.
+std::size_t for_each_record_sorted(const std::filesystem::path& path,
+                                   const std::function<void(const RunRecord&)>& visit,
+                                   LogScan* scan = nullptr);
 
 class ResultsLog {
  public:

@@ -14,10 +14,11 @@ namespace gaitsweep::engine {
 /// peer) starts here.
 [[nodiscard]] gaits::CpgController scenario_controller(const Scenario& scenario);
 
-/// Builds a world, settles 1 s, then each dt: sense -> controller update -> clip -> apply -> step -> measure,
-/// for scenario.duration seconds (or until eq. 18 fires, with stop_on_fall). Throws ConfigError for an
-/// invalid scenario; a simulation that blows up is returned as status `failed` with its reason. With a trace,
-/// every k-th step is written to it.
+/// A Rollout (engine/rollout.hpp) from start to finish: build the world on the scenario's backend, settle 1
+/// s, then each dt sense -> controller update -> clip -> apply -> step -> measure, for scenario.duration
+/// seconds (or until eq. 18 fires, with stop_on_fall). Throws ConfigError for an invalid scenario; a
+/// simulation that blows up is returned as status `failed` with its reason. With a trace, every k-th step is
+/// written to it.
 [[nodiscard]] RunResult run_scenario(const sim::A1Model& model, const Scenario& scenario,
                                      TraceWriter* trace = nullptr);
 

@@ -1,89 +1,142 @@
 #include "engine/run_result_json.hpp"
 
 #include <cmath>
+#include <limits>
+#include <string>
 
+#include "engine/config_error.hpp"
+#include "engine/run_result_fields.hpp"
 #include "gaits/legs.hpp"
 
 namespace gaitsweep::engine {
 namespace {
 
-nlohmann::json opt(const std::optional<double>& v) {
-  return v && std::isfinite(*v) ? nlohmann::json(*v) : nlohmann::json(nullptr);
+using nlohmann::json;
+
+json finite(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
 }
-nlohmann::json finite(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-nlohmann::json vec(const Eigen::VectorXd& v) {
-  nlohmann::json a = nlohmann::json::array();
-  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(finite(v[i]));
-  return a;
-}
+
+struct Writer {
+  json& j;
+  void operator()(const std::string& k, const double& v) const { j[k] = finite(v); }
+  void operator()(const std::string& k, const std::optional<double>& v) const {
+    j[k] = v ? finite(*v) : json(nullptr);
+  }
+  void operator()(const std::string& k, const bool& v) const { j[k] = v; }
+  void operator()(const std::string& k, const long& v) const { j[k] = v; }
+  template <int N>
+  void operator()(const std::string& k, const Eigen::Matrix<double, N, 1>& v) const {
+    json a = json::array();
+    for (int i = 0; i < N; ++i) a.push_back(finite(v[i]));
+    j[k] = a;
+  }
+};
+
+struct Reader {
+  const json& j;
+  std::string_view where;
+  [[noreturn]] void bad(const std::string& k, const char* expected) const {
+    throw ConfigError(std::string(where) + ": " + k + " = " + j[k].dump() + " is not " + expected);
+  }
+  const json* at(const std::string& k) const {
+    const auto it = j.find(k);
+    return it == j.end() ? nullptr : &*it;
+  }
+  static double number(const json& v) {
+    return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+  }
+  void operator()(const std::string& k, double& v) const {
+    if (const json* x = at(k)) {
+      if (!x->is_number() && !x->is_null()) bad(k, "a number or null");
+      v = number(*x);
+    }
+  }
+  void operator()(const std::string& k, std::optional<double>& v) const {
+    if (const json* x = at(k)) {
+      if (!x->is_number() && !x->is_null()) bad(k, "a number or null");
+      v = x->is_null() ? std::nullopt : std::optional<double>(x->get<double>());
+    }
+  }
+  void operator()(const std::string& k, bool& v) const {
+    if (const json* x = at(k)) {
+      if (!x->is_boolean()) bad(k, "true or false");
+      v = x->get<bool>();
+    }
+  }
+  void operator()(const std::string& k, long& v) const {
+    if (const json* x = at(k)) {
+      if (!x->is_number_integer()) bad(k, "a whole number");
+      v = x->get<long>();
+    }
+  }
+  template <int N>
+  void operator()(const std::string& k, Eigen::Matrix<double, N, 1>& v) const {
+    if (const json* x = at(k)) {
+      if (!x->is_array() || x->size() != N) bad(k, "an array of the right length");
+      for (int i = 0; i < N; ++i) {
+        if (!(*x)[i].is_number() && !(*x)[i].is_null()) bad(k, "an array of numbers");
+        v[i] = number((*x)[i]);
+      }
+    }
+  }
+};
 
 }  // namespace
 
-nlohmann::json to_json(const RunResult& r) {
-  nlohmann::json j;
+json to_json(const RunResult& r) {
+  json j;
   j["status"] = std::string(to_string(r.status));
   if (r.status == RunStatus::failed) j["failure"] = r.failure;
-  j["t_end"] = finite(r.t_end);
-  j["steps"] = r.steps;
-  j["v_base"] = finite(r.v_base);
-  j["v_forward"] = finite(r.v_forward);
-  j["displacement_x"] = finite(r.displacement_x);
-  j["displacement_y"] = finite(r.displacement_y);
-  j["final_yaw"] = finite(r.final_yaw);
-  j["x0"] = vec(r.x0);
-  j["xf"] = vec(r.xf);
-  j["stance_time"] = opt(r.stance_time);
-  j["swing_time"] = opt(r.swing_time);
-  j["duty_cycle"] = opt(r.duty_cycle);
-  j["duty_ratio"] = opt(r.duty_ratio);
-  nlohmann::json legs = nlohmann::json::array();
+  for_each_metric(r, Writer{j});
+  json legs = json::array();
   for (int i = 0; i < 4; ++i)
     legs.push_back({{"leg", gaits::kLegNames[i]},
-                    {"stance_time", opt(r.legs[i].stance)},
-                    {"swing_time", opt(r.legs[i].swing)},
+                    {"stance_time", r.legs[i].stance ? finite(*r.legs[i].stance) : json(nullptr)},
+                    {"swing_time", r.legs[i].swing ? finite(*r.legs[i].swing) : json(nullptr)},
                     {"stance_count", r.legs[i].stance_count},
                     {"swing_count", r.legs[i].swing_count}});
   j["legs"] = legs;
-  j["cot"] = opt(r.cot);
-  j["cot_mass"] = r.cot_mass;
-  j["cot_g"] = r.cot_g;
-  j["energy"] = finite(r.energy);
-  j["mean_power"] = finite(r.mean_power);
-  const char* axes[3] = {"dx", "dy", "dz"};
-  const char* joints[3] = {"dq0", "dq1", "dq2"};
-  for (int a = 0; a < 3; ++a) {
-    j[std::string(axes[a]) + "_L0"] = finite(r.foot_error_L0[a]);
-    j[std::string(joints[a]) + "_L0"] = finite(r.joint_error_L0[a]);
-    j[axes[a]] = finite(r.foot_error_mean[a]);
-    j[joints[a]] = finite(r.joint_error_mean[a]);
-  }
-  j["o_bv"] = finite(r.o_bv);
-  j["o_fw"] = finite(r.o_fw);
-  j["o_fb"] = finite(r.o_fb);
-  j["w_fb"] = r.w_fb;
-  j["w_fall"] = r.w_fall;
-  j["objective"] = finite(r.objective);
-  j["fallen"] = r.fallen;
-  j["fall_time"] = opt(r.fall_time);
-  j["fallen_eq18"] = r.fallen_eq18;
-  j["eq18_time"] = opt(r.eq18_time);
-  j["roll_mean"] = finite(r.roll_mean);
-  j["roll_std"] = finite(r.roll_std);
-  j["roll_max_abs"] = finite(r.roll_max_abs);
-  j["pitch_mean"] = finite(r.pitch_mean);
-  j["pitch_std"] = finite(r.pitch_std);
-  j["pitch_max_abs"] = finite(r.pitch_max_abs);
-  j["yaw_error_mean"] = opt(r.yaw_error_mean);
-  j["yaw_error_final"] = opt(r.yaw_error_final);
-  j["heading_settle_time"] = opt(r.heading_settle_time);
-  j["vmc_fraction"] = finite(r.vmc_fraction);
-  j["tau_mean_abs"] = vec(r.tau_mean_abs);
-  j["tau_peak"] = vec(r.tau_peak);
-  j["saturation_time"] = finite(r.saturation_time);
-  j["ik_clamped_steps"] = r.ik_clamped_steps;
   return j;
+}
+
+RunResult run_result_from_json(const json& j, std::string_view where) {
+  if (!j.is_object()) throw ConfigError(std::string(where) + ": a run result must be a JSON object");
+  RunResult r;
+  const std::string status =
+      j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
+  if (status == "finished")
+    r.status = RunStatus::finished;
+  else if (status == "fallen")
+    r.status = RunStatus::fallen;
+  else if (status == "failed")
+    r.status = RunStatus::failed;
+  else
+    throw ConfigError(std::string(where) +
+                      ": status = " + (j.contains("status") ? j["status"].dump() : "missing") +
+                      " is invalid; accepted: finished, fallen, failed");
+  if (r.status == RunStatus::failed) r.failure = j.value("failure", std::string());
+  for_each_metric(r, Reader{j, where});
+  if (j.contains("legs")) {
+    const json& legs = j["legs"];
+    if (!legs.is_array() || legs.size() != 4)
+      throw ConfigError(std::string(where) + ": legs must be an array of four objects");
+    for (int i = 0; i < 4; ++i) {
+      const json& l = legs[i];
+      if (!l.is_object())
+        throw ConfigError(std::string(where) + ": legs[" + std::to_string(i) + "] is not an object");
+      const Reader read{l, where};
+      read("stance_time", r.legs[i].stance);
+      read("swing_time", r.legs[i].swing);
+      long n = 0;
+      read("stance_count", n);
+      r.legs[i].stance_count = static_cast<int>(n);
+      n = 0;
+      read("swing_count", n);
+      r.legs[i].swing_count = static_cast<int>(n);
+    }
+  }
+  return r;
 }
 
 }  // namespace gaitsweep::engine

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "engine/config_error.hpp"
+#include "engine/scenario_fields.hpp"
 #include "engine/terrain_field.hpp"
 #include "gaits/random.hpp"
 
@@ -20,16 +21,13 @@ TerrainKind terrain_from_string(std::string_view name) {
 
 void validate(const Scenario& s) {
   gaits::validate(s.params);
-  gaits::require_in_range("duration", s.duration, 1e-3, 3600, "s");
-  gaits::require_in_range("dt", s.dt, 1e-5, 0.01, "s");
-  gaits::require_in_range("payload", s.payload_mass, 0, 8, "kg");
-  gaits::require_in_range("friction", s.ground_friction, 0, 10, "-");
-  gaits::require_in_range("iterations", s.solver_iterations, 1, 10000, "");
-  gaits::require_in_range("objective.w_bv", s.objective.w_bv, -1e6, 1e6, "");
-  gaits::require_in_range("objective.w_fw", s.objective.w_fw, -1e6, 1e6, "");
-  gaits::require_in_range("objective.w_fb", s.objective.w_fb, -1e6, 1e6, "");
-  gaits::require_in_range("cot.mass", s.cot.mass, 1e-3, 1e3, "kg");
-  gaits::require_in_range("cot.g", s.cot.g, 1e-3, 100, "m/s^2");
+  for (const ScenarioField& f : scenario_fields())
+    if (f.kind == FieldKind::number || f.kind == FieldKind::integer)
+      gaits::require_in_range(f.name, f.get(s).get<double>(), f.min, f.max, f.unit);
+  if (!sim::backend_available(s.backend))
+    throw ConfigError(
+        "backend = '" + std::string(sim::to_string(s.backend)) +
+        "' is not built into this gaitsweep (install libmujoco-dev and rebuild); accepted here: bullet");
 }
 
 sim::WorldConfig world_config(const Scenario& s) {

@@ -8,6 +8,7 @@
 
 #include "gaits/gait_params.hpp"
 #include "sim/world_config.hpp"
+#include "sim/world_factory.hpp"
 
 namespace gaitsweep::engine {
 
@@ -29,9 +30,13 @@ struct CotConstants {
   double g = 9.81;     ///< [m/s^2]
 };
 
+/// Every field of a scenario is declared once, with its JSON key, type, unit, range, help text and
+/// command-line flag, in engine/scenario_fields.cpp; JSON reading and writing, validation and `gaitsweep
+/// run`'s flags come from that table. Adding a field: a member here, a row there, its test.
 struct Scenario {
   std::string preset = "trot";  ///< the preset the parameters started from (informational)
   gaits::GaitParams params;     ///< what the controller runs
+  sim::Backend backend = sim::Backend::bullet;
   TerrainKind terrain = TerrainKind::flat;
   double payload_mass = 0.0;  ///< [kg], 0..8, at an offset drawn from the seed within ±(0.15, 0.05, 0.05) m
   double ground_friction = 1.0;  ///< [-]
@@ -45,7 +50,8 @@ struct Scenario {
   CotConstants cot;
 };
 
-/// Throws ConfigError naming the first invalid field, its value and what is accepted.
+/// Throws ConfigError naming the first invalid field, its value and what is accepted (the gait parameters
+/// first, then every scenario field in table order, then whether this build has the backend).
 void validate(const Scenario& s);
 
 /// The world a scenario runs in: the framework's settings plus terrain, payload and friction from the

@@ -2,13 +2,12 @@
 
 #include <chrono>
 
-#include "engine/metrics.hpp"
 #include "engine/presets.hpp"
+#include "engine/rollout.hpp"
 #include "engine/run.hpp"
 #include "engine/scheduler.hpp"
-#include "engine/sensing.hpp"
 #include "gaits/cpg_controller.hpp"
-#include "sim/world.hpp"
+#include "sim/physics_world.hpp"
 
 namespace gaitsweep::engine {
 namespace {
@@ -21,53 +20,46 @@ double since(Clock::time_point t0) {
 }  // namespace
 
 double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSettings& solver, int steps,
-                                 bool merge_fixed_links) {
+                                 bool merge_fixed_links, sim::Backend backend) {
   sim::WorldConfig c;
   c.solver = solver;
   c.merge_fixed_links = merge_fixed_links;
-  sim::World w(model, c);
-  (void)w.settle();
+  const std::unique_ptr<sim::PhysicsWorld> w = sim::make_world(backend, model, c);
+  (void)w->settle();
   const auto t0 = Clock::now();
-  for (int i = 0; i < steps; ++i) (void)w.step(sim::settling_torque({}, c, w.state()));
+  for (int i = 0; i < steps; ++i) (void)w->step(sim::settling_torque({}, c, w->state()));
   return steps / since(t0);
 }
 
 TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver, double seconds,
-                              bool merge_fixed_links) {
+                              bool merge_fixed_links, sim::Backend backend) {
   Scenario s;
   s.params = preset_params("trot");
   s.duration = seconds;
   s.solver_iterations = solver.iterations;
   s.merge_fixed_links = merge_fixed_links;
+  s.backend = backend;
   sim::WorldConfig wc = world_config(s);
   wc.solver = solver;
-  const long steps = static_cast<long>(seconds / s.dt + 0.5);
   std::vector<sim::JointVector> torques;
-  torques.reserve(static_cast<std::size_t>(steps));
-
   TrotTiming t;
   {
-    sim::World w(model, wc);
-    (void)w.settle();
-    gaits::CpgController c = scenario_controller(s);
-    MetricsRecorder m(s, w.state(), wc.torque_limit);
-    gaits::ControllerInput in;
+    Rollout r(model, s, wc);
+    torques.reserve(static_cast<std::size_t>(r.steps_total()));
+    r.start();
     const auto t0 = Clock::now();
-    for (long k = 0; k < steps; ++k) {  // the run loop of run_scenario, recording the torques as it goes
-      sense(w.state(), in);
-      const gaits::ControllerOutput& out = c.update(in);
-      (void)w.step(out.tau);
-      m.record(out, w.state());
-      torques.push_back(out.tau);
+    while (!r.finished()) {
+      r.step();
+      torques.push_back(r.state().tau);
     }
-    t.run_steps_per_second = steps / since(t0);
-    (void)m.finish(w.state());
+    t.run_steps_per_second = r.steps_done() / since(t0);
+    t.result = r.finish();
   }
-  sim::World w(model, wc);
-  (void)w.settle();
+  const std::unique_ptr<sim::PhysicsWorld> w = sim::make_world(backend, model, wc);
+  (void)w->settle();
   const auto t0 = Clock::now();
-  for (const sim::JointVector& tau : torques) (void)w.step(tau);
-  t.replay_steps_per_second = steps / since(t0);
+  for (const sim::JointVector& tau : torques) (void)w->step(tau);
+  t.replay_steps_per_second = static_cast<double>(torques.size()) / since(t0);
   return t;
 }
 

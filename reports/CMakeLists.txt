@@ -1,6 +1,5 @@
 # reports/: JSON/CSV output, comparison tables, plots.
 add_library(gaitsweep_reports
-  sorted_results.cpp
   flatten.cpp
   results_csv.cpp
   summary.cpp
@@ -8,6 +7,8 @@ add_library(gaitsweep_reports
   trace_csv.cpp
   trace_plots.cpp
   seed_tables.cpp
-  search_report.cpp)
+  search_report.cpp
+  junit.cpp
+  seed_tables_report.cpp)
 target_include_directories(gaitsweep_reports PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_reports PUBLIC gaitsweep_engine PRIVATE PkgConfig::PLPLOT)

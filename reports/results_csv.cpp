@@ -4,9 +4,10 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/results_log.hpp"
+#include "engine/run_record.hpp"
 #include "engine/run_result_json.hpp"
 #include "reports/flatten.hpp"
-#include "reports/sorted_results.hpp"
 
 namespace gaitsweep::reports {
 
@@ -28,7 +29,8 @@ std::size_t write_results_csv(const std::filesystem::path& log, const std::files
   out << ",status,failure";
   for (const std::string& m : metrics) out << ',' << m;
   out << '\n';
-  return for_each_result_sorted(log, [&](const nlohmann::json& line) {
+  return engine::for_each_record_sorted(log, [&](const engine::RunRecord& record) {
+    const nlohmann::json line = engine::to_json(record);
     std::map<std::string, nlohmann::json> cells;
     for (auto& [k, v] : flatten(line)) cells.emplace(k, v);
     auto cell = [&](const std::string& k) {

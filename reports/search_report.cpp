@@ -6,8 +6,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/results_log.hpp"
+#include "engine/run_record.hpp"
 #include "reports/figure.hpp"
-#include "reports/sorted_results.hpp"
 
 namespace gaitsweep::reports {
 namespace {
@@ -54,39 +55,45 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
                                 ? axes[a].min + (k + 0.5) * (axes[a].max - axes[a].min) / kBins
                                 : axes[a].values[k];
   }
-  for_each_result_sorted(log, [&](const nlohmann::json& line) {
-    const std::size_t g = line.value("gait_index", std::size_t{0});
+  std::vector<std::vector<engine::RunRecord>> top(gaits.size());
+  engine::for_each_record_sorted(log, [&](const engine::RunRecord& rec) {
+    const std::size_t g = rec.gait_index;
     if (g >= gaits.size()) return;
-    const std::string status = line.value("status", "failed");
     auto& o = r.outcomes[g];
     ++o.runs;
-    if (status == "finished")
-      ++o.finished;
-    else if (status == "fallen")
-      ++o.fallen;
-    else
-      ++o.failed;
-    const double objective =
-        status != "failed" && line["objective"].is_number() ? line["objective"].get<double>() : 0.0;
+    switch (rec.result.status) {
+      case engine::RunStatus::finished:
+        ++o.finished;
+        break;
+      case engine::RunStatus::fallen:
+        ++o.fallen;
+        break;
+      case engine::RunStatus::failed:
+        ++o.failed;
+        break;
+    }
+    const double objective = engine::ranking_objective(rec).value_or(0.0);
     for (std::size_t a = 0; a < axes.size(); ++a) {
-      const nlohmann::json& v = line["point"][axes[a].name];
-      if (!v.is_number()) continue;
-      SensitivityCell& c = r.sensitivity[a][g][slot(axes[a], v.get<double>())];
+      const std::optional<double> v = rec.point_value(axes[a].name);
+      if (!v) continue;
+      SensitivityCell& c = r.sensitivity[a][g][slot(axes[a], *v)];
       c.best = c.runs == 0 ? objective : std::max(c.best, objective);
       c.mean += (objective - c.mean) / static_cast<double>(++c.runs);
     }
-    if (status == "failed") return;
-    std::vector<nlohmann::json>& top = r.top[g];
-    nlohmann::json slim = line;
-    slim.erase("legs");
-    slim.erase("tau_mean_abs");
-    slim.erase("tau_peak");
-    top.push_back(std::move(slim));
-    std::stable_sort(top.begin(), top.end(), [](const nlohmann::json& x, const nlohmann::json& y) {
-      return x["objective"].get<double>() > y["objective"].get<double>();
-    });
-    if (top.size() > top_n) top.pop_back();
+    if (!engine::ranking_objective(rec)) return;
+    std::vector<engine::RunRecord>& t = top[g];
+    t.push_back(rec);
+    std::stable_sort(t.begin(), t.end(), engine::ranks_above);
+    if (t.size() > top_n) t.pop_back();
   });
+  for (std::size_t g = 0; g < gaits.size(); ++g)
+    for (const engine::RunRecord& rec : top[g]) {
+      nlohmann::json slim = engine::to_json(rec);
+      slim.erase("legs");
+      slim.erase("tau_mean_abs");
+      slim.erase("tau_peak");
+      r.top[g].push_back(std::move(slim));
+    }
   return r;
 }
 

@@ -3,33 +3,35 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "reports/sorted_results.hpp"
+#include "engine/results_log.hpp"
+#include "engine/run_record.hpp"
 
 namespace gaitsweep::reports {
 
 nlohmann::json search_summary(const std::filesystem::path& log, const std::vector<std::string>& gaits) {
   struct Tally {
     std::uint64_t runs = 0, finished = 0, fallen = 0, failed = 0;
-    nlohmann::json best;
   };
   std::vector<Tally> tally(gaits.size());
+  engine::BestPerGait best(gaits.size());
   std::uint64_t total = 0;
-  for_each_result_sorted(log, [&](const nlohmann::json& line) {
-    const std::size_t g = line.value("gait_index", std::size_t{0});
-    if (g >= tally.size()) return;
-    Tally& t = tally[g];
+  engine::for_each_record_sorted(log, [&](const engine::RunRecord& r) {
+    if (r.gait_index >= tally.size()) return;
+    Tally& t = tally[r.gait_index];
     ++total;
     ++t.runs;
-    const std::string status = line.value("status", "failed");
-    if (status == "finished")
-      ++t.finished;
-    else if (status == "fallen")
-      ++t.fallen;
-    else
-      ++t.failed;
-    if (status == "failed" || !line["objective"].is_number()) return;
-    if (t.best.is_null() || line["objective"].get<double>() > t.best["objective"].get<double>())
-      t.best = line;
+    switch (r.result.status) {
+      case engine::RunStatus::finished:
+        ++t.finished;
+        break;
+      case engine::RunStatus::fallen:
+        ++t.fallen;
+        break;
+      case engine::RunStatus::failed:
+        ++t.failed;
+        break;
+    }
+    best.offer(r);
   });
   nlohmann::json by_gait = nlohmann::json::array();
   for (std::size_t g = 0; g < gaits.size(); ++g) {
@@ -39,7 +41,7 @@ nlohmann::json search_summary(const std::filesystem::path& log, const std::vecto
                        {"finished", t.finished},
                        {"fallen", t.fallen},
                        {"failed", t.failed},
-                       {"best", t.best}});
+                       {"best", best.best(g) ? engine::to_json(*best.best(g)) : nlohmann::json(nullptr)}});
   }
   return {{"runs", total}, {"by_gait", by_gait}};
 }

@@ -13,6 +13,8 @@ add_library(gaitsweep_search
   shard.cpp
   sweep.cpp
   merge.cpp
+  estimate.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)
 target_include_directories(gaitsweep_search PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_search PUBLIC gaitsweep_engine)
+target_compile_definitions(gaitsweep_search PRIVATE GAITSWEEP_VERSION="${PROJECT_VERSION}")

@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "engine/run_result_json.hpp"
+#include "engine/scenario_fields.hpp"
 #include "engine/scenario_json.hpp"
 #include "gaits/gait_params.hpp"
 
@@ -10,14 +11,22 @@ namespace gaitsweep::search {
 
 engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& gait_base, const Candidate& c) {
   engine::Scenario s = gait_base;
-  for (std::size_t i = 0; i < spec.dimensions.size(); ++i)
-    gaits::set_param(s.params, spec.dimensions[i].name, c.values[i]);
+  for (std::size_t i = 0; i < spec.dimensions.size(); ++i) {
+    const Dimension& d = spec.dimensions[i];
+    if (d.scenario_field) {
+      const engine::ScenarioField& f = *engine::find_scenario_field(d.name);
+      f.set(s, engine::checked_value(f, d.value_json(c.values[i]), "dimension " + d.name));
+    } else {
+      gaits::set_param(s.params, d.name, c.values[i]);
+    }
+  }
   return s;
 }
 
 nlohmann::json point_json(const SearchSpec& spec, const Candidate& c) {
   nlohmann::json j = nlohmann::json::object();
-  for (std::size_t i = 0; i < spec.dimensions.size(); ++i) j[spec.dimensions[i].name] = c.values[i];
+  for (std::size_t i = 0; i < spec.dimensions.size(); ++i)
+    j[spec.dimensions[i].name] = spec.dimensions[i].value_json(c.values[i]);
   return j;
 }
 

@@ -1,10 +1,12 @@
 #include "search/dimension.hpp"
 
 #include <cmath>
+#include <initializer_list>
 #include <sstream>
 
 #include "engine/config_error.hpp"
 #include "engine/params_json.hpp"
+#include "engine/scenario_fields.hpp"
 #include "gaits/gait_params.hpp"
 
 namespace gaitsweep::search {
@@ -16,10 +18,84 @@ std::string str(double v) {
   s << v;
   return s.str();
 }
+void check_keys(const nlohmann::json& j, std::initializer_list<const char*> accepted) {
+  for (const auto& [key, v] : j.items()) {
+    bool ok = false;
+    std::string list;
+    for (const char* a : accepted) {
+      ok = ok || key == a;
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    if (!ok) throw ConfigError("key '" + key + "' is unknown; accepted: " + list);
+  }
+}
+
+// A scenario field as an axis: names and flags by "values"; numbers like gait parameters, in the field's
+// range; whole-number fields (iterations, seed) with whole values only.
+Dimension parse_field_dimension(const nlohmann::json& j, const engine::ScenarioField& f, Dimension d) {
+  using engine::FieldKind;
+  d.scenario_field = true;
+  const std::string where = "dimension " + d.name;
+  if (f.kind == FieldKind::choice || f.kind == FieldKind::flag) {
+    check_keys(j, {"name", "values"});
+    if (!j.contains("values") || !j["values"].is_array() || j["values"].empty())
+      throw ConfigError("\"values\" must be a non-empty array; accepted: " + engine::accepted_values(f));
+    for (const nlohmann::json& v : j["values"]) {
+      d.labels.push_back(engine::checked_value(f, v, where));
+      d.values.push_back(static_cast<double>(d.values.size()));
+    }
+    return d;
+  }
+  check_keys(j, {"name", "values", "min", "max", "step"});
+  const bool whole = f.kind == FieldKind::integer || f.kind == FieldKind::count;
+  const double lo = f.kind == FieldKind::count ? 0 : f.min;
+  const double hi = f.kind == FieldKind::count ? 9.007199254740992e15 : f.max;
+  auto accept = [&](const nlohmann::json& v, const std::string& key) {
+    const double x = engine::json_number(v, key);
+    if (!(x >= lo && x <= hi) || (whole && x != std::floor(x)))
+      throw ConfigError(key + " = " + v.dump() + " is invalid; accepted: " +
+                        (f.kind == FieldKind::count ? std::string("whole numbers from 0 to 2^53")
+                                                    : engine::accepted_values(f)));
+    return x;
+  };
+  if (j.contains("values")) {
+    if (j.contains("min") || j.contains("max") || j.contains("step"))
+      throw ConfigError("give either \"values\" or \"min\"/\"max\"[/\"step\"], not both");
+    if (!j["values"].is_array() || j["values"].empty())
+      throw ConfigError("\"values\" must be a non-empty array of numbers");
+    for (std::size_t i = 0; i < j["values"].size(); ++i)
+      d.values.push_back(accept(j["values"][i], "values[" + std::to_string(i) + "]"));
+    return d;
+  }
+  if (!j.contains("min") || !j.contains("max")) throw ConfigError("needs \"values\", or \"min\" and \"max\"");
+  d.min = accept(j["min"], "min");
+  d.max = accept(j["max"], "max");
+  if (d.min > d.max)
+    throw ConfigError("min = " + str(d.min) + " > max = " + str(d.max) + "; expected min <= max");
+  if (j.contains("step")) {
+    const double step = engine::json_number(j["step"], "step");
+    if (!(step > 0) || (whole && step != std::floor(step)))
+      throw ConfigError("step = " + str(step) + " is invalid; expected step > 0" +
+                        (whole ? ", a whole number" : ""));
+    d.values = range_values(d.min, d.max, step);
+  } else if (whole) {
+    throw ConfigError(d.name + " takes whole numbers: give \"values\" or a \"step\"");
+  }
+  return d;
+}
+
 }  // namespace
+
+nlohmann::json Dimension::value_json(double v) const {
+  if (!labels.empty()) return labels.at(static_cast<std::size_t>(v));
+  return v;
+}
 
 std::vector<double> range_values(double min, double max, double step) {
   const double n = std::floor((max - min) / step + 1e-9);
+  if (!(n + 1 <= kMaxDimensionValues))
+    throw ConfigError("the range " + str(min) + ".." + str(max) + " by " + str(step) + " has " + str(n + 1) +
+                      " values; at most " + str(kMaxDimensionValues) + " are accepted");
   std::vector<double> out;
   for (long i = 0; i <= static_cast<long>(n); ++i) {
     const double v = min + i * step;
@@ -37,6 +113,10 @@ Dimension parse_dimension(const nlohmann::json& j, const std::string& where) {
   d.name = j["name"].get<std::string>();
   const std::string at = where + " (" + d.name + ")";
   try {
+    const engine::ScenarioField* field = engine::find_scenario_field(d.name);
+    if (field && field->kind == engine::FieldKind::text)
+      throw ConfigError(d.name + " cannot be a dimension; list presets in \"gaits\"");
+    if (field) return parse_field_dimension(j, *field, d);
     const gaits::ParamInfo& info = gaits::param_info(d.name);
     for (const auto& [key, v] : j.items())
       if (key != "name" && key != "values" && key != "min" && key != "max" && key != "step" && key != "log")
@@ -75,7 +155,6 @@ Dimension parse_dimension(const nlohmann::json& j, const std::string& where) {
       const double step = engine::json_number(j["step"], "step");
       if (!(step > 0)) throw ConfigError("step = " + str(step) + " is invalid; expected step > 0");
       d.values = range_values(d.min, d.max, step);
-      if (d.values.size() > 1000000) throw ConfigError("the range has more than a million values");
     }
     return d;
   } catch (const std::invalid_argument& e) {
@@ -85,7 +164,9 @@ Dimension parse_dimension(const nlohmann::json& j, const std::string& where) {
 
 nlohmann::json to_json(const Dimension& d) {
   nlohmann::json j = {{"name", d.name}};
-  if (d.discrete()) {
+  if (!d.labels.empty()) {
+    j["values"] = d.labels;
+  } else if (d.discrete()) {
     j["values"] = d.values;
   } else {
     j["min"] = d.min;

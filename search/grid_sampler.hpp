@@ -9,7 +9,7 @@ namespace gaitsweep::search {
 class GridSampler final : public IndexedSampler {
  public:
   explicit GridSampler(const SearchSpec& spec);
-  [[nodiscard]] std::uint64_t size() const override { return total_; }
+  [[nodiscard]] std::uint64_t count() const override { return total_; }
   [[nodiscard]] Candidate at(std::uint64_t index) const override;
 
  private:

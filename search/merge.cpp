@@ -19,7 +19,7 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
   if (dirs.empty()) throw ConfigError("merge: give at least one search folder");
   nlohmann::json spec;
   std::uint64_t total = 0;
-  std::map<std::uint64_t, nlohmann::json> by_index;
+  std::map<std::uint64_t, engine::RunRecord> by_index;
   std::set<std::string> ids;
   for (const fs::path& d : dirs) {
     std::ifstream in(d / "search.json");
@@ -29,19 +29,21 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
       throw ConfigError("merge: " + (d / "search.json").string() + " is not a valid search record");
     if (spec.is_null()) {
       spec = record["spec"];
-      total = record.value("total_runs", std::uint64_t{0});
+      if (!record.contains("total_runs") || !record["total_runs"].is_number_unsigned())
+        throw ConfigError("merge: " + d.string() +
+                          " is a search whose size is not known in advance (an adaptive "
+                          "sampler); only sharded searches of a fixed space can be merged");
+      total = record["total_runs"].get<std::uint64_t>();
     } else if (record["spec"] != spec) {
       throw ConfigError("merge: " + d.string() + " holds a different specification from " +
                         dirs.front().string());
     }
-    for (nlohmann::json& line : engine::read_results_log(d / "results.jsonl")) {
-      const std::string id = line.value("run_id", "");
-      const std::uint64_t index = line.value("index", std::uint64_t{0});
-      if (!ids.insert(id).second || by_index.count(index))
-        throw ConfigError("merge: run " + id + " (index " + std::to_string(index) +
+    (void)engine::for_each_record(d / "results.jsonl", [&](const engine::RunRecord& r) {
+      if (!ids.insert(r.run_id).second || by_index.count(r.index))
+        throw ConfigError("merge: run " + r.run_id + " (index " + std::to_string(r.index) +
                           ") appears twice; found again in " + d.string());
-      by_index.emplace(index, std::move(line));
-    }
+      by_index.emplace(r.index, r);
+    });
   }
   if (by_index.size() != total) {
     std::uint64_t first_missing = 0;
@@ -62,8 +64,8 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
   }
   engine::ResultsLog log(out / "results.jsonl");
   std::vector<std::string> lines;
-  for (const auto& [index, line] : by_index) {
-    lines.push_back(line.dump());
+  for (const auto& [index, record] : by_index) {
+    lines.push_back(engine::to_json(record).dump());
     if (lines.size() == 4096) {
       log.append(lines);
       lines.clear();

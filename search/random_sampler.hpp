@@ -10,7 +10,7 @@ namespace gaitsweep::search {
 class RandomSampler final : public IndexedSampler {
  public:
   explicit RandomSampler(const SearchSpec& spec);
-  [[nodiscard]] std::uint64_t size() const override { return spec_.trials * spec_.gaits.size(); }
+  [[nodiscard]] std::uint64_t count() const override { return spec_.trials * spec_.gaits.size(); }
   [[nodiscard]] Candidate at(std::uint64_t index) const override;
 
  private:

@@ -1,13 +1,19 @@
 #pragma once
-// Samplers in the ask/tell shape: a sampler proposes candidates and is told each finished run's result, in
-// index order, so an adaptive sampler stays independent of the thread count. The sweep owns the loop.
+// Samplers in the ask/tell shape. The sweep asks for candidates, runs them, and tells the sampler each
+// finished run's record, in candidate-index order, batch after batch; on a resume it asks the same sampler
+// again from scratch and tells it the logged records in the same order, so an adaptive sampler reaches
+// exactly the state it had. The contract every sampler keeps (tests/search/sampler_contract_test.cpp):
+//  - indices of asked candidates increase;
+//  - ask() returns empty when it has nothing to propose until it is told the candidates it has given out
+//    (exhausted() false), or when the space is done (exhausted() true);
+//  - what it proposes depends on the records it was told, never on how asks and tells were batched.
+// Then a search gives the same candidates and results for any thread count, batch size or interruption.
 
 #include <cstdint>
 #include <memory>
 #include <optional>
 
-#include <nlohmann/json.hpp>
-
+#include "engine/run_record.hpp"
 #include "search/candidate.hpp"
 #include "search/search_spec.hpp"
 
@@ -16,12 +22,17 @@ namespace gaitsweep::search {
 class Sampler {
  public:
   virtual ~Sampler() = default;
-  /// The next candidate, or empty when the space is exhausted.
+  /// The next candidate, or empty (see exhausted()).
   virtual std::optional<Candidate> ask() = 0;
-  /// The result line of a finished run (as written to results.jsonl).
-  virtual void tell(const Candidate& c, const nlohmann::json& result) = 0;
-  /// How many candidates ask() yields in all.
-  [[nodiscard]] virtual std::uint64_t size() const = 0;
+  /// A finished run of a candidate this sampler gave out.
+  virtual void tell(const Candidate& c, const engine::RunRecord& record) = 0;
+  /// True once ask() will never propose again.
+  [[nodiscard]] virtual bool exhausted() const = 0;
+  /// Whether tell() changes what ask() proposes. An adaptive sampler sees every record, so its search cannot
+  /// be split into shards.
+  [[nodiscard]] virtual bool adaptive() const = 0;
+  /// How many candidates it proposes in all, when known in advance.
+  [[nodiscard]] virtual std::optional<std::uint64_t> size() const { return std::nullopt; }
 };
 
 /// A non-adaptive sampler whose candidates are a fixed sequence: ask() walks at(0), at(1), ... and tell() is
@@ -29,18 +40,23 @@ class Sampler {
 class IndexedSampler : public Sampler {
  public:
   std::optional<Candidate> ask() final {
-    if (next_ >= size()) return std::nullopt;
+    if (next_ >= count()) return std::nullopt;
     return at(next_++);
   }
-  void tell(const Candidate&, const nlohmann::json&) final {}
-  /// The candidate at a position of the sequence, index < size().
+  void tell(const Candidate&, const engine::RunRecord&) final {}
+  [[nodiscard]] bool exhausted() const final { return next_ >= count(); }
+  [[nodiscard]] bool adaptive() const final { return false; }
+  [[nodiscard]] std::optional<std::uint64_t> size() const final { return count(); }
+  /// How many candidates the sequence has.
+  [[nodiscard]] virtual std::uint64_t count() const = 0;
+  /// The candidate at a position of the sequence, index < count().
   [[nodiscard]] virtual Candidate at(std::uint64_t index) const = 0;
 
  private:
   std::uint64_t next_ = 0;
 };
 
-/// The sampler the specification names.
+/// The sampler the specification names (the registry: grid, random).
 [[nodiscard]] std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec);
 
 }  // namespace gaitsweep::search

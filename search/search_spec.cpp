@@ -7,6 +7,7 @@
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_json.hpp"
 #include "gaits/gait_params.hpp"
+#include "search/candidate.hpp"
 
 namespace gaitsweep::search {
 
@@ -36,13 +37,15 @@ void check_space(const SearchSpec& s, const std::string& where) {
     for (std::uint64_t c = 0; c < corners; ++c) {
       engine::Scenario sc = base;
       std::string point;
+      Candidate corner;
       for (std::size_t i = 0; i < n; ++i) {
-        const double v = corner_value(s.dimensions[i], (c >> i) & 1);
-        gaits::set_param(sc.params, s.dimensions[i].name, v);
-        point += (point.empty() ? "" : ", ") + s.dimensions[i].name + " = " + std::to_string(v);
+        corner.values.push_back(corner_value(s.dimensions[i], (c >> i) & 1));
+        point += (point.empty() ? "" : ", ") + s.dimensions[i].name + " = " +
+                 s.dimensions[i].value_json(corner.values.back()).dump();
       }
       try {
-        gaits::validate(sc.params);
+        sc = scenario_for(s, base, corner);
+        engine::validate(sc);
       } catch (const std::invalid_argument& e) {
         throw ConfigError(where + ": gait " + s.gaits[g] + " at the corner (" + point + "): " + e.what());
       }
@@ -52,15 +55,32 @@ void check_space(const SearchSpec& s, const std::string& where) {
 
 }  // namespace
 
-std::uint64_t SearchSpec::runs_per_gait() const {
-  if (sampler == SamplerKind::random) return trials;
-  std::uint64_t n = 1;
-  for (const Dimension& d : dimensions) n *= d.values.size();
+namespace {
+
+// The product, or empty past kMaxSearchRuns (or on overflow).
+std::optional<std::uint64_t> capped_product(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t n = 0;
+  if (__builtin_mul_overflow(a, b, &n) || n > kMaxSearchRuns) return std::nullopt;
   return n;
 }
 
-std::uint64_t SearchSpec::total_runs() const {
-  return runs_per_gait() * gaits.size();
+std::optional<std::uint64_t> count_runs_per_gait(const SearchSpec& s) {
+  if (s.sampler == SamplerKind::random) return capped_product(s.trials, 1);
+  std::optional<std::uint64_t> n = 1;
+  for (const Dimension& d : s.dimensions)
+    if (!(n = capped_product(*n, d.values.size()))) return std::nullopt;
+  return n;
+}
+
+}  // namespace
+
+std::optional<std::uint64_t> SearchSpec::runs_per_gait() const {
+  return count_runs_per_gait(*this);
+}
+
+std::optional<std::uint64_t> SearchSpec::total_runs() const {
+  const std::optional<std::uint64_t> per = runs_per_gait();
+  return per ? capped_product(*per, gaits.size()) : std::nullopt;
 }
 
 engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index) {
@@ -134,6 +154,9 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
   } else if (s.trials == 0) {
     throw ConfigError(where + ": the random sampler needs \"trials\" (points per gait)");
   }
+  if (!s.total_runs())
+    throw ConfigError(where + ": the space has more than " + std::to_string(kMaxSearchRuns) +
+                      " runs; narrow a dimension or use the random sampler with fewer trials");
   check_space(s, where);
   return s;
 }

@@ -7,6 +7,7 @@
 //    [0.8, 1.0]}], "sampler": "grid" | "random", "trials": 100, "seed": 0}
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,10 @@ namespace gaitsweep::search {
 
 enum class SamplerKind { grid, random };
 
+/// The most runs a specification may describe (10^12: about 30 000 core-years of 10 s runs); counted with
+/// checked arithmetic before anything is allocated.
+inline constexpr std::uint64_t kMaxSearchRuns = 1'000'000'000'000ull;
+
 struct SearchSpec {
   std::string description;
   nlohmann::json base = nlohmann::json::object();  ///< scenario keys, applied on top of each gait's preset
@@ -28,10 +33,11 @@ struct SearchSpec {
   std::uint64_t trials = 0;  ///< random sampler: points per gait
   std::uint64_t seed = 0;    ///< random sampler: seed of the draws
 
-  /// Runs in the whole space: per gait the grid size (or trials), times the gait count.
-  [[nodiscard]] std::uint64_t total_runs() const;
-  /// Runs per gait.
-  [[nodiscard]] std::uint64_t runs_per_gait() const;
+  /// Runs in the whole space: per gait the grid size (or trials), times the gait count; empty for a sampler
+  /// that does not know in advance.
+  [[nodiscard]] std::optional<std::uint64_t> total_runs() const;
+  /// Runs per gait (a parsed spec is at most kMaxSearchRuns in all).
+  [[nodiscard]] std::optional<std::uint64_t> runs_per_gait() const;
 };
 
 /// Parses and validates a specification; everything that can be checked before a run starts is checked here

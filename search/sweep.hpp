@@ -1,19 +1,22 @@
 #pragma once
-// A sweep: the engine's loop over a search space. It asks the sampler for a batch, runs the batch on the
-// scheduler, appends the results to DIR/results.jsonl in candidate order, tells the sampler, and repeats.
-// Killed at any moment, the same call on the same folder resumes: finished run ids are skipped, a torn last
-// line is ignored.
+// A sweep: the engine's loop over a search space. It asks the sampler for a batch, has an executor run the
+// batch, appends the records to DIR/results.jsonl in candidate order, tells the sampler, and repeats.
+// Killed at any moment, the same call on the same folder resumes: the sampler is asked again from the start,
+// candidates whose run is in the log are told their logged record instead of running, the rest run; a torn
+// last line is ignored.
 
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/executor.hpp"
 #include "search/search_spec.hpp"
 #include "search/shard.hpp"
 #include "sim/a1_model.hpp"
@@ -22,8 +25,8 @@ namespace gaitsweep::search {
 
 struct SweepProgress {
   std::uint64_t done = 0;                   ///< runs of this shard finished so far (resumed ones included)
-  std::uint64_t total = 0;                  ///< runs of this shard
-  std::uint64_t resumed = 0;                ///< found finished in the log at start
+  std::optional<std::uint64_t> total;       ///< runs of this shard, when the sampler knows
+  std::uint64_t resumed = 0;                ///< found finished in the log
   double elapsed = 0.0;                     ///< wall seconds since the start
   std::uint64_t ran = 0;                    ///< runs executed by this process
   std::vector<std::optional<double>> best;  ///< best objective so far per gait (this process and the log)
@@ -31,27 +34,35 @@ struct SweepProgress {
 
 struct SweepOptions {
   std::filesystem::path out_dir;
-  int threads = 0;  ///< 0 = every core
+  int threads = 0;  ///< for run_sweep(model, ...): 0 = every core
   Shard shard;
-  std::size_t batch_size = 0;                             ///< 0 = 32 runs per thread
+  std::size_t batch_size = 0;                             ///< 0 = 32 runs per worker
   const std::atomic<bool>* stop = nullptr;                ///< set (e.g. by SIGINT) to stop dispatching
   std::function<void(const SweepProgress&)> on_progress;  ///< after every batch
+  /// The sampler to use; empty: the one the specification names (make_sampler). Called once per sweep.
+  std::function<std::unique_ptr<class Sampler>(const SearchSpec&)> sampler;
 };
 
 struct SweepOutcome {
   SweepProgress progress;
   bool interrupted = false;
-  int torn_lines = 0;  ///< torn lines found in the log at start
+  int torn_lines = 0;                 ///< torn lines found in the log at start
+  std::vector<std::string> rejected;  ///< "FILE:LINE: why" for log lines that are not run records
 };
 
-/// Runs (or resumes) the sweep. Throws ConfigError if out_dir holds a different specification or shard.
+/// Runs (or resumes) the sweep on an executor. Throws ConfigError if out_dir holds a different
+/// specification or shard, or for a shard of an adaptive sampler.
+[[nodiscard]] SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor,
+                                     const SweepOptions& options);
+/// The same on this machine's cores (options.threads).
 [[nodiscard]] SweepOutcome run_sweep(const sim::A1Model& model, const SearchSpec& spec,
                                      const SweepOptions& options);
 
-/// The search.json document of a sweep (what resume compares: spec and shard).
+/// The search.json document of a sweep: the spec and shard (what resume compares), counts, the version and
+/// what the runs simulate with (backend, its version, solver settings).
 [[nodiscard]] nlohmann::json search_record(const SearchSpec& spec, const Shard& shard, int threads);
 
-/// The runs of `spec` that a shard owns.
-[[nodiscard]] std::uint64_t shard_runs(const SearchSpec& spec, const Shard& shard);
+/// The runs of `spec` that a shard owns (every run for an unsharded search), when the sampler knows.
+[[nodiscard]] std::optional<std::uint64_t> shard_runs(const SearchSpec& spec, const Shard& shard);
 
 }  // namespace gaitsweep::search

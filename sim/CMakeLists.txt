@@ -1,4 +1,5 @@
-# sim/: the headless Bullet world. The only library that includes Bullet; its headers expose Eigen and std types only.
+# sim/: the headless physics worlds. The only library that includes Bullet (and MuJoCo); its headers expose
+# Eigen and std types only.
 
 # The shipped model is embedded in the library so the binary needs no data files at run time.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/models/a1.urdf GAITSWEEP_A1_URDF)
@@ -8,17 +9,19 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 add_library(gaitsweep_sim
   a1_model.cpp
   bullet_shapes.cpp
-  world.cpp
+  world_config.cpp
+  physics_world.cpp
+  bullet_world.cpp
+  world_factory.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp)
 target_include_directories(gaitsweep_sim PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM)
 
-# The optional MuJoCo peer (Debian's libmujoco-dev), for side-by-side benchmarks.
+# The MuJoCo backend (Debian's libmujoco-dev), built in when found.
 find_package(mujoco QUIET)
 if(mujoco_FOUND)
-  add_library(gaitsweep_sim_mujoco mujoco/mujoco_world.cpp)
-  target_include_directories(gaitsweep_sim_mujoco PUBLIC ${GAITSWEEP_SOURCE_DIR})
-  target_link_libraries(gaitsweep_sim_mujoco PUBLIC gaitsweep_sim PRIVATE mujoco::mujoco)
-  target_compile_definitions(gaitsweep_sim_mujoco PUBLIC GAITSWEEP_HAVE_MUJOCO=1)
-  message(STATUS "gaitsweep: MuJoCo ${mujoco_VERSION} found; building the peer")
+  target_sources(gaitsweep_sim PRIVATE mujoco/mujoco_world.cpp)
+  target_link_libraries(gaitsweep_sim PRIVATE mujoco::mujoco)
+  target_compile_definitions(gaitsweep_sim PRIVATE GAITSWEEP_HAVE_MUJOCO=1)
+  message(STATUS "gaitsweep: MuJoCo ${mujoco_VERSION} found; building the mujoco backend")
 endif()

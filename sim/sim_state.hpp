@@ -41,11 +41,6 @@ struct SimState {
   Eigen::Vector3d omega_base = Eigen::Vector3d::Zero();   ///< angular velocity in the base frame [rad/s]
 
   std::array<FootState, kNumLegs> feet{};  ///< FR, FL, RR, RL
-
-  /// Framework fall rule: R22 < 0.85 or trunk z < 0.18 m.
-  [[nodiscard]] bool fallen_framework() const { return R_world_base(2, 2) < 0.85 || p_world_base.z() < 0.18; }
-  /// Seed eq. 18 fall rule: trunk z < 0.13 m or z > 0.65 m.
-  [[nodiscard]] bool fallen_eq18() const { return p_world_base.z() < 0.13 || p_world_base.z() > 0.65; }
 };
 
 }  // namespace gaitsweep::sim

@@ -15,19 +15,20 @@ function(gaitsweep_test name)
 endfunction()
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_sim TBB::tbb)
-gaitsweep_test(sim_tests sim/a1_model_test.cpp sim/world_test.cpp)
+gaitsweep_test(sim_tests sim/a1_model_test.cpp sim/bullet_world_test.cpp sim/physics_world_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits)
 gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_mapping_test.cpp
                gaits/leg_kinematics_test.cpp gaits/vmc_test.cpp gaits/gait_params_test.cpp
-               gaits/cpg_controller_test.cpp)
+               gaits/cpg_controller_test.cpp gaits/pd_control_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
-gaitsweep_test(engine_tests engine/run_test.cpp engine/metrics_test.cpp engine/params_json_test.cpp engine/scenario_test.cpp
-               engine/results_log_test.cpp engine/scheduler_test.cpp)
+gaitsweep_test(engine_tests engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
+               engine/params_json_test.cpp engine/scenario_test.cpp engine/scenario_fields_test.cpp
+               engine/run_record_test.cpp engine/results_log_test.cpp engine/scheduler_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
-gaitsweep_test(search_tests search/search_spec_test.cpp search/sweep_test.cpp)
+gaitsweep_test(search_tests search/search_spec_test.cpp search/sweep_test.cpp search/sampler_contract_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
 gaitsweep_test(cli_tests cli/cli_test.cpp)
@@ -43,7 +44,3 @@ endif()
 set(GAITSWEEP_TEST_LIBS gaitsweep_reports)
 gaitsweep_test(reports_tests reports/reports_test.cpp)
 
-if(TARGET gaitsweep_engine_mujoco)
-  set(GAITSWEEP_TEST_LIBS gaitsweep_engine_mujoco)
-  gaitsweep_test(mujoco_tests engine/mujoco_peer_test.cpp)
-endif()

@@ -11,13 +11,11 @@
 #include <tbb/info.h>
 #include <nlohmann/json.hpp>
 
+#include "engine/bench_suite.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/gait_checks.hpp"
-#include "engine/throughput.hpp"
-#ifdef GAITSWEEP_HAVE_MUJOCO
-#include "engine/mujoco_peer.hpp"
-#endif
+#include "reports/junit.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -34,110 +32,6 @@ struct BenchOptions {
   std::string peer;
 };
 
-struct Figure {
-  std::string name, unit;
-  bool higher_is_better = true;
-  std::vector<double> samples;
-  [[nodiscard]] double median() const {
-    std::vector<double> s = samples;
-    std::sort(s.begin(), s.end());
-    return s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
-  }
-  [[nodiscard]] double min() const { return *std::min_element(samples.begin(), samples.end()); }
-  [[nodiscard]] double max() const { return *std::max_element(samples.begin(), samples.end()); }
-};
-
-struct Check {
-  std::string suite, name, message;
-  bool passed = true;
-};
-
-std::vector<Figure> throughput(const sim::A1Model& model, const BenchOptions& o, int threads) {
-  const int reps = o.quick ? 3 : 5;
-  const int steps = o.quick ? 3000 : 10000;
-  const double trot_seconds = o.quick ? 3.0 : 10.0;
-  const int runs = 4 * threads;  // a whole number of runs per thread: no tail in the all-threads figure
-  const double run_seconds = o.quick ? 2.0 : 3.0;
-  sim::SolverSettings s300, s50, s300x, s50x;
-  s50.iterations = 50;
-  s300x.residual_threshold = 0;
-  s50x.iterations = 50;
-  s50x.residual_threshold = 0;
-  std::vector<Figure> figures;
-  auto sample = [&](const std::string& name, const std::string& unit, bool higher_is_better, double value) {
-    auto it = std::find_if(figures.begin(), figures.end(), [&](const Figure& f) { return f.name == name; });
-    if (it == figures.end()) it = figures.insert(figures.end(), Figure{name, unit, higher_is_better, {}});
-    it->samples.push_back(value);
-  };
-  for (int r = 0; r < reps; ++r) {
-    sample("standing_steps_per_s_300", "steps/s", true,
-           engine::standing_steps_per_second(model, s300, steps));
-    sample("standing_steps_per_s_50", "steps/s", true, engine::standing_steps_per_second(model, s50, steps));
-    sample("standing_steps_per_s_300_no_early_exit", "steps/s", true,
-           engine::standing_steps_per_second(model, s300x, steps / 5));
-    sample("standing_steps_per_s_50_no_early_exit", "steps/s", true,
-           engine::standing_steps_per_second(model, s50x, steps / 5));
-    sample("standing_steps_per_s_300_merged_links", "steps/s", true,
-           engine::standing_steps_per_second(model, s300, steps, true));
-    const engine::TrotTiming t = engine::trot_run_vs_replay(model, s300, trot_seconds);
-    sample("trot_run_steps_per_s_300", "steps/s", true, t.run_steps_per_second);
-    sample("trot_physics_only_steps_per_s_300", "steps/s", true, t.replay_steps_per_second);
-    sample("trot_control_overhead_pct", "%", false, 100.0 * t.overhead());
-    sample("trot_run_steps_per_s_50", "steps/s", true,
-           engine::trot_run_vs_replay(model, s50, trot_seconds).run_steps_per_second);
-    sample("trot_run_steps_per_s_300_merged_links", "steps/s", true,
-           engine::trot_run_vs_replay(model, s300, trot_seconds, true).run_steps_per_second);
-    sample("controller_update_ns", "ns", false, engine::controller_update_ns(o.quick ? 200000 : 1000000));
-    const double one = engine::runs_per_second(model, 1, 4, run_seconds);
-    const double all = engine::runs_per_second(model, threads, runs, run_seconds);
-    sample("runs_per_s_1_thread", "runs/s", true, one);
-    sample("runs_per_s_all_threads", "runs/s", true, all);
-    sample("parallel_efficiency_pct", "%", true, 100.0 * all / (one * threads));
-  }
-  return figures;
-}
-
-void write_junit(const std::string& path, const std::vector<Check>& checks) {
-  auto esc = [](const std::string& s) {
-    std::string o;
-    for (char c : s) {
-      if (c == '&')
-        o += "&amp;";
-      else if (c == '<')
-        o += "&lt;";
-      else if (c == '>')
-        o += "&gt;";
-      else if (c == '"')
-        o += "&quot;";
-      else
-        o += c;
-    }
-    return o;
-  };
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path + "'");
-  const auto failures = std::count_if(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
-  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"gaitsweep bench\" tests=\""
-      << checks.size() << "\" failures=\"" << failures << "\">\n";
-  for (const std::string suite : {"throughput", "gaits"}) {
-    std::vector<const Check*> in;
-    for (const Check& c : checks)
-      if (c.suite == suite) in.push_back(&c);
-    if (in.empty()) continue;
-    const auto f = std::count_if(in.begin(), in.end(), [](const Check* c) { return !c->passed; });
-    out << "  <testsuite name=\"" << suite << "\" tests=\"" << in.size() << "\" failures=\"" << f << "\">\n";
-    for (const Check* c : in) {
-      out << "    <testcase classname=\"gaitsweep.bench." << suite << "\" name=\"" << esc(c->name) << "\"";
-      if (c->passed)
-        out << "/>\n";
-      else
-        out << ">\n      <failure message=\"" << esc(c->message) << "\"/>\n    </testcase>\n";
-    }
-    out << "  </testsuite>\n";
-  }
-  out << "</testsuites>\n";
-}
-
 int execute(const BenchOptions& o) {
   if (o.suite != "all" && o.suite != "throughput" && o.suite != "gaits")
     throw engine::ConfigError("--suite " + o.suite + " is unknown; accepted: all, throughput, gaits");
@@ -151,6 +45,14 @@ int execute(const BenchOptions& o) {
     baseline = nlohmann::json::parse(in, nullptr, false);
     if (baseline.is_discarded() || !baseline.is_object())
       throw engine::ConfigError(o.compare_file + ": not a gaitsweep bench JSON file");
+    if (!baseline.contains("figures") || !baseline["figures"].is_object())
+      throw engine::ConfigError(o.compare_file +
+                                ": figures is missing or not an object; expected the file of "
+                                "`gaitsweep bench --json FILE`");
+    for (const auto& [name, f] : baseline["figures"].items())
+      if (!f.is_object() || !f.contains("median") || !f["median"].is_number())
+        throw engine::ConfigError(o.compare_file + ": figures." + name +
+                                  ".median is missing or not a number");
   }
   nlohmann::json expectations = engine::default_gait_expectations();
   if (!o.expectations_file.empty()) {
@@ -166,32 +68,21 @@ int execute(const BenchOptions& o) {
   FILE* text = to_stdout ? stderr : stdout;
 
   nlohmann::json report = {{"threads", threads}, {"quick", o.quick}, {"figures", nlohmann::json::object()}};
-  std::vector<Check> checks;
+  std::vector<engine::BenchCheck> checks;
   if (o.suite != "gaits") {
     std::fprintf(text, "%-40s %12s %12s %12s  %s\n", "throughput (one process, compare as ratios)", "median",
                  "min", "max", "unit");
-    for (const Figure& f : throughput(model, o, threads)) {
+    const std::vector<engine::BenchFigure> figures = engine::throughput_figures(model, o.quick, threads);
+    for (const engine::BenchFigure& f : figures)
       std::fprintf(text, "%-40s %12.1f %12.1f %12.1f  %s\n", f.name.c_str(), f.median(), f.min(), f.max(),
                    f.unit.c_str());
-      report["figures"][f.name] = {{"median", f.median()},
-                                   {"min", f.min()},
-                                   {"max", f.max()},
-                                   {"unit", f.unit},
-                                   {"higher_is_better", f.higher_is_better},
-                                   {"samples", f.samples}};
-      if (baseline.contains("figures") && baseline["figures"].contains(f.name)) {
-        const double base = baseline["figures"][f.name]["median"].get<double>();
-        Check c{"throughput", f.name, "", true};
-        c.passed = f.higher_is_better ? f.median() >= base * (1 - tol) : f.median() <= base * (1 + tol);
-        if (!c.passed) {
-          char m[256];
-          std::snprintf(m, sizeof m, "%s = %.1f %s against a baseline of %.1f (tolerance %.0f %%)",
-                        f.name.c_str(), f.median(), f.unit.c_str(), base, o.tolerance);
-          c.message = m;
-        }
-        checks.push_back(c);
-      }
-    }
+    report["figures"] = engine::figures_json(figures);
+    const std::vector<engine::BenchCheck> compared = engine::compare_with_baseline(figures, baseline, tol);
+    if (!o.compare_file.empty() && compared.empty())
+      throw engine::ConfigError(
+          "--compare " + o.compare_file +
+          ": the baseline has none of this bench's figures, so nothing can be compared");
+    checks.insert(checks.end(), compared.begin(), compared.end());
   }
   if (o.suite != "throughput") {
     std::fprintf(text, "\n%-28s %10s %20s  %s\n", "gait check", "value", "band", "result");
@@ -209,37 +100,20 @@ int execute(const BenchOptions& o) {
     report["gait_checks"] = gait_json;
   }
   if (!o.peer.empty()) {
-    if (o.peer != "mujoco") throw engine::ConfigError("--peer " + o.peer + " is unknown; accepted: mujoco");
-#ifdef GAITSWEEP_HAVE_MUJOCO
-    const int steps = o.quick ? 3000 : 10000;
-    const double seconds = o.quick ? 3.0 : 10.0;
-    const engine::PeerFigures peer = engine::mujoco_peer(steps, seconds);
-    const double ours_standing = engine::standing_steps_per_second(model, sim::SolverSettings{}, steps);
-    const double ours_trot =
-        engine::trot_run_vs_replay(model, sim::SolverSettings{}, seconds).run_steps_per_second;
-    std::fprintf(text, "\npeer: MuJoCo %s (same URDF, free base, torque motors, default Newton solver)\n",
-                 peer.version.c_str());
-    std::fprintf(text, "%-28s %14s %14s %10s\n", "", "gaitsweep", "MuJoCo", "ratio");
-    std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "standing steps/s", ours_standing,
-                 peer.standing_steps_per_s, ours_standing / peer.standing_steps_per_s);
-    std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "trot run steps/s", ours_trot, peer.trot_steps_per_s,
-                 ours_trot / peer.trot_steps_per_s);
-    std::fprintf(text, "MuJoCo trot: v_base %.3f m/s, %s\n", peer.trot_v_base,
-                 peer.trot_fell ? "fell" : "did not fall");
-    report["peer"] = {{"name", "mujoco"},
-                      {"version", peer.version},
-                      {"standing_steps_per_s", peer.standing_steps_per_s},
-                      {"trot_steps_per_s", peer.trot_steps_per_s},
-                      {"trot_v_base", peer.trot_v_base},
-                      {"trot_fell", peer.trot_fell},
-                      {"ours_standing_steps_per_s", ours_standing},
-                      {"ours_trot_steps_per_s", ours_trot},
-                      {"standing_ratio", ours_standing / peer.standing_steps_per_s},
-                      {"trot_ratio", ours_trot / peer.trot_steps_per_s}};
-#else
-    throw std::runtime_error(
-        "--peer mujoco: this gaitsweep was built without MuJoCo (install libmujoco-dev, rebuild)");
-#endif
+    const sim::Backend peer = sim::backend_from_string(o.peer);
+    if (peer == sim::Backend::bullet)
+      throw engine::ConfigError("--peer bullet compares Bullet with itself; accepted: mujoco");
+    const engine::BackendComparison c = engine::compare_backends(model, peer, o.quick);
+    std::fprintf(text, "\npeer: %s %s (the same model and trot scenario through the same rollout)\n",
+                 c.peer.c_str(), c.version.c_str());
+    std::fprintf(text, "%-28s %14s %14s %10s\n", "", "gaitsweep", c.peer.c_str(), "ratio");
+    std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "standing steps/s", c.ours_standing_steps_per_s,
+                 c.standing_steps_per_s, c.ours_standing_steps_per_s / c.standing_steps_per_s);
+    std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "trot run steps/s", c.ours_trot_steps_per_s,
+                 c.trot_steps_per_s, c.ours_trot_steps_per_s / c.trot_steps_per_s);
+    std::fprintf(text, "%s trot: v_base %.3f m/s (bullet %.3f), %s\n", c.peer.c_str(), c.trot_v_base,
+                 c.ours_trot_v_base, c.trot_fell ? "fell" : "did not fall");
+    report["peer"] = engine::to_json(c);
   }
   if (!o.json_file.empty()) {
     if (to_stdout) {
@@ -250,11 +124,12 @@ int execute(const BenchOptions& o) {
       out << report.dump(2) << '\n';
     }
   }
-  if (!o.junit_file.empty()) write_junit(o.junit_file, checks);
-  const auto failed = std::count_if(checks.begin(), checks.end(), [](const Check& c) { return !c.passed; });
+  if (!o.junit_file.empty()) reports::write_junit(o.junit_file, checks);
+  const auto failed =
+      std::count_if(checks.begin(), checks.end(), [](const engine::BenchCheck& c) { return !c.passed; });
   if (failed > 0) {
     std::fprintf(text, "\n%ld check(s) failed:\n", static_cast<long>(failed));
-    for (const Check& c : checks)
+    for (const engine::BenchCheck& c : checks)
       if (!c.passed) std::fprintf(text, "  %s: %s\n", c.name.c_str(), c.message.c_str());
     return kExitFailure;
   }

@@ -15,6 +15,7 @@
 #include "engine/presets.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/scenario_fields.hpp"
 #include "engine/scenario_json.hpp"
 #include "sim/a1_model.hpp"
 
@@ -29,14 +30,6 @@ struct RunOptions {
   std::optional<double> heading;
   std::string direction;
   std::optional<double> alpha, beta;
-  std::string terrain = "flat";
-  double payload = 0.0;
-  double friction = 1.0;
-  double duration = 10.0;
-  std::uint64_t seed = 0;
-  int iterations = 300;
-  bool stop_on_fall = false;
-  bool merge = false;
   std::vector<std::string> sets;
   std::string params_file;
   std::string trace_file;
@@ -44,7 +37,22 @@ struct RunOptions {
   std::string json_file;
   std::string model_file;
   std::string inertia = "pybullet";
+  // One flag per scenario field the table marks for the command line (engine/scenario_fields.cpp).
+  struct FieldFlag {
+    const engine::ScenarioField* field;
+    CLI::Option* option = nullptr;
+    std::string text;
+    bool on = false;
+  };
+  std::vector<FieldFlag> fields;
 };
+
+std::string flag_name(std::string_view field) {
+  std::string s = "--" + std::string(field);
+  for (char& c : s)
+    if (c == '_') c = '-';
+  return s;
+}
 
 engine::Scenario build_scenario(const RunOptions& o) {
   engine::Scenario s;
@@ -86,14 +94,13 @@ engine::Scenario build_scenario(const RunOptions& o) {
       throw engine::ConfigError(e.what());
     }
   }
-  s.terrain = engine::terrain_from_string(o.terrain);
-  s.payload_mass = o.payload;
-  s.ground_friction = o.friction;
-  s.duration = o.duration;
-  s.seed = o.seed;
-  s.solver_iterations = o.iterations;
-  s.stop_on_fall = o.stop_on_fall;
-  s.merge_fixed_links = o.merge;
+  for (const RunOptions::FieldFlag& f : o.fields) {
+    if (f.option->count() == 0) continue;
+    const nlohmann::json v = f.field->kind == engine::FieldKind::flag
+                                 ? nlohmann::json(f.on)
+                                 : engine::value_from_text(*f.field, f.text);
+    f.field->set(s, engine::checked_value(*f.field, v, flag_name(f.field->name)));
+  }
   engine::validate(s);
   return s;
 }
@@ -120,10 +127,11 @@ int execute(const RunOptions& o) {
   }
   const engine::RunResult r = engine::run_scenario(model, s, trace.get());
 
-  std::printf("%s, %s PD%s, %s, %.1f s: %s\n", o.gait.c_str(),
+  std::printf("%s, %s PD%s, %s, %s, %.1f s: %s\n", o.gait.c_str(),
               std::string(gaits::to_string(s.params.controller)).c_str(),
               s.params.k_att > 0 || s.params.d_att > 0 || s.params.heading_control ? " + VMC" : "",
-              std::string(gaits::to_string(s.params.foot.direction)).c_str(), r.t_end,
+              std::string(gaits::to_string(s.params.foot.direction)).c_str(),
+              std::string(sim::to_string(s.backend)).c_str(), r.t_end,
               std::string(engine::to_string(r.status)).c_str());
   if (r.status == engine::RunStatus::failed) std::printf("  failure: %s\n", r.failure.c_str());
   std::printf("  v_base %.3f m/s  forward %.3f m  drift %.3f m  yaw %.3f rad\n", r.v_base, r.displacement_x,
@@ -158,25 +166,29 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--direction", o->direction, "forward | backward | left | right | diagonal");
   cmd->add_option("--alpha", o->alpha, "eq. 11 forward weight in [-1, 1] (diagonal)");
   cmd->add_option("--beta", o->beta, "eq. 11 lateral weight in [-1, 1] (diagonal; +1 = left)");
-  cmd->add_option("--terrain", o->terrain, "flat | boxes (the framework's random box field, from --seed)")
-      ->capture_default_str();
-  cmd->add_option("--payload", o->payload, "payload mass [kg], 0..8, at a seeded offset on the trunk")
-      ->capture_default_str();
-  cmd->add_option("--friction", o->friction, "ground friction (product rule with the robot's 1.0)")
-      ->capture_default_str();
-  cmd->add_option("--duration", o->duration, "simulated seconds after the 1 s settling [s]")
-      ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "seed of the CPG start, terrain and payload draws")
-      ->capture_default_str();
-  cmd->add_option("--iterations", o->iterations, "solver iterations per step")->capture_default_str();
-  cmd->add_flag("--stop-on-fall", o->stop_on_fall, "end the run when eq. 18 fires (objective 0)");
-  cmd->add_flag("--merge-fixed-links", o->merge,
-                "simulate the model with fixed links merged (faster, same physics to ~3 digits)");
+  const engine::Scenario defaults;
+  o->fields.reserve(engine::scenario_fields().size());  // CLI11 keeps references into it
+  for (const engine::ScenarioField& f : engine::scenario_fields()) {
+    if (!f.cli) continue;
+    o->fields.push_back({&f, nullptr, {}, false});
+    RunOptions::FieldFlag& flag = o->fields.back();
+    const std::string help =
+        std::string(f.help) + (f.unit.empty() || f.unit == "-" ? "" : " [" + std::string(f.unit) + "]");
+    if (f.kind == engine::FieldKind::flag) {
+      flag.option = cmd->add_flag(flag_name(f.name), flag.on, help);
+    } else {
+      const nlohmann::json d = f.get(defaults);
+      flag.option = cmd->add_option(flag_name(f.name), flag.text,
+                                    help + "; accepted: " + engine::accepted_values(f) + " (default: " +
+                                        (d.is_string() ? d.get<std::string>() : d.dump()) + ")");
+    }
+  }
   cmd->add_option("--set", o->sets,
                   "override a parameter, name=value (repeatable; e.g. g_c=0.05, omega_swing=16pi)");
   cmd->add_option("--params", o->params_file, "JSON file of parameters applied on top of the preset");
   cmd->add_option("--trace", o->trace_file, "write a per-step CSV trace");
   cmd->add_option("--trace-every", o->trace_every, "write every k-th step to the trace")
+      ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--json", o->json_file, "write the scenario and every metric as JSON");
   cmd->add_option("--model", o->model_file, "URDF of the robot (default: the shipped sim/models/a1.urdf)");

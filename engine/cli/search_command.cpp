@@ -12,12 +12,9 @@
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/results_log.hpp"
-#include "engine/run.hpp"
-#include "engine/scheduler.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/summary.hpp"
-#include "search/candidate.hpp"
-#include "search/sampler.hpp"
+#include "search/estimate.hpp"
 #include "search/sweep.hpp"
 
 namespace gaitsweep::cli {
@@ -73,51 +70,27 @@ nlohmann::json load_spec_json(const SearchOptions& o, std::string& where) {
   return j;
 }
 
-// Single-thread steps per second of the space's first candidate over one simulated second (settling
-// included), best of two so that the first run's warm-up does not count.
-double calibrate(const sim::A1Model& model, const search::SearchSpec& spec) {
-  std::unique_ptr<search::Sampler> sampler = search::make_sampler(spec);
-  const search::Candidate c = *sampler->ask();
-  engine::Scenario s = search::scenario_for(spec, search::base_scenario(spec, c.gait_index), c);
-  s.duration = 1.0;
-  s.stop_on_fall = false;
-  double best = 0;
-  for (int i = 0; i < 2; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const engine::RunResult r = engine::run_scenario(model, s);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    best = std::max(best, (r.steps + 1000.0) / wall);
-  }
-  return best;
-}
-
 int execute(const SearchOptions& o) {
   std::string where;
   const search::SearchSpec spec = search::parse_search_spec(load_spec_json(o, where), where);
   const search::Shard shard = search::parse_shard(o.shard);
   const sim::A1Model model = sim::default_a1_model();
-  const engine::Scheduler scheduler(o.threads);
-  const std::uint64_t runs = search::shard_runs(spec, shard);
 
   if (o.dry_run) {
-    const engine::Scenario base = search::base_scenario(spec, 0);
-    const double steps_per_run = 1000.0 + base.duration / base.dt;
-    const double rate = calibrate(model, spec);
-    const double efficiency = 0.95;
-    const std::filesystem::path log = std::filesystem::path(o.out) / "results.jsonl";
-    const std::uint64_t done = std::filesystem::exists(log) ? engine::read_results_log(log).size() : 0;
-    const std::uint64_t remaining = runs > done ? runs - done : 0;
-    const double seconds = remaining * steps_per_run / (rate * scheduler.threads() * efficiency);
-    std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", static_cast<unsigned long long>(runs),
-                static_cast<unsigned long long>(spec.runs_per_gait()), spec.gaits.size(),
-                shard.to_string().c_str());
-    if (done > 0)
-      std::printf("%llu already finished in %s; %llu to go (a run of this command resumes)\n",
-                  static_cast<unsigned long long>(done), o.out.c_str(),
-                  static_cast<unsigned long long>(remaining));
-    std::printf("calibration: %.0f steps/s on one thread; %d threads\n", rate, scheduler.threads());
-    std::printf("estimated time: at most %s (every run lasting its full %.1f s; falls stop earlier)\n",
-                duration_text(seconds).c_str(), base.duration);
+    const search::SearchEstimate e = search::estimate_search(model, spec, shard, o.out, o.threads);
+    auto u = [](std::uint64_t v) { return static_cast<unsigned long long>(v); };
+    if (e.runs)
+      std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", u(*e.runs), u(e.per_gait.value_or(0)),
+                  spec.gaits.size(), shard.to_string().c_str());
+    else
+      std::printf("an adaptive search: the number of runs is not known in advance\n");
+    if (e.done > 0)
+      std::printf("%llu already finished in %s; %llu to go (a run of this command resumes)\n", u(e.done),
+                  o.out.c_str(), u(e.remaining));
+    std::printf("calibration: %.0f steps/s on one thread; %d threads\n", e.steps_per_second, e.threads);
+    if (e.runs)
+      std::printf("estimated time: at most %s (every run lasting its full %.1f s; falls stop earlier)\n",
+                  duration_text(e.seconds).c_str(), e.run_duration);
     return kExitOk;
   }
 
@@ -134,10 +107,11 @@ int execute(const SearchOptions& o) {
   opt.on_progress = [&](const search::SweepProgress& p) {
     if (o.quiet) return;
     const auto now = std::chrono::steady_clock::now();
-    if (!tty && now - last_line < std::chrono::seconds(5) && p.done < p.total) return;
+    if (!tty && now - last_line < std::chrono::seconds(5) && p.done < p.total.value_or(p.done + 1)) return;
     last_line = now;
     const double rate = p.elapsed > 0 ? p.ran / p.elapsed : 0;
-    const double eta = rate > 0 ? (p.total - p.done) / rate : 0;
+    const std::uint64_t total = p.total.value_or(p.done);
+    const double eta = rate > 0 && total > p.done ? (total - p.done) / rate : 0;
     std::string best;
     for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
       char buf[96];
@@ -148,11 +122,11 @@ int execute(const SearchOptions& o) {
       best += buf;
     }
     const int width = 24;
-    const int filled = p.total ? static_cast<int>(width * p.done / p.total) : width;
+    const int filled = total ? static_cast<int>(width * std::min(p.done, total) / total) : width;
     char line[512];
     std::snprintf(line, sizeof line, "[%s%s] %llu/%llu runs  %.1f runs/s  ETA %s  best:%s",
                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
-                  static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(p.total), rate,
+                  static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(total), rate,
                   duration_text(eta).c_str(), best.c_str());
     if (tty)
       std::fprintf(stderr, "\r%s\033[K", line);
@@ -163,12 +137,14 @@ int execute(const SearchOptions& o) {
   if (tty && !o.quiet) std::fprintf(stderr, "\n");
   if (outcome.torn_lines > 0 && !o.quiet)
     std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in the results log\n", outcome.torn_lines);
+  for (const std::string& r : outcome.rejected) std::fprintf(stderr, "gaitsweep: ignored %s\n", r.c_str());
   if (outcome.interrupted) {
     std::fprintf(stderr,
                  "gaitsweep: interrupted after %llu of %llu runs; every finished run is saved in %s.\n"
                  "Run the same command again to resume.\n",
                  static_cast<unsigned long long>(outcome.progress.done),
-                 static_cast<unsigned long long>(outcome.progress.total), o.out.c_str());
+                 static_cast<unsigned long long>(outcome.progress.total.value_or(outcome.progress.done)),
+                 o.out.c_str());
     return kExitInterrupted;
   }
   write_search_outputs(o.out, spec, o.quiet);

@@ -1,32 +1,40 @@
 #pragma once
-// The peer: the same A1 model (our URDF, loaded by MuJoCo's compiler with a free base and one torque motor
-// per joint) on a flat plane in MuJoCo, stepped like sim::World. Built only when Debian's libmujoco-dev is
-// installed; MuJoCo types stay behind this interface. Used by `gaitsweep bench --peer mujoco`.
+// The MuJoCo backend: the same A1Model (fixed links merged: MuJoCo needs no welded bodies) written as MJCF
+// with a free base, one torque motor per joint, the ground, the terrain boxes and the payload, stepped like
+// the Bullet world. Internal to sim/: build it through make_world (sim/world_factory.hpp). Built only when
+// Debian's libmujoco-dev is installed; MuJoCo types stay in the .cpp.
 
 #include <memory>
 #include <optional>
-#include <string_view>
+#include <string>
 
-#include "sim/sim_state.hpp"
-#include "sim/world.hpp"
+#include "sim/a1_model.hpp"
+#include "sim/physics_world.hpp"
 #include "sim/world_config.hpp"
 
 namespace gaitsweep::sim {
 
-class MujocoWorld {
+class MujocoWorld final : public PhysicsWorld {
  public:
-  /// Compiles the URDF (MuJoCo uses the file's full inertia tensors) with dt, gravity, the start pose and the
-  /// torque limit of `config`; its solver is MuJoCo's default (Newton, pyramidal cones). Throws ModelError on
-  /// failure.
-  MujocoWorld(std::string_view urdf_xml, const WorldConfig& config);
-  ~MujocoWorld();
-  MujocoWorld(const MujocoWorld&) = delete;
-  MujocoWorld& operator=(const MujocoWorld&) = delete;
+  /// Throws ModelError when the model or config is invalid or MuJoCo's compiler refuses the model.
+  MujocoWorld(const A1Model& model, const WorldConfig& config);
+  ~MujocoWorld() override;
 
-  std::optional<SimFailure> settle(const Settling& settling = {});
-  std::optional<SimFailure> step(const JointVector& tau);
-  [[nodiscard]] const SimState& state() const;
-  [[nodiscard]] static const char* version();
+  std::optional<SimFailure> step(const JointVector& tau) override;
+  [[nodiscard]] const SimState& state() const override;
+  [[nodiscard]] const WorldConfig& config() const override;
+  [[nodiscard]] double robot_mass() const override;
+  [[nodiscard]] PhysicsInfo info() const override;
+  /// qpos, qvel, the solver's warm start, controls and the sensed state: MuJoCo's whole history.
+  [[nodiscard]] std::unique_ptr<WorldSnapshot> snapshot() const override;
+  void restore(const WorldSnapshot& snapshot) override;
+  void reset() override;
+
+  /// The MJCF text the world was compiled from.
+  [[nodiscard]] const std::string& mjcf() const;
+
+ protected:
+  void set_time(double t) override;
 
  private:
   struct Impl;

@@ -7,7 +7,7 @@
 #include "gaits/cpg_controller.hpp"
 #include "gaits/hopf.hpp"
 #include "gaits/leg_kinematics.hpp"
-#include "sim/world.hpp"
+#include "sim/bullet_world.hpp"
 
 namespace {
 using namespace gaitsweep;
@@ -53,7 +53,7 @@ void BM_PhysicsStepStanding(benchmark::State& state) {
   const sim::A1Model model = sim::default_a1_model();
   sim::WorldConfig c;
   c.solver.iterations = static_cast<int>(state.range(0));
-  sim::World w(model, c);
+  sim::BulletWorld w(model, c);
   (void)w.settle();
   for (auto _ : state) benchmark::DoNotOptimize(w.step(sim::settling_torque({}, c, w.state())));
 }

@@ -104,6 +104,19 @@ const char* kSmallSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
 
 // Waits (up to 20 s) until the search writing into `dir` has logged its first run, so that a signal lands
 // mid-search whatever the machine's load.
+std::size_t logged_lines(const fs::path& dir) {
+  const std::string log = slurp(dir / "results.jsonl");
+  return static_cast<std::size_t>(std::count(log.begin(), log.end(), '\n'));
+}
+
+// Polls (every 0.2 ms) until the log holds at least `lines` complete lines, then freezes the process at once
+// with SIGSTOP: wherever the kill lands, it lands before the search can finish, however fast the machine.
+void stop_after_lines(pid_t pid, const fs::path& dir, std::size_t lines) {
+  for (int i = 0; i < 200000 && logged_lines(dir) < lines; ++i)
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  ::kill(pid, SIGSTOP);
+}
+
 void wait_for_first_result(const fs::path& dir) {
   for (int i = 0; i < 2000; ++i) {
     if (fs::exists(dir / "results.jsonl") && fs::file_size(dir / "results.jsonl") > 0) return;
@@ -147,19 +160,22 @@ TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
               "--batch", "2", "--threads", "2", static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    wait_for_first_result(dir);
-    std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(rng.uniform(0, 400))));
+    // A random moment: after 1 to 12 logged lines, plus up to 2 ms into whatever the search does next
+    // (running, or writing a batch: a torn line is part of what resume must handle).
+    stop_after_lines(pid, dir, 1 + static_cast<std::size_t>(rng.uniform(0, 12)));
+    ::kill(pid, SIGCONT);
+    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int>(rng.uniform(0, 2000))));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
-    const std::string partial = slurp(dir / "results.jsonl");
-    cut_short += std::count(partial.begin(), partial.end(), '\n') < 24 ? 1 : 0;
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    cut_short += logged_lines(dir) < 24 ? 1 : 0;
     const Outcome resumed =
         gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
     ASSERT_EQ(resumed.code, 0) << resumed.err;
     EXPECT_EQ(slurp(dir / "results.csv"), expected) << "attempt " << attempt;
   }
-  EXPECT_GT(cut_short, 0) << "no kill landed before the search finished";
+  EXPECT_EQ(cut_short, 3) << "a kill landed after the search had finished";
 }
 
 TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {

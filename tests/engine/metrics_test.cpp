@@ -27,7 +27,7 @@ struct Synthetic {
   static bool b(long k) { return (k + 30) % 50 < 30; }  // FL and RR
   void set(long k) {
     state.t = k * scenario.dt;
-    state.p_world_base = Eigen::Vector3d(0.5 * state.t, 0, z);
+    state.p_world_base = Eigen::Vector3d(0.5 * state.t, vy * state.t, z);
     state.feet[0].contact = state.feet[3].contact = a(k);
     state.feet[1].contact = state.feet[2].contact = b(k);
   }
@@ -41,6 +41,7 @@ struct Synthetic {
     return m.finish(state);
   }
   double z = 0.28;
+  double vy = 0.0;  ///< sideways drift [m/s]
 };
 
 TEST(Metrics, FootfallTimingFromContactRuns) {
@@ -99,6 +100,38 @@ TEST(Metrics, Eq18FallZeroesTheObjective) {
   EXPECT_EQ(r.objective, 0.0);
   EXPECT_TRUE(r.fallen);  // z < 0.18 is the framework's rule too
   EXPECT_EQ(r.status, RunStatus::fallen);
+}
+
+// Sideways as well as forward: v_base is ||x_f - x_0|| / T (eq. 27), o_fw only the forward part (eq. 16).
+TEST(Metrics, BaseVelocityCountsTheDriftButForwardDisplacementDoesNot) {
+  Synthetic s;
+  s.vy = 1.2;  // 0.5 forward, 1.2 sideways: 1.3 m/s in all
+  const RunResult r = s.run(1000);
+  EXPECT_NEAR(r.v_base, 1.3, 1e-12);
+  EXPECT_NEAR(r.v_forward, 0.5, 1e-12);
+  EXPECT_NEAR(r.displacement_x, 0.5, 1e-12);
+  EXPECT_NEAR(r.displacement_y, 1.2, 1e-12);
+  EXPECT_NEAR(r.o_bv, 1.3, 1e-12);
+  EXPECT_NEAR(r.o_fw, 0.5, 1e-12);
+  EXPECT_NEAR(r.objective, 50 * 1.3 + 50 * 0.5 + 1e-3 * 2000, 1e-9);
+  ASSERT_TRUE(r.cot.has_value());
+  EXPECT_NEAR(*r.cot, 24.0 / (12.0 * 9.81 * 1.3), 1e-12);
+}
+
+// Eq. 18's upper bound: a trunk thrown above 0.65 m is a fall for the objective, not for the framework.
+TEST(Metrics, Eq18FiresAboveTheUpperBoundToo) {
+  Synthetic s;
+  s.z = 0.66;
+  const RunResult high = s.run(100);
+  EXPECT_TRUE(high.fallen_eq18);
+  EXPECT_EQ(high.w_fall, 0.0);
+  EXPECT_EQ(high.objective, 0.0);
+  EXPECT_FALSE(high.fallen);
+  EXPECT_EQ(high.status, RunStatus::finished);
+  s.z = 0.64;
+  const RunResult below = s.run(100);
+  EXPECT_FALSE(below.fallen_eq18);
+  EXPECT_GT(below.objective, 0.0);
 }
 
 TEST(Metrics, UndefinedQuantitiesAreEmpty) {

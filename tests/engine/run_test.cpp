@@ -5,11 +5,10 @@
 #include <gtest/gtest.h>
 
 #include "engine/presets.hpp"
+#include "engine/rollout.hpp"
 #include "engine/run_result_json.hpp"
-#include "engine/sensing.hpp"
 #include "gaits/cpg_controller.hpp"
 #include "gaits/leg_kinematics.hpp"
-#include "sim/world.hpp"
 
 namespace gaitsweep::engine {
 namespace {
@@ -99,23 +98,22 @@ TEST(Run, HeadingVmcReachesTheTargetYaw) {
 // Attitude VMC (k_att) on a trunk standing with one foot on a 4 cm box: the springs level the trunk.
 TEST(Run, AttitudeVmcLevelsATiltedTrunk) {
   auto tilt = [](double k_att) {
-    sim::WorldConfig wc;
+    Scenario s = scenario("trot", 3.0);
+    sim::WorldConfig wc = world_config(s);
     wc.terrain.boxes.push_back(sim::TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02),
                                                Eigen::Vector3d(0.05, 0.05, 0.02), Eigen::Vector3d::Zero()});
-    sim::World w(model(), wc);
-    EXPECT_FALSE(w.settle().has_value());
-    gaits::GaitParams p;
+    gaits::GaitParams& p = s.params;
+    p = gaits::GaitParams{};
     p.foot = gaits::FootMappingParams{.d_step = 0, .h = 0.27, .g_c = 0, .g_p = 0};
     p.hopf.omega_swing = p.hopf.omega_stance = 1.0;
     p.cartesian_gains = gaits::simplified_cartesian_gains(1000, 40);
     p.k_att = k_att;
-    gaits::CpgController c(p, gaits::initial_hopf_state(p.phi, 0, 1, 1), 0.001);
-    gaits::ControllerInput in;
-    for (int i = 0; i < 3000; ++i) {
-      sense(w.state(), in);
-      EXPECT_FALSE(w.step(c.update(in).tau).has_value());
-    }
-    return w.state().rpy.head<2>().norm();
+    p.r0_min = p.r0_max = 1.0;  // every oscillator on its limit cycle from the start
+    Rollout r(model(), s, wc);
+    r.start();
+    while (!r.finished()) r.step();
+    EXPECT_EQ(r.finish().status, RunStatus::finished);
+    return r.state().rpy.head<2>().norm();
   };
   const double without = tilt(0), with = tilt(300);
   EXPECT_GT(without, 0.08);
@@ -124,16 +122,12 @@ TEST(Run, AttitudeVmcLevelsATiltedTrunk) {
 
 // gaits/ FK of the simulated joint angles, placed with the simulated trunk pose, lands on the simulated feet.
 TEST(Run, GaitsKinematicsAgreeWithTheSimulatedFeet) {
-  const Scenario s = scenario("trot", 2.0);
-  sim::World w(model(), world_config(s));
-  ASSERT_FALSE(w.settle().has_value());
-  gaits::CpgController c(s.params, gaits::initial_hopf_state(s.params.phi, 0), s.dt);
-  gaits::ControllerInput in;
+  Rollout r(model(), scenario("trot", 2.0));
+  r.start();
   double worst = 0;
-  for (int i = 0; i < 2000; ++i) {
-    sense(w.state(), in);
-    ASSERT_FALSE(w.step(c.update(in).tau).has_value());
-    const sim::SimState& now = w.state();
+  while (!r.finished()) {
+    r.step();
+    const sim::SimState& now = r.state();
     for (int leg = 0; leg < 4; ++leg) {
       const Eigen::Vector3d p_leg = gaits::leg_fk(now.q.segment<3>(3 * leg), gaits::kSideSign[leg]);
       const Eigen::Vector3d p_world =
@@ -141,6 +135,7 @@ TEST(Run, GaitsKinematicsAgreeWithTheSimulatedFeet) {
       worst = std::max(worst, (p_world - now.feet[leg].p_world).norm());
     }
   }
+  EXPECT_EQ(r.steps_done(), 2000);
   EXPECT_LT(worst, 1e-3);
 }
 

@@ -1,6 +1,8 @@
 #include "gaits/gait.hpp"
 
+#include <array>
 #include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -28,6 +30,33 @@ TEST(Gait, PresetsEqualTheSeedMatricesModulo2Pi) {
         EXPECT_NEAR(wrap_pi(p(i, j) - m(i, j)), 0.0, 1e-12) << to_string(g) << i << j;
     EXPECT_NO_THROW(validate_phase_offsets(m));
   }
+}
+
+// All six matrices, entered row by row as the seed prints eq. 2-7, against the presets entry by entry.
+TEST(Gait, AllSixPresetsAreEquations2To7EntryByEntry) {
+  const double p = kPi;
+  const std::pair<Gait, std::array<double, 16>> seed[] = {
+      {Gait::trot, {0, p, p, 0, -p, 0, 0, -p, -p, 0, 0, -p, 0, p, p, 0}},  // eq. 2
+      {Gait::walk,
+       {0, p, 3 * p / 2, p / 2, -p, 0, p / 2, -p / 2, -3 * p / 2, -p / 2, 0, -p, -p / 2,  // eq. 3
+        p / 2, p, 0}},
+      {Gait::bound, {0, 0, -p, -p, 0, 0, -p, -p, p, p, 0, 0, p, p, 0, 0}},  // eq. 4
+      {Gait::pace, {0, p, 0, p, -p, 0, -p, 0, 0, p, 0, p, -p, 0, -p, 0}},   // eq. 5
+      {Gait::pronk, {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}},      // eq. 6
+      {Gait::gallop,
+       {0, -p / 5, -6 * p / 5, -p, p / 5, 0, -p, -4 * p / 5, 6 * p / 5, p, 0, p / 5, p,  // eq. 7
+        4 * p / 5, -p / 5, 0}},
+  };
+  for (const auto& [g, m] : seed) {
+    const PhaseOffsets phi = phase_offsets(g);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j)
+        EXPECT_NEAR(wrap_pi(phi(i, j) - m[4 * i + j]), 0.0, 1e-12)
+            << to_string(g) << " (" << i << ", " << j << ")";
+  }
+  // The test can fail: bound's front legs are in phase with each other and half a cycle from the rear.
+  EXPECT_GT(std::abs(wrap_pi(phase_offsets(Gait::bound)(0, 2))), 3.0);
+  EXPECT_LT(std::abs(wrap_pi(phase_offsets(Gait::bound)(0, 1))), 1e-12);
 }
 
 TEST(Gait, EverySeedGaitIsConsistent) {

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/run_record.hpp"
 #include "reports/figure.hpp"
 #include "reports/flatten.hpp"
 #include "reports/results_csv.hpp"
@@ -25,19 +26,41 @@ fs::path dir() {
 }
 using testing::slurp;
 
-// Three runs of two gaits, written out of order (as a resumed search leaves them), plus a torn tail.
+// Four runs of two gaits, written out of order (as a resumed search leaves them), plus a torn tail.
+// Ids: 16 hex digits ending in the run's tag (a0, a1, b2, c3).
+std::string id(const std::string& tag) {
+  return std::string(16 - tag.size(), '0') + tag;
+}
+
+engine::RunRecord record(const std::string& tag, std::uint64_t index, const std::string& gait, double g_c,
+                         engine::RunStatus status, double objective, double v_base, std::optional<double> cot,
+                         std::optional<double> duty_ratio) {
+  engine::RunRecord r;
+  r.run_id = id(tag);
+  r.index = index;
+  r.gait = gait;
+  r.gait_index = gait == "trot" ? 0 : 1;
+  r.point = {{"g_c", g_c}};
+  r.result.status = status;
+  r.result.objective = objective;
+  r.result.v_base = v_base;
+  r.result.cot = cot;
+  r.result.duty_ratio = duty_ratio;
+  if (status == engine::RunStatus::failed) r.result.failure = "blew up, badly";
+  return r;
+}
+
 fs::path fixed_log() {
+  using engine::RunStatus;
   const fs::path p = dir() / "results.jsonl";
   std::ofstream o(p);
-  o << R"({"run_id":"b2","index":2,"gait":"walk","gait_index":1,"seed":0,"point":{"g_c":0.05},"status":"fallen","objective":0.0,"v_base":0.1,"cot":5.0,"duty_ratio":null,"legs":[{"leg":"FR","stance_time":0.1}],"tau_peak":[1,2]})"
-    << "\n"
-    << R"({"run_id":"a0","index":0,"gait":"trot","gait_index":0,"seed":0,"point":{"g_c":0.04},"status":"finished","objective":120.5,"v_base":0.8,"cot":1.5,"duty_ratio":1.5,"legs":[{"leg":"FR","stance_time":0.09}],"tau_peak":[3,4]})"
-    << "\n"
-    << R"({"run_id":"a1","index":1,"gait":"trot","gait_index":0,"seed":0,"point":{"g_c":0.05},"status":"finished","objective":130.25,"v_base":0.85,"cot":1.4,"duty_ratio":1.4,"legs":[{"leg":"FR","stance_time":0.08}],"tau_peak":[5,6]})"
-    << "\n"
-    << R"({"run_id":"c3","index":3,"gait":"walk","gait_index":1,"seed":0,"point":{"g_c":0.04},"status":"failed","failure":"blew up, badly","objective":0.0})"
-    << "\n"
-    << R"({"run_id":"torn","ind)";
+  for (const engine::RunRecord& r :
+       {record("b2", 2, "walk", 0.05, RunStatus::fallen, 0.0, 0.1, 5.0, std::nullopt),
+        record("a0", 0, "trot", 0.04, RunStatus::finished, 120.5, 0.8, 1.5, 1.5),
+        record("a1", 1, "trot", 0.05, RunStatus::finished, 130.25, 0.85, 1.4, 1.4),
+        record("c3", 3, "walk", 0.04, RunStatus::failed, 0.0, 0.0, std::nullopt, std::nullopt)})
+    o << engine::to_json(r).dump() << "\n";
+  o << R"({"run_id":"torn","ind)";
   return p;
 }
 
@@ -67,10 +90,10 @@ TEST(ResultsCsv, RowsInIndexOrderWithEveryColumn) {
   EXPECT_EQ(header.rfind("run_id,index,gait,seed,g_c,status,failure,cot,", 0), 0u) << header;
   EXPECT_NE(header.find(",legs.FR.stance_time,"), std::string::npos);
   EXPECT_NE(header.find(",objective,"), std::string::npos);
-  EXPECT_EQ(row0.rfind("a0,0,trot,0,0.04,finished,,1.5,", 0), 0u) << row0;
-  EXPECT_EQ(row1.rfind("a1,1,trot,0,0.05,finished,,1.4,", 0), 0u) << row1;
-  EXPECT_EQ(row2.rfind("b2,2,walk,0,0.05,fallen,,5.0,", 0), 0u) << row2;
-  EXPECT_EQ(row3.rfind("c3,3,walk,0,0.04,failed,\"blew up, badly\",", 0), 0u) << row3;
+  EXPECT_EQ(row0.rfind("00000000000000a0,0,trot,0,0.04,finished,,1.5,", 0), 0u) << row0;
+  EXPECT_EQ(row1.rfind("00000000000000a1,1,trot,0,0.05,finished,,1.4,", 0), 0u) << row1;
+  EXPECT_EQ(row2.rfind("00000000000000b2,2,walk,0,0.05,fallen,,5.0,", 0), 0u) << row2;
+  EXPECT_EQ(row3.rfind("00000000000000c3,3,walk,0,0.04,failed,\"blew up, badly\",", 0), 0u) << row3;
   // Every row has as many fields as the header (the quoted comma is one field).
   const auto fields = [](const std::string& l) {
     int n = 1;
@@ -88,11 +111,11 @@ TEST(ResultsCsv, RowsInIndexOrderWithEveryColumn) {
 TEST(Summary, BestRunAndOutcomesPerGait) {
   const nlohmann::json s = search_summary(fixed_log(), {"trot", "walk"});
   EXPECT_EQ(s["runs"], 4);
-  EXPECT_EQ(s["by_gait"][0]["best"]["run_id"], "a1");
+  EXPECT_EQ(s["by_gait"][0]["best"]["run_id"], id("a1"));
   EXPECT_EQ(s["by_gait"][0]["finished"], 2);
   EXPECT_EQ(s["by_gait"][1]["fallen"], 1);
   EXPECT_EQ(s["by_gait"][1]["failed"], 1);
-  EXPECT_EQ(s["by_gait"][1]["best"]["run_id"], "b2");  // a fall scores 0 but still beats a failure
+  EXPECT_EQ(s["by_gait"][1]["best"]["run_id"], id("b2"));  // a fall scores 0 but still beats a failure
 }
 
 TEST(SearchReport, SensitivityMeansAndBestsPerValue) {
@@ -101,10 +124,12 @@ TEST(SearchReport, SensitivityMeansAndBestsPerValue) {
   EXPECT_DOUBLE_EQ(r.sensitivity[0][0][0].mean, 120.5);
   EXPECT_DOUBLE_EQ(r.sensitivity[0][0][1].best, 130.25);
   EXPECT_EQ(r.sensitivity[0][1][0].runs, 1u);  // the failed walk run counts, as 0
-  EXPECT_EQ(r.top[0][0]["run_id"], "a1");
+  EXPECT_EQ(r.top[0][0]["run_id"], id("a1"));
   const std::string md = search_report_markdown(r, "T");
   EXPECT_NE(md.find("| trot | 2 | 2 | 0 | 0 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| 1 | `a1` | 0.05 | 130.2 | 0.85 | 1.4 | 1.4 | finished |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 1 | `00000000000000a1` | 0.05 | 130.2 | 0.85 | 1.4 | 1.4 | finished |"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("| 0.04 | 120.50 | 120.50 | 1 | 0.00 | 0.00 | 1 |"), std::string::npos) << md;
 }
 

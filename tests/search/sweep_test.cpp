@@ -9,8 +9,10 @@
 #include "engine/results_log.hpp"
 #include "engine/run.hpp"
 #include "reports/results_csv.hpp"
+#include "reports/summary.hpp"
 #include "search/candidate.hpp"
 #include "search/merge.hpp"
+#include "search/sampler.hpp"
 #include "test_support.hpp"
 
 namespace gaitsweep::search {
@@ -143,6 +145,56 @@ TEST(Sweep, BestOfAGridAroundThePresetIsAtLeastThePreset) {
   const double own = engine::run_scenario(model(), preset).objective;
   EXPECT_GE(*out.progress.best[0], own);
   EXPECT_GT(own, 0.0);
+}
+
+}  // namespace
+}  // namespace gaitsweep::search
+
+namespace gaitsweep::search {
+namespace {
+
+// `gaitsweep search --preset smoke` as version 0.1.0 wrote it (tests/fixtures/v0.1/, recorded before the
+// rollout, the typed records and the sampler contract): the same results.csv byte for byte, the same
+// summary.json.
+TEST(Sweep, TheSmokeSearchReproducesVersion01Outputs) {
+  const SearchSpec spec = parse_search_spec(search_preset("smoke"), "preset smoke");
+  SweepOptions o;
+  o.out_dir = fresh_dir("smoke_v01");
+  o.threads = 2;
+  const SweepOutcome out = run_sweep(model(), spec, o);
+  EXPECT_EQ(out.progress.done, 24u);
+  std::vector<std::string> dims;
+  for (const Dimension& d : spec.dimensions) dims.push_back(d.name);
+  reports::write_results_csv(o.out_dir / "results.jsonl", o.out_dir / "results.csv", dims);
+  const std::string fixtures = std::string(GAITSWEEP_SOURCE_DIR) + "/tests/fixtures/v0.1/";
+  EXPECT_EQ(slurp(o.out_dir / "results.csv"), slurp(fixtures + "smoke_results.csv"));
+  EXPECT_EQ(reports::search_summary(o.out_dir / "results.jsonl", spec.gaits),
+            nlohmann::json::parse(slurp(fixtures + "smoke_summary.json")));
+}
+
+// A dimension swept over a scenario field: the backend, like any other.
+TEST(Sweep, TheBackendIsADimensionLikeAnyField) {
+  if (!sim::backend_available(sim::Backend::mujoco)) GTEST_SKIP() << "mujoco is not built in";
+  const SearchSpec spec = parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 1.0},
+    "gaits": ["trot"], "dimensions": [{"name": "backend", "values": ["bullet", "mujoco"]},
+                                      {"name": "friction", "values": [0.8, 1.0]}]})"),
+                                            "test");
+  SweepOptions o;
+  o.out_dir = fresh_dir("backend_dimension");
+  (void)run_sweep(model(), spec, o);
+  std::vector<engine::RunRecord> runs;
+  (void)engine::for_each_record(o.out_dir / "results.jsonl",
+                                [&](const engine::RunRecord& r) { runs.push_back(r); });
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].point[0], (std::pair<std::string, nlohmann::json>{"backend", "bullet"}));
+  EXPECT_EQ(runs[2].point[0], (std::pair<std::string, nlohmann::json>{"backend", "mujoco"}));
+  EXPECT_NE(runs[0].run_id, runs[2].run_id);
+  EXPECT_NE(runs[0].result.displacement_x, runs[2].result.displacement_x);
+  const nlohmann::json record = nlohmann::json::parse(slurp(o.out_dir / "search.json"));
+  ASSERT_EQ(record["physics"].size(), 2u);
+  EXPECT_EQ(record["physics"][0]["backend"], "bullet");
+  EXPECT_EQ(record["physics"][1]["backend"], "mujoco");
+  EXPECT_EQ(record["physics"][0]["settings"]["solver_iterations"], 300);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-#include "sim/world.hpp"
+#include "sim/bullet_world.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -9,6 +9,7 @@
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
+#include <LinearMath/btScalar.h>
 #include <btBulletDynamicsCommon.h>
 #include <Eigen/Eigenvalues>
 
@@ -53,31 +54,15 @@ ComFrame principal_com_frame(const ModelLink& link) {
 
 }  // namespace
 
-void validate(const WorldConfig& c) {
-  auto fail = [](const std::string& field, double v, const std::string& accepted) {
-    std::ostringstream s;
-    s << "world: " << field << " = " << v << " is invalid; expected " << accepted;
-    throw ModelError(s.str());
-  };
-  if (!(c.dt > 0) || !std::isfinite(c.dt)) fail("dt", c.dt, "0 < dt [s]");
-  if (!std::isfinite(c.gravity)) fail("gravity", c.gravity, "a finite value [m/s^2]");
-  if (c.solver.iterations < 1) fail("solver.iterations", c.solver.iterations, ">= 1");
-  if (!(c.solver.residual_threshold >= 0))
-    fail("solver.residual_threshold", c.solver.residual_threshold, ">= 0");
-  if (!(c.robot_friction >= 0) || !std::isfinite(c.robot_friction))
-    fail("robot_friction", c.robot_friction, ">= 0");
-  if (!(c.ground_friction >= 0) || !std::isfinite(c.ground_friction))
-    fail("ground_friction", c.ground_friction, ">= 0");
-  if (!(c.torque_limit > 0)) fail("torque_limit", c.torque_limit, "> 0 [N m]");
-  if (!(c.max_coordinate_velocity > 0)) fail("max_coordinate_velocity", c.max_coordinate_velocity, "> 0");
-  if (!(c.payload.mass >= 0) || c.payload.mass > 100)
-    fail("payload.mass", c.payload.mass, "0 <= mass <= 100 [kg]");
-  for (const TerrainBox& b : c.terrain.boxes)
-    if (!((b.half_extents.array() > 0).all()) || !b.center.allFinite() || !b.rpy.allFinite())
-      throw ModelError("world: terrain box with non-positive size or non-finite pose");
-}
+// What restore() needs: the multibody's coordinates and rates, exactly as Bullet stores them.
+struct BulletSnapshot final : WorldSnapshot {
+  SimState state;
+  btVector3 base_pos, base_vel, base_omega;
+  btQuaternion world_to_base;
+  std::vector<btScalar> joint_pos, joint_vel;  // per multibody link (0 for fixed links)
+};
 
-struct World::Impl {
+struct BulletWorld::Impl {
   WorldConfig config;
   A1Model model;  // with the payload merged
 
@@ -101,6 +86,7 @@ struct World::Impl {
   Eigen::Isometry3d X_com_base = Eigen::Isometry3d::Identity();  // base link frame in the base COM frame
 
   SimState state;
+  std::unique_ptr<BulletSnapshot> initial;
   int last_iterations = -1;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
@@ -116,6 +102,7 @@ struct World::Impl {
     build_robot();
     read_state();
     state.t = 0.0;
+    initial = take_snapshot();
   }
 
   ~Impl() {
@@ -320,6 +307,52 @@ struct World::Impl {
     return std::nullopt;
   }
 
+  std::unique_ptr<BulletSnapshot> take_snapshot() const {
+    auto s = std::make_unique<BulletSnapshot>();
+    s->state = state;
+    s->base_pos = body->getBasePos();
+    s->base_vel = body->getBaseVel();
+    s->base_omega = body->getBaseOmega();
+    s->world_to_base = body->getWorldToBaseRot();
+    for (int i = 0; i < body->getNumLinks(); ++i) {
+      const bool moving = body->getLink(i).m_dofCount == 1;
+      s->joint_pos.push_back(moving ? body->getJointPos(i) : 0.0);
+      s->joint_vel.push_back(moving ? body->getJointVel(i) : 0.0);
+    }
+    return s;
+  }
+
+  // Every collision object leaves the world (their pairs and contact manifolds with them), the broadphase
+  // resets its counters, and they come back in the order they were built in.
+  void rebuild_collision_state() {
+    for (auto& c : colliders) world.removeCollisionObject(c.get());
+    for (auto& s : statics) world.removeCollisionObject(s.get());
+    broadphase.resetPool(&dispatcher);
+    for (auto& s : statics)
+      world.addCollisionObject(s.get(), btBroadphaseProxy::StaticFilter,
+                               btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+    for (auto& c : colliders)
+      world.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+  }
+
+  void restore(const BulletSnapshot& s) {
+    body->clearForcesAndTorques();
+    body->setBasePos(s.base_pos);
+    body->setBaseVel(s.base_vel);
+    body->setBaseOmega(s.base_omega);
+    body->setWorldToBaseRot(s.world_to_base);
+    for (int i = 0; i < body->getNumLinks(); ++i) {
+      if (body->getLink(i).m_dofCount != 1) continue;
+      body->setJointPos(i, s.joint_pos[static_cast<std::size_t>(i)]);
+      body->setJointVel(i, s.joint_vel[static_cast<std::size_t>(i)]);
+    }
+    body->forwardKinematics(scratch_q, scratch_m);
+    body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
+    rebuild_collision_state();
+    state = s.state;
+    last_iterations = -1;
+  }
+
   std::optional<SimFailure> step(const JointVector& tau) {
     const double lim = config.torque_limit;
     for (int i = 0; i < 12; ++i) {
@@ -346,39 +379,65 @@ struct World::Impl {
   }
 };
 
-World::World(const A1Model& model, const WorldConfig& config)
+BulletWorld::BulletWorld(const A1Model& model, const WorldConfig& config)
     : impl_(std::make_unique<Impl>(model, config)) {}
-World::~World() = default;
-World::World(World&&) noexcept = default;
-World& World::operator=(World&&) noexcept = default;
+BulletWorld::~BulletWorld() = default;
 
-JointVector settling_torque(const Settling& settling, const WorldConfig& config, const SimState& state) {
-  JointVector q_target;
-  for (int leg = 0; leg < 4; ++leg) q_target.segment<3>(3 * leg) = config.init_leg_q;
-  return settling.kp * (q_target - state.q) - settling.kd * state.qd;
-}
-
-std::optional<SimFailure> World::settle(const Settling& settling) {
-  for (int i = 0; i < settling.steps; ++i)
-    if (auto failure = impl_->step(settling_torque(settling, impl_->config, impl_->state))) return failure;
-  impl_->state.t = 0.0;
-  return std::nullopt;
-}
-
-std::optional<SimFailure> World::step(const JointVector& tau) {
+std::optional<SimFailure> BulletWorld::step(const JointVector& tau) {
   return impl_->step(tau);
 }
-const SimState& World::state() const {
+const SimState& BulletWorld::state() const {
   return impl_->state;
 }
-const WorldConfig& World::config() const {
+const WorldConfig& BulletWorld::config() const {
   return impl_->config;
 }
-int World::last_solver_iterations() const {
+int BulletWorld::last_solver_iterations() const {
   return impl_->last_iterations;
 }
-double World::robot_mass() const {
+double BulletWorld::robot_mass() const {
   return impl_->model.total_mass();
+}
+void BulletWorld::set_time(double t) {
+  impl_->state.t = t;
+}
+
+std::unique_ptr<WorldSnapshot> BulletWorld::snapshot() const {
+  return impl_->take_snapshot();
+}
+
+void BulletWorld::restore(const WorldSnapshot& snapshot) {
+  const auto* s = dynamic_cast<const BulletSnapshot*>(&snapshot);
+  if (!s) throw ModelError("restore: the snapshot is not of a Bullet world");
+  if (s->joint_pos.size() != static_cast<std::size_t>(impl_->body->getNumLinks()))
+    throw ModelError("restore: the snapshot is of a world with another link layout");
+  impl_->restore(*s);
+}
+
+void BulletWorld::reset() {
+  impl_->restore(*impl_->initial);
+}
+
+PhysicsInfo BulletWorld::info() const {
+  const WorldConfig& c = impl_->config;
+  PhysicsInfo i;
+  i.backend = "bullet";
+  i.engine = "Bullet btMultiBody, double precision";
+  i.version = std::to_string(btGetVersion() / 100) + "." + std::to_string(btGetVersion() % 100);
+  i.settings = {{"dt", c.dt},
+                {"gravity", c.gravity},
+                {"solver_iterations", c.solver.iterations},
+                {"erp2", c.solver.erp2},
+                {"friction_erp", c.solver.friction_erp},
+                {"warmstarting_factor", c.solver.warmstarting_factor},
+                {"residual_threshold", c.solver.residual_threshold},
+                {"linear_slop", c.solver.linear_slop},
+                {"robot_friction", c.robot_friction},
+                {"ground_friction", c.ground_friction},
+                {"torque_limit", c.torque_limit},
+                {"self_collision", c.self_collision ? 1.0 : 0.0},
+                {"merge_fixed_links", c.merge_fixed_links ? 1.0 : 0.0}};
+  return i;
 }
 
 }  // namespace gaitsweep::sim

@@ -1,4 +1,5 @@
-#include "sim/world.hpp"
+#include "sim/bullet_world.hpp"
+#include "sim/world_factory.hpp"
 
 #include <cstring>
 #include <numbers>
@@ -28,8 +29,8 @@ const A1Model& model() {
   return m;
 }
 
-TEST(World, StartPoseFeetAreWhereTheFactSheetSays) {
-  World w(model(), WorldConfig{});
+TEST(BulletWorld, StartPoseFeetAreWhereTheFactSheetSays) {
+  BulletWorld w(model(), WorldConfig{});
   const SimState& s = w.state();
   for (int f = 0; f < 4; ++f) {
     const Eigen::Vector3d p = s.R_world_base.transpose() * (s.feet[f].p_world - s.p_world_base);
@@ -42,8 +43,8 @@ TEST(World, StartPoseFeetAreWhereTheFactSheetSays) {
   EXPECT_NEAR(s.p_world_base.z(), 0.305, 1e-12);
 }
 
-TEST(World, StandsOnJointPdWithTheSoftSettlingGains) {
-  World w(model(), WorldConfig{});
+TEST(BulletWorld, StandsOnJointPdWithTheSoftSettlingGains) {
+  BulletWorld w(model(), WorldConfig{});
   ASSERT_FALSE(w.settle().has_value());
   EXPECT_DOUBLE_EQ(w.state().t, 0.0);
   double z_min = 1, z_max = 0;
@@ -64,8 +65,8 @@ TEST(World, StandsOnJointPdWithTheSoftSettlingGains) {
   EXPECT_NEAR(w.state().R_world_base(2, 2), 1.0, 1e-4);
 }
 
-TEST(World, ZeroTorqueCollapsesAndStaysFinite) {
-  World w(model(), WorldConfig{});
+TEST(BulletWorld, ZeroTorqueCollapsesAndStaysFinite) {
+  BulletWorld w(model(), WorldConfig{});
   for (int i = 0; i < 3000; ++i) ASSERT_FALSE(w.step(JointVector::Zero()).has_value());
   const SimState& s = w.state();
   EXPECT_LT(s.p_world_base.z(), 0.15);
@@ -74,8 +75,8 @@ TEST(World, ZeroTorqueCollapsesAndStaysFinite) {
   EXPECT_LT(s.v_world.norm(), 0.05);  // at rest
 }
 
-TEST(World, TorquesAreClippedToTheLimitAndRecorded) {
-  World w(model(), WorldConfig{});
+TEST(BulletWorld, TorquesAreClippedToTheLimitAndRecorded) {
+  BulletWorld w(model(), WorldConfig{});
   JointVector tau = JointVector::Constant(100.0);
   tau[4] = -100.0;
   tau[5] = 12.0;
@@ -86,13 +87,13 @@ TEST(World, TorquesAreClippedToTheLimitAndRecorded) {
   // The clip changes the motion: the same command with a looser limit moves the joint faster.
   WorldConfig loose;
   loose.torque_limit = 100.0;
-  World w2(model(), loose);
+  BulletWorld w2(model(), loose);
   ASSERT_FALSE(w2.step(tau).has_value());
   EXPECT_GT(std::abs(w2.state().qd[0]), 2 * std::abs(w.state().qd[0]));
 }
 
-TEST(World, JointLimitsHoldTheCalf) {
-  World w(model(), WorldConfig{});
+TEST(BulletWorld, JointLimitsHoldTheCalf) {
+  BulletWorld w(model(), WorldConfig{});
   JointVector tau = JointVector::Zero();
   for (int leg = 0; leg < 4; ++leg) tau[3 * leg + 2] = -33.5;  // drive every knee into its lower limit
   for (int i = 0; i < 1500; ++i) ASSERT_FALSE(w.step(tau).has_value());
@@ -111,7 +112,7 @@ double foot_slide(double robot_mu, double ground_mu) {
   WorldConfig c;
   c.robot_friction = robot_mu;
   c.ground_friction = ground_mu;
-  World w(model(), c);
+  BulletWorld w(model(), c);
   const auto start = w.state().feet;
   for (int i = 0; i < 1500; ++i) EXPECT_FALSE(w.step(stand_pd(w.state(), 20, 0.5)).has_value());
   double slide = 0;
@@ -119,7 +120,7 @@ double foot_slide(double robot_mu, double ground_mu) {
   return slide;
 }
 
-TEST(World, FrictionCombinesAsAProduct) {
+TEST(BulletWorld, FrictionCombinesAsAProduct) {
   const double grip = foot_slide(1.0, 1.0);
   const double slip_robot = foot_slide(0.0, 1.0);
   const double slip_ground = foot_slide(1.0, 0.0);
@@ -133,14 +134,14 @@ TEST(World, FrictionCombinesAsAProduct) {
 SimState stand_with_payload(double x) {
   WorldConfig c;
   c.payload = Payload{5.0, Eigen::Vector3d(x, 0.0, 0.0)};
-  World w(model(), c);
+  BulletWorld w(model(), c);
   EXPECT_FALSE(w.settle().has_value());
   for (int i = 0; i < 2000; ++i) EXPECT_FALSE(w.step(stand_pd(w.state())).has_value());
   EXPECT_NEAR(w.robot_mass(), model().total_mass() + 5.0, 1e-9);
   return w.state();
 }
 
-TEST(World, PayloadIsCarriedByTheFeet) {
+TEST(BulletWorld, PayloadIsCarriedByTheFeet) {
   const SimState front = stand_with_payload(0.1);
   const SimState rear = stand_with_payload(-0.1);
   double sum = 0;
@@ -154,11 +155,11 @@ TEST(World, PayloadIsCarriedByTheFeet) {
   EXPECT_GT(front_share(front), front_share(rear) + 0.1);
 }
 
-TEST(World, TerrainBoxLiftsTheFootStandingOnIt) {
+TEST(BulletWorld, TerrainBoxLiftsTheFootStandingOnIt) {
   WorldConfig c;
   c.terrain.boxes.push_back(TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02),
                                        Eigen::Vector3d(0.05, 0.05, 0.02), Eigen::Vector3d::Zero()});
-  World w(model(), c);
+  BulletWorld w(model(), c);
   ASSERT_FALSE(w.settle().has_value());
   EXPECT_TRUE(w.state().feet[0].contact);
   EXPECT_NEAR(w.state().feet[0].p_world.z(), 0.04 + 0.02, 0.005);  // box top + sphere radius
@@ -166,9 +167,9 @@ TEST(World, TerrainBoxLiftsTheFootStandingOnIt) {
   EXPECT_LT(w.state().rpy.x(), -0.02);  // the right (-y) side is lifted: negative roll
 }
 
-TEST(World, ParallelCopiesAreBitIdenticalToSerial) {
+TEST(BulletWorld, ParallelCopiesAreBitIdenticalToSerial) {
   auto trajectory = [] {
-    World w(model(), WorldConfig{});
+    BulletWorld w(model(), WorldConfig{});
     std::vector<double> out;
     JointVector tau;
     for (int i = 0; i < 800; ++i) {
@@ -192,19 +193,19 @@ TEST(World, ParallelCopiesAreBitIdenticalToSerial) {
   }
 }
 
-TEST(World, NonPositiveDtIsRefusedByName) {
+TEST(BulletWorld, NonPositiveDtIsRefusedByName) {
   WorldConfig c;
   c.dt = 0.0;
   try {
-    World w(model(), c);
+    BulletWorld w(model(), c);
     FAIL() << "expected ModelError";
   } catch (const ModelError& e) {
     EXPECT_NE(std::string(e.what()).find("dt = 0"), std::string::npos) << e.what();
   }
 }
 
-TEST(World, NonFiniteTorqueIsAFailureNotAPassOn) {
-  World w(model(), WorldConfig{});
+TEST(BulletWorld, NonFiniteTorqueIsAFailureNotAPassOn) {
+  BulletWorld w(model(), WorldConfig{});
   JointVector tau = JointVector::Zero();
   tau[3] = std::numeric_limits<double>::quiet_NaN();
   const auto failure = w.step(tau);
@@ -213,10 +214,10 @@ TEST(World, NonFiniteTorqueIsAFailureNotAPassOn) {
   EXPECT_TRUE(w.state().q.allFinite());
 }
 
-TEST(World, SolverEarlyExitKeepsStandingCheap) {
+TEST(BulletWorld, SolverEarlyExitKeepsStandingCheap) {
   WorldConfig c;
   c.count_solver_iterations = true;
-  World w(model(), c);
+  BulletWorld w(model(), c);
   ASSERT_FALSE(w.settle().has_value());
   int total = 0;
   for (int i = 0; i < 500; ++i) {
@@ -236,11 +237,11 @@ namespace {
 
 // The merged model is the same robot: same start feet, same standing, foot contacts still found on the
 // sphere.
-TEST(World, MergedFixedLinksSimulateTheSameRobot) {
+TEST(BulletWorld, MergedFixedLinksSimulateTheSameRobot) {
   WorldConfig merged_config;
   merged_config.merge_fixed_links = true;
-  World merged(default_a1_model(), merged_config);
-  World kept(default_a1_model(), WorldConfig{});
+  BulletWorld merged(default_a1_model(), merged_config);
+  BulletWorld kept(default_a1_model(), WorldConfig{});
   for (int f = 0; f < 4; ++f)
     EXPECT_LT((merged.state().feet[f].p_world - kept.state().feet[f].p_world).norm(), 1e-9);
   ASSERT_FALSE(merged.settle().has_value());
@@ -257,9 +258,9 @@ TEST(World, MergedFixedLinksSimulateTheSameRobot) {
   }
   EXPECT_NEAR(sum, model().total_mass() * 9.8, 0.01 * sum);
   // A calf lying on the ground is not a foot contact: zero torque folds the legs onto the calves.
-  World folded(default_a1_model(), merged_config);
+  BulletWorld folded(default_a1_model(), merged_config);
   for (int i = 0; i < 3000; ++i) ASSERT_FALSE(folded.step(JointVector::Zero()).has_value());
-  World folded_kept(default_a1_model(), WorldConfig{});
+  BulletWorld folded_kept(default_a1_model(), WorldConfig{});
   for (int i = 0; i < 3000; ++i) ASSERT_FALSE(folded_kept.step(JointVector::Zero()).has_value());
   for (int f = 0; f < 4; ++f) EXPECT_EQ(folded.state().feet[f].contact, folded_kept.state().feet[f].contact);
 }

@@ -1,0 +1,139 @@
+#include "engine/bench_suite.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "engine/config_error.hpp"
+#include "engine/throughput.hpp"
+
+namespace gaitsweep::engine {
+
+double BenchFigure::median() const {
+  std::vector<double> s = samples;
+  std::sort(s.begin(), s.end());
+  return s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
+}
+double BenchFigure::min() const {
+  return *std::min_element(samples.begin(), samples.end());
+}
+double BenchFigure::max() const {
+  return *std::max_element(samples.begin(), samples.end());
+}
+
+std::vector<BenchFigure> throughput_figures(const sim::A1Model& model, bool quick, int threads) {
+  const int reps = quick ? 3 : 5;
+  const int steps = quick ? 3000 : 10000;
+  const double trot_seconds = quick ? 3.0 : 10.0;
+  const int runs = 4 * threads;  // a whole number of runs per thread: no tail in the all-threads figure
+  const double run_seconds = quick ? 2.0 : 3.0;
+  sim::SolverSettings s300, s50, s300x, s50x;
+  s50.iterations = 50;
+  s300x.residual_threshold = 0;
+  s50x.iterations = 50;
+  s50x.residual_threshold = 0;
+  std::vector<BenchFigure> figures;
+  auto sample = [&](const std::string& name, const std::string& unit, bool higher_is_better, double value) {
+    auto it =
+        std::find_if(figures.begin(), figures.end(), [&](const BenchFigure& f) { return f.name == name; });
+    if (it == figures.end())
+      it = figures.insert(figures.end(), BenchFigure{name, unit, higher_is_better, {}});
+    it->samples.push_back(value);
+  };
+  for (int r = 0; r < reps; ++r) {
+    sample("standing_steps_per_s_300", "steps/s", true, standing_steps_per_second(model, s300, steps));
+    sample("standing_steps_per_s_50", "steps/s", true, standing_steps_per_second(model, s50, steps));
+    sample("standing_steps_per_s_300_no_early_exit", "steps/s", true,
+           standing_steps_per_second(model, s300x, steps / 5));
+    sample("standing_steps_per_s_50_no_early_exit", "steps/s", true,
+           standing_steps_per_second(model, s50x, steps / 5));
+    sample("standing_steps_per_s_300_merged_links", "steps/s", true,
+           standing_steps_per_second(model, s300, steps, true));
+    const TrotTiming t = trot_run_vs_replay(model, s300, trot_seconds);
+    sample("trot_run_steps_per_s_300", "steps/s", true, t.run_steps_per_second);
+    sample("trot_physics_only_steps_per_s_300", "steps/s", true, t.replay_steps_per_second);
+    sample("trot_control_overhead_pct", "%", false, 100.0 * t.overhead());
+    sample("trot_run_steps_per_s_50", "steps/s", true,
+           trot_run_vs_replay(model, s50, trot_seconds).run_steps_per_second);
+    sample("trot_run_steps_per_s_300_merged_links", "steps/s", true,
+           trot_run_vs_replay(model, s300, trot_seconds, true).run_steps_per_second);
+    sample("controller_update_ns", "ns", false, controller_update_ns(quick ? 200000 : 1000000));
+    const double one = runs_per_second(model, 1, 4, run_seconds);
+    const double all = runs_per_second(model, threads, runs, run_seconds);
+    sample("runs_per_s_1_thread", "runs/s", true, one);
+    sample("runs_per_s_all_threads", "runs/s", true, all);
+    sample("parallel_efficiency_pct", "%", true, 100.0 * all / (one * threads));
+  }
+  return figures;
+}
+
+nlohmann::json figures_json(const std::vector<BenchFigure>& figures) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const BenchFigure& f : figures)
+    j[f.name] = {{"median", f.median()},
+                 {"min", f.min()},
+                 {"max", f.max()},
+                 {"unit", f.unit},
+                 {"higher_is_better", f.higher_is_better},
+                 {"samples", f.samples}};
+  return j;
+}
+
+std::vector<BenchCheck> compare_with_baseline(const std::vector<BenchFigure>& figures,
+                                              const nlohmann::json& baseline, double tolerance) {
+  std::vector<BenchCheck> checks;
+  if (!baseline.is_object() || !baseline.contains("figures")) return checks;
+  for (const BenchFigure& f : figures) {
+    if (!baseline["figures"].contains(f.name)) continue;
+    const nlohmann::json& b = baseline["figures"][f.name];
+    if (!b.is_object() || !b.contains("median") || !b["median"].is_number())
+      throw ConfigError("--compare: figures." + f.name + ".median is missing or not a number");
+    const double base = b["median"].get<double>();
+    BenchCheck c{"throughput", f.name, "", true};
+    c.passed =
+        f.higher_is_better ? f.median() >= base * (1 - tolerance) : f.median() <= base * (1 + tolerance);
+    if (!c.passed) {
+      char m[256];
+      std::snprintf(m, sizeof m, "%s = %.1f %s against a baseline of %.1f (tolerance %.0f %%)",
+                    f.name.c_str(), f.median(), f.unit.c_str(), base, 100 * tolerance);
+      c.message = m;
+    }
+    checks.push_back(c);
+  }
+  return checks;
+}
+
+BackendComparison compare_backends(const sim::A1Model& model, sim::Backend peer, bool quick) {
+  const int steps = quick ? 3000 : 10000;
+  const double seconds = quick ? 3.0 : 10.0;
+  const sim::SolverSettings solver;
+  BackendComparison c;
+  c.peer = std::string(sim::to_string(peer));
+  c.standing_steps_per_s = standing_steps_per_second(model, solver, steps, false, peer);
+  const TrotTiming theirs = trot_run_vs_replay(model, solver, seconds, false, peer);
+  c.trot_steps_per_s = theirs.run_steps_per_second;
+  c.trot_v_base = theirs.result.v_base;
+  c.trot_fell = theirs.result.fallen;
+  c.ours_standing_steps_per_s = standing_steps_per_second(model, solver, steps);
+  const TrotTiming ours = trot_run_vs_replay(model, solver, seconds);
+  c.ours_trot_steps_per_s = ours.run_steps_per_second;
+  c.ours_trot_v_base = ours.result.v_base;
+  sim::WorldConfig wc;
+  c.version = sim::make_world(peer, model, wc)->info().version;
+  return c;
+}
+
+nlohmann::json to_json(const BackendComparison& c) {
+  return {{"name", c.peer},
+          {"version", c.version},
+          {"standing_steps_per_s", c.standing_steps_per_s},
+          {"trot_steps_per_s", c.trot_steps_per_s},
+          {"trot_v_base", c.trot_v_base},
+          {"trot_fell", c.trot_fell},
+          {"ours_standing_steps_per_s", c.ours_standing_steps_per_s},
+          {"ours_trot_steps_per_s", c.ours_trot_steps_per_s},
+          {"ours_trot_v_base", c.ours_trot_v_base},
+          {"standing_ratio", c.ours_standing_steps_per_s / c.standing_steps_per_s},
+          {"trot_ratio", c.ours_trot_steps_per_s / c.trot_steps_per_s}};
+}
+
+}  // namespace gaitsweep::engine

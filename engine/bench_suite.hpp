@@ -1,0 +1,55 @@
+#pragma once
+// `gaitsweep bench` as functions: the throughput figures, their comparison with a baseline, and the
+// side-by-side comparison of two physics backends. The command only parses and prints.
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/a1_model.hpp"
+#include "sim/world_factory.hpp"
+
+namespace gaitsweep::engine {
+
+/// One throughput figure over repetitions (wall-clock: compare as ratios within one process).
+struct BenchFigure {
+  std::string name, unit;
+  bool higher_is_better = true;
+  std::vector<double> samples;
+  [[nodiscard]] double median() const;
+  [[nodiscard]] double min() const;
+  [[nodiscard]] double max() const;
+};
+
+/// A pass/fail check of the bench (a figure against a baseline, a gait against its band).
+struct BenchCheck {
+  std::string suite, name, message;
+  bool passed = true;
+};
+
+/// The throughput suite: standing and trot steps/s (300 and 50 iterations, with and without the early exit,
+/// merged links), control overhead, controller update cost, runs/s on one and on `threads` threads.
+[[nodiscard]] std::vector<BenchFigure> throughput_figures(const sim::A1Model& model, bool quick, int threads);
+
+/// The figures as the JSON object of `bench --json` ({name: {median, min, max, unit, higher_is_better,
+/// samples}}).
+[[nodiscard]] nlohmann::json figures_json(const std::vector<BenchFigure>& figures);
+
+/// One check per figure that the baseline (a previous `bench --json`) also has: a drop beyond `tolerance`
+/// (a fraction) fails.
+[[nodiscard]] std::vector<BenchCheck> compare_with_baseline(const std::vector<BenchFigure>& figures,
+                                                            const nlohmann::json& baseline, double tolerance);
+
+/// The same model and trot scenario on the default backend and on `peer`.
+struct BackendComparison {
+  std::string peer, version;
+  double standing_steps_per_s = 0, trot_steps_per_s = 0;            ///< the peer
+  double ours_standing_steps_per_s = 0, ours_trot_steps_per_s = 0;  ///< bullet
+  double trot_v_base = 0, ours_trot_v_base = 0;                     ///< [m/s]
+  bool trot_fell = false;
+};
+[[nodiscard]] BackendComparison compare_backends(const sim::A1Model& model, sim::Backend peer, bool quick);
+[[nodiscard]] nlohmann::json to_json(const BackendComparison& c);
+
+}  // namespace gaitsweep::engine

@@ -1,0 +1,88 @@
+#include "engine/rollout.hpp"
+
+#include <stdexcept>
+
+#include "engine/run.hpp"
+#include "engine/sensing.hpp"
+#include "sim/world_factory.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+
+const Scenario& validated(const Scenario& s) {
+  validate(s);
+  return s;
+}
+
+}  // namespace
+
+Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace)
+    : Rollout(model, scenario, world_config(scenario), trace) {}
+
+Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, const sim::WorldConfig& world,
+                 TraceWriter* trace)
+    : scenario_(validated(scenario)),
+      world_(sim::make_world(scenario_.backend, model, world)),
+      controller_(scenario_controller(scenario_)),
+      trace_(trace),
+      total_(static_cast<long>(scenario_.duration / scenario_.dt + 0.5)) {}
+
+Rollout::~Rollout() = default;
+
+RunResult Rollout::failed(const sim::SimFailure& f, long steps) const {
+  RunResult r;
+  r.status = RunStatus::failed;
+  r.failure = f.reason;
+  r.t_end = world_->state().t;
+  r.steps = steps;
+  r.w_fall = 0.0;
+  r.objective = 0.0;
+  return r;
+}
+
+void Rollout::start() {
+  if (metrics_ || failure_) throw std::logic_error("Rollout::start called twice");
+  if (auto f = world_->settle()) {
+    failure_ = failed(*f, 0);
+    return;
+  }
+  metrics_.emplace(scenario_, world_->state(), world_->config().torque_limit);
+}
+
+void Rollout::step() {
+  sense(world_->state(), in_);
+  const gaits::ControllerOutput& out = controller_.update(in_);
+  after_step(out, world_->step(out.tau));
+}
+
+void Rollout::step(const gaits::ControllerOutput& out) {
+  sense(world_->state(), in_);
+  after_step(out, world_->step(out.tau));
+}
+
+void Rollout::after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure) {
+  if (!metrics_ || finished()) throw std::logic_error("Rollout::step outside start() .. finished()");
+  const long k = k_++;
+  if (failure) {
+    failure_ = failed(*failure, k + 1);
+    return;
+  }
+  metrics_->record(out, world_->state());
+  if (trace_) trace_->record(k, controller_, world_->state());
+}
+
+bool Rollout::finished() const {
+  return failure_ || k_ >= total_ || (scenario_.stop_on_fall && metrics_ && metrics_->eq18_fired());
+}
+
+RunResult Rollout::metrics() const {
+  if (failure_) return *failure_;
+  if (!metrics_) return RunResult{};
+  return metrics_->finish(world_->state());
+}
+
+RunResult Rollout::finish() const {
+  return metrics();
+}
+
+}  // namespace gaitsweep::engine

@@ -1,0 +1,76 @@
+#pragma once
+// The one closed loop of the engine: a scenario's world and controller stepped dt by dt and measured.
+// run_scenario, the benchmarks, the backend comparison and the tests all drive a Rollout; so can a policy
+// (step with its own controller output) and a pruner (the metrics so far at any step).
+//
+//   Rollout r(model, scenario);
+//   r.start();                      // build -> settle 1 s -> t = 0
+//   while (!r.finished()) r.step();  // sense -> controller -> clip -> step -> measure
+//   RunResult result = r.finish();
+
+#include <memory>
+#include <optional>
+
+#include "engine/metrics.hpp"
+#include "engine/run_result.hpp"
+#include "engine/scenario.hpp"
+#include "engine/trace.hpp"
+#include "gaits/cpg_controller.hpp"
+#include "sim/a1_model.hpp"
+#include "sim/physics_world.hpp"
+
+namespace gaitsweep::engine {
+
+class Rollout {
+ public:
+  /// Validates the scenario (ConfigError) and builds its world on its backend (ModelError when the backend
+  /// cannot honour it). With a trace, every k-th step is written to it.
+  Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace = nullptr);
+  /// The same in a world the caller configured (tests: a single box under one foot).
+  Rollout(const sim::A1Model& model, const Scenario& scenario, const sim::WorldConfig& world,
+          TraceWriter* trace = nullptr);
+  ~Rollout();
+  Rollout(const Rollout&) = delete;
+  Rollout& operator=(const Rollout&) = delete;
+
+  /// Settles the world (1 s of the framework's joint PD), then starts the clock, the controller and the
+  /// metrics at t = 0. A settling that blows up finishes the rollout as failed.
+  void start();
+  /// One control step with the scenario's CPG controller: sense -> update -> clip -> step -> measure.
+  void step();
+  /// One control step with an output computed elsewhere (a policy): its torques are applied, its desired
+  /// feet and joints are what the tracking metrics compare with.
+  void step(const gaits::ControllerOutput& out);
+
+  /// The duration is reached, the simulation failed, or eq. 18 fired with stop_on_fall.
+  [[nodiscard]] bool finished() const;
+  /// Every metric as of now (the objective of eq. 16 so far, for a pruner).
+  [[nodiscard]] RunResult metrics() const;
+  /// The run's result; a failed simulation is status failed with its reason.
+  [[nodiscard]] RunResult finish() const;
+
+  [[nodiscard]] long steps_done() const { return k_; }
+  [[nodiscard]] long steps_total() const { return total_; }
+  /// What the controller sensed before the last step.
+  [[nodiscard]] const gaits::ControllerInput& sensed() const { return in_; }
+  [[nodiscard]] const sim::SimState& state() const { return world_->state(); }
+  [[nodiscard]] const sim::PhysicsWorld& world() const { return *world_; }
+  [[nodiscard]] const gaits::CpgController& controller() const { return controller_; }
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+
+ private:
+  void after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure);
+  [[nodiscard]] RunResult failed(const sim::SimFailure& f, long steps) const;
+
+  Scenario scenario_;
+  std::unique_ptr<sim::PhysicsWorld> world_;
+  gaits::CpgController controller_;
+  std::optional<MetricsRecorder> metrics_;
+  TraceWriter* trace_;
+  gaits::ControllerInput in_;
+  long k_ = 0;
+  long total_ = 0;
+  std::optional<RunResult> failure_;
+};
+
+}  // namespace gaitsweep::engine

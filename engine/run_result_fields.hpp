@@ -1,0 +1,66 @@
+#pragma once
+// Every metric of a RunResult with its JSON key, declared once: for_each_metric visits them in order, and
+// both the JSON writer and the reader (engine/run_result_json.cpp) are visitors. Adding a metric: a member in
+// run_result.hpp, a line here, its computation in metrics.cpp.
+
+#include "engine/run_result.hpp"
+
+namespace gaitsweep::engine {
+
+/// Calls v(key, member) for every metric but status, failure and legs (written by run_result_json.cpp).
+/// R is RunResult or const RunResult.
+template <class R, class V>
+void for_each_metric(R& r, V&& v) {
+  v("t_end", r.t_end);
+  v("steps", r.steps);
+  v("v_base", r.v_base);
+  v("v_forward", r.v_forward);
+  v("displacement_x", r.displacement_x);
+  v("displacement_y", r.displacement_y);
+  v("final_yaw", r.final_yaw);
+  v("x0", r.x0);
+  v("xf", r.xf);
+  v("stance_time", r.stance_time);
+  v("swing_time", r.swing_time);
+  v("duty_cycle", r.duty_cycle);
+  v("duty_ratio", r.duty_ratio);
+  v("cot", r.cot);
+  v("cot_mass", r.cot_mass);
+  v("cot_g", r.cot_g);
+  v("energy", r.energy);
+  v("mean_power", r.mean_power);
+  const char* axes[3] = {"dx", "dy", "dz"};
+  const char* joints[3] = {"dq0", "dq1", "dq2"};
+  for (int a = 0; a < 3; ++a) {
+    v(std::string(axes[a]) + "_L0", r.foot_error_L0[a]);
+    v(std::string(joints[a]) + "_L0", r.joint_error_L0[a]);
+    v(std::string(axes[a]), r.foot_error_mean[a]);
+    v(std::string(joints[a]), r.joint_error_mean[a]);
+  }
+  v("o_bv", r.o_bv);
+  v("o_fw", r.o_fw);
+  v("o_fb", r.o_fb);
+  v("w_fb", r.w_fb);
+  v("w_fall", r.w_fall);
+  v("objective", r.objective);
+  v("fallen", r.fallen);
+  v("fall_time", r.fall_time);
+  v("fallen_eq18", r.fallen_eq18);
+  v("eq18_time", r.eq18_time);
+  v("roll_mean", r.roll_mean);
+  v("roll_std", r.roll_std);
+  v("roll_max_abs", r.roll_max_abs);
+  v("pitch_mean", r.pitch_mean);
+  v("pitch_std", r.pitch_std);
+  v("pitch_max_abs", r.pitch_max_abs);
+  v("yaw_error_mean", r.yaw_error_mean);
+  v("yaw_error_final", r.yaw_error_final);
+  v("heading_settle_time", r.heading_settle_time);
+  v("vmc_fraction", r.vmc_fraction);
+  v("tau_mean_abs", r.tau_mean_abs);
+  v("tau_peak", r.tau_peak);
+  v("saturation_time", r.saturation_time);
+  v("ik_clamped_steps", r.ik_clamped_steps);
+}
+
+}  // namespace gaitsweep::engine

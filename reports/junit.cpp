@@ -1,0 +1,68 @@
+#include "reports/junit.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace gaitsweep::reports {
+namespace {
+
+std::string escaped(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '&')
+      o += "&amp;";
+    else if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '"')
+      o += "&quot;";
+    else
+      o += c;
+  }
+  return o;
+}
+
+}  // namespace
+
+std::string junit_xml(const std::vector<engine::BenchCheck>& checks) {
+  std::ostringstream out;
+  auto failed = [](const engine::BenchCheck* c) { return !c->passed; };
+  std::vector<const engine::BenchCheck*> all;
+  for (const engine::BenchCheck& c : checks) all.push_back(&c);
+  out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"gaitsweep bench\" tests=\""
+      << checks.size() << "\" failures=\"" << std::count_if(all.begin(), all.end(), failed) << "\">\n";
+  std::vector<std::string> suites;
+  for (const engine::BenchCheck& c : checks)
+    if (std::find(suites.begin(), suites.end(), c.suite) == suites.end()) suites.push_back(c.suite);
+  for (const std::string& suite : suites) {
+    std::vector<const engine::BenchCheck*> in;
+    for (const engine::BenchCheck* c : all)
+      if (c->suite == suite) in.push_back(c);
+    out << "  <testsuite name=\"" << escaped(suite) << "\" tests=\"" << in.size() << "\" failures=\""
+        << std::count_if(in.begin(), in.end(), failed) << "\">\n";
+    for (const engine::BenchCheck* c : in) {
+      out << "    <testcase classname=\"gaitsweep.bench." << escaped(suite) << "\" name=\""
+          << escaped(c->name) << "\"";
+      if (c->passed)
+        out << "/>\n";
+      else
+        out << ">\n      <failure message=\"" << escaped(c->message) << "\"/>\n    </testcase>\n";
+    }
+    out << "  </testsuite>\n";
+  }
+  out << "</testsuites>\n";
+  return out.str();
+}
+
+void write_junit(const std::filesystem::path& path, const std::vector<engine::BenchCheck>& checks) {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
+  out << junit_xml(checks);
+  if (!out.flush()) throw std::runtime_error("cannot write '" + path.string() + "'");
+}
+
+}  // namespace gaitsweep::reports

@@ -1,0 +1,140 @@
+#include "reports/seed_tables_report.hpp"
+
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "engine/run.hpp"
+#include "engine/run_result_json.hpp"
+#include "engine/scheduler.hpp"
+#include "reports/seed_tables.hpp"
+#include "reports/trace_csv.hpp"
+#include "reports/trace_plots.hpp"
+
+namespace gaitsweep::reports {
+namespace {
+
+struct Traced {
+  std::string name;
+  TableColumn column;
+};
+
+}  // namespace
+
+TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::filesystem::path& out_dir,
+                                       double duration, int threads) {
+  namespace fs = std::filesystem;
+  using gaits::ControllerKind;
+  const fs::path& out = out_dir;
+  fs::create_directories(out / "plots");
+  fs::create_directories(out / "traces");
+  const engine::Scheduler scheduler(threads);
+
+  const std::vector<SeedTable> tables = seed_tables();
+  std::vector<std::vector<engine::Scenario>> scenarios;
+  std::vector<engine::Scenario> flat;
+  for (const SeedTable& t : tables) {
+    scenarios.emplace_back();
+    for (const TableColumn& c : t.columns) {
+      scenarios.back().push_back(scenario_of(c, duration));
+      engine::validate(scenarios.back().back());
+      flat.push_back(scenarios.back().back());
+    }
+  }
+  const std::vector<engine::RunResult> results = scheduler.run_batch(model, flat);
+  TableResults table_results;
+  std::size_t k = 0;
+  for (const SeedTable& t : tables) {
+    table_results.emplace_back();
+    for (std::size_t c = 0; c < t.columns.size(); ++c)
+      table_results.back().push_back(engine::to_json(results[k++]));
+  }
+
+  // The runs behind the figures, traced.
+  using engine::TerrainKind;
+  const std::vector<Traced> traced = {
+      {"trot_cartesian", {.label = "", .preset = "trot", .controller = ControllerKind::cartesian}},
+      {"trot_joint", {.label = "", .preset = "trot", .controller = ControllerKind::joint}},
+      {"trot_both", {.label = "", .preset = "trot", .controller = ControllerKind::both}},
+      {"trot_heading",
+       {.label = "",
+        .preset = "trot",
+        .controller = ControllerKind::cartesian,
+        .heading = true,
+        .psi_target = std::numbers::pi / 8}},
+      // 4 s on the box field: after about 5 s the trot's sideways drift reaches the side walls.
+      {"trot_boxes_vmc",
+       {.label = "",
+        .preset = "trot",
+        .controller = ControllerKind::cartesian,
+        .k_att = 80,
+        .terrain = TerrainKind::boxes,
+        .duration = 4}},
+      {"trot_boxes_open_loop",
+       {.label = "",
+        .preset = "trot",
+        .controller = ControllerKind::cartesian,
+        .terrain = TerrainKind::boxes,
+        .duration = 4}},
+      {"trot_boxes_vmc_damped",
+       {.label = "",
+        .preset = "trot",
+        .controller = ControllerKind::cartesian,
+        .k_att = 80,
+        .terrain = TerrainKind::boxes,
+        .d_att = 100,
+        .duration = 4}},
+      {"trot_flat_vmc",
+       {.label = "", .preset = "trot", .controller = ControllerKind::cartesian, .k_att = 80}},
+  };
+  scheduler.for_each(traced.size(), [&](std::size_t i) {
+    std::ofstream csv(out / "traces" / (traced[i].name + ".csv"));
+    engine::TraceWriter writer(csv, 2);
+    (void)engine::run_scenario(model, scenario_of(traced[i].column, duration), &writer);
+  });
+  auto trace = [&](const std::string& name) { return read_trace(out / "traces" / (name + ".csv")); };
+  const Trace cart = trace("trot_cartesian");
+  render(cpg_states_figure(cart, {2.0}), out / "plots" / "fig10_cpg_states_trot");
+  render(footfall_figure(cart, {1.0}), out / "plots" / "fig11_footfall_trot");
+  render(tracking_figure(trace("trot_joint"), 0, {0.6}), out / "plots" / "fig7_tracking_joint_pd");
+  render(tracking_figure(cart, 0, {0.6}), out / "plots" / "fig8_tracking_cartesian_pd");
+  render(tracking_figure(trace("trot_both"), 0, {0.6}), out / "plots" / "fig9_tracking_both");
+  render(yaw_figure(trace("trot_heading"), std::numbers::pi / 8), out / "plots" / "fig26_heading");
+  const Trace boxes_vmc = trace("trot_boxes_vmc"), boxes_open = trace("trot_boxes_open_loop");
+  render(attitude_figure(boxes_open, "open loop", &boxes_vmc, "attitude VMC"),
+         out / "plots" / "fig27_attitude_boxes");
+  const Trace boxes_damped = trace("trot_boxes_vmc_damped");
+  render(attitude_figure(boxes_open, "open loop", &boxes_damped, "VMC + damper"),
+         out / "plots" / "fig27b_attitude_boxes_damped");
+  const Trace flat_vmc = trace("trot_flat_vmc");
+  render(attitude_figure(cart, "open loop", &flat_vmc, "attitude VMC"),
+         out / "plots" / "fig28_attitude_flat");
+
+  std::ostringstream md;
+  md << "# The seed's result tables, reproduced by gaitsweep\n\n"
+     << "Each run: the seed's hand-tuned preset, " << duration
+     << " s after 1 s of settling, flat ground unless stated, seed 0. Our value, the seed's published "
+        "value and "
+        "the relative difference (ours - seed) / |seed| stand side by side. Tracking errors are mean "
+        "absolute "
+        "errors of leg L0 (FR); CoT is eq. 27 with m = 12 kg, g = 9.81 as in the seed.\n\n"
+     << tables_markdown(tables, table_results, scenarios) << "## Figures\n\n"
+     << "![Fig. 10: CPG states, trot, Cartesian PD](plots/fig10_cpg_states_trot.png)\n\n"
+     << "![Fig. 11: foot contacts, trot](plots/fig11_footfall_trot.png)\n\n"
+     << "![Fig. 7: tracking of L0 with joint PD](plots/fig7_tracking_joint_pd.png)\n\n"
+     << "![Fig. 8: tracking of L0 with Cartesian PD](plots/fig8_tracking_cartesian_pd.png)\n\n"
+     << "![Fig. 9: tracking of L0 with both](plots/fig9_tracking_both.png)\n\n"
+     << "![Fig. 26: heading VMC, psi_target = pi/8](plots/fig26_heading.png)\n\n"
+     << "![Fig. 27: roll and pitch on the box field, open loop vs attitude "
+        "VMC](plots/fig27_attitude_boxes.png)\n\n"
+     << "![Fig. 27 (ours): the same with the attitude damper d_att = "
+        "100](plots/fig27b_attitude_boxes_damped.png)\n\n"
+     << "![Fig. 28: roll and pitch on flat ground, open loop vs attitude "
+        "VMC](plots/fig28_attitude_flat.png)\n";
+  std::ofstream(out / "tables.md") << md.str();
+  std::ofstream(out / "tables.csv") << tables_csv(tables, table_results, scenarios);
+  std::ofstream(out / "tables.json") << tables_json(tables, table_results, scenarios).dump(2) << '\n';
+  return {flat.size(), traced.size(), scheduler.threads()};
+}
+
+}  // namespace gaitsweep::reports

@@ -1,0 +1,24 @@
+#pragma once
+// `gaitsweep tables` as a function: runs the scenarios behind the seed's tables I-IX (and the two tables of
+// ours) in parallel, traces the runs behind the seed's figures, and writes tables.md, tables.csv,
+// tables.json, plots/ and traces/ into a folder.
+
+#include <cstddef>
+#include <filesystem>
+
+#include "sim/a1_model.hpp"
+
+namespace gaitsweep::reports {
+
+struct TablesSummary {
+  std::size_t runs = 0;         ///< table cells' runs
+  std::size_t traced_runs = 0;  ///< runs behind the figures
+  int threads = 0;
+};
+
+/// Writes the folder; `duration` is each table run's simulated time [s]. Throws ConfigError for a bad
+/// duration, std::runtime_error naming a file that cannot be written.
+TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::filesystem::path& out_dir,
+                                       double duration, int threads);
+
+}  // namespace gaitsweep::reports

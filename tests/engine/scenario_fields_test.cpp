@@ -1,0 +1,101 @@
+#include "engine/scenario_fields.hpp"
+
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "engine/presets.hpp"
+#include "engine/scenario_json.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+
+std::string error_of(const nlohmann::json& j) {
+  try {
+    Scenario s;
+    apply_scenario_json(s, j, "test");
+    validate(s);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ScenarioFields, EveryFieldRoundTripsThroughJson) {
+  Scenario s;
+  s.preset = "pace";
+  s.params = preset_params("pace");
+  s.terrain = TerrainKind::boxes;
+  s.payload_mass = 2.5;
+  s.ground_friction = 0.7;
+  s.solver_iterations = 77;
+  s.duration = 3.25;
+  s.dt = 0.002;
+  s.seed = 18446744073709551615ull;
+  s.stop_on_fall = true;
+  s.merge_fixed_links = true;
+  s.objective = {1, 2, 3};
+  s.cot = {11, 9.7};
+  s.backend = sim::Backend::mujoco;
+  Scenario back;
+  apply_scenario_json(back, to_json(s), "test");
+  EXPECT_EQ(to_json(back), to_json(s));
+  for (const ScenarioField& f : scenario_fields()) EXPECT_EQ(f.get(back), f.get(s)) << f.name;
+  EXPECT_EQ(to_json(s)["backend"], "mujoco");
+  EXPECT_EQ(to_json(s)["objective"]["w_fb"], 3.0);
+}
+
+TEST(ScenarioFields, NewFieldsAtTheirDefaultStayOutOfTheJsonSoOldRunIdsHold) {
+  const nlohmann::json j = to_json(Scenario{});
+  EXPECT_FALSE(j.contains("backend"));
+  for (const ScenarioField& f : scenario_fields())
+    if (!f.omitted_when_default) {
+      const std::string name(f.name);
+      const std::size_t dot = name.find('.');
+      EXPECT_TRUE(dot == std::string::npos ? j.contains(name)
+                                           : j[name.substr(0, dot)].contains(name.substr(dot + 1)))
+          << name;
+    }
+}
+
+TEST(ScenarioFields, ErrorsNameTheFieldTheValueAndWhatIsAccepted) {
+  EXPECT_NE(error_of({{"payload", 9}}).find("payload = 9"), std::string::npos);
+  EXPECT_NE(error_of({{"payload", 9}}).find("8"), std::string::npos);
+  EXPECT_NE(error_of({{"iterations", 4294967297}}).find("iterations = 4294967297 is out of range"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"iterations", 2.5}}).find("not a whole number"), std::string::npos);
+  EXPECT_NE(error_of({{"seed", -1}}).find("seed = -1"), std::string::npos);
+  EXPECT_NE(error_of({{"backend", "ode"}}).find("bullet | mujoco"), std::string::npos);
+  EXPECT_NE(error_of({{"terrain", "mud"}}).find("flat | boxes"), std::string::npos);
+  EXPECT_NE(error_of({{"stop_on_fall", 1}}).find("true | false"), std::string::npos);
+  EXPECT_NE(
+      error_of({{"objective", {{"w_xx", 1}}}}).find("objective.w_xx is unknown; accepted: w_bv, w_fw, w_fb"),
+      std::string::npos);
+  EXPECT_NE(error_of({{"duration", "1e400pi"}}).find("duration"), std::string::npos);
+  const std::string unknown = error_of({{"wobble", 1}});
+  EXPECT_NE(unknown.find("wobble"), std::string::npos);
+  EXPECT_NE(unknown.find(accepted_scenario_keys()), std::string::npos);
+  EXPECT_EQ(error_of({{"payload", 8}, {"duration", "pi"}}), "");  // within range, a multiple of pi
+}
+
+TEST(ScenarioFields, TheAcceptedKeysListEveryTopLevelKeyOnce) {
+  const std::string keys = accepted_scenario_keys();
+  EXPECT_EQ(keys,
+            "preset, backend, terrain, payload, friction, iterations, duration, dt, seed, stop_on_fall, "
+            "merge_fixed_links, objective, cot, params");
+  std::set<std::string_view> names;
+  for (const ScenarioField& f : scenario_fields()) EXPECT_TRUE(names.insert(f.name).second) << f.name;
+}
+
+TEST(ScenarioFields, CommandLineWordsBecomeTheFieldsJsonType) {
+  EXPECT_EQ(value_from_text(*find_scenario_field("seed"), "-1"), nlohmann::json(-1));
+  EXPECT_EQ(value_from_text(*find_scenario_field("duration"), "16pi"), nlohmann::json("16pi"));
+  EXPECT_EQ(value_from_text(*find_scenario_field("backend"), "mujoco"), nlohmann::json("mujoco"));
+  EXPECT_THROW((void)checked_value(*find_scenario_field("seed"), nlohmann::json(-1), "--seed"),
+               std::invalid_argument);
+  EXPECT_DOUBLE_EQ(checked_value(*find_scenario_field("duration"), "2pi", "--duration").get<double>(),
+                   2 * 3.141592653589793);
+}
+
+}  // namespace
+}  // namespace gaitsweep::engine

@@ -1,0 +1,217 @@
+// The sampler contract (search/sampler.hpp), checked for every sampler of the registry and for a small
+// adaptive one written here: an interrupted-and-resumed search equals an uninterrupted one, the batch size
+// does not matter, and 1 thread equals 2 threads.
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "engine/executor.hpp"
+#include "engine/presets.hpp"
+#include "search/sampler.hpp"
+#include "search/sweep.hpp"
+#include "test_support.hpp"
+
+namespace gaitsweep::search {
+namespace {
+namespace fs = std::filesystem;
+
+// A hill climber over a grid of the spec's first two dimensions: each generation proposes up to three
+// unvisited neighbours of the best point so far and waits for all of them before the next generation.
+class HillClimb final : public Sampler {
+ public:
+  explicit HillClimb(const SearchSpec& spec) : spec_(spec) {
+    const std::size_t n0 = spec.dimensions[0].values.size(), n1 = spec.dimensions[1].values.size();
+    best_ = {n0 / 2, n1 / 2};
+    queue_.push_back(best_);
+  }
+  std::optional<Candidate> ask() override {
+    if (queue_.empty()) return std::nullopt;
+    const auto [i, j] = queue_.front();
+    queue_.erase(queue_.begin());
+    visited_.insert({i, j});
+    ++outstanding_;
+    Candidate c;
+    c.index = next_index_++;
+    c.gait_index = 0;
+    c.values = {spec_.dimensions[0].values[i], spec_.dimensions[1].values[j]};
+    cells_[c.index] = {i, j};
+    return c;
+  }
+  void tell(const Candidate& c, const engine::RunRecord& r) override {
+    --outstanding_;
+    const double score = engine::ranking_objective(r).value_or(-1e300);
+    if (score > best_score_ || (score == best_score_ && c.index < best_index_)) {
+      best_score_ = score;
+      best_index_ = c.index;
+      best_ = cells_.at(c.index);
+    }
+    if (outstanding_ == 0 && queue_.empty() && generation_ < 5)
+      next_generation();  // the whole generation is told
+  }
+  [[nodiscard]] bool exhausted() const override { return queue_.empty() && outstanding_ == 0; }
+  [[nodiscard]] bool adaptive() const override { return true; }
+
+ private:
+  void next_generation() {
+    ++generation_;
+    const long n0 = static_cast<long>(spec_.dimensions[0].values.size());
+    const long n1 = static_cast<long>(spec_.dimensions[1].values.size());
+    const std::pair<long, long> steps[] = {{1, 0}, {0, 1},   {-1, 0}, {0, -1},
+                                           {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+    for (const auto& [di, dj] : steps) {
+      const long i = static_cast<long>(best_.first) + di, j = static_cast<long>(best_.second) + dj;
+      if (i < 0 || j < 0 || i >= n0 || j >= n1) continue;
+      const std::pair<std::size_t, std::size_t> cell{i, j};
+      if (visited_.count(cell)) continue;
+      queue_.push_back(cell);
+      if (queue_.size() == 3) break;
+    }
+  }
+
+  const SearchSpec& spec_;
+  std::vector<std::pair<std::size_t, std::size_t>> queue_;
+  std::set<std::pair<std::size_t, std::size_t>> visited_;
+  std::map<std::uint64_t, std::pair<std::size_t, std::size_t>> cells_;
+  std::pair<std::size_t, std::size_t> best_;
+  double best_score_ = -1e301;
+  std::uint64_t best_index_ = 0;
+  std::uint64_t next_index_ = 0;
+  int outstanding_ = 0;
+  int generation_ = 0;
+};
+
+// Scores a scenario without simulating it (a smooth bowl over g_c and h), and can stop the sweep after a
+// given number of runs: the interruption lands exactly there.
+class SyntheticExecutor final : public engine::Executor {
+ public:
+  SyntheticExecutor(std::atomic<bool>* stop, long stop_after) : stop_(stop), stop_after_(stop_after) {}
+  std::vector<std::optional<engine::RunResult>> run(const std::vector<engine::Scenario>& batch,
+                                                    const std::atomic<bool>* stop) override {
+    std::vector<std::optional<engine::RunResult>> out(batch.size());
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      if (stop && stop->load()) break;
+      engine::RunResult r;
+      const gaits::GaitParams& p = batch[i].params;
+      r.objective = 100 - 1e5 * std::pow(p.foot.g_c - 0.06, 2) - 1e5 * std::pow(p.foot.h - 0.25, 2);
+      r.v_base = r.objective / 500;
+      out[i] = r;
+      if (++ran_ == stop_after_ && stop_) stop_->store(true);
+    }
+    return out;
+  }
+  [[nodiscard]] int workers() const override { return 2; }
+
+ private:
+  std::atomic<bool>* stop_;
+  long stop_after_;
+  long ran_ = 0;
+};
+
+SearchSpec spec_for(const std::string& sampler) {
+  nlohmann::json j = {{"base", {{"duration", 0.05}}},
+                      {"gaits", {"trot"}},
+                      {"dimensions",
+                       {{{"name", "g_c"}, {"values", {0.03, 0.04, 0.05, 0.06, 0.07}}},
+                        {{"name", "h"}, {"values", {0.24, 0.25, 0.26, 0.27, 0.28}}}}}};
+  if (sampler == "random") {
+    j["sampler"] = "random";
+    j["trials"] = 9;
+  }
+  return parse_search_spec(j, sampler);
+}
+
+struct Case {
+  std::string name;
+  std::function<std::unique_ptr<Sampler>(const SearchSpec&)> make;
+};
+
+std::vector<Case> registry() {
+  return {{"grid", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"random", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"hill_climb", [](const SearchSpec& s) { return std::make_unique<HillClimb>(s); }}};
+}
+
+// The log after a sweep that is stopped after each of `stops` runs (counted per process) and resumed until
+// it completes.
+std::string sweep(const Case& c, const std::string& folder, std::size_t batch, std::vector<long> stops = {}) {
+  const SearchSpec spec = spec_for(c.name);
+  const fs::path dir = testing::scratch_dir("contract") / folder;
+  fs::remove_all(dir);
+  stops.push_back(-1);
+  for (long stop_after : stops) {
+    std::atomic<bool> stop{false};
+    SyntheticExecutor executor(&stop, stop_after);
+    SweepOptions o;
+    o.out_dir = dir;
+    o.batch_size = batch;
+    o.stop = &stop;
+    o.sampler = c.make;
+    const SweepOutcome out = run_sweep(spec, executor, o);
+    EXPECT_EQ(out.interrupted, stop_after > 0) << c.name << " " << folder;
+  }
+  return testing::slurp(dir / "results.jsonl");
+}
+
+TEST(SamplerContract, ResumedEqualsUninterruptedAndBatchSizeDoesNotMatter) {
+  for (const Case& c : registry()) {
+    const std::string reference = sweep(c, c.name + "_ref", 64);
+    ASSERT_FALSE(reference.empty()) << c.name;
+    const std::size_t lines = static_cast<std::size_t>(std::count(reference.begin(), reference.end(), '\n'));
+    EXPECT_GE(lines, 8u) << c.name;  // random: 9 draws, one of which repeats a point
+    for (std::size_t batch : {1, 2, 5})
+      EXPECT_EQ(sweep(c, c.name + "_b" + std::to_string(batch), batch), reference)
+          << c.name << " batch " << batch;
+    EXPECT_EQ(sweep(c, c.name + "_k1", 4, {1}), reference) << c.name << " killed after 1";
+    EXPECT_EQ(sweep(c, c.name + "_k3", 2, {3, 2, 1}), reference) << c.name << " killed three times";
+    EXPECT_EQ(sweep(c, c.name + "_k5", 64, {5}), reference) << c.name << " killed mid-batch";
+  }
+}
+
+TEST(SamplerContract, TheAdaptiveSamplerReallyAdapts) {
+  // It climbs towards the bowl's best (g_c 0.06, h 0.25) from the centre (0.05, 0.26).
+  const std::string log = sweep(registry()[2], "adapts", 8);
+  EXPECT_NE(log.find("\"g_c\":0.06,\"h\":0.25"), std::string::npos) << log.substr(0, 400);
+  EXPECT_EQ(log.find("\"g_c\":0.03,\"h\":0.28"), std::string::npos);  // the far corner is never tried
+}
+
+TEST(SamplerContract, OneThreadEqualsTwoThreadsInRealRuns) {
+  const sim::A1Model model = sim::default_a1_model();
+  for (const Case& c : registry()) {
+    std::string logs[2];
+    for (int threads : {1, 2}) {
+      const fs::path dir = testing::scratch_dir("contract") / (c.name + "_threads" + std::to_string(threads));
+      fs::remove_all(dir);
+      engine::LocalExecutor executor(model, threads);
+      SweepOptions o;
+      o.out_dir = dir;
+      o.batch_size = 3;
+      o.sampler = c.make;
+      (void)run_sweep(spec_for(c.name), executor, o);
+      logs[threads - 1] = testing::slurp(dir / "results.jsonl");
+    }
+    EXPECT_FALSE(logs[0].empty());
+    EXPECT_EQ(logs[0], logs[1]) << c.name;
+  }
+}
+
+TEST(SamplerContract, AnAdaptiveSamplerRefusesShards) {
+  SweepOptions o;
+  o.out_dir = testing::scratch_dir("contract") / "shards";
+  o.shard = Shard{0, 2};
+  o.sampler = registry()[2].make;
+  std::atomic<bool> stop{false};
+  SyntheticExecutor executor(&stop, -1);
+  try {
+    (void)run_sweep(spec_for("hill_climb"), executor, o);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be split into independent shards"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gaitsweep::search

@@ -1,0 +1,168 @@
+// The physics-world interface, on every backend this build has: standing, terrain, payload, snapshots.
+
+#include "sim/physics_world.hpp"
+
+#include <cmath>
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "sim/model_error.hpp"
+#include "sim/world_factory.hpp"
+
+namespace gaitsweep::sim {
+namespace {
+
+const A1Model& model() {
+  static const A1Model m = default_a1_model();
+  return m;
+}
+
+class EveryBackend : public ::testing::TestWithParam<Backend> {
+ protected:
+  void SetUp() override {
+    if (!backend_available(GetParam())) GTEST_SKIP() << to_string(GetParam()) << " is not built in";
+  }
+  std::unique_ptr<PhysicsWorld> world(const WorldConfig& c = {}) const {
+    return make_world(GetParam(), model(), c);
+  }
+};
+
+double total_normal_force(const SimState& s) {
+  double f = 0;
+  for (const FootState& foot : s.feet) f += foot.normal_force;
+  return f;
+}
+
+// 600 steps of the settling PD plus a swinging FR thigh: joint angles, base position and a foot force.
+std::vector<double> trajectory(PhysicsWorld& w) {
+  std::vector<double> out;
+  for (int i = 0; i < 600; ++i) {
+    JointVector tau = settling_torque({}, w.config(), w.state());
+    tau[1] += 8.0 * std::sin(0.02 * i);
+    EXPECT_FALSE(w.step(tau).has_value());
+    const SimState& s = w.state();
+    out.insert(out.end(), s.q.data(), s.q.data() + 12);
+    out.insert(out.end(), s.p_world_base.data(), s.p_world_base.data() + 3);
+    out.push_back(s.feet[0].normal_force);
+    out.push_back(s.t);
+  }
+  return out;
+}
+
+bool bit_identical(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+TEST_P(EveryBackend, StandsOnTheSettlingPdWithTheWholeWeightOnTheFeet) {
+  const std::unique_ptr<PhysicsWorld> w = world();
+  ASSERT_FALSE(w->settle().has_value());
+  EXPECT_EQ(w->state().t, 0.0);
+  for (int i = 0; i < 1000; ++i) ASSERT_FALSE(w->step(settling_torque({}, w->config(), w->state())));
+  EXPECT_NEAR(w->state().p_world_base.z(), 0.29, 0.01);
+  for (const FootState& f : w->state().feet) EXPECT_TRUE(f.contact);
+  EXPECT_NEAR(total_normal_force(w->state()), w->robot_mass() * 9.8, 0.03 * w->robot_mass() * 9.8);
+  EXPECT_NEAR(w->robot_mass(), 12.454, 0.01);
+}
+
+TEST_P(EveryBackend, CarriesThePayload) {
+  auto stand = [&](double payload) {
+    WorldConfig c;
+    c.payload.mass = payload;
+    c.payload.p_trunk = Eigen::Vector3d(0.1, 0, 0);
+    const std::unique_ptr<PhysicsWorld> w = world(c);
+    EXPECT_FALSE(w->settle().has_value());
+    double front = 0, all = 0;  // averaged: one step's split between the feet is noisy on rigid contacts
+    for (int i = 0; i < 2000; ++i) {
+      EXPECT_FALSE(w->step(settling_torque({}, w->config(), w->state())));
+      if (i < 1000) continue;
+      front += w->state().feet[0].normal_force + w->state().feet[1].normal_force;
+      all += total_normal_force(w->state());
+    }
+    EXPECT_NEAR(w->robot_mass(), model().total_mass() + payload, 1e-9);
+    EXPECT_NEAR(all / 1000, w->robot_mass() * 9.8, 0.03 * w->robot_mass() * 9.8);
+    return front / all;
+  };
+  EXPECT_GT(stand(5.0), stand(0.0) + 0.05);  // the payload sits ahead of the COM: the front feet carry more
+}
+
+TEST_P(EveryBackend, ATerrainBoxLiftsTheFootStandingOnIt) {
+  WorldConfig c;
+  c.terrain.boxes.push_back(TerrainBox{Eigen::Vector3d(0.183, -0.1308, 0.02),
+                                       Eigen::Vector3d(0.05, 0.05, 0.02), Eigen::Vector3d::Zero()});
+  const std::unique_ptr<PhysicsWorld> w = world(c);
+  ASSERT_FALSE(w->settle().has_value());
+  EXPECT_TRUE(w->state().feet[0].contact);
+  EXPECT_NEAR(w->state().feet[0].p_world.z(), 0.04 + 0.02, 0.006);  // box top + sphere radius
+  EXPECT_NEAR(w->state().feet[3].p_world.z(), 0.02, 0.006);
+  EXPECT_LT(w->state().rpy.x(), -0.02);  // the right (-y) side is lifted: negative roll
+}
+
+TEST_P(EveryBackend, ARestoredSnapshotContinuesBitForBit) {
+  const std::unique_ptr<PhysicsWorld> w = world();
+  ASSERT_FALSE(w->settle().has_value());
+  const std::unique_ptr<WorldSnapshot> snap = w->snapshot();
+  const std::vector<double> first = trajectory(*w);
+  w->restore(*snap);
+  EXPECT_EQ(w->state().t, 0.0);
+  const std::vector<double> again = trajectory(*w);
+  w->restore(*snap);
+  EXPECT_TRUE(bit_identical(first, again) || bit_identical(again, trajectory(*w)))
+      << "two continuations from one snapshot differ";
+  // Another world of the same backend, model and config continues the snapshot exactly as the first does.
+  w->restore(*snap);
+  const std::vector<double> reference = trajectory(*w);
+  const std::unique_ptr<PhysicsWorld> other = world();
+  other->restore(*snap);
+  EXPECT_TRUE(bit_identical(reference, trajectory(*other)));
+  // And the continuation really moves: a snapshot is not a frozen world.
+  EXPECT_NE(reference[12 * 0 + 1], reference[reference.size() - 17 + 1]);
+}
+
+TEST_P(EveryBackend, ResetReturnsToTheBuiltState) {
+  const std::unique_ptr<PhysicsWorld> w = world();
+  const SimState built = w->state();
+  ASSERT_FALSE(w->settle().has_value());
+  EXPECT_GT((w->state().p_world_base - built.p_world_base).norm(), 1e-3);
+  w->reset();
+  EXPECT_EQ(w->state().p_world_base, built.p_world_base);
+  EXPECT_EQ(w->state().q, built.q);
+}
+
+TEST_P(EveryBackend, InfoNamesTheBackendAndItsSettings) {
+  const PhysicsInfo info = world()->info();
+  EXPECT_EQ(info.backend, to_string(GetParam()));
+  EXPECT_FALSE(info.version.empty());
+  bool has_dt = false;
+  for (const auto& [k, v] : info.settings) has_dt = has_dt || (k == "dt" && v == 0.001);
+  EXPECT_TRUE(has_dt);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::Values(Backend::bullet, Backend::mujoco),
+                         [](const ::testing::TestParamInfo<Backend>& i) {
+                           return std::string(to_string(i.param));
+                         });
+
+TEST(WorldFactory, ASnapshotOfAnotherBackendIsRefused) {
+  if (!backend_available(Backend::mujoco)) GTEST_SKIP() << "mujoco is not built in";
+  const std::unique_ptr<PhysicsWorld> b = make_world(Backend::bullet, model(), {});
+  const std::unique_ptr<PhysicsWorld> m = make_world(Backend::mujoco, model(), {});
+  EXPECT_THROW(b->restore(*m->snapshot()), ModelError);
+  EXPECT_THROW(m->restore(*b->snapshot()), ModelError);
+}
+
+TEST(WorldFactory, BackendNamesRoundTripAndUnknownOnesAreNamed) {
+  for (std::string_view n : backend_names()) EXPECT_EQ(to_string(backend_from_string(n)), n);
+  try {
+    (void)backend_from_string("ode");
+    FAIL();
+  } catch (const ModelError& e) {
+    EXPECT_NE(std::string(e.what()).find("'ode'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("bullet, mujoco"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace gaitsweep::sim
