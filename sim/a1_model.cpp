@@ -27,17 +27,23 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& pose) {
   return X;
 }
 
+// A shape's frame in the link's inertial (COM) frame, as URDF2Bullet places it in the compound: the COM
+// offset only (the inertial rpy is not used without URDF_USE_INERTIA_FROM_FILE).
+Eigen::Isometry3d shape_in_com_frame(const ModelLink& link, const CollisionShape& s) {
+  Eigen::Isometry3d X_com_link = Eigen::Isometry3d::Identity();
+  X_com_link.translation() = -link.p_link_com;
+  return X_com_link * s.X_link_shape;
+}
+
 // Diagonal inertia of a solid box the size of the collision compound's AABB in the COM frame, as PyBullet
 // computes it when URDF_USE_INERTIA_FROM_FILE is not given (btCompoundShape::calculateLocalInertia).
 Eigen::Matrix3d aabb_box_inertia(const ModelLink& link) {
   btCompoundShape compound;
   compound.setMargin(detail::kUrdfMargin);
   std::vector<std::unique_ptr<btCollisionShape>> children;
-  Eigen::Isometry3d X_com_link = Eigen::Isometry3d::Identity();
-  X_com_link.translation() = -link.p_link_com;
   for (const CollisionShape& s : link.shapes) {
     std::unique_ptr<btCollisionShape> child = detail::make_bullet_shape(s);
-    compound.addChildShape(detail::to_bullet(X_com_link * s.X_link_shape), child.get());
+    compound.addChildShape(detail::to_bullet(shape_in_com_frame(link, s)), child.get());
     children.push_back(std::move(child));
   }
   Eigen::Vector3d L;
@@ -52,6 +58,21 @@ Eigen::Matrix3d aabb_box_inertia(const ModelLink& link) {
   return Eigen::Vector3d(m / 12 * (L.y() * L.y() + L.z() * L.z()), m / 12 * (L.x() * L.x() + L.z() * L.z()),
                          m / 12 * (L.x() * L.x() + L.y() * L.y()))
       .asDiagonal();
+}
+
+// PyBullet's rule (URDF2Bullet, without URDF_USE_INERTIA_FROM_FILE): a compound of exactly one child at
+// exactly the identity transform is replaced by that child, whose own calculateLocalInertia gives the
+// inertia (a solid sphere's 2/5 m r^2 for the A1's feet, the box's for imu_link); every other link gets the
+// compound's AABB box.
+Eigen::Matrix3d pybullet_inertia(const ModelLink& link) {
+  if (link.shapes.size() == 1 &&
+      shape_in_com_frame(link, link.shapes[0]).matrix() == Eigen::Matrix4d::Identity()) {
+    const std::unique_ptr<btCollisionShape> child = detail::make_bullet_shape(link.shapes[0]);
+    btVector3 I;
+    child->calculateLocalInertia(link.mass, I);
+    return Eigen::Vector3d(I.x(), I.y(), I.z()).asDiagonal();
+  }
+  return aabb_box_inertia(link);
 }
 
 CollisionShape to_shape(const urdf::Collision& c, const std::string& link_name) {
@@ -86,6 +107,24 @@ CollisionShape to_shape(const urdf::Collision& c, const std::string& link_name) 
 }
 
 }  // namespace
+
+std::string_view to_string(InertiaMode m) {
+  switch (m) {
+    case InertiaMode::pybullet:
+      return "pybullet";
+    case InertiaMode::urdf:
+      return "urdf";
+    case InertiaMode::aabb:
+      return "aabb";
+  }
+  return "pybullet";
+}
+
+InertiaMode inertia_mode_from_string(std::string_view name) {
+  for (InertiaMode m : {InertiaMode::pybullet, InertiaMode::urdf, InertiaMode::aabb})
+    if (to_string(m) == name) return m;
+  throw ModelError("inertia = '" + std::string(name) + "' is unknown; accepted: pybullet, urdf, aabb");
+}
 
 double A1Model::total_mass() const {
   double m = 0;
@@ -168,6 +207,8 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
   visit(*root, -1);
 
   if (mode == InertiaMode::pybullet)
+    for (ModelLink& l : model.links) l.I_com = pybullet_inertia(l);
+  if (mode == InertiaMode::aabb)
     for (ModelLink& l : model.links) l.I_com = aabb_box_inertia(l);
   for (const ModelLink& l : model.links)
     if ((l.I_com.diagonal().array() < 0).any())

@@ -15,9 +15,17 @@ namespace gaitsweep::sim {
 
 /// Which inertia tensors the simulation uses.
 enum class InertiaMode {
-  pybullet,  ///< mass and COM from the file, diagonal box inertia of the collision AABB (PyBullet's default).
-  urdf,      ///< the file's full tensors (diagonalised into a rotated COM frame).
+  /// PyBullet's default (no URDF_USE_INERTIA_FROM_FILE): mass and COM from the file; a link whose collision
+  /// is exactly one shape at its COM takes that shape's own inertia (the A1's feet: solid spheres), every
+  /// other link the diagonal inertia of a solid box the size of its collision AABB.
+  pybullet,
+  urdf,  ///< the file's full tensors (diagonalised into a rotated COM frame).
+  aabb,  ///< the AABB box for every link, feet included: gaitsweep 0.1's rule, kept to reproduce its numbers.
 };
+
+/// "pybullet", "urdf", "aabb"; inertia_mode_from_string throws ModelError listing them.
+[[nodiscard]] std::string_view to_string(InertiaMode m);
+[[nodiscard]] InertiaMode inertia_mode_from_string(std::string_view name);
 
 struct CollisionShape {
   enum class Kind { box, sphere, cylinder };

@@ -114,7 +114,7 @@ std::string fmt(const std::optional<double>& v, const char* f = "%.3f") {
 
 int execute(const RunOptions& o) {
   const engine::Scenario s = build_scenario(o);
-  const sim::InertiaMode inertia = o.inertia == "urdf" ? sim::InertiaMode::urdf : sim::InertiaMode::pybullet;
+  const sim::InertiaMode inertia = sim::inertia_mode_from_string(o.inertia);
   const sim::A1Model model =
       o.model_file.empty() ? sim::default_a1_model(inertia) : sim::load_a1_model(o.model_file, inertia);
 
@@ -192,8 +192,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--json", o->json_file, "write the scenario and every metric as JSON");
   cmd->add_option("--model", o->model_file, "URDF of the robot (default: the shipped sim/models/a1.urdf)");
-  cmd->add_option("--inertia", o->inertia, "pybullet | urdf")
-      ->check(CLI::IsMember({"pybullet", "urdf"}))
+  cmd->add_option(
+         "--inertia", o->inertia,
+         "pybullet (PyBullet's rule: AABB boxes, a lone shape at the COM its own inertia) | urdf (the "
+         "file's tensors) | aabb (AABB boxes for every link: gaitsweep 0.1)")
+      ->check(CLI::IsMember({"pybullet", "urdf", "aabb"}))
       ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = execute(*o); });
 }

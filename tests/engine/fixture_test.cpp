@@ -1,6 +1,7 @@
 // The architecture step must not change what a user sees: `gaitsweep run` outputs recorded with version
 // 0.1.0 (tests/fixtures/v0.1/, written before the rollout, the typed records and the field table existed)
-// are reproduced field by field. New fields are allowed; no old field may change.
+// are reproduced field by field, with 0.1's inertia rule (--inertia aabb). New fields are allowed; no old
+// field may change.
 
 #include <fstream>
 
@@ -38,7 +39,9 @@ void reproduce(const std::string& name) {
   Scenario s;
   apply_scenario_json(s, old["scenario"], name);
   expect_superset(old["scenario"], to_json(s), "scenario");
-  expect_superset(old["result"], to_json(run_scenario(sim::default_a1_model(), s)), "result");
+  // 0.1 gave every link the AABB-box inertia; PyBullet's exact rule (the default since 0.2) moves the feet.
+  const sim::A1Model model = sim::default_a1_model(sim::InertiaMode::aabb);
+  expect_superset(old["result"], to_json(run_scenario(model, s)), "result");
 }
 
 TEST(Version01Fixtures, TheTrotRunIsUnchanged) {

@@ -161,7 +161,8 @@ TEST(Sweep, TheSmokeSearchReproducesVersion01Outputs) {
   SweepOptions o;
   o.out_dir = fresh_dir("smoke_v01");
   o.threads = 2;
-  const SweepOutcome out = run_sweep(model(), spec, o);
+  const SweepOutcome out =
+      run_sweep(sim::default_a1_model(sim::InertiaMode::aabb), spec, o);  // 0.1's inertia
   EXPECT_EQ(out.progress.done, 24u);
   std::vector<std::string> dims;
   for (const Dimension& d : spec.dimensions) dims.push_back(d.name);

@@ -38,18 +38,18 @@ TEST(A1Model, LinksFollowPyBulletDepthFirstFileOrder) {
   EXPECT_EQ(m.motor_links[11], 17);
 }
 
-TEST(A1Model, PyBulletInertiaIsTheAabbBoxOfTheFactSheet) {
+TEST(A1Model, PyBulletInertiaIsTheFactSheetTable) {
   const A1Model m = default_a1_model(InertiaMode::pybullet);
   struct Row {
     const char* link;
     double ixx, iyy, izz;
   };
   // Fact sheet §1.3 table.
-  const Row rows[] = {{"trunk", 2.0373e-02, 3.3705e-02, 4.3508e-02},
-                      {"FR_hip", 6.7976e-04, 1.11406e-03, 6.7976e-04},
-                      {"RL_thigh", 3.5038e-03, 3.5539e-03, 1.6869e-04},
-                      {"FL_calf", 5.6894e-04, 5.6894e-04, 8.964e-06},
-                      {"RR_foot", 1.764e-05, 1.764e-05, 1.764e-05}};
+  const Row rows[] = {
+      {"trunk", 2.0373e-02, 3.3705e-02, 4.3508e-02},    {"FR_hip", 6.7976e-04, 1.11406e-03, 6.7976e-04},
+      {"RL_thigh", 3.5038e-03, 3.5539e-03, 1.6869e-04}, {"FL_calf", 5.6894e-04, 5.6894e-04, 8.964e-06},
+      {"RR_foot", 9.6e-06, 9.6e-06, 9.6e-06},             // a lone sphere at the COM: 2/5 m r^2
+      {"imu_link", 1.6667e-10, 1.6667e-10, 1.6667e-10}};  // a lone 1 mm box: m (2 l^2) / 12
   for (const Row& r : rows) {
     const ModelLink& l = m.links[m.link_index(r.link)];
     EXPECT_NEAR(l.I_com(0, 0) / r.ixx, 1.0, 1e-4) << r.link;
@@ -57,6 +57,41 @@ TEST(A1Model, PyBulletInertiaIsTheAabbBoxOfTheFactSheet) {
     EXPECT_NEAR(l.I_com(2, 2) / r.izz, 1.0, 1e-4) << r.link;
     EXPECT_EQ(l.I_com(0, 1), 0.0);
   }
+}
+
+// 0.1's rule: the AABB box for every link, the foot included (a 42 mm cube: 2 r + 2 margins).
+TEST(A1Model, AabbInertiaBoxesEveryLinkAsGaitsweep01Did) {
+  const A1Model m = default_a1_model(InertiaMode::aabb);
+  const ModelLink& foot = m.links[m.link_index("FL_foot")];
+  EXPECT_NEAR(foot.I_com(0, 0), 0.06 / 12 * 2 * 0.042 * 0.042, 1e-12);
+  EXPECT_NEAR(foot.I_com(0, 0) / 1.764e-05, 1.0, 1e-9);
+  const ModelLink& trunk = m.links[m.link_index("trunk")];
+  EXPECT_EQ(trunk.I_com, default_a1_model(InertiaMode::pybullet).links[m.link_index("trunk")].I_com);
+}
+
+// The rule holds for any URDF, not as a special case of the A1's feet: a lone shape only keeps its own
+// inertia when it sits exactly at the COM, unrotated.
+TEST(A1Model, PyBulletInertiaRuleOnAMadeUpUrdf) {
+  std::string urdf(embedded_a1_urdf());
+  auto replace = [&](const std::string& from, const std::string& to, std::size_t after = 0) {
+    const std::size_t at = urdf.find(from, after);
+    ASSERT_NE(at, std::string::npos) << from;
+    urdf.replace(at, from.size(), to);
+  };
+  // FR_foot: the sphere 1 mm off the COM -> the compound's AABB box (the cube above, shifted, same size).
+  const std::size_t fr = urdf.find("<link name=\"FR_foot\">");
+  replace("<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <geometry><sphere",
+          "<origin xyz=\"0 0 0.001\" rpy=\"0 0 0\"/>\n      <geometry><sphere", fr);
+  // FL_foot: at the COM but rotated -> the AABB box too (a rotation is not the identity transform).
+  const std::size_t fl = urdf.find("<link name=\"FL_foot\">");
+  replace("<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <geometry><sphere",
+          "<origin xyz=\"0 0 0\" rpy=\"0.3 0 0\"/>\n      <geometry><sphere", fl);
+  const A1Model m = parse_a1_model(urdf, InertiaMode::pybullet);
+  const double box = 0.06 / 12 * 2 * 0.042 * 0.042, sphere = 0.4 * 0.06 * 0.02 * 0.02;
+  EXPECT_NEAR(m.links[m.link_index("FR_foot")].I_com(2, 2), box, 1e-12);
+  EXPECT_GT(m.links[m.link_index("FL_foot")].I_com(0, 0), 1.5 * sphere);
+  EXPECT_NEAR(m.links[m.link_index("RR_foot")].I_com(1, 1), sphere, 1e-15);  // untouched: the sphere's own
+  EXPECT_NEAR(m.links[m.link_index("RL_foot")].I_com(0, 0), 9.6e-6, 1e-15);
 }
 
 TEST(A1Model, UrdfInertiaKeepsTheFileTensor) {
@@ -87,7 +122,7 @@ TEST(A1Model, AgreesWithTheOriginalCourseFile) {
   const std::filesystem::path original =
       std::filesystem::path(GAITSWEEP_SHARED_DIR) / "reference" / "a1.urdf";
   if (!std::filesystem::exists(original)) GTEST_SKIP() << "reference URDF not present (user clone)";
-  for (InertiaMode mode : {InertiaMode::urdf, InertiaMode::pybullet}) {
+  for (InertiaMode mode : {InertiaMode::urdf, InertiaMode::pybullet, InertiaMode::aabb}) {
     const A1Model ours = default_a1_model(mode);
     const A1Model theirs = load_a1_model(original, mode);
     ASSERT_EQ(ours.links.size(), theirs.links.size());
