@@ -15,6 +15,7 @@ add_library(gaitsweep_engine
   params_json.cpp
   presets.cpp
   metrics.cpp
+  world_cache.cpp
   rollout.cpp
   run.cpp
   run_result_json.cpp

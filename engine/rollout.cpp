@@ -16,13 +16,16 @@ const Scenario& validated(const Scenario& s) {
 
 }  // namespace
 
-Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace)
-    : Rollout(model, scenario, world_config(scenario), trace) {}
+Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace, WorldCache* cache)
+    : Rollout(model, scenario, world_config(scenario), trace, cache) {}
 
 Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, const sim::WorldConfig& world,
-                 TraceWriter* trace)
+                 TraceWriter* trace, WorldCache* cache)
     : scenario_(validated(scenario)),
-      world_(sim::make_world(scenario_.backend, model, world)),
+      model_(model),
+      world_config_(world),
+      own_cache_(cache ? nullptr : std::make_unique<WorldCache>(1)),
+      cache_(cache ? cache : own_cache_.get()),
       controller_(scenario_controller(scenario_)),
       trace_(trace),
       total_(static_cast<long>(scenario_.duration / scenario_.dt + 0.5)) {}
@@ -42,26 +45,33 @@ RunResult Rollout::failed(const sim::SimFailure& f, long steps) const {
 
 void Rollout::start() {
   if (metrics_ || failure_) throw std::logic_error("Rollout::start called twice");
-  if (auto f = world_->settle()) {
-    failure_ = failed(*f, 0);
+  const SettledWorld settled = cache_->settled(model_, scenario_.backend, world_config_);
+  world_ = settled.world;
+  if (settled.failure) {
+    failure_ = failed(*settled.failure, 0);
     return;
   }
   metrics_.emplace(scenario_, world_->state(), world_->config().torque_limit);
 }
 
+void Rollout::require_running() const {
+  if (!metrics_ || finished()) throw std::logic_error("Rollout::step outside start() .. finished()");
+}
+
 void Rollout::step() {
+  require_running();
   sense(world_->state(), in_);
   const gaits::ControllerOutput& out = controller_.update(in_);
   after_step(out, world_->step(out.tau));
 }
 
 void Rollout::step(const gaits::ControllerOutput& out) {
+  require_running();
   sense(world_->state(), in_);
   after_step(out, world_->step(out.tau));
 }
 
 void Rollout::after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure) {
-  if (!metrics_ || finished()) throw std::logic_error("Rollout::step outside start() .. finished()");
   const long k = k_++;
   if (failure) {
     failure_ = failed(*failure, k + 1);

@@ -15,6 +15,7 @@
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "engine/trace.hpp"
+#include "engine/world_cache.hpp"
 #include "gaits/cpg_controller.hpp"
 #include "sim/a1_model.hpp"
 #include "sim/physics_world.hpp"
@@ -23,18 +24,21 @@ namespace gaitsweep::engine {
 
 class Rollout {
  public:
-  /// Validates the scenario (ConfigError) and builds its world on its backend (ModelError when the backend
-  /// cannot honour it). With a trace, every k-th step is written to it.
-  Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace = nullptr);
+  /// Validates the scenario (ConfigError). start() takes its world from `cache` (this thread's settled
+  /// worlds, engine/world_cache.hpp) or, without one, builds its own; either way the run starts from the
+  /// world's settled snapshot, so the physics is the same. With a trace, every k-th step is written to it.
+  Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace = nullptr,
+          WorldCache* cache = nullptr);
   /// The same in a world the caller configured (tests: a single box under one foot).
   Rollout(const sim::A1Model& model, const Scenario& scenario, const sim::WorldConfig& world,
-          TraceWriter* trace = nullptr);
+          TraceWriter* trace = nullptr, WorldCache* cache = nullptr);
   ~Rollout();
   Rollout(const Rollout&) = delete;
   Rollout& operator=(const Rollout&) = delete;
 
-  /// Settles the world (1 s of the framework's joint PD), then starts the clock, the controller and the
-  /// metrics at t = 0. A settling that blows up finishes the rollout as failed.
+  /// Gets the settled world (1 s of the framework's joint PD; ModelError when the backend cannot honour the
+  /// world), then starts the clock, the controller and the metrics at t = 0. A settling that blows up
+  /// finishes the rollout as failed.
   void start();
   /// One control step with the scenario's CPG controller: sense -> update -> clip -> step -> measure.
   void step();
@@ -59,11 +63,16 @@ class Rollout {
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
 
  private:
+  void require_running() const;
   void after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure);
   [[nodiscard]] RunResult failed(const sim::SimFailure& f, long steps) const;
 
   Scenario scenario_;
-  std::unique_ptr<sim::PhysicsWorld> world_;
+  const sim::A1Model& model_;
+  sim::WorldConfig world_config_;
+  std::unique_ptr<WorldCache> own_cache_;
+  WorldCache* cache_;
+  sim::PhysicsWorld* world_ = nullptr;
   gaits::CpgController controller_;
   std::optional<MetricsRecorder> metrics_;
   TraceWriter* trace_;

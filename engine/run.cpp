@@ -11,8 +11,8 @@ gaits::CpgController scenario_controller(const Scenario& s) {
       p, gaits::initial_hopf_state(p.phi, gaits::derive_seed(s.seed, 0), p.r0_min, p.r0_max), s.dt);
 }
 
-RunResult run_scenario(const sim::A1Model& model, const Scenario& s, TraceWriter* trace) {
-  Rollout rollout(model, s, trace);
+RunResult run_scenario(const sim::A1Model& model, const Scenario& s, TraceWriter* trace, WorldCache* cache) {
+  Rollout rollout(model, s, trace, cache);
   rollout.start();
   while (!rollout.finished()) rollout.step();
   return rollout.finish();

@@ -20,6 +20,6 @@ namespace gaitsweep::engine {
 /// simulation that blows up is returned as status `failed` with its reason. With a trace, every k-th step is
 /// written to it.
 [[nodiscard]] RunResult run_scenario(const sim::A1Model& model, const Scenario& scenario,
-                                     TraceWriter* trace = nullptr);
+                                     TraceWriter* trace = nullptr, class WorldCache* cache = nullptr);
 
 }  // namespace gaitsweep::engine

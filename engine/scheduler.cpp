@@ -2,11 +2,13 @@
 
 #include <exception>
 
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include "engine/run.hpp"
+#include "engine/world_cache.hpp"
 
 namespace gaitsweep::engine {
 
@@ -29,10 +31,12 @@ std::vector<RunResult> Scheduler::run_batch(const sim::A1Model& model, const std
                                             const std::atomic<bool>* stop, std::vector<bool>* ran) const {
   std::vector<RunResult> results(scenarios.size());
   std::vector<char> done(scenarios.size(), 0);
+  // Each thread keeps its settled worlds for the batch: runs with the same world start from one settling.
+  tbb::enumerable_thread_specific<WorldCache> caches;
   for_each(scenarios.size(), [&](std::size_t i) {
     if (stop && stop->load(std::memory_order_relaxed)) return;
     try {
-      results[i] = run_scenario(model, scenarios[i]);
+      results[i] = run_scenario(model, scenarios[i], nullptr, &caches.local());
     } catch (const std::exception& e) {  // one exception must not cancel the whole sweep
       results[i] = RunResult{};
       results[i].status = RunStatus::failed;

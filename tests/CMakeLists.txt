@@ -25,7 +25,8 @@ gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_ma
 set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
 gaitsweep_test(engine_tests engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
                engine/params_json_test.cpp engine/scenario_test.cpp engine/scenario_fields_test.cpp
-               engine/run_record_test.cpp engine/results_log_test.cpp engine/scheduler_test.cpp)
+               engine/run_record_test.cpp engine/results_log_test.cpp engine/scheduler_test.cpp
+               engine/world_cache_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
 gaitsweep_test(search_tests search/search_spec_test.cpp search/sweep_test.cpp search/sampler_contract_test.cpp)
