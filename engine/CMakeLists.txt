@@ -20,6 +20,7 @@ add_library(gaitsweep_engine
   run.cpp
   run_result_json.cpp
   run_record.cpp
+  replicate_stats.cpp
   scenario_json.cpp
   trace.cpp
   scheduler.cpp

@@ -9,9 +9,9 @@
 
 namespace gaitsweep::engine {
 
-/// The scenario's controller at t = 0: CPG amplitudes drawn from derive_seed(seed, 0) within [r0_min,
-/// r0_max), phases on row 0 of phi. Every loop that drives a scenario (the run, the benchmarks, the MuJoCo
-/// peer) starts here.
+/// The scenario's controller at t = 0: CPG amplitudes drawn from derive_seed(seed, 0) (another stream per
+/// replicate) within [r0_min, r0_max), phases on row 0 of phi. Every loop that drives a scenario (the run,
+/// the benchmarks, the MuJoCo peer) starts here.
 [[nodiscard]] gaits::CpgController scenario_controller(const Scenario& scenario);
 
 /// A Rollout (engine/rollout.hpp) from start to finish: build the world on the scenario's backend, settle 1

@@ -24,6 +24,9 @@ nlohmann::json to_json(const RunRecord& r) {
   for (const auto& [k, v] : r.point) point[k] = v;
   j["point"] = point;
   j["seed"] = r.seed;
+  if (r.candidate != r.index) j["candidate"] = r.candidate;
+  if (r.replicate != 0) j["replicate"] = r.replicate;
+  if (r.rung) j["rung"] = *r.rung;
   return j;
 }
 
@@ -50,6 +53,16 @@ RunRecord run_record_from_json(const nlohmann::json& j, std::string_view where) 
   const nlohmann::json& point = need("point");
   if (!point.is_object()) throw ConfigError(at + ": point is not an object");
   for (const auto& [k, v] : point.items()) r.point.emplace_back(k, v);
+  r.candidate = r.index;
+  for (const char* key : {"candidate", "replicate"})
+    if (j.contains(key) && !j[key].is_number_unsigned())
+      throw ConfigError(at + ": " + key + " = " + j[key].dump() + " is not a non-negative whole number");
+  if (j.contains("candidate")) r.candidate = j["candidate"].get<std::uint64_t>();
+  if (j.contains("replicate")) r.replicate = j["replicate"].get<std::uint64_t>();
+  if (j.contains("rung")) {
+    if (!j["rung"].is_number()) throw ConfigError(at + ": rung = " + j["rung"].dump() + " is not a duration");
+    r.rung = j["rung"].get<double>();
+  }
   r.result = run_result_from_json(j, where);
   return r;
 }
@@ -64,6 +77,14 @@ bool ranks_above(const RunRecord& a, const RunRecord& b) {
   if (x && y && *x != *y) return *x > *y;
   if (x.has_value() != y.has_value()) return x.has_value();
   return a.index < b.index;
+}
+
+double replicate_objective(const RunRecord& r) {
+  return ranking_objective(r).value_or(0.0);
+}
+
+bool replicate_fell(const RunRecord& r) {
+  return r.result.status != RunStatus::finished || r.result.fallen_eq18;
 }
 
 void BestPerGait::offer(const RunRecord& r) {

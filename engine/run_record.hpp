@@ -24,6 +24,11 @@ struct RunRecord {
   /// The varied values by dimension name, as JSON (numbers; names for choice fields), sorted by name.
   std::vector<std::pair<std::string, nlohmann::json>> point;
   std::uint64_t seed = 0;
+  /// The search point the run measures; its replicates (and rungs) share it. Written only when it differs
+  /// from index (so logs of unreplicated searches are those of 0.1).
+  std::uint64_t candidate = 0;
+  std::uint64_t replicate = 0;  ///< independent CPG start; written when not 0
+  std::optional<double> rung;   ///< a successive-halving rung's duration [s]; written when set
   RunResult result;
 
   /// A numeric coordinate of the point, or empty when absent or not a number.
@@ -41,6 +46,11 @@ struct RunRecord {
 /// Whether `a` ranks above `b`: a higher objective; a run with an objective above one without; ties keep
 /// the lower index first.
 [[nodiscard]] bool ranks_above(const RunRecord& a, const RunRecord& b);
+
+/// The record's objective as a replicate counts it: 0 for a failed run; whether it fell (either rule) or
+/// failed.
+[[nodiscard]] double replicate_objective(const RunRecord& r);
+[[nodiscard]] bool replicate_fell(const RunRecord& r);
 
 /// The best run per gait: the one place that decides which run is "best".
 class BestPerGait {

@@ -41,9 +41,12 @@ struct Scenario {
   double payload_mass = 0.0;  ///< [kg], 0..8, at an offset drawn from the seed within ±(0.15, 0.05, 0.05) m
   double ground_friction = 1.0;  ///< [-]
   int solver_iterations = 300;
-  double duration = 10.0;          ///< simulated seconds after the 1 s settling [s]
-  double dt = 0.001;               ///< [s]
-  std::uint64_t seed = 0;          ///< CPG initial amplitudes, terrain and payload draws
+  double duration = 10.0;  ///< simulated seconds after the 1 s settling [s]
+  double dt = 0.001;       ///< [s]
+  std::uint64_t seed = 0;  ///< CPG initial amplitudes, terrain and payload draws
+  /// Replicate k > 0 of a search point: the CPG's initial amplitudes come from an independent stream
+  /// (derive_seed(derive_seed(seed, 0), k)); the world's draws stay those of `seed`. 0: the seed's own start.
+  std::uint64_t replicate = 0;
   bool stop_on_fall = false;       ///< end the run when eq. 18 fires (the objective is then exactly 0)
   bool merge_fixed_links = false;  ///< simulate the merged model (faster; not PyBullet's link layout)
   ObjectiveWeights objective;

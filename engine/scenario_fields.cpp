@@ -129,6 +129,17 @@ const std::vector<ScenarioField>& scenario_fields() {
        false,
        [](const Scenario& s) { return json(s.seed); },
        [](Scenario& s, const json& v) { s.seed = v.get<std::uint64_t>(); }},
+      {"replicate",
+       FieldKind::count,
+       "",
+       0,
+       0,
+       {},
+       "replicate index: an independent CPG start for the same scenario (0: the seed's own)",
+       true,
+       true,
+       [](const Scenario& s) { return json(s.replicate); },
+       [](Scenario& s, const json& v) { s.replicate = v.get<std::uint64_t>(); }},
       {"stop_on_fall",
        FieldKind::flag,
        "",
@@ -256,7 +267,8 @@ json checked_value(const ScenarioField& f, const json& v, std::string_view where
       if (!v.is_boolean()) throw bad("is not true or false");
       return v;
     case FieldKind::count:
-      if (!v.is_number_unsigned()) throw bad("is not a non-negative whole number");
+      if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
+        throw bad("is not a non-negative whole number");
       return v;
     case FieldKind::integer: {
       if (!v.is_number_integer()) throw bad("is not a whole number");

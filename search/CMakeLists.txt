@@ -10,6 +10,11 @@ add_library(gaitsweep_search
   candidate.cpp
   grid_sampler.cpp
   random_sampler.cpp
+  point_scores.cpp
+  race_sampler.cpp
+  halving_sampler.cpp
+  cmaes.cpp
+  cmaes_sampler.cpp
   shard.cpp
   sweep.cpp
   merge.cpp

@@ -6,6 +6,7 @@
 #include "engine/scenario_fields.hpp"
 #include "engine/scenario_json.hpp"
 #include "gaits/gait_params.hpp"
+#include "gaits/random.hpp"
 
 namespace gaitsweep::search {
 
@@ -20,6 +21,18 @@ engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& ga
       gaits::set_param(s.params, d.name, c.values[i]);
     }
   }
+  s.replicate = c.replicate;
+  if (c.replicate > 0 && spec.vary.any()) {
+    // The world's draws of replicate k: a seed of its own for the box field and payload offset, and
+    // friction and payload mass drawn from the point's stream.
+    gaits::SplitMix64 rng(
+        gaits::derive_seed(gaits::derive_seed(spec.seed ^ 0x7661727931ull, c.point), c.replicate));
+    if (spec.vary.terrain) s.seed = gaits::derive_seed(s.seed, 0x1000 + c.replicate);
+    if (spec.vary.friction)
+      s.ground_friction = rng.uniform(spec.vary.friction->first, spec.vary.friction->second);
+    if (spec.vary.payload) s.payload_mass = rng.uniform(spec.vary.payload->first, spec.vary.payload->second);
+  }
+  if (c.rung) s.duration = *c.rung;
   return s;
 }
 

@@ -16,13 +16,17 @@ struct SearchEstimate {
   std::optional<std::uint64_t> per_gait;  ///< runs per gait
   std::uint64_t done = 0;                 ///< already in the folder's log
   std::uint64_t remaining = 0;
-  double steps_per_second = 0;  ///< one thread, the space's first candidate, settling included
+  double steps_per_second = 0;  ///< per thread, measured on the calibration sample, settling amortised in
   int threads = 1;
-  double run_duration = 0;  ///< simulated seconds per run [s]
-  double seconds = 0;       ///< wall time at most, every run lasting its full duration [s]
+  double run_duration = 0;           ///< simulated seconds per run (unless it falls) [s]
+  std::size_t calibration_runs = 0;  ///< candidates of the sample
+  double fall_fraction = 0;          ///< of the sample that fell
+  double mean_steps = 0;  ///< simulated steps per run of the sample (falls end early with stop_on_fall)
+  double seconds = 0;     ///< estimated wall time of what remains [s]
 };
 
-/// Calibrates on the first candidate (1 simulated second, best of two) and counts what `out_dir` holds.
+/// Runs a calibration sample of 4 candidates per thread spread evenly over the space, exactly as the search
+/// would (falls stop runs early when the spec says stop_on_fall), and counts what `out_dir` holds.
 [[nodiscard]] SearchEstimate estimate_search(const sim::A1Model& model, const SearchSpec& spec,
                                              const Shard& shard, const std::filesystem::path& out_dir,
                                              int threads);

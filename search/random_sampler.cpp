@@ -9,10 +9,18 @@ namespace gaitsweep::search {
 RandomSampler::RandomSampler(const SearchSpec& spec) : spec_(spec) {}
 
 Candidate RandomSampler::at(std::uint64_t index) const {
-  Candidate c;
+  Candidate c = point(index / spec_.replicates);
   c.index = index;
-  c.gait_index = static_cast<std::size_t>(index / spec_.trials);
-  gaits::SplitMix64 rng(gaits::derive_seed(spec_.seed, index));
+  c.replicate = index % spec_.replicates;
+  return c;
+}
+
+Candidate RandomSampler::point(std::uint64_t p) const {
+  Candidate c;
+  c.index = p;
+  c.point = p;
+  c.gait_index = static_cast<std::size_t>(p / spec_.trials);
+  gaits::SplitMix64 rng(gaits::derive_seed(spec_.seed, p));
   for (const Dimension& d : spec_.dimensions) {
     if (d.discrete()) {
       c.values.push_back(

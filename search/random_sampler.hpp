@@ -10,8 +10,10 @@ namespace gaitsweep::search {
 class RandomSampler final : public IndexedSampler {
  public:
   explicit RandomSampler(const SearchSpec& spec);
-  [[nodiscard]] std::uint64_t count() const override { return spec_.trials * spec_.gaits.size(); }
+  [[nodiscard]] std::uint64_t count() const override { return points() * spec_.replicates; }
   [[nodiscard]] Candidate at(std::uint64_t index) const override;
+  [[nodiscard]] std::uint64_t points() const override { return spec_.trials * spec_.gaits.size(); }
+  [[nodiscard]] Candidate point(std::uint64_t p) const override;
 
  private:
   const SearchSpec& spec_;

@@ -51,6 +51,10 @@ class IndexedSampler : public Sampler {
   [[nodiscard]] virtual std::uint64_t count() const = 0;
   /// The candidate at a position of the sequence, index < count().
   [[nodiscard]] virtual Candidate at(std::uint64_t index) const = 0;
+  /// The distinct points of the space (count() / replicates), and point p as a candidate (replicate 0).
+  /// Racing and halving draw their point sets from here.
+  [[nodiscard]] virtual std::uint64_t points() const = 0;
+  [[nodiscard]] virtual Candidate point(std::uint64_t p) const = 0;
 
  private:
   std::uint64_t next_ = 0;

@@ -1,6 +1,8 @@
 #include "search/search_spec.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <functional>
 
 #include "engine/config_error.hpp"
 #include "engine/presets.hpp"
@@ -64,18 +66,21 @@ std::optional<std::uint64_t> capped_product(std::uint64_t a, std::uint64_t b) {
   return n;
 }
 
-std::optional<std::uint64_t> count_runs_per_gait(const SearchSpec& s) {
-  if (s.sampler == SamplerKind::random) return capped_product(s.trials, 1);
+}  // namespace
+
+std::optional<std::uint64_t> SearchSpec::points_per_gait() const {
+  if (sampler == SamplerKind::cmaes) return std::nullopt;
+  if (sampler == SamplerKind::random) return capped_product(trials, 1);
   std::optional<std::uint64_t> n = 1;
-  for (const Dimension& d : s.dimensions)
+  for (const Dimension& d : dimensions)
     if (!(n = capped_product(*n, d.values.size()))) return std::nullopt;
   return n;
 }
 
-}  // namespace
-
 std::optional<std::uint64_t> SearchSpec::runs_per_gait() const {
-  return count_runs_per_gait(*this);
+  if (adaptive()) return std::nullopt;
+  const std::optional<std::uint64_t> points = points_per_gait();
+  return points ? capped_product(*points, replicates) : std::nullopt;
 }
 
 std::optional<std::uint64_t> SearchSpec::total_runs() const {
@@ -91,56 +96,263 @@ engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index) {
   return sc;
 }
 
+namespace {
+
+// A whole number >= 0 (JSON text gives unsigned numbers, C++ literals signed ones).
+bool is_count(const nlohmann::json& v) {
+  return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+}
+
+std::uint64_t positive_count(const nlohmann::json& v, const std::string& field) {
+  if (!is_count(v) || v.get<std::uint64_t>() == 0)
+    throw ConfigError(field + " = " + v.dump() + " is invalid; expected a positive whole number");
+  return v.get<std::uint64_t>();
+}
+
+std::pair<double, double> range_of(const nlohmann::json& v, const std::string& field, double lo, double hi,
+                                   const char* unit) {
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
+      !(v[0].get<double>() <= v[1].get<double>()) || !(v[0].get<double>() >= lo) ||
+      !(v[1].get<double>() <= hi))
+    throw ConfigError(field + " = " + v.dump() + " is invalid; expected [min, max] with " +
+                      std::to_string(lo) + " <= min <= max <= " + std::to_string(hi) + " " + unit);
+  return {v[0].get<double>(), v[1].get<double>()};
+}
+
+// Reads the keys of an object block with a parser per key; unknown keys are named with the accepted ones.
+void read_block(const nlohmann::json& v, const std::string& name,
+                const std::vector<std::pair<std::string, std::function<void(const nlohmann::json&)>>>& keys) {
+  std::string accepted;
+  for (const auto& [k, f] : keys) accepted += (accepted.empty() ? "" : ", ") + k;
+  if (!v.is_object()) throw ConfigError(name + " must be an object {" + accepted + "}");
+  for (const auto& [key, x] : v.items()) {
+    bool known = false;
+    for (const auto& [k, f] : keys)
+      if (k == key) {
+        f(x);
+        known = true;
+      }
+    if (!known) throw ConfigError(name + "." + key + " is unknown; accepted: " + accepted);
+  }
+}
+
+/// One top-level key of a specification: its help, how it is read and how it is written back (nothing when
+/// at its default, so that specs of earlier versions keep their search.json).
+struct SpecField {
+  const char* name;
+  const char* help;
+  void (*read)(SearchSpec&, const nlohmann::json&);
+  void (*write)(const SearchSpec&, nlohmann::json&);
+};
+
+const std::vector<SpecField>& spec_fields() {
+  static const std::vector<SpecField> table = {
+      {"description", "free text",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         if (!v.is_string()) throw ConfigError("description must be a string");
+         s.description = v.get<std::string>();
+       },
+       [](const SearchSpec& s, nlohmann::json& j) { j["description"] = s.description; }},
+      {"base", "scenario keys applied on top of each gait's preset",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         if (!v.is_object()) throw ConfigError("base must be an object of scenario keys");
+         if (v.contains("preset")) throw ConfigError("base.preset is not allowed; list presets in \"gaits\"");
+         s.base = v;
+       },
+       [](const SearchSpec& s, nlohmann::json& j) { j["base"] = s.base; }},
+      {"gaits", "preset names, each searched on its own",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         if (!v.is_array() || v.empty()) throw ConfigError("gaits must be a non-empty array of preset names");
+         for (const auto& g : v) {
+           if (!g.is_string()) throw ConfigError("gaits must hold preset names (strings); got " + g.dump());
+           (void)engine::preset_params(
+               g.get<std::string>());  // unknown names fail here, listing the known ones
+           if (std::find(s.gaits.begin(), s.gaits.end(), g.get<std::string>()) != s.gaits.end())
+             throw ConfigError("gait " + g.get<std::string>() + " is listed twice");
+           s.gaits.push_back(g.get<std::string>());
+         }
+       },
+       [](const SearchSpec& s, nlohmann::json& j) { j["gaits"] = s.gaits; }},
+      {"dimensions", "the parameters (or scenario fields) varied",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         if (!v.is_array()) throw ConfigError("dimensions must be an array");
+         for (std::size_t i = 0; i < v.size(); ++i) {
+           Dimension d = parse_dimension(v[i], "dimensions[" + std::to_string(i) + "]");
+           for (const Dimension& other : s.dimensions)
+             if (other.name == d.name) throw ConfigError("dimension " + d.name + " is listed twice");
+           s.dimensions.push_back(std::move(d));
+         }
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         nlohmann::json dims = nlohmann::json::array();
+         for (const Dimension& d : s.dimensions) dims.push_back(to_json(d));
+         j["dimensions"] = dims;
+       }},
+      {"sampler", "grid | random | cmaes",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         if (v == "grid")
+           s.sampler = SamplerKind::grid;
+         else if (v == "random")
+           s.sampler = SamplerKind::random;
+         else if (v == "cmaes")
+           s.sampler = SamplerKind::cmaes;
+         else
+           throw ConfigError("sampler = " + v.dump() + " is unknown; accepted: grid, random, cmaes");
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         j["sampler"] = s.sampler == SamplerKind::grid     ? "grid"
+                        : s.sampler == SamplerKind::random ? "random"
+                                                           : "cmaes";
+       }},
+      {"trials", "random sampler: points per gait",
+       [](SearchSpec& s, const nlohmann::json& v) { s.trials = positive_count(v, "trials"); },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (s.sampler == SamplerKind::random) j["trials"] = s.trials;
+       }},
+      {"seed", "seed of the random and CMA-ES draws and of the world variation",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         if (!is_count(v)) throw ConfigError("seed must be a non-negative integer; got " + v.dump());
+         s.seed = v.get<std::uint64_t>();
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (s.sampler != SamplerKind::grid || s.seed != 0) j["seed"] = s.seed;
+       }},
+      {"replicates", "runs per point, each with an independent CPG start",
+       [](SearchSpec& s, const nlohmann::json& v) { s.replicates = positive_count(v, "replicates"); },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (s.replicates != 1) j["replicates"] = s.replicates;
+       }},
+      {"score", "how replicates rank a point: mean | median | cvar | min",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         if (!v.is_string()) throw ConfigError("score must be one of mean, median, cvar, min");
+         s.score = engine::score_kind_from_string(v.get<std::string>());
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (s.score != engine::ScoreKind::mean) j["score"] = std::string(engine::to_string(s.score));
+       }},
+      {"vary", "what replicates vary besides the CPG start: {terrain, friction, payload}",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         read_block(
+             v, "vary",
+             {{"terrain",
+               [&](const nlohmann::json& x) {
+                 if (!x.is_boolean()) throw ConfigError("vary.terrain must be true or false");
+                 s.vary.terrain = x.get<bool>();
+               }},
+              {"friction",
+               [&](const nlohmann::json& x) { s.vary.friction = range_of(x, "vary.friction", 0, 10, ""); }},
+              {"payload", [&](const nlohmann::json& x) {
+                 s.vary.payload = range_of(x, "vary.payload", 0, 8, "[kg]");
+               }}});
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (!s.vary.any()) return;
+         nlohmann::json v = {{"terrain", s.vary.terrain}};
+         if (s.vary.friction) v["friction"] = {s.vary.friction->first, s.vary.friction->second};
+         if (s.vary.payload) v["payload"] = {s.vary.payload->first, s.vary.payload->second};
+         j["vary"] = v;
+       }},
+      {"race", "racing: {min_replicates, max_replicates, eta}",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         RaceSpec r;
+         read_block(
+             v, "race",
+             {{"min_replicates",
+               [&](const nlohmann::json& x) { r.min_replicates = positive_count(x, "race.min_replicates"); }},
+              {"max_replicates",
+               [&](const nlohmann::json& x) { r.max_replicates = positive_count(x, "race.max_replicates"); }},
+              {"eta", [&](const nlohmann::json& x) { r.eta = positive_count(x, "race.eta"); }}});
+         if (r.eta < 2)
+           throw ConfigError("race.eta = " + std::to_string(r.eta) + " is invalid; expected eta >= 2");
+         if (r.max_replicates < r.min_replicates)
+           throw ConfigError("race.max_replicates is below race.min_replicates");
+         s.race = r;
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (s.race)
+           j["race"] = {{"min_replicates", s.race->min_replicates},
+                        {"max_replicates", s.race->max_replicates},
+                        {"eta", s.race->eta}};
+       }},
+      {"halving", "successive halving over duration: {durations, eta}",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         HalvingSpec h;
+         read_block(
+             v, "halving",
+             {{"durations",
+               [&](const nlohmann::json& x) {
+                 if (!x.is_array() || x.size() < 2)
+                   throw ConfigError("halving.durations must be an array of at least two durations [s]");
+                 for (const auto& d : x) {
+                   if (!d.is_number() || !(d.get<double>() > 0) ||
+                       (!h.durations.empty() && !(d.get<double>() > h.durations.back())))
+                     throw ConfigError("halving.durations = " + x.dump() +
+                                       " is invalid; expected increasing durations > 0 [s]");
+                   h.durations.push_back(d.get<double>());
+                 }
+               }},
+              {"eta", [&](const nlohmann::json& x) { h.eta = positive_count(x, "halving.eta"); }}});
+         if (h.durations.empty()) throw ConfigError("halving needs \"durations\", e.g. [2.5, 5, 10]");
+         if (h.eta < 2)
+           throw ConfigError("halving.eta = " + std::to_string(h.eta) + " is invalid; expected eta >= 2");
+         s.halving = h;
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (s.halving) j["halving"] = {{"durations", s.halving->durations}, {"eta", s.halving->eta}};
+       }},
+      {"cmaes", "CMA-ES settings: {generations, popsize, sigma0, restarts}",
+       [](SearchSpec& s, const nlohmann::json& v) {
+         CmaesSpec c;
+         read_block(
+             v, "cmaes",
+             {{"generations",
+               [&](const nlohmann::json& x) { c.generations = positive_count(x, "cmaes.generations"); }},
+              {"popsize", [&](const nlohmann::json& x) { c.popsize = positive_count(x, "cmaes.popsize"); }},
+              {"sigma0",
+               [&](const nlohmann::json& x) {
+                 if (!x.is_number() || !(x.get<double>() > 0) || !(x.get<double>() <= 1))
+                   throw ConfigError("cmaes.sigma0 = " + x.dump() + " is invalid; expected 0 < sigma0 <= 1");
+                 c.sigma0 = x.get<double>();
+               }},
+              {"restarts", [&](const nlohmann::json& x) {
+                 if (!is_count(x) || x.get<std::uint64_t>() > 10)
+                   throw ConfigError("cmaes.restarts = " + x.dump() + " is invalid; expected 0 to 10");
+                 c.restarts = x.get<std::uint64_t>();
+               }}});
+         s.cmaes = c;
+       },
+       [](const SearchSpec& s, nlohmann::json& j) {
+         if (s.cmaes && s.sampler == SamplerKind::cmaes)
+           j["cmaes"] = {{"generations", s.cmaes->generations},
+                         {"popsize", s.cmaes->popsize},
+                         {"sigma0", s.cmaes->sigma0},
+                         {"restarts", s.cmaes->restarts}};
+       }},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::string accepted_spec_keys() {
+  std::string keys;
+  for (const SpecField& f : spec_fields()) keys += (keys.empty() ? "" : ", ") + std::string(f.name);
+  return keys;
+}
+
 SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw ConfigError(where + ": a search specification must be a JSON object");
   SearchSpec s;
   for (const auto& [key, v] : j.items()) {
-    if (key == "description") {
-      if (!v.is_string()) throw ConfigError(where + ": description must be a string");
-      s.description = v.get<std::string>();
-    } else if (key == "base") {
-      if (!v.is_object()) throw ConfigError(where + ": base must be an object of scenario keys");
-      if (v.contains("preset"))
-        throw ConfigError(where + ": base.preset is not allowed; list presets in \"gaits\"");
-      s.base = v;
-    } else if (key == "gaits") {
-      if (!v.is_array() || v.empty())
-        throw ConfigError(where + ": gaits must be a non-empty array of preset names");
-      for (const auto& g : v) {
-        if (!g.is_string())
-          throw ConfigError(where + ": gaits must hold preset names (strings); got " + g.dump());
-        (void)engine::preset_params(g.get<std::string>());  // unknown names fail here, listing the known ones
-        if (std::find(s.gaits.begin(), s.gaits.end(), g.get<std::string>()) != s.gaits.end())
-          throw ConfigError(where + ": gait " + g.get<std::string>() + " is listed twice");
-        s.gaits.push_back(g.get<std::string>());
-      }
-    } else if (key == "dimensions") {
-      if (!v.is_array()) throw ConfigError(where + ": dimensions must be an array");
-      for (std::size_t i = 0; i < v.size(); ++i) {
-        Dimension d = parse_dimension(v[i], where + ": dimensions[" + std::to_string(i) + "]");
-        for (const Dimension& other : s.dimensions)
-          if (other.name == d.name) throw ConfigError(where + ": dimension " + d.name + " is listed twice");
-        s.dimensions.push_back(std::move(d));
-      }
-    } else if (key == "sampler") {
-      if (v == "grid")
-        s.sampler = SamplerKind::grid;
-      else if (v == "random")
-        s.sampler = SamplerKind::random;
-      else
-        throw ConfigError(where + ": sampler = " + v.dump() + " is unknown; accepted: grid, random");
-    } else if (key == "trials") {
-      if (!v.is_number_integer() || v.get<std::int64_t>() <= 0)
-        throw ConfigError(where + ": trials must be a positive integer; got " + v.dump());
-      s.trials = v.get<std::uint64_t>();
-    } else if (key == "seed") {
-      if (!v.is_number_integer() || v.get<std::int64_t>() < 0)
-        throw ConfigError(where + ": seed must be a non-negative integer; got " + v.dump());
-      s.seed = v.get<std::uint64_t>();
-    } else {
-      throw ConfigError(
-          where + ": key '" + key +
-          "' is unknown; accepted: description, base, gaits, dimensions, sampler, trials, seed");
+    const auto& table = spec_fields();
+    const auto f =
+        std::find_if(table.begin(), table.end(), [&](const SpecField& x) { return key == x.name; });
+    if (f == table.end())
+      throw ConfigError(where + ": key '" + key + "' is unknown; accepted: " + accepted_spec_keys());
+    try {
+      f->read(s, v);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(where + ": " + e.what());
     }
   }
   if (s.gaits.empty())
@@ -150,11 +362,38 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
       if (!d.discrete())
         throw ConfigError(
             where + ": dimension " + d.name +
-            " has no values for a grid; give \"values\" or a \"step\" (or use the random sampler)");
-  } else if (s.trials == 0) {
+            " has no values for a grid; give \"values\" or a \"step\" (or use the random or cmaes sampler)");
+  } else if (s.sampler == SamplerKind::random && s.trials == 0) {
     throw ConfigError(where + ": the random sampler needs \"trials\" (points per gait)");
   }
-  if (!s.total_runs())
+  if (s.trials != 0 && s.sampler != SamplerKind::random)
+    throw ConfigError(where + ": trials = " + std::to_string(s.trials) +
+                      " applies to the random sampler only");
+  if (s.sampler == SamplerKind::cmaes) {
+    if (!s.cmaes) s.cmaes = CmaesSpec{};
+    if (s.dimensions.empty()) throw ConfigError(where + ": the cmaes sampler needs at least one dimension");
+    for (const Dimension& d : s.dimensions)
+      if (d.scenario_field && !d.labels.empty())
+        throw ConfigError(where + ": dimension " + d.name + " takes names; CMA-ES needs numeric dimensions");
+  } else if (s.cmaes) {
+    throw ConfigError(where + ": cmaes settings apply to \"sampler\": \"cmaes\" only");
+  }
+  if ((s.race ? 1 : 0) + (s.halving ? 1 : 0) + (s.sampler == SamplerKind::cmaes ? 1 : 0) > 1)
+    throw ConfigError(where + ": race, halving and the cmaes sampler are alternatives; give one of them");
+  if (s.race && s.replicates != 1)
+    throw ConfigError(
+        where + ": race decides the replicates (min_replicates .. max_replicates); drop \"replicates\"");
+  if (s.vary.terrain && base_scenario(s, 0).terrain != engine::TerrainKind::boxes)
+    throw ConfigError(where + ": vary.terrain needs \"terrain\": \"boxes\" in the base");
+  if (s.halving && std::abs(s.halving->durations.back() - base_scenario(s, 0).duration) > 1e-12)
+    throw ConfigError(where + ": halving.durations must end at the base's duration (" +
+                      std::to_string(base_scenario(s, 0).duration) + " s)");
+  for (const Dimension& d : s.dimensions)
+    if (d.name == "replicate" ||
+        (s.vary.any() && (d.name == "seed" || (s.vary.friction && d.name == "friction") ||
+                          (s.vary.payload && d.name == "payload"))))
+      throw ConfigError(where + ": dimension " + d.name + " conflicts with what the replicates vary");
+  if (!s.adaptive() && !s.total_runs())
     throw ConfigError(where + ": the space has more than " + std::to_string(kMaxSearchRuns) +
                       " runs; narrow a dimension or use the random sampler with fewer trials");
   check_space(s, where);
@@ -162,17 +401,8 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
 }
 
 nlohmann::json to_json(const SearchSpec& s) {
-  nlohmann::json dims = nlohmann::json::array();
-  for (const Dimension& d : s.dimensions) dims.push_back(to_json(d));
-  nlohmann::json j = {{"description", s.description},
-                      {"base", s.base},
-                      {"gaits", s.gaits},
-                      {"dimensions", dims},
-                      {"sampler", s.sampler == SamplerKind::grid ? "grid" : "random"}};
-  if (s.sampler == SamplerKind::random) {
-    j["trials"] = s.trials;
-    j["seed"] = s.seed;
-  }
+  nlohmann::json j = nlohmann::json::object();
+  for (const SpecField& f : spec_fields()) f.write(s, j);
   return j;
 }
 

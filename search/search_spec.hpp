@@ -4,21 +4,60 @@
 //
 //   {"base": {"controller": "both", "duration": 10}, "gaits": ["trot", "pace"],
 //    "dimensions": [{"name": "g_c", "min": 0.04, "max": 0.06, "step": 0.01}, {"name": "w", "values":
-//    [0.8, 1.0]}], "sampler": "grid" | "random", "trials": 100, "seed": 0}
+//    [0.8, 1.0]}], "sampler": "grid" | "random" | "cmaes", "trials": 100, "seed": 0,
+//    "replicates": 4, "score": "mean" | "median" | "cvar" | "min",
+//    "vary": {"terrain": true, "friction": [0.8, 1.2], "payload": [0, 3]},
+//    "race": {"min_replicates": 2, "max_replicates": 16, "eta": 2},
+//    "halving": {"durations": [2.5, 5, 10], "eta": 3},
+//    "cmaes": {"generations": 20, "popsize": 8, "sigma0": 0.3, "restarts": 1}}
+//
+// Every key is declared once, with its help text, in search_spec.cpp (spec_fields()).
 
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/replicate_stats.hpp"
 #include "engine/scenario.hpp"
 #include "search/dimension.hpp"
 
 namespace gaitsweep::search {
 
-enum class SamplerKind { grid, random };
+enum class SamplerKind { grid, random, cmaes };
+
+/// What of the world a replicate varies besides the CPG start.
+struct VarySpec {
+  bool terrain = false;  ///< each replicate its own box field (and payload offset)
+  std::optional<std::pair<double, double>> friction;  ///< ground friction drawn uniformly per replicate
+  std::optional<std::pair<double, double>> payload;   ///< payload mass [kg] drawn uniformly per replicate
+  [[nodiscard]] bool any() const { return terrain || friction || payload; }
+};
+
+/// Racing: successive halving over replicates. Every point starts with min_replicates; after each round the
+/// best 1/eta of each gait (by score) go on with eta times as many replicates, up to max_replicates.
+struct RaceSpec {
+  std::uint64_t min_replicates = 2, max_replicates = 16, eta = 2;
+};
+
+/// Multi-fidelity successive halving over the simulated duration: every point runs at durations[0], the best
+/// 1/eta of each gait at durations[1], ... Objectives are compared within a rung only (eq. 16 grows with
+/// time).
+struct HalvingSpec {
+  std::vector<double> durations;  ///< increasing [s]; the last is the base's duration
+  std::uint64_t eta = 3;
+};
+
+/// CMA-ES over the dimensions (mapped to [0, 1], discrete ones rounded to their nearest value).
+struct CmaesSpec {
+  std::uint64_t generations = 20;  ///< per gait and restart
+  std::uint64_t popsize = 0;       ///< 0: 4 + floor(3 ln n)
+  double sigma0 = 0.3;             ///< initial step in the [0, 1] cube
+  std::uint64_t restarts = 0;      ///< IPOP restarts (population doubled each time)
+};
 
 /// The most runs a specification may describe (10^12: about 30 000 core-years of 10 s runs); counted with
 /// checked arithmetic before anything is allocated.
@@ -30,11 +69,22 @@ struct SearchSpec {
   std::vector<std::string> gaits;                  ///< preset names ("trot", "pace/grid-best", ...)
   std::vector<Dimension> dimensions;
   SamplerKind sampler = SamplerKind::grid;
-  std::uint64_t trials = 0;  ///< random sampler: points per gait
-  std::uint64_t seed = 0;    ///< random sampler: seed of the draws
+  std::uint64_t trials = 0;      ///< random sampler: points per gait
+  std::uint64_t seed = 0;        ///< random and CMA-ES samplers, world variation: seed of the draws
+  std::uint64_t replicates = 1;  ///< runs per point (independent CPG starts)
+  engine::ScoreKind score = engine::ScoreKind::mean;
+  VarySpec vary;
+  std::optional<RaceSpec> race;
+  std::optional<HalvingSpec> halving;
+  std::optional<CmaesSpec> cmaes;
 
-  /// Runs in the whole space: per gait the grid size (or trials), times the gait count; empty for a sampler
-  /// that does not know in advance.
+  /// Whether the sampler adapts to results (racing, halving, CMA-ES).
+  [[nodiscard]] bool adaptive() const { return race || halving || sampler == SamplerKind::cmaes; }
+  /// Points of the space per gait (grid size or trials; CMA-ES: none fixed).
+  [[nodiscard]] std::optional<std::uint64_t> points_per_gait() const;
+
+  /// Runs in the whole space: per gait the grid size (or trials) times the replicates, times the gait count;
+  /// empty for a sampler that does not know in advance.
   [[nodiscard]] std::optional<std::uint64_t> total_runs() const;
   /// Runs per gait (a parsed spec is at most kMaxSearchRuns in all).
   [[nodiscard]] std::optional<std::uint64_t> runs_per_gait() const;
@@ -51,7 +101,10 @@ struct SearchSpec {
 /// The scenario of a gait with the base applied (before any dimension is set).
 [[nodiscard]] engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index);
 
-/// Shipped specifications: "smoke", "seed-grid".
+/// Every top-level key of a specification, for help and errors.
+[[nodiscard]] std::string accepted_spec_keys();
+
+/// Shipped specifications: "smoke", "seed-grid", ...
 [[nodiscard]] std::vector<std::string> search_preset_names();
 [[nodiscard]] nlohmann::json search_preset(
     const std::string& name);  ///< throws ConfigError for an unknown name

@@ -201,6 +201,9 @@ SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor, const
       const nlohmann::json point = point_json(spec, e.candidate);
       for (const auto& [key, v] : point.items()) rec.point.emplace_back(key, v);
       rec.seed = e.scenario.seed;
+      rec.candidate = e.candidate.point;
+      rec.replicate = e.candidate.replicate;
+      rec.rung = e.candidate.rung;
       rec.result = std::move(*r);
       lines.push_back(engine::to_json(rec).dump());
       note(rec);

@@ -29,7 +29,7 @@ gaitsweep_test(engine_tests engine/run_test.cpp engine/rollout_test.cpp engine/f
                engine/world_cache_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
-gaitsweep_test(search_tests search/search_spec_test.cpp search/sweep_test.cpp search/sampler_contract_test.cpp)
+gaitsweep_test(search_tests search/search_spec_test.cpp search/sweep_test.cpp search/sampler_contract_test.cpp search/cmaes_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
 gaitsweep_test(cli_tests cli/cli_test.cpp)

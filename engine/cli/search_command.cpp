@@ -70,6 +70,10 @@ nlohmann::json load_spec_json(const SearchOptions& o, std::string& where) {
   return j;
 }
 
+double base_dt(const search::SearchSpec& spec) {
+  return search::base_scenario(spec, 0).dt;
+}
+
 int execute(const SearchOptions& o) {
   std::string where;
   const search::SearchSpec spec = search::parse_search_spec(load_spec_json(o, where), where);
@@ -87,10 +91,13 @@ int execute(const SearchOptions& o) {
     if (e.done > 0)
       std::printf("%llu already finished in %s; %llu to go (a run of this command resumes)\n", u(e.done),
                   o.out.c_str(), u(e.remaining));
-    std::printf("calibration: %.0f steps/s on one thread; %d threads\n", e.steps_per_second, e.threads);
+    std::printf(
+        "calibration: %zu runs spread over the space, %.0f steps/s per thread on %d threads; %.0f %% fell, "
+        "a run lasted %.2f of its %.1f s on average\n",
+        e.calibration_runs, e.steps_per_second, e.threads, 100 * e.fall_fraction,
+        e.mean_steps * base_dt(spec), e.run_duration);
     if (e.runs)
-      std::printf("estimated time: at most %s (every run lasting its full %.1f s; falls stop earlier)\n",
-                  duration_text(e.seconds).c_str(), e.run_duration);
+      std::printf("estimated time: %s on %d threads\n", duration_text(e.seconds).c_str(), e.threads);
     return kExitOk;
   }
 

@@ -207,6 +207,7 @@ TEST(Cli, DryRunCountsTheSeedGrid) {
   EXPECT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("472392 runs (78732 per gait x 6 gaits"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("estimated time"), std::string::npos);
+  EXPECT_NE(o.out.find("% fell"), std::string::npos) << o.out;
 }
 
 }  // namespace

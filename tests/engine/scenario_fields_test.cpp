@@ -37,6 +37,7 @@ TEST(ScenarioFields, EveryFieldRoundTripsThroughJson) {
   s.objective = {1, 2, 3};
   s.cot = {11, 9.7};
   s.backend = sim::Backend::mujoco;
+  s.replicate = 3;
   Scenario back;
   apply_scenario_json(back, to_json(s), "test");
   EXPECT_EQ(to_json(back), to_json(s));
@@ -80,9 +81,10 @@ TEST(ScenarioFields, ErrorsNameTheFieldTheValueAndWhatIsAccepted) {
 
 TEST(ScenarioFields, TheAcceptedKeysListEveryTopLevelKeyOnce) {
   const std::string keys = accepted_scenario_keys();
-  EXPECT_EQ(keys,
-            "preset, backend, terrain, payload, friction, iterations, duration, dt, seed, stop_on_fall, "
-            "merge_fixed_links, objective, cot, params");
+  EXPECT_EQ(
+      keys,
+      "preset, backend, terrain, payload, friction, iterations, duration, dt, seed, replicate, stop_on_fall, "
+      "merge_fixed_links, objective, cot, params");
   std::set<std::string_view> names;
   for (const ScenarioField& f : scenario_fields()) EXPECT_TRUE(names.insert(f.name).second) << f.name;
 }

@@ -5,12 +5,14 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <set>
 
 #include <gtest/gtest.h>
 
 #include "engine/executor.hpp"
 #include "engine/presets.hpp"
+#include "engine/results_log.hpp"
 #include "search/sampler.hpp"
 #include "search/sweep.hpp"
 #include "test_support.hpp"
@@ -96,7 +98,10 @@ class SyntheticExecutor final : public engine::Executor {
       if (stop && stop->load()) break;
       engine::RunResult r;
       const gaits::GaitParams& p = batch[i].params;
-      r.objective = 100 - 1e5 * std::pow(p.foot.g_c - 0.06, 2) - 1e5 * std::pow(p.foot.h - 0.25, 2);
+      // A bowl, plus replicate noise (racing has something to decide), scaled by the duration (halving).
+      r.objective = (100 - 1e5 * std::pow(p.foot.g_c - 0.06, 2) - 1e5 * std::pow(p.foot.h - 0.25, 2) +
+                     4 * std::sin(1.7 * static_cast<double>(batch[i].replicate) + 300 * p.foot.g_c)) *
+                    batch[i].duration / 0.05;
       r.v_base = r.objective / 500;
       out[i] = r;
       if (++ran_ == stop_after_ && stop_) stop_->store(true);
@@ -120,6 +125,17 @@ SearchSpec spec_for(const std::string& sampler) {
   if (sampler == "random") {
     j["sampler"] = "random";
     j["trials"] = 9;
+  } else if (sampler == "race") {
+    j["race"] = {{"min_replicates", 2}, {"max_replicates", 8}, {"eta", 2}};
+  } else if (sampler == "halving") {
+    j["halving"] = {{"durations", {0.02, 0.05}}, {"eta", 3}};
+    j["replicates"] = 2;
+  } else if (sampler == "cmaes") {
+    j["sampler"] = "cmaes";
+    j["dimensions"][1] = {{"name", "h"}, {"min", 0.24}, {"max", 0.28}};
+    j["cmaes"] = {{"generations", 10}, {"restarts", 1}};
+    j["replicates"] = 2;
+    j["seed"] = 5;
   }
   return parse_search_spec(j, sampler);
 }
@@ -132,7 +148,10 @@ struct Case {
 std::vector<Case> registry() {
   return {{"grid", [](const SearchSpec& s) { return make_sampler(s); }},
           {"random", [](const SearchSpec& s) { return make_sampler(s); }},
-          {"hill_climb", [](const SearchSpec& s) { return std::make_unique<HillClimb>(s); }}};
+          {"hill_climb", [](const SearchSpec& s) { return std::make_unique<HillClimb>(s); }},
+          {"race", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"halving", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"cmaes", [](const SearchSpec& s) { return make_sampler(s); }}};
 }
 
 // The log after a sweep that is stopped after each of `stops` runs (counted per process) and resumed until
@@ -173,7 +192,7 @@ TEST(SamplerContract, ResumedEqualsUninterruptedAndBatchSizeDoesNotMatter) {
 
 TEST(SamplerContract, TheAdaptiveSamplerReallyAdapts) {
   // It climbs towards the bowl's best (g_c 0.06, h 0.25) from the centre (0.05, 0.26).
-  const std::string log = sweep(registry()[2], "adapts", 8);
+  const std::string log = sweep(registry()[2], "adapts", 8);  // hill_climb
   EXPECT_NE(log.find("\"g_c\":0.06,\"h\":0.25"), std::string::npos) << log.substr(0, 400);
   EXPECT_EQ(log.find("\"g_c\":0.03,\"h\":0.28"), std::string::npos);  // the far corner is never tried
 }
@@ -181,6 +200,9 @@ TEST(SamplerContract, TheAdaptiveSamplerReallyAdapts) {
 TEST(SamplerContract, OneThreadEqualsTwoThreadsInRealRuns) {
   const sim::A1Model model = sim::default_a1_model();
   for (const Case& c : registry()) {
+    // Thread independence is the executor's and the sweep's: four samplers show it; the longer CMA-ES and
+    // halving searches keep to the synthetic executor above.
+    if (c.name == "cmaes" || c.name == "halving") continue;
     std::string logs[2];
     for (int threads : {1, 2}) {
       const fs::path dir = testing::scratch_dir("contract") / (c.name + "_threads" + std::to_string(threads));
@@ -196,6 +218,55 @@ TEST(SamplerContract, OneThreadEqualsTwoThreadsInRealRuns) {
     EXPECT_FALSE(logs[0].empty());
     EXPECT_EQ(logs[0], logs[1]) << c.name;
   }
+}
+
+// Racing spends its replicates on the points that are still in the race.
+TEST(SamplerContract, RacingGivesTheSurvivorsMoreReplicates) {
+  const std::string log = sweep(registry()[3], "race_counts", 16);
+  EXPECT_FALSE(log.empty());
+  std::map<std::uint64_t, int> runs;
+  std::vector<engine::RunRecord> records;
+  (void)engine::for_each_record(testing::scratch_dir("contract") / "race_counts" / "results.jsonl",
+                                [&](const engine::RunRecord& r) { records.push_back(r); });
+  for (const engine::RunRecord& r : records) ++runs[r.candidate];
+  ASSERT_EQ(runs.size(), 25u);  // every point of the 5 x 5 grid ran
+  int most = 0, least = 100;
+  for (const auto& [p, n] : runs) {
+    most = std::max(most, n);
+    least = std::min(least, n);
+  }
+  EXPECT_EQ(least, 2);  // min_replicates
+  EXPECT_EQ(most, 8);   // max_replicates, for the last survivors
+  // 25 points x 2, the best 13 to 4, the best 7 to 8: 104 runs instead of the 200 of 8 replicates each.
+  EXPECT_EQ(records.size(), 25u * 2 + 13u * 2 + 7u * 4);
+}
+
+TEST(SamplerContract, HalvingRunsFewerPointsAtTheLongerRung) {
+  (void)sweep(registry()[4], "halving_rungs", 16);
+  std::map<double, std::set<std::uint64_t>> points;
+  (void)engine::for_each_record(
+      testing::scratch_dir("contract") / "halving_rungs" / "results.jsonl",
+      [&](const engine::RunRecord& r) { points[r.rung.value_or(-1)].insert(r.candidate); });
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_EQ(points[0.02].size(), 25u);
+  EXPECT_EQ(points[0.05].size(), 8u);  // 25 / eta 3
+}
+
+TEST(SamplerContract, CmaesClimbsTheBowl) {
+  (void)sweep(registry()[5], "cmaes_climb", 16);
+  // Popsize 4 + floor(3 ln 2) = 6: generation k holds points 6k .. 6k + 5 (2 replicates each).
+  std::map<std::uint64_t, std::vector<double>> by_generation;
+  (void)engine::for_each_record(
+      testing::scratch_dir("contract") / "cmaes_climb" / "results.jsonl",
+      [&](const engine::RunRecord& r) { by_generation[r.candidate / 6].push_back(r.result.objective); });
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return s / static_cast<double>(v.size());
+  };
+  ASSERT_GE(by_generation.size(), 10u);
+  EXPECT_GT(mean(by_generation[9]), mean(by_generation[0]) + 5);
+  EXPECT_GT(mean(by_generation[9]), 90.0);  // near the top of the bowl (100, noise +-4)
 }
 
 TEST(SamplerContract, AnAdaptiveSamplerRefusesShards) {

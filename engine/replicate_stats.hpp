@@ -1,0 +1,34 @@
+#pragma once
+// A candidate measured over replicates: the spread of its objective and the score a search ranks it by.
+
+#include <cstddef>
+#include <string_view>
+#include <vector>
+
+namespace gaitsweep::engine {
+
+/// How replicates are summarised into one score (higher is better).
+enum class ScoreKind {
+  mean,    ///< the mean objective
+  median,  ///< robust to a few outliers
+  cvar,    ///< conditional value at risk: the mean of the worst quarter (at least one run)
+  min,     ///< the worst replicate
+};
+[[nodiscard]] std::string_view to_string(ScoreKind k);
+/// Throws ConfigError naming the value and the accepted names.
+[[nodiscard]] ScoreKind score_kind_from_string(std::string_view name);
+
+struct ReplicateStats {
+  std::size_t runs = 0;
+  double mean = 0, std_dev = 0, std_error = 0;  ///< std_dev and std_error are 0 for one run
+  double median = 0, cvar = 0, min = 0, max = 0;
+  double fall_rate = 0;  ///< fraction of runs that fell (either rule) or failed
+  double score = 0;      ///< the statistic ScoreKind names
+};
+
+/// The statistics of `objectives` (a failed run counts as 0, as eq. 18 scores a fall); `fallen[i]` whether
+/// run i fell or failed. Empty input gives runs = 0.
+[[nodiscard]] ReplicateStats replicate_stats(const std::vector<double>& objectives,
+                                             const std::vector<bool>& fallen, ScoreKind kind);
+
+}  // namespace gaitsweep::engine
