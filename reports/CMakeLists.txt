@@ -9,6 +9,8 @@ add_library(gaitsweep_reports
   seed_tables.cpp
   search_report.cpp
   junit.cpp
+  candidates.cpp
+  search_outputs.cpp
   seed_tables_report.cpp)
 target_include_directories(gaitsweep_reports PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_reports PUBLIC gaitsweep_engine PRIVATE PkgConfig::PLPLOT)

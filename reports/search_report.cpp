@@ -39,8 +39,27 @@ std::string opt_num(const nlohmann::json& v) {
 }  // namespace
 
 SearchReport build_search_report(const std::filesystem::path& log, const std::vector<std::string>& gaits,
-                                 const std::vector<ReportAxis>& axes, std::size_t top_n) {
+                                 const std::vector<ReportAxis>& axes, std::size_t top_n, bool replicated,
+                                 engine::ScoreKind score) {
   SearchReport r;
+  r.score = score;
+  if (replicated) {
+    const std::vector<CandidateRow> rows = candidate_table(log, gaits, score);
+    r.top_candidates.resize(gaits.size());
+    // The best first, as best_candidates ranks them: repeatedly take the best of what is left.
+    std::vector<std::vector<CandidateRow>> by_gait(gaits.size());
+    for (const CandidateRow& c : rows) by_gait[c.gait_index].push_back(c);
+    for (std::size_t g = 0; g < gaits.size(); ++g) {
+      std::vector<CandidateRow> left = by_gait[g];
+      while (!left.empty() && r.top_candidates[g].size() < top_n) {
+        const CandidateRow best = *best_candidates(left, gaits.size())[g];
+        r.top_candidates[g].push_back(best);
+        left.erase(std::find_if(left.begin(), left.end(), [&](const CandidateRow& c) {
+          return c.candidate == best.candidate && c.rung == best.rung;
+        }));
+      }
+    }
+  }
   r.gaits = gaits;
   r.axes = axes;
   r.outcomes.resize(gaits.size());
@@ -109,6 +128,35 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
   md << "\nFinished: walked the whole duration. Fallen: the framework's rule fired (tilt over 31.8° or trunk "
         "below "
         "0.18 m). Failed: the simulation blew up (see the failure column of results.csv).\n\n";
+  if (!r.top_candidates.empty()) {
+    md << "## Best candidates per gait, over their replicates\n\nEach point ran several times with "
+          "independent "
+          "CPG starts; ranked by the "
+       << engine::to_string(r.score)
+       << " objective at the highest fidelity reached, among the points with the most replicates. ± is the "
+          "standard error of the mean.\n\n";
+    for (std::size_t g = 0; g < r.gaits.size(); ++g) {
+      md << "### " << r.gaits[g] << "\n\n| rank | candidate |";
+      for (const ReportAxis& a : r.axes) md << " " << a.name << " |";
+      md << " runs | mean ± s.e. | score | fell | v_base [m/s] |\n|---:|---:|";
+      for (std::size_t a = 0; a < r.axes.size(); ++a) md << "---:|";
+      md << "---:|---:|---:|---:|---:|\n";
+      for (std::size_t k = 0; k < r.top_candidates[g].size(); ++k) {
+        const CandidateRow& c = r.top_candidates[g][k];
+        md << "| " << k + 1 << " | " << c.candidate << (c.rung ? " (" + num(*c.rung) + " s)" : "") << " |";
+        for (const ReportAxis& a : r.axes) {
+          nlohmann::json v;
+          for (const auto& [name, x] : c.point)
+            if (name == a.name) v = x;
+          md << " " << (v.is_number() ? num(v.get<double>()) : v.is_null() ? "—" : v.dump()) << " |";
+        }
+        md << " " << c.stats.runs << " | " << num(c.stats.mean, "%.2f") << " ± "
+           << num(c.stats.std_error, "%.2f") << " | " << num(c.stats.score, "%.2f") << " | "
+           << num(100 * c.stats.fall_rate, "%.0f") << " % | " << num(c.v_base_mean, "%.3f") << " |\n";
+      }
+      md << "\n";
+    }
+  }
   md << "## Top runs per gait\n\n";
   for (std::size_t g = 0; g < r.gaits.size(); ++g) {
     md << "### " << r.gaits[g] << "\n\n| rank | run id |";

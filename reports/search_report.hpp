@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "reports/candidates.hpp"
+
 namespace gaitsweep::reports {
 
 /// One varied parameter, as the report groups it: by value for a grid, in bins over [min, max] otherwise.
@@ -33,12 +35,18 @@ struct SearchReport {
   std::vector<GaitOutcomes> outcomes;                                  ///< per gait
   std::vector<std::vector<nlohmann::json>> top;                        ///< per gait, best first
   std::vector<std::vector<std::vector<SensitivityCell>>> sensitivity;  ///< [axis][gait][value]
+  /// With replicates: per gait the best candidates (best first, as best_candidates ranks them) and the score.
+  std::vector<std::vector<CandidateRow>> top_candidates;
+  engine::ScoreKind score = engine::ScoreKind::mean;
 };
 
 /// Reads the log in candidate order (memory: the top runs and one accumulator per value).
+/// With `replicated`, also the candidate table (points over their replicates, ranked by `score`).
 [[nodiscard]] SearchReport build_search_report(const std::filesystem::path& log,
                                                const std::vector<std::string>& gaits,
-                                               const std::vector<ReportAxis>& axes, std::size_t top_n = 5);
+                                               const std::vector<ReportAxis>& axes, std::size_t top_n = 5,
+                                               bool replicated = false,
+                                               engine::ScoreKind score = engine::ScoreKind::mean);
 
 /// The Markdown text (plots referenced as plots/sensitivity_<name>.png).
 [[nodiscard]] std::string search_report_markdown(const SearchReport& r, const std::string& title);

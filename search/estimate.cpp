@@ -26,7 +26,8 @@ SearchEstimate estimate_search(const sim::A1Model& model, const SearchSpec& spec
 
   // Calibration: a sample spread evenly over the space (every k-th candidate), run as the search runs them
   // (stop_on_fall as the spec says, settled worlds reused), so falls and their early ends count.
-  const std::uint64_t total = spec.total_runs().value_or(0);
+  // (An adaptive search: its first asks, which do not depend on any result.)
+  const std::uint64_t total = spec.total_runs().value_or(4 * static_cast<std::uint64_t>(e.threads));
   const std::uint64_t n = std::min<std::uint64_t>(total, 4 * static_cast<std::uint64_t>(e.threads));
   std::unique_ptr<Sampler> sampler = make_sampler(spec);
   std::vector<engine::Scenario> sample;

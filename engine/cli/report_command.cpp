@@ -34,8 +34,8 @@ void add_report_command(CLI::App& app, int& exit_code) {
     const search::SearchSpec spec = search::parse_search_spec(record["spec"], (dir / "search.json").string());
     std::vector<reports::ReportAxis> axes;
     for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
-    const reports::SearchReport r =
-        reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top);
+    const reports::SearchReport r = reports::build_search_report(
+        dir / "results.jsonl", spec.gaits, axes, o->top, spec.replicates > 1 || spec.adaptive(), spec.score);
     const std::string title =
         "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);
     reports::write_search_report(r, dir, title);

@@ -12,8 +12,7 @@
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/results_log.hpp"
-#include "reports/results_csv.hpp"
-#include "reports/summary.hpp"
+#include "reports/search_outputs.hpp"
 #include "search/estimate.hpp"
 #include "search/sweep.hpp"
 
@@ -87,7 +86,7 @@ int execute(const SearchOptions& o) {
       std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", u(*e.runs), u(e.per_gait.value_or(0)),
                   spec.gaits.size(), shard.to_string().c_str());
     else
-      std::printf("an adaptive search: the number of runs is not known in advance\n");
+      std::printf("an adaptive search: how many runs it makes depends on their results\n");
     if (e.done > 0)
       std::printf("%llu already finished in %s; %llu to go (a run of this command resumes)\n", u(e.done),
                   o.out.c_str(), u(e.remaining));
@@ -161,24 +160,46 @@ int execute(const SearchOptions& o) {
 }  // namespace
 
 void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet) {
-  std::vector<std::string> dims;
-  for (const search::Dimension& d : spec.dimensions) dims.push_back(d.name);
-  reports::write_results_csv(dir / "results.jsonl", dir / "results.csv", dims);
-  const nlohmann::json summary = reports::search_summary(dir / "results.jsonl", spec.gaits);
-  {
-    std::ofstream out(dir / "summary.json");
-    out << summary.dump(2) << '\n';
-  }
+  reports::SearchOutputsSpec out{spec.gaits, {}, spec.score, spec.replicates > 1 || spec.adaptive()};
+  for (const search::Dimension& d : spec.dimensions) out.dimensions.push_back(d.name);
+  const nlohmann::json summary = reports::write_search_outputs(dir, out);
   if (quiet) return;
   std::printf("%llu runs in %s\n", static_cast<unsigned long long>(summary["runs"].get<std::uint64_t>()),
               dir.string().c_str());
+  auto point_text = [](const nlohmann::json& point) {
+    std::string text;
+    for (const auto& [k, v] : point.items()) text += (text.empty() ? "" : " ") + k + "=" + v.dump();
+    return text;
+  };
+  if (out.replicated) {
+    std::printf("%-18s %6s %10s %20s %6s %9s  best candidate (by %s of its replicates)\n", "gait", "runs",
+                "candidates", "score +- std. error", "reps", "fell",
+                std::string(engine::to_string(spec.score)).c_str());
+    for (const nlohmann::json& g : summary["by_gait"]) {
+      const nlohmann::json& b = g["best_candidate"];
+      if (b.is_null()) {
+        std::printf("%-18s %6llu  (no run)\n", g["gait"].get<std::string>().c_str(),
+                    static_cast<unsigned long long>(g["runs"].get<std::uint64_t>()));
+        continue;
+      }
+      char score[48];
+      std::snprintf(score, sizeof score, "%.2f +- %.2f", b["score"].get<double>(),
+                    b["std_error"].get<double>());
+      std::printf("%-18s %6llu %10llu %20s %6llu %8.0f%%  %s\n", g["gait"].get<std::string>().c_str(),
+                  static_cast<unsigned long long>(g["runs"].get<std::uint64_t>()),
+                  static_cast<unsigned long long>(summary["candidates"].get<std::uint64_t>()), score,
+                  static_cast<unsigned long long>(b["runs"].get<std::uint64_t>()),
+                  100 * b["fall_rate"].get<double>(), point_text(b["point"]).c_str());
+    }
+    std::printf("wrote %s, %s, %s, %s\n", (dir / "results.jsonl").string().c_str(),
+                (dir / "results.csv").string().c_str(), (dir / "candidates.csv").string().c_str(),
+                (dir / "summary.json").string().c_str());
+    return;
+  }
   std::printf("%-18s %6s %8s %6s %6s %10s %8s %7s  best parameters\n", "gait", "runs", "finished", "fallen",
               "failed", "objective", "v_base", "CoT");
   for (const nlohmann::json& g : summary["by_gait"]) {
     const nlohmann::json& b = g["best"];
-    std::string point;
-    if (!b.is_null())
-      for (const auto& [k, v] : b["point"].items()) point += (point.empty() ? "" : " ") + k + "=" + v.dump();
     std::printf(
         "%-18s %6llu %8llu %6llu %6llu %10.2f %8.3f %7s  %s\n", g["gait"].get<std::string>().c_str(),
         static_cast<unsigned long long>(g["runs"].get<std::uint64_t>()),
@@ -187,7 +208,7 @@ void write_search_outputs(const std::filesystem::path& dir, const search::Search
         static_cast<unsigned long long>(g["failed"].get<std::uint64_t>()),
         b.is_null() ? 0.0 : b["objective"].get<double>(), b.is_null() ? 0.0 : b["v_base"].get<double>(),
         b.is_null() || b["cot"].is_null() ? "-" : std::to_string(b["cot"].get<double>()).substr(0, 5).c_str(),
-        point.c_str());
+        b.is_null() ? "" : point_text(b["point"]).c_str());
   }
   std::printf("wrote %s, %s, %s\n", (dir / "results.jsonl").string().c_str(),
               (dir / "results.csv").string().c_str(), (dir / "summary.json").string().c_str());

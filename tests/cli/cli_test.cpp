@@ -201,6 +201,25 @@ TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
 }
 
+// A raced search end to end: the candidate table, the best candidate with its uncertainty, the report.
+TEST(Cli, ARacedSearchReportsCandidatesOverReplicates) {
+  const fs::path dir = work_dir() / "race";
+  fs::remove_all(dir);
+  const Outcome o = gaitsweep("search --preset smoke-race --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("score +- std. error"), std::string::npos) << o.out;
+  const std::string csv = slurp(dir / "candidates.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 10);  // header + the 3 x 3 points
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  const nlohmann::json& best = summary["by_gait"][0]["best_candidate"];
+  EXPECT_EQ(best["runs"], 8);  // a last survivor of the race
+  EXPECT_GT(best["std_error"].get<double>(), 0.0);
+  EXPECT_EQ(summary["runs"], 9 * 2 + 5 * 2 + 3 * 4);
+  ASSERT_EQ(gaitsweep("report " + dir.string()).code, 0);
+  EXPECT_NE(slurp(dir / "report.md").find("Best candidates per gait, over their replicates"),
+            std::string::npos);
+}
+
 TEST(Cli, DryRunCountsTheSeedGrid) {
   const Outcome o =
       gaitsweep("search --preset seed-grid --out " + (work_dir() / "dry").string() + " --dry-run");

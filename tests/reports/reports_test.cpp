@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/run_record.hpp"
+#include "reports/candidates.hpp"
 #include "reports/figure.hpp"
 #include "reports/flatten.hpp"
 #include "reports/results_csv.hpp"
@@ -205,6 +206,68 @@ TEST(TracePlots, RenderWritesPngAndSvgWithTheData) {
   EXPECT_NE(svg.find("polyline"), std::string::npos);
   EXPECT_THROW((void)read_trace(dir() / "missing.csv"), std::invalid_argument);
   EXPECT_THROW((void)t.column("tau_FR_hip"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace gaitsweep::reports
+
+namespace gaitsweep::reports {
+namespace {
+
+// Two points of trot: point 0 with 4 replicates (objectives 10, 20, 30, 0-as-a-fall), point 1 with 2 (50,
+// 60); point 2 at a shorter rung.
+fs::path replicated_log() {
+  using engine::RunStatus;
+  const fs::path p = dir() / "replicated.jsonl";
+  std::ofstream o(p);
+  std::uint64_t index = 0;
+  auto put = [&](std::uint64_t candidate, std::uint64_t replicate, double objective, RunStatus status,
+                 std::optional<double> rung = std::nullopt) {
+    engine::RunRecord r = record("r" + std::to_string(index), index, "trot", 0.04 + 0.01 * candidate, status,
+                                 objective, 0.5, 1.0, 1.0);
+    r.candidate = candidate;
+    r.replicate = replicate;
+    r.rung = rung;
+    ++index;
+    o << engine::to_json(r).dump() << "\n";
+  };
+  put(0, 0, 10, RunStatus::finished);
+  put(0, 1, 20, RunStatus::finished);
+  put(0, 2, 30, RunStatus::finished);
+  put(0, 3, 0, RunStatus::fallen);
+  put(1, 0, 50, RunStatus::finished);
+  put(1, 1, 60, RunStatus::finished);
+  put(2, 0, 999, RunStatus::finished, 2.5);
+  return p;
+}
+
+TEST(Candidates, ReplicatesAreSummarisedAndTheBestHasTheMostReplicates) {
+  const std::vector<CandidateRow> rows = candidate_table(replicated_log(), {"trot"}, engine::ScoreKind::mean);
+  ASSERT_EQ(rows.size(), 3u);
+  const engine::ReplicateStats& a = rows[0].stats;
+  EXPECT_EQ(a.runs, 4u);
+  EXPECT_DOUBLE_EQ(a.mean, 15.0);
+  EXPECT_NEAR(a.std_dev, std::sqrt((25 + 25 + 225 + 225) / 3.0), 1e-12);
+  EXPECT_NEAR(a.std_error, a.std_dev / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(a.median, 15.0);
+  EXPECT_DOUBLE_EQ(a.cvar, 0.0);  // the worst quarter: the fall
+  EXPECT_DOUBLE_EQ(a.fall_rate, 0.25);
+  EXPECT_DOUBLE_EQ(rows[1].stats.mean, 55.0);
+  // Point 2 scored 999 at a 2.5 s rung: not comparable with full-length runs. Point 1 has the higher mean,
+  // point 0 the more replicates: the best is the one measured best (most replicates) at full length.
+  const auto best = best_candidates(rows, 1);
+  ASSERT_TRUE(best[0].has_value());
+  EXPECT_EQ(best[0]->candidate, 0u);
+  const std::vector<CandidateRow> min_rows =
+      candidate_table(replicated_log(), {"trot"}, engine::ScoreKind::min);
+  EXPECT_DOUBLE_EQ(min_rows[0].stats.score, 0.0);
+  EXPECT_DOUBLE_EQ(min_rows[1].stats.score, 50.0);
+  const fs::path csv = dir() / "candidates.csv";
+  EXPECT_EQ(write_candidates_csv(rows, csv, {"g_c"}), 3u);
+  const std::string text = slurp(csv);
+  EXPECT_NE(text.find("gait,candidate,rung,g_c,runs,mean,std_dev,std_error,"), std::string::npos) << text;
+  EXPECT_NE(text.find("trot,0,,0.04,4,15.0,"), std::string::npos) << text;
+  EXPECT_NE(text.find("trot,2,2.5,0.06,1,999.0,"), std::string::npos) << text;
 }
 
 }  // namespace

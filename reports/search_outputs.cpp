@@ -1,0 +1,31 @@
+#include "reports/search_outputs.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "reports/candidates.hpp"
+#include "reports/results_csv.hpp"
+#include "reports/summary.hpp"
+
+namespace gaitsweep::reports {
+
+nlohmann::json write_search_outputs(const std::filesystem::path& dir, const SearchOutputsSpec& spec) {
+  const std::filesystem::path log = dir / "results.jsonl";
+  write_results_csv(log, dir / "results.csv", spec.dimensions);
+  nlohmann::json summary = search_summary(log, spec.gaits);
+  if (spec.replicated) {
+    const std::vector<CandidateRow> rows = candidate_table(log, spec.gaits, spec.score);
+    write_candidates_csv(rows, dir / "candidates.csv", spec.dimensions);
+    const std::vector<std::optional<CandidateRow>> best = best_candidates(rows, spec.gaits.size());
+    summary["candidates"] = rows.size();
+    for (std::size_t g = 0; g < spec.gaits.size(); ++g)
+      summary["by_gait"][g]["best_candidate"] =
+          best[g] ? to_json(*best[g], spec.score) : nlohmann::json(nullptr);
+  }
+  std::ofstream out(dir / "summary.json");
+  out << summary.dump(2) << '\n';
+  if (!out.flush()) throw std::runtime_error("cannot write '" + (dir / "summary.json").string() + "'");
+  return summary;
+}
+
+}  // namespace gaitsweep::reports
