@@ -1,6 +1,7 @@
 #include "engine/gait_checks.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "engine/config_error.hpp"
@@ -17,57 +18,111 @@ nlohmann::json default_gait_expectations() {
   return nlohmann::json::parse(embedded_expectation_files().at(0).second);
 }
 
+namespace {
+
+// The check of one band: `value` against [lo, hi] widened by `tolerance`.
+GaitCheck band_check(const std::string& name, const std::string& metric, double value,
+                     const nlohmann::json& band, double tolerance) {
+  GaitCheck g;
+  g.name = name;
+  if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number())
+    throw ConfigError("expectations: " + name + " must be [lo, hi]");
+  g.lo = band[0].get<double>() * (1 - tolerance);
+  g.hi = band[1].get<double>() * (1 + tolerance);
+  g.value = value;
+  g.passed = std::isfinite(value) && value >= g.lo && value <= g.hi;
+  if (!g.passed) {
+    std::ostringstream m;
+    m << metric << " = " << value << " is outside [" << g.lo << ", " << g.hi << "]";
+    g.message = m.str();
+  }
+  return g;
+}
+
+}  // namespace
+
 std::vector<GaitCheck> run_gait_checks(const sim::A1Model& model, const nlohmann::json& expectations,
                                        int threads, double tolerance) {
   if (!expectations.is_object() || !expectations.contains("checks") || !expectations["checks"].is_array())
     throw ConfigError("expectations: need an object with a \"checks\" array");
   const double duration = expectations.value("duration", 10.0);
+  // Each check runs its preset `replicates` times (independent CPG starts; 1 for a stable case).
   std::vector<Scenario> scenarios;
+  std::vector<std::pair<std::size_t, std::size_t>> span;  // first run, replicates
   for (const nlohmann::json& c : expectations["checks"]) {
-    if (!c.contains("preset") || !c["preset"].is_string())
+    if (!c.is_object() || !c.contains("preset") || !c["preset"].is_string())
       throw ConfigError("expectations: every check needs a preset");
-    Scenario s;
-    s.preset = c["preset"].get<std::string>();
-    s.params = preset_params(s.preset);
-    s.duration = duration;
-    scenarios.push_back(s);
+    const nlohmann::json k = c.value("replicates", nlohmann::json(1));
+    if (!k.is_number_integer() || k.get<std::int64_t>() < 1 || k.get<std::int64_t>() > 1000)
+      throw ConfigError("expectations: " + c["preset"].get<std::string>() + ".replicates = " + k.dump() +
+                        " is invalid; expected 1 to 1000");
+    span.emplace_back(scenarios.size(), k.get<std::size_t>());
+    for (std::size_t r = 0; r < k.get<std::size_t>(); ++r) {
+      Scenario s;
+      s.preset = c["preset"].get<std::string>();
+      s.params = preset_params(s.preset);
+      if (c.contains("controller")) {
+        if (!c["controller"].is_string())
+          throw ConfigError("expectations: " + s.preset + ".controller must be a name");
+        s.params.controller = gaits::controller_from_string(c["controller"].get<std::string>());
+      }
+      s.duration = duration;
+      s.replicate = r;
+      scenarios.push_back(s);
+    }
   }
   const std::vector<RunResult> results = Scheduler(threads).run_batch(model, scenarios);
   std::vector<GaitCheck> out;
-  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+  for (std::size_t i = 0; i < span.size(); ++i) {
     const nlohmann::json& c = expectations["checks"][i];
-    const nlohmann::json r = to_json(results[i]);
-    const std::string preset = scenarios[i].preset;
+    const auto [first, k] = span[i];
+    const std::string name = c["preset"].get<std::string>() +
+                             (c.contains("controller") ? "+" + c["controller"].get<std::string>() : "");
+    std::vector<nlohmann::json> runs;
+    for (std::size_t r = 0; r < k; ++r) runs.push_back(to_json(results[first + r]));
+    // A metric's value: the run's, or the mean over the replicates (NaN when undefined in any of them).
+    auto value = [&](const std::string& key) {
+      if (!runs[0].contains(key))
+        throw ConfigError("expectations: " + name + "." + key + " is not a result metric");
+      double sum = 0;
+      for (const nlohmann::json& r : runs) {
+        if (!r[key].is_number()) return std::numeric_limits<double>::quiet_NaN();
+        sum += r[key].get<double>();
+      }
+      return sum / static_cast<double>(k);
+    };
     for (const auto& [key, band] : c.items()) {
-      if (key == "preset" || key == "note") continue;
-      GaitCheck g;
-      g.name = preset + "." + key;
+      if (key == "preset" || key == "note" || key == "replicates" || key == "controller") continue;
       if (key == "fallen") {
-        g.value = r["fallen"].get<bool>() ? 1 : 0;
+        GaitCheck g;
+        g.name = name + ".fallen";
+        g.value = runs[0]["fallen"].get<bool>() ? 1 : 0;
         g.lo = g.hi = band.get<bool>() ? 1 : 0;
         g.passed = g.value == g.lo;
         if (!g.passed)
           g.message = std::string("expected ") + (band.get<bool>() ? "a fall" : "no fall") + ", got " +
                       (g.value ? "a fall" : "no fall");
-      } else {
-        if (!band.is_array() || band.size() != 2 || !band[0].is_number() || !band[1].is_number())
-          throw ConfigError("expectations: " + g.name + " must be [lo, hi]");
-        g.lo = band[0].get<double>() * (1 - tolerance);
-        g.hi = band[1].get<double>() * (1 + tolerance);
-        if (!r.contains(key)) throw ConfigError("expectations: " + g.name + " is not a result metric");
-        if (!r[key].is_number()) {
-          g.message = key + " is undefined for this run";
-        } else {
-          g.value = r[key].get<double>();
-          g.passed = g.value >= g.lo && g.value <= g.hi;
-          if (!g.passed) {
-            std::ostringstream m;
-            m << key << " = " << g.value << " is outside [" << g.lo << ", " << g.hi << "]";
-            g.message = m.str();
-          }
+        out.push_back(g);
+      } else if (key == "fall_rate") {
+        double falls = 0;
+        for (const nlohmann::json& r : runs) falls += r["fallen"].get<bool>() ? 1 : 0;
+        out.push_back(band_check(name + ".fall_rate (" + std::to_string(k) + " replicates)", "fall_rate",
+                                 falls / static_cast<double>(k), band, 0.0));
+      } else if (key == "exact") {
+        // Single-run exact values of a stable case: any change of the physics or the controller shows.
+        if (!band.is_object()) throw ConfigError("expectations: " + name + ".exact must be {metric: value}");
+        for (const auto& [metric, v] : band.items()) {
+          if (!v.is_number())
+            throw ConfigError("expectations: " + name + ".exact." + metric + " must be a number");
+          const double x = v.get<double>(), rel = 1e-9 + tolerance;
+          out.push_back(band_check(name + ".exact." + metric, metric, value(metric),
+                                   nlohmann::json::array({x - std::abs(x) * rel, x + std::abs(x) * rel}),
+                                   0.0));
         }
+      } else {
+        out.push_back(band_check(name + "." + key + (k > 1 ? " (mean of " + std::to_string(k) + ")" : ""),
+                                 key, value(key), band, tolerance));
       }
-      out.push_back(g);
     }
   }
   return out;

@@ -1,5 +1,6 @@
 #include "reports/seed_tables.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -131,17 +132,22 @@ std::vector<SeedTable> seed_tables() {
              {"heading settled after [s]", "heading_settle_time", {nullopt, nullopt}}};
   t.push_back(ix);
 
-  SeedTable att{
-      "attitude",
-      "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD, 4 s (seed section II.E.2.b)",
-      {},
-      {}};
-  // 4 s: the trot's sideways drift reaches the field's side walls after about 5 s.
-  att.columns = {
-      {"With VMC", "trot", ControllerKind::cartesian, false, 0, 80, engine::TerrainKind::boxes, 0, 4},
-      {"Without VMC", "trot", ControllerKind::cartesian, false, 0, 0, engine::TerrainKind::boxes, 0, 4},
-      {"VMC + damper d_att 100 (ours)", "trot", ControllerKind::cartesian, false, 0, 80,
-       engine::TerrainKind::boxes, 100, 4}};
+  SeedTable att{"attitude",
+                "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD, 4 s and 10 s (seed "
+                "section II.E.2.b)",
+                {},
+                {}};
+  // 4 s: before the trot's sideways drift reaches the field's side walls (about 5 s); 10 s: the seed's runs,
+  // walls included. Over replicates the fall rate says what one run cannot.
+  for (double seconds : {4.0, 10.0}) {
+    const std::string at = seconds == 4.0 ? ", 4 s" : ", 10 s";
+    att.columns.push_back({"With VMC" + at, "trot", ControllerKind::cartesian, false, 0, 80,
+                           engine::TerrainKind::boxes, 0, seconds});
+    att.columns.push_back({"Without VMC" + at, "trot", ControllerKind::cartesian, false, 0, 0,
+                           engine::TerrainKind::boxes, 0, seconds});
+    att.columns.push_back({"VMC + damper d_att 100 (ours)" + at, "trot", ControllerKind::cartesian, false, 0,
+                           80, engine::TerrainKind::boxes, 100, seconds});
+  }
   for (const auto& [label, key] :
        std::vector<std::pair<std::string, std::string>>{{"roll std [rad]", "roll_std"},
                                                         {"pitch std [rad]", "pitch_std"},
@@ -151,7 +157,7 @@ std::vector<SeedTable> seed_tables() {
                                                         {"CoT [-]", "cot"},
                                                         {"VMC active [fraction]", "vmc_fraction"},
                                                         {"fell (1) or not (0)", "fell"}})
-    att.rows.push_back({label, key, {nullopt, nullopt, nullopt}});
+    att.rows.push_back({label, key, std::vector<Opt>(att.columns.size(), nullopt)});
   t.push_back(att);
 
   SeedTable six{
@@ -198,6 +204,49 @@ std::optional<double> table_value(const TableRow& row, const nlohmann::json& r, 
   return r[row.key].get<double>();
 }
 
+CellStats cell_stats(const TableRow& row, const std::vector<nlohmann::json>& replicates,
+                     const engine::Scenario& scenario) {
+  std::vector<double> v;
+  for (const nlohmann::json& r : replicates)
+    if (const Opt x = table_value(row, r, scenario)) v.push_back(*x);
+  CellStats c;
+  c.n = v.size();
+  if (v.empty()) return c;
+  double sum = 0;
+  for (double x : v) sum += x;
+  c.mean = sum / static_cast<double>(v.size());
+  double sq = 0;
+  for (double x : v) sq += (x - c.mean) * (x - c.mean);
+  c.std_dev = v.size() > 1 ? std::sqrt(sq / static_cast<double>(v.size() - 1)) : 0.0;
+  c.min = *std::min_element(v.begin(), v.end());
+  c.max = *std::max_element(v.begin(), v.end());
+  return c;
+}
+
+engine::Scenario replicate_of(const engine::Scenario& column, std::uint64_t k) {
+  engine::Scenario s = column;
+  s.replicate = k;
+  if (s.terrain == engine::TerrainKind::boxes) s.seed = column.seed + k;  // a box field of its own
+  return s;
+}
+
+namespace {
+
+// The statistic when the cell has a value (GCC 12 warns falsely on `n ? Opt(x) : nullopt`).
+Opt defined(const CellStats& c, double v) {
+  Opt o;
+  if (c.n > 0) o.emplace(v);
+  return o;
+}
+
+std::string cell_text(const CellStats& c, std::size_t replicates) {
+  if (c.n == 0) return "—";
+  if (replicates <= 1) return number(c.mean);
+  return number(c.mean) + " ± " + number(c.std_dev);
+}
+
+}  // namespace
+
 std::string tables_markdown(const std::vector<SeedTable>& tables, const TableResults& results,
                             const std::vector<std::vector<engine::Scenario>>& scenarios) {
   std::ostringstream md;
@@ -213,12 +262,15 @@ std::string tables_markdown(const std::vector<SeedTable>& tables, const TableRes
     for (const TableRow& row : t.rows) {
       md << "| " << row.label << " |";
       for (std::size_t c = 0; c < t.columns.size(); ++c) {
-        const Opt ours = table_value(row, results[i][c], scenarios[i][c]);
+        const std::size_t k = results[i][c].size();
+        const CellStats ours = cell_stats(row, results[i][c], scenarios[i][c]);
+        const Opt mean = defined(ours, ours.mean);
         if (seed)
-          md << " " << number(ours) << " | " << number(row.seed[c]) << " | "
-             << percent(rel_diff(ours, row.seed[c])) << " |";
+          md << " " << cell_text(ours, k) << " | " << number(row.seed[c]) << " | "
+             << percent(rel_diff(mean, row.seed[c]))
+             << (row.seed[c] && k > 1 && ours.outside(*row.seed[c]) ? " ✗" : "") << " |";
         else
-          md << " " << number(ours) << " |";
+          md << " " << cell_text(ours, k) << " |";
       }
       md << "\n";
     }
@@ -230,15 +282,20 @@ std::string tables_markdown(const std::vector<SeedTable>& tables, const TableRes
 std::string tables_csv(const std::vector<SeedTable>& tables, const TableResults& results,
                        const std::vector<std::vector<engine::Scenario>>& scenarios) {
   std::ostringstream csv;
-  csv << "table,column,row,ours,seed,rel_diff\n";
+  csv << "table,column,row,ours,seed,rel_diff,ours_std,ours_min,ours_max,replicates,seed_outside\n";
   for (std::size_t i = 0; i < tables.size(); ++i)
     for (const TableRow& row : tables[i].rows)
       for (std::size_t c = 0; c < tables[i].columns.size(); ++c) {
-        const Opt ours = table_value(row, results[i][c], scenarios[i][c]);
-        const Opt d = rel_diff(ours, row.seed[c]);
+        const CellStats ours = cell_stats(row, results[i][c], scenarios[i][c]);
+        const Opt mean = defined(ours, ours.mean);
+        const Opt d = rel_diff(mean, row.seed[c]);
         auto field = [](const Opt& v) { return v ? nlohmann::json(*v).dump() : std::string(); };
+        const bool outside = row.seed[c] && ours.outside(*row.seed[c]);
         csv << tables[i].id << ',' << csv_field(tables[i].columns[c].label) << ',' << csv_field(row.label)
-            << ',' << field(ours) << ',' << field(row.seed[c]) << ',' << field(d) << '\n';
+            << ',' << field(mean) << ',' << field(row.seed[c]) << ',' << field(d) << ','
+            << field(defined(ours, ours.std_dev)) << ',' << field(defined(ours, ours.min)) << ','
+            << field(defined(ours, ours.max)) << ',' << ours.n << ','
+            << (row.seed[c] && ours.n ? (outside ? "true" : "false") : "") << '\n';
       }
   return csv.str();
 }
@@ -250,14 +307,22 @@ nlohmann::json tables_json(const std::vector<SeedTable>& tables, const TableResu
     nlohmann::json t = {{"id", tables[i].id}, {"title", tables[i].title}, {"cells", nlohmann::json::array()}};
     for (const TableRow& row : tables[i].rows)
       for (std::size_t c = 0; c < tables[i].columns.size(); ++c) {
-        const Opt ours = table_value(row, results[i][c], scenarios[i][c]);
+        const CellStats ours = cell_stats(row, results[i][c], scenarios[i][c]);
+        const Opt mean = defined(ours, ours.mean);
         auto j = [](const Opt& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
-        t["cells"].push_back({{"column", tables[i].columns[c].label},
-                              {"row", row.label},
-                              {"key", row.key},
-                              {"ours", j(ours)},
-                              {"seed", j(row.seed[c])},
-                              {"rel_diff", j(rel_diff(ours, row.seed[c]))}});
+        t["cells"].push_back(
+            {{"column", tables[i].columns[c].label},
+             {"row", row.label},
+             {"key", row.key},
+             {"ours", j(mean)},
+             {"ours_std", j(defined(ours, ours.std_dev))},
+             {"ours_min", j(defined(ours, ours.min))},
+             {"ours_max", j(defined(ours, ours.max))},
+             {"replicates", ours.n},
+             {"seed", j(row.seed[c])},
+             {"rel_diff", j(rel_diff(mean, row.seed[c]))},
+             {"seed_outside",
+              row.seed[c] && ours.n ? nlohmann::json(ours.outside(*row.seed[c])) : nlohmann::json(nullptr)}});
       }
     out.push_back(t);
   }

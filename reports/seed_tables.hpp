@@ -48,13 +48,31 @@ struct SeedTable {
 [[nodiscard]] std::optional<double> table_value(const TableRow& row, const nlohmann::json& result,
                                                 const engine::Scenario& scenario);
 
-/// results[t][c]: the result JSON of column c of table t.
-using TableResults = std::vector<std::vector<nlohmann::json>>;
+/// results[t][c][k]: the result JSON of replicate k of column c of table t.
+using TableResults = std::vector<std::vector<std::vector<nlohmann::json>>>;
 
-/// Markdown: per table, our value, the seed's and the relative difference for every cell.
+/// A cell over its replicates: the mean, the standard deviation of single runs and the interval
+/// mean ± 2 sd in which a single run of ours falls (about 95 % of them).
+struct CellStats {
+  std::size_t n = 0;  ///< replicates where the value is defined
+  double mean = 0, std_dev = 0, min = 0, max = 0;
+  [[nodiscard]] double lo() const { return mean - 2 * std_dev; }
+  [[nodiscard]] double hi() const { return mean + 2 * std_dev; }
+  /// Whether a value lies outside mean ± 2 sd (a single run of the seed's that ours would rarely give).
+  [[nodiscard]] bool outside(double v) const { return n > 0 && (v < lo() - 1e-12 || v > hi() + 1e-12); }
+};
+[[nodiscard]] CellStats cell_stats(const TableRow& row, const std::vector<nlohmann::json>& replicates,
+                                   const engine::Scenario& scenario);
+
+/// The scenario of replicate k of a column: an independent CPG start; on the box field also its own field.
+[[nodiscard]] engine::Scenario replicate_of(const engine::Scenario& column, std::uint64_t k);
+
+/// Markdown: per table, our mean (± sd with replicates), the seed's value and the relative difference for
+/// every cell, marked ✗ where the seed's value lies outside our mean ± 2 sd.
 [[nodiscard]] std::string tables_markdown(const std::vector<SeedTable>& tables, const TableResults& results,
                                           const std::vector<std::vector<engine::Scenario>>& scenarios);
-/// Long format: table, column, row, ours, seed, rel_diff.
+/// Long format: table, column, row, ours (the mean), seed, rel_diff, ours_std, ours_min, ours_max,
+/// replicates, seed_outside.
 [[nodiscard]] std::string tables_csv(const std::vector<SeedTable>& tables, const TableResults& results,
                                      const std::vector<std::vector<engine::Scenario>>& scenarios);
 [[nodiscard]] nlohmann::json tables_json(const std::vector<SeedTable>& tables, const TableResults& results,

@@ -4,6 +4,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "engine/config_error.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scheduler.hpp"
@@ -22,8 +23,11 @@ struct Traced {
 }  // namespace
 
 TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::filesystem::path& out_dir,
-                                       double duration, int threads) {
+                                       double duration, int threads, std::size_t replicates) {
   namespace fs = std::filesystem;
+  if (replicates < 1 || replicates > 1000)
+    throw engine::ConfigError("--replicates " + std::to_string(replicates) +
+                              " is out of range; expected 1 to 1000");
   using gaits::ControllerKind;
   const fs::path& out = out_dir;
   fs::create_directories(out / "plots");
@@ -38,7 +42,7 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
     for (const TableColumn& c : t.columns) {
       scenarios.back().push_back(scenario_of(c, duration));
       engine::validate(scenarios.back().back());
-      flat.push_back(scenarios.back().back());
+      for (std::size_t k = 0; k < replicates; ++k) flat.push_back(replicate_of(scenarios.back().back(), k));
     }
   }
   const std::vector<engine::RunResult> results = scheduler.run_batch(model, flat);
@@ -46,8 +50,11 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
   std::size_t k = 0;
   for (const SeedTable& t : tables) {
     table_results.emplace_back();
-    for (std::size_t c = 0; c < t.columns.size(); ++c)
-      table_results.back().push_back(engine::to_json(results[k++]));
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      table_results.back().emplace_back();
+      for (std::size_t r = 0; r < replicates; ++r)
+        table_results.back().back().push_back(engine::to_json(results[k++]));
+    }
   }
 
   // The runs behind the figures, traced.
@@ -112,13 +119,19 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
 
   std::ostringstream md;
   md << "# The seed's result tables, reproduced by gaitsweep\n\n"
-     << "Each run: the seed's hand-tuned preset, " << duration
-     << " s after 1 s of settling, flat ground unless stated, seed 0. Our value, the seed's published "
-        "value and "
-        "the relative difference (ours - seed) / |seed| stand side by side. Tracking errors are mean "
-        "absolute "
-        "errors of leg L0 (FR); CoT is eq. 27 with m = 12 kg, g = 9.81 as in the seed.\n\n"
-     << tables_markdown(tables, table_results, scenarios) << "## Figures\n\n"
+     << "Each cell: the seed's hand-tuned preset, " << duration
+     << " s after 1 s of settling (unless stated), flat ground unless stated, measured over " << replicates
+     << " replicate(s): independent CPG starts (replicate 0 is seed 0's own start), and on the box field "
+        "each "
+        "replicate its own field. Ours is the mean ± the standard deviation of single runs; beside it the "
+        "seed's "
+        "published number and the relative difference (mean - seed) / |seed|; ✗ marks a seed value outside "
+        "our "
+        "mean ± 2 sd, i.e. one a single run of ours would rarely give. A fell row is the fall rate. Tracking "
+        "errors are mean absolute errors of leg L0 (FR); CoT is eq. 27 with m = 12 kg, g = 9.81 as in the "
+        "seed.\n\n"
+     << tables_markdown(tables, table_results, scenarios)
+     << "## Figures\n\nEvery figure shows one run: replicate 0 (seed 0's CPG start and box field).\n\n"
      << "![Fig. 10: CPG states, trot, Cartesian PD](plots/fig10_cpg_states_trot.png)\n\n"
      << "![Fig. 11: foot contacts, trot](plots/fig11_footfall_trot.png)\n\n"
      << "![Fig. 7: tracking of L0 with joint PD](plots/fig7_tracking_joint_pd.png)\n\n"
@@ -134,7 +147,7 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
   std::ofstream(out / "tables.md") << md.str();
   std::ofstream(out / "tables.csv") << tables_csv(tables, table_results, scenarios);
   std::ofstream(out / "tables.json") << tables_json(tables, table_results, scenarios).dump(2) << '\n';
-  return {flat.size(), traced.size(), scheduler.threads()};
+  return {flat.size(), traced.size(), scheduler.threads(), replicates};
 }
 
 }  // namespace gaitsweep::reports

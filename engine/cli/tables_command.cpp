@@ -15,6 +15,7 @@ void add_tables_command(CLI::App& app, int& exit_code) {
     std::string out = "tables";
     int threads = 0;
     double duration = 10.0;
+    std::size_t replicates = 8;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
@@ -22,14 +23,20 @@ void add_tables_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores)");
   cmd->add_option("--duration", o->duration, "simulated seconds per run [s]")->capture_default_str();
+  cmd->add_option("--replicates", o->replicates,
+                  "runs per cell, each an independent CPG start (and box field): cells are mean +- sd")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   cmd->callback([o, &exit_code] {
     const auto t0 = std::chrono::steady_clock::now();
-    const reports::TablesSummary s =
-        reports::write_seed_tables_report(sim::default_a1_model(), o->out, o->duration, o->threads);
+    const reports::TablesSummary s = reports::write_seed_tables_report(
+        sim::default_a1_model(), o->out, o->duration, o->threads, o->replicates);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
-        "%zu runs and %zu traced runs in %.1f s on %d threads\nwrote %s, tables.csv, tables.json, plots/\n",
-        s.runs, s.traced_runs, wall, s.threads,
+        "%zu runs (%zu replicates per cell) and %zu traced runs in %.1f s on %d threads\nwrote %s, "
+        "tables.csv, "
+        "tables.json, plots/\n",
+        s.runs, s.replicates, s.traced_runs, wall, s.threads,
         (std::filesystem::path(o->out) / "tables.md").string().c_str());
     exit_code = kExitOk;
   });
