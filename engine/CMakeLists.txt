@@ -21,6 +21,7 @@ add_library(gaitsweep_engine
   run_result_json.cpp
   run_record.cpp
   replicate_stats.cpp
+  candidate_table.cpp
   scenario_json.cpp
   trace.cpp
   scheduler.cpp

@@ -10,6 +10,7 @@ add_library(gaitsweep_reports
   search_report.cpp
   junit.cpp
   candidates.cpp
+  convergence_plot.cpp
   search_outputs.cpp
   seed_tables_report.cpp)
 target_include_directories(gaitsweep_reports PUBLIC ${GAITSWEEP_SOURCE_DIR})

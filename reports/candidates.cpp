@@ -1,94 +1,11 @@
 #include "reports/candidates.hpp"
 
 #include <fstream>
-#include <map>
 #include <stdexcept>
-#include <tuple>
 
-#include "engine/results_log.hpp"
-#include "engine/run_record.hpp"
 #include "reports/flatten.hpp"
 
 namespace gaitsweep::reports {
-
-std::vector<CandidateRow> candidate_table(const std::filesystem::path& log,
-                                          const std::vector<std::string>& gaits, engine::ScoreKind score) {
-  struct Acc {
-    CandidateRow row;
-    std::vector<double> objectives;
-    std::vector<bool> fell;
-    double v_sum = 0, cot_sum = 0;
-    int cot_n = 0;
-  };
-  using Key = std::tuple<std::size_t, std::uint64_t, double>;
-  std::map<Key, Acc> acc;
-  engine::for_each_record_sorted(log, [&](const engine::RunRecord& r) {
-    if (r.gait_index >= gaits.size()) return;
-    Acc& a = acc[Key{r.gait_index, r.candidate, r.rung.value_or(-1.0)}];
-    if (a.objectives.empty()) {
-      a.row.gait_index = r.gait_index;
-      a.row.gait = gaits[r.gait_index];
-      a.row.candidate = r.candidate;
-      a.row.rung = r.rung;
-      a.row.point = r.point;
-    }
-    a.objectives.push_back(engine::replicate_objective(r));
-    a.fell.push_back(engine::replicate_fell(r));
-    a.v_sum += r.result.v_base;
-    if (r.result.cot) {
-      a.cot_sum += *r.result.cot;
-      ++a.cot_n;
-    }
-  });
-  std::vector<CandidateRow> rows;
-  for (auto& [key, a] : acc) {
-    a.row.stats = engine::replicate_stats(a.objectives, a.fell, score);
-    a.row.v_base_mean = a.v_sum / static_cast<double>(a.objectives.size());
-    if (a.cot_n > 0) a.row.cot_mean = a.cot_sum / a.cot_n;
-    rows.push_back(std::move(a.row));
-  }
-  return rows;
-}
-
-std::vector<std::optional<CandidateRow>> best_candidates(const std::vector<CandidateRow>& rows,
-                                                         std::size_t gaits) {
-  std::vector<std::optional<CandidateRow>> best(gaits);
-  auto better = [](const CandidateRow& a, const CandidateRow& b) {
-    const double ra = a.rung.value_or(1e300), rb = b.rung.value_or(1e300);
-    if (ra != rb) return ra > rb;
-    if (a.stats.runs != b.stats.runs) return a.stats.runs > b.stats.runs;
-    if (a.stats.score != b.stats.score) return a.stats.score > b.stats.score;
-    return a.candidate < b.candidate;
-  };
-  for (const CandidateRow& r : rows)
-    if (r.gait_index < gaits && (!best[r.gait_index] || better(r, *best[r.gait_index])))
-      best[r.gait_index] = r;
-  return best;
-}
-
-nlohmann::json to_json(const CandidateRow& c, engine::ScoreKind score) {
-  nlohmann::json point = nlohmann::json::object();
-  for (const auto& [k, v] : c.point) point[k] = v;
-  const engine::ReplicateStats& s = c.stats;
-  nlohmann::json j = {{"gait", c.gait},
-                      {"candidate", c.candidate},
-                      {"point", point},
-                      {"runs", s.runs},
-                      {"mean", s.mean},
-                      {"std_dev", s.std_dev},
-                      {"std_error", s.std_error},
-                      {"median", s.median},
-                      {"cvar", s.cvar},
-                      {"min", s.min},
-                      {"max", s.max},
-                      {"fall_rate", s.fall_rate},
-                      {"score", s.score},
-                      {"score_kind", std::string(engine::to_string(score))},
-                      {"v_base_mean", c.v_base_mean}};
-  j["cot_mean"] = c.cot_mean ? nlohmann::json(*c.cot_mean) : nlohmann::json(nullptr);
-  j["rung"] = c.rung ? nlohmann::json(*c.rung) : nlohmann::json(nullptr);
-  return j;
-}
 
 std::size_t write_candidates_csv(const std::vector<CandidateRow>& rows, const std::filesystem::path& csv,
                                  const std::vector<std::string>& dimensions) {

@@ -14,13 +14,13 @@ nlohmann::json write_search_outputs(const std::filesystem::path& dir, const Sear
   write_results_csv(log, dir / "results.csv", spec.dimensions);
   nlohmann::json summary = search_summary(log, spec.gaits);
   if (spec.replicated) {
-    const std::vector<CandidateRow> rows = candidate_table(log, spec.gaits, spec.score);
+    const std::vector<CandidateRow> rows = engine::candidate_table(log, spec.gaits, spec.score);
     write_candidates_csv(rows, dir / "candidates.csv", spec.dimensions);
-    const std::vector<std::optional<CandidateRow>> best = best_candidates(rows, spec.gaits.size());
+    const std::vector<std::optional<CandidateRow>> best = engine::best_candidates(rows, spec.gaits.size());
     summary["candidates"] = rows.size();
     for (std::size_t g = 0; g < spec.gaits.size(); ++g)
       summary["by_gait"][g]["best_candidate"] =
-          best[g] ? to_json(*best[g], spec.score) : nlohmann::json(nullptr);
+          best[g] ? engine::to_json(*best[g], spec.score) : nlohmann::json(nullptr);
   }
   std::ofstream out(dir / "summary.json");
   out << summary.dump(2) << '\n';

@@ -44,20 +44,12 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
   SearchReport r;
   r.score = score;
   if (replicated) {
-    const std::vector<CandidateRow> rows = candidate_table(log, gaits, score);
+    const std::vector<CandidateRow> rows = engine::candidate_table(log, gaits, score);
     r.top_candidates.resize(gaits.size());
-    // The best first, as best_candidates ranks them: repeatedly take the best of what is left.
-    std::vector<std::vector<CandidateRow>> by_gait(gaits.size());
-    for (const CandidateRow& c : rows) by_gait[c.gait_index].push_back(c);
     for (std::size_t g = 0; g < gaits.size(); ++g) {
-      std::vector<CandidateRow> left = by_gait[g];
-      while (!left.empty() && r.top_candidates[g].size() < top_n) {
-        const CandidateRow best = *best_candidates(left, gaits.size())[g];
-        r.top_candidates[g].push_back(best);
-        left.erase(std::find_if(left.begin(), left.end(), [&](const CandidateRow& c) {
-          return c.candidate == best.candidate && c.rung == best.rung;
-        }));
-      }
+      std::vector<CandidateRow> ranked = engine::ranked_candidates(rows, g);
+      if (ranked.size() > top_n) ranked.resize(top_n);
+      r.top_candidates[g] = std::move(ranked);
     }
   }
   r.gaits = gaits;

@@ -4,6 +4,9 @@ file(GLOB preset_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.j
 gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp gaitsweep::search
                       embedded_search_presets ${preset_files})
 
+gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp gaitsweep::search
+                      embedded_search_bench_files ${CMAKE_CURRENT_SOURCE_DIR}/bench/pace_both_truth.json)
+
 add_library(gaitsweep_search
   dimension.cpp
   search_spec.cpp
@@ -19,6 +22,8 @@ add_library(gaitsweep_search
   sweep.cpp
   merge.cpp
   estimate.cpp
+  search_bench.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)
 target_include_directories(gaitsweep_search PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_search PUBLIC gaitsweep_engine)

@@ -15,7 +15,9 @@
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/gait_checks.hpp"
+#include "reports/convergence_plot.hpp"
 #include "reports/junit.hpp"
+#include "search/search_bench.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -30,11 +32,26 @@ struct BenchOptions {
   std::string expectations_file;
   int threads = 0;
   std::string peer;
+  std::string out = "bench";
+  int seeds = 3;
+  std::string regenerate_truth;
 };
 
 int execute(const BenchOptions& o) {
-  if (o.suite != "all" && o.suite != "throughput" && o.suite != "gaits")
-    throw engine::ConfigError("--suite " + o.suite + " is unknown; accepted: all, throughput, gaits");
+  if (o.suite != "all" && o.suite != "throughput" && o.suite != "gaits" && o.suite != "search")
+    throw engine::ConfigError("--suite " + o.suite + " is unknown; accepted: all, throughput, gaits, search");
+  if (!o.regenerate_truth.empty()) {
+    const sim::A1Model model = sim::default_a1_model();
+    const nlohmann::json truth =
+        search::compute_search_truth(model, 16, o.threads, std::filesystem::path(o.out) / "truth-runs");
+    std::ofstream f(o.regenerate_truth);
+    if (!f) throw engine::ConfigError("--regenerate-truth: cannot write '" + o.regenerate_truth + "'");
+    f << truth.dump(1) << '\n';
+    std::printf("wrote %s: %zu points x 16 replicates in %.0f s; true best %.2f at %s\n",
+                o.regenerate_truth.c_str(), truth["points"].size(), truth["wall_seconds"].get<double>(),
+                truth["best"].get<double>(), truth["best_point"].get<std::string>().c_str());
+    return kExitOk;
+  }
   if (!(o.tolerance >= 0 && o.tolerance < 100))
     throw engine::ConfigError("--tolerance " + std::to_string(o.tolerance) +
                               " is out of range; expected 0 <= PCT < 100");
@@ -69,7 +86,31 @@ int execute(const BenchOptions& o) {
 
   nlohmann::json report = {{"threads", threads}, {"quick", o.quick}, {"figures", nlohmann::json::object()}};
   std::vector<engine::BenchCheck> checks;
-  if (o.suite != "gaits") {
+  if (o.suite == "search") {
+    const search::SearchBenchResult r =
+        search::run_search_bench(model, search::shipped_search_truth(), o.seeds, threads,
+                                 std::filesystem::path(o.out) / "search-runs");
+    std::fprintf(text, "search strategies on pace (both trackers, 5 s, 27 points); true best %.2f at %s\n",
+                 r.true_best, r.true_best_point.c_str());
+    std::fprintf(text, "%-26s %12s %10s %12s %10s\n", "strategy", "cost [%]", "regret", "true score",
+                 "top-5");
+    for (const search::StrategySummary& s : r.summaries)
+      std::fprintf(text, "%-26s %12.2f %9.2f%% %12.2f %8d/5\n", s.strategy.c_str(), s.cost_pct,
+                   100 * s.median_regret, s.true_score, s.top5_overlap);
+    std::fprintf(text,
+                 "(cost: simulated seconds, %% of the 16-replicate grid's %.0f s; medians over %d seeds)\n",
+                 r.replicated_grid_seconds, o.seeds);
+    std::vector<std::pair<std::string, reports::Curve>> curves;
+    for (const search::StrategyRun& x : r.runs)
+      if (x.seed == 0) curves.emplace_back(x.strategy, x.convergence);
+    std::filesystem::create_directories(o.out);
+    reports::render(reports::convergence_figure(curves, r.true_best),
+                    std::filesystem::path(o.out) / "search_convergence");
+    std::fprintf(text, "wrote %s.png and .svg\n",
+                 (std::filesystem::path(o.out) / "search_convergence").string().c_str());
+    report["search"] = search::to_json(r);
+  }
+  if (o.suite != "gaits" && o.suite != "search") {
     std::fprintf(text, "%-40s %12s %12s %12s  %s\n", "throughput (one process, compare as ratios)", "median",
                  "min", "max", "unit");
     const std::vector<engine::BenchFigure> figures = engine::throughput_figures(model, o.quick, threads);
@@ -84,7 +125,7 @@ int execute(const BenchOptions& o) {
           ": the baseline has none of this bench's figures, so nothing can be compared");
     checks.insert(checks.end(), compared.begin(), compared.end());
   }
-  if (o.suite != "throughput") {
+  if (o.suite != "throughput" && o.suite != "search") {
     std::fprintf(text, "\n%-28s %10s %20s  %s\n", "gait check", "value", "band", "result");
     nlohmann::json gait_json = nlohmann::json::array();
     for (const engine::GaitCheck& g :
@@ -143,7 +184,18 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("bench", "Throughput and gait-quality benchmarks, with baseline comparison");
   cmd->add_flag("--quick", o->quick, "fewer and shorter repetitions (under a minute)");
-  cmd->add_option("--suite", o->suite, "all | throughput | gaits")->capture_default_str();
+  cmd->add_option(
+         "--suite", o->suite,
+         "all (throughput and gaits) | throughput | gaits | search (strategies against a known truth)")
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "folder for the search suite's runs and convergence plot")
+      ->capture_default_str();
+  cmd->add_option("--seeds", o->seeds, "search suite: seeds per strategy")
+      ->check(CLI::Range(2, 20))
+      ->capture_default_str();
+  cmd->add_option(
+      "--regenerate-truth", o->regenerate_truth,
+      "recompute the search suite's ground truth (27 points x 16 replicates) into FILE, then stop");
   cmd->add_option("--json", o->json_file, "write the figures and checks as JSON (- for one line on stdout)");
   cmd->add_option("--compare", o->compare_file,
                   "a previous --json file: fail when a figure drops beyond --tolerance");

@@ -255,7 +255,8 @@ fs::path replicated_log() {
 }
 
 TEST(Candidates, ReplicatesAreSummarisedAndTheBestHasTheMostReplicates) {
-  const std::vector<CandidateRow> rows = candidate_table(replicated_log(), {"trot"}, engine::ScoreKind::mean);
+  const std::vector<CandidateRow> rows =
+      engine::candidate_table(replicated_log(), {"trot"}, engine::ScoreKind::mean);
   ASSERT_EQ(rows.size(), 3u);
   const engine::ReplicateStats& a = rows[0].stats;
   EXPECT_EQ(a.runs, 4u);
@@ -268,11 +269,11 @@ TEST(Candidates, ReplicatesAreSummarisedAndTheBestHasTheMostReplicates) {
   EXPECT_DOUBLE_EQ(rows[1].stats.mean, 55.0);
   // Point 2 scored 999 at a 2.5 s rung: not comparable with full-length runs. Point 1 has the higher mean,
   // point 0 the more replicates: the best is the one measured best (most replicates) at full length.
-  const auto best = best_candidates(rows, 1);
+  const auto best = engine::best_candidates(rows, 1);
   ASSERT_TRUE(best[0].has_value());
   EXPECT_EQ(best[0]->candidate, 0u);
   const std::vector<CandidateRow> min_rows =
-      candidate_table(replicated_log(), {"trot"}, engine::ScoreKind::min);
+      engine::candidate_table(replicated_log(), {"trot"}, engine::ScoreKind::min);
   EXPECT_DOUBLE_EQ(min_rows[0].stats.score, 0.0);
   EXPECT_DOUBLE_EQ(min_rows[1].stats.score, 50.0);
   const fs::path csv = dir() / "candidates.csv";
