@@ -30,6 +30,7 @@ add_library(gaitsweep_engine
   gait_checks.cpp
   bench_suite.cpp
   results_log.cpp
+  folder_lock.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})

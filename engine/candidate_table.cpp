@@ -12,7 +12,8 @@
 namespace gaitsweep::engine {
 
 std::vector<CandidateRow> candidate_table(const std::filesystem::path& log,
-                                          const std::vector<std::string>& gaits, ScoreKind score) {
+                                          const std::vector<std::string>& gaits, ScoreKind score,
+                                          const RecordFilter& filter) {
   struct Acc {
     CandidateRow row;
     std::vector<double> objectives;
@@ -22,24 +23,27 @@ std::vector<CandidateRow> candidate_table(const std::filesystem::path& log,
   };
   using Key = std::tuple<std::size_t, std::uint64_t, double>;
   std::map<Key, Acc> acc;
-  for_each_record_sorted(log, [&](const RunRecord& r) {
-    if (r.gait_index >= gaits.size()) return;
-    Acc& a = acc[Key{r.gait_index, r.candidate, r.rung.value_or(-1.0)}];
-    if (a.objectives.empty()) {
-      a.row.gait_index = r.gait_index;
-      a.row.gait = gaits[r.gait_index];
-      a.row.candidate = r.candidate;
-      a.row.rung = r.rung;
-      a.row.point = r.point;
-    }
-    a.objectives.push_back(replicate_objective(r));
-    a.fell.push_back(replicate_fell(r));
-    a.v_sum += r.result.v_base;
-    if (r.result.cot) {
-      a.cot_sum += *r.result.cot;
-      ++a.cot_n;
-    }
-  });
+  for_each_record_sorted(
+      log,
+      [&](const RunRecord& r) {
+        if (r.gait_index >= gaits.size()) return;
+        Acc& a = acc[Key{r.gait_index, r.candidate, r.rung.value_or(-1.0)}];
+        if (a.objectives.empty()) {
+          a.row.gait_index = r.gait_index;
+          a.row.gait = gaits[r.gait_index];
+          a.row.candidate = r.candidate;
+          a.row.rung = r.rung;
+          a.row.point = r.point;
+        }
+        a.objectives.push_back(replicate_objective(r));
+        a.fell.push_back(replicate_fell(r));
+        a.v_sum += r.result.v_base;
+        if (r.result.cot) {
+          a.cot_sum += *r.result.cot;
+          ++a.cot_n;
+        }
+      },
+      nullptr, filter);
   std::vector<CandidateRow> rows;
   for (auto& [key, a] : acc) {
     a.row.stats = replicate_stats(a.objectives, a.fell, score);

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/replicate_stats.hpp"
+#include "engine/results_log.hpp"
 
 namespace gaitsweep::engine {
 
@@ -30,7 +31,7 @@ struct CandidateRow {
 /// Every candidate of the log, ordered by gait, point and rung.
 [[nodiscard]] std::vector<CandidateRow> candidate_table(const std::filesystem::path& log,
                                                         const std::vector<std::string>& gaits,
-                                                        ScoreKind score);
+                                                        ScoreKind score, const RecordFilter& filter = {});
 
 /// The best candidate per gait (see above), empty for a gait without runs.
 [[nodiscard]] std::vector<std::optional<CandidateRow>> best_candidates(const std::vector<CandidateRow>& rows,

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <unordered_map>
 
 #include <unistd.h>
 
@@ -104,7 +105,8 @@ LogScan for_each_record(const std::filesystem::path& path,
 }
 
 std::size_t for_each_record_sorted(const std::filesystem::path& path,
-                                   const std::function<void(const RunRecord&)>& visit, LogScan* scan_out) {
+                                   const std::function<void(const RunRecord&)>& visit, LogScan* scan_out,
+                                   const RecordFilter& filter) {
   struct Entry {
     std::uint64_t index;
     std::streamoff offset;
@@ -112,11 +114,25 @@ std::size_t for_each_record_sorted(const std::filesystem::path& path,
   };
   std::vector<Entry> entries;
   LogScan scan;
+  std::unordered_map<std::string, std::size_t> seen;  // run_id -> line
   for_each_line(
       path,
       [&](std::streamoff offset, std::size_t number, const std::string& text) {
-        if (std::optional<RunRecord> r = parse_line(path, number, text, scan))
-          entries.push_back({r->index, offset, number});
+        std::optional<RunRecord> r = parse_line(path, number, text, scan);
+        if (!r) return;
+        const std::string where = path.string() + ":" + std::to_string(number) + ": ";
+        if (const auto it = seen.find(r->run_id); it != seen.end()) {
+          scan.rejected.push_back(where + "run " + r->run_id + " duplicates line " +
+                                  std::to_string(it->second));
+          return;
+        }
+        if (filter)
+          if (const std::optional<std::string> why = filter(*r)) {
+            scan.rejected.push_back(where + *why);
+            return;
+          }
+        seen.emplace(r->run_id, number);
+        entries.push_back({r->index, offset, number});
       },
       scan.torn);
   std::stable_sort(entries.begin(), entries.end(),

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <functional>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
@@ -26,15 +27,20 @@ struct LogScan {
   std::vector<std::string> rejected;  ///< "FILE:LINE: why" for JSON lines that are not run records
 };
 
+/// Decides whether a record belongs to the folder's search: empty to accept it, else why not.
+using RecordFilter = std::function<std::optional<std::string>(const RunRecord&)>;
+
 /// Visits every run record of the log in file order, streaming. Returns what it skipped.
 LogScan for_each_record(const std::filesystem::path& path,
                         const std::function<void(const RunRecord&)>& visit);
 
 /// Visits every run record in index order (stable for equal indices), holding only file offsets in memory.
 /// Returns how many it visited; *scan (if given) gets what it skipped.
+/// A record whose run_id an earlier line already has is a duplicate and skipped; with a filter, a record it
+/// refuses is skipped too; both are named in scan->rejected ("FILE:LINE: why").
 std::size_t for_each_record_sorted(const std::filesystem::path& path,
                                    const std::function<void(const RunRecord&)>& visit,
-                                   LogScan* scan = nullptr);
+                                   LogScan* scan = nullptr, const RecordFilter& filter = {});
 
 class ResultsLog {
  public:

@@ -20,7 +20,8 @@ std::vector<std::string> metric_columns() {
 }
 
 std::size_t write_results_csv(const std::filesystem::path& log, const std::filesystem::path& csv,
-                              const std::vector<std::string>& dimensions) {
+                              const std::vector<std::string>& dimensions,
+                              const engine::RecordFilter& filter) {
   std::ofstream out(csv);
   if (!out) throw std::runtime_error("cannot write '" + csv.string() + "'");
   const std::vector<std::string> metrics = metric_columns();
@@ -29,20 +30,23 @@ std::size_t write_results_csv(const std::filesystem::path& log, const std::files
   out << ",status,failure";
   for (const std::string& m : metrics) out << ',' << m;
   out << '\n';
-  return engine::for_each_record_sorted(log, [&](const engine::RunRecord& record) {
-    const nlohmann::json line = engine::to_json(record);
-    std::map<std::string, nlohmann::json> cells;
-    for (auto& [k, v] : flatten(line)) cells.emplace(k, v);
-    auto cell = [&](const std::string& k) {
-      const auto it = cells.find(k);
-      return it == cells.end() ? std::string() : csv_field(it->second);
-    };
-    out << cell("run_id") << ',' << cell("index") << ',' << cell("gait") << ',' << cell("seed");
-    for (const std::string& d : dimensions) out << ',' << cell("point." + d);
-    out << ',' << cell("status") << ',' << cell("failure");
-    for (const std::string& m : metrics) out << ',' << cell(m);
-    out << '\n';
-  });
+  return engine::for_each_record_sorted(
+      log,
+      [&](const engine::RunRecord& record) {
+        const nlohmann::json line = engine::to_json(record);
+        std::map<std::string, nlohmann::json> cells;
+        for (auto& [k, v] : flatten(line)) cells.emplace(k, v);
+        auto cell = [&](const std::string& k) {
+          const auto it = cells.find(k);
+          return it == cells.end() ? std::string() : csv_field(it->second);
+        };
+        out << cell("run_id") << ',' << cell("index") << ',' << cell("gait") << ',' << cell("seed");
+        for (const std::string& d : dimensions) out << ',' << cell("point." + d);
+        out << ',' << cell("status") << ',' << cell("failure");
+        for (const std::string& m : metrics) out << ',' << cell(m);
+        out << '\n';
+      },
+      nullptr, filter);
 }
 
 }  // namespace gaitsweep::reports

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "engine/results_log.hpp"
+
 namespace gaitsweep::reports {
 
 /// The metric columns every row has, in order (from the RunResult JSON keys).
@@ -13,6 +15,7 @@ namespace gaitsweep::reports {
 /// Writes csv from the log: run_id, index, gait, seed, one column per dimension (in the given order), status,
 /// failure, then metric_columns(). Returns the number of rows.
 std::size_t write_results_csv(const std::filesystem::path& log, const std::filesystem::path& csv,
-                              const std::vector<std::string>& dimensions);
+                              const std::vector<std::string>& dimensions,
+                              const engine::RecordFilter& filter = {});
 
 }  // namespace gaitsweep::reports

@@ -11,10 +11,10 @@ namespace gaitsweep::reports {
 
 nlohmann::json write_search_outputs(const std::filesystem::path& dir, const SearchOutputsSpec& spec) {
   const std::filesystem::path log = dir / "results.jsonl";
-  write_results_csv(log, dir / "results.csv", spec.dimensions);
-  nlohmann::json summary = search_summary(log, spec.gaits);
+  write_results_csv(log, dir / "results.csv", spec.dimensions, spec.filter);
+  nlohmann::json summary = search_summary(log, spec.gaits, spec.filter);
   if (spec.replicated) {
-    const std::vector<CandidateRow> rows = engine::candidate_table(log, spec.gaits, spec.score);
+    const std::vector<CandidateRow> rows = engine::candidate_table(log, spec.gaits, spec.score, spec.filter);
     write_candidates_csv(rows, dir / "candidates.csv", spec.dimensions);
     const std::vector<std::optional<CandidateRow>> best = engine::best_candidates(rows, spec.gaits.size());
     summary["candidates"] = rows.size();

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/replicate_stats.hpp"
+#include "engine/results_log.hpp"
 
 namespace gaitsweep::reports {
 
@@ -17,7 +18,8 @@ struct SearchOutputsSpec {
   std::vector<std::string> gaits;
   std::vector<std::string> dimensions;
   engine::ScoreKind score = engine::ScoreKind::mean;
-  bool replicated = false;  ///< replicates > 1, racing or halving: write the candidate table
+  bool replicated = false;      ///< replicates > 1, racing or halving: write the candidate table
+  engine::RecordFilter filter;  ///< which lines of the log belong to the search (search::record_filter)
 };
 
 /// Writes the files into `dir` (from dir/results.jsonl) and returns the summary.

@@ -40,11 +40,11 @@ std::string opt_num(const nlohmann::json& v) {
 
 SearchReport build_search_report(const std::filesystem::path& log, const std::vector<std::string>& gaits,
                                  const std::vector<ReportAxis>& axes, std::size_t top_n, bool replicated,
-                                 engine::ScoreKind score) {
+                                 engine::ScoreKind score, const engine::RecordFilter& filter) {
   SearchReport r;
   r.score = score;
   if (replicated) {
-    const std::vector<CandidateRow> rows = engine::candidate_table(log, gaits, score);
+    const std::vector<CandidateRow> rows = engine::candidate_table(log, gaits, score, filter);
     r.top_candidates.resize(gaits.size());
     for (std::size_t g = 0; g < gaits.size(); ++g) {
       std::vector<CandidateRow> ranked = engine::ranked_candidates(rows, g);
@@ -67,36 +67,39 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
                                 : axes[a].values[k];
   }
   std::vector<std::vector<engine::RunRecord>> top(gaits.size());
-  engine::for_each_record_sorted(log, [&](const engine::RunRecord& rec) {
-    const std::size_t g = rec.gait_index;
-    if (g >= gaits.size()) return;
-    auto& o = r.outcomes[g];
-    ++o.runs;
-    switch (rec.result.status) {
-      case engine::RunStatus::finished:
-        ++o.finished;
-        break;
-      case engine::RunStatus::fallen:
-        ++o.fallen;
-        break;
-      case engine::RunStatus::failed:
-        ++o.failed;
-        break;
-    }
-    const double objective = engine::ranking_objective(rec).value_or(0.0);
-    for (std::size_t a = 0; a < axes.size(); ++a) {
-      const std::optional<double> v = rec.point_value(axes[a].name);
-      if (!v) continue;
-      SensitivityCell& c = r.sensitivity[a][g][slot(axes[a], *v)];
-      c.best = c.runs == 0 ? objective : std::max(c.best, objective);
-      c.mean += (objective - c.mean) / static_cast<double>(++c.runs);
-    }
-    if (!engine::ranking_objective(rec)) return;
-    std::vector<engine::RunRecord>& t = top[g];
-    t.push_back(rec);
-    std::stable_sort(t.begin(), t.end(), engine::ranks_above);
-    if (t.size() > top_n) t.pop_back();
-  });
+  engine::for_each_record_sorted(
+      log,
+      [&](const engine::RunRecord& rec) {
+        const std::size_t g = rec.gait_index;
+        if (g >= gaits.size()) return;
+        auto& o = r.outcomes[g];
+        ++o.runs;
+        switch (rec.result.status) {
+          case engine::RunStatus::finished:
+            ++o.finished;
+            break;
+          case engine::RunStatus::fallen:
+            ++o.fallen;
+            break;
+          case engine::RunStatus::failed:
+            ++o.failed;
+            break;
+        }
+        const double objective = engine::ranking_objective(rec).value_or(0.0);
+        for (std::size_t a = 0; a < axes.size(); ++a) {
+          const std::optional<double> v = rec.point_value(axes[a].name);
+          if (!v) continue;
+          SensitivityCell& c = r.sensitivity[a][g][slot(axes[a], *v)];
+          c.best = c.runs == 0 ? objective : std::max(c.best, objective);
+          c.mean += (objective - c.mean) / static_cast<double>(++c.runs);
+        }
+        if (!engine::ranking_objective(rec)) return;
+        std::vector<engine::RunRecord>& t = top[g];
+        t.push_back(rec);
+        std::stable_sort(t.begin(), t.end(), engine::ranks_above);
+        if (t.size() > top_n) t.pop_back();
+      },
+      nullptr, filter);
   for (std::size_t g = 0; g < gaits.size(); ++g)
     for (const engine::RunRecord& rec : top[g]) {
       nlohmann::json slim = engine::to_json(rec);

@@ -46,7 +46,8 @@ struct SearchReport {
                                                const std::vector<std::string>& gaits,
                                                const std::vector<ReportAxis>& axes, std::size_t top_n = 5,
                                                bool replicated = false,
-                                               engine::ScoreKind score = engine::ScoreKind::mean);
+                                               engine::ScoreKind score = engine::ScoreKind::mean,
+                                               const engine::RecordFilter& filter = {});
 
 /// The Markdown text (plots referenced as plots/sensitivity_<name>.png).
 [[nodiscard]] std::string search_report_markdown(const SearchReport& r, const std::string& title);

@@ -8,31 +8,36 @@
 
 namespace gaitsweep::reports {
 
-nlohmann::json search_summary(const std::filesystem::path& log, const std::vector<std::string>& gaits) {
+nlohmann::json search_summary(const std::filesystem::path& log, const std::vector<std::string>& gaits,
+                              const engine::RecordFilter& filter) {
   struct Tally {
     std::uint64_t runs = 0, finished = 0, fallen = 0, failed = 0;
   };
   std::vector<Tally> tally(gaits.size());
   engine::BestPerGait best(gaits.size());
   std::uint64_t total = 0;
-  engine::for_each_record_sorted(log, [&](const engine::RunRecord& r) {
-    if (r.gait_index >= tally.size()) return;
-    Tally& t = tally[r.gait_index];
-    ++total;
-    ++t.runs;
-    switch (r.result.status) {
-      case engine::RunStatus::finished:
-        ++t.finished;
-        break;
-      case engine::RunStatus::fallen:
-        ++t.fallen;
-        break;
-      case engine::RunStatus::failed:
-        ++t.failed;
-        break;
-    }
-    best.offer(r);
-  });
+  engine::LogScan scan;
+  engine::for_each_record_sorted(
+      log,
+      [&](const engine::RunRecord& r) {
+        if (r.gait_index >= tally.size()) return;
+        Tally& t = tally[r.gait_index];
+        ++total;
+        ++t.runs;
+        switch (r.result.status) {
+          case engine::RunStatus::finished:
+            ++t.finished;
+            break;
+          case engine::RunStatus::fallen:
+            ++t.fallen;
+            break;
+          case engine::RunStatus::failed:
+            ++t.failed;
+            break;
+        }
+        best.offer(r);
+      },
+      &scan, filter);
   nlohmann::json by_gait = nlohmann::json::array();
   for (std::size_t g = 0; g < gaits.size(); ++g) {
     const Tally& t = tally[g];
@@ -43,7 +48,9 @@ nlohmann::json search_summary(const std::filesystem::path& log, const std::vecto
                        {"failed", t.failed},
                        {"best", best.best(g) ? engine::to_json(*best.best(g)) : nlohmann::json(nullptr)}});
   }
-  return {{"runs", total}, {"by_gait", by_gait}};
+  nlohmann::json out = {{"runs", total}, {"by_gait", by_gait}};
+  if (!scan.rejected.empty()) out["rejected"] = scan.rejected;
+  return out;
 }
 
 void write_summary(const std::filesystem::path& log, const std::filesystem::path& out,

@@ -8,10 +8,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/results_log.hpp"
+
 namespace gaitsweep::reports {
 
+/// With a filter, lines it refuses (and duplicates) are not counted; they are listed under "rejected".
 [[nodiscard]] nlohmann::json search_summary(const std::filesystem::path& log,
-                                            const std::vector<std::string>& gaits);
+                                            const std::vector<std::string>& gaits,
+                                            const engine::RecordFilter& filter = {});
 
 void write_summary(const std::filesystem::path& log, const std::filesystem::path& out,
                    const std::vector<std::string>& gaits);

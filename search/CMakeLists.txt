@@ -21,6 +21,7 @@ add_library(gaitsweep_search
   shard.cpp
   sweep.cpp
   merge.cpp
+  record_filter.cpp
   estimate.cpp
   search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp

@@ -8,7 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/config_error.hpp"
+#include "engine/folder_lock.hpp"
 #include "engine/results_log.hpp"
+#include "search/record_filter.hpp"
+#include "search/search_spec.hpp"
 
 namespace gaitsweep::search {
 
@@ -21,6 +24,8 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
   std::uint64_t total = 0;
   std::map<std::uint64_t, engine::RunRecord> by_index;
   std::set<std::string> ids;
+  std::optional<SearchSpec> parsed;
+  engine::RecordFilter filter;
   for (const fs::path& d : dirs) {
     std::ifstream in(d / "search.json");
     if (!in) throw ConfigError("merge: " + d.string() + " has no search.json; is it a search folder?");
@@ -38,12 +43,20 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
       throw ConfigError("merge: " + d.string() + " holds a different specification from " +
                         dirs.front().string());
     }
-    (void)engine::for_each_record(d / "results.jsonl", [&](const engine::RunRecord& r) {
-      if (!ids.insert(r.run_id).second || by_index.count(r.index))
-        throw ConfigError("merge: run " + r.run_id + " (index " + std::to_string(r.index) +
-                          ") appears twice; found again in " + d.string());
-      by_index.emplace(r.index, r);
-    });
+    if (!filter) {
+      parsed = parse_search_spec(spec, (d / "search.json").string());
+      filter = record_filter(*parsed);
+    }
+    const engine::LogScan scan =
+        engine::for_each_record(d / "results.jsonl", [&](const engine::RunRecord& r) {
+          if (const std::optional<std::string> why = filter(r))
+            throw ConfigError("merge: " + (d / "results.jsonl").string() + ": run " + r.run_id + ": " + *why);
+          if (!ids.insert(r.run_id).second || by_index.count(r.index))
+            throw ConfigError("merge: run " + r.run_id + " (index " + std::to_string(r.index) +
+                              ") appears twice; found again in " + d.string());
+          by_index.emplace(r.index, r);
+        });
+    if (!scan.rejected.empty()) throw ConfigError("merge: " + scan.rejected.front());
   }
   if (by_index.size() != total) {
     std::uint64_t first_missing = 0;
@@ -53,6 +66,7 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
                       std::to_string(first_missing) + "); run or resume the missing shards first");
   }
   fs::create_directories(out);
+  const engine::FolderLock lock(out);
   if (fs::exists(out / "results.jsonl")) fs::remove(out / "results.jsonl");
   {
     nlohmann::json record = {{"spec", spec}, {"shard", "0/1"}, {"total_runs", total}, {"shard_runs", total}};

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "engine/config_error.hpp"
+#include "engine/folder_lock.hpp"
 #include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
 #include "search/candidate.hpp"
@@ -81,6 +82,7 @@ SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor, const
                               ": this sampler adapts to every result, so its search cannot be split into "
                               "independent shards; run it in one process (--shard 0/1)");
   fs::create_directories(opt.out_dir);
+  const engine::FolderLock lock(opt.out_dir);  // one search per folder at a time
   const fs::path record_path = opt.out_dir / "search.json";
   const nlohmann::json spec_json = to_json(spec);
   if (fs::exists(record_path)) {

@@ -9,6 +9,7 @@
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "reports/search_report.hpp"
+#include "search/record_filter.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::cli {
@@ -35,7 +36,8 @@ void add_report_command(CLI::App& app, int& exit_code) {
     std::vector<reports::ReportAxis> axes;
     for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
     const reports::SearchReport r = reports::build_search_report(
-        dir / "results.jsonl", spec.gaits, axes, o->top, spec.replicates > 1 || spec.adaptive(), spec.score);
+        dir / "results.jsonl", spec.gaits, axes, o->top, spec.replicates > 1 || spec.adaptive(), spec.score,
+        search::record_filter(spec));
     const std::string title =
         "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);
     reports::write_search_report(r, dir, title);

@@ -14,6 +14,7 @@
 #include "engine/results_log.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/estimate.hpp"
+#include "search/record_filter.hpp"
 #include "search/sweep.hpp"
 
 namespace gaitsweep::cli {
@@ -160,9 +161,13 @@ int execute(const SearchOptions& o) {
 }  // namespace
 
 void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet) {
-  reports::SearchOutputsSpec out{spec.gaits, {}, spec.score, spec.replicates > 1 || spec.adaptive()};
+  reports::SearchOutputsSpec out{
+      spec.gaits, {}, spec.score, spec.replicates > 1 || spec.adaptive(), search::record_filter(spec)};
   for (const search::Dimension& d : spec.dimensions) out.dimensions.push_back(d.name);
   const nlohmann::json summary = reports::write_search_outputs(dir, out);
+  if (summary.contains("rejected"))
+    for (const nlohmann::json& why : summary["rejected"])
+      std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.get<std::string>().c_str());
   if (quiet) return;
   std::printf("%llu runs in %s\n", static_cast<unsigned long long>(summary["runs"].get<std::uint64_t>()),
               dir.string().c_str());

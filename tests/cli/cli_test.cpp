@@ -310,3 +310,63 @@ TEST(CliReports, TablesBesideTheSeedsNumbers) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 14, class 1: one search per folder. A second search into a folder in use exits 2 naming the holder;
+// the lock dies with its process (kill -9 leaves none behind).
+TEST(CliReliability, ASecondSearchIntoAFolderInUseIsRefused) {
+  const fs::path spec = work_dir() / "lock.json", dir = work_dir() / "locked";
+  write(spec, kKillSpec);
+  fs::remove_all(dir);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::execl(GAITSWEEP_BIN, GAITSWEEP_BIN, "search", "--spec", spec.c_str(), "--out", dir.c_str(), "--quiet",
+            "--batch", "1", "--threads", "1", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  wait_for_first_result(dir);
+  ::kill(pid, SIGSTOP);  // holding the lock, frozen
+  const Outcome second = gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
+  EXPECT_EQ(second.code, 2);
+  EXPECT_NE(second.err.find("is in use by another gaitsweep (pid " + std::to_string(pid) + ")"),
+            std::string::npos)
+      << second.err;
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  const Outcome resumed = gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
+  EXPECT_EQ(resumed.code, 0) << resumed.err;
+  const std::string log = slurp(dir / "results.jsonl");
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 24);  // every run once
+}
+
+// Issue 14, class 2: a line of another search appended to the log is named and never counted.
+TEST(CliReliability, AForeignLineInTheLogIsNotCounted) {
+  const fs::path spec = work_dir() / "foreign.json", dir = work_dir() / "foreign",
+                 other = work_dir() / "other";
+  write(spec, kSmallSpec);
+  fs::remove_all(dir);
+  fs::remove_all(other);
+  ASSERT_EQ(gaitsweep("search --quiet --spec " + spec.string() + " --out " + dir.string()).code, 0);
+  const std::string clean = slurp(dir / "results.csv");
+  // A line from a different search (another duration): same index, another run id, a huge objective.
+  write(
+      work_dir() / "other.json",
+      R"({"base": {"duration": 0.3}, "gaits": ["trot"], "dimensions": [{"name": "g_c", "values": [0.05]}]})");
+  ASSERT_EQ(
+      gaitsweep("search --quiet --spec " + (work_dir() / "other.json").string() + " --out " + other.string())
+          .code,
+      0);
+  nlohmann::json foreign = nlohmann::json::parse(slurp(other / "results.jsonl"));
+  foreign["objective"] = 1e9;
+  std::ofstream(dir / "results.jsonl", std::ios::app) << foreign.dump() << '\n';
+  const Outcome o = gaitsweep("search --spec " + spec.string() + " --out " + dir.string());
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.err.find("not counted"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("results.jsonl:"), std::string::npos) << o.err;
+  EXPECT_EQ(slurp(dir / "results.csv"), clean);  // the CSV and the best are those of the search alone
+  EXPECT_EQ(o.out.find("1000000000"), std::string::npos) << o.out;
+}
+
+}  // namespace

@@ -1,5 +1,6 @@
 #include "engine/run_record.hpp"
 
+#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -15,7 +16,9 @@ namespace {
 
 RunRecord sample(std::uint64_t index, double objective, RunStatus status = RunStatus::finished) {
   RunRecord r;
-  r.run_id = "0123456789abcdef";
+  char id[17];
+  std::snprintf(id, sizeof id, "%016llx", static_cast<unsigned long long>(0xabc0000 + index));
+  r.run_id = id;
   r.index = index;
   r.gait = "trot";
   r.point = {{"g_c", 0.05}, {"h", 0.27}};
@@ -98,6 +101,36 @@ TEST(ResultsLog, RecordsAreReadInIndexOrderAndBadLinesAreNamed) {
   EXPECT_EQ(scan.torn, 1);
   ASSERT_EQ(scan.rejected.size(), 1u);
   EXPECT_NE(scan.rejected[0].find("results.jsonl:2: run_id is missing"), std::string::npos);
+}
+
+// A duplicated line is counted once; a filter (the folder's spec) keeps out lines of another search.
+TEST(ResultsLog, DuplicatesAndForeignLinesAreNotCounted) {
+  const std::filesystem::path log = testing::scratch_dir("run_record") / "dup.jsonl";
+  std::filesystem::remove(log);
+  {
+    std::ofstream out(log);
+    out << to_json(sample(0, 3)).dump() << '\n'
+        << to_json(sample(1, 2)).dump() << '\n'
+        << to_json(sample(0, 3)).dump() << '\n';
+    RunRecord foreign = sample(2, 999);
+    foreign.gait = "gallop";
+    out << to_json(foreign).dump() << '\n';
+  }
+  std::vector<std::uint64_t> seen;
+  LogScan scan;
+  const RecordFilter filter = [](const RunRecord& r) -> std::optional<std::string> {
+    if (r.gait != "trot") return "gait " + r.gait + " is not this search's";
+    return std::nullopt;
+  };
+  EXPECT_EQ(for_each_record_sorted(
+                log, [&](const RunRecord& r) { seen.push_back(r.index); }, &scan, filter),
+            2u);
+  EXPECT_EQ(seen, (std::vector<std::uint64_t>{0, 1}));
+  ASSERT_EQ(scan.rejected.size(), 2u);
+  EXPECT_NE(scan.rejected[0].find("dup.jsonl:3: run 000000000abc0000 duplicates line 1"), std::string::npos)
+      << scan.rejected[0];
+  EXPECT_NE(scan.rejected[1].find("dup.jsonl:4: gait gallop is not this search's"), std::string::npos)
+      << scan.rejected[1];
 }
 
 }  // namespace

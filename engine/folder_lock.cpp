@@ -1,0 +1,38 @@
+#include "engine/folder_lock.hpp"
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <string>
+
+#include "engine/config_error.hpp"
+
+namespace gaitsweep::engine {
+
+FolderLock::FolderLock(const std::filesystem::path& dir) {
+  const std::filesystem::path path = dir / ".gaitsweep.lock";
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw ConfigError(dir.string() + ": cannot create the folder lock " + path.string() + ": " +
+                      std::strerror(errno));
+  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+    char holder[32] = {0};
+    const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    throw ConfigError(dir.string() + " is in use by another gaitsweep (pid " +
+                      (n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : std::string("unknown")) +
+                      "); wait for it to finish or choose another --out");
+  }
+  const std::string pid = std::to_string(::getpid());
+  if (::ftruncate(fd_, 0) == 0) (void)!::pwrite(fd_, pid.data(), pid.size(), 0);
+}
+
+FolderLock::~FolderLock() {
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+}
+
+}  // namespace gaitsweep::engine
