@@ -52,6 +52,15 @@ struct RunRecord {
 [[nodiscard]] double replicate_objective(const RunRecord& r);
 [[nodiscard]] bool replicate_fell(const RunRecord& r);
 
+/// Runs by outcome.
+struct OutcomeCounts {
+  std::uint64_t runs = 0, finished = 0, fallen = 0, failed = 0;
+  void add(RunStatus s) {
+    ++runs;
+    (s == RunStatus::finished ? finished : s == RunStatus::fallen ? fallen : failed) += 1;
+  }
+};
+
 /// The best run per gait: the one place that decides which run is "best".
 class BestPerGait {
  public:

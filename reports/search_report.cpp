@@ -72,19 +72,7 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
       [&](const engine::RunRecord& rec) {
         const std::size_t g = rec.gait_index;
         if (g >= gaits.size()) return;
-        auto& o = r.outcomes[g];
-        ++o.runs;
-        switch (rec.result.status) {
-          case engine::RunStatus::finished:
-            ++o.finished;
-            break;
-          case engine::RunStatus::fallen:
-            ++o.fallen;
-            break;
-          case engine::RunStatus::failed:
-            ++o.failed;
-            break;
-        }
+        r.outcomes[g].add(rec.result.status);
         const double objective = engine::ranking_objective(rec).value_or(0.0);
         for (std::size_t a = 0; a < axes.size(); ++a) {
           const std::optional<double> v = rec.point_value(axes[a].name);

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/run_record.hpp"
 #include "reports/candidates.hpp"
 
 namespace gaitsweep::reports {
@@ -29,10 +30,7 @@ struct SensitivityCell {
 struct SearchReport {
   std::vector<std::string> gaits;
   std::vector<ReportAxis> axes;
-  struct GaitOutcomes {
-    std::uint64_t runs = 0, finished = 0, fallen = 0, failed = 0;
-  };
-  std::vector<GaitOutcomes> outcomes;                                  ///< per gait
+  std::vector<engine::OutcomeCounts> outcomes;                         ///< per gait
   std::vector<std::vector<nlohmann::json>> top;                        ///< per gait, best first
   std::vector<std::vector<std::vector<SensitivityCell>>> sensitivity;  ///< [axis][gait][value]
   /// With replicates: per gait the best candidates (best first, as best_candidates ranks them) and the score.

@@ -10,10 +10,7 @@ namespace gaitsweep::reports {
 
 nlohmann::json search_summary(const std::filesystem::path& log, const std::vector<std::string>& gaits,
                               const engine::RecordFilter& filter) {
-  struct Tally {
-    std::uint64_t runs = 0, finished = 0, fallen = 0, failed = 0;
-  };
-  std::vector<Tally> tally(gaits.size());
+  std::vector<engine::OutcomeCounts> tally(gaits.size());
   engine::BestPerGait best(gaits.size());
   std::uint64_t total = 0;
   engine::LogScan scan;
@@ -21,26 +18,14 @@ nlohmann::json search_summary(const std::filesystem::path& log, const std::vecto
       log,
       [&](const engine::RunRecord& r) {
         if (r.gait_index >= tally.size()) return;
-        Tally& t = tally[r.gait_index];
         ++total;
-        ++t.runs;
-        switch (r.result.status) {
-          case engine::RunStatus::finished:
-            ++t.finished;
-            break;
-          case engine::RunStatus::fallen:
-            ++t.fallen;
-            break;
-          case engine::RunStatus::failed:
-            ++t.failed;
-            break;
-        }
+        tally[r.gait_index].add(r.result.status);
         best.offer(r);
       },
       &scan, filter);
   nlohmann::json by_gait = nlohmann::json::array();
   for (std::size_t g = 0; g < gaits.size(); ++g) {
-    const Tally& t = tally[g];
+    const engine::OutcomeCounts& t = tally[g];
     by_gait.push_back({{"gait", gaits[g]},
                        {"runs", t.runs},
                        {"finished", t.finished},

@@ -11,6 +11,7 @@ add_library(gaitsweep_search
   dimension.cpp
   search_spec.cpp
   candidate.cpp
+  sampler_registry.cpp
   grid_sampler.cpp
   random_sampler.cpp
   point_scores.cpp

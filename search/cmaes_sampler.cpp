@@ -52,24 +52,12 @@ void CmaesSampler::next_generation() {
       c.gait_index = gait_;
       c.values = decode(x);
       c.replicate = r;
-      queue_.push_back(std::move(c));
+      queue(std::move(c));
     }
   }
 }
 
-std::optional<Candidate> CmaesSampler::ask() {
-  if (queue_.empty()) return std::nullopt;
-  Candidate c = std::move(queue_.front());
-  queue_.pop_front();
-  c.index = next_index_++;
-  ++outstanding_;
-  return c;
-}
-
-void CmaesSampler::tell(const Candidate& c, const engine::RunRecord& r) {
-  scores_.add(c, r);
-  --outstanding_;
-  if (outstanding_ != 0 || !queue_.empty()) return;
+void CmaesSampler::round_told() {
   // The whole generation is told: minimise -score, plus the repair penalty outside the cube.
   std::vector<double> f;
   for (std::size_t k = 0; k < population_.size(); ++k) {
@@ -91,6 +79,7 @@ void CmaesSampler::tell(const Candidate& c, const engine::RunRecord& r) {
     restart_ = 0;
   } else {
     cma_.reset();
+    finish();
     return;
   }
   start_run();

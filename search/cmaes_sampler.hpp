@@ -5,30 +5,27 @@
 // at its projection with a quadratic penalty (repair). IPOP restarts double the population from a fresh
 // random mean. Seeded by spec.seed.
 
-#include <deque>
 #include <memory>
 #include <optional>
 
 #include "search/cmaes.hpp"
 #include "search/point_scores.hpp"
-#include "search/sampler.hpp"
+#include "search/queued_sampler.hpp"
 
 namespace gaitsweep::search {
 
-class CmaesSampler final : public Sampler {
+class CmaesSampler final : public QueuedSampler {
  public:
   explicit CmaesSampler(const SearchSpec& spec);
-  std::optional<Candidate> ask() override;
-  void tell(const Candidate& c, const engine::RunRecord& r) override;
-  [[nodiscard]] bool exhausted() const override { return queue_.empty() && outstanding_ == 0 && !cma_; }
-  [[nodiscard]] bool adaptive() const override { return true; }
 
   /// The dimensions' values at a point of the cube (clipped to it).
   [[nodiscard]] std::vector<double> decode(const Eigen::VectorXd& x) const;
 
  private:
-  void start_run();        // a new CMA-ES (first run or restart) for the current gait
-  void next_generation();  // asks the CMA-ES and queues its points' replicates
+  void told(const Candidate& c, const engine::RunRecord& r) override { scores_.add(c, r); }
+  void round_told() override;  // a generation is told: CMA-ES learns, then the next generation or restart
+  void start_run();            // a new CMA-ES (first run or restart) for the current gait
+  void next_generation();      // asks the CMA-ES and queues its points' replicates
 
   const SearchSpec& spec_;
   std::size_t gait_ = 0;
@@ -38,9 +35,7 @@ class CmaesSampler final : public Sampler {
   std::vector<Eigen::VectorXd> population_;
   std::vector<std::uint64_t> population_points_;
   PointScores scores_;
-  std::deque<Candidate> queue_;
-  std::uint64_t next_index_ = 0, next_point_ = 0;
-  std::size_t outstanding_ = 0;
+  std::uint64_t next_point_ = 0;
 };
 
 }  // namespace gaitsweep::search

@@ -1,10 +1,5 @@
 #include "search/grid_sampler.hpp"
 
-#include "search/cmaes_sampler.hpp"
-#include "search/halving_sampler.hpp"
-#include "search/race_sampler.hpp"
-#include "search/random_sampler.hpp"
-
 namespace gaitsweep::search {
 
 GridSampler::GridSampler(const SearchSpec& spec) : spec_(spec) {
@@ -32,18 +27,6 @@ Candidate GridSampler::at(std::uint64_t index) const {
   c.index = index;
   c.replicate = index % spec_.replicates;
   return c;
-}
-
-std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec) {
-  if (spec.sampler == SamplerKind::cmaes) return std::make_unique<CmaesSampler>(spec);
-  std::unique_ptr<IndexedSampler> points;
-  if (spec.sampler == SamplerKind::random)
-    points = std::make_unique<RandomSampler>(spec);
-  else
-    points = std::make_unique<GridSampler>(spec);
-  if (spec.race) return std::make_unique<RaceSampler>(spec, std::move(points));
-  if (spec.halving) return std::make_unique<HalvingSampler>(spec, std::move(points));
-  return points;
 }
 
 }  // namespace gaitsweep::search

@@ -20,25 +20,13 @@ void HalvingSampler::enqueue_rung() {
         Candidate c = points_->point(p);
         c.replicate = r;
         c.rung = spec_.halving->durations[rung_];
-        queue_.push_back(std::move(c));
+        queue(std::move(c));
       }
 }
 
-std::optional<Candidate> HalvingSampler::ask() {
-  if (queue_.empty()) return std::nullopt;
-  Candidate c = std::move(queue_.front());
-  queue_.pop_front();
-  c.index = next_index_++;
-  ++outstanding_;
-  return c;
-}
-
-void HalvingSampler::tell(const Candidate& c, const engine::RunRecord& r) {
-  scores_[rung_].add(c, r);
-  --outstanding_;
-  if (outstanding_ != 0 || !queue_.empty()) return;
+void HalvingSampler::round_told() {
   if (rung_ + 1 == spec_.halving->durations.size()) {
-    done_ = true;
+    finish();
     return;
   }
   for (std::vector<std::uint64_t>& gait : survivors_) {

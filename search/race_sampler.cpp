@@ -17,26 +17,11 @@ void RaceSampler::enqueue(std::uint64_t from, std::uint64_t to) {
       for (std::uint64_t r = from; r < to; ++r) {
         Candidate c = points_->point(p);
         c.replicate = r;
-        queue_.push_back(std::move(c));
+        queue(std::move(c));
       }
 }
 
-std::optional<Candidate> RaceSampler::ask() {
-  if (queue_.empty()) return std::nullopt;
-  Candidate c = std::move(queue_.front());
-  queue_.pop_front();
-  c.index = next_index_++;
-  ++outstanding_;
-  return c;
-}
-
-void RaceSampler::tell(const Candidate& c, const engine::RunRecord& r) {
-  scores_.add(c, r);
-  --outstanding_;
-  if (outstanding_ == 0 && queue_.empty()) next_round();
-}
-
-void RaceSampler::next_round() {
+void RaceSampler::round_told() {
   const RaceSpec& race = *spec_.race;
   bool more = replicates_ < race.max_replicates;
   bool contested = false;
@@ -46,7 +31,7 @@ void RaceSampler::next_round() {
     contested = contested || gait.size() > 1;
   }
   if (!more || !contested) {
-    done_ = true;
+    finish();
     return;
   }
   const std::uint64_t next = std::min(replicates_ * race.eta, race.max_replicates);

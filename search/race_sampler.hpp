@@ -4,35 +4,27 @@
 // times as many replicates, until max_replicates or one point per gait is left. Replicates go where they
 // decide something; decisions are taken only once a whole round is told, so the result is deterministic.
 
-#include <deque>
 #include <memory>
 
 #include "search/point_scores.hpp"
-#include "search/sampler.hpp"
+#include "search/queued_sampler.hpp"
 
 namespace gaitsweep::search {
 
-class RaceSampler final : public Sampler {
+class RaceSampler final : public QueuedSampler {
  public:
   RaceSampler(const SearchSpec& spec, std::unique_ptr<IndexedSampler> points);
-  std::optional<Candidate> ask() override;
-  void tell(const Candidate& c, const engine::RunRecord& r) override;
-  [[nodiscard]] bool exhausted() const override { return queue_.empty() && outstanding_ == 0 && done_; }
-  [[nodiscard]] bool adaptive() const override { return true; }
 
  private:
+  void told(const Candidate& c, const engine::RunRecord& r) override { scores_.add(c, r); }
+  void round_told() override;
   void enqueue(std::uint64_t from_replicate, std::uint64_t to_replicate);
-  void next_round();
 
   const SearchSpec& spec_;
   std::unique_ptr<IndexedSampler> points_;
   PointScores scores_;
   std::vector<std::vector<std::uint64_t>> survivors_;  // per gait
-  std::deque<Candidate> queue_;
-  std::uint64_t replicates_ = 0;  // every survivor has this many once the round is told
-  std::uint64_t next_index_ = 0;
-  std::size_t outstanding_ = 0;
-  bool done_ = false;
+  std::uint64_t replicates_ = 0;                       // every survivor has this many once the round is told
 };
 
 }  // namespace gaitsweep::search

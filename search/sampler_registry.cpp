@@ -1,0 +1,23 @@
+// The samplers a specification can name: the registry behind make_sampler (search/sampler.hpp).
+
+#include "search/cmaes_sampler.hpp"
+#include "search/grid_sampler.hpp"
+#include "search/halving_sampler.hpp"
+#include "search/race_sampler.hpp"
+#include "search/random_sampler.hpp"
+
+namespace gaitsweep::search {
+
+std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec) {
+  if (spec.sampler == SamplerKind::cmaes) return std::make_unique<CmaesSampler>(spec);
+  std::unique_ptr<IndexedSampler> points;
+  if (spec.sampler == SamplerKind::random)
+    points = std::make_unique<RandomSampler>(spec);
+  else
+    points = std::make_unique<GridSampler>(spec);
+  if (spec.race) return std::make_unique<RaceSampler>(spec, std::move(points));
+  if (spec.halving) return std::make_unique<HalvingSampler>(spec, std::move(points));
+  return points;
+}
+
+}  // namespace gaitsweep::search
