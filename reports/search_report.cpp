@@ -111,6 +111,21 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
   md << "\nFinished: walked the whole duration. Fallen: the framework's rule fired (tilt over 31.8° or trunk "
         "below "
         "0.18 m). Failed: the simulation blew up (see the failure column of results.csv).\n\n";
+  if (!r.comparison.empty()) {
+    md << "## The search's answer beside the baselines, re-run with " << r.comparison_replicates
+       << " fresh replicates\n\nEach gait's best candidate and every baseline preset, under the search's "
+          "base, "
+          "from CPG starts no search run used (so the pick's score is free of the winner's curse). ± is the "
+          "standard error.\n\n| gait | what | "
+       << engine::to_string(r.score)
+       << " objective | mean ± s.e. | fell | v_base [m/s] |\n|---|---|---:|---:|---:|---:|\n";
+    for (const SearchReport::Comparison& c : r.comparison)
+      md << "| " << r.gaits[c.gait_index] << " | " << (c.found ? "**" + c.label + "**" : c.label) << " | "
+         << num(c.stats.score, "%.2f") << " | " << num(c.stats.mean, "%.2f") << " ± "
+         << num(c.stats.std_error, "%.2f") << " | " << num(100 * c.stats.fall_rate, "%.0f") << " % | "
+         << num(c.v_base_mean, "%.3f") << " |\n";
+    md << "\n";
+  }
   if (!r.top_candidates.empty()) {
     md << "## Best candidates per gait, over their replicates\n\nEach point ran several times with "
           "independent "

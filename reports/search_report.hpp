@@ -36,6 +36,16 @@ struct SearchReport {
   /// With replicates: per gait the best candidates (best first, as best_candidates ranks them) and the score.
   std::vector<std::vector<CandidateRow>> top_candidates;
   engine::ScoreKind score = engine::ScoreKind::mean;
+  /// With baselines: the best candidate and each baseline preset re-run with fresh replicates.
+  struct Comparison {
+    std::size_t gait_index = 0;
+    std::string label;
+    bool found = false;
+    engine::ReplicateStats stats;
+    double v_base_mean = 0;
+  };
+  std::vector<Comparison> comparison;
+  std::uint64_t comparison_replicates = 0;
 };
 
 /// Reads the log in candidate order (memory: the top runs and one accumulator per value).

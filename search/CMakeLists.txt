@@ -24,6 +24,7 @@ add_library(gaitsweep_search
   merge.cpp
   record_filter.cpp
   estimate.cpp
+  baselines.cpp
   search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)

@@ -6,9 +6,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/candidate_table.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "reports/search_report.hpp"
+#include "search/baselines.hpp"
 #include "search/record_filter.hpp"
 #include "search/search_spec.hpp"
 
@@ -18,12 +20,24 @@ void add_report_command(CLI::App& app, int& exit_code) {
   struct Options {
     std::string dir;
     std::size_t top = 5;
+    std::vector<std::string> baselines;
+    std::uint64_t baseline_replicates = 16;
+    int threads = 0;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
       app.add_subcommand("report", "Write report.md for a search folder: outcomes, top runs, sensitivity");
   cmd->add_option("dir", o->dir, "a search folder (gaitsweep search --out DIR)")->required();
   cmd->add_option("--top", o->top, "runs listed per gait")->capture_default_str();
+  cmd->add_option(
+      "--baseline", o->baselines,
+      "a preset to compare each gait's best candidate with (repeatable): a variant such as hand (each "
+      "gait's own: trot/hand, pace/hand, ...) or a preset name; both re-run with fresh replicates under "
+      "the search's base");
+  cmd->add_option("--baseline-replicates", o->baseline_replicates, "fresh replicates for that comparison")
+      ->check(CLI::Range(2, 1000))
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "worker threads for the comparison (default: all cores)");
   cmd->callback([o, &exit_code] {
     const std::filesystem::path dir = o->dir;
     std::ifstream in(dir / "search.json");
@@ -35,9 +49,18 @@ void add_report_command(CLI::App& app, int& exit_code) {
     const search::SearchSpec spec = search::parse_search_spec(record["spec"], (dir / "search.json").string());
     std::vector<reports::ReportAxis> axes;
     for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
-    const reports::SearchReport r = reports::build_search_report(
-        dir / "results.jsonl", spec.gaits, axes, o->top, spec.replicates > 1 || spec.adaptive(), spec.score,
-        search::record_filter(spec));
+    reports::SearchReport r = reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top,
+                                                           spec.replicates > 1 || spec.adaptive(), spec.score,
+                                                           search::record_filter(spec));
+    if (!o->baselines.empty()) {
+      const std::vector<std::optional<engine::CandidateRow>> best = engine::best_candidates(
+          engine::candidate_table(dir / "results.jsonl", spec.gaits, spec.score, search::record_filter(spec)),
+          spec.gaits.size());
+      for (const search::Evaluated& e : search::evaluate_against_baselines(
+               sim::default_a1_model(), spec, best, o->baselines, o->baseline_replicates, o->threads))
+        r.comparison.push_back({e.gait_index, e.label, e.found, e.stats, e.v_base_mean});
+      r.comparison_replicates = o->baseline_replicates;
+    }
     const std::string title =
         "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);
     reports::write_search_report(r, dir, title);
