@@ -7,6 +7,7 @@ packages=(
   build-essential cmake pkg-config
   libbullet-dev          # physics (double precision via bullet-float64)
   liburdfdom-dev         # URDF parsing
+  libtinyxml-dev         # the XML parser urdfdom uses; our own checks of a URDF's values
   libeigen3-dev          # linear algebra for gaits/
   libtbb-dev             # job scheduler
   nlohmann-json3-dev     # JSON specs and results

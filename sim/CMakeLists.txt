@@ -8,6 +8,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 
 add_library(gaitsweep_sim
   a1_model.cpp
+  urdf_checks.cpp
   bullet_shapes.cpp
   world_config.cpp
   physics_world.cpp
@@ -15,7 +16,9 @@ add_library(gaitsweep_sim
   world_factory.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_model.cpp)
 target_include_directories(gaitsweep_sim PUBLIC ${GAITSWEEP_SOURCE_DIR})
-target_link_libraries(gaitsweep_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM)
+# tinyxml (urdfdom's own XML parser, Debian libtinyxml-dev) for the checks of sim/urdf_checks.cpp.
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
+target_link_libraries(gaitsweep_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML)
 
 # The MuJoCo backend (Debian's libmujoco-dev), built in when found.
 find_package(mujoco QUIET)

@@ -12,9 +12,12 @@
 
 #include "sim/bullet_shapes.hpp"
 #include "sim/model_error.hpp"
+#include "sim/urdf_checks.hpp"
 
 namespace gaitsweep::sim {
 namespace {
+
+using detail::check_urdf_values;
 
 constexpr std::array<const char*, 4> kLegNames = {"FR", "FL", "RR", "RL"};
 constexpr std::array<const char*, 3> kJointSuffix = {"_hip_joint", "_thigh_joint", "_calf_joint"};
@@ -139,6 +142,7 @@ int A1Model::link_index(std::string_view name) const {
 }
 
 A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
+  check_urdf_values(urdf_xml);  // clear messages for what urdfdom would misreport or let through
   const std::string xml(urdf_xml);
   urdf::ModelInterfaceSharedPtr urdf_model = urdf::parseURDF(xml);
   if (!urdf_model)

@@ -181,7 +181,7 @@ TEST(A1Model, MissingFileNamesThePath) {
 
 TEST(A1Model, MalformedXmlIsRefused) {
   const std::string text = shipped_urdf().substr(0, 2000);  // cut mid-document
-  EXPECT_NE(error_of(text).find("could not be parsed"), std::string::npos);
+  EXPECT_NE(error_of(text).find("is not well-formed XML"), std::string::npos) << error_of(text);
 }
 
 TEST(A1Model, UnknownJointNameIsNamed) {
@@ -224,6 +224,46 @@ TEST(A1Model, MergingFixedLinksKeepsMassAndCentreOfMass) {
       (0.166 * Eigen::Vector3d(0.006435, 0, -0.107388) + 0.06 * Eigen::Vector3d(0, 0, -0.2)) / 0.226;
   EXPECT_TRUE(calf.p_link_com.isApprox(expected, 1e-12));
   EXPECT_EQ(merged.motor_links[0], merged.link_index("FR_hip"));
+}
+
+}  // namespace
+}  // namespace gaitsweep::sim
+
+namespace gaitsweep::sim {
+namespace {
+
+// Issue 14, class 6: a broken number or reference in a URDF is named (link or joint, field, value), in every
+// inertia mode; nothing runs with a value urdfdom silently replaced.
+TEST(A1Model, BrokenValuesAreNamedByLinkFieldAndValue) {
+  const std::string good(embedded_a1_urdf());
+  struct Case {
+    std::string from, to, expect;
+  };
+  const Case cases[] = {
+      {"<mass value=\"0.06\"/>", "<mass value=\"nan\"/>", "link 'FR_foot' mass value = \"nan\""},
+      {"<mass value=\"0.06\"/>", "<mass value=\"1e400\"/>", "link 'FR_foot' mass value = \"1e400\""},
+      {"<mass value=\"0.06\"/>", "<mass value=\"0.06kg\"/>", "\"0.06kg\" is not a list of finite numbers"},
+      {"<mass value=\"0.06\"/>", "<mass value=\"-0.06\"/>", "link 'FR_foot' has mass -0.06"},
+      {"<inertia ixx=\"9.6e-06\"", "<inertia ixx=\"-1\"", "link 'FR_foot' inertia ixx = -1 is negative"},
+      {"<sphere radius=\"0.02\"/>", "<sphere radius=\"-0.02\"/>",
+       "link 'FR_foot' collision sphere radius must be > 0"},
+      {"<child link=\"FR_foot\"/>", "<child link=\"FR_toe\"/>",
+       "joint 'FR_foot_fixed' names child link 'FR_toe'"},
+  };
+  for (const Case& c : cases) {
+    std::string urdf = good;
+    const std::size_t at = urdf.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    urdf.replace(at, c.from.size(), c.to);
+    for (InertiaMode mode : {InertiaMode::pybullet, InertiaMode::urdf, InertiaMode::aabb}) {
+      try {
+        (void)parse_a1_model(urdf, mode);
+        ADD_FAILURE() << "accepted: " << c.to;
+      } catch (const ModelError& e) {
+        EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+      }
+    }
+  }
 }
 
 }  // namespace
