@@ -4,14 +4,13 @@
 #include <cstdio>
 
 #include "engine/config_error.hpp"
+#include "engine/replicate_stats.hpp"
 #include "engine/throughput.hpp"
 
 namespace gaitsweep::engine {
 
 double BenchFigure::median() const {
-  std::vector<double> s = samples;
-  std::sort(s.begin(), s.end());
-  return s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
+  return engine::median(samples);
 }
 double BenchFigure::min() const {
   return *std::min_element(samples.begin(), samples.end());

@@ -11,47 +11,44 @@
 
 namespace gaitsweep::engine {
 
+void CandidateAccumulator::add(const RunRecord& r) {
+  if (r.gait_index >= gaits_.size()) return;
+  Acc& a = acc_[{r.gait_index, r.candidate, r.rung.value_or(-1.0)}];
+  if (a.objectives.empty()) {
+    a.row.gait_index = r.gait_index;
+    a.row.gait = gaits_[r.gait_index];
+    a.row.candidate = r.candidate;
+    a.row.rung = r.rung;
+    a.row.point = r.point;
+  }
+  a.objectives.push_back(replicate_objective(r));
+  a.fell.push_back(replicate_fell(r));
+  a.v_sum += r.result.v_base;
+  if (r.result.cot) {
+    a.cot_sum += *r.result.cot;
+    ++a.cot_n;
+  }
+}
+
+std::vector<CandidateRow> CandidateAccumulator::rows(ScoreKind score) const {
+  std::vector<CandidateRow> rows;
+  for (const auto& [key, a] : acc_) {
+    CandidateRow row = a.row;
+    row.stats = replicate_stats(a.objectives, a.fell, score);
+    row.v_base_mean = a.v_sum / static_cast<double>(a.objectives.size());
+    if (a.cot_n > 0) row.cot_mean = a.cot_sum / a.cot_n;
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 std::vector<CandidateRow> candidate_table(const std::filesystem::path& log,
                                           const std::vector<std::string>& gaits, ScoreKind score,
                                           const RecordFilter& filter) {
-  struct Acc {
-    CandidateRow row;
-    std::vector<double> objectives;
-    std::vector<bool> fell;
-    double v_sum = 0, cot_sum = 0;
-    int cot_n = 0;
-  };
-  using Key = std::tuple<std::size_t, std::uint64_t, double>;
-  std::map<Key, Acc> acc;
+  CandidateAccumulator acc(gaits);
   for_each_record_sorted(
-      log,
-      [&](const RunRecord& r) {
-        if (r.gait_index >= gaits.size()) return;
-        Acc& a = acc[Key{r.gait_index, r.candidate, r.rung.value_or(-1.0)}];
-        if (a.objectives.empty()) {
-          a.row.gait_index = r.gait_index;
-          a.row.gait = gaits[r.gait_index];
-          a.row.candidate = r.candidate;
-          a.row.rung = r.rung;
-          a.row.point = r.point;
-        }
-        a.objectives.push_back(replicate_objective(r));
-        a.fell.push_back(replicate_fell(r));
-        a.v_sum += r.result.v_base;
-        if (r.result.cot) {
-          a.cot_sum += *r.result.cot;
-          ++a.cot_n;
-        }
-      },
-      nullptr, filter);
-  std::vector<CandidateRow> rows;
-  for (auto& [key, a] : acc) {
-    a.row.stats = replicate_stats(a.objectives, a.fell, score);
-    a.row.v_base_mean = a.v_sum / static_cast<double>(a.objectives.size());
-    if (a.cot_n > 0) a.row.cot_mean = a.cot_sum / a.cot_n;
-    rows.push_back(std::move(a.row));
-  }
-  return rows;
+      log, [&](const RunRecord& r) { acc.add(r); }, nullptr, filter);
+  return acc.rows(score);
 }
 
 std::vector<std::optional<CandidateRow>> best_candidates(const std::vector<CandidateRow>& rows,

@@ -6,8 +6,10 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +28,27 @@ struct CandidateRow {
   ReplicateStats stats;
   double v_base_mean = 0;
   std::optional<double> cot_mean;  ///< over the replicates that have one
+};
+
+/// Gathers runs into candidates one record at a time (the log reader below, a benchmark replaying a search).
+class CandidateAccumulator {
+ public:
+  explicit CandidateAccumulator(std::vector<std::string> gaits) : gaits_(std::move(gaits)) {}
+  /// Counts a run; runs of a gait index outside the search are ignored.
+  void add(const RunRecord& r);
+  /// Every candidate so far, ordered by gait, point and rung.
+  [[nodiscard]] std::vector<CandidateRow> rows(ScoreKind score) const;
+
+ private:
+  struct Acc {
+    CandidateRow row;
+    std::vector<double> objectives;
+    std::vector<bool> fell;
+    double v_sum = 0, cot_sum = 0;
+    int cot_n = 0;
+  };
+  std::vector<std::string> gaits_;
+  std::map<std::tuple<std::size_t, std::uint64_t, double>, Acc> acc_;
 };
 
 /// Every candidate of the log, ordered by gait, point and rung.

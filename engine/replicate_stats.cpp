@@ -28,6 +28,12 @@ ScoreKind score_kind_from_string(std::string_view name) {
   throw ConfigError("score = '" + std::string(name) + "' is unknown; accepted: mean, median, cvar, min");
 }
 
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+}
+
 ReplicateStats replicate_stats(const std::vector<double>& objectives, const std::vector<bool>& fallen,
                                ScoreKind kind) {
   ReplicateStats s;
@@ -45,7 +51,7 @@ ReplicateStats replicate_stats(const std::vector<double>& objectives, const std:
   std::sort(sorted.begin(), sorted.end());
   s.min = sorted.front();
   s.max = sorted.back();
-  s.median = s.runs % 2 ? sorted[s.runs / 2] : 0.5 * (sorted[s.runs / 2 - 1] + sorted[s.runs / 2]);
+  s.median = median(sorted);
   const std::size_t tail = std::max<std::size_t>(1, s.runs / 4);
   double worst = 0;
   for (std::size_t i = 0; i < tail; ++i) worst += sorted[i];

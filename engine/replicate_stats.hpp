@@ -26,6 +26,9 @@ struct ReplicateStats {
   double score = 0;      ///< the statistic ScoreKind names
 };
 
+/// The median of `values` (the mean of the middle two for an even count; 0 for none).
+[[nodiscard]] double median(std::vector<double> values);
+
 /// The statistics of `objectives` (a failed run counts as 0, as eq. 18 scores a fall); `fallen[i]` whether
 /// run i fell or failed. Empty input gives runs = 0.
 [[nodiscard]] ReplicateStats replicate_stats(const std::vector<double>& objectives,

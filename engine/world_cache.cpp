@@ -46,12 +46,8 @@ SettledWorld WorldCache::settled(const sim::A1Model& model, sim::Backend backend
   Entry e{key, sim::make_world(backend, model, config), nullptr};
   ++builds_;
   if (std::optional<sim::SimFailure> f = e.world->settle()) {
-    // A world that blew up while settling is not kept; the caller gets it once, with its failure.
-    entries_.push_front(std::move(e));
-    SettledWorld out{entries_.front().world.get(), f};
-    failed_ = std::move(entries_.front().world);
-    entries_.pop_front();
-    return out;
+    failed_ = std::move(e.world);  // not kept for reuse; alive until the next call, for its state
+    return {failed_.get(), f};
   }
   e.settled = e.world->snapshot();
   e.world->restore(*e.settled);

@@ -1,8 +1,5 @@
 #include "reports/summary.hpp"
 
-#include <fstream>
-#include <stdexcept>
-
 #include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
 
@@ -36,13 +33,6 @@ nlohmann::json search_summary(const std::filesystem::path& log, const std::vecto
   nlohmann::json out = {{"runs", total}, {"by_gait", by_gait}};
   if (!scan.rejected.empty()) out["rejected"] = scan.rejected;
   return out;
-}
-
-void write_summary(const std::filesystem::path& log, const std::filesystem::path& out,
-                   const std::vector<std::string>& gaits) {
-  std::ofstream o(out);
-  if (!o) throw std::runtime_error("cannot write '" + out.string() + "'");
-  o << search_summary(log, gaits).dump(2) << '\n';
 }
 
 }  // namespace gaitsweep::reports

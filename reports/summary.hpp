@@ -17,7 +17,4 @@ namespace gaitsweep::reports {
                                             const std::vector<std::string>& gaits,
                                             const engine::RecordFilter& filter = {});
 
-void write_summary(const std::filesystem::path& log, const std::filesystem::path& out,
-                   const std::vector<std::string>& gaits);
-
 }  // namespace gaitsweep::reports

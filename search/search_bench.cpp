@@ -25,11 +25,6 @@ std::string key_of(const std::vector<std::pair<std::string, nlohmann::json>>& po
   return j.dump();
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0 : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 // The strategies compared, as additions to the space's spec.
 std::vector<std::pair<std::string, nlohmann::json>> strategies() {
   return {
@@ -134,16 +129,13 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const nlohmann::js
       std::vector<engine::RunRecord> records;
       (void)engine::for_each_record_sorted(dir / "results.jsonl",
                                            [&](const engine::RunRecord& r) { records.push_back(r); });
-      const std::filesystem::path partial = dir / "partial.jsonl";
-      std::filesystem::remove(partial);
-      engine::ResultsLog log(partial);
+      engine::CandidateAccumulator so_far(spec.gaits);
       for (const engine::RunRecord& r : records) {
         run.simulated_seconds += static_cast<double>(r.result.steps) * 0.001;
         ++run.runs;
-        log.append({engine::to_json(r).dump()});
-        const std::vector<engine::CandidateRow> rows =
-            engine::candidate_table(partial, spec.gaits, spec.score);
-        const std::optional<engine::CandidateRow> pick = engine::best_candidates(rows, 1)[0];
+        so_far.add(r);
+        const std::optional<engine::CandidateRow> pick =
+            engine::best_candidates(so_far.rows(spec.score), 1)[0];
         const auto it = pick ? true_mean.find(key_of(pick->point)) : true_mean.end();
         run.convergence.emplace_back(run.simulated_seconds, it == true_mean.end() ? 0.0 : it->second);
       }
@@ -166,9 +158,9 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const nlohmann::js
       regret.push_back(r.regret);
       score.push_back(r.true_score);
     }
-    s.cost_pct = median(cost);
-    s.median_regret = median(regret);
-    s.true_score = median(score);
+    s.cost_pct = engine::median(cost);
+    s.median_regret = engine::median(regret);
+    s.true_score = engine::median(score);
     if (mine.size() >= 2) {
       const std::set<std::string> a(mine[0].top5.begin(), mine[0].top5.end());
       for (const std::string& k : mine[1].top5) s.top5_overlap += a.count(k) ? 1 : 0;

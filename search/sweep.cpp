@@ -107,7 +107,6 @@ SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor, const
     best.offer(r);
     if (r.gait_index < spec.gaits.size()) {
       const std::optional<engine::RunRecord>& b = best.best(r.gait_index);
-      p.best.resize(spec.gaits.size());
       if (b) p.best[r.gait_index] = b->result.objective;
     }
   };

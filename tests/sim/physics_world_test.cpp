@@ -104,13 +104,12 @@ TEST_P(EveryBackend, ARestoredSnapshotContinuesBitForBit) {
   const std::unique_ptr<PhysicsWorld> w = world();
   ASSERT_FALSE(w->settle().has_value());
   const std::unique_ptr<WorldSnapshot> snap = w->snapshot();
+  (void)trajectory(*w);  // the world moves on ...
+  w->restore(*snap);     // ... and comes back
+  EXPECT_EQ(w->state().t, 0.0);
   const std::vector<double> first = trajectory(*w);
   w->restore(*snap);
-  EXPECT_EQ(w->state().t, 0.0);
-  const std::vector<double> again = trajectory(*w);
-  w->restore(*snap);
-  EXPECT_TRUE(bit_identical(first, again) || bit_identical(again, trajectory(*w)))
-      << "two continuations from one snapshot differ";
+  EXPECT_TRUE(bit_identical(first, trajectory(*w))) << "two continuations from one snapshot differ";
   // Another world of the same backend, model and config continues the snapshot exactly as the first does.
   w->restore(*snap);
   const std::vector<double> reference = trajectory(*w);
