@@ -31,6 +31,8 @@ add_library(gaitsweep_engine
   bench_suite.cpp
   results_log.cpp
   folder_lock.cpp
+  file_io.cpp
+  json_input.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})

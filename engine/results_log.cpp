@@ -10,6 +10,8 @@
 
 #include <unistd.h>
 
+#include "engine/json_input.hpp"
+
 namespace gaitsweep::engine {
 namespace {
 
@@ -37,12 +39,12 @@ std::vector<nlohmann::json> read_results_log(const std::filesystem::path& path, 
       const std::string line = text.substr(start, end - start);
       start = end + 1;
       if (line.empty()) continue;
-      nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
-      if (j.is_discarded() || !j.is_object()) {
+      std::optional<nlohmann::json> j = try_parse_json(line);
+      if (!j || !j->is_object()) {
         ++bad;
         continue;
       }
-      out.push_back(std::move(j));
+      out.push_back(std::move(*j));
     }
   }
   if (torn) *torn = bad;
@@ -76,11 +78,12 @@ void for_each_line(const std::filesystem::path& path,
 // The record of one line, or empty (with the reason in scan) when it is not one.
 std::optional<RunRecord> parse_line(const std::filesystem::path& path, std::size_t number,
                                     const std::string& text, LogScan& scan) {
-  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object()) {
+  const std::optional<nlohmann::json> parsed = try_parse_json(text);
+  if (!parsed || !parsed->is_object()) {
     ++scan.torn;
     return std::nullopt;
   }
+  const nlohmann::json& j = *parsed;
   const std::string where = path.string() + ":" + std::to_string(number);
   try {
     return run_record_from_json(j, where);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/config_error.hpp"
+#include "engine/json_input.hpp"
 #include "engine/params_json.hpp"
 #include "engine/presets.hpp"
 
@@ -294,8 +295,7 @@ json checked_value(const ScenarioField& f, const json& v, std::string_view where
 json value_from_text(const ScenarioField& f, const std::string& text) {
   if (f.kind == FieldKind::text || f.kind == FieldKind::choice) return json(text);
   if (f.kind == FieldKind::flag && (text == "true" || text == "false")) return json(text == "true");
-  json v = json::parse(text, nullptr, false);
-  return v.is_discarded() ? json(text) : v;
+  return try_parse_json(text).value_or(json(text));
 }
 
 std::string accepted_scenario_keys() {

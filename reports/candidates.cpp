@@ -1,16 +1,16 @@
 #include "reports/candidates.hpp"
 
-#include <fstream>
 #include <stdexcept>
 
+#include "engine/file_io.hpp"
 #include "reports/flatten.hpp"
 
 namespace gaitsweep::reports {
 
 std::size_t write_candidates_csv(const std::vector<CandidateRow>& rows, const std::filesystem::path& csv,
                                  const std::vector<std::string>& dimensions) {
-  std::ofstream out(csv);
-  if (!out) throw std::runtime_error("cannot write '" + csv.string() + "'");
+  engine::OutputFile file(csv);
+  std::ostream& out = file.stream();
   out << "gait,candidate,rung";
   for (const std::string& d : dimensions) out << ',' << d;
   out << ",runs,mean,std_dev,std_error,median,cvar,min,max,fall_rate,score,v_base_mean,cot_mean\n";
@@ -29,7 +29,7 @@ std::size_t write_candidates_csv(const std::vector<CandidateRow>& rows, const st
       out << ',' << nlohmann::json(v).dump();
     out << ',' << (c.cot_mean ? nlohmann::json(*c.cot_mean).dump() : "") << '\n';
   }
-  if (!out.flush()) throw std::runtime_error("cannot write '" + csv.string() + "'");
+  file.commit();
   return rows.size();
 }
 

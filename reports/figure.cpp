@@ -7,6 +7,8 @@
 
 #include <plstream.h>
 
+#include "engine/file_io.hpp"
+
 namespace gaitsweep::reports {
 namespace {
 
@@ -133,14 +135,19 @@ Extent extent(const Panel& p) {
 void render(const Figure& f, const std::filesystem::path& stem) {
   std::filesystem::create_directories(stem.parent_path().empty() ? "." : stem.parent_path());
   for (const auto& [device, ext] : {std::pair{"pngcairo", ".png"}, std::pair{"svg", ".svg"}}) {
-    const std::string file = stem.string() + ext;
+    const std::filesystem::path file = stem.string() + ext;
+    const std::filesystem::path temp = engine::temp_path_for(file);
     {
       plstream pls;
-      draw(pls, f, device, file);
+      draw(pls, f, device, temp.string());
     }  // the stream writes its file when it ends
-    if (!std::filesystem::exists(file) || std::filesystem::file_size(file) == 0)
-      throw std::runtime_error("plot: PLplot did not write " + file + " (is the PLplot " + device +
-                               " driver installed? see scripts/install-deps.sh)");
+    std::error_code ec;
+    if (!std::filesystem::exists(temp, ec) || std::filesystem::file_size(temp, ec) == 0) {
+      std::filesystem::remove(temp, ec);
+      throw engine::IoError("plot: PLplot did not write " + file.string() + " (is the PLplot " + device +
+                            " driver installed? see scripts/install-deps.sh)");
+    }
+    engine::commit_file(temp, file);
   }
 }
 

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/file_io.hpp"
+
 namespace gaitsweep::reports {
 namespace {
 
@@ -59,10 +61,7 @@ std::string junit_xml(const std::vector<engine::BenchCheck>& checks) {
 }
 
 void write_junit(const std::filesystem::path& path, const std::vector<engine::BenchCheck>& checks) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error("cannot write '" + path.string() + "'");
-  out << junit_xml(checks);
-  if (!out.flush()) throw std::runtime_error("cannot write '" + path.string() + "'");
+  engine::write_file(path, junit_xml(checks));
 }
 
 }  // namespace gaitsweep::reports

@@ -4,6 +4,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "engine/file_io.hpp"
 #include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
 #include "engine/run_result_json.hpp"
@@ -22,15 +23,15 @@ std::vector<std::string> metric_columns() {
 std::size_t write_results_csv(const std::filesystem::path& log, const std::filesystem::path& csv,
                               const std::vector<std::string>& dimensions,
                               const engine::RecordFilter& filter) {
-  std::ofstream out(csv);
-  if (!out) throw std::runtime_error("cannot write '" + csv.string() + "'");
+  engine::OutputFile file(csv);
+  std::ostream& out = file.stream();
   const std::vector<std::string> metrics = metric_columns();
   out << "run_id,index,gait,seed";
   for (const std::string& d : dimensions) out << ',' << d;
   out << ",status,failure";
   for (const std::string& m : metrics) out << ',' << m;
   out << '\n';
-  return engine::for_each_record_sorted(
+  const std::size_t rows = engine::for_each_record_sorted(
       log,
       [&](const engine::RunRecord& record) {
         const nlohmann::json line = engine::to_json(record);
@@ -47,6 +48,8 @@ std::size_t write_results_csv(const std::filesystem::path& log, const std::files
         out << '\n';
       },
       nullptr, filter);
+  file.commit();
+  return rows;
 }
 
 }  // namespace gaitsweep::reports

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "engine/file_io.hpp"
 #include "reports/candidates.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/summary.hpp"
@@ -22,9 +23,7 @@ nlohmann::json write_search_outputs(const std::filesystem::path& dir, const Sear
       summary["by_gait"][g]["best_candidate"] =
           best[g] ? engine::to_json(*best[g], spec.score) : nlohmann::json(nullptr);
   }
-  std::ofstream out(dir / "summary.json");
-  out << summary.dump(2) << '\n';
-  if (!out.flush()) throw std::runtime_error("cannot write '" + (dir / "summary.json").string() + "'");
+  engine::write_file(dir / "summary.json", summary.dump(2) + '\n');
   return summary;
 }
 

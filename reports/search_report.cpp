@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/file_io.hpp"
 #include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
 #include "reports/figure.hpp"
@@ -219,8 +220,7 @@ void write_search_report(const SearchReport& r, const std::filesystem::path& dir
     f.panels.push_back(p);
     render(f, dir / "plots" / ("sensitivity_" + r.axes[a].name));
   }
-  std::ofstream out(dir / "report.md");
-  out << search_report_markdown(r, title);
+  engine::write_file(dir / "report.md", search_report_markdown(r, title));
 }
 
 }  // namespace gaitsweep::reports

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scheduler.hpp"
@@ -95,9 +96,10 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
        {.label = "", .preset = "trot", .controller = ControllerKind::cartesian, .k_att = 80}},
   };
   scheduler.for_each(traced.size(), [&](std::size_t i) {
-    std::ofstream csv(out / "traces" / (traced[i].name + ".csv"));
-    engine::TraceWriter writer(csv, 2);
+    engine::OutputFile csv(out / "traces" / (traced[i].name + ".csv"));
+    engine::TraceWriter writer(csv.stream(), 2);
     (void)engine::run_scenario(model, scenario_of(traced[i].column, duration), &writer);
+    csv.commit();
   });
   auto trace = [&](const std::string& name) { return read_trace(out / "traces" / (name + ".csv")); };
   const Trace cart = trace("trot_cartesian");
@@ -144,9 +146,9 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
         "100](plots/fig27b_attitude_boxes_damped.png)\n\n"
      << "![Fig. 28: roll and pitch on flat ground, open loop vs attitude "
         "VMC](plots/fig28_attitude_flat.png)\n";
-  std::ofstream(out / "tables.md") << md.str();
-  std::ofstream(out / "tables.csv") << tables_csv(tables, table_results, scenarios);
-  std::ofstream(out / "tables.json") << tables_json(tables, table_results, scenarios).dump(2) << '\n';
+  engine::write_file(out / "tables.md", md.str());
+  engine::write_file(out / "tables.csv", tables_csv(tables, table_results, scenarios));
+  engine::write_file(out / "tables.json", tables_json(tables, table_results, scenarios).dump(2) + '\n');
   return {flat.size(), traced.size(), scheduler.threads(), replicates};
 }
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
 
 namespace gaitsweep::reports {
 
@@ -19,6 +20,7 @@ const std::vector<double>& Trace::column(const std::string& name) const {
 Trace read_trace(const std::filesystem::path& csv) {
   Trace t;
   t.source = csv.string();
+  engine::require_input_file(csv, "trace");
   std::ifstream in(csv);
   if (!in) throw engine::ConfigError("trace: cannot open '" + csv.string() + "'");
   std::string line;
@@ -52,6 +54,7 @@ Trace read_trace(const std::filesystem::path& csv) {
       }
     }
   }
+  if (row == 1) throw engine::ConfigError(t.source + ": the trace has a header but no rows");
   return t;
 }
 

@@ -1,5 +1,6 @@
 #include "search/dimension.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <sstream>
@@ -18,6 +19,21 @@ std::string str(double v) {
   s << v;
   return s.str();
 }
+// Each value once: a repeated value would run its points twice, and which copy counts as the best would
+// depend on the batch size.
+template <class T>
+void require_distinct(const std::vector<T>& values, const std::string& what) {
+  std::vector<std::size_t> order(values.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+  for (std::size_t k = 1; k < order.size(); ++k)
+    if (values[order[k]] == values[order[k - 1]])
+      throw ConfigError(what + "[" + std::to_string(order[k]) +
+                        "] = " + nlohmann::json(values[order[k]]).dump() + " repeats " + what + "[" +
+                        std::to_string(order[k - 1]) + "]; each value may appear once");
+}
+
 void check_keys(const nlohmann::json& j, std::initializer_list<const char*> accepted) {
   for (const auto& [key, v] : j.items()) {
     bool ok = false;
@@ -44,6 +60,7 @@ Dimension parse_field_dimension(const nlohmann::json& j, const engine::ScenarioF
       d.labels.push_back(engine::checked_value(f, v, where));
       d.values.push_back(static_cast<double>(d.values.size()));
     }
+    require_distinct(d.labels, "values");
     return d;
   }
   check_keys(j, {"name", "values", "min", "max", "step"});
@@ -65,6 +82,7 @@ Dimension parse_field_dimension(const nlohmann::json& j, const engine::ScenarioF
       throw ConfigError("\"values\" must be a non-empty array of numbers");
     for (std::size_t i = 0; i < j["values"].size(); ++i)
       d.values.push_back(accept(j["values"][i], "values[" + std::to_string(i) + "]"));
+    require_distinct(d.values, "values");
     return d;
   }
   if (!j.contains("min") || !j.contains("max")) throw ConfigError("needs \"values\", or \"min\" and \"max\"");
@@ -101,6 +119,10 @@ std::vector<double> range_values(double min, double max, double step) {
     const double v = min + i * step;
     // Print-stable values: 0.04 + 2 * 0.01 is 0.060000000000000005; round to 12 significant digits.
     out.push_back(std::stod(str(std::round(v * 1e12) / 1e12)));
+    if (out.size() > 1 && out.back() == out[out.size() - 2])
+      throw ConfigError("the range " + str(min) + ".." + str(max) + " by " + str(step) + " gives the value " +
+                        str(out.back()) +
+                        " twice at 12 significant digits; accepted: a step of at least 1e-12 of the values");
   }
   return out;
 }
@@ -136,6 +158,7 @@ Dimension parse_dimension(const nlohmann::json& j, const std::string& where) {
         in_range(v);
         d.values.push_back(v);
       }
+      require_distinct(d.values, "values");
       return d;
     }
     if (!j.contains("min") || !j.contains("max"))

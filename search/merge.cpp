@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
+#include "engine/json_input.hpp"
 #include "engine/results_log.hpp"
 #include "search/record_filter.hpp"
 #include "search/search_spec.hpp"
@@ -27,10 +29,11 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
   std::optional<SearchSpec> parsed;
   engine::RecordFilter filter;
   for (const fs::path& d : dirs) {
-    std::ifstream in(d / "search.json");
-    if (!in) throw ConfigError("merge: " + d.string() + " has no search.json; is it a search folder?");
-    const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
-    if (record.is_discarded() || !record.contains("spec"))
+    if (!fs::exists(d / "search.json"))
+      throw ConfigError("merge: " + d.string() + " has no search.json; is it a search folder?");
+    const nlohmann::json record =
+        engine::try_parse_json(engine::read_file(d / "search.json", "merge")).value_or(nlohmann::json());
+    if (!record.is_object() || !record.contains("spec"))
       throw ConfigError("merge: " + (d / "search.json").string() + " is not a valid search record");
     if (spec.is_null()) {
       spec = record["spec"];
@@ -73,8 +76,7 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
     nlohmann::json from = nlohmann::json::array();
     for (const fs::path& d : dirs) from.push_back(d.string());
     record["merged_from"] = from;
-    std::ofstream o(out / "search.json");
-    o << record.dump(2) << '\n';
+    engine::write_file(out / "search.json", record.dump(2) + '\n');
   }
   engine::ResultsLog log(out / "results.jsonl");
   std::vector<std::string> lines;

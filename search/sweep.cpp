@@ -7,7 +7,9 @@
 #include <unordered_map>
 
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
+#include "engine/json_input.hpp"
 #include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
 #include "search/candidate.hpp"
@@ -86,17 +88,17 @@ SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor, const
   const fs::path record_path = opt.out_dir / "search.json";
   const nlohmann::json spec_json = to_json(spec);
   if (fs::exists(record_path)) {
-    std::ifstream in(record_path);
-    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-    if (old.is_discarded() || !old.is_object() || old.value("spec", nlohmann::json()) != spec_json ||
+    const std::optional<nlohmann::json> old_record =
+        engine::try_parse_json(engine::read_file(record_path, "search record"));
+    const nlohmann::json old = old_record.value_or(nlohmann::json());
+    if (!old.is_object() || old.value("spec", nlohmann::json()) != spec_json ||
         old.value("shard", "") != opt.shard.to_string())
       throw engine::ConfigError(
           opt.out_dir.string() +
           " holds a different search (its search.json does not match this specification and "
           "shard); choose another --out or remove that folder");
   } else {
-    std::ofstream out(record_path);
-    out << search_record(spec, opt.shard, executor.workers()).dump(2) << '\n';
+    engine::write_file(record_path, search_record(spec, opt.shard, executor.workers()).dump(2) + '\n');
   }
 
   SweepOutcome outcome;

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -14,7 +13,9 @@
 #include "engine/bench_suite.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
 #include "engine/gait_checks.hpp"
+#include "engine/json_input.hpp"
 #include "reports/convergence_plot.hpp"
 #include "reports/junit.hpp"
 #include "search/search_bench.hpp"
@@ -37,16 +38,26 @@ struct BenchOptions {
   std::string regenerate_truth;
 };
 
+// Every file the benchmark reads or writes is checked before it starts (exit 2).
+void check_files(const BenchOptions& o) {
+  if (!o.compare_file.empty()) engine::require_input_file(o.compare_file, "--compare");
+  if (!o.expectations_file.empty()) engine::require_input_file(o.expectations_file, "--expectations");
+  if (!o.json_file.empty()) engine::require_output_file(o.json_file, "--json");
+  if (!o.junit_file.empty()) engine::require_output_file(o.junit_file, "--junit");
+  if (!o.regenerate_truth.empty()) engine::require_output_file(o.regenerate_truth, "--regenerate-truth");
+  if (o.suite == "all" || o.suite == "search" || !o.regenerate_truth.empty())
+    engine::require_output_folder(o.out, "--out");
+}
+
 int execute(const BenchOptions& o) {
+  check_files(o);
   if (o.suite != "all" && o.suite != "throughput" && o.suite != "gaits" && o.suite != "search")
     throw engine::ConfigError("--suite " + o.suite + " is unknown; accepted: all, throughput, gaits, search");
   if (!o.regenerate_truth.empty()) {
     const sim::A1Model model = sim::default_a1_model();
     const nlohmann::json truth =
         search::compute_search_truth(model, 16, o.threads, std::filesystem::path(o.out) / "truth-runs");
-    std::ofstream f(o.regenerate_truth);
-    if (!f) throw engine::ConfigError("--regenerate-truth: cannot write '" + o.regenerate_truth + "'");
-    f << truth.dump(1) << '\n';
+    engine::write_file(o.regenerate_truth, truth.dump(1) + '\n');
     std::printf("wrote %s: %zu points x 16 replicates in %.0f s; true best %.2f at %s\n",
                 o.regenerate_truth.c_str(), truth["points"].size(), truth["wall_seconds"].get<double>(),
                 truth["best"].get<double>(), truth["best_point"].get<std::string>().c_str());
@@ -57,10 +68,8 @@ int execute(const BenchOptions& o) {
                               " is out of range; expected 0 <= PCT < 100");
   nlohmann::json baseline;
   if (!o.compare_file.empty()) {
-    std::ifstream in(o.compare_file);
-    if (!in) throw engine::ConfigError("--compare: cannot open '" + o.compare_file + "'");
-    baseline = nlohmann::json::parse(in, nullptr, false);
-    if (baseline.is_discarded() || !baseline.is_object())
+    baseline = engine::parse_json_input(engine::read_file(o.compare_file, "--compare"), o.compare_file);
+    if (!baseline.is_object())
       throw engine::ConfigError(o.compare_file + ": not a gaitsweep bench JSON file");
     if (!baseline.contains("figures") || !baseline["figures"].is_object())
       throw engine::ConfigError(o.compare_file +
@@ -73,10 +82,8 @@ int execute(const BenchOptions& o) {
   }
   nlohmann::json expectations = engine::default_gait_expectations();
   if (!o.expectations_file.empty()) {
-    std::ifstream in(o.expectations_file);
-    if (!in) throw engine::ConfigError("--expectations: cannot open '" + o.expectations_file + "'");
-    expectations = nlohmann::json::parse(in, nullptr, false);
-    if (expectations.is_discarded()) throw engine::ConfigError(o.expectations_file + ": not valid JSON");
+    expectations = engine::parse_json_input(engine::read_file(o.expectations_file, "--expectations"),
+                                            o.expectations_file);
   }
   const int threads = o.threads > 0 ? o.threads : tbb::info::default_concurrency();
   const sim::A1Model model = sim::default_a1_model();
@@ -157,13 +164,7 @@ int execute(const BenchOptions& o) {
     report["peer"] = engine::to_json(c);
   }
   if (!o.json_file.empty()) {
-    if (to_stdout) {
-      std::cout << report.dump() << '\n';
-    } else {
-      std::ofstream out(o.json_file);
-      if (!out) throw std::runtime_error("cannot write '" + o.json_file + "'");
-      out << report.dump(2) << '\n';
-    }
+    engine::write_file(o.json_file, (to_stdout ? report.dump() : report.dump(2)) + '\n');
   }
   if (!o.junit_file.empty()) reports::write_junit(o.junit_file, checks);
   const auto failed =
@@ -205,7 +206,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--junit", o->junit_file, "write a JUnit XML file with one test case per check");
   cmd->add_option("--expectations", o->expectations_file,
                   "gait expectations JSON (default: the shipped one)");
-  cmd->add_option("--threads", o->threads, "threads for the all-threads figures (default: all cores)");
+  cmd->add_option("--threads", o->threads, "threads for the all-threads figures (default: all cores)")
+      ->check(threads_range());
   cmd->add_option("--peer", o->peer, "also time the same model and scenarios in another engine: mujoco");
   cmd->callback([o, &exit_code] { exit_code = execute(*o); });
 }

@@ -15,6 +15,14 @@ inline constexpr int kExitFailure = 1;
 inline constexpr int kExitBadInput = 2;
 inline constexpr int kExitInterrupted = 130;
 
+/// Counts given on the command line are checked as signed numbers, so "-1" is refused instead of wrapping.
+inline CLI::Range threads_range() {
+  return CLI::Range(0, 4096);  // 0: all cores
+}
+inline CLI::Range count_range(long long max) {
+  return CLI::Range(1LL, max);
+}
+
 void add_run_command(CLI::App& app, int& exit_code);
 void add_search_command(CLI::App& app, int& exit_code);
 void add_merge_command(CLI::App& app, int& exit_code);

@@ -1,12 +1,13 @@
 // gaitsweep merge: join the folders of a sharded search into one.
 
-#include <fstream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
+#include "engine/json_input.hpp"
 #include "search/merge.hpp"
 #include "search/search_spec.hpp"
 
@@ -26,9 +27,12 @@ void add_merge_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", o->quiet, "print nothing on success");
   cmd->callback([o, &exit_code] {
     std::vector<std::filesystem::path> dirs(o->dirs.begin(), o->dirs.end());
+    for (const std::filesystem::path& d : dirs)
+      engine::require_input_file(d / "search.json", "shard folder " + d.string());
+    engine::require_output_folder(o->out, "--out");
     (void)search::merge_searches(dirs, o->out);
-    std::ifstream in(std::filesystem::path(o->out) / "search.json");
-    const nlohmann::json record = nlohmann::json::parse(in);
+    const std::string merged = (std::filesystem::path(o->out) / "search.json").string();
+    const nlohmann::json record = engine::parse_json_input(engine::read_file(merged, "--out"), merged);
     const search::SearchSpec spec = search::parse_search_spec(record["spec"], o->out + "/search.json");
     write_search_outputs(o->out, spec, o->quiet);
     exit_code = kExitOk;

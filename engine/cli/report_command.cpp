@@ -1,14 +1,17 @@
 // gaitsweep report: report.md (outcomes, top runs, sensitivity with plots) for a search folder.
 
 #include <cstdio>
-#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "engine/candidate_table.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
+#include "engine/json_input.hpp"
+#include "engine/results_log.hpp"
 #include "reports/search_report.hpp"
 #include "search/baselines.hpp"
 #include "search/record_filter.hpp"
@@ -28,7 +31,9 @@ void add_report_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("report", "Write report.md for a search folder: outcomes, top runs, sensitivity");
   cmd->add_option("dir", o->dir, "a search folder (gaitsweep search --out DIR)")->required();
-  cmd->add_option("--top", o->top, "runs listed per gait")->capture_default_str();
+  cmd->add_option("--top", o->top, "runs listed per gait")
+      ->check(count_range(1000000))
+      ->capture_default_str();
   cmd->add_option(
       "--baseline", o->baselines,
       "a preset to compare each gait's best candidate with (repeatable): a variant such as hand (each "
@@ -37,16 +42,36 @@ void add_report_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--baseline-replicates", o->baseline_replicates, "fresh replicates for that comparison")
       ->check(CLI::Range(2, 1000))
       ->capture_default_str();
-  cmd->add_option("--threads", o->threads, "worker threads for the comparison (default: all cores)");
+  cmd->add_option("--threads", o->threads, "worker threads for the comparison (default: all cores)")
+      ->check(threads_range());
   cmd->callback([o, &exit_code] {
     const std::filesystem::path dir = o->dir;
-    std::ifstream in(dir / "search.json");
-    if (!in) throw engine::ConfigError("report: " + o->dir + " has no search.json; is it a search folder?");
-    const nlohmann::json record = nlohmann::json::parse(in, nullptr, false);
-    if (record.is_discarded() || !record.contains("spec"))
+    if (!std::filesystem::exists(dir / "search.json"))
+      throw engine::ConfigError("report: " + o->dir + " has no search.json; is it a search folder?");
+    engine::require_output_folder(dir, "dir");
+    const nlohmann::json record = engine::parse_json_input(engine::read_file(dir / "search.json", "dir"),
+                                                           (dir / "search.json").string());
+    if (!record.is_object() || !record.contains("spec"))
       throw engine::ConfigError("report: " + (dir / "search.json").string() +
                                 " is not a valid search record");
     const search::SearchSpec spec = search::parse_search_spec(record["spec"], (dir / "search.json").string());
+    // A report of nothing is an error, not an empty page; what the log holds besides runs is named.
+    const std::filesystem::path log = dir / "results.jsonl";
+    engine::LogScan scan;
+    const std::size_t records = std::filesystem::exists(log) ? engine::for_each_record_sorted(
+                                                                   log, [](const engine::RunRecord&) {},
+                                                                   &scan, search::record_filter(spec))
+                                                             : 0;
+    if (scan.torn > 0)
+      std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in %s\n", scan.torn, log.c_str());
+    for (const std::string& why : scan.rejected)
+      std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.c_str());
+    if (records == 0) {
+      std::ostringstream why;
+      why << "report: " << log.string() << " holds no run of this search (" << scan.torn << " torn line(s), "
+          << scan.rejected.size() << " not counted); run gaitsweep search --out " << o->dir << " first";
+      throw engine::ConfigError(why.str());
+    }
     std::vector<reports::ReportAxis> axes;
     for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
     reports::SearchReport r = reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top,

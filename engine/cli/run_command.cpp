@@ -1,7 +1,6 @@
 // gaitsweep run: one complete run, printed as a short summary and optionally written as JSON and a CSV trace.
 
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -11,6 +10,8 @@
 
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
+#include "engine/json_input.hpp"
 #include "engine/params_json.hpp"
 #include "engine/presets.hpp"
 #include "engine/run.hpp"
@@ -59,10 +60,8 @@ engine::Scenario build_scenario(const RunOptions& o) {
   s.preset = o.gait;
   s.params = engine::preset_params(o.gait);
   if (!o.params_file.empty()) {
-    std::ifstream in(o.params_file);
-    if (!in) throw engine::ConfigError("--params: cannot open '" + o.params_file + "'");
-    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded()) throw engine::ConfigError(o.params_file + ": not valid JSON");
+    const nlohmann::json j =
+        engine::parse_json_input(engine::read_file(o.params_file, "--params"), o.params_file);
     engine::apply_params_json(s.params, j, o.params_file);
   }
   if (!o.controller.empty()) s.params.controller = gaits::controller_from_string(o.controller);
@@ -86,8 +85,8 @@ engine::Scenario build_scenario(const RunOptions& o) {
     const std::size_t eq = kv.find('=');
     if (eq == std::string::npos) throw engine::ConfigError("--set " + kv + ": expected name=value");
     const std::string name = kv.substr(0, eq);
-    nlohmann::json value = nlohmann::json::parse(kv.substr(eq + 1), nullptr, false);
-    if (value.is_discarded()) value = kv.substr(eq + 1);  // "16pi" and friends
+    const nlohmann::json value =
+        engine::try_parse_json(kv.substr(eq + 1)).value_or(kv.substr(eq + 1));  // "16pi" and friends
     try {
       engine::apply_params_json(s.params, nlohmann::json{{name, value}}, "--set");
     } catch (const std::invalid_argument& e) {
@@ -112,20 +111,29 @@ std::string fmt(const std::optional<double>& v, const char* f = "%.3f") {
   return buf;
 }
 
+// Every file the run reads or writes is checked before it starts (exit 2).
+void check_files(const RunOptions& o) {
+  if (!o.params_file.empty()) engine::require_input_file(o.params_file, "--params");
+  if (!o.model_file.empty()) engine::require_input_file(o.model_file, "--model");
+  if (!o.trace_file.empty()) engine::require_output_file(o.trace_file, "--trace");
+  if (!o.json_file.empty()) engine::require_output_file(o.json_file, "--json");
+}
+
 int execute(const RunOptions& o) {
+  check_files(o);
   const engine::Scenario s = build_scenario(o);
   const sim::InertiaMode inertia = sim::inertia_mode_from_string(o.inertia);
   const sim::A1Model model =
       o.model_file.empty() ? sim::default_a1_model(inertia) : sim::load_a1_model(o.model_file, inertia);
 
-  std::ofstream trace_out;
+  std::optional<engine::OutputFile> trace_out;
   std::unique_ptr<engine::TraceWriter> trace;
   if (!o.trace_file.empty()) {
-    trace_out.open(o.trace_file);
-    if (!trace_out) throw std::runtime_error("cannot write trace '" + o.trace_file + "'");
-    trace = std::make_unique<engine::TraceWriter>(trace_out, o.trace_every);
+    trace_out.emplace(o.trace_file);
+    trace = std::make_unique<engine::TraceWriter>(trace_out->stream(), o.trace_every);
   }
   const engine::RunResult r = engine::run_scenario(model, s, trace.get());
+  if (trace_out) trace_out->commit();
 
   std::printf("%s, %s PD%s, %s, %s, %.1f s: %s\n", o.gait.c_str(),
               std::string(gaits::to_string(s.params.controller)).c_str(),
@@ -142,9 +150,7 @@ int execute(const RunOptions& o) {
 
   if (!o.json_file.empty()) {
     nlohmann::json j = {{"scenario", engine::to_json(s)}, {"result", engine::to_json(r)}};
-    std::ofstream out(o.json_file);
-    if (!out) throw std::runtime_error("cannot write '" + o.json_file + "'");
-    out << j.dump(2) << '\n';
+    engine::write_file(o.json_file, j.dump(2) + '\n');
   }
   return r.status == engine::RunStatus::failed ? kExitFailure : kExitOk;
 }

@@ -5,12 +5,13 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
+#include "engine/json_input.hpp"
 #include "engine/results_log.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/estimate.hpp"
@@ -57,10 +58,7 @@ nlohmann::json load_spec_json(const SearchOptions& o, std::string& where) {
   nlohmann::json j;
   if (!o.spec_file.empty()) {
     where = o.spec_file;
-    std::ifstream in(o.spec_file);
-    if (!in) throw engine::ConfigError("--spec: cannot open '" + o.spec_file + "'");
-    j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded()) throw engine::ConfigError(o.spec_file + ": not valid JSON");
+    j = engine::parse_json_input(engine::read_file(o.spec_file, "--spec"), o.spec_file);
   } else {
     where = "preset " + o.preset;
     j = search::search_preset(o.preset);
@@ -75,6 +73,7 @@ double base_dt(const search::SearchSpec& spec) {
 }
 
 int execute(const SearchOptions& o) {
+  engine::require_output_folder(o.out, "--out");
   std::string where;
   const search::SearchSpec spec = search::parse_search_spec(load_spec_json(o, where), where);
   const search::Shard shard = search::parse_shard(o.shard);
@@ -227,18 +226,20 @@ void add_search_command(CLI::App& app, int& exit_code) {
   auto* preset = cmd->add_option("--preset", o->preset, "a shipped specification: smoke, seed-grid");
   spec->excludes(preset);
   cmd->add_option("--out", o->out, "output folder; running again on it resumes")->required();
-  cmd->add_option("--threads", o->threads,
-                  "worker threads (default: all cores; results do not depend on it)");
+  cmd->add_option("--threads", o->threads, "worker threads (default: all cores; results do not depend on it)")
+      ->check(threads_range());
   cmd->add_option("--sampler", o->sampler, "grid | random (default: the specification's)")
       ->check(CLI::IsMember({"grid", "random"}));
-  cmd->add_option("--trials", o->trials, "random sampler: points per gait");
+  cmd->add_option("--trials", o->trials, "random sampler: points per gait")
+      ->check(count_range(static_cast<long long>(search::kMaxSearchRuns)));
   cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")
       ->capture_default_str();
   cmd->add_flag("--dry-run", o->dry_run, "print the number of runs and an estimated time, then stop");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_option("--batch", o->batch,
                   "runs dispatched together; results are synced to disk after each batch "
-                  "(default: 32 per thread; results do not depend on it)");
+                  "(default: 32 per thread; results do not depend on it)")
+      ->check(count_range(1LL << 20));
   cmd->callback([o, &exit_code] {
     if (o->spec_file.empty() && o->preset.empty())
       throw engine::ConfigError("search: give --spec FILE or --preset NAME");

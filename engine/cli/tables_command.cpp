@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "engine/cli/commands.hpp"
+#include "engine/file_io.hpp"
 #include "reports/seed_tables_report.hpp"
 
 namespace gaitsweep::cli {
@@ -21,13 +22,14 @@ void add_tables_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("tables", "Reproduce the seed's tables I-IX (and two more) with the figures");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)");
+  cmd->add_option("--threads", o->threads, "worker threads (default: all cores)")->check(threads_range());
   cmd->add_option("--duration", o->duration, "simulated seconds per run [s]")->capture_default_str();
   cmd->add_option("--replicates", o->replicates,
                   "runs per cell, each an independent CPG start (and box field): cells are mean +- sd")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->callback([o, &exit_code] {
+    engine::require_output_folder(o->out, "--out");
     const auto t0 = std::chrono::steady_clock::now();
     const reports::TablesSummary s = reports::write_seed_tables_report(
         sim::default_a1_model(), o->out, o->duration, o->threads, o->replicates);

@@ -370,3 +370,124 @@ TEST(CliReliability, AForeignLineInTheLogIsNotCounted) {
 }
 
 }  // namespace
+
+namespace {
+
+bool mentions(const std::string& text, const std::string& what) {
+  return text.find(what) != std::string::npos;
+}
+
+// Issue 14, class 5: files. A folder where a file is expected, or an output location that cannot exist, is
+// refused before any run (exit 2, naming the option and the path); a write that fails (a full device) is
+// exit 1 naming the path and the cause; a regular file is written through a temporary file and renamed.
+TEST(CliReliability, FilesAreCheckedBeforeAnyRunAndEveryWriteIsChecked) {
+  const fs::path dir = work_dir() / "files";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "a_folder");
+  write(dir / "a_file", "x");
+  Outcome o = gaitsweep("search --spec " + (dir / "a_folder").string() + " --out " + (dir / "s").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "--spec = '" + (dir / "a_folder").string() + "': is a folder")) << o.err;
+  o = gaitsweep("search --preset smoke --out " + (dir / "a_file" / "sub").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "--out = ") && mentions(o.err, "is not a folder")) << o.err;
+  EXPECT_FALSE(fs::exists(dir / "s"));
+  // Checked before the run: nothing was simulated, nothing printed on stdout.
+  o = gaitsweep("run --duration 0.1 --json " + (dir / "missing" / "r.json").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "--json = ") && mentions(o.err, "does not exist")) << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;
+  o = gaitsweep("run --duration 0.1 --trace " + (dir / "a_folder").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "--trace = ") && mentions(o.err, "is a folder")) << o.err;
+  o = gaitsweep("bench --quick --suite gaits --junit " + (dir / "a_folder").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "--junit = ")) << o.err;
+  // A full device: exit 1 with the path and the cause, for the JSON and for the trace.
+  for (const char* option : {"--json", "--trace"}) {
+    o = gaitsweep(std::string("run --duration 0.1 ") + option + " /dev/full");
+    EXPECT_EQ(o.code, 1) << option;
+    EXPECT_TRUE(mentions(o.err, "cannot write '/dev/full': No space left on device")) << option << o.err;
+  }
+  // A completed write leaves the file and no temporary beside it.
+  o = gaitsweep("run --duration 0.1 --json " + (dir / "r.json").string() + " --trace " +
+                (dir / "t.csv").string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(dir / "r.json"))["scenario"]["duration"], 0.1);
+  const std::string trace = slurp(dir / "t.csv");
+  EXPECT_EQ(std::count(trace.begin(), trace.end(), '\n'), 101);  // header + 100 steps
+  for (const auto& e : fs::directory_iterator(dir))
+    EXPECT_FALSE(mentions(e.path().filename().string(), ".tmp-")) << e.path();
+}
+
+// Issue 14, class 4: parsers with limits. Deep nesting is refused by depth, not by a stack overflow; negative
+// counts are refused instead of wrapping.
+TEST(CliReliability, ParsersHaveLimits) {
+  const fs::path dir = work_dir() / "limits";
+  fs::create_directories(dir);
+  const std::size_t depth = 100000;
+  write(dir / "deep.json", "{\"base\": " + std::string(depth, '[') + std::string(depth, ']') + "}");
+  Outcome o = gaitsweep("search --spec " + (dir / "deep.json").string() + " --out " + (dir / "s").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "nested deeper than 64 levels")) << o.err;
+  write(dir / "deep_params.json", std::string(depth, '[') + std::string(depth, ']'));
+  o = gaitsweep("run --params " + (dir / "deep_params.json").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "nested deeper than 64 levels")) << o.err;
+  for (const char* bad : {"--batch -1", "--batch 0", "--threads -1", "--trials -1"}) {
+    o = gaitsweep(std::string("search --preset smoke --dry-run --out ") + (dir / "s").string() + " " + bad);
+    EXPECT_EQ(o.code, 2) << bad;
+    EXPECT_TRUE(mentions(o.err, std::string(bad).substr(0, std::string(bad).find(' ')) + ": Value"))
+        << bad << ": " << o.err;
+  }
+  o = gaitsweep("report " + (dir / "s").string() + " --top -1");
+  EXPECT_EQ(o.code, 2);
+}
+
+// Issue 14, class 8: nothing ambiguous passes silently. Repeated values in a dimension are refused; a report
+// of an empty or torn log says so (exit 2) instead of writing an empty page; a trace without rows cannot be
+// plotted (exit 2).
+TEST(CliReliability, SilentAmbiguityIsNamed) {
+  const fs::path dir = work_dir() / "ambiguity";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write(dir / "repeated.json",
+        R"({"base": {"duration": 0.2}, "gaits": ["trot"],
+            "dimensions": [{"name": "g_c", "values": [0.05, 0.06, 0.05]}]})");
+  Outcome o =
+      gaitsweep("search --spec " + (dir / "repeated.json").string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "values[2] = 0.05 repeats values[0]")) << o.err;
+  write(dir / "labels.json",
+        R"({"base": {"duration": 0.2}, "gaits": ["trot"],
+            "dimensions": [{"name": "terrain", "values": ["flat", "boxes", "flat"]}]})");
+  o = gaitsweep("search --spec " + (dir / "labels.json").string() + " --out " + (dir / "r").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "values[2] = \"flat\" repeats values[0]")) << o.err;
+
+  write(dir / "small.json", kSmallSpec);
+  const fs::path s = dir / "s";
+  ASSERT_EQ(gaitsweep("search --quiet --spec " + (dir / "small.json").string() + " --out " + s.string()).code,
+            0);
+  const std::string log = slurp(s / "results.jsonl");
+  write(s / "results.jsonl", log.substr(0, 120));  // a torn first line, nothing else
+  o = gaitsweep("report " + s.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "ignored 1 torn line(s)")) << o.err;
+  EXPECT_TRUE(mentions(o.err, "holds no run of this search")) << o.err;
+  EXPECT_FALSE(fs::exists(s / "report.md"));
+  fs::remove(s / "results.jsonl");
+  o = gaitsweep("report " + s.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "holds no run of this search")) << o.err;
+
+  write(dir / "header_only.csv", "t,theta_0\n");
+  o = gaitsweep("plot " + (dir / "header_only.csv").string() + " --out " + (dir / "plots").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "a header but no rows")) << o.err;
+  o = gaitsweep("plot " + (dir / "missing.csv").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_TRUE(mentions(o.err, "no such file")) << o.err;
+}
+
+}  // namespace

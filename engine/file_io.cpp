@@ -1,0 +1,214 @@
+#include "engine/file_io.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "engine/config_error.hpp"
+
+namespace gaitsweep::engine {
+namespace fs = std::filesystem;
+namespace {
+
+std::string quoted(const fs::path& p) {
+  return "'" + p.string() + "'";
+}
+
+std::string reason() {
+  return errno != 0 ? std::string(std::strerror(errno)) : std::string("unknown error");
+}
+
+[[noreturn]] void bad(std::string_view what, const fs::path& p, const std::string& why) {
+  throw ConfigError(std::string(what) + " = " + quoted(p) + ": " + why);
+}
+
+bool writable(const fs::path& p) {
+  return ::access(p.c_str(), W_OK | X_OK) == 0;
+}
+
+fs::path parent_of(const fs::path& p) {
+  const fs::path parent = p.parent_path();
+  return parent.empty() ? fs::path(".") : parent;
+}
+
+void sync_file(const fs::path& p) {
+  const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw IoError("cannot write " + quoted(p) + ": " + reason());
+  const int rc = ::fsync(fd);
+  const std::string why = rc != 0 ? reason() : std::string();
+  ::close(fd);
+  if (rc != 0) throw IoError("cannot write " + quoted(p) + ": " + why);
+}
+
+}  // namespace
+
+void require_input_file(const fs::path& p, std::string_view what) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (!fs::exists(st)) bad(what, p, "no such file");
+  if (fs::is_directory(st)) bad(what, p, "is a folder; a file is expected");
+  if (::access(p.c_str(), R_OK) != 0) bad(what, p, "cannot be read (" + reason() + ")");
+}
+
+void require_output_file(const fs::path& p, std::string_view what) {
+  if (p == "-") return;
+  if (p.empty()) bad(what, p, "an empty path; a file name is expected");
+  std::error_code ec;
+  const fs::file_status st = fs::status(p, ec);
+  if (fs::is_directory(st)) bad(what, p, "is a folder; a file is expected");
+  if (fs::exists(st) && !fs::is_regular_file(st)) {  // a device or a pipe, written in place
+    if (::access(p.c_str(), W_OK) != 0) bad(what, p, "cannot be written (" + reason() + ")");
+    return;
+  }
+  const fs::path parent = parent_of(p);
+  if (!fs::is_directory(parent, ec)) bad(what, p, "its folder " + quoted(parent) + " does not exist");
+  if (!writable(parent)) bad(what, p, "its folder " + quoted(parent) + " is not writable (" + reason() + ")");
+}
+
+void require_output_folder(const fs::path& p, std::string_view what) {
+  if (p.empty()) bad(what, p, "an empty path; a folder is expected");
+  std::error_code ec;
+  fs::path existing = p;
+  while (!fs::exists(existing, ec)) {
+    const fs::path up = parent_of(existing);
+    if (up == existing) break;
+    existing = up;
+  }
+  if (!fs::is_directory(existing, ec))
+    bad(what, p, existing == p ? "is a file; a folder is expected" : quoted(existing) + " is not a folder");
+  if (!writable(existing)) bad(what, p, quoted(existing) + " is not writable (" + reason() + ")");
+}
+
+std::string read_file(const fs::path& p, std::string_view what) {
+  require_input_file(p, what);
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw IoError("cannot read " + quoted(p) + ": " + reason());
+  std::ostringstream s;
+  s << in.rdbuf();
+  if (in.bad()) throw IoError("cannot read " + quoted(p) + ": " + reason());
+  return s.str();
+}
+
+fs::path temp_path_for(const fs::path& p) {
+  return parent_of(p) / ("." + p.filename().string() + ".tmp-" + std::to_string(::getpid()));
+}
+
+bool CheckedFileBuffer::write_all(const char* s, std::size_t n) {
+  while (n > 0 && error_ == 0) {
+    const ssize_t w = ::write(fd_, s, n);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      error_ = w < 0 ? errno : EIO;
+      return false;
+    }
+    s += w;
+    n -= static_cast<std::size_t>(w);
+  }
+  return error_ == 0;
+}
+
+bool CheckedFileBuffer::drain() {
+  const bool ok = write_all(pbase(), static_cast<std::size_t>(pptr() - pbase()));
+  setp(buffer_, buffer_ + sizeof buffer_);
+  return ok;
+}
+
+CheckedFileBuffer::int_type CheckedFileBuffer::overflow(int_type c) {
+  if (!drain()) return traits_type::eof();
+  if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+  *pptr() = traits_type::to_char_type(c);
+  pbump(1);
+  return c;
+}
+
+std::streamsize CheckedFileBuffer::xsputn(const char* s, std::streamsize n) {
+  if (n < epptr() - pptr()) {
+    std::memcpy(pptr(), s, static_cast<std::size_t>(n));
+    pbump(static_cast<int>(n));
+    return n;
+  }
+  if (!drain() || !write_all(s, static_cast<std::size_t>(n))) return 0;
+  return n;
+}
+
+int CheckedFileBuffer::sync() {
+  return drain() ? 0 : -1;
+}
+
+OutputFile::OutputFile(fs::path p) : path_(std::move(p)) {
+  if (path_ == "-") {
+    to_stdout_ = true;
+    return;
+  }
+  std::error_code ec;
+  const fs::file_status st = fs::status(path_, ec);
+  const bool in_place = fs::exists(st) && !fs::is_regular_file(st) && !fs::is_directory(st);
+  if (!in_place) temp_ = temp_path_for(path_);
+  const fs::path& target = in_place ? path_ : temp_;
+  fd_ = ::open(target.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw IoError("cannot write " + quoted(path_) + ": " + reason());
+  buffer_ = std::make_unique<CheckedFileBuffer>(fd_);
+  stream_ = std::make_unique<std::ostream>(buffer_.get());
+}
+
+OutputFile::~OutputFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (committed_ || temp_.empty()) return;
+  std::error_code ec;
+  fs::remove(temp_, ec);
+}
+
+std::ostream& OutputFile::stream() {
+  return to_stdout_ ? std::cout : *stream_;
+}
+
+void OutputFile::commit() {
+  if (to_stdout_) {
+    errno = 0;
+    std::cout.flush();
+    if (!std::cout) throw IoError("cannot write to stdout: " + reason());
+    committed_ = true;
+    return;
+  }
+  stream_->flush();
+  auto fail = [&](int error) {
+    throw IoError("cannot write " + quoted(path_) + ": " + std::strerror(error != 0 ? error : EIO));
+  };
+  if (buffer_->error() != 0 || !*stream_) fail(buffer_->error());
+  // A device (a terminal, /dev/null) cannot be synced; a regular file must be, before it is renamed.
+  if (!temp_.empty() && ::fsync(fd_) != 0) fail(errno);
+  const int rc = ::close(fd_);
+  fd_ = -1;
+  if (rc != 0) fail(errno);
+  if (!temp_.empty()) {
+    std::error_code ec;
+    fs::rename(temp_, path_, ec);
+    if (ec)
+      throw IoError("cannot write " + quoted(path_) + ": " + ec.message());  // ~OutputFile removes temp_
+  }
+  committed_ = true;
+}
+
+void write_file(const fs::path& p, std::string_view content) {
+  OutputFile out(p);
+  out.stream().write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.commit();
+}
+
+void commit_file(const fs::path& from, const fs::path& to) {
+  sync_file(from);
+  std::error_code ec;
+  fs::rename(from, to, ec);
+  if (ec) {
+    const std::string why = ec.message();
+    fs::remove(from, ec);
+    throw IoError("cannot write " + quoted(to) + ": " + why);
+  }
+}
+
+}  // namespace gaitsweep::engine

@@ -1,0 +1,63 @@
+#include "engine/json_input.hpp"
+
+#include <string>
+
+#include "engine/config_error.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+
+// The deepest nesting of arrays and objects, counted outside strings (a linear scan, no recursion).
+bool nests_deeper_than(std::string_view text, int limit) {
+  int depth = 0;
+  bool in_string = false;
+  bool escaped = false;
+  for (const char c : text) {
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > limit) return true;
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
+std::optional<nlohmann::json> try_parse_json(std::string_view text) {
+  if (nests_deeper_than(text, kMaxJsonDepth)) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded()) return std::nullopt;
+  return j;
+}
+
+nlohmann::json parse_json_input(std::string_view text, std::string_view where) {
+  std::string message(where);
+  if (nests_deeper_than(text, kMaxJsonDepth)) {
+    const std::string limit = std::to_string(kMaxJsonDepth);
+    message.append(": nested deeper than ").append(limit).append(" levels; accepted: at most ").append(limit);
+    throw ConfigError(message);
+  }
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."; keep what follows.
+    const std::string_view why = e.what();
+    const std::size_t at = why.find("parse error");
+    message.append(": not valid JSON (").append(why.substr(at == std::string_view::npos ? 0 : at)).append(")");
+    throw ConfigError(message);
+  }
+}
+
+}  // namespace gaitsweep::engine

@@ -1,0 +1,21 @@
+#pragma once
+// JSON that comes from outside (specs, parameter files, baselines, search records, log lines): parsed only
+// when its nesting is within a limit, so a hostile file cannot exhaust the stack of any code that walks it.
+
+#include <optional>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace gaitsweep::engine {
+
+/// No file gaitsweep reads nests deeper than a few levels; 64 leaves room and is far from any stack limit.
+inline constexpr int kMaxJsonDepth = 64;
+
+/// The parsed document, or nullopt when the text is not JSON or nests deeper than kMaxJsonDepth.
+[[nodiscard]] std::optional<nlohmann::json> try_parse_json(std::string_view text);
+
+/// The parsed document; otherwise ConfigError "WHERE: not valid JSON (...)" or "WHERE: nested deeper ...".
+[[nodiscard]] nlohmann::json parse_json_input(std::string_view text, std::string_view where);
+
+}  // namespace gaitsweep::engine

@@ -1,0 +1,53 @@
+// JSON from outside: nesting is limited before parsing, so nothing that walks a document can overflow the
+// stack.
+
+#include "engine/json_input.hpp"
+
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/config_error.hpp"
+
+namespace {
+using gaitsweep::engine::kMaxJsonDepth;
+using gaitsweep::engine::parse_json_input;
+using gaitsweep::engine::try_parse_json;
+
+std::string nested(int depth) {
+  return std::string(static_cast<std::size_t>(depth), '[') +
+         std::string(static_cast<std::size_t>(depth), ']');
+}
+
+TEST(JsonInput, NestingUpToTheLimitParsesAndDeeperIsRefused) {
+  EXPECT_TRUE(try_parse_json(nested(kMaxJsonDepth)).has_value());
+  EXPECT_FALSE(try_parse_json(nested(kMaxJsonDepth + 1)).has_value());
+  EXPECT_FALSE(try_parse_json(nested(1000000)).has_value());
+  try {
+    (void)parse_json_input("{\"a\": " + nested(200) + "}", "spec.json");
+    FAIL() << "no error";
+  } catch (const gaitsweep::engine::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("spec.json: nested deeper than 64 levels"), std::string::npos);
+  }
+}
+
+TEST(JsonInput, BracketsInsideStringsDoNotCount) {
+  const std::string text = "{\"a\": \"" + std::string(500, '[') + "\\\"" + std::string(500, '{') + "\"}";
+  const auto j = try_parse_json(text);
+  ASSERT_TRUE(j.has_value());
+  EXPECT_EQ((*j)["a"].get<std::string>().size(), 1001u);
+}
+
+TEST(JsonInput, SyntaxErrorsNameTheSourceAndThePlace) {
+  EXPECT_FALSE(try_parse_json("{\"g_c\": 0.05,,}").has_value());
+  EXPECT_FALSE(try_parse_json("").has_value());
+  try {
+    (void)parse_json_input("{\"g_c\": 0.05,,}", "p.json");
+    FAIL() << "no error";
+  } catch (const gaitsweep::engine::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("p.json: not valid JSON (parse error at line 1, column 14"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
