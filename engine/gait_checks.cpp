@@ -75,7 +75,8 @@ std::vector<GaitCheck> run_gait_checks(const sim::A1Model& model, const nlohmann
   std::vector<GaitCheck> out;
   for (std::size_t i = 0; i < span.size(); ++i) {
     const nlohmann::json& c = expectations["checks"][i];
-    const auto [first, k] = span[i];
+    const std::size_t first = span[i].first,
+                      k = span[i].second;  // (a lambda may not capture a binding in C++20)
     const std::string name = c["preset"].get<std::string>() +
                              (c.contains("controller") ? "+" + c["controller"].get<std::string>() : "");
     std::vector<nlohmann::json> runs;

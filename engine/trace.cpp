@@ -28,6 +28,9 @@ std::vector<std::string> make_columns() {
   for (const char* leg : gaits::kLegNames)
     for (const char* j : kJointNames) c.push_back(std::string("tau_") + leg + "_" + j);
   c.emplace_back("vmc");
+  // Foot-sphere centres in the world frame: what a replay checks its own kinematics against.
+  for (const char* leg : gaits::kLegNames)
+    for (const char* axis : {"x", "y", "z"}) c.push_back(std::string("foot_") + leg + "_w" + axis);
   return c;
 }
 
@@ -83,6 +86,8 @@ void TraceWriter::record(long step, const gaits::CpgController& c, const sim::Si
   for (int a = 0; a < 3; ++a) append(line_, s.omega_world[a]);
   for (int i = 0; i < 12; ++i) append(line_, s.tau[i]);
   append(line_, o.vmc_applied ? 1 : 0);
+  for (int leg = 0; leg < 4; ++leg)
+    for (int a = 0; a < 3; ++a) append(line_, s.feet[leg].p_world[a]);
   line_.push_back('\n');
   out_ << line_;
 }

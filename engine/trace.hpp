@@ -1,5 +1,6 @@
 #pragma once
-// A per-step CSV trace of a run: everything the seed's Figures 7-11 and 26-28 plot. Only written when asked.
+// A per-step CSV trace of a run: everything the seed's Figures 7-11 and 26-28 plot, and what a 3D replay
+// needs (base pose, joint angles, contacts, world foot positions). Only written when asked.
 
 #include <ostream>
 #include <string>

@@ -1,5 +1,6 @@
 #include "reports/trace_csv.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <sstream>
@@ -18,17 +19,25 @@ const std::vector<double>& Trace::column(const std::string& name) const {
 }
 
 Trace read_trace(const std::filesystem::path& csv) {
-  Trace t;
-  t.source = csv.string();
   engine::require_input_file(csv, "trace");
   std::ifstream in(csv);
   if (!in) throw engine::ConfigError("trace: cannot open '" + csv.string() + "'");
+  return read_trace(in, csv.string());
+}
+
+Trace read_trace(std::istream& in, const std::string& source) {
+  Trace t;
+  t.source = source;
   std::string line;
   if (!std::getline(in, line)) throw engine::ConfigError(t.source + ": empty trace");
   {
     std::stringstream header(line);
     std::string name;
-    while (std::getline(header, name, ',')) t.names.push_back(name);
+    while (std::getline(header, name, ',')) {
+      if (std::find(t.names.begin(), t.names.end(), name) != t.names.end())
+        throw engine::ConfigError(t.source + ": the header names column '" + name + "' twice");
+      t.names.push_back(name);
+    }
   }
   std::vector<std::vector<double>*> cols;
   for (const std::string& n : t.names) cols.push_back(&t.columns[n]);

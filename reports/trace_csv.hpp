@@ -2,6 +2,7 @@
 // A run trace (gaitsweep run --trace) read back by column name.
 
 #include <filesystem>
+#include <istream>
 #include <map>
 #include <string>
 #include <vector>
@@ -20,5 +21,7 @@ struct Trace {
 
 /// Throws ConfigError for a missing file, a ragged row or a non-number.
 [[nodiscard]] Trace read_trace(const std::filesystem::path& csv);
+/// The same from a stream; `source` names it in messages.
+[[nodiscard]] Trace read_trace(std::istream& in, const std::string& source);
 
 }  // namespace gaitsweep::reports

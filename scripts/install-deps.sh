@@ -17,6 +17,9 @@ packages=(
   libplplot-dev          # plots (PLplot C++ API)
   plplot-driver-cairo    # PLplot's PNG driver
   libmujoco-dev          # the optional MuJoCo peer of `gaitsweep bench --peer mujoco`
+  clang libclang-rt-14-dev  # scripts/sanitize.sh: the ASan + UBSan build and the libFuzzer targets
+  libjs-three            # three.js (MIT), embedded at build time in the 3D replay page
+  chromium               # headless browser for the tests of the HTML pages
 )
 
 missing=()

@@ -109,6 +109,14 @@ std::uint64_t positive_count(const nlohmann::json& v, const std::string& field) 
   return v.get<std::uint64_t>();
 }
 
+std::uint64_t count_in(const nlohmann::json& v, const std::string& field, std::uint64_t lo, std::uint64_t hi,
+                       const char* meaning = "") {
+  if (!is_count(v) || v.get<std::uint64_t>() < lo || v.get<std::uint64_t>() > hi)
+    throw ConfigError(field + " = " + v.dump() + " is invalid; expected a whole number from " +
+                      std::to_string(lo) + " to " + std::to_string(hi) + meaning);
+  return v.get<std::uint64_t>();
+}
+
 std::pair<double, double> range_of(const nlohmann::json& v, const std::string& field, double lo, double hi,
                                    const char* unit) {
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
@@ -306,8 +314,13 @@ const std::vector<SpecField>& spec_fields() {
          read_block(
              v, "cmaes",
              {{"generations",
-               [&](const nlohmann::json& x) { c.generations = positive_count(x, "cmaes.generations"); }},
-              {"popsize", [&](const nlohmann::json& x) { c.popsize = positive_count(x, "cmaes.popsize"); }},
+               [&](const nlohmann::json& x) {
+                 c.generations = count_in(x, "cmaes.generations", 1, 1000000);
+               }},
+              {"popsize",
+               [&](const nlohmann::json& x) {
+                 c.popsize = count_in(x, "cmaes.popsize", 0, 100000, " (0: the default 4 + floor(3 ln n))");
+               }},
               {"sigma0",
                [&](const nlohmann::json& x) {
                  if (!x.is_number() || !(x.get<double>() > 0) || !(x.get<double>() <= 1))
@@ -343,7 +356,9 @@ std::string accepted_spec_keys() {
 SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw ConfigError(where + ": a search specification must be a JSON object");
   SearchSpec s;
-  for (const auto& [key, v] : j.items()) {
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();  // not a structured binding: the lambda below captures it
+    const nlohmann::json& v = item.value();
     const auto& table = spec_fields();
     const auto f =
         std::find_if(table.begin(), table.end(), [&](const SpecField& x) { return key == x.name; });

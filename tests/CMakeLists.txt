@@ -45,3 +45,10 @@ endif()
 set(GAITSWEEP_TEST_LIBS gaitsweep_reports)
 gaitsweep_test(reports_tests reports/reports_test.cpp)
 
+
+add_subdirectory(fuzz)
+
+set(GAITSWEEP_TEST_LIBS nlohmann_json::nlohmann_json)
+gaitsweep_test(browser_tests browser/pages_test.cpp)
+target_compile_definitions(browser_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
+add_dependencies(browser_tests gaitsweep)

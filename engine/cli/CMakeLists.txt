@@ -8,7 +8,8 @@ add_executable(gaitsweep
   bench_command.cpp
   plot_command.cpp
   report_command.cpp
-  tables_command.cpp)
+  tables_command.cpp
+  replay_command.cpp)
 target_link_libraries(gaitsweep PRIVATE gaitsweep_engine gaitsweep_search gaitsweep_reports)
 if(TARGET CLI11::CLI11)
   target_link_libraries(gaitsweep PRIVATE CLI11::CLI11)

@@ -5,6 +5,9 @@
 
 #include <CLI/CLI.hpp>
 
+#include <nlohmann/json.hpp>
+
+#include "engine/scenario.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::cli {
@@ -30,6 +33,10 @@ void add_bench_command(CLI::App& app, int& exit_code);
 void add_plot_command(CLI::App& app, int& exit_code);
 void add_report_command(CLI::App& app, int& exit_code);
 void add_tables_command(CLI::App& app, int& exit_code);
+void add_replay_command(CLI::App& app, int& exit_code);
+
+/// What a replay page shows above its view: gait, controller, terrain, duration, outcome, speed.
+nlohmann::json replay_meta(const engine::Scenario& s, const nlohmann::json& result);
 
 /// results.csv and summary.json of a finished search folder, and the per-gait table on stdout.
 void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet);

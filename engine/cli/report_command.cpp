@@ -12,6 +12,7 @@
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "engine/results_log.hpp"
+#include "reports/html_report.hpp"
 #include "reports/search_report.hpp"
 #include "search/baselines.hpp"
 #include "search/record_filter.hpp"
@@ -26,6 +27,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
     std::vector<std::string> baselines;
     std::uint64_t baseline_replicates = 16;
     int threads = 0;
+    bool html = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
@@ -44,6 +46,9 @@ void add_report_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--threads", o->threads, "worker threads for the comparison (default: all cores)")
       ->check(threads_range());
+  cmd->add_flag("--html", o->html,
+                "also write DIR/report.html: outcomes, a sortable table, score per dimension, parallel "
+                "coordinates, convergence; one self-contained file");
   cmd->callback([o, &exit_code] {
     const std::filesystem::path dir = o->dir;
     if (!std::filesystem::exists(dir / "search.json"))
@@ -91,6 +96,14 @@ void add_report_command(CLI::App& app, int& exit_code) {
     reports::write_search_report(r, dir, title);
     std::printf("wrote %s and %zu plot(s) in %s\n", (dir / "report.md").string().c_str(), axes.size(),
                 (dir / "plots").string().c_str());
+    if (o->html) {
+      reports::HtmlReportSpec h{title,      spec.gaits,
+                                {},         spec.replicates > 1 || spec.adaptive(),
+                                spec.score, search::record_filter(spec)};
+      for (const search::Dimension& d : spec.dimensions) h.dimensions.push_back(d.name);
+      const std::size_t rows = reports::write_html_report(dir, h);
+      std::printf("wrote %s (%zu rows)\n", (dir / "report.html").string().c_str(), rows);
+    }
     exit_code = kExitOk;
   });
 }

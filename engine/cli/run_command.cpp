@@ -18,6 +18,8 @@
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_fields.hpp"
 #include "engine/scenario_json.hpp"
+#include "reports/html_page.hpp"
+#include "reports/replay_page.hpp"
 #include "sim/a1_model.hpp"
 
 namespace gaitsweep::cli {
@@ -36,6 +38,7 @@ struct RunOptions {
   std::string trace_file;
   int trace_every = 1;
   std::string json_file;
+  std::string replay_file;
   std::string model_file;
   std::string inertia = "pybullet";
   // One flag per scenario field the table marks for the command line (engine/scenario_fields.cpp).
@@ -117,6 +120,11 @@ void check_files(const RunOptions& o) {
   if (!o.model_file.empty()) engine::require_input_file(o.model_file, "--model");
   if (!o.trace_file.empty()) engine::require_output_file(o.trace_file, "--trace");
   if (!o.json_file.empty()) engine::require_output_file(o.json_file, "--json");
+  if (!o.replay_file.empty()) {
+    engine::require_output_file(o.replay_file, "--replay");
+    if (!reports::replay_pages_available())
+      throw engine::ConfigError("--replay: this gaitsweep was built without three.js (Debian libjs-three)");
+  }
 }
 
 int execute(const RunOptions& o) {
@@ -126,11 +134,15 @@ int execute(const RunOptions& o) {
   const sim::A1Model model =
       o.model_file.empty() ? sim::default_a1_model(inertia) : sim::load_a1_model(o.model_file, inertia);
 
+  // The trace goes to its file, or (for --replay alone) into memory.
   std::optional<engine::OutputFile> trace_out;
+  std::ostringstream trace_text;
   std::unique_ptr<engine::TraceWriter> trace;
   if (!o.trace_file.empty()) {
     trace_out.emplace(o.trace_file);
     trace = std::make_unique<engine::TraceWriter>(trace_out->stream(), o.trace_every);
+  } else if (!o.replay_file.empty()) {
+    trace = std::make_unique<engine::TraceWriter>(trace_text, o.trace_every);
   }
   const engine::RunResult r = engine::run_scenario(model, s, trace.get());
   if (trace_out) trace_out->commit();
@@ -151,6 +163,16 @@ int execute(const RunOptions& o) {
   if (!o.json_file.empty()) {
     nlohmann::json j = {{"scenario", engine::to_json(s)}, {"result", engine::to_json(r)}};
     engine::write_file(o.json_file, j.dump(2) + '\n');
+  }
+  if (!o.replay_file.empty()) {
+    std::istringstream text(o.trace_file.empty() ? trace_text.str() : std::string());
+    const reports::Trace t = o.trace_file.empty() ? reports::read_trace(text, "the run's trace")
+                                                  : reports::read_trace(o.trace_file);
+    reports::ReplayOptions options;
+    options.title = "gaitsweep replay: " + o.gait;
+    options.meta = replay_meta(s, engine::to_json(r));
+    reports::write_replay_page(o.replay_file, t, model, engine::world_config(s).terrain, options);
+    std::printf("  wrote %s\n", o.replay_file.c_str());
   }
   return r.status == engine::RunStatus::failed ? kExitFailure : kExitOk;
 }
@@ -197,6 +219,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   cmd->add_option("--json", o->json_file, "write the scenario and every metric as JSON");
+  cmd->add_option("--replay", o->replay_file, "write a 3D replay page of the run (see gaitsweep replay)");
   cmd->add_option("--model", o->model_file, "URDF of the robot (default: the shipped sim/models/a1.urdf)");
   cmd->add_option(
          "--inertia", o->inertia,
