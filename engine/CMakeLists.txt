@@ -37,3 +37,12 @@ add_library(gaitsweep_engine
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb)
+
+# The MPI executor (Debian's libopenmpi-dev), built when found: gaitsweep search --mpi under mpirun or srun.
+find_package(MPI QUIET COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  add_library(gaitsweep_engine_mpi mpi/mpi_executor.cpp)
+  target_link_libraries(gaitsweep_engine_mpi PUBLIC gaitsweep_engine PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(gaitsweep_engine_mpi PUBLIC GAITSWEEP_HAVE_MPI=1)
+  message(STATUS "gaitsweep: MPI ${MPI_CXX_VERSION} found; building the MPI executor (search --mpi)")
+endif()

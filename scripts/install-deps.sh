@@ -20,6 +20,7 @@ packages=(
   clang libclang-rt-14-dev  # scripts/sanitize.sh: the ASan + UBSan build and the libFuzzer targets
   libjs-three            # three.js (MIT), embedded at build time in the 3D replay page
   chromium               # headless browser for the tests of the HTML pages
+  libopenmpi-dev openmpi-bin  # the MPI executor (gaitsweep search --mpi) and its tests
 )
 
 missing=()

@@ -52,3 +52,8 @@ set(GAITSWEEP_TEST_LIBS nlohmann_json::nlohmann_json)
 gaitsweep_test(browser_tests browser/pages_test.cpp)
 target_compile_definitions(browser_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
 add_dependencies(browser_tests gaitsweep)
+
+set(GAITSWEEP_TEST_LIBS nlohmann_json::nlohmann_json)
+gaitsweep_test(mpi_tests cli/mpi_test.cpp)
+target_compile_definitions(mpi_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
+add_dependencies(mpi_tests gaitsweep)

@@ -11,6 +11,9 @@
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
+#ifdef GAITSWEEP_HAVE_MPI
+#include "engine/mpi/mpi_executor.hpp"
+#endif
 #include "engine/json_input.hpp"
 #include "engine/results_log.hpp"
 #include "reports/search_outputs.hpp"
@@ -41,6 +44,7 @@ struct SearchOptions {
   bool dry_run = false;
   bool quiet = false;
   std::size_t batch = 0;
+  bool mpi = false;
 };
 
 std::string duration_text(double seconds) {
@@ -72,7 +76,34 @@ double base_dt(const search::SearchSpec& spec) {
   return search::base_scenario(spec, 0).dt;
 }
 
-int execute(const SearchOptions& o) {
+int execute(const SearchOptions& o, engine::Executor* executor = nullptr);
+
+#ifdef GAITSWEEP_HAVE_MPI
+// Under mpirun or srun: rank 0 runs the search with every other rank as its workers; they print nothing.
+int execute_mpi(const SearchOptions& o) {
+  const engine::mpi::Session session;
+  const sim::A1Model model = sim::default_a1_model();
+  if (session.rank() != 0) {
+    // Ctrl-C reaches every rank; a worker finishes its chunk and waits for rank 0's stop instead of dying.
+    std::signal(SIGINT, SIG_IGN);
+    std::signal(SIGTERM, SIG_IGN);
+    engine::mpi::serve(session, model, o.threads);
+    return kExitOk;
+  }
+  engine::mpi::MpiExecutor executor(session, model, o.threads);
+  const int code = execute(o, &executor);
+  if (!o.quiet)
+    std::fprintf(
+        stderr, "gaitsweep: MPI: %d worker rank(s), %d threads; %llu runs in %llu messages (%.2f per run)\n",
+        session.size() - 1, executor.workers(), static_cast<unsigned long long>(executor.traffic().runs),
+        static_cast<unsigned long long>(executor.traffic().messages),
+        executor.traffic().runs ? static_cast<double>(executor.traffic().messages) / executor.traffic().runs
+                                : 0.0);
+  return code;
+}
+#endif
+
+int execute(const SearchOptions& o, engine::Executor* executor) {
   engine::require_output_folder(o.out, "--out");
   std::string where;
   const search::SearchSpec spec = search::parse_search_spec(load_spec_json(o, where), where);
@@ -139,7 +170,8 @@ int execute(const SearchOptions& o) {
     else
       std::fprintf(stderr, "%s\n", line);
   };
-  const search::SweepOutcome outcome = search::run_sweep(model, spec, opt);
+  const search::SweepOutcome outcome =
+      executor ? search::run_sweep(spec, *executor, opt) : search::run_sweep(model, spec, opt);
   if (tty && !o.quiet) std::fprintf(stderr, "\n");
   if (outcome.torn_lines > 0 && !o.quiet)
     std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in the results log\n", outcome.torn_lines);
@@ -240,9 +272,20 @@ void add_search_command(CLI::App& app, int& exit_code) {
                   "runs dispatched together; results are synced to disk after each batch "
                   "(default: 32 per thread; results do not depend on it)")
       ->check(count_range(1LL << 20));
+  cmd->add_flag("--mpi", o->mpi,
+                "run under mpirun or srun: rank 0 logs, every other rank runs (each with --threads threads)");
   cmd->callback([o, &exit_code] {
     if (o->spec_file.empty() && o->preset.empty())
       throw engine::ConfigError("search: give --spec FILE or --preset NAME");
+    if (o->mpi) {
+#ifdef GAITSWEEP_HAVE_MPI
+      exit_code = execute_mpi(*o);
+      return;
+#else
+      throw engine::ConfigError(
+          "--mpi: this gaitsweep was built without MPI (apt-get install libopenmpi-dev, rebuild)");
+#endif
+    }
     exit_code = execute(*o);
   });
 }

@@ -59,7 +59,9 @@
     values.forEach(function (v) { if (v !== null && isFinite(v)) { lo = Math.min(lo, v); hi = Math.max(hi, v); } });
     if (!(hi > lo)) { lo = (isFinite(lo) ? lo : 0) - 1; hi = lo + 2; }
     const pad = 0.05 * (hi - lo);
-    return [lo - pad, hi + pad];
+    const r = [lo - pad, hi + pad];
+    r.data = [lo, hi];  // ticks and labels show the data's own range
+    return r;
   }
 
   const scoreName = D.replicated ? D.score + ' score over replicates' : 'objective (eq. 16-18)';
@@ -186,10 +188,12 @@
     s.appendChild(svg('rect', {x: M.l, y: M.t, width: W - M.l - M.r, height: H - M.t - M.b, fill: 'none', stroke: '#bbb'}));
     s.appendChild(svg('text', {x: (W + M.l) / 2, y: H - 4, 'text-anchor': 'middle'}, xlabel));
     s.appendChild(svg('text', {x: 12, y: H / 2, transform: 'rotate(-90 12 ' + H / 2 + ')', 'text-anchor': 'middle'}, ylabel));
-    [yr[0], (yr[0] + yr[1]) / 2, yr[1]].forEach(function (v) {
+    const yd = yr.data || yr;
+    [yd[0], (yd[0] + yd[1]) / 2, yd[1]].forEach(function (v) {
       s.appendChild(svg('text', {x: M.l - 4, y: Y(v) + 4, 'text-anchor': 'end'}, fmt(v, 1)));
     });
-    (xticks || [xr[0], (xr[0] + xr[1]) / 2, xr[1]].map(function (v) { return [v, fmt(v, 3)]; })).forEach(function (t) {
+    const xd = xr.data || xr;
+    (xticks || [xd[0], (xd[0] + xd[1]) / 2, xd[1]].map(function (v) { return [v, fmt(v, 3)]; })).forEach(function (t) {
       s.appendChild(svg('text', {x: X(t[0]), y: H - M.b + 14, 'text-anchor': 'middle'}, t[1]));
     });
     parent.appendChild(s);
@@ -243,8 +247,8 @@
   axes.forEach(function (a, i) {
     ps.appendChild(svg('line', {x1: ax(i), x2: ax(i), y1: 20, y2: PH - 30, stroke: '#444'}));
     ps.appendChild(svg('text', {x: ax(i), y: PH - 12, 'text-anchor': 'middle'}, a.name));
-    const lo = a.labels.length ? a.labels[0] : fmt(ranges[i][0], 3);
-    const hi = a.labels.length ? a.labels[a.labels.length - 1] : fmt(ranges[i][1], 3);
+    const lo = a.labels.length ? a.labels[0] : fmt(ranges[i].data[0], 3);
+    const hi = a.labels.length ? a.labels[a.labels.length - 1] : fmt(ranges[i].data[1], 3);
     ps.appendChild(svg('text', {x: ax(i) + 4, y: PH - 32}, lo));
     ps.appendChild(svg('text', {x: ax(i) + 4, y: 16}, hi));
   });
