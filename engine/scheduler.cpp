@@ -2,7 +2,6 @@
 
 #include <exception>
 
-#include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -28,15 +27,13 @@ void Scheduler::for_each(std::size_t n, const std::function<void(std::size_t)>& 
 }
 
 std::vector<RunResult> Scheduler::run_batch(const sim::A1Model& model, const std::vector<Scenario>& scenarios,
-                                            const std::atomic<bool>* stop, std::vector<bool>* ran) const {
+                                            const std::atomic<bool>* stop, std::vector<bool>* ran) {
   std::vector<RunResult> results(scenarios.size());
   std::vector<char> done(scenarios.size(), 0);
-  // Each thread keeps its settled worlds for the batch: runs with the same world start from one settling.
-  tbb::enumerable_thread_specific<WorldCache> caches;
   for_each(scenarios.size(), [&](std::size_t i) {
     if (stop && stop->load(std::memory_order_relaxed)) return;
     try {
-      results[i] = run_scenario(model, scenarios[i], nullptr, &caches.local());
+      results[i] = run_scenario(model, scenarios[i], nullptr, &caches_.local());
     } catch (const std::exception& e) {  // one exception must not cancel the whole sweep
       results[i] = RunResult{};
       results[i].status = RunStatus::failed;

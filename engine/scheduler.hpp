@@ -1,14 +1,19 @@
 #pragma once
 // The job scheduler: fans runs over a fixed number of threads (a oneTBB task_arena, so the cap holds for this
-// sweep only, with no global state). Each run builds its own world inside its task; nothing mutable is
-// shared.
+// sweep only, with no global state). Each run gets its world inside its task; nothing mutable is shared
+// between threads. Each thread keeps its settled worlds (WorldCache) for the scheduler's lifetime, so batch
+// after batch (and chunk after chunk on an MPI worker) starts from a snapshot instead of settling again; a
+// reused world runs bit for bit like a fresh one.
 
 #include <atomic>
 #include <functional>
 #include <vector>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
+#include "engine/world_cache.hpp"
 #include "sim/a1_model.hpp"
 
 namespace gaitsweep::engine {
@@ -27,13 +32,15 @@ class Scheduler {
   /// Runs every scenario and returns results[i] for scenarios[i], whatever the thread count or finishing
   /// order. A run that throws is recorded as failed with the exception text; the others go on. When `stop`
   /// becomes true, runs not yet started are skipped and their slots left empty (ran[i] == false).
+  /// One batch at a time per scheduler.
   [[nodiscard]] std::vector<RunResult> run_batch(const sim::A1Model& model,
                                                  const std::vector<Scenario>& scenarios,
                                                  const std::atomic<bool>* stop = nullptr,
-                                                 std::vector<bool>* ran = nullptr) const;
+                                                 std::vector<bool>* ran = nullptr);
 
  private:
   int threads_;
+  tbb::enumerable_thread_specific<WorldCache> caches_;  ///< per thread, across batches
 };
 
 }  // namespace gaitsweep::engine

@@ -88,7 +88,7 @@ double runs_per_second(const sim::A1Model& model, int threads, int runs, double 
     s.seed = static_cast<std::uint64_t>(i);
     batch.push_back(s);
   }
-  const Scheduler scheduler(threads);
+  Scheduler scheduler(threads);
   const auto t0 = Clock::now();
   (void)scheduler.run_batch(model, batch);
   return runs / since(t0);

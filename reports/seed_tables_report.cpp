@@ -33,7 +33,7 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
   const fs::path& out = out_dir;
   fs::create_directories(out / "plots");
   fs::create_directories(out / "traces");
-  const engine::Scheduler scheduler(threads);
+  engine::Scheduler scheduler(threads);
 
   const std::vector<SeedTable> tables = seed_tables();
   std::vector<std::vector<engine::Scenario>> scenarios;

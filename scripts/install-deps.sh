@@ -21,6 +21,7 @@ packages=(
   libjs-three            # three.js (MIT), embedded at build time in the 3D replay page
   chromium               # headless browser for the tests of the HTML pages
   libopenmpi-dev openmpi-bin  # the MPI executor (gaitsweep search --mpi) and its tests
+  slurm-wlm munge        # scripts/slurm-test.sh: a single-node Slurm for the array-job and MPI recipes
 )
 
 missing=()

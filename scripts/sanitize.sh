@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# The checking builds, each in its own folder:
-#   build-sanitize  GCC with AddressSanitizer + UndefinedBehaviorSanitizer; the whole test suite runs there. (GCC,
-#                   like the main build, so the physics is bit-identical and every exact check still applies.)
-#   build-fuzz      clang with libFuzzer + ASan + UBSan: each fuzz target of tests/fuzz runs for a bounded time,
-#                   starting from the kept corpus in tests/fuzz/corpus.
-# Any sanitizer report, test failure or fuzzer finding fails the script; a finding is left in
-# build-fuzz/findings/ (fix it, then add the input to tests/fuzz/corpus/TARGET/ so ctest replays it for ever).
+# The checking build, in its own folder (build-sanitize): clang with AddressSanitizer + UndefinedBehaviorSanitizer
+# and libFuzzer's coverage, then
+#   1. the whole test suite there, but for the two tests that pin GCC's exact bit patterns of chaotic
+#      trajectories (a v0.1 fixture on the box field, a damped-VMC run on the box field): clang rounds a few
+#      operations differently, and such trajectories amplify the last bit (README: chaotic cases);
+#   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
+# Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
+# build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
 #   bash scripts/sanitize.sh [SECONDS_PER_FUZZ_TARGET]   (default 30; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
 root="$(pwd)"
+build=build-sanitize
 
 # halt_on_error: the first report fails the test; detect_leaks: every process frees what it allocates, but for
 # what third-party libraries keep for the life of the process (tests/lsan.supp).
@@ -18,29 +20,27 @@ export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1:strict_stri
 export LSAN_OPTIONS="suppressions=$root/tests/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITSWEEP_SANITIZE=address,undefined \
-  -DGAITSWEEP_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-sanitize -j2
-ctest --test-dir build-sanitize --output-on-failure -j2
+# -O1 -g1: quick to build, fast enough to run, and line numbers in every report.
+CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
+  -DGAITSWEEP_SANITIZE=address,undefined -DGAITSWEEP_FUZZ=ON -DGAITSWEEP_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" -j2
+ctest --test-dir "$build" --output-on-failure -j2 \
+  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|Run\.DampedAttitudeVmcLowersRollAndPitchOnTheBoxField)$'
 
 [ "$seconds" -gt 0 ] || exit 0
-targets=(search_spec results_log trace_csv urdf)
-CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGAITSWEEP_SANITIZE=address,undefined \
-  -DGAITSWEEP_FUZZ=ON -DGAITSWEEP_BUILD_TESTS=OFF -DGAITSWEEP_BUILD_BENCHMARKS=OFF >/dev/null
-cmake --build build-fuzz -j2 --target "${targets[@]/%/_fuzz}"
-mkdir -p build-fuzz/findings
-for target in "${targets[@]}"; do
-  corpus="build-fuzz/corpus/$target"  # new inputs land here, not in the repository
+mkdir -p "$build/findings"
+for target in search_spec results_log trace_csv urdf; do
+  corpus="$build/corpus/$target"  # new inputs land here, not in the repository
   mkdir -p "$corpus"
   echo "fuzzing $target for ${seconds}s"
-  "build-fuzz/tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
-    -print_final_stats=1 -artifact_prefix="build-fuzz/findings/${target}-" "$corpus" "tests/fuzz/corpus/$target" \
-    >"build-fuzz/$target.log" 2>&1 || true
-  grep -E "^(stat::number_of_executed_units|stat::new_units_added)" "build-fuzz/$target.log" | tr '\n' ' '
+  "$build/tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+    -print_final_stats=1 -artifact_prefix="$build/findings/${target}-" "$corpus" "tests/fuzz/corpus/$target" \
+    >"$build/fuzz-$target.log" 2>&1 || true
+  grep -E "^(stat::number_of_executed_units|stat::new_units_added)" "$build/fuzz-$target.log" | tr -s ' \n' ' '
   echo
-  if ls "build-fuzz/findings/${target}-"* >/dev/null 2>&1; then
-    grep -E "^(==|SUMMARY|fuzz:)" "build-fuzz/$target.log" | head -20 >&2
-    echo "fuzzing $target found a defect: $(ls "build-fuzz/findings/${target}-"*)" >&2
+  if ls "$build/findings/${target}-"* >/dev/null 2>&1; then
+    grep -E "^(==|SUMMARY|fuzz:)" "$build/fuzz-$target.log" | head -20 >&2
+    echo "fuzzing $target found a defect: $(ls "$build/findings/${target}-"*)" >&2
     exit 1
   fi
 done

@@ -122,7 +122,7 @@ std::vector<double> range_values(double min, double max, double step) {
     if (out.size() > 1 && out.back() == out[out.size() - 2])
       throw ConfigError("the range " + str(min) + ".." + str(max) + " by " + str(step) + " gives the value " +
                         str(out.back()) +
-                        " twice at 12 significant digits; accepted: a step of at least 1e-12 of the values");
+                        " twice (values are kept to 6 significant digits); accepted: a coarser step");
   }
   return out;
 }

@@ -3,8 +3,11 @@
 #include <mpi.h>
 
 #include <algorithm>
+#include <chrono>
+#include <list>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -20,9 +23,45 @@ void send(const std::string& text, int to, Tag tag) {
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
 }
 
+// Chunks go out without blocking: a blocking send of a message past the eager limit waits, spinning, until
+// the busy worker posts its receive. Each buffer lives until its send completes.
+class PendingSends {
+ public:
+  void send(std::string text, int to, Tag tag) {
+    sends_.push_back({std::move(text), MPI_REQUEST_NULL});
+    Send& s = sends_.back();
+    MPI_Isend(s.text.data(), static_cast<int>(s.text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD, &s.request);
+  }
+  void collect() {  // frees the completed ones
+    for (auto it = sends_.begin(); it != sends_.end();) {
+      int done = 0;
+      MPI_Test(&it->request, &done, MPI_STATUS_IGNORE);
+      it = done ? sends_.erase(it) : std::next(it);
+    }
+  }
+  ~PendingSends() {
+    for (Send& s : sends_) MPI_Wait(&s.request, MPI_STATUS_IGNORE);
+  }
+
+ private:
+  struct Send {
+    std::string text;
+    MPI_Request request;
+  };
+  std::list<Send> sends_;
+};
+
 // Receives one message from `from` (or MPI_ANY_SOURCE) with `tag` (or MPI_ANY_TAG); its text and envelope.
-std::string receive(int from, int tag, MPI_Status& status) {
-  MPI_Probe(from, tag, MPI_COMM_WORLD, &status);
+// Waits politely: MPI_Probe spins a core at 100 %, which on a node that also runs workers steals a core from
+// them; polling with a sleep of at most 1 ms costs nothing against runs of tenths of seconds.
+std::string receive(int from, int tag, MPI_Status& status, PendingSends* sends = nullptr) {
+  int ready = 0;
+  for (long pause_us = 20;; pause_us = std::min(pause_us * 2, 1000L)) {
+    MPI_Iprobe(from, tag, MPI_COMM_WORLD, &ready, &status);
+    if (ready) break;
+    if (sends) sends->collect();
+    std::this_thread::sleep_for(std::chrono::microseconds(pause_us));
+  }
   int count = 0;
   MPI_Get_count(&status, MPI_CHAR, &count);
   std::string text(static_cast<std::size_t>(count), '\0');
@@ -71,6 +110,7 @@ std::vector<std::optional<RunResult>> MpiExecutor::run(const std::vector<Scenari
   std::vector<std::optional<RunResult>> out(batch.size());
   std::size_t next = 0;
   int outstanding = 0;
+  PendingSends sends;
   // A chunk of as many runs as the worker has threads: {"runs": [[batch index, scenario], ...]}.
   auto send_chunk = [&](int rank) {
     if (next >= batch.size() || (stop && stop->load())) return;
@@ -78,17 +118,17 @@ std::vector<std::optional<RunResult>> MpiExecutor::run(const std::vector<Scenari
     nlohmann::json runs = nlohmann::json::array();
     for (std::size_t i = next; i < next + k; ++i) runs.push_back({i, to_json(batch[i])});
     next += k;
-    const std::string text = runs.dump();
-    send(text, rank, kTask);
+    std::string text = runs.dump();
     ++outstanding;
     ++traffic_.messages;
     traffic_.bytes += text.size();
+    sends.send(std::move(text), rank, kTask);
   };
   for (int slot = 0; slot < 2; ++slot)
     for (std::size_t w = 0; w < worker_threads_.size(); ++w) send_chunk(static_cast<int>(w + 1));
   while (outstanding > 0) {
     MPI_Status status;
-    const std::string text = receive(MPI_ANY_SOURCE, kResult, status);
+    const std::string text = receive(MPI_ANY_SOURCE, kResult, status, &sends);
     --outstanding;
     ++traffic_.messages;
     traffic_.bytes += text.size();

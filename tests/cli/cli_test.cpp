@@ -256,6 +256,30 @@ TEST(CliBench, AGaitLeavingItsBandFailsTheRunAndTheJunitCase) {
   EXPECT_NE(xml.find("failures=\"1\""), std::string::npos);
 }
 
+// Issue 14, class 7: a gate that cannot fail is refused. A baseline of the wrong shape exits 2 before the
+// benchmark runs; one with no figure this bench measures exits 2 instead of passing with zero checks.
+TEST(CliBench, ABaselineThatCannotFailIsRefused) {
+  const fs::path shape = work_dir() / "wrong_shape.json", foreign = work_dir() / "foreign_figures.json";
+  write(shape, R"({"figures": 3})");
+  Outcome o = gaitsweep("bench --quick --compare " + shape.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("figures is missing or not an object"), std::string::npos) << o.err;
+  EXPECT_TRUE(o.out.empty()) << o.out;  // refused before any figure was measured
+  write(shape, R"({"figures": {"standing_steps_per_s_300": {"median": "fast"}}})");
+  o = gaitsweep("bench --quick --compare " + shape.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("figures.standing_steps_per_s_300.median is missing or not a number"),
+            std::string::npos)
+      << o.err;
+  write(foreign, R"({"figures": {"nothing_like_it": {"median": 1}}})");
+  const fs::path junit = work_dir() / "gate.xml";
+  fs::remove(junit);
+  o = gaitsweep("bench --quick --suite throughput --compare " + foreign.string() + " --junit " +
+                junit.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("the baseline has none of this bench's figures"), std::string::npos) << o.err;
+}
+
 TEST(CliBench, ThroughputBelowTheBaselineFails) {
   const fs::path base = work_dir() / "baseline.json";
   write(
