@@ -27,8 +27,11 @@ fs::path work() {
   return gaitsweep::testing::scratch_dir("mpi");
 }
 
-// As root, on one machine, TBB inside the ranks, no network probing (README: "Past one machine").
+// As root, on one machine, TBB inside the ranks, no network probing (README: "Past one machine"). In the
+// sanitizer build the ranks keep ASan and UBSan but not LeakSanitizer: OpenMPI's runtime keeps allocations in
+// plugins it unloads at exit, which LSan can neither attribute nor suppress (a no-op in other builds).
 const std::string kMpirun =
+    "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" "
     "mpirun --allow-run-as-root --oversubscribe --bind-to none --mca pml ob1 --mca btl self,vader";
 
 int shell(const std::string& cmd) {
@@ -134,7 +137,8 @@ TEST_F(Mpi, ARankKilledWithSigkillLosesNothingAndTheRerunResumes) {
     std::set<std::string> ids;
     std::istringstream lines(log);
     long n = 0;
-    for (std::string line; std::getline(lines, line); ++n) ids.insert(nlohmann::json::parse(line).at("run_id").get<std::string>());
+    for (std::string line; std::getline(lines, line); ++n)
+      ids.insert(nlohmann::json::parse(line).at("run_id").get<std::string>());
     EXPECT_EQ(n, 36) << "rank " << victim;  // 2 gaits x 6 points x 3 replicates, each once
     EXPECT_EQ(static_cast<long>(ids.size()), n) << "rank " << victim;
     EXPECT_EQ(slurp(out / "results.csv"), whole) << "rank " << victim;
