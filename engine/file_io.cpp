@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <streambuf>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -16,7 +17,15 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string quoted(const fs::path& p) {
-  return "'" + p.string() + "'";
+  std::string q = "'";
+  return q.append(p.string()).append("'");
+}
+
+// "cannot write 'PATH': why" (built by appending: GCC 12 warns falsely on some chains of operator+).
+[[noreturn]] void cannot(const char* verb, const fs::path& p, std::string_view why) {
+  std::string m = "cannot ";
+  m.append(verb).append(" '").append(p.string()).append("': ").append(why);
+  throw IoError(m);
 }
 
 std::string reason() {
@@ -38,14 +47,34 @@ fs::path parent_of(const fs::path& p) {
 
 void sync_file(const fs::path& p) {
   const int fd = ::open(p.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw IoError("cannot write " + quoted(p) + ": " + reason());
+  if (fd < 0) cannot("write", p, reason());
   const int rc = ::fsync(fd);
   const std::string why = rc != 0 ? reason() : std::string();
   ::close(fd);
-  if (rc != 0) throw IoError("cannot write " + quoted(p) + ": " + why);
+  if (rc != 0) cannot("write", p, why);
 }
 
 }  // namespace
+
+/// A stream buffer over a file descriptor that remembers the first failed write's errno (std::filebuf forgets
+/// it), so an error names its cause ("No space left on device").
+class CheckedFileBuffer : public std::streambuf {
+ public:
+  explicit CheckedFileBuffer(int fd) : fd_(fd) { setp(buffer_, buffer_ + sizeof buffer_); }
+  [[nodiscard]] int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type c) override;
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
+  int sync() override;
+
+ private:
+  bool drain();
+  bool write_all(const char* s, std::size_t n);
+  int fd_;
+  int error_ = 0;
+  char buffer_[1 << 16];
+};
 
 void require_input_file(const fs::path& p, std::string_view what) {
   std::error_code ec;
@@ -87,15 +116,17 @@ void require_output_folder(const fs::path& p, std::string_view what) {
 std::string read_file(const fs::path& p, std::string_view what) {
   require_input_file(p, what);
   std::ifstream in(p, std::ios::binary);
-  if (!in) throw IoError("cannot read " + quoted(p) + ": " + reason());
+  if (!in) cannot("read", p, reason());
   std::ostringstream s;
   s << in.rdbuf();
-  if (in.bad()) throw IoError("cannot read " + quoted(p) + ": " + reason());
+  if (in.bad()) cannot("read", p, reason());
   return s.str();
 }
 
 fs::path temp_path_for(const fs::path& p) {
-  return parent_of(p) / ("." + p.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  std::string name = ".";
+  name.append(p.filename().string()).append(".tmp-").append(std::to_string(::getpid()));
+  return parent_of(p) / name;
 }
 
 bool CheckedFileBuffer::write_all(const char* s, std::size_t n) {
@@ -151,7 +182,7 @@ OutputFile::OutputFile(fs::path p) : path_(std::move(p)) {
   if (!in_place) temp_ = temp_path_for(path_);
   const fs::path& target = in_place ? path_ : temp_;
   fd_ = ::open(target.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw IoError("cannot write " + quoted(path_) + ": " + reason());
+  if (fd_ < 0) cannot("write", path_, reason());
   buffer_ = std::make_unique<CheckedFileBuffer>(fd_);
   stream_ = std::make_unique<std::ostream>(buffer_.get());
 }
@@ -176,21 +207,12 @@ void OutputFile::commit() {
     return;
   }
   stream_->flush();
-  auto fail = [&](int error) {
-    throw IoError("cannot write " + quoted(path_) + ": " + std::strerror(error != 0 ? error : EIO));
-  };
-  if (buffer_->error() != 0 || !*stream_) fail(buffer_->error());
-  // A device (a terminal, /dev/null) cannot be synced; a regular file must be, before it is renamed.
-  if (!temp_.empty() && ::fsync(fd_) != 0) fail(errno);
-  const int rc = ::close(fd_);
+  const int error = buffer_->error() != 0 ? buffer_->error() : (*stream_ ? 0 : EIO);
+  const int closed = ::close(fd_);
+  const int close_error = closed != 0 ? errno : 0;
   fd_ = -1;
-  if (rc != 0) fail(errno);
-  if (!temp_.empty()) {
-    std::error_code ec;
-    fs::rename(temp_, path_, ec);
-    if (ec)
-      throw IoError("cannot write " + quoted(path_) + ": " + ec.message());  // ~OutputFile removes temp_
-  }
+  if (error != 0 || close_error != 0) cannot("write", path_, std::strerror(error != 0 ? error : close_error));
+  if (!temp_.empty()) commit_file(temp_, path_);  // fsync, rename; a device has nothing to rename
   committed_ = true;
 }
 
@@ -207,7 +229,7 @@ void commit_file(const fs::path& from, const fs::path& to) {
   if (ec) {
     const std::string why = ec.message();
     fs::remove(from, ec);
-    throw IoError("cannot write " + quoted(to) + ": " + why);
+    cannot("write", to, why);
   }
 }
 

@@ -8,7 +8,6 @@
 #include <memory>
 #include <ostream>
 #include <stdexcept>
-#include <streambuf>
 #include <string>
 #include <string_view>
 
@@ -29,26 +28,7 @@ void require_output_folder(const std::filesystem::path& p, std::string_view what
 /// The whole file, after require_input_file.
 std::string read_file(const std::filesystem::path& p, std::string_view what);
 
-/// A stream buffer over a file descriptor that remembers the first failed write's errno (std::filebuf forgets
-/// it), so an error names its cause ("No space left on device").
-class CheckedFileBuffer : public std::streambuf {
- public:
-  explicit CheckedFileBuffer(int fd) : fd_(fd) { setp(buffer_, buffer_ + sizeof buffer_); }
-  int error() const { return error_; }
-  int fd() const { return fd_; }
-
- protected:
-  int_type overflow(int_type c) override;
-  std::streamsize xsputn(const char* s, std::streamsize n) override;
-  int sync() override;
-
- private:
-  bool drain();
-  bool write_all(const char* s, std::size_t n);
-  int fd_;
-  int error_ = 0;
-  char buffer_[1 << 16];
-};
+class CheckedFileBuffer;
 
 class OutputFile {
  public:
@@ -58,15 +38,14 @@ class OutputFile {
   OutputFile& operator=(const OutputFile&) = delete;
 
   std::ostream& stream();
-  /// Flush, check, fsync, close and rename into place; throws IoError.
+  /// Flush, check, close, then fsync and rename into place (commit_file); throws IoError.
   void commit();
-  const std::filesystem::path& path() const { return path_; }
 
  private:
   std::filesystem::path path_;
   std::filesystem::path temp_;  // empty when written directly
   int fd_ = -1;
-  std::unique_ptr<CheckedFileBuffer> buffer_;
+  std::unique_ptr<CheckedFileBuffer> buffer_;  // remembers the first failed write's errno
   std::unique_ptr<std::ostream> stream_;
   bool to_stdout_ = false;
   bool committed_ = false;

@@ -88,7 +88,7 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
         std::stable_sort(t.begin(), t.end(), engine::ranks_above);
         if (t.size() > top_n) t.pop_back();
       },
-      nullptr, filter);
+      &r.scan, filter);
   for (std::size_t g = 0; g < gaits.size(); ++g)
     for (const engine::RunRecord& rec : top[g]) {
       nlohmann::json slim = engine::to_json(rec);

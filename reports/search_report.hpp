@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
 #include "reports/candidates.hpp"
 
@@ -33,6 +34,7 @@ struct SearchReport {
   std::vector<engine::OutcomeCounts> outcomes;                         ///< per gait
   std::vector<std::vector<nlohmann::json>> top;                        ///< per gait, best first
   std::vector<std::vector<std::vector<SensitivityCell>>> sensitivity;  ///< [axis][gait][value]
+  engine::LogScan scan;  ///< what the log held besides the search's runs (torn lines, rejected records)
   /// With replicates: per gait the best candidates (best first, as best_candidates ranks them) and the score.
   std::vector<std::vector<CandidateRow>> top_candidates;
   engine::ScoreKind score = engine::ScoreKind::mean;

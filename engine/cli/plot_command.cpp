@@ -22,7 +22,6 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "folder for the PNG and SVG files")->capture_default_str();
   cmd->add_option("--heading", o->heading, "the run's psi_target [rad]: adds the yaw-vs-target figure");
   cmd->callback([o, &exit_code] {
-    engine::require_input_file(o->trace, "trace");
     engine::require_output_folder(o->out, "--out");
     const reports::Trace t = reports::read_trace(o->trace);
     for (const auto& stem : reports::plot_trace(t, o->out, o->heading.value_or(0.0), o->heading.has_value()))

@@ -33,9 +33,7 @@ void add_replay_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   cmd->callback([o, &exit_code] {
-    engine::require_input_file(o->trace, "trace");
-    if (!o->run_json.empty()) engine::require_input_file(o->run_json, "--json");
-    engine::require_output_file(o->out, "--out");
+    engine::require_output_file(o->out, "--out");  // the inputs are checked as they are read
     engine::Scenario s;
     reports::ReplayOptions options;
     options.fps = o->fps;

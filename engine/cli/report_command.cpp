@@ -60,28 +60,26 @@ void add_report_command(CLI::App& app, int& exit_code) {
       throw engine::ConfigError("report: " + (dir / "search.json").string() +
                                 " is not a valid search record");
     const search::SearchSpec spec = search::parse_search_spec(record["spec"], (dir / "search.json").string());
-    // A report of nothing is an error, not an empty page; what the log holds besides runs is named.
-    const std::filesystem::path log = dir / "results.jsonl";
-    engine::LogScan scan;
-    const std::size_t records = std::filesystem::exists(log) ? engine::for_each_record_sorted(
-                                                                   log, [](const engine::RunRecord&) {},
-                                                                   &scan, search::record_filter(spec))
-                                                             : 0;
-    if (scan.torn > 0)
-      std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in %s\n", scan.torn, log.c_str());
-    for (const std::string& why : scan.rejected)
-      std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.c_str());
-    if (records == 0) {
-      std::ostringstream why;
-      why << "report: " << log.string() << " holds no run of this search (" << scan.torn << " torn line(s), "
-          << scan.rejected.size() << " not counted); run gaitsweep search --out " << o->dir << " first";
-      throw engine::ConfigError(why.str());
-    }
     std::vector<reports::ReportAxis> axes;
     for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
     reports::SearchReport r = reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top,
                                                            spec.replicates > 1 || spec.adaptive(), spec.score,
                                                            search::record_filter(spec));
+    // A report of nothing is an error, not an empty page; what the log holds besides runs is named.
+    const std::filesystem::path log = dir / "results.jsonl";
+    if (r.scan.torn > 0)
+      std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in %s\n", r.scan.torn, log.c_str());
+    for (const std::string& why : r.scan.rejected)
+      std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.c_str());
+    std::uint64_t runs = 0;
+    for (const engine::OutcomeCounts& c : r.outcomes) runs += c.runs;
+    if (runs == 0) {
+      std::ostringstream why;
+      why << "report: " << log.string() << " holds no run of this search (" << r.scan.torn
+          << " torn line(s), " << r.scan.rejected.size() << " not counted); run gaitsweep search --out "
+          << o->dir << " first";
+      throw engine::ConfigError(why.str());
+    }
     if (!o->baselines.empty()) {
       const std::vector<std::optional<engine::CandidateRow>> best = engine::best_candidates(
           engine::candidate_table(dir / "results.jsonl", spec.gaits, spec.score, search::record_filter(spec)),

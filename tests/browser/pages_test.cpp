@@ -155,8 +155,10 @@ TEST_F(Pages, AReplayOfATraceFileTakesTheTerrainFromTheRunsJson) {
                   " --fps 20 --out " + page.string() + " >/dev/null"),
             0);
   const std::string html = slurp(page);
-  EXPECT_EQ(html.find("http://"),
-            html.find("http://www.w3.org"));  // nothing to fetch: one namespace URI only
+  // Nothing to fetch: every script and style is inline.
+  EXPECT_EQ(html.find("<script src"), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  EXPECT_NE(html.find("three.js r111"), std::string::npos);  // the library itself is in the page
   const Page p = load(page);
   expect_clean(p);
   EXPECT_EQ(body_data(p, "frames"), "21");
