@@ -142,8 +142,7 @@ std::vector<std::optional<RunResult>> MpiExecutor::run(const std::vector<Scenari
   return out;
 }
 
-void serve(const Session& session, const sim::A1Model& model, int threads) {
-  (void)session;
+void serve(const Session& /*MPI is initialised*/, const sim::A1Model& model, int threads) {
   LocalExecutor local(model, threads);
   send(nlohmann::json{{"threads", local.workers()}}.dump(), 0, kHello);
   while (true) {
