@@ -19,6 +19,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # and with clang the libFuzzer targets of tests/fuzz (coverage instrumentation in every library).
 set(GAITSWEEP_SANITIZE "" CACHE STRING "sanitizers for every target (e.g. address,undefined); empty for none")
 option(GAITSWEEP_FUZZ "Build the libFuzzer targets (clang)" OFF)
+option(GAITSWEEP_TORCH "Build the reinforcement-learning learners and gaitsweep train when LibTorch is found" ON)
 if(GAITSWEEP_SANITIZE)
   add_compile_options(-fsanitize=${GAITSWEEP_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${GAITSWEEP_SANITIZE})

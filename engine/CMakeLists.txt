@@ -33,6 +33,12 @@ add_library(gaitsweep_engine
   folder_lock.cpp
   file_io.cpp
   json_input.cpp
+  rl/rewards.cpp
+  rl/observation.cpp
+  rl/action_space.cpp
+  rl/env_config.cpp
+  rl/a1_env.cpp
+  rl/vec_env.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})

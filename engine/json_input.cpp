@@ -51,11 +51,15 @@ nlohmann::json parse_json_input(std::string_view text, std::string_view where) {
   }
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..."; keep what follows.
+  } catch (const nlohmann::json::exception& e) {
+    // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..." or, for a number
+    // beyond a double (1e400), "[json.exception.out_of_range.406] number overflow parsing '1e400'"; keep
+    // what follows the bracket.
     const std::string_view why = e.what();
-    const std::size_t at = why.find("parse error");
-    message.append(": not valid JSON (").append(why.substr(at == std::string_view::npos ? 0 : at)).append(")");
+    const std::size_t at = why.find("] ");
+    message.append(": not valid JSON (")
+        .append(why.substr(at == std::string_view::npos ? 0 : at + 2))
+        .append(")");
     throw ConfigError(message);
   }
 }

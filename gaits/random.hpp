@@ -20,6 +20,8 @@ class SplitMix64 {
   /// Uniform in [0, 1) with 53 random bits.
   double uniform01() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 
+  /// The stream's position: SplitMix64(state()) continues it exactly (a checkpoint keeps it).
+  [[nodiscard]] std::uint64_t state() const { return state_; }
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(); }
 

@@ -22,6 +22,8 @@ packages=(
   chromium               # headless browser for the tests of the HTML pages
   libopenmpi-dev openmpi-bin  # the MPI executor (gaitsweep search --mpi) and its tests
   slurm-wlm munge        # scripts/slurm-test.sh: a single-node Slurm for the array-job and MPI recipes
+  libtorch-dev           # the learners of gaitsweep train (PPO), in the gaitsweep-train executable
+  libopenblas-dev        # the BLAS under LibTorch, chosen explicitly (and pinned to one thread by gaitsweep-train)
 )
 
 missing=()

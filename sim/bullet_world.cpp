@@ -268,6 +268,7 @@ struct BulletWorld::Impl {
       s.feet[f].p_world = to_eigen(col->getWorldTransform() * to_bullet(p_com_foot[f]));
       s.feet[f].contact = false;
       s.feet[f].normal_force = 0.0;
+      s.feet[f].force_world.setZero();
     }
     const int manifolds = dispatcher.getNumManifolds();
     for (int i = 0; i < manifolds; ++i) {
@@ -287,6 +288,11 @@ struct BulletWorld::Impl {
           if ((a ? pt.m_index0 : pt.m_index1) != foot_child[f]) continue;
           s.feet[f].contact = true;
           s.feet[f].normal_force += pt.getAppliedImpulse() / config.dt;
+          // The solver pushes body 0 along +normalWorldOnB (normal and friction alike), body 1 the other way.
+          const btVector3 impulse = pt.m_normalWorldOnB * pt.getAppliedImpulse() +
+                                    pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                                    pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+          s.feet[f].force_world += (a ? 1.0 : -1.0) * to_eigen(impulse) / config.dt;
         }
       }
     }

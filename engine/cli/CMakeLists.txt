@@ -9,7 +9,8 @@ add_executable(gaitsweep
   plot_command.cpp
   report_command.cpp
   tables_command.cpp
-  replay_command.cpp)
+  replay_command.cpp
+  train_forwarder.cpp)
 target_link_libraries(gaitsweep PRIVATE gaitsweep_engine gaitsweep_search gaitsweep_reports)
 if(TARGET CLI11::CLI11)
   target_link_libraries(gaitsweep PRIVATE CLI11::CLI11)
@@ -20,4 +21,15 @@ if(TARGET gaitsweep_engine_mujoco)
 endif()
 if(TARGET gaitsweep_engine_mpi)
   target_link_libraries(gaitsweep PRIVATE gaitsweep_engine_mpi)
+endif()
+
+# gaitsweep-train: the learners (LibTorch) in an executable of their own, so that loading Torch (~0.5 s) is
+# paid by a training only; gaitsweep train runs it from beside itself.
+if(TARGET gaitsweep_learn)
+  add_executable(gaitsweep-train train_main.cpp train_command.cpp)
+  target_link_libraries(gaitsweep-train PRIVATE gaitsweep_learn gaitsweep_reports)
+  if(TARGET CLI11::CLI11)
+    target_link_libraries(gaitsweep-train PRIVATE CLI11::CLI11)
+  endif()
+  add_dependencies(gaitsweep gaitsweep-train)
 endif()

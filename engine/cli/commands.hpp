@@ -34,6 +34,10 @@ void add_plot_command(CLI::App& app, int& exit_code);
 void add_report_command(CLI::App& app, int& exit_code);
 void add_tables_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, int& exit_code);
+/// The learners' subcommand (gaitsweep-train, which links LibTorch) ...
+void add_train_command(CLI::App& app, int& exit_code);
+/// ... and gaitsweep's `train`, which hands its arguments to gaitsweep-train.
+void add_train_forwarder(CLI::App& app, int& exit_code);
 
 /// What a replay page shows above its view: gait, controller, terrain, duration, outcome, speed.
 nlohmann::json replay_meta(const engine::Scenario& s, const nlohmann::json& result);

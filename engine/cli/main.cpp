@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   add_report_command(app, exit_code);
   add_tables_command(app, exit_code);
   add_replay_command(app, exit_code);
+  add_train_forwarder(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

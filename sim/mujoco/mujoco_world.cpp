@@ -201,7 +201,7 @@ struct MujocoWorld::Impl {
     s.rpy = roll_pitch_yaw(s.quat_world_base);
     for (int f = 0; f < 4; ++f) {
       const mjtNum* p = data->geom_xpos + 3 * foot_geom[f];
-      s.feet[f] = FootState{false, 0.0, Eigen::Vector3d(p[0], p[1], p[2])};
+      s.feet[f] = FootState{false, 0.0, Eigen::Vector3d::Zero(), Eigen::Vector3d(p[0], p[1], p[2])};
     }
     for (int i = 0; i < data->ncon; ++i) {
       const mjContact& con = data->contact[i];
@@ -213,6 +213,10 @@ struct MujocoWorld::Impl {
         mjtNum wrench[6];
         mj_contactForce(mj.get(), data.get(), i, wrench);
         s.feet[f].normal_force += wrench[0];
+        // Contact frame rows: normal (geom1 -> geom2), two tangents; the force acts on geom2 along them.
+        const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> frame(con.frame);
+        const Eigen::Vector3d on_geom2 = frame.transpose() * Eigen::Vector3d(wrench[0], wrench[1], wrench[2]);
+        s.feet[f].force_world += con.geom2 == foot_geom[f] ? on_geom2 : Eigen::Vector3d(-on_geom2);
       }
     }
   }

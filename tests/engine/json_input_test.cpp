@@ -50,4 +50,17 @@ TEST(JsonInput, SyntaxErrorsNameTheSourceAndThePlace) {
   }
 }
 
+// A fuzzer's find: a number beyond a double is nlohmann's out_of_range, not a parse_error; it is bad input
+// (exit 2) like any other, naming the number.
+TEST(JsonInput, ANumberBeyondADoubleIsBadInput) {
+  EXPECT_FALSE(try_parse_json("{\"g_c\": 1e400}").has_value());
+  try {
+    (void)parse_json_input("{\"g_c\": 1e400}", "p.json");
+    FAIL() << "no error";
+  } catch (const gaitsweep::engine::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("p.json: not valid JSON (number overflow parsing '1e400')"), std::string::npos) << m;
+  }
+}
+
 }  // namespace

@@ -1,5 +1,6 @@
 #include "sim/a1_model.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -249,6 +250,12 @@ TEST(A1Model, BrokenValuesAreNamedByLinkFieldAndValue) {
        "link 'FR_foot' collision sphere radius must be > 0"},
       {"<child link=\"FR_foot\"/>", "<child link=\"FR_toe\"/>",
        "joint 'FR_foot_fixed' names child link 'FR_toe'"},
+      // Not a tree (a fuzzer's find: urdfdom keeps a loop's links alive for ever).
+      {"<child link=\"FR_foot\"/>", "<child link=\"FR_calf\"/>",
+       "joint 'FR_foot_fixed' joins link 'FR_calf' to itself"},
+      {"<child link=\"FR_foot\"/>", "<child link=\"trunk\"/>",
+       "joint 'FR_foot_fixed' gives link 'trunk' a second parent (joint 'floating_base' gives it one)"},
+      {"<parent link=\"base\"/>", "<parent link=\"FR_foot\"/>", "closes a loop through link"},
   };
   for (const Case& c : cases) {
     std::string urdf = good;
@@ -264,6 +271,33 @@ TEST(A1Model, BrokenValuesAreNamedByLinkFieldAndValue) {
       }
     }
   }
+}
+
+// A fuzzer's find: TinyXML reads past the end of a text that stops inside a multi-byte character. Text that
+// is not UTF-8 is refused with where it stops being text, before any XML parser sees it.
+TEST(A1Model, TextThatIsNotUtf8IsRefusedWithItsOffset) {
+  const std::string good(embedded_a1_urdf());
+  const std::string line = std::to_string(1 + std::count(good.begin(), good.end(), '\n'));
+  struct Case {
+    std::string text, expect;
+  };
+  const Case cases[] = {
+      {good + "\xF2\xF2",
+       "byte " + std::to_string(good.size()) + " (line " + line + ") is no part of a UTF-8"},
+      {good + std::string(1, '\0'), "byte " + std::to_string(good.size()) + " (line " + line + ") is a NUL"},
+      {"<robot>\xC3(</robot>", "byte 7 (line 1) is no part of a UTF-8 character"},
+  };
+  for (const Case& c : cases) try {
+      (void)parse_a1_model(c.text, InertiaMode::pybullet);
+      ADD_FAILURE() << "accepted: " << c.expect;
+    } catch (const ModelError& e) {
+      EXPECT_NE(std::string(e.what()).find(c.expect), std::string::npos) << e.what();
+    }
+  // Multi-byte characters that are whole are text: a comment in another script still parses.
+  std::string with_comment = good;
+  with_comment.insert(with_comment.find("<robot"), "<!-- Gelände, 四足 -->\n");
+  EXPECT_EQ(parse_a1_model(with_comment, InertiaMode::pybullet).links.size(),
+            parse_a1_model(good, InertiaMode::pybullet).links.size());
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+// gaitsweep train, as the gaitsweep command sees it: the learners link LibTorch, whose loading alone costs
+// about half a second, so they live in their own executable beside this one (gaitsweep-train, built when
+// LibTorch is found) and `gaitsweep train ...` hands its arguments over to it.
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/cli/commands.hpp"
+#include "engine/config_error.hpp"
+
+namespace gaitsweep::cli {
+
+void add_train_forwarder(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand("train",
+                                     "Learn an A1 policy with PPO (the seed's section III), resumable; "
+                                     "gaitsweep train --help for its options");
+  cmd->prefix_command();
+  cmd->set_help_flag();  // the helper prints the help
+  cmd->callback([cmd, &exit_code] {
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    const std::filesystem::path helper = self.parent_path() / "gaitsweep-train";
+    if (ec || !std::filesystem::exists(helper))
+      throw engine::ConfigError("train: this gaitsweep was built without LibTorch (no " + helper.string() +
+                                "); install libtorch-dev and rebuild");
+    std::vector<std::string> args = {helper.string(), "train"};
+    for (const std::string& a : cmd->remaining()) args.push_back(a);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(helper.c_str(), argv.data());
+    exit_code = kExitFailure;
+    throw std::runtime_error("train: cannot start " + helper.string() + ": " + std::strerror(errno));
+  });
+}
+
+}  // namespace gaitsweep::cli

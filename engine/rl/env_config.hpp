@@ -1,0 +1,57 @@
+#pragma once
+// One A1 learning environment, as data: the task (which reward), the observation and action spaces, the
+// policy rate, the episode, the noise and the domain randomisation. task_defaults() gives the seed's two
+// tasks; set_env_field() changes one field by name (gaitsweep train --set NAME=VALUE).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/rl/action_space.hpp"
+#include "engine/rl/observation.hpp"
+#include "engine/rl/rewards.hpp"
+
+namespace gaitsweep::engine::rl {
+
+enum class Task {
+  straight,  ///< III.C.1: forward on flat ground with the least energy (eq. 31), 28-D observations
+  rough,     ///< III.C.2: cross the random box field at a commanded velocity (eq. 39), 73-D observations
+};
+[[nodiscard]] std::string_view to_string(Task t);
+[[nodiscard]] Task task_from_string(std::string_view name);  ///< throws ConfigError
+
+/// Drawn anew for each episode from its seed.
+struct DomainRandomisation {
+  double friction_min = 1.0;  ///< ground friction, uniform in [min, max] [-]
+  double friction_max = 1.0;
+  double payload_max = 0.0;  ///< an unknown payload, uniform in [0, max] kg at a seeded place on the trunk
+  bool boxes = false;        ///< the random box field (a new one each episode)
+};
+
+struct EnvConfig {
+  Task task = Task::straight;
+  ObservationSpace observation = ObservationSpace::joints28;
+  ActionSpace action = ActionSpace::cartesian;
+  TrackingGains gains;
+  int action_repeat = 10;           ///< simulation steps per policy step: 100 Hz over 1 kHz
+  double episode_length = 10.0;     ///< [s] of simulated time after settling; 1 000 policy steps
+  double dt = 0.001;                ///< [s]
+  int solver_iterations = 30;       ///< the framework's int(300 / action_repeat)
+  double observation_noise = 0.01;  ///< standard deviation of the Gaussian noise on every observation
+  StraightWeights straight;
+  RoughWeights rough;
+  DomainRandomisation randomisation;
+};
+
+/// straight: flat ground, 28-D, eq. 31. rough: the box field, 73-D, eq. 39 at v_cmd (1, 0) m/s, friction
+/// in [0.5, 1] and a payload of up to 8 kg (the framework's range).
+[[nodiscard]] EnvConfig task_defaults(Task t);
+
+/// Sets one field by name; throws ConfigError naming the field, the value and what is accepted.
+void set_env_field(EnvConfig& c, std::string_view name, double value);
+/// The names set_env_field accepts.
+[[nodiscard]] std::vector<std::string> env_field_names();
+/// Throws ConfigError for the first field out of range.
+void validate(const EnvConfig& c);
+
+}  // namespace gaitsweep::engine::rl

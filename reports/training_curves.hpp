@@ -1,0 +1,32 @@
+#pragma once
+// A training's curves (gaitsweep train): DIR/curves.csv, one row per iteration, and the seed's training
+// figures from it (Fig. 29-31, 33-35: mean episode reward and length against environment steps).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "reports/figure.hpp"
+
+namespace gaitsweep::reports {
+
+struct CurvesRow {
+  long iteration = 0;
+  long env_steps = 0;
+  long episodes = 0;
+  std::optional<double> reward_mean, length_mean;  ///< over the last 100 episodes; empty before the first
+  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0, std_mean = 0;
+};
+
+[[nodiscard]] std::string curves_header();
+/// One CSV line (with its newline); numbers in their shortest exact form, an empty mean as an empty cell.
+[[nodiscard]] std::string curves_line(const CurvesRow& r);
+/// The rows of a curves.csv; a torn last line (a killed writer) is dropped. Throws ConfigError naming the
+/// file and line for anything else that is not a row.
+[[nodiscard]] std::vector<CurvesRow> read_curves(const std::filesystem::path& p);
+
+/// Mean episode reward and mean episode length against environment steps.
+[[nodiscard]] Figure training_figure(const std::vector<CurvesRow>& rows, const std::string& title);
+
+}  // namespace gaitsweep::reports

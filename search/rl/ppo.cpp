@@ -1,0 +1,481 @@
+#include "search/rl/ppo.hpp"
+
+#include <torch/torch.h>
+
+#include <cmath>
+#include <deque>
+#include <numbers>
+#include <sstream>
+
+#include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
+#include "gaits/random.hpp"
+
+// OpenBLAS (under Torch's BLAS calls) keeps its own thread pool; pinned to one thread when it is the BLAS.
+extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+
+namespace gaitsweep::search::rl {
+namespace {
+
+using engine::rl::RowMatrix;
+constexpr int kActions = engine::rl::kActionSize;
+constexpr std::size_t kEpisodeWindow = 100;
+constexpr double kObsClip = 10.0;
+
+void pin_threads() {
+  torch::set_num_threads(1);
+  if (openblas_set_num_threads) openblas_set_num_threads(1);
+}
+
+// An MLP of tanh layers with stable-baselines3's orthogonal initialisation (gain sqrt 2 inside, `out_gain`
+// on the last layer, zero biases).
+torch::nn::Sequential mlp(int in, const std::vector<int>& hidden, int out, double out_gain) {
+  torch::nn::Sequential s;
+  int width = in;
+  for (const int h : hidden) {
+    s->push_back(torch::nn::Linear(width, h));
+    s->push_back(torch::nn::Tanh());
+    width = h;
+  }
+  s->push_back(torch::nn::Linear(width, out));
+  const std::size_t layers = hidden.size() + 1;
+  std::size_t k = 0;
+  torch::NoGradGuard no_grad;
+  for (const auto& m : s->children())
+    if (auto* lin = m->as<torch::nn::Linear>()) {
+      torch::nn::init::orthogonal_(lin->weight, ++k == layers ? out_gain : std::sqrt(2.0));
+      torch::nn::init::zeros_(lin->bias);
+    }
+  return s;
+}
+
+struct ActorCriticImpl : torch::nn::Module {
+  ActorCriticImpl(int obs, const PpoConfig& c)
+      : pi(register_module("pi", mlp(obs, c.hidden, kActions, 0.01))),
+        vf(register_module("vf", mlp(obs, c.hidden, 1, 1.0))),
+        log_std(register_parameter("log_std", torch::full({kActions}, c.log_std_init))) {}
+  torch::nn::Sequential pi, vf;
+  torch::Tensor log_std;
+};
+TORCH_MODULE(ActorCritic);
+
+// The diagonal Gaussian's log-density of each row of `a`, summed over the action's dimensions.
+torch::Tensor log_prob(const torch::Tensor& a, const torch::Tensor& mean, const torch::Tensor& log_std) {
+  const torch::Tensor z = (a - mean) * torch::exp(-log_std);
+  return (-0.5 * z * z - log_std - 0.5 * std::log(2.0 * std::numbers::pi)).sum(-1);
+}
+
+torch::Tensor entropy(const torch::Tensor& log_std) {
+  return (0.5 + 0.5 * std::log(2.0 * std::numbers::pi) + log_std).sum();
+}
+
+// Running mean and variance of the observations (Chan's parallel update, as stable-baselines3's
+// VecNormalize), and the observations they normalise, clipped to +-10.
+struct RunningNorm {
+  explicit RunningNorm(int d) : mean(Eigen::VectorXd::Zero(d)), var(Eigen::VectorXd::Ones(d)) {}
+  void update(const RowMatrix& x) {
+    const double n = static_cast<double>(x.rows());
+    const Eigen::VectorXd m = x.colwise().mean().transpose();
+    const Eigen::VectorXd v = (x.rowwise() - m.transpose()).array().square().colwise().sum().transpose() / n;
+    const Eigen::VectorXd delta = m - mean;
+    const double total = count + n;
+    mean += delta * (n / total);
+    var = (var * count + v * n + delta.cwiseProduct(delta) * (count * n / total)) / total;
+    count = total;
+  }
+  [[nodiscard]] torch::Tensor normalise(const RowMatrix& x) const {
+    RowMatrix z =
+        ((x.rowwise() - mean.transpose()).array().rowwise() / (var.array() + 1e-8).sqrt().transpose())
+            .cwiseMax(-kObsClip)
+            .cwiseMin(kObsClip);
+    return torch::from_blob(z.data(), {z.rows(), z.cols()}, torch::kFloat64).to(torch::kFloat32);
+  }
+  Eigen::VectorXd mean, var;
+  double count = 1e-4;
+};
+
+torch::Tensor to_tensor(const Eigen::VectorXd& v) {
+  return torch::from_blob(const_cast<double*>(v.data()), {v.size()}, torch::kFloat64).clone();
+}
+Eigen::VectorXd to_vector(const torch::Tensor& t) {
+  const torch::Tensor c = t.to(torch::kFloat64).contiguous();
+  return Eigen::Map<const Eigen::VectorXd>(c.data_ptr<double>(), c.numel());
+}
+
+// Everything a checkpoint holds besides the networks and the optimiser.
+struct Progress {
+  long iteration = 0, env_steps = 0, episodes = 0;
+  std::uint64_t rng_state = 0;
+  std::deque<std::pair<double, long>> window;  // the last finished episodes: return, length
+};
+
+void save_checkpoint(const std::filesystem::path& path, const PpoConfig& c, ActorCritic& ac,
+                     torch::optim::Adam& opt, const RunningNorm& norm, const Progress& p,
+                     const engine::rl::VecEnv& envs) {
+  torch::serialize::OutputArchive ar;
+  ac->save(ar);
+  torch::serialize::OutputArchive opt_ar;
+  opt.save(opt_ar);
+  ar.write("optimizer", opt_ar);
+  ar.write("hidden",
+           torch::tensor(std::vector<std::int64_t>(c.hidden.begin(), c.hidden.end()), torch::kInt64));
+  ar.write("norm_mean", to_tensor(norm.mean));
+  ar.write("norm_var", to_tensor(norm.var));
+  ar.write("norm_count", torch::tensor({norm.count}, torch::kFloat64));
+  ar.write("progress",
+           torch::tensor({static_cast<std::int64_t>(p.iteration), static_cast<std::int64_t>(p.env_steps),
+                          static_cast<std::int64_t>(p.episodes), static_cast<std::int64_t>(p.rng_state)},
+                         torch::kInt64));
+  std::vector<std::int64_t> started(envs.episodes_started().begin(), envs.episodes_started().end());
+  ar.write("episodes_started", torch::tensor(started, torch::kInt64));
+  std::vector<double> returns;
+  std::vector<std::int64_t> lengths;
+  for (const auto& [r, l] : p.window) {
+    returns.push_back(r);
+    lengths.push_back(l);
+  }
+  ar.write("window_return", torch::tensor(returns, torch::kFloat64));
+  ar.write("window_length", torch::tensor(lengths, torch::kInt64));
+  const std::filesystem::path tmp = engine::temp_path_for(path);
+  ar.save_to(tmp.string());
+  engine::commit_file(tmp, path);
+}
+
+Progress read_progress(torch::serialize::InputArchive& ar) {
+  torch::Tensor t;
+  ar.read("progress", t);
+  Progress p;
+  p.iteration = t[0].item<std::int64_t>();
+  p.env_steps = t[1].item<std::int64_t>();
+  p.episodes = t[2].item<std::int64_t>();
+  p.rng_state = static_cast<std::uint64_t>(t[3].item<std::int64_t>());
+  torch::Tensor r, l;
+  ar.read("window_return", r);
+  ar.read("window_length", l);
+  for (std::int64_t i = 0; i < r.numel(); ++i)
+    p.window.emplace_back(r[i].item<double>(), static_cast<long>(l[i].item<std::int64_t>()));
+  return p;
+}
+
+torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path) {
+  torch::serialize::InputArchive ar;
+  try {
+    ar.load_from(path.string());
+  } catch (const c10::Error& e) {
+    throw engine::ConfigError("checkpoint " + path.string() +
+                              " cannot be read: " + e.what_without_backtrace());
+  }
+  return ar;
+}
+
+void load_networks(torch::serialize::InputArchive& ar, ActorCritic& ac, RunningNorm& norm) {
+  try {
+    ac->load(ar);
+  } catch (const c10::Error& e) {
+    throw engine::ConfigError("checkpoint does not fit this network (observation size, hidden layers): " +
+                              std::string(e.what_without_backtrace()));
+  }
+  torch::Tensor t;
+  ar.read("norm_mean", t);
+  norm.mean = to_vector(t);
+  ar.read("norm_var", t);
+  norm.var = to_vector(t);
+  ar.read("norm_count", t);
+  norm.count = t[0].item<double>();
+}
+
+torch::Tensor value_of(ActorCritic& ac, const torch::Tensor& o) {
+  return ac->vf->forward(o).squeeze(-1);
+}
+
+std::string str(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// Every settable field: a double or an int member, or (hidden_units, hidden_layers) the layer list.
+struct Field {
+  const char* name;
+  double lo, hi;
+  double PpoConfig::*real = nullptr;
+  int PpoConfig::*whole = nullptr;
+};
+const std::vector<Field>& fields() {
+  static const std::vector<Field> f = {
+      {"gamma", 0, 1, &PpoConfig::gamma},
+      {"n_steps", 1, 1 << 20, nullptr, &PpoConfig::n_steps},
+      {"batch_size", 1, 1 << 24, nullptr, &PpoConfig::batch_size},
+      {"learning_rate", 0, 1, &PpoConfig::learning_rate},
+      {"n_epochs", 1, 1000, nullptr, &PpoConfig::n_epochs},
+      {"clip_range", 0, 1, &PpoConfig::clip_range},
+      {"clip_range_vf", 0, 100, &PpoConfig::clip_range_vf},
+      {"gae_lambda", 0, 1, &PpoConfig::gae_lambda},
+      {"vf_coef", 0, 100, &PpoConfig::vf_coef},
+      {"max_grad_norm", 0, 1e6, &PpoConfig::max_grad_norm},
+      {"ent_coef", 0, 10, &PpoConfig::ent_coef},
+      {"log_std_init", -10, 2, &PpoConfig::log_std_init},
+      {"hidden_units", 1, 4096},
+      {"hidden_layers", 1, 8},
+  };
+  return f;
+}
+
+void require_in(const Field& f, double v, bool whole) {
+  if (!(std::isfinite(v) && v >= f.lo && v <= f.hi) || (whole && v != std::floor(v)))
+    throw engine::ConfigError(std::string("ppo: ") + f.name + " = " + str(v) +
+                              " is out of range; accepted: " + (whole ? "whole numbers " : "") + str(f.lo) +
+                              " .. " + str(f.hi));
+}
+
+}  // namespace
+
+std::vector<std::string> ppo_field_names() {
+  std::vector<std::string> n;
+  for (const Field& f : fields()) n.emplace_back(f.name);
+  return n;
+}
+
+bool set_ppo_field(PpoConfig& c, std::string_view name, double value) {
+  for (const Field& f : fields()) {
+    if (name != f.name) continue;
+    require_in(f, value, f.real == nullptr);
+    if (f.real)
+      c.*f.real = value;
+    else if (f.whole)
+      c.*f.whole = static_cast<int>(value);
+    else if (name == "hidden_units")
+      c.hidden.assign(c.hidden.size(), static_cast<int>(value));
+    else
+      c.hidden.resize(static_cast<std::size_t>(value), c.hidden.empty() ? 64 : c.hidden.front());
+    return true;
+  }
+  return false;
+}
+
+void validate(const PpoConfig& c) {
+  for (const Field& f : fields()) {
+    if (f.real) require_in(f, c.*f.real, false);
+    if (f.whole) require_in(f, c.*f.whole, true);
+  }
+  if (c.hidden.empty() || c.hidden.size() > 8)
+    throw engine::ConfigError("ppo: " + std::to_string(c.hidden.size()) + " hidden layers; accepted: 1 .. 8");
+  for (const int h : c.hidden) require_in(Field{"hidden_units", 1, 4096}, h, true);
+}
+
+long checkpoint_iteration(const std::filesystem::path& checkpoint) {
+  if (!std::filesystem::exists(checkpoint)) return 0;
+  torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
+  return read_progress(ar).iteration;
+}
+
+IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const PpoRun& run) {
+  validate(c);
+  pin_threads();
+  torch::manual_seed(run.seed);
+  const int n = envs.size();
+  const int d = envs.observation_size();
+  ActorCritic ac(d, c);
+  torch::optim::Adam opt(ac->parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
+  RunningNorm norm(d);
+  Progress p;
+  p.rng_state = gaits::derive_seed(run.seed, 1);
+  if (std::filesystem::exists(run.checkpoint)) {
+    torch::serialize::InputArchive ar = open_checkpoint(run.checkpoint);
+    load_networks(ar, ac, norm);
+    torch::serialize::InputArchive opt_ar;
+    ar.read("optimizer", opt_ar);
+    opt.load(opt_ar);
+    p = read_progress(ar);
+    torch::Tensor started;
+    ar.read("episodes_started", started);
+    std::vector<std::uint64_t> e(static_cast<std::size_t>(started.numel()));
+    for (std::size_t i = 0; i < e.size(); ++i)
+      e[i] = static_cast<std::uint64_t>(started[static_cast<long>(i)].item<std::int64_t>());
+    envs.set_episodes_started(e);
+  }
+  gaits::SplitMix64 rng(p.rng_state);
+
+  const long T = c.n_steps;
+  const long M = T * n;
+  RowMatrix obs;
+  envs.reset_all(obs);
+  engine::rl::VecStep vs;
+  IterationStats stats;
+  while (p.env_steps < run.total_steps) {
+    // Collect n_steps in every environment with the current stochastic policy.
+    torch::Tensor b_obs = torch::empty({T, n, d});
+    torch::Tensor b_act = torch::empty({T, n, kActions});
+    torch::Tensor b_logp = torch::empty({T, n});
+    torch::Tensor b_val = torch::empty({T, n});
+    torch::Tensor b_rew = torch::empty({T, n});
+    torch::Tensor b_done = torch::empty({T, n});
+    for (long t = 0; t < T; ++t) {
+      norm.update(obs);
+      const torch::Tensor o = norm.normalise(obs);
+      torch::NoGradGuard no_grad;
+      const torch::Tensor mean = ac->pi->forward(o);
+      const torch::Tensor value = value_of(ac, o);
+      RowMatrix eps(n, kActions);
+      for (long i = 0; i < eps.size(); ++i) eps.data()[i] = engine::rl::standard_normal(rng);
+      const torch::Tensor a =
+          mean + torch::exp(ac->log_std) *
+                     torch::from_blob(eps.data(), {n, kActions}, torch::kFloat64).to(torch::kFloat32);
+      const torch::Tensor clipped = a.clamp(-1.0, 1.0).to(torch::kFloat64).contiguous();
+      RowMatrix act = Eigen::Map<const RowMatrix>(clipped.data_ptr<double>(), n, kActions);
+      envs.step(act, obs, vs);
+      Eigen::VectorXd r = vs.reward;
+      bool any_truncated = false;
+      for (int i = 0; i < n; ++i) any_truncated |= vs.truncated[static_cast<std::size_t>(i)] != 0;
+      if (any_truncated) {  // a time limit is no end of the task: bootstrap with the value of where it
+                            // stopped
+        const torch::Tensor v_end =
+            value_of(ac, norm.normalise(vs.final_obs)).to(torch::kFloat64).contiguous();
+        for (int i = 0; i < n; ++i)
+          if (vs.truncated[static_cast<std::size_t>(i)]) r[i] += c.gamma * v_end.data_ptr<double>()[i];
+      }
+      b_obs[t] = o;
+      b_act[t] = a;
+      b_logp[t] = log_prob(a, mean, ac->log_std);
+      b_val[t] = value;
+      b_rew[t] = to_tensor(r).to(torch::kFloat32);
+      for (int i = 0; i < n; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        b_done[t][i] = (vs.terminated[k] || vs.truncated[k]) ? 1.0f : 0.0f;
+      }
+      for (const engine::rl::EpisodeEnd& e : vs.ended) {
+        ++p.episodes;
+        p.window.emplace_back(e.reward, e.length);
+        if (p.window.size() > kEpisodeWindow) p.window.pop_front();
+        if (run.on_episode) run.on_episode(e);
+      }
+    }
+    p.env_steps += M;
+
+    // GAE(lambda) backwards from the value of where the iteration stopped.
+    torch::Tensor b_adv = torch::zeros({T, n});
+    {
+      torch::NoGradGuard no_grad;
+      torch::Tensor next_value = value_of(ac, norm.normalise(obs));
+      torch::Tensor gae = torch::zeros({n});
+      for (long t = T - 1; t >= 0; --t) {
+        const torch::Tensor live = 1.0 - b_done[t];
+        const torch::Tensor delta = b_rew[t] + c.gamma * next_value * live - b_val[t];
+        gae = delta + c.gamma * c.gae_lambda * live * gae;
+        b_adv[t] = gae;
+        next_value = b_val[t];
+      }
+    }
+    const torch::Tensor f_obs = b_obs.view({M, d});
+    const torch::Tensor f_act = b_act.view({M, kActions});
+    const torch::Tensor f_logp = b_logp.view({M});
+    const torch::Tensor f_val = b_val.view({M});
+    const torch::Tensor f_adv = b_adv.view({M});
+    const torch::Tensor f_ret = f_adv + f_val;
+
+    // Epochs of minibatches in an order of our drawing.
+    double pg_sum = 0, v_sum = 0, ent_sum = 0, kl_sum = 0, clip_sum = 0;
+    long batches = 0;
+    std::vector<std::int64_t> order(static_cast<std::size_t>(M));
+    for (std::int64_t i = 0; i < M; ++i) order[static_cast<std::size_t>(i)] = i;
+    for (int epoch = 0; epoch < c.n_epochs; ++epoch) {
+      for (std::size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng.next() % (i + 1)]);
+      const torch::Tensor perm = torch::tensor(order, torch::kInt64);
+      for (long start = 0; start < M; start += c.batch_size) {
+        const torch::Tensor idx = perm.slice(0, start, std::min(M, start + c.batch_size));
+        const torch::Tensor o = f_obs.index_select(0, idx);
+        const torch::Tensor a = f_act.index_select(0, idx);
+        torch::Tensor adv = f_adv.index_select(0, idx);
+        if (adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
+        const torch::Tensor logp = log_prob(a, ac->pi->forward(o), ac->log_std);
+        const torch::Tensor ratio = torch::exp(logp - f_logp.index_select(0, idx));
+        const torch::Tensor pg =
+            -torch::min(ratio * adv, torch::clamp(ratio, 1.0 - c.clip_range, 1.0 + c.clip_range) * adv)
+                 .mean();
+        const torch::Tensor v = value_of(ac, o);
+        const torch::Tensor v_old = f_val.index_select(0, idx);
+        const torch::Tensor v_pred =
+            c.clip_range_vf > 0 ? v_old + torch::clamp(v - v_old, -c.clip_range_vf, c.clip_range_vf) : v;
+        const torch::Tensor v_loss = torch::mse_loss(v_pred, f_ret.index_select(0, idx));
+        const torch::Tensor ent = entropy(ac->log_std);
+        const torch::Tensor loss = pg - c.ent_coef * ent + c.vf_coef * v_loss;
+        opt.zero_grad();
+        loss.backward();
+        torch::nn::utils::clip_grad_norm_(ac->parameters(), c.max_grad_norm);
+        opt.step();
+        torch::NoGradGuard no_grad;
+        pg_sum += pg.item<double>();
+        v_sum += v_loss.item<double>();
+        ent_sum += ent.item<double>();
+        kl_sum += ((ratio - 1.0) - torch::log(ratio)).mean().item<double>();
+        clip_sum += (torch::abs(ratio - 1.0) > c.clip_range).to(torch::kFloat32).mean().item<double>();
+        ++batches;
+      }
+    }
+    ++p.iteration;
+    p.rng_state = rng.state();
+    stats = IterationStats{};
+    stats.iteration = p.iteration;
+    stats.env_steps = p.env_steps;
+    stats.episodes = p.episodes;
+    if (!p.window.empty()) {
+      double r = 0, l = 0;
+      for (const auto& [wr, wl] : p.window) {
+        r += wr;
+        l += static_cast<double>(wl);
+      }
+      stats.reward_mean = r / static_cast<double>(p.window.size());
+      stats.length_mean = l / static_cast<double>(p.window.size());
+    }
+    const double b = static_cast<double>(batches);
+    stats.policy_loss = pg_sum / b;
+    stats.value_loss = v_sum / b;
+    stats.entropy = ent_sum / b;
+    stats.approx_kl = kl_sum / b;
+    stats.clip_fraction = clip_sum / b;
+    stats.std_mean = torch::exp(ac->log_std).mean().item<double>();
+    if (run.on_iteration) run.on_iteration(stats);
+    if (p.iteration % run.checkpoint_every == 0 || p.env_steps >= run.total_steps) {
+      save_checkpoint(run.checkpoint, c, ac, opt, norm, p, envs);
+      envs.reset_all(obs);  // episodes restart at a checkpoint, as they do when resumed from it
+    }
+  }
+  return stats;
+}
+
+engine::rl::EpisodeEnd evaluate_ppo(const std::filesystem::path& checkpoint, engine::rl::A1Env& env,
+                                    std::uint64_t episode_seed) {
+  pin_threads();
+  torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
+  PpoConfig c;
+  torch::Tensor hidden;
+  ar.read("hidden", hidden);
+  c.hidden.clear();
+  for (std::int64_t i = 0; i < hidden.numel(); ++i)
+    c.hidden.push_back(static_cast<int>(hidden[i].item<std::int64_t>()));
+  ActorCritic ac(env.observation_size(), c);
+  RunningNorm norm(env.observation_size());
+  load_networks(ar, ac, norm);
+  torch::NoGradGuard no_grad;
+  Eigen::VectorXd obs(env.observation_size());
+  env.reset(episode_seed, obs);
+  engine::rl::EpisodeEnd end;
+  while (true) {
+    RowMatrix row = obs.transpose();
+    const torch::Tensor a =
+        ac->pi->forward(norm.normalise(row)).clamp(-1.0, 1.0).to(torch::kFloat64).contiguous();
+    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(a.data_ptr<double>(), kActions);
+    const engine::rl::EnvStep s = env.step(u, obs);
+    end.reward += s.reward;
+    ++end.length;
+    if (s.terminated || s.truncated) {
+      end.fell = s.terminated;
+      end.failure = s.failure;
+      break;
+    }
+  }
+  end.metrics = env.metrics();
+  return end;
+}
+
+}  // namespace gaitsweep::search::rl

@@ -1,0 +1,75 @@
+#pragma once
+// Proximal Policy Optimization (the seed's learner, section III.B.2) on LibTorch, over a VecEnv: a Gaussian
+// MLP policy and an MLP value function, clipped surrogate, GAE(lambda), clipped value loss, entropy bonus,
+// gradient-norm clipping, Adam, minibatches over epochs, running observation normalisation.
+// Torch stays inside ppo.cpp (each translation unit that includes it costs 20-40 s to compile).
+//
+// Training is deterministic for a seed: Torch runs on one intra-op thread, every random draw (initial
+// weights aside, which come from torch::manual_seed) is ours, and the environments do not depend on the
+// thread count. A checkpoint every K iterations holds everything the rest of the training depends on; the
+// environments start new episodes at each checkpoint, so a run resumed from one continues exactly as the
+// uninterrupted run did.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "engine/rl/vec_env.hpp"
+
+namespace gaitsweep::search::rl {
+
+/// The seed's hyper-parameters (section III.B, stable-baselines3's names) as the defaults.
+struct PpoConfig {
+  double gamma = 0.99;
+  int n_steps = 4096;    ///< steps per environment per iteration
+  int batch_size = 128;  ///< minibatch size
+  double learning_rate = 1e-4;
+  int n_epochs = 10;
+  double clip_range = 0.2;
+  double clip_range_vf = 1.0;  ///< 0: no value clipping
+  double gae_lambda = 0.95;
+  double vf_coef = 0.5;
+  double max_grad_norm = 0.5;
+  double ent_coef = 0.0;
+  std::vector<int> hidden = {64, 64};  ///< units per hidden layer (tanh), policy and value alike
+  double log_std_init = 0.0;
+};
+
+/// Throws ConfigError naming the first field out of range.
+void validate(const PpoConfig& c);
+/// Sets a field by name (gaitsweep train --set NAME=VALUE); false when `name` is no PPO field.
+bool set_ppo_field(PpoConfig& c, std::string_view name, double value);
+[[nodiscard]] std::vector<std::string> ppo_field_names();
+
+/// One iteration: n_steps in every environment, then the update.
+struct IterationStats {
+  long iteration = 0;                              ///< 1-based
+  long env_steps = 0;                              ///< policy steps over all environments so far
+  long episodes = 0;                               ///< finished so far
+  std::optional<double> reward_mean, length_mean;  ///< over the last 100 finished episodes (none yet: empty)
+  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0;
+  double std_mean = 0;  ///< mean standard deviation of the policy's actions
+};
+
+struct PpoRun {
+  long total_steps = 0;       ///< stop after the iteration that reaches it
+  std::uint64_t seed = 0;     ///< weights, action noise, minibatch order (the environments have theirs)
+  int checkpoint_every = 10;  ///< iterations
+  std::filesystem::path checkpoint;  ///< resumed from when present, rewritten every checkpoint_every
+  std::function<void(const IterationStats&)> on_iteration;
+  std::function<void(const engine::rl::EpisodeEnd&)> on_episode;
+};
+
+/// Trains (or resumes) until total_steps; returns the last iteration's stats.
+IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& config, const PpoRun& run);
+
+/// The iteration a checkpoint holds (0 when there is none), without loading the networks.
+[[nodiscard]] long checkpoint_iteration(const std::filesystem::path& checkpoint);
+
+/// Plays one episode of `env` with the checkpoint's deterministic policy (the mean action).
+engine::rl::EpisodeEnd evaluate_ppo(const std::filesystem::path& checkpoint, engine::rl::A1Env& env,
+                                    std::uint64_t episode_seed);
+
+}  // namespace gaitsweep::search::rl
