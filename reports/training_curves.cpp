@@ -9,7 +9,7 @@
 namespace gaitsweep::reports {
 namespace {
 
-constexpr int kColumns = 11;
+constexpr std::size_t kCommonColumns = 5;  // iteration .. length_mean
 
 std::string number(double v) {
   char buf[32];
@@ -30,9 +30,10 @@ std::optional<double> parse_number(const std::string& s, bool may_be_empty, bool
 
 }  // namespace
 
-std::string curves_header() {
-  return "iteration,env_steps,episodes,reward_mean,length_mean,policy_loss,value_loss,entropy,approx_kl,"
-         "clip_fraction,std_mean\n";
+std::string curves_header(const std::vector<std::string>& diagnostic_names) {
+  std::string h = "iteration,env_steps,episodes,reward_mean,length_mean";
+  for (const std::string& n : diagnostic_names) h.append(",").append(n);
+  return h.append("\n");
 }
 
 std::string curves_line(const CurvesRow& r) {
@@ -40,14 +41,14 @@ std::string curves_line(const CurvesRow& r) {
   s.append(",").append(std::to_string(r.env_steps)).append(",").append(std::to_string(r.episodes));
   s.append(",").append(r.reward_mean ? number(*r.reward_mean) : "");
   s.append(",").append(r.length_mean ? number(*r.length_mean) : "");
-  for (const double v : {r.policy_loss, r.value_loss, r.entropy, r.approx_kl, r.clip_fraction, r.std_mean})
-    s.append(",").append(number(v));
+  for (const double v : r.diagnostics) s.append(",").append(number(v));
   return s.append("\n");
 }
 
-std::vector<CurvesRow> read_curves(const std::filesystem::path& p) {
+Curves read_curves(const std::filesystem::path& p) {
   const std::string text = engine::read_file(p, "curves");
-  std::vector<CurvesRow> rows;
+  Curves curves;
+  std::size_t columns = 0;
   std::size_t start = 0;
   int line_no = 0;
   while (start < text.size()) {
@@ -55,16 +56,19 @@ std::vector<CurvesRow> read_curves(const std::filesystem::path& p) {
     if (end == std::string::npos) break;  // torn last line
     const std::string line = text.substr(start, end - start);
     start = end + 1;
-    if (++line_no == 1) {
-      if (line + "\n" != curves_header())
-        throw engine::ConfigError(p.string() + ": line 1 is not the curves header");
-      continue;
-    }
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
     if (!line.empty() && line.back() == ',') cells.emplace_back();
-    bool ok = cells.size() == kColumns;
+    if (++line_no == 1) {
+      if (cells.size() < kCommonColumns ||
+          curves_header({}) != line.substr(0, curves_header({}).size() - 1) + "\n")
+        throw engine::ConfigError(p.string() + ": line 1 is not a curves header");
+      curves.diagnostic_names.assign(cells.begin() + kCommonColumns, cells.end());
+      columns = cells.size();
+      continue;
+    }
+    bool ok = cells.size() == columns;
     std::vector<std::optional<double>> v;
     for (std::size_t i = 0; ok && i < cells.size(); ++i)
       v.push_back(parse_number(cells[i], i == 3 || i == 4, ok));
@@ -76,15 +80,10 @@ std::vector<CurvesRow> read_curves(const std::filesystem::path& p) {
     r.episodes = static_cast<long>(*v[2]);
     r.reward_mean = v[3];
     r.length_mean = v[4];
-    r.policy_loss = *v[5];
-    r.value_loss = *v[6];
-    r.entropy = *v[7];
-    r.approx_kl = *v[8];
-    r.clip_fraction = *v[9];
-    r.std_mean = *v[10];
-    rows.push_back(r);
+    for (std::size_t i = kCommonColumns; i < v.size(); ++i) r.diagnostics.push_back(*v[i]);
+    curves.rows.push_back(r);
   }
-  return rows;
+  return curves;
 }
 
 Figure training_figure(const std::vector<CurvesRow>& rows, const std::string& title) {

@@ -16,15 +16,21 @@ struct CurvesRow {
   long env_steps = 0;
   long episodes = 0;
   std::optional<double> reward_mean, length_mean;  ///< over the last 100 episodes; empty before the first
-  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0, std_mean = 0;
+  std::vector<double> diagnostics;                 ///< the learner's, in the order of the header's names
 };
 
-[[nodiscard]] std::string curves_header();
+struct Curves {
+  std::vector<std::string> diagnostic_names;  ///< the learner's columns after length_mean
+  std::vector<CurvesRow> rows;
+};
+
+/// "iteration,env_steps,episodes,reward_mean,length_mean,<names>\n".
+[[nodiscard]] std::string curves_header(const std::vector<std::string>& diagnostic_names);
 /// One CSV line (with its newline); numbers in their shortest exact form, an empty mean as an empty cell.
 [[nodiscard]] std::string curves_line(const CurvesRow& r);
 /// The rows of a curves.csv; a torn last line (a killed writer) is dropped. Throws ConfigError naming the
 /// file and line for anything else that is not a row.
-[[nodiscard]] std::vector<CurvesRow> read_curves(const std::filesystem::path& p);
+[[nodiscard]] Curves read_curves(const std::filesystem::path& p);
 
 /// Mean episode reward and mean episode length against environment steps.
 [[nodiscard]] Figure training_figure(const std::vector<CurvesRow>& rows, const std::string& title);

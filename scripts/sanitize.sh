@@ -22,7 +22,8 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 
 # -O1 -g1: quick to build, fast enough to run, and line numbers in every report.
 CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -g1" \
-  -DGAITSWEEP_SANITIZE=address,undefined -DGAITSWEEP_FUZZ=ON -DGAITSWEEP_BUILD_BENCHMARKS=OFF >/dev/null
+  -DGAITSWEEP_SANITIZE=address,undefined -DGAITSWEEP_FUZZ=ON -DGAITSWEEP_BUILD_BENCHMARKS=OFF \
+  -DGAITSWEEP_TORCH=OFF >/dev/null
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2 \
   -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|Run\.DampedAttitudeVmcLowersRollAndPitchOnTheBoxField)$'

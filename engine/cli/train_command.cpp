@@ -78,18 +78,23 @@ nlohmann::json identity(const TrainOptions& o, const engine::rl::EnvConfig& env,
 }
 
 reports::CurvesRow curves_row(const search::rl::IterationStats& s) {
-  return reports::CurvesRow{s.iteration,   s.env_steps,     s.episodes,   s.reward_mean,
-                            s.length_mean, s.policy_loss,   s.value_loss, s.entropy,
-                            s.approx_kl,   s.clip_fraction, s.std_mean};
+  reports::CurvesRow r{s.iteration, s.env_steps, s.episodes, s.reward_mean, s.length_mean, {}};
+  for (const auto& d : s.diagnostics) r.diagnostics.push_back(d.second);
+  return r;
 }
 
 // curves.csv holds exactly the iterations up to the checkpoint: rows a killed training wrote after its last
 // checkpoint are dropped (the resumed training writes them again, the same).
 void truncate_curves(const std::filesystem::path& p, long iterations) {
-  std::string kept = reports::curves_header();
-  if (std::filesystem::exists(p))
-    for (const reports::CurvesRow& r : reports::read_curves(p))
-      if (r.iteration <= iterations) kept += reports::curves_line(r);
+  if (!std::filesystem::exists(p)) return;
+  if (iterations == 0) {
+    std::filesystem::remove(p);
+    return;
+  }
+  const reports::Curves c = reports::read_curves(p);
+  std::string kept = reports::curves_header(c.diagnostic_names);
+  for (const reports::CurvesRow& r : c.rows)
+    if (r.iteration <= iterations) kept += reports::curves_line(r);
   engine::write_file(p, kept);
 }
 
@@ -144,17 +149,24 @@ int train(const TrainOptions& o) {
 
   const sim::A1Model model = sim::default_a1_model();
   engine::rl::VecEnv envs(model, env, o.envs, o.seed, o.threads);
+  bool need_header = !std::filesystem::exists(curves);
   std::ofstream curves_out(curves, std::ios::app | std::ios::binary);
   const long per_iteration = static_cast<long>(ppo.n_steps) * o.envs;
   const long iterations = (o.steps + per_iteration - 1) / per_iteration;
   const auto t0 = std::chrono::steady_clock::now();
   long steps_at_start = -1;
-  search::rl::PpoRun run;
+  search::rl::TrainRun run;
   run.total_steps = o.steps;
   run.seed = o.seed;
   run.checkpoint_every = o.checkpoint_every;
   run.checkpoint = checkpoint;
   run.on_iteration = [&](const search::rl::IterationStats& s) {
+    if (need_header) {
+      need_header = false;
+      std::vector<std::string> names;
+      for (const auto& d : s.diagnostics) names.push_back(d.first);
+      curves_out << reports::curves_header(names);
+    }
     curves_out << reports::curves_line(curves_row(s));
     curves_out.flush();
     if (!curves_out) throw engine::IoError("cannot append to " + curves.string());
@@ -172,7 +184,7 @@ int train(const TrainOptions& o) {
   if (done < iterations) (void)search::rl::train_ppo(envs, ppo, run);
   curves_out.close();
 
-  const std::vector<reports::CurvesRow> rows = reports::read_curves(curves);
+  const std::vector<reports::CurvesRow> rows = reports::read_curves(curves).rows;
   try {
     reports::render(reports::training_figure(rows, "PPO, task " + o.task), dir / "curves");
   } catch (const std::runtime_error& e) {

@@ -19,7 +19,6 @@ namespace {
 
 using engine::rl::RowMatrix;
 constexpr int kActions = engine::rl::kActionSize;
-constexpr std::size_t kEpisodeWindow = 100;
 constexpr double kObsClip = 10.0;
 
 void pin_threads() {
@@ -269,7 +268,7 @@ long checkpoint_iteration(const std::filesystem::path& checkpoint) {
   return read_progress(ar).iteration;
 }
 
-IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const PpoRun& run) {
+IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const TrainRun& run) {
   validate(c);
   pin_threads();
   torch::manual_seed(run.seed);
@@ -428,12 +427,10 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Ppo
       stats.length_mean = l / static_cast<double>(p.window.size());
     }
     const double b = static_cast<double>(batches);
-    stats.policy_loss = pg_sum / b;
-    stats.value_loss = v_sum / b;
-    stats.entropy = ent_sum / b;
-    stats.approx_kl = kl_sum / b;
-    stats.clip_fraction = clip_sum / b;
-    stats.std_mean = torch::exp(ac->log_std).mean().item<double>();
+    stats.diagnostics = {
+        {"policy_loss", pg_sum / b},     {"value_loss", v_sum / b},
+        {"entropy", ent_sum / b},        {"approx_kl", kl_sum / b},
+        {"clip_fraction", clip_sum / b}, {"std_mean", torch::exp(ac->log_std).mean().item<double>()}};
     if (run.on_iteration) run.on_iteration(stats);
     if (p.iteration % run.checkpoint_every == 0 || p.env_steps >= run.total_steps) {
       save_checkpoint(run.checkpoint, c, ac, opt, norm, p, envs);

@@ -6,9 +6,7 @@
 //
 // Training is deterministic for a seed: Torch runs on one intra-op thread, every random draw (initial
 // weights aside, which come from torch::manual_seed) is ours, and the environments do not depend on the
-// thread count. A checkpoint every K iterations holds everything the rest of the training depends on; the
-// environments start new episodes at each checkpoint, so a run resumed from one continues exactly as the
-// uninterrupted run did.
+// thread count. Checkpoints and resume: search/rl/training.hpp.
 
 #include <cstdint>
 #include <filesystem>
@@ -16,7 +14,7 @@
 #include <optional>
 #include <vector>
 
-#include "engine/rl/vec_env.hpp"
+#include "search/rl/training.hpp"
 
 namespace gaitsweep::search::rl {
 
@@ -43,27 +41,10 @@ void validate(const PpoConfig& c);
 bool set_ppo_field(PpoConfig& c, std::string_view name, double value);
 [[nodiscard]] std::vector<std::string> ppo_field_names();
 
-/// One iteration: n_steps in every environment, then the update.
-struct IterationStats {
-  long iteration = 0;                              ///< 1-based
-  long env_steps = 0;                              ///< policy steps over all environments so far
-  long episodes = 0;                               ///< finished so far
-  std::optional<double> reward_mean, length_mean;  ///< over the last 100 finished episodes (none yet: empty)
-  double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0;
-  double std_mean = 0;  ///< mean standard deviation of the policy's actions
-};
-
-struct PpoRun {
-  long total_steps = 0;       ///< stop after the iteration that reaches it
-  std::uint64_t seed = 0;     ///< weights, action noise, minibatch order (the environments have theirs)
-  int checkpoint_every = 10;  ///< iterations
-  std::filesystem::path checkpoint;  ///< resumed from when present, rewritten every checkpoint_every
-  std::function<void(const IterationStats&)> on_iteration;
-  std::function<void(const engine::rl::EpisodeEnd&)> on_episode;
-};
-
-/// Trains (or resumes) until total_steps; returns the last iteration's stats.
-IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& config, const PpoRun& run);
+/// Trains (or resumes) until total_steps; returns the last iteration's stats. One iteration is n_steps in
+/// every environment, then the update; its diagnostics: policy_loss, value_loss, entropy, approx_kl,
+/// clip_fraction, std_mean (the actions' mean standard deviation).
+IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& config, const TrainRun& run);
 
 /// The iteration a checkpoint holds (0 when there is none), without loading the networks.
 [[nodiscard]] long checkpoint_iteration(const std::filesystem::path& checkpoint);

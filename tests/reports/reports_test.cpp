@@ -16,6 +16,7 @@
 #include "reports/seed_tables.hpp"
 #include "reports/summary.hpp"
 #include "reports/trace_plots.hpp"
+#include "reports/training_curves.hpp"
 #include "test_support.hpp"
 
 namespace gaitsweep::reports {
@@ -282,6 +283,44 @@ TEST(Candidates, ReplicatesAreSummarisedAndTheBestHasTheMostReplicates) {
   EXPECT_NE(text.find("gait,candidate,rung,g_c,runs,mean,std_dev,std_error,"), std::string::npos) << text;
   EXPECT_NE(text.find("trot,0,,0.04,4,15.0,"), std::string::npos) << text;
   EXPECT_NE(text.find("trot,2,2.5,0.06,1,999.0,"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace gaitsweep::reports
+
+namespace gaitsweep::reports {
+namespace {
+
+// curves.csv: rows round-trip exactly, an empty mean stays empty (never NaN), a torn last line is dropped,
+// and the figure plots the means against the steps.
+TEST(TrainingCurves, RowsRoundTripAndTheFigureHoldsTheMeans) {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / "gaitsweep_curves_test.csv";
+  const std::vector<std::string> names = {"policy_loss", "value_loss"};
+  CurvesRow a{1, 256, 0, std::nullopt, std::nullopt, {0.1, 2.5}};
+  CurvesRow b{2, 512, 7, -3.25, 43.8, {-0.003818076802417636, 1e-300}};
+  std::string text = curves_header(names) + curves_line(a) + curves_line(b);
+  EXPECT_EQ(curves_line(a), "1,256,0,,,0.1,2.5\n");
+  {
+    std::ofstream o(p);
+    o << text << "3,768,9,-2.";  // a killed writer's last line
+  }
+  const Curves c = read_curves(p);
+  EXPECT_EQ(c.diagnostic_names, names);
+  ASSERT_EQ(c.rows.size(), 2u);
+  EXPECT_FALSE(c.rows[0].reward_mean.has_value());
+  EXPECT_EQ(*c.rows[1].reward_mean, -3.25);
+  EXPECT_EQ(c.rows[1].diagnostics, b.diagnostics);
+  EXPECT_EQ(curves_line(c.rows[1]), curves_line(b));
+  const Figure f = training_figure(c.rows, "t");
+  ASSERT_EQ(f.panels.size(), 2u);
+  EXPECT_EQ(f.panels[0].series[0].x, std::vector<double>{512});
+  EXPECT_EQ(f.panels[1].series[0].y, std::vector<double>{43.8});
+  {
+    std::ofstream o(p);
+    o << text << "3,768,nine,,,0,0\n";
+  }
+  EXPECT_THROW((void)read_curves(p), std::invalid_argument);
+  std::filesystem::remove(p);
 }
 
 }  // namespace

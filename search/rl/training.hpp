@@ -1,0 +1,40 @@
+#pragma once
+// What every learner shares with its caller: the stats of one iteration, and a training's budget, seed,
+// checkpoint and hooks. A learner checkpoints every K iterations into one file (written aside, then renamed)
+// and restarts the environments' episodes there, so a training resumed from a checkpoint continues exactly
+// as the uninterrupted one did.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "engine/rl/vec_env.hpp"
+
+namespace gaitsweep::search::rl {
+
+struct IterationStats {
+  long iteration = 0;                              ///< 1-based
+  long env_steps = 0;                              ///< policy steps over all environments so far
+  long episodes = 0;                               ///< finished so far
+  std::optional<double> reward_mean, length_mean;  ///< over the last 100 finished episodes (none yet: empty)
+  /// The learner's own figures of the iteration (losses, entropy, ...), named, in a fixed order.
+  std::vector<std::pair<std::string, double>> diagnostics;
+};
+
+struct TrainRun {
+  long total_steps = 0;              ///< stop after the iteration that reaches it
+  std::uint64_t seed = 0;            ///< weights, action noise, minibatches (the environments have their own)
+  int checkpoint_every = 10;         ///< iterations
+  std::filesystem::path checkpoint;  ///< resumed from when present, rewritten every checkpoint_every
+  std::function<void(const IterationStats&)> on_iteration;
+  std::function<void(const engine::rl::EpisodeEnd&)> on_episode;
+};
+
+/// The last `kEpisodeWindow` finished episodes, whose means the stats report.
+inline constexpr std::size_t kEpisodeWindow = 100;
+
+}  // namespace gaitsweep::search::rl

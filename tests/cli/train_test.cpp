@@ -1,0 +1,189 @@
+// End-to-end tests of gaitsweep train: the folder it leaves, exact resume after kill -9, thread-count
+// independence, bad input. Small trainings (episodes of 0.5 s, iterations of 2 x 128 steps) that take
+// about a second each.
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "gaits/random.hpp"
+#include "test_support.hpp"
+
+namespace {
+namespace fs = std::filesystem;
+using gaitsweep::testing::slurp;
+
+struct Outcome {
+  int code = -1;
+  std::string out, err;
+};
+
+fs::path work_dir() {
+  return gaitsweep::testing::scratch_dir("train");
+}
+
+Outcome gaitsweep(const std::string& args) {
+  const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
+  const std::string cmd =
+      std::string(GAITSWEEP_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+const std::vector<std::string> kSmall = {"--steps",
+                                         "4096",
+                                         "--envs",
+                                         "2",
+                                         "--set",
+                                         "n_steps=128",
+                                         "--set",
+                                         "batch_size=64",
+                                         "--set",
+                                         "n_epochs=2",
+                                         "--set",
+                                         "episode_length=0.5",
+                                         "--checkpoint-every",
+                                         "2",
+                                         "--quiet"};
+
+std::string small_args(const fs::path& out) {
+  std::string s = "train --out " + out.string();
+  for (const std::string& a : kSmall) s += " " + a;
+  return s;
+}
+
+long rows(const fs::path& curves) {
+  if (!fs::exists(curves)) return 0;
+  const std::string t = slurp(curves);
+  return std::max(0L, static_cast<long>(std::count(t.begin(), t.end(), '\n')) - 1);
+}
+
+// The folder of a training: its identity, a checkpoint, one curves row per iteration with the steps and
+// episodes they count, the figures, and the trained policy's episode measured as a run.
+TEST(Train, TheFolderHoldsCurvesFiguresAndTheEvaluatedPolicy) {
+  const fs::path dir = work_dir() / "whole";
+  fs::remove_all(dir);
+  const Outcome o = gaitsweep(small_args(dir) + " --threads 2");
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("trained 16 iterations (4096 steps)"), std::string::npos) << o.out;
+  const nlohmann::json id = nlohmann::json::parse(slurp(dir / "train.json"));
+  EXPECT_EQ(id["task"], "straight");
+  EXPECT_EQ(id["observation"], "joints28");
+  EXPECT_EQ(id["steps"], 4096);
+  EXPECT_TRUE(fs::file_size(dir / "checkpoint.pt") > 1000);
+  std::istringstream curves(slurp(dir / "curves.csv"));
+  std::string line;
+  std::getline(curves, line);
+  EXPECT_EQ(line.rfind("iteration,env_steps,episodes,reward_mean,length_mean,", 0), 0u);
+  long it = 0, episodes = 0;
+  while (std::getline(curves, line)) {
+    ++it;
+    long i = 0, steps = 0, e = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%ld,%ld,%ld,", &i, &steps, &e), 3) << line;
+    EXPECT_EQ(i, it);
+    EXPECT_EQ(steps, 256 * it);  // 2 environments x 128 steps per iteration
+    // Episodes of at most 50 steps: 256 steps end at least 4 of them (checkpoints cut the rest).
+    EXPECT_GE(e, episodes + (it % 2 == 0 ? 2 : 4)) << line;
+    episodes = e;
+  }
+  EXPECT_EQ(it, 16);
+  for (const char* f : {"curves.png", "curves.svg"}) EXPECT_GT(fs::file_size(dir / f), 1000u) << f;
+  const nlohmann::json eval = nlohmann::json::parse(slurp(dir / "eval.json"));
+  const long length = eval["length"].get<long>();
+  EXPECT_GE(length, 1);
+  EXPECT_LE(length, 50);
+  EXPECT_EQ(eval["fell"].get<bool>(), length < 50);
+  // The episode measured as a run: 10 simulation steps of 1 ms per policy step.
+  EXPECT_NEAR(eval["run"]["t_end"].get<double>(), 0.01 * static_cast<double>(length), 1e-9);
+  EXPECT_TRUE(std::isfinite(eval["reward"].get<double>()));
+}
+
+// Killed with SIGKILL at random moments (before, at and between checkpoints), the same command resumes from
+// the last checkpoint and ends with the same curves and the same trained policy as the uninterrupted run.
+TEST(Train, KilledAtRandomMomentsItResumesToTheSameCurvesAndPolicy) {
+  const fs::path whole = work_dir() / "reference";
+  fs::remove_all(whole);
+  ASSERT_EQ(gaitsweep(small_args(whole)).code, 0);
+  const std::string curves = slurp(whole / "curves.csv");
+  const std::string eval = slurp(whole / "eval.json");
+  gaitsweep::gaits::SplitMix64 rng(static_cast<std::uint64_t>(::getpid()));
+  int cut_short = 0;
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const fs::path dir = work_dir() / ("killed" + std::to_string(attempt));
+    fs::remove_all(dir);
+    std::vector<std::string> args = {GAITSWEEP_BIN, "train", "--out", dir.string(), "--threads", "2"};
+    args.insert(args.end(), kSmall.begin(), kSmall.end());
+    const pid_t pid = ::fork();
+    if (pid == 0) {
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(GAITSWEEP_BIN, argv.data());
+      ::_exit(127);
+    }
+    const long after = 1 + static_cast<long>(rng.uniform(0, 12));
+    while (rows(dir / "curves.csv") < after) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int>(rng.uniform(0, 30000))));
+    ::kill(pid, SIGKILL);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+    cut_short += rows(dir / "curves.csv") < 16 ? 1 : 0;
+    const Outcome resumed = gaitsweep(small_args(dir));
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_EQ(slurp(dir / "curves.csv"), curves) << "attempt " << attempt << " killed after " << after;
+    EXPECT_EQ(slurp(dir / "eval.json"), eval) << "attempt " << attempt;
+  }
+  EXPECT_GE(cut_short, 2) << "the kills landed after the training had finished";
+}
+
+TEST(Train, TheThreadCountChangesNothing) {
+  const fs::path one = work_dir() / "one", two = work_dir() / "two";
+  fs::remove_all(one);
+  fs::remove_all(two);
+  ASSERT_EQ(gaitsweep(small_args(one) + " --threads 1 --task rough").code, 0);
+  ASSERT_EQ(gaitsweep(small_args(two) + " --threads 2 --task rough").code, 0);
+  EXPECT_EQ(slurp(one / "curves.csv"), slurp(two / "curves.csv"));
+  EXPECT_EQ(slurp(one / "eval.json"), slurp(two / "eval.json"));
+  EXPECT_EQ(nlohmann::json::parse(slurp(one / "train.json"))["observation"], "full73");
+}
+
+TEST(Train, BadInputIsNamedWithExitCode2) {
+  const fs::path dir = work_dir() / "bad";
+  fs::remove_all(dir);
+  struct Case {
+    std::string args, expect;
+  };
+  const Case cases[] = {
+      {"--task fly", "task = \"fly\" is unknown; accepted: straight, rough"},
+      {"--algo sac", "--algo sac is not available in this version; accepted: ppo"},
+      {"--set w_q=1", "--set w_q is no field; accepted: w_b, w_e"},
+      {"--set w_e=-1", "env: w_e = -1 is out of range; accepted: 0 .. 1e+06"},
+      {"--set gamma=2", "ppo: gamma = 2 is out of range; accepted: 0 .. 1"},
+      {"--set n_steps=1.5", "ppo: n_steps = 1.5 is out of range; accepted: whole numbers 1"},
+      {"--set w_e", "--set w_e: expected NAME=NUMBER"},
+      {"--observation pixels", "--observation pixels is unknown; accepted: joints28, full73"},
+      {"--action torque", "action = \"torque\" is unknown; accepted: cartesian, joint"},
+      {"--set friction_min=2 --set friction_max=1", "friction_min = 2 exceeds friction_max = 1"},
+  };
+  for (const Case& c : cases) {
+    const Outcome o = gaitsweep("train --steps 256 --out " + dir.string() + " " + c.args);
+    EXPECT_EQ(o.code, 2) << c.args;
+    EXPECT_NE(o.err.find(c.expect), std::string::npos) << c.args << ": " << o.err;
+  }
+  EXPECT_EQ(gaitsweep("train --steps -5 --out " + dir.string()).code, 2);
+  // A folder holds one training: other options into it are refused, naming the file.
+  ASSERT_EQ(gaitsweep(small_args(dir) + " --no-eval").code, 0);
+  const Outcome other = gaitsweep(small_args(dir) + " --seed 3");
+  EXPECT_EQ(other.code, 2);
+  EXPECT_NE(other.err.find("train.json holds another training"), std::string::npos) << other.err;
+}
+
+}  // namespace
