@@ -17,6 +17,7 @@
 #include "engine/run_result_json.hpp"
 #include "reports/training_curves.hpp"
 #include "search/rl/ppo.hpp"
+#include "search/rl/sac.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -101,8 +102,9 @@ void truncate_curves(const std::filesystem::path& p, long iterations) {
 int train(const TrainOptions& o) {
   engine::require_output_folder(o.out, "--out");
   engine::rl::EnvConfig env = engine::rl::task_defaults(engine::rl::task_from_string(o.task));
-  if (o.algo != "ppo")
-    throw engine::ConfigError("--algo " + o.algo + " is not available in this version; accepted: ppo");
+  const bool sac = o.algo == "sac";
+  if (o.algo != "ppo" && !sac)
+    throw engine::ConfigError("--algo " + o.algo + " is unknown; accepted: ppo, sac");
   if (!o.observation.empty())
     env.observation = o.observation == "joints28" ? engine::rl::ObservationSpace::joints28
                       : o.observation == "full73"
@@ -112,16 +114,19 @@ int train(const TrainOptions& o) {
   if (!o.action.empty()) env.action = engine::rl::action_space_from_string(o.action);
   const std::map<std::string, double> settings = parse_settings(o.set);
   search::rl::PpoConfig ppo;
+  search::rl::SacConfig sac_config;
   const std::vector<std::string> env_names = engine::rl::env_field_names();
   for (const auto& [name, value] : settings) {
     if (std::find(env_names.begin(), env_names.end(), name) != env_names.end())
       engine::rl::set_env_field(env, name, value);
-    else if (!search::rl::set_ppo_field(ppo, name, value))
+    else if (!(sac ? search::rl::set_sac_field(sac_config, name, value)
+                   : search::rl::set_ppo_field(ppo, name, value)))
       throw engine::ConfigError("--set " + name + " is no field; accepted: " + joined(env_names) + ", " +
-                                joined(search::rl::ppo_field_names()));
+                                joined(sac ? search::rl::sac_field_names() : search::rl::ppo_field_names()));
   }
   engine::rl::validate(env);
   search::rl::validate(ppo);
+  search::rl::validate(sac_config);
 
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
@@ -142,7 +147,8 @@ int train(const TrainOptions& o) {
 
   const std::filesystem::path checkpoint = dir / "checkpoint.pt";
   const std::filesystem::path curves = dir / "curves.csv";
-  const long done = search::rl::checkpoint_iteration(checkpoint);
+  const long done =
+      sac ? search::rl::sac_checkpoint_iteration(checkpoint) : search::rl::checkpoint_iteration(checkpoint);
   truncate_curves(curves, done);
   if (done > 0 && !o.quiet)
     std::fprintf(stderr, "train: resuming from the checkpoint of iteration %ld\n", done);
@@ -151,7 +157,7 @@ int train(const TrainOptions& o) {
   engine::rl::VecEnv envs(model, env, o.envs, o.seed, o.threads);
   bool need_header = !std::filesystem::exists(curves);
   std::ofstream curves_out(curves, std::ios::app | std::ios::binary);
-  const long per_iteration = static_cast<long>(ppo.n_steps) * o.envs;
+  const long per_iteration = static_cast<long>(sac ? sac_config.iteration_steps : ppo.n_steps) * o.envs;
   const long iterations = (o.steps + per_iteration - 1) / per_iteration;
   const auto t0 = std::chrono::steady_clock::now();
   long steps_at_start = -1;
@@ -181,19 +187,26 @@ int train(const TrainOptions& o) {
                  s.length_mean ? std::to_string(*s.length_mean).c_str() : "-",
                  static_cast<double>(std::max(0L, iterations * per_iteration - s.env_steps)) / rate);
   };
-  if (done < iterations) (void)search::rl::train_ppo(envs, ppo, run);
+  if (done < iterations) {
+    if (sac)
+      (void)search::rl::train_sac(envs, sac_config, run);
+    else
+      (void)search::rl::train_ppo(envs, ppo, run);
+  }
   curves_out.close();
 
   const std::vector<reports::CurvesRow> rows = reports::read_curves(curves).rows;
   try {
-    reports::render(reports::training_figure(rows, "PPO, task " + o.task), dir / "curves");
+    reports::render(reports::training_figure(rows, (sac ? "SAC" : "PPO") + std::string(", task ") + o.task),
+                    dir / "curves");
   } catch (const std::runtime_error& e) {
     std::fprintf(stderr, "train: no figures: %s\n", e.what());
   }
   if (!o.no_eval) {
     engine::rl::A1Env eval_env(model, env);
     const std::uint64_t eval_seed = gaits::derive_seed(o.seed, 0xE7A1);
-    const engine::rl::EpisodeEnd e = search::rl::evaluate_ppo(checkpoint, eval_env, eval_seed);
+    const engine::rl::EpisodeEnd e = sac ? search::rl::evaluate_sac(checkpoint, eval_env, eval_seed)
+                                         : search::rl::evaluate_ppo(checkpoint, eval_env, eval_seed);
     nlohmann::json j;
     j["episode_seed"] = eval_seed;
     j["reward"] = e.reward;
@@ -217,10 +230,10 @@ int train(const TrainOptions& o) {
 void add_train_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TrainOptions>();
   CLI::App* cmd =
-      app.add_subcommand("train", "Learn an A1 policy with PPO (the seed's section III), resumable");
+      app.add_subcommand("train", "Learn an A1 policy with PPO or SAC (the seed's section III), resumable");
   cmd->add_option("--task", o->task, "straight (eq. 31, flat, 28-D) or rough (eq. 39, box field, 73-D)")
       ->capture_default_str();
-  cmd->add_option("--algo", o->algo, "ppo")->capture_default_str();
+  cmd->add_option("--algo", o->algo, "ppo (the seed's choice) or sac")->capture_default_str();
   cmd->add_option("--steps", o->steps, "policy steps over all environments")
       ->required()
       ->check(count_range(1LL << 40));

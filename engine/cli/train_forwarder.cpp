@@ -16,9 +16,10 @@
 namespace gaitsweep::cli {
 
 void add_train_forwarder(CLI::App& app, int& exit_code) {
-  CLI::App* cmd = app.add_subcommand("train",
-                                     "Learn an A1 policy with PPO (the seed's section III), resumable; "
-                                     "gaitsweep train --help for its options");
+  CLI::App* cmd =
+      app.add_subcommand("train",
+                         "Learn an A1 policy with PPO or SAC (the seed's section III), resumable; "
+                         "gaitsweep train --help for its options");
   cmd->prefix_command();
   cmd->set_help_flag();  // the helper prints the help
   cmd->callback([cmd, &exit_code] {

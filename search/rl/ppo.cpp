@@ -1,57 +1,22 @@
 #include "search/rl/ppo.hpp"
 
-#include <torch/torch.h>
+#include "search/rl/torch_support.hpp"
 
-#include <cmath>
-#include <deque>
 #include <numbers>
 #include <sstream>
 
-#include "engine/config_error.hpp"
-#include "engine/file_io.hpp"
 #include "gaits/random.hpp"
-
-// OpenBLAS (under Torch's BLAS calls) keeps its own thread pool; pinned to one thread when it is the BLAS.
-extern "C" void openblas_set_num_threads(int) __attribute__((weak));
 
 namespace gaitsweep::search::rl {
 namespace {
 
-using engine::rl::RowMatrix;
+using namespace detail;
 constexpr int kActions = engine::rl::kActionSize;
-constexpr double kObsClip = 10.0;
-
-void pin_threads() {
-  torch::set_num_threads(1);
-  if (openblas_set_num_threads) openblas_set_num_threads(1);
-}
-
-// An MLP of tanh layers with stable-baselines3's orthogonal initialisation (gain sqrt 2 inside, `out_gain`
-// on the last layer, zero biases).
-torch::nn::Sequential mlp(int in, const std::vector<int>& hidden, int out, double out_gain) {
-  torch::nn::Sequential s;
-  int width = in;
-  for (const int h : hidden) {
-    s->push_back(torch::nn::Linear(width, h));
-    s->push_back(torch::nn::Tanh());
-    width = h;
-  }
-  s->push_back(torch::nn::Linear(width, out));
-  const std::size_t layers = hidden.size() + 1;
-  std::size_t k = 0;
-  torch::NoGradGuard no_grad;
-  for (const auto& m : s->children())
-    if (auto* lin = m->as<torch::nn::Linear>()) {
-      torch::nn::init::orthogonal_(lin->weight, ++k == layers ? out_gain : std::sqrt(2.0));
-      torch::nn::init::zeros_(lin->bias);
-    }
-  return s;
-}
 
 struct ActorCriticImpl : torch::nn::Module {
   ActorCriticImpl(int obs, const PpoConfig& c)
-      : pi(register_module("pi", mlp(obs, c.hidden, kActions, 0.01))),
-        vf(register_module("vf", mlp(obs, c.hidden, 1, 1.0))),
+      : pi(register_module("pi", mlp(obs, c.hidden, kActions, Activation::tanh, 0.01))),
+        vf(register_module("vf", mlp(obs, c.hidden, 1, Activation::tanh, 1.0))),
         log_std(register_parameter("log_std", torch::full({kActions}, c.log_std_init))) {}
   torch::nn::Sequential pi, vf;
   torch::Tensor log_std;
@@ -68,46 +33,6 @@ torch::Tensor entropy(const torch::Tensor& log_std) {
   return (0.5 + 0.5 * std::log(2.0 * std::numbers::pi) + log_std).sum();
 }
 
-// Running mean and variance of the observations (Chan's parallel update, as stable-baselines3's
-// VecNormalize), and the observations they normalise, clipped to +-10.
-struct RunningNorm {
-  explicit RunningNorm(int d) : mean(Eigen::VectorXd::Zero(d)), var(Eigen::VectorXd::Ones(d)) {}
-  void update(const RowMatrix& x) {
-    const double n = static_cast<double>(x.rows());
-    const Eigen::VectorXd m = x.colwise().mean().transpose();
-    const Eigen::VectorXd v = (x.rowwise() - m.transpose()).array().square().colwise().sum().transpose() / n;
-    const Eigen::VectorXd delta = m - mean;
-    const double total = count + n;
-    mean += delta * (n / total);
-    var = (var * count + v * n + delta.cwiseProduct(delta) * (count * n / total)) / total;
-    count = total;
-  }
-  [[nodiscard]] torch::Tensor normalise(const RowMatrix& x) const {
-    RowMatrix z =
-        ((x.rowwise() - mean.transpose()).array().rowwise() / (var.array() + 1e-8).sqrt().transpose())
-            .cwiseMax(-kObsClip)
-            .cwiseMin(kObsClip);
-    return torch::from_blob(z.data(), {z.rows(), z.cols()}, torch::kFloat64).to(torch::kFloat32);
-  }
-  Eigen::VectorXd mean, var;
-  double count = 1e-4;
-};
-
-torch::Tensor to_tensor(const Eigen::VectorXd& v) {
-  return torch::from_blob(const_cast<double*>(v.data()), {v.size()}, torch::kFloat64).clone();
-}
-Eigen::VectorXd to_vector(const torch::Tensor& t) {
-  const torch::Tensor c = t.to(torch::kFloat64).contiguous();
-  return Eigen::Map<const Eigen::VectorXd>(c.data_ptr<double>(), c.numel());
-}
-
-// Everything a checkpoint holds besides the networks and the optimiser.
-struct Progress {
-  long iteration = 0, env_steps = 0, episodes = 0;
-  std::uint64_t rng_state = 0;
-  std::deque<std::pair<double, long>> window;  // the last finished episodes: return, length
-};
-
 void save_checkpoint(const std::filesystem::path& path, const PpoConfig& c, ActorCritic& ac,
                      torch::optim::Adam& opt, const RunningNorm& norm, const Progress& p,
                      const engine::rl::VecEnv& envs) {
@@ -116,55 +41,10 @@ void save_checkpoint(const std::filesystem::path& path, const PpoConfig& c, Acto
   torch::serialize::OutputArchive opt_ar;
   opt.save(opt_ar);
   ar.write("optimizer", opt_ar);
-  ar.write("hidden",
-           torch::tensor(std::vector<std::int64_t>(c.hidden.begin(), c.hidden.end()), torch::kInt64));
-  ar.write("norm_mean", to_tensor(norm.mean));
-  ar.write("norm_var", to_tensor(norm.var));
-  ar.write("norm_count", torch::tensor({norm.count}, torch::kFloat64));
-  ar.write("progress",
-           torch::tensor({static_cast<std::int64_t>(p.iteration), static_cast<std::int64_t>(p.env_steps),
-                          static_cast<std::int64_t>(p.episodes), static_cast<std::int64_t>(p.rng_state)},
-                         torch::kInt64));
-  std::vector<std::int64_t> started(envs.episodes_started().begin(), envs.episodes_started().end());
-  ar.write("episodes_started", torch::tensor(started, torch::kInt64));
-  std::vector<double> returns;
-  std::vector<std::int64_t> lengths;
-  for (const auto& [r, l] : p.window) {
-    returns.push_back(r);
-    lengths.push_back(l);
-  }
-  ar.write("window_return", torch::tensor(returns, torch::kFloat64));
-  ar.write("window_length", torch::tensor(lengths, torch::kInt64));
-  const std::filesystem::path tmp = engine::temp_path_for(path);
-  ar.save_to(tmp.string());
-  engine::commit_file(tmp, path);
-}
-
-Progress read_progress(torch::serialize::InputArchive& ar) {
-  torch::Tensor t;
-  ar.read("progress", t);
-  Progress p;
-  p.iteration = t[0].item<std::int64_t>();
-  p.env_steps = t[1].item<std::int64_t>();
-  p.episodes = t[2].item<std::int64_t>();
-  p.rng_state = static_cast<std::uint64_t>(t[3].item<std::int64_t>());
-  torch::Tensor r, l;
-  ar.read("window_return", r);
-  ar.read("window_length", l);
-  for (std::int64_t i = 0; i < r.numel(); ++i)
-    p.window.emplace_back(r[i].item<double>(), static_cast<long>(l[i].item<std::int64_t>()));
-  return p;
-}
-
-torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path) {
-  torch::serialize::InputArchive ar;
-  try {
-    ar.load_from(path.string());
-  } catch (const c10::Error& e) {
-    throw engine::ConfigError("checkpoint " + path.string() +
-                              " cannot be read: " + e.what_without_backtrace());
-  }
-  return ar;
+  write_hidden(ar, c.hidden);
+  norm.save(ar);
+  p.save(ar, envs);
+  commit_archive(ar, path);
 }
 
 void load_networks(torch::serialize::InputArchive& ar, ActorCritic& ac, RunningNorm& norm) {
@@ -174,13 +54,7 @@ void load_networks(torch::serialize::InputArchive& ar, ActorCritic& ac, RunningN
     throw engine::ConfigError("checkpoint does not fit this network (observation size, hidden layers): " +
                               std::string(e.what_without_backtrace()));
   }
-  torch::Tensor t;
-  ar.read("norm_mean", t);
-  norm.mean = to_vector(t);
-  ar.read("norm_var", t);
-  norm.var = to_vector(t);
-  ar.read("norm_count", t);
-  norm.count = t[0].item<double>();
+  norm.load(ar);
 }
 
 torch::Tensor value_of(ActorCritic& ac, const torch::Tensor& o) {
@@ -265,7 +139,7 @@ void validate(const PpoConfig& c) {
 long checkpoint_iteration(const std::filesystem::path& checkpoint) {
   if (!std::filesystem::exists(checkpoint)) return 0;
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
-  return read_progress(ar).iteration;
+  return Progress::load(ar).iteration;
 }
 
 IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const TrainRun& run) {
@@ -285,13 +159,8 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
     torch::serialize::InputArchive opt_ar;
     ar.read("optimizer", opt_ar);
     opt.load(opt_ar);
-    p = read_progress(ar);
-    torch::Tensor started;
-    ar.read("episodes_started", started);
-    std::vector<std::uint64_t> e(static_cast<std::size_t>(started.numel()));
-    for (std::size_t i = 0; i < e.size(); ++i)
-      e[i] = static_cast<std::uint64_t>(started[static_cast<long>(i)].item<std::int64_t>());
-    envs.set_episodes_started(e);
+    p = Progress::load(ar);
+    load_episodes_started(ar, envs);
   }
   gaits::SplitMix64 rng(p.rng_state);
 
@@ -317,11 +186,9 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
       const torch::Tensor value = value_of(ac, o);
       RowMatrix eps(n, kActions);
       for (long i = 0; i < eps.size(); ++i) eps.data()[i] = engine::rl::standard_normal(rng);
-      const torch::Tensor a =
-          mean + torch::exp(ac->log_std) *
-                     torch::from_blob(eps.data(), {n, kActions}, torch::kFloat64).to(torch::kFloat32);
+      const torch::Tensor a = mean + torch::exp(ac->log_std) * to_float(eps);
       const torch::Tensor clipped = a.clamp(-1.0, 1.0).to(torch::kFloat64).contiguous();
-      RowMatrix act = Eigen::Map<const RowMatrix>(clipped.data_ptr<double>(), n, kActions);
+      const RowMatrix act = to_rows(clipped);
       envs.step(act, obs, vs);
       Eigen::VectorXd r = vs.reward;
       bool any_truncated = false;
@@ -343,9 +210,7 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
         b_done[t][i] = (vs.terminated[k] || vs.truncated[k]) ? 1.0f : 0.0f;
       }
       for (const engine::rl::EpisodeEnd& e : vs.ended) {
-        ++p.episodes;
-        p.window.emplace_back(e.reward, e.length);
-        if (p.window.size() > kEpisodeWindow) p.window.pop_front();
+        p.add(e);
         if (run.on_episode) run.on_episode(e);
       }
     }
@@ -413,19 +278,7 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
     }
     ++p.iteration;
     p.rng_state = rng.state();
-    stats = IterationStats{};
-    stats.iteration = p.iteration;
-    stats.env_steps = p.env_steps;
-    stats.episodes = p.episodes;
-    if (!p.window.empty()) {
-      double r = 0, l = 0;
-      for (const auto& [wr, wl] : p.window) {
-        r += wr;
-        l += static_cast<double>(wl);
-      }
-      stats.reward_mean = r / static_cast<double>(p.window.size());
-      stats.length_mean = l / static_cast<double>(p.window.size());
-    }
+    stats = p.stats();
     const double b = static_cast<double>(batches);
     stats.diagnostics = {
         {"policy_loss", pg_sum / b},     {"value_loss", v_sum / b},
@@ -445,11 +298,7 @@ engine::rl::EpisodeEnd evaluate_ppo(const std::filesystem::path& checkpoint, eng
   pin_threads();
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
   PpoConfig c;
-  torch::Tensor hidden;
-  ar.read("hidden", hidden);
-  c.hidden.clear();
-  for (std::int64_t i = 0; i < hidden.numel(); ++i)
-    c.hidden.push_back(static_cast<int>(hidden[i].item<std::int64_t>()));
+  c.hidden = read_hidden(ar);
   ActorCritic ac(env.observation_size(), c);
   RunningNorm norm(env.observation_size());
   load_networks(ar, ac, norm);

@@ -155,6 +155,45 @@ TEST(Train, TheThreadCountChangesNothing) {
   EXPECT_EQ(nlohmann::json::parse(slurp(one / "train.json"))["observation"], "full73");
 }
 
+// SAC, the seed's other learner: its checkpoints hold the replay buffer, so a training killed with SIGKILL
+// resumes to the same curves and policy; one thread or two make no difference.
+TEST(Train, SacResumesExactlyWhateverTheThreadCount) {
+  const std::string sac =
+      " --algo sac --steps 1200 --envs 2 --set iteration_steps=50 --set batch_size=32 "
+      "--set hidden_units=64 --set episode_length=0.5 --set learning_starts=100 "
+      "--checkpoint-every 3 --quiet";
+  const fs::path whole = work_dir() / "sac_reference";
+  fs::remove_all(whole);
+  const Outcome o = gaitsweep("train --out " + whole.string() + sac + " --threads 1");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const std::string curves = slurp(whole / "curves.csv");
+  EXPECT_EQ(
+      curves.rfind("iteration,env_steps,episodes,reward_mean,length_mean,actor_loss,critic_loss,ent_coef,"
+                   "entropy\n",
+                   0),
+      0u);
+  EXPECT_EQ(rows(whole / "curves.csv"), 12);
+  const fs::path dir = work_dir() / "sac_killed";
+  fs::remove_all(dir);
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const std::string cmd =
+        std::string(GAITSWEEP_BIN) + " train --out " + dir.string() + sac + " --threads 2";
+    ::execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  while (rows(dir / "curves.csv") < 4) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+  EXPECT_LT(rows(dir / "curves.csv"), 12);
+  const Outcome resumed = gaitsweep("train --out " + dir.string() + sac + " --threads 2");
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(slurp(dir / "curves.csv"), curves);
+  EXPECT_EQ(slurp(dir / "eval.json"), slurp(whole / "eval.json"));
+}
+
 TEST(Train, BadInputIsNamedWithExitCode2) {
   const fs::path dir = work_dir() / "bad";
   fs::remove_all(dir);
@@ -163,7 +202,9 @@ TEST(Train, BadInputIsNamedWithExitCode2) {
   };
   const Case cases[] = {
       {"--task fly", "task = \"fly\" is unknown; accepted: straight, rough"},
-      {"--algo sac", "--algo sac is not available in this version; accepted: ppo"},
+      {"--algo ddpg", "--algo ddpg is unknown; accepted: ppo, sac"},
+      {"--algo sac --set n_epochs=3", "--set n_epochs is no field; accepted: w_b"},
+      {"--algo sac --set tau=2", "sac: tau = 2 is out of range; accepted: 0 .. 1"},
       {"--set w_q=1", "--set w_q is no field; accepted: w_b, w_e"},
       {"--set w_e=-1", "env: w_e = -1 is out of range; accepted: 0 .. 1e+06"},
       {"--set gamma=2", "ppo: gamma = 2 is out of range; accepted: 0 .. 1"},
