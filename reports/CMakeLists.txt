@@ -37,6 +37,7 @@ add_library(gaitsweep_reports
   replay_page.cpp
   html_report.cpp
   training_curves.cpp
+  energy_table.cpp
   ${page_sources})
 if(GAITSWEEP_THREE_JS)
   target_compile_definitions(gaitsweep_reports PRIVATE GAITSWEEP_HAVE_THREE_JS=1)

@@ -7,6 +7,7 @@
 
 #include "engine/cli/commands.hpp"
 #include "engine/file_io.hpp"
+#include "reports/energy_table.hpp"
 #include "reports/seed_tables_report.hpp"
 
 namespace gaitsweep::cli {
@@ -17,6 +18,7 @@ void add_tables_command(CLI::App& app, int& exit_code) {
     int threads = 0;
     double duration = 10.0;
     std::size_t replicates = 8;
+    std::vector<std::string> trainings;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
@@ -28,8 +30,23 @@ void add_tables_command(CLI::App& app, int& exit_code) {
                   "runs per cell, each an independent CPG start (and box field): cells are mean +- sd")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  cmd->add_option("--trainings", o->trainings,
+                  "gaitsweep train folders of the straight task: write Table XI (table_xi.md, table_xi.csv) "
+                  "from their policies instead of the CPG tables");
   cmd->callback([o, &exit_code] {
     engine::require_output_folder(o->out, "--out");
+    if (!o->trainings.empty()) {
+      std::vector<reports::TrainedPolicy> policies;
+      for (const std::string& d : o->trainings) policies.push_back(reports::read_trained_policy(d));
+      const std::filesystem::path out(o->out);
+      std::filesystem::create_directories(out);
+      const std::string md = reports::energy_table_markdown(policies);
+      engine::write_file(out / "table_xi.md", md);
+      engine::write_file(out / "table_xi.csv", reports::energy_table_csv(policies));
+      std::printf("%s\nwrote %s, table_xi.csv\n", md.c_str(), (out / "table_xi.md").string().c_str());
+      exit_code = kExitOk;
+      return;
+    }
     const auto t0 = std::chrono::steady_clock::now();
     const reports::TablesSummary s = reports::write_seed_tables_report(
         sim::default_a1_model(), o->out, o->duration, o->threads, o->replicates);

@@ -9,6 +9,7 @@
 
 #include "engine/run_record.hpp"
 #include "reports/candidates.hpp"
+#include "reports/energy_table.hpp"
 #include "reports/figure.hpp"
 #include "reports/flatten.hpp"
 #include "reports/results_csv.hpp"
@@ -321,6 +322,34 @@ TEST(TrainingCurves, RowsRoundTripAndTheFigureHoldsTheMeans) {
   }
   EXPECT_THROW((void)read_curves(p), std::invalid_argument);
   std::filesystem::remove(p);
+}
+
+}  // namespace
+}  // namespace gaitsweep::reports
+
+namespace gaitsweep::reports {
+namespace {
+
+// Table XI: policies grouped by w_e, mean ± sd over each group, the seed's value beside, and a weight the
+// seed did not train gets a column of its own.
+TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
+  std::vector<TrainedPolicy> p(4);
+  p[0].w_e = 0.008, p[0].cot = 1.2, p[0].v_base = 1.0, p[0].env_steps = 1000;
+  p[1].w_e = 0.008, p[1].cot = 1.4, p[1].v_base = 2.0, p[1].env_steps = 1000, p[1].fell = true;
+  p[2].w_e = 0.032, p[2].cot = 0.9, p[2].v_base = 0.5, p[2].env_steps = 2000;
+  p[3].w_e = 0.1, p[3].cot = std::nullopt, p[3].v_base = 0.0, p[3].env_steps = 3000;
+  const std::string md = energy_table_markdown(p);
+  EXPECT_NE(md.find("| | w_e = 0.000 | w_e = 0.008 | w_e = 0.032 | w_e = 0.100 |"), std::string::npos) << md;
+  // CoT 1.2 and 1.4: mean 1.3, sample sd 0.141.
+  EXPECT_NE(md.find("1.300 ± 0.141 (2 policies) — seed 1.400"), std::string::npos) << md;
+  EXPECT_NE(md.find("1.500 ± 0.707 (2 policies) — seed 5.382"), std::string::npos) << md;
+  EXPECT_NE(md.find("0.900 (1 policy) — seed 1.166"), std::string::npos) << md;
+  EXPECT_NE(md.find("| - — seed 1.383 |"), std::string::npos) << md;  // no policy trained without energy
+  EXPECT_NE(md.find("| fell in the evaluation episode | - | 1 of 2 | 0 of 1 | 0 of 1 |"), std::string::npos)
+      << md;
+  const std::string csv = energy_table_csv(p);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
+  EXPECT_NE(csv.find(",ppo,0.1,0,3000,,0,0\n"), std::string::npos) << csv;
 }
 
 }  // namespace
