@@ -78,7 +78,7 @@ void Rollout::after_step(const gaits::ControllerOutput& out, std::optional<sim::
     return;
   }
   metrics_->record(out, world_->state());
-  if (trace_) trace_->record(k, controller_, world_->state());
+  if (trace_) trace_->record(k, controller_, out, world_->state());
 }
 
 bool Rollout::finished() const {

@@ -55,7 +55,8 @@ TraceWriter::TraceWriter(std::ostream& out, int every) : out_(out), every_(every
   line_.reserve(4096);
 }
 
-void TraceWriter::record(long step, const gaits::CpgController& c, const sim::SimState& s) {
+void TraceWriter::record(long step, const gaits::CpgController& c, const gaits::ControllerOutput& o,
+                         const sim::SimState& s) {
   if (step % every_ != 0) return;
   line_.clear();
   char buf[32];
@@ -69,7 +70,6 @@ void TraceWriter::record(long step, const gaits::CpgController& c, const sim::Si
     append(line_, d.r_dot[leg]);
     append(line_, d.theta_dot[leg]);
   }
-  const gaits::ControllerOutput& o = c.output();
   for (int leg = 0; leg < 4; ++leg) {
     for (int a = 0; a < 3; ++a) append(line_, o.p_desired[leg][a]);
     for (int a = 0; a < 3; ++a) append(line_, o.p_actual[leg][a]);

@@ -15,7 +15,9 @@ class TraceWriter {
   /// Writes the header at once; then every `every`-th step is a row.
   TraceWriter(std::ostream& out, int every = 1);
 
-  void record(long step, const gaits::CpgController& controller, const sim::SimState& state);
+  /// The controller's CPG state and the output that acted (the controller's own, or a policy's).
+  void record(long step, const gaits::CpgController& controller, const gaits::ControllerOutput& out,
+              const sim::SimState& state);
 
   /// The column names, in order.
   [[nodiscard]] static const std::vector<std::string>& columns();

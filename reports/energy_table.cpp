@@ -47,10 +47,9 @@ std::string spread(const std::vector<double>& v, int digits) {
 
 TrainedPolicy read_trained_policy(const std::filesystem::path& dir) {
   const std::filesystem::path id_file = dir / "train.json", eval_file = dir / "eval.json";
-  const nlohmann::json id =
-      engine::parse_json_input(engine::read_file(id_file, "--trainings"), id_file.string());
+  const nlohmann::json id = engine::parse_json_input(engine::read_file(id_file, "--rl"), id_file.string());
   const nlohmann::json ev =
-      engine::parse_json_input(engine::read_file(eval_file, "--trainings"), eval_file.string());
+      engine::parse_json_input(engine::read_file(eval_file, "--rl"), eval_file.string());
   if (id.value("task", "") != "straight")
     throw engine::ConfigError(id_file.string() + ": task " + id.value("task", "?") +
                               "; Table XI compares trainings of the straight task");
@@ -61,10 +60,14 @@ TrainedPolicy read_trained_policy(const std::filesystem::path& dir) {
   if (id.contains("set") && id["set"].contains("w_e")) p.w_e = id["set"]["w_e"].get<double>();
   const Curves c = read_curves(dir / "curves.csv");
   p.env_steps = c.rows.empty() ? 0 : c.rows.back().env_steps;
-  const nlohmann::json& run = ev.at("run");
-  if (run.contains("cot") && run["cot"].is_number()) p.cot = run["cot"].get<double>();
-  p.v_base = run.value("v_base", 0.0);
-  p.fell = ev.value("fell", false);
+  try {
+    const nlohmann::json& mean = ev.at("mean");
+    if (mean.at("cot").is_number()) p.cot = mean["cot"].get<double>();
+    p.v_base = mean.at("v_base").get<double>();
+    p.fell = ev.at("falls").get<int>() > 0;
+  } catch (const nlohmann::json::exception& e) {
+    throw engine::ConfigError(eval_file.string() + " is no gaitsweep evaluation: " + e.what());
+  }
   return p;
 }
 

@@ -20,7 +20,7 @@ struct TrainedPolicy {
   long env_steps = 0;         ///< trained for
   std::optional<double> cot;  ///< eq. 27 (the seed's eq. 32) over the evaluation episode
   double v_base = 0.0;        ///< average speed over it [m/s]
-  bool fell = false;
+  bool fell = false;  ///< in any of its evaluation episodes
 };
 
 /// Reads DIR/train.json, DIR/eval.json and DIR/curves.csv; ConfigError naming the file when one is missing

@@ -26,6 +26,8 @@ add_library(gaitsweep_search
   estimate.cpp
   baselines.cpp
   search_bench.cpp
+  rl/advantage.cpp
+  rl/play_episode.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)
 target_include_directories(gaitsweep_search PUBLIC ${GAITSWEEP_SOURCE_DIR})
@@ -39,7 +41,7 @@ if(GAITSWEEP_TORCH)
 endif()
 if(Torch_FOUND)
   add_library(gaitsweep_learn rl/ppo.cpp rl/sac.cpp)
-  target_link_libraries(gaitsweep_learn PUBLIC gaitsweep_engine PRIVATE ${TORCH_LIBRARIES})
+  target_link_libraries(gaitsweep_learn PUBLIC gaitsweep_search PRIVATE ${TORCH_LIBRARIES})
   target_compile_definitions(gaitsweep_learn PUBLIC GAITSWEEP_HAVE_TORCH=1)
   message(STATUS "gaitsweep: LibTorch ${Torch_VERSION} found; building the learners (gaitsweep train)")
 endif()

@@ -18,7 +18,7 @@ void add_tables_command(CLI::App& app, int& exit_code) {
     int threads = 0;
     double duration = 10.0;
     std::size_t replicates = 8;
-    std::vector<std::string> trainings;
+    std::vector<std::string> rl;
   };
   auto o = std::make_shared<Options>();
   CLI::App* cmd =
@@ -30,14 +30,14 @@ void add_tables_command(CLI::App& app, int& exit_code) {
                   "runs per cell, each an independent CPG start (and box field): cells are mean +- sd")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  cmd->add_option("--trainings", o->trainings,
+  cmd->add_option("--rl", o->rl,
                   "gaitsweep train folders of the straight task: write Table XI (table_xi.md, table_xi.csv) "
                   "from their policies instead of the CPG tables");
   cmd->callback([o, &exit_code] {
     engine::require_output_folder(o->out, "--out");
-    if (!o->trainings.empty()) {
+    if (!o->rl.empty()) {
       std::vector<reports::TrainedPolicy> policies;
-      for (const std::string& d : o->trainings) policies.push_back(reports::read_trained_policy(d));
+      for (const std::string& d : o->rl) policies.push_back(reports::read_trained_policy(d));
       const std::filesystem::path out(o->out);
       std::filesystem::create_directories(out);
       const std::string md = reports::energy_table_markdown(policies);

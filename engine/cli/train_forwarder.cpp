@@ -15,29 +15,42 @@
 
 namespace gaitsweep::cli {
 
-void add_train_forwarder(CLI::App& app, int& exit_code) {
-  CLI::App* cmd =
-      app.add_subcommand("train",
-                         "Learn an A1 policy with PPO or SAC (the seed's section III), resumable; "
-                         "gaitsweep train --help for its options");
+namespace {
+
+// `gaitsweep NAME args...` runs `gaitsweep-train NAME args...` in this process's place.
+void forward(CLI::App& app, const char* name, const char* help, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand(name, help);
   cmd->prefix_command();
   cmd->set_help_flag();  // the helper prints the help
-  cmd->callback([cmd, &exit_code] {
+  cmd->callback([cmd, name, &exit_code] {
     std::error_code ec;
     const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
     const std::filesystem::path helper = self.parent_path() / "gaitsweep-train";
     if (ec || !std::filesystem::exists(helper))
-      throw engine::ConfigError("train: this gaitsweep was built without LibTorch (no " + helper.string() +
-                                "); install libtorch-dev and rebuild");
-    std::vector<std::string> args = {helper.string(), "train"};
+      throw engine::ConfigError(std::string(name) + ": this gaitsweep was built without LibTorch (no " +
+                                helper.string() + "); install libtorch-dev and rebuild");
+    std::vector<std::string> args = {helper.string(), name};
     for (const std::string& a : cmd->remaining()) args.push_back(a);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     ::execv(helper.c_str(), argv.data());
     exit_code = kExitFailure;
-    throw std::runtime_error("train: cannot start " + helper.string() + ": " + std::strerror(errno));
+    throw std::runtime_error(std::string(name) + ": cannot start " + helper.string() + ": " +
+                             std::strerror(errno));
   });
+}
+
+}  // namespace
+
+void add_train_forwarder(CLI::App& app, int& exit_code) {
+  forward(app, "train",
+          "Learn an A1 policy with PPO or SAC (the seed's section III), resumable; gaitsweep train --help "
+          "for more",
+          exit_code);
+  forward(app, "eval",
+          "Play a trained policy: speed, CoT, falls, reward terms; gaitsweep eval --help for more",
+          exit_code);
 }
 
 }  // namespace gaitsweep::cli

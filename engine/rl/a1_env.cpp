@@ -68,9 +68,9 @@ void A1Env::observe_noisy(Eigen::Ref<Eigen::VectorXd> obs) {
   }
 }
 
-void A1Env::reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs) {
+void A1Env::reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs, TraceWriter* trace) {
   rollout_.reset();
-  rollout_ = std::make_unique<Rollout>(model_, episode_scenario(config_, episode_seed), nullptr, &cache_);
+  rollout_ = std::make_unique<Rollout>(model_, episode_scenario(config_, episode_seed), trace, &cache_);
   rollout_->start();
   noise_ = gaits::SplitMix64(gaits::derive_seed(episode_seed, kNoiseStream));
   ended_ = false;
@@ -101,11 +101,12 @@ EnvStep A1Env::step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<
   const double elapsed = static_cast<double>(steps) * config_.dt;
   const Eigen::Vector3d dp =
       r.failure ? Eigen::Vector3d::Zero() : Eigen::Vector3d(st.p_world_base - p_before);
+  const double r_f = fall_reward(fallen);
   if (config_.task == Task::straight) {
-    r.reward = straight_reward(
-        config_.straight,
-        progress_reward(p_before.x(), p_before.x() + dp.x(), config_.straight.v_max * elapsed),
-        energy_reward(r.failure ? 0.0 : energy), fall_reward(fallen));
+    const double r_b = progress_reward(p_before.x(), p_before.x() + dp.x(), config_.straight.v_max * elapsed);
+    const double r_e = energy_reward(r.failure ? 0.0 : energy);
+    r.reward = straight_reward(config_.straight, r_b, r_e, r_f);
+    r.terms = {{"r_b", r_b}, {"r_e", r_e}, {"r_f", r_f}};
   } else {
     const RoughWeights& w = config_.rough;
     const Eigen::Vector2d v_real =
@@ -113,10 +114,12 @@ EnvStep A1Env::step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<
     const bool zero_command = w.v_cmd.norm() == 0.0;
     const double d_real = zero_command ? dp.head<2>().norm() : dp.head<2>().dot(w.v_cmd.normalized());
     const Eigen::Vector3d rpy = r.failure ? Eigen::Vector3d::Zero() : st.rpy;
-    r.reward = rough_reward(w, direction_reward(projected_direction(v_real, w.v_cmd)),
-                            advancement_reward(d_real, w.v_cmd.norm() * elapsed, zero_command),
-                            stabilisation_reward(v_real, w.v_cmd, roll_pitch_reward(rpy.x(), rpy.y())),
-                            height_reward(r.failure ? 0.0 : st.p_world_base.z()), fall_reward(fallen));
+    const double r_lv = direction_reward(projected_direction(v_real, w.v_cmd));
+    const double r_adv = advancement_reward(d_real, w.v_cmd.norm() * elapsed, zero_command);
+    const double r_bs = stabilisation_reward(v_real, w.v_cmd, roll_pitch_reward(rpy.x(), rpy.y()));
+    const double r_hb = height_reward(r.failure ? 0.0 : st.p_world_base.z());
+    r.reward = rough_reward(w, r_lv, r_adv, r_bs, r_hb, r_f);
+    r.terms = {{"r_lv", r_lv}, {"r_adv", r_adv}, {"r_bs", r_bs}, {"r_hb", r_hb}, {"r_f", r_f}};
   }
   if (!std::isfinite(r.reward)) {
     r.reward = config_.task == Task::straight ? -config_.straight.w_f : -config_.rough.w_f;

@@ -13,6 +13,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -26,6 +29,9 @@ namespace gaitsweep::engine::rl {
 
 struct EnvStep {
   double reward = 0.0;
+  /// The reward's terms before their weights: r_b, r_e, r_f (straight) or r_lv, r_adv, r_bs, r_hb, r_f
+  /// (rough).
+  std::vector<std::pair<std::string_view, double>> terms;
   bool terminated = false;  ///< fell, or the simulation failed (then `failure` says why)
   bool truncated = false;   ///< the episode's length was reached
   std::optional<std::string> failure;
@@ -42,8 +48,9 @@ class A1Env {
   [[nodiscard]] int observation_size() const { return observation_size_; }
   [[nodiscard]] const EnvConfig& config() const { return config_; }
 
-  /// Starts the episode of `episode_seed` and writes its first observation.
-  void reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs);
+  /// Starts the episode of `episode_seed` and writes its first observation. With a trace, every k-th
+  /// simulation step of the episode is written to it (as `gaitsweep run --trace`).
+  void reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs, TraceWriter* trace = nullptr);
   /// One policy step; writes the next observation. Throws std::logic_error after the episode ended.
   EnvStep step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<Eigen::VectorXd> obs);
 

@@ -1,5 +1,8 @@
 #include "search/rl/ppo.hpp"
 
+#include "search/rl/advantage.hpp"
+#include "search/rl/losses.hpp"
+#include "search/rl/policy.hpp"
 #include "search/rl/torch_support.hpp"
 
 #include <numbers>
@@ -11,23 +14,16 @@ namespace gaitsweep::search::rl {
 namespace {
 
 using namespace detail;
-constexpr int kActions = engine::rl::kActionSize;
 
 struct ActorCriticImpl : torch::nn::Module {
-  ActorCriticImpl(int obs, const PpoConfig& c)
-      : pi(register_module("pi", mlp(obs, c.hidden, kActions, Activation::tanh, 0.01))),
+  ActorCriticImpl(int obs, int actions, const PpoConfig& c)
+      : pi(register_module("pi", mlp(obs, c.hidden, actions, Activation::tanh, 0.01))),
         vf(register_module("vf", mlp(obs, c.hidden, 1, Activation::tanh, 1.0))),
-        log_std(register_parameter("log_std", torch::full({kActions}, c.log_std_init))) {}
+        log_std(register_parameter("log_std", torch::full({actions}, c.log_std_init))) {}
   torch::nn::Sequential pi, vf;
   torch::Tensor log_std;
 };
 TORCH_MODULE(ActorCritic);
-
-// The diagonal Gaussian's log-density of each row of `a`, summed over the action's dimensions.
-torch::Tensor log_prob(const torch::Tensor& a, const torch::Tensor& mean, const torch::Tensor& log_std) {
-  const torch::Tensor z = (a - mean) * torch::exp(-log_std);
-  return (-0.5 * z * z - log_std - 0.5 * std::log(2.0 * std::numbers::pi)).sum(-1);
-}
 
 torch::Tensor entropy(const torch::Tensor& log_std) {
   return (0.5 + 0.5 * std::log(2.0 * std::numbers::pi) + log_std).sum();
@@ -35,7 +31,7 @@ torch::Tensor entropy(const torch::Tensor& log_std) {
 
 void save_checkpoint(const std::filesystem::path& path, const PpoConfig& c, ActorCritic& ac,
                      torch::optim::Adam& opt, const RunningNorm& norm, const Progress& p,
-                     const engine::rl::VecEnv& envs) {
+                     const engine::rl::VectorEnv& envs) {
   torch::serialize::OutputArchive ar;
   ac->save(ar);
   torch::serialize::OutputArchive opt_ar;
@@ -142,13 +138,14 @@ long checkpoint_iteration(const std::filesystem::path& checkpoint) {
   return Progress::load(ar).iteration;
 }
 
-IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const TrainRun& run) {
+IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const TrainRun& run) {
   validate(c);
   pin_threads();
   torch::manual_seed(run.seed);
   const int n = envs.size();
   const int d = envs.observation_size();
-  ActorCritic ac(d, c);
+  const int a_dim = envs.action_size();
+  ActorCritic ac(d, a_dim, c);
   torch::optim::Adam opt(ac->parameters(), torch::optim::AdamOptions(c.learning_rate).eps(1e-5));
   RunningNorm norm(d);
   Progress p;
@@ -173,7 +170,7 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
   while (p.env_steps < run.total_steps) {
     // Collect n_steps in every environment with the current stochastic policy.
     torch::Tensor b_obs = torch::empty({T, n, d});
-    torch::Tensor b_act = torch::empty({T, n, kActions});
+    torch::Tensor b_act = torch::empty({T, n, a_dim});
     torch::Tensor b_logp = torch::empty({T, n});
     torch::Tensor b_val = torch::empty({T, n});
     torch::Tensor b_rew = torch::empty({T, n});
@@ -184,7 +181,7 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
       torch::NoGradGuard no_grad;
       const torch::Tensor mean = ac->pi->forward(o);
       const torch::Tensor value = value_of(ac, o);
-      RowMatrix eps(n, kActions);
+      RowMatrix eps(n, a_dim);
       for (long i = 0; i < eps.size(); ++i) eps.data()[i] = engine::rl::standard_normal(rng);
       const torch::Tensor a = mean + torch::exp(ac->log_std) * to_float(eps);
       const torch::Tensor clipped = a.clamp(-1.0, 1.0).to(torch::kFloat64).contiguous();
@@ -202,7 +199,7 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
       }
       b_obs[t] = o;
       b_act[t] = a;
-      b_logp[t] = log_prob(a, mean, ac->log_std);
+      b_logp[t] = gaussian_log_prob(a, mean, ac->log_std);
       b_val[t] = value;
       b_rew[t] = to_tensor(r).to(torch::kFloat32);
       for (int i = 0; i < n; ++i) {
@@ -217,25 +214,19 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
     p.env_steps += M;
 
     // GAE(lambda) backwards from the value of where the iteration stopped.
-    torch::Tensor b_adv = torch::zeros({T, n});
+    Eigen::VectorXd last_value;
     {
       torch::NoGradGuard no_grad;
-      torch::Tensor next_value = value_of(ac, norm.normalise(obs));
-      torch::Tensor gae = torch::zeros({n});
-      for (long t = T - 1; t >= 0; --t) {
-        const torch::Tensor live = 1.0 - b_done[t];
-        const torch::Tensor delta = b_rew[t] + c.gamma * next_value * live - b_val[t];
-        gae = delta + c.gamma * c.gae_lambda * live * gae;
-        b_adv[t] = gae;
-        next_value = b_val[t];
-      }
+      last_value = to_vector(value_of(ac, norm.normalise(obs)));
     }
+    const Advantages estimate =
+        gae(to_rows(b_rew), to_rows(b_val), to_rows(b_done), last_value, c.gamma, c.gae_lambda);
     const torch::Tensor f_obs = b_obs.view({M, d});
-    const torch::Tensor f_act = b_act.view({M, kActions});
+    const torch::Tensor f_act = b_act.view({M, a_dim});
     const torch::Tensor f_logp = b_logp.view({M});
     const torch::Tensor f_val = b_val.view({M});
-    const torch::Tensor f_adv = b_adv.view({M});
-    const torch::Tensor f_ret = f_adv + f_val;
+    const torch::Tensor f_adv = to_float(estimate.advantage).view({M});
+    const torch::Tensor f_ret = to_float(estimate.returns).view({M});
 
     // Epochs of minibatches in an order of our drawing.
     double pg_sum = 0, v_sum = 0, ent_sum = 0, kl_sum = 0, clip_sum = 0;
@@ -251,16 +242,12 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
         const torch::Tensor a = f_act.index_select(0, idx);
         torch::Tensor adv = f_adv.index_select(0, idx);
         if (adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
-        const torch::Tensor logp = log_prob(a, ac->pi->forward(o), ac->log_std);
+        const torch::Tensor logp = gaussian_log_prob(a, ac->pi->forward(o), ac->log_std);
         const torch::Tensor ratio = torch::exp(logp - f_logp.index_select(0, idx));
-        const torch::Tensor pg =
-            -torch::min(ratio * adv, torch::clamp(ratio, 1.0 - c.clip_range, 1.0 + c.clip_range) * adv)
-                 .mean();
+        const torch::Tensor pg = ppo_policy_loss(ratio, adv, c.clip_range);
         const torch::Tensor v = value_of(ac, o);
         const torch::Tensor v_old = f_val.index_select(0, idx);
-        const torch::Tensor v_pred =
-            c.clip_range_vf > 0 ? v_old + torch::clamp(v - v_old, -c.clip_range_vf, c.clip_range_vf) : v;
-        const torch::Tensor v_loss = torch::mse_loss(v_pred, f_ret.index_select(0, idx));
+        const torch::Tensor v_loss = ppo_value_loss(v, v_old, f_ret.index_select(0, idx), c.clip_range_vf);
         const torch::Tensor ent = entropy(ac->log_std);
         const torch::Tensor loss = pg - c.ent_coef * ent + c.vf_coef * v_loss;
         opt.zero_grad();
@@ -293,35 +280,20 @@ IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& c, const Tra
   return stats;
 }
 
-engine::rl::EpisodeEnd evaluate_ppo(const std::filesystem::path& checkpoint, engine::rl::A1Env& env,
-                                    std::uint64_t episode_seed) {
+Policy load_ppo_policy(const std::filesystem::path& checkpoint, int observation_size, int action_size) {
   pin_threads();
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
   PpoConfig c;
   c.hidden = read_hidden(ar);
-  ActorCritic ac(env.observation_size(), c);
-  RunningNorm norm(env.observation_size());
-  load_networks(ar, ac, norm);
-  torch::NoGradGuard no_grad;
-  Eigen::VectorXd obs(env.observation_size());
-  env.reset(episode_seed, obs);
-  engine::rl::EpisodeEnd end;
-  while (true) {
-    RowMatrix row = obs.transpose();
-    const torch::Tensor a =
-        ac->pi->forward(norm.normalise(row)).clamp(-1.0, 1.0).to(torch::kFloat64).contiguous();
-    const Eigen::VectorXd u = Eigen::Map<const Eigen::VectorXd>(a.data_ptr<double>(), kActions);
-    const engine::rl::EnvStep s = env.step(u, obs);
-    end.reward += s.reward;
-    ++end.length;
-    if (s.terminated || s.truncated) {
-      end.fell = s.terminated;
-      end.failure = s.failure;
-      break;
-    }
-  }
-  end.metrics = env.metrics();
-  return end;
+  auto ac = std::make_shared<ActorCritic>(observation_size, action_size, c);
+  auto norm = std::make_shared<RunningNorm>(observation_size);
+  load_networks(ar, *ac, *norm);
+  return [ac, norm](const Eigen::VectorXd& obs) {
+    torch::NoGradGuard no_grad;
+    const RowMatrix row = obs.transpose();
+    return Eigen::VectorXd(
+        to_rows((*ac)->pi->forward(norm->normalise(row)).clamp(-1.0, 1.0)).row(0).transpose());
+  };
 }
 
 }  // namespace gaitsweep::search::rl

@@ -1,8 +1,8 @@
 #pragma once
-// Proximal Policy Optimization (the seed's learner, section III.B.2) on LibTorch, over a VecEnv: a Gaussian
-// MLP policy and an MLP value function, clipped surrogate, GAE(lambda), clipped value loss, entropy bonus,
-// gradient-norm clipping, Adam, minibatches over epochs, running observation normalisation.
-// Torch stays inside ppo.cpp (each translation unit that includes it costs 20-40 s to compile).
+// Proximal Policy Optimization (the seed's learner, section III.B.2) on LibTorch, over a VectorEnv: a
+// Gaussian MLP policy and an MLP value function, clipped surrogate, GAE(lambda), clipped value loss, entropy
+// bonus, gradient-norm clipping, Adam, minibatches over epochs, running observation normalisation. Torch
+// stays inside ppo.cpp (each translation unit that includes it costs 20-40 s to compile).
 //
 // Training is deterministic for a seed: Torch runs on one intra-op thread, every random draw (initial
 // weights aside, which come from torch::manual_seed) is ours, and the environments do not depend on the
@@ -44,13 +44,9 @@ bool set_ppo_field(PpoConfig& c, std::string_view name, double value);
 /// Trains (or resumes) until total_steps; returns the last iteration's stats. One iteration is n_steps in
 /// every environment, then the update; its diagnostics: policy_loss, value_loss, entropy, approx_kl,
 /// clip_fraction, std_mean (the actions' mean standard deviation).
-IterationStats train_ppo(engine::rl::VecEnv& envs, const PpoConfig& config, const TrainRun& run);
+IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& config, const TrainRun& run);
 
 /// The iteration a checkpoint holds (0 when there is none), without loading the networks.
 [[nodiscard]] long checkpoint_iteration(const std::filesystem::path& checkpoint);
-
-/// Plays one episode of `env` with the checkpoint's deterministic policy (the mean action).
-engine::rl::EpisodeEnd evaluate_ppo(const std::filesystem::path& checkpoint, engine::rl::A1Env& env,
-                                    std::uint64_t episode_seed);
 
 }  // namespace gaitsweep::search::rl

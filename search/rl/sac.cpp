@@ -5,13 +5,14 @@
 
 #include "engine/rl/a1_env.hpp"
 #include "gaits/random.hpp"
+#include "search/rl/losses.hpp"
+#include "search/rl/policy.hpp"
 #include "search/rl/torch_support.hpp"
 
 namespace gaitsweep::search::rl {
 namespace {
 
 using namespace detail;
-constexpr int kActions = engine::rl::kActionSize;
 
 torch::nn::Sequential body(int in, const std::vector<int>& hidden) {
   torch::nn::Sequential s;
@@ -27,10 +28,10 @@ torch::nn::Sequential body(int in, const std::vector<int>& hidden) {
 // The squashed Gaussian policy: a ReLU trunk, then the mean and the log standard deviation (clamped to
 // [-20, 2]) of the action before its tanh.
 struct ActorImpl : torch::nn::Module {
-  ActorImpl(int obs, const std::vector<int>& hidden)
+  ActorImpl(int obs, int actions, const std::vector<int>& hidden)
       : trunk(register_module("trunk", body(obs, hidden))),
-        mu(register_module("mu", torch::nn::Linear(hidden.back(), kActions))),
-        log_std(register_module("log_std", torch::nn::Linear(hidden.back(), kActions))) {}
+        mu(register_module("mu", torch::nn::Linear(hidden.back(), actions))),
+        log_std(register_module("log_std", torch::nn::Linear(hidden.back(), actions))) {}
   std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& o) {
     const torch::Tensor h = trunk->forward(o);
     return {mu->forward(h), log_std->forward(h).clamp(-20.0, 2.0)};
@@ -41,8 +42,8 @@ struct ActorImpl : torch::nn::Module {
 TORCH_MODULE(Actor);
 
 struct CriticImpl : torch::nn::Module {
-  CriticImpl(int obs, const std::vector<int>& hidden)
-      : q(register_module("q", mlp(obs + kActions, hidden, 1, Activation::relu, 0.0))) {}
+  CriticImpl(int obs, int actions, const std::vector<int>& hidden)
+      : q(register_module("q", mlp(obs + actions, hidden, 1, Activation::relu, 0.0))) {}
   torch::Tensor forward(const torch::Tensor& o, const torch::Tensor& a) {
     return q->forward(torch::cat({o, a}, 1)).squeeze(-1);
   }
@@ -54,7 +55,7 @@ TORCH_MODULE(Critic);
 // Haarnoja et al. 2018: the Gaussian's, less sum log(1 - a^2)).
 std::pair<torch::Tensor, torch::Tensor> sample(Actor& actor, const torch::Tensor& o, gaits::SplitMix64& rng) {
   const auto [mu, log_std] = actor->forward(o);
-  RowMatrix eps(o.size(0), kActions);
+  RowMatrix eps(o.size(0), mu.size(1));
   for (long i = 0; i < eps.size(); ++i) eps.data()[i] = engine::rl::standard_normal(rng);
   const torch::Tensor e = to_float(eps);
   const torch::Tensor a = torch::tanh(mu + torch::exp(log_std) * e);
@@ -73,14 +74,14 @@ void polyak(Critic& target, Critic& source, double tau) {
 // The replay buffer: raw observations, actions, rewards and whether the episode terminated (a time limit is
 // no termination: the next observation is then where the episode stopped, and its value is bootstrapped).
 struct Replay {
-  Replay(long capacity, int d) : capacity(capacity), d(d) {}
-  void add(const RowMatrix& o, const RowMatrix& a, const Eigen::VectorXd& r, const RowMatrix& next,
+  Replay(long capacity, int d, int a) : capacity(capacity), d(d), a(a) {}
+  void add(const RowMatrix& o, const RowMatrix& actions, const Eigen::VectorXd& r, const RowMatrix& next,
            const std::vector<std::uint8_t>& terminated) {
     for (long i = 0; i < o.rows(); ++i) {
       if (static_cast<long>(rew.size()) < capacity) {
         obs.resize(obs.size() + static_cast<std::size_t>(d));
         nxt.resize(nxt.size() + static_cast<std::size_t>(d));
-        act.resize(act.size() + kActions);
+        act.resize(act.size() + static_cast<std::size_t>(a));
         rew.push_back(0);
         done.push_back(0);
       }
@@ -89,8 +90,9 @@ struct Replay {
         obs[k * static_cast<std::size_t>(d) + static_cast<std::size_t>(j)] = static_cast<float>(o(i, j));
         nxt[k * static_cast<std::size_t>(d) + static_cast<std::size_t>(j)] = static_cast<float>(next(i, j));
       }
-      for (int j = 0; j < kActions; ++j)
-        act[k * kActions + static_cast<std::size_t>(j)] = static_cast<float>(a(i, j));
+      for (int j = 0; j < a; ++j)
+        act[k * static_cast<std::size_t>(a) + static_cast<std::size_t>(j)] =
+            static_cast<float>(actions(i, j));
       rew[k] = static_cast<float>(r[i]);
       done[k] = terminated[static_cast<std::size_t>(i)] ? 1.0f : 0.0f;
       pos = (pos + 1) % capacity;
@@ -126,18 +128,18 @@ struct Replay {
     pos = static_cast<long>(p[0].item<std::int64_t>());
   }
   long capacity;
-  int d;
+  int d, a;
   long pos = 0;
   std::vector<float> obs, nxt, act, rew, done;
 };
 
 struct Nets {
-  Nets(int d, const SacConfig& c)
-      : actor(d, c.hidden),
-        q1(d, c.hidden),
-        q2(d, c.hidden),
-        q1_target(d, c.hidden),
-        q2_target(d, c.hidden),
+  Nets(int d, int a, const SacConfig& c)
+      : actor(d, a, c.hidden),
+        q1(d, a, c.hidden),
+        q2(d, a, c.hidden),
+        q1_target(d, a, c.hidden),
+        q2_target(d, a, c.hidden),
         log_alpha(torch::full({1}, std::log(c.init_ent_coef)).requires_grad_(true)),
         actor_opt(actor->parameters(), torch::optim::AdamOptions(c.learning_rate)),
         critic_opt(critics(), torch::optim::AdamOptions(c.learning_rate)),
@@ -233,7 +235,7 @@ void require_in(const Field& f, double v, bool whole) {
 
 void save_checkpoint(const std::filesystem::path& path, const SacConfig& c, Nets& nets,
                      const RunningNorm& norm, const Replay& replay, const Progress& p,
-                     const engine::rl::VecEnv& envs) {
+                     const engine::rl::VectorEnv& envs) {
   torch::serialize::OutputArchive ar;
   nets.save(ar);
   write_hidden(ar, c.hidden);
@@ -284,15 +286,16 @@ long sac_checkpoint_iteration(const std::filesystem::path& checkpoint) {
   return Progress::load(ar).iteration;
 }
 
-IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& c, const TrainRun& run) {
+IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& c, const TrainRun& run) {
   validate(c);
   pin_threads();
   torch::manual_seed(run.seed);
   const int n = envs.size();
   const int d = envs.observation_size();
-  Nets nets(d, c);
+  const int a_dim = envs.action_size();
+  Nets nets(d, a_dim, c);
   RunningNorm norm(d);
-  Replay replay(std::min<long>(c.buffer_size, std::max<long>(run.total_steps, 1)), d);
+  Replay replay(std::min<long>(c.buffer_size, std::max<long>(run.total_steps, 1)), d, a_dim);
   Progress p;
   p.rng_state = gaits::derive_seed(run.seed, 1);
   if (std::filesystem::exists(run.checkpoint)) {
@@ -309,7 +312,7 @@ IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& c, const Tra
     load_episodes_started(ar, envs);
   }
   gaits::SplitMix64 rng(p.rng_state);
-  const double target_entropy = -static_cast<double>(kActions);
+  const double target_entropy = -static_cast<double>(a_dim);
 
   RowMatrix obs;
   envs.reset_all(obs);
@@ -320,7 +323,7 @@ IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& c, const Tra
     long updates = 0;
     for (int step = 0; step < c.iteration_steps && p.env_steps < run.total_steps; ++step) {
       norm.update(obs);
-      RowMatrix act(n, kActions);
+      RowMatrix act(n, a_dim);
       if (p.env_steps < c.learning_starts) {
         for (long i = 0; i < act.size(); ++i) act.data()[i] = rng.uniform(-1.0, 1.0);
       } else {
@@ -342,7 +345,7 @@ IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& c, const Tra
       if (p.env_steps < c.learning_starts || (step + 1) % c.train_freq != 0) continue;
       for (int g = 0; g < c.gradient_steps; ++g) {
         RowMatrix bo(c.batch_size, d), bn(c.batch_size, d);
-        torch::Tensor ba = torch::empty({c.batch_size, kActions}), br = torch::empty({c.batch_size}),
+        torch::Tensor ba = torch::empty({c.batch_size, a_dim}), br = torch::empty({c.batch_size}),
                       bd = torch::empty({c.batch_size});
         for (int b = 0; b < c.batch_size; ++b) {
           const auto k = static_cast<std::size_t>(rng.next() % static_cast<std::uint64_t>(replay.size()));
@@ -350,7 +353,8 @@ IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& c, const Tra
             bo(b, j) = replay.obs[k * static_cast<std::size_t>(d) + static_cast<std::size_t>(j)];
             bn(b, j) = replay.nxt[k * static_cast<std::size_t>(d) + static_cast<std::size_t>(j)];
           }
-          ba[b] = torch::from_blob(&replay.act[k * kActions], {kActions}, torch::kFloat32);
+          ba[b] =
+              torch::from_blob(&replay.act[k * static_cast<std::size_t>(a_dim)], {a_dim}, torch::kFloat32);
           br[b] = replay.rew[k];
           bd[b] = replay.done[k];
         }
@@ -368,9 +372,8 @@ IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& c, const Tra
         {
           torch::NoGradGuard no_grad;
           const auto [a2, logp2] = sample(nets.actor, o2, rng);
-          const torch::Tensor q_next =
-              torch::min(nets.q1_target->forward(o2, a2), nets.q2_target->forward(o2, a2)) - alpha * logp2;
-          target = br + (1.0 - bd) * c.gamma * q_next;
+          target = sac_soft_target(br, bd, c.gamma, nets.q1_target->forward(o2, a2),
+                                   nets.q2_target->forward(o2, a2), alpha, logp2);
         }
         const torch::Tensor critic_loss = 0.5 * (torch::mse_loss(nets.q1->forward(o, ba), target) +
                                                  torch::mse_loss(nets.q2->forward(o, ba), target));
@@ -409,34 +412,26 @@ IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& c, const Tra
   return stats;
 }
 
-engine::rl::EpisodeEnd evaluate_sac(const std::filesystem::path& checkpoint, engine::rl::A1Env& env,
-                                    std::uint64_t episode_seed) {
+Policy load_sac_policy(const std::filesystem::path& checkpoint, int observation_size, int action_size) {
   pin_threads();
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
-  Actor actor(env.observation_size(), read_hidden(ar));
-  torch::serialize::InputArchive sub;
-  ar.read("actor", sub);
-  actor->load(sub);
-  RunningNorm norm(env.observation_size());
-  norm.load(ar);
-  torch::NoGradGuard no_grad;
-  Eigen::VectorXd obs(env.observation_size());
-  env.reset(episode_seed, obs);
-  engine::rl::EpisodeEnd end;
-  while (true) {
-    const RowMatrix row = obs.transpose();
-    const RowMatrix a = to_rows(torch::tanh(actor->forward(norm.normalise(row)).first));
-    const engine::rl::EnvStep s = env.step(a.row(0).transpose(), obs);
-    end.reward += s.reward;
-    ++end.length;
-    if (s.terminated || s.truncated) {
-      end.fell = s.terminated;
-      end.failure = s.failure;
-      break;
-    }
+  auto actor = std::make_shared<Actor>(observation_size, action_size, read_hidden(ar));
+  try {
+    torch::serialize::InputArchive sub;
+    ar.read("actor", sub);
+    (*actor)->load(sub);
+  } catch (const c10::Error& e) {
+    throw engine::ConfigError("checkpoint does not fit this network (observation size, hidden layers): " +
+                              std::string(e.what_without_backtrace()));
   }
-  end.metrics = env.metrics();
-  return end;
+  auto norm = std::make_shared<RunningNorm>(observation_size);
+  norm->load(ar);
+  return [actor, norm](const Eigen::VectorXd& obs) {
+    torch::NoGradGuard no_grad;
+    const RowMatrix row = obs.transpose();
+    return Eigen::VectorXd(
+        to_rows(torch::tanh((*actor)->forward(norm->normalise(row)).first)).row(0).transpose());
+  };
 }
 
 }  // namespace gaitsweep::search::rl

@@ -1,5 +1,5 @@
 #pragma once
-// Soft Actor-Critic (the seed's second learner, section III.B.3) on LibTorch, over a VecEnv: a squashed
+// Soft Actor-Critic (the seed's second learner, section III.B.3) on LibTorch, over a VectorEnv: a squashed
 // Gaussian MLP policy, twin Q networks with Polyak-averaged targets (tau), automatic entropy tuning towards
 // -dim(A), a replay buffer, learning_starts, train_freq and gradient_steps (stable-baselines3's SAC).
 // Observations are normalised by running statistics when sampled (the buffer keeps them raw). Torch stays
@@ -35,13 +35,9 @@ bool set_sac_field(SacConfig& c, std::string_view name, double value);
 
 /// Trains (or resumes) until total_steps. Diagnostics per iteration: actor_loss, critic_loss, ent_coef,
 /// entropy (the mean of -log pi of the sampled actions).
-IterationStats train_sac(engine::rl::VecEnv& envs, const SacConfig& config, const TrainRun& run);
+IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& config, const TrainRun& run);
 
 /// The iteration a SAC checkpoint holds (0 when there is none).
 [[nodiscard]] long sac_checkpoint_iteration(const std::filesystem::path& checkpoint);
-
-/// One episode with the checkpoint's deterministic policy (tanh of the mean).
-engine::rl::EpisodeEnd evaluate_sac(const std::filesystem::path& checkpoint, engine::rl::A1Env& env,
-                                    std::uint64_t episode_seed);
 
 }  // namespace gaitsweep::search::rl

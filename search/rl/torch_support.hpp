@@ -14,6 +14,7 @@
 
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
+#include "engine/rl/vector_env.hpp"
 #include "search/rl/training.hpp"
 
 // OpenBLAS (under Torch's BLAS calls) keeps its own thread pool; pinned to one thread when it is the BLAS.
@@ -143,7 +144,7 @@ struct Progress {
     }
     return s;
   }
-  void save(torch::serialize::OutputArchive& ar, const engine::rl::VecEnv& envs) const {
+  void save(torch::serialize::OutputArchive& ar, const engine::rl::VectorEnv& envs) const {
     ar.write("progress",
              torch::tensor({static_cast<std::int64_t>(iteration), static_cast<std::int64_t>(env_steps),
                             static_cast<std::int64_t>(episodes), static_cast<std::int64_t>(rng_state)},
@@ -177,7 +178,7 @@ struct Progress {
 };
 
 /// The environments' episode counters from a checkpoint.
-inline void load_episodes_started(torch::serialize::InputArchive& ar, engine::rl::VecEnv& envs) {
+inline void load_episodes_started(torch::serialize::InputArchive& ar, engine::rl::VectorEnv& envs) {
   torch::Tensor started;
   ar.read("episodes_started", started);
   std::vector<std::uint64_t> e(static_cast<std::size_t>(started.numel()));

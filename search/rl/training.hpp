@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "engine/rl/vec_env.hpp"
+#include "engine/rl/vector_env.hpp"
 
 namespace gaitsweep::search::rl {
 

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <set>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -96,13 +97,22 @@ TEST(Train, TheFolderHoldsCurvesFiguresAndTheEvaluatedPolicy) {
   EXPECT_EQ(it, 16);
   for (const char* f : {"curves.png", "curves.svg"}) EXPECT_GT(fs::file_size(dir / f), 1000u) << f;
   const nlohmann::json eval = nlohmann::json::parse(slurp(dir / "eval.json"));
-  const long length = eval["length"].get<long>();
+  ASSERT_EQ(eval["episodes"], 1);
+  const nlohmann::json& e = eval["per_episode"][0];
+  const long length = e["length"].get<long>();
   EXPECT_GE(length, 1);
   EXPECT_LE(length, 50);
-  EXPECT_EQ(eval["fell"].get<bool>(), length < 50);
+  EXPECT_EQ(e["fell"].get<bool>(), length < 50);
+  EXPECT_EQ(eval["falls"].get<int>(), length < 50 ? 1 : 0);
   // The episode measured as a run: 10 simulation steps of 1 ms per policy step.
-  EXPECT_NEAR(eval["run"]["t_end"].get<double>(), 0.01 * static_cast<double>(length), 1e-9);
-  EXPECT_TRUE(std::isfinite(eval["reward"].get<double>()));
+  EXPECT_NEAR(e["run"]["t_end"].get<double>(), 0.01 * static_cast<double>(length), 1e-9);
+  // The reward is eq. 31 of its terms: 2 r_b + 0.008 r_e + 10 r_f.
+  const nlohmann::json& t = e["terms"];
+  EXPECT_NEAR(e["reward"].get<double>(),
+              2 * t["r_b"].get<double>() + 0.008 * t["r_e"].get<double>() + 10 * t["r_f"].get<double>(),
+              1e-9);
+  EXPECT_LT(t["r_e"].get<double>(), 0.0);
+  EXPECT_EQ(t["r_f"].get<double>(), length < 50 ? -1.0 : 0.0);
 }
 
 // Killed with SIGKILL at random moments (before, at and between checkpoints), the same command resumes from
@@ -192,6 +202,42 @@ TEST(Train, SacResumesExactlyWhateverTheThreadCount) {
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(slurp(dir / "curves.csv"), curves);
   EXPECT_EQ(slurp(dir / "eval.json"), slurp(whole / "eval.json"));
+}
+
+// gaitsweep eval plays a trained policy over several episodes, writes their means and a trace that
+// gaitsweep plot reads; gaitsweep tables --rl lays the policies beside the seed's Table XI.
+TEST(Train, EvalPlaysThePolicyAndTablesLayItBesideTheSeed) {
+  const fs::path dir = work_dir() / "for_eval";
+  fs::remove_all(dir);
+  ASSERT_EQ(gaitsweep(small_args(dir) + " --set w_e=0.032").code, 0);
+  // More episodes than training's own evaluation, into the file tables --rl reads.
+  const fs::path json = dir / "eval.json", trace = work_dir() / "eval_trace.csv";
+  const Outcome o = gaitsweep("eval " + dir.string() + " --episodes 3 --json " + json.string() + " --trace " +
+                              trace.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json e = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(e["per_episode"].size(), 3u);
+  double v = 0;
+  std::set<std::uint64_t> seeds;
+  for (const auto& ep : e["per_episode"]) {
+    v += ep["run"]["v_base"].get<double>() / 3;
+    seeds.insert(ep["episode_seed"].get<std::uint64_t>());
+  }
+  EXPECT_NEAR(e["mean"]["v_base"].get<double>(), v, 1e-12);
+  EXPECT_EQ(seeds.size(), 3u);
+  const std::string t = slurp(trace);
+  EXPECT_EQ(t.rfind("t,", 0), 0u);
+  const long lines = static_cast<long>(std::count(t.begin(), t.end(), '\n'));
+  EXPECT_EQ(lines - 1, 10 * e["per_episode"][0]["length"].get<long>());  // every 1 ms step of the episode
+  EXPECT_EQ(gaitsweep("plot " + trace.string() + " --out " + (work_dir() / "eval_plots").string()).code, 0);
+  const Outcome tables =
+      gaitsweep("tables --rl " + dir.string() + " --out " + (work_dir() / "tables").string());
+  ASSERT_EQ(tables.code, 0) << tables.err;
+  const std::string md = slurp(work_dir() / "tables" / "table_xi.md");
+  char expect[64];
+  std::snprintf(expect, sizeof expect, "%.3f (1 policy) — seed 4.610", e["mean"]["v_base"].get<double>());
+  EXPECT_NE(md.find(expect), std::string::npos) << md;
+  EXPECT_EQ(gaitsweep("eval " + (work_dir() / "nothing").string()).code, 2);
 }
 
 TEST(Train, BadInputIsNamedWithExitCode2) {

@@ -1,0 +1,38 @@
+#pragma once
+// A trained policy as the rest of gaitsweep sees it: a function from an observation to the deterministic
+// action (the Gaussian's mean for PPO, tanh of it for SAC), loaded from a learner's checkpoint; and one
+// episode of an A1 environment played with it.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/rl/a1_env.hpp"
+#include "engine/rl/vector_env.hpp"
+#include "engine/trace.hpp"
+
+namespace gaitsweep::search::rl {
+
+using Policy = std::function<Eigen::VectorXd(const Eigen::VectorXd& observation)>;
+
+/// From a train_ppo / train_sac checkpoint; ConfigError when it cannot be read or does not fit the sizes.
+[[nodiscard]] Policy load_ppo_policy(const std::filesystem::path& checkpoint, int observation_size,
+                                     int action_size);
+[[nodiscard]] Policy load_sac_policy(const std::filesystem::path& checkpoint, int observation_size,
+                                     int action_size);
+
+struct PlayedEpisode {
+  engine::rl::EpisodeEnd end;
+  std::vector<std::pair<std::string, double>> terms;  ///< each reward term summed over the episode
+};
+
+/// One episode of `env` from `episode_seed` under the policy; with a trace, its simulation steps.
+PlayedEpisode play_episode(const Policy& policy, engine::rl::A1Env& env, std::uint64_t episode_seed,
+                           engine::TraceWriter* trace = nullptr);
+
+}  // namespace gaitsweep::search::rl
