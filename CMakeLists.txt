@@ -39,6 +39,10 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 QUIET)
+# LibTorch (Debian's libtorch-dev) for the learners: its imported targets must be visible to every folder.
+if(GAITSWEEP_TORCH)
+  find_package(Torch QUIET)
+endif()
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot-c++)
 
 # Where the shipped data (model, presets) live in the source tree; the binary embeds what it needs.

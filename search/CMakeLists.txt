@@ -36,12 +36,9 @@ target_compile_definitions(gaitsweep_search PRIVATE GAITSWEEP_VERSION="${PROJECT
 
 # The learners (reinforcement learning, the seed's section III) on Debian's LibTorch, built when found:
 # gaitsweep train. Torch stays inside rl/ppo.cpp and rl/sac.cpp (through rl/torch_support.hpp).
-if(GAITSWEEP_TORCH)
-  find_package(Torch QUIET)
-endif()
 if(Torch_FOUND)
   add_library(gaitsweep_learn rl/ppo.cpp rl/sac.cpp)
-  target_link_libraries(gaitsweep_learn PUBLIC gaitsweep_search PRIVATE ${TORCH_LIBRARIES})
+  target_link_libraries(gaitsweep_learn PUBLIC gaitsweep_search ${TORCH_LIBRARIES})
   target_compile_definitions(gaitsweep_learn PUBLIC GAITSWEEP_HAVE_TORCH=1)
   message(STATUS "gaitsweep: LibTorch ${Torch_VERSION} found; building the learners (gaitsweep train)")
 endif()

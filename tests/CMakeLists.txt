@@ -61,6 +61,8 @@ target_compile_definitions(mpi_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsw
 add_dependencies(mpi_tests gaitsweep)
 
 if(TARGET gaitsweep-train)
+  set(GAITSWEEP_TEST_LIBS gaitsweep_learn)
+  gaitsweep_test(learners_tests search/rl/learners_test.cpp)
   set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
   gaitsweep_test(train_tests cli/train_test.cpp)
   target_compile_definitions(train_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
