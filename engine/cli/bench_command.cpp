@@ -36,6 +36,7 @@ struct BenchOptions {
   std::string out = "bench";
   int seeds = 3;
   std::string regenerate_truth;
+  bool no_learn = false;
 };
 
 // Every file the benchmark reads or writes is checked before it starts (exit 2).
@@ -50,9 +51,18 @@ void check_files(const BenchOptions& o) {
 }
 
 int execute(const BenchOptions& o) {
+  if (o.suite == "rl") {  // the learners' benchmark runs in gaitsweep-train
+    std::vector<std::string> args = {"bench", "--suite", "rl", "--out", o.out};
+    if (o.quick) args.emplace_back("--quick");
+    if (o.threads > 0) args.insert(args.end(), {"--threads", std::to_string(o.threads)});
+    if (!o.json_file.empty()) args.insert(args.end(), {"--json", o.json_file});
+    if (o.no_learn) args.emplace_back("--no-learn");
+    run_learners(args);
+  }
   check_files(o);
   if (o.suite != "all" && o.suite != "throughput" && o.suite != "gaits" && o.suite != "search")
-    throw engine::ConfigError("--suite " + o.suite + " is unknown; accepted: all, throughput, gaits, search");
+    throw engine::ConfigError("--suite " + o.suite +
+                              " is unknown; accepted: all, throughput, gaits, search, rl");
   if (!o.regenerate_truth.empty()) {
     const sim::A1Model model = sim::default_a1_model();
     const nlohmann::json truth =
@@ -185,9 +195,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("bench", "Throughput and gait-quality benchmarks, with baseline comparison");
   cmd->add_flag("--quick", o->quick, "fewer and shorter repetitions (under a minute)");
-  cmd->add_option(
-         "--suite", o->suite,
-         "all (throughput and gaits) | throughput | gaits | search (strategies against a known truth)")
+  cmd->add_flag("--no-learn", o->no_learn, "rl suite: skip the learning check (about 5 minutes on 2 cores)");
+  cmd->add_option("--suite", o->suite,
+                  "all (throughput and gaits) | throughput | gaits | search (strategies against a known "
+                  "truth) | rl (the "
+                  "learners: env steps/s, PPO update time, a learning check)")
       ->capture_default_str();
   cmd->add_option("--out", o->out, "folder for the search suite's runs and convergence plot")
       ->capture_default_str();

@@ -36,8 +36,12 @@ void add_tables_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, int& exit_code);
 /// The learners' subcommand (gaitsweep-train, which links LibTorch) ...
 void add_train_command(CLI::App& app, int& exit_code);
-/// ... and gaitsweep's `train`, which hands its arguments to gaitsweep-train.
+void add_rl_bench_command(CLI::App& app, int& exit_code);
+/// ... and gaitsweep's `train` and `eval`, which hand their arguments to gaitsweep-train.
 void add_train_forwarder(CLI::App& app, int& exit_code);
+/// Runs gaitsweep-train (beside this executable) with these arguments in this process's place; throws
+/// ConfigError when this build has none.
+[[noreturn]] void run_learners(const std::vector<std::string>& args);
 
 /// What a replay page shows above its view: gait, controller, terrain, duration, outcome, speed.
 nlohmann::json replay_meta(const engine::Scenario& s, const nlohmann::json& result);

@@ -366,7 +366,8 @@ void add_train_command(CLI::App& app, int& exit_code) {
   cmd->callback([o, &exit_code] { exit_code = train(*o); });
 
   auto e = std::make_shared<EvalOptions>();
-  CLI::App* ev = app.add_subcommand("eval", "Play a trained policy: speed, CoT (eq. 32), falls, reward terms");
+  CLI::App* ev =
+      app.add_subcommand("eval", "Play a trained policy: speed, CoT (eq. 32), falls, reward terms");
   ev->add_option("dir", e->dir, "a gaitsweep train folder")->required();
   ev->add_option("--episodes", e->episodes, "episodes, each from its own seed")
       ->capture_default_str()

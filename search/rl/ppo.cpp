@@ -5,6 +5,7 @@
 #include "search/rl/policy.hpp"
 #include "search/rl/torch_support.hpp"
 
+#include <chrono>
 #include <numbers>
 #include <sstream>
 
@@ -169,6 +170,7 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
   IterationStats stats;
   while (p.env_steps < run.total_steps) {
     // Collect n_steps in every environment with the current stochastic policy.
+    const auto t_collect = std::chrono::steady_clock::now();
     torch::Tensor b_obs = torch::empty({T, n, d});
     torch::Tensor b_act = torch::empty({T, n, a_dim});
     torch::Tensor b_logp = torch::empty({T, n});
@@ -213,6 +215,7 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
     }
     p.env_steps += M;
 
+    const auto t_update = std::chrono::steady_clock::now();
     // GAE(lambda) backwards from the value of where the iteration stopped.
     Eigen::VectorXd last_value;
     {
@@ -266,6 +269,8 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
     ++p.iteration;
     p.rng_state = rng.state();
     stats = p.stats();
+    stats.collect_seconds = std::chrono::duration<double>(t_update - t_collect).count();
+    stats.update_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_update).count();
     const double b = static_cast<double>(batches);
     stats.diagnostics = {
         {"policy_loss", pg_sum / b},     {"value_loss", v_sum / b},

@@ -23,6 +23,9 @@ struct IterationStats {
   std::optional<double> reward_mean, length_mean;  ///< over the last 100 finished episodes (none yet: empty)
   /// The learner's own figures of the iteration (losses, entropy, ...), named, in a fixed order.
   std::vector<std::pair<std::string, double>> diagnostics;
+  /// Wall-clock seconds of the iteration's environment steps (with the policy's forward passes) and of its
+  /// learning; machine-dependent, so never part of curves.csv (the benchmark reads them).
+  double collect_seconds = 0, update_seconds = 0;
 };
 
 struct TrainRun {
