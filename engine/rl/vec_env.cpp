@@ -14,7 +14,8 @@ VecEnv::VecEnv(const sim::A1Model& model, const EnvConfig& config, int num_envs,
       episodes_(static_cast<std::size_t>(num_envs), 0),
       returns_(static_cast<std::size_t>(num_envs), 0.0),
       lengths_(static_cast<std::size_t>(num_envs), 0),
-      threads_(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()) {
+      threads_(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()),
+      arena_(threads_) {
   if (num_envs < 1) throw std::invalid_argument("VecEnv: at least one environment");
   for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<A1Env>(model, config));
 }
@@ -35,8 +36,7 @@ void VecEnv::reset_one(int i, Eigen::Ref<Eigen::VectorXd> obs) {
 
 void VecEnv::reset_all(RowMatrix& obs) {
   obs.resize(size(), observation_size());
-  tbb::task_arena arena(threads_);
-  arena.execute([&] {
+  arena_.execute([&] {
     tbb::parallel_for(0, size(), [&](int i) {
       Eigen::VectorXd o(observation_size());
       reset_one(i, o);
@@ -55,8 +55,7 @@ void VecEnv::step(const RowMatrix& actions, RowMatrix& obs, VecStep& out) {
   out.truncated.assign(static_cast<std::size_t>(n), 0);
   out.final_obs.setZero(n, observation_size());
   std::vector<std::optional<EpisodeEnd>> ended(static_cast<std::size_t>(n));
-  tbb::task_arena arena(threads_);
-  arena.execute([&] {
+  arena_.execute([&] {
     tbb::parallel_for(0, n, [&](int i) {
       const auto k = static_cast<std::size_t>(i);
       Eigen::VectorXd o(observation_size());

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <tbb/task_arena.h>
 
 #include "engine/rl/a1_env.hpp"
 #include "engine/rl/vector_env.hpp"
@@ -46,6 +47,7 @@ class VecEnv final : public VectorEnv {
   std::vector<double> returns_;
   std::vector<long> lengths_;
   int threads_;
+  tbb::task_arena arena_;  ///< made once: the threads that step the environments
 };
 
 }  // namespace gaitsweep::engine::rl
