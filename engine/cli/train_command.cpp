@@ -237,8 +237,7 @@ int train(const TrainOptions& o) {
 
   const std::filesystem::path checkpoint = dir / "checkpoint.pt";
   const std::filesystem::path curves = dir / "curves.csv";
-  const long done =
-      sac ? search::rl::sac_checkpoint_iteration(checkpoint) : search::rl::checkpoint_iteration(checkpoint);
+  const long done = search::rl::checkpoint_iteration(checkpoint);
   truncate_curves(curves, done);
   if (done > 0 && !o.quiet)
     std::fprintf(stderr, "train: resuming from the checkpoint of iteration %ld\n", done);

@@ -3,11 +3,11 @@
 #include "search/rl/advantage.hpp"
 #include "search/rl/losses.hpp"
 #include "search/rl/policy.hpp"
+#include "search/rl/settings_table.hpp"
 #include "search/rl/torch_support.hpp"
 
 #include <chrono>
 #include <numbers>
-#include <sstream>
 
 #include "gaits/random.hpp"
 
@@ -58,81 +58,40 @@ torch::Tensor value_of(ActorCritic& ac, const torch::Tensor& o) {
   return ac->vf->forward(o).squeeze(-1);
 }
 
-std::string str(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-// Every settable field: a double or an int member, or (hidden_units, hidden_layers) the layer list.
-struct Field {
-  const char* name;
-  double lo, hi;
-  double PpoConfig::*real = nullptr;
-  int PpoConfig::*whole = nullptr;
-};
-const std::vector<Field>& fields() {
-  static const std::vector<Field> f = {
-      {"gamma", 0, 1, &PpoConfig::gamma},
-      {"n_steps", 1, 1 << 20, nullptr, &PpoConfig::n_steps},
-      {"batch_size", 1, 1 << 24, nullptr, &PpoConfig::batch_size},
-      {"learning_rate", 0, 1, &PpoConfig::learning_rate},
-      {"n_epochs", 1, 1000, nullptr, &PpoConfig::n_epochs},
-      {"clip_range", 0, 1, &PpoConfig::clip_range},
-      {"clip_range_vf", 0, 100, &PpoConfig::clip_range_vf},
-      {"gae_lambda", 0, 1, &PpoConfig::gae_lambda},
-      {"vf_coef", 0, 100, &PpoConfig::vf_coef},
-      {"max_grad_norm", 0, 1e6, &PpoConfig::max_grad_norm},
-      {"ent_coef", 0, 10, &PpoConfig::ent_coef},
-      {"log_std_init", -10, 2, &PpoConfig::log_std_init},
-      {"hidden_units", 1, 4096},
-      {"hidden_layers", 1, 8},
-  };
-  return f;
-}
-
-void require_in(const Field& f, double v, bool whole) {
-  if (!(std::isfinite(v) && v >= f.lo && v <= f.hi) || (whole && v != std::floor(v)))
-    throw engine::ConfigError(std::string("ppo: ") + f.name + " = " + str(v) +
-                              " is out of range; accepted: " + (whole ? "whole numbers " : "") + str(f.lo) +
-                              " .. " + str(f.hi));
+const SettingsTable<PpoConfig>& settings() {
+  static const SettingsTable<PpoConfig> table("ppo",
+                                              {
+                                                  {"gamma", 0, 1, &PpoConfig::gamma},
+                                                  {"n_steps", 1, 1 << 20, nullptr, &PpoConfig::n_steps},
+                                                  {"batch_size", 1, 1 << 24, nullptr, &PpoConfig::batch_size},
+                                                  {"learning_rate", 0, 1, &PpoConfig::learning_rate},
+                                                  {"n_epochs", 1, 1000, nullptr, &PpoConfig::n_epochs},
+                                                  {"clip_range", 0, 1, &PpoConfig::clip_range},
+                                                  {"clip_range_vf", 0, 100, &PpoConfig::clip_range_vf},
+                                                  {"gae_lambda", 0, 1, &PpoConfig::gae_lambda},
+                                                  {"vf_coef", 0, 100, &PpoConfig::vf_coef},
+                                                  {"max_grad_norm", 0, 1e6, &PpoConfig::max_grad_norm},
+                                                  {"ent_coef", 0, 10, &PpoConfig::ent_coef},
+                                                  {"log_std_init", -10, 2, &PpoConfig::log_std_init},
+                                              });
+  return table;
 }
 
 }  // namespace
 
 std::vector<std::string> ppo_field_names() {
-  std::vector<std::string> n;
-  for (const Field& f : fields()) n.emplace_back(f.name);
-  return n;
+  return settings().names();
 }
 
 bool set_ppo_field(PpoConfig& c, std::string_view name, double value) {
-  for (const Field& f : fields()) {
-    if (name != f.name) continue;
-    require_in(f, value, f.real == nullptr);
-    if (f.real)
-      c.*f.real = value;
-    else if (f.whole)
-      c.*f.whole = static_cast<int>(value);
-    else if (name == "hidden_units")
-      c.hidden.assign(c.hidden.size(), static_cast<int>(value));
-    else
-      c.hidden.resize(static_cast<std::size_t>(value), c.hidden.empty() ? 64 : c.hidden.front());
-    return true;
-  }
-  return false;
+  return settings().set(c, name, value);
 }
 
 void validate(const PpoConfig& c) {
-  for (const Field& f : fields()) {
-    if (f.real) require_in(f, c.*f.real, false);
-    if (f.whole) require_in(f, c.*f.whole, true);
-  }
-  if (c.hidden.empty() || c.hidden.size() > 8)
-    throw engine::ConfigError("ppo: " + std::to_string(c.hidden.size()) + " hidden layers; accepted: 1 .. 8");
-  for (const int h : c.hidden) require_in(Field{"hidden_units", 1, 4096}, h, true);
+  settings().validate(c);
 }
 
+// Declared in training.hpp: both learners write the same Progress.
 long checkpoint_iteration(const std::filesystem::path& checkpoint) {
   if (!std::filesystem::exists(checkpoint)) return 0;
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);

@@ -46,7 +46,4 @@ bool set_ppo_field(PpoConfig& c, std::string_view name, double value);
 /// clip_fraction, std_mean (the actions' mean standard deviation).
 IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& config, const TrainRun& run);
 
-/// The iteration a checkpoint holds (0 when there is none), without loading the networks.
-[[nodiscard]] long checkpoint_iteration(const std::filesystem::path& checkpoint);
-
 }  // namespace gaitsweep::search::rl

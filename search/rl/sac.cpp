@@ -1,12 +1,12 @@
 #include "search/rl/sac.hpp"
 
 #include <numbers>
-#include <sstream>
 
 #include "engine/rl/a1_env.hpp"
 #include "gaits/random.hpp"
 #include "search/rl/losses.hpp"
 #include "search/rl/policy.hpp"
+#include "search/rl/settings_table.hpp"
 #include "search/rl/torch_support.hpp"
 
 namespace gaitsweep::search::rl {
@@ -197,42 +197,6 @@ struct Nets {
   torch::optim::Adam actor_opt, critic_opt, alpha_opt;
 };
 
-std::string str(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-struct Field {
-  const char* name;
-  double lo, hi;
-  double SacConfig::*real = nullptr;
-  int SacConfig::*whole = nullptr;
-};
-const std::vector<Field>& fields() {
-  static const std::vector<Field> f = {
-      {"learning_rate", 0, 1, &SacConfig::learning_rate},
-      {"buffer_size", 1, 1e8, nullptr, &SacConfig::buffer_size},
-      {"learning_starts", 0, 1e8, nullptr, &SacConfig::learning_starts},
-      {"batch_size", 1, 1 << 20, nullptr, &SacConfig::batch_size},
-      {"tau", 0, 1, &SacConfig::tau},
-      {"gamma", 0, 1, &SacConfig::gamma},
-      {"train_freq", 1, 1e6, nullptr, &SacConfig::train_freq},
-      {"gradient_steps", 1, 1e4, nullptr, &SacConfig::gradient_steps},
-      {"init_ent_coef", 1e-8, 100, &SacConfig::init_ent_coef},
-      {"iteration_steps", 1, 1e8, nullptr, &SacConfig::iteration_steps},
-      {"hidden_units", 1, 4096},
-      {"hidden_layers", 1, 8},
-  };
-  return f;
-}
-void require_in(const Field& f, double v, bool whole) {
-  if (!(std::isfinite(v) && v >= f.lo && v <= f.hi) || (whole && v != std::floor(v)))
-    throw engine::ConfigError(std::string("sac: ") + f.name + " = " + str(v) +
-                              " is out of range; accepted: " + (whole ? "whole numbers " : "") + str(f.lo) +
-                              " .. " + str(f.hi));
-}
-
 void save_checkpoint(const std::filesystem::path& path, const SacConfig& c, Nets& nets,
                      const RunningNorm& norm, const Replay& replay, const Progress& p,
                      const engine::rl::VectorEnv& envs) {
@@ -245,45 +209,35 @@ void save_checkpoint(const std::filesystem::path& path, const SacConfig& c, Nets
   commit_archive(ar, path);
 }
 
+const SettingsTable<SacConfig>& settings() {
+  static const SettingsTable<SacConfig> table(
+      "sac", {
+                 {"learning_rate", 0, 1, &SacConfig::learning_rate},
+                 {"buffer_size", 1, 1e8, nullptr, &SacConfig::buffer_size},
+                 {"learning_starts", 0, 1e8, nullptr, &SacConfig::learning_starts},
+                 {"batch_size", 1, 1 << 20, nullptr, &SacConfig::batch_size},
+                 {"tau", 0, 1, &SacConfig::tau},
+                 {"gamma", 0, 1, &SacConfig::gamma},
+                 {"train_freq", 1, 1e6, nullptr, &SacConfig::train_freq},
+                 {"gradient_steps", 1, 1e4, nullptr, &SacConfig::gradient_steps},
+                 {"init_ent_coef", 1e-8, 100, &SacConfig::init_ent_coef},
+                 {"iteration_steps", 1, 1e8, nullptr, &SacConfig::iteration_steps},
+             });
+  return table;
+}
+
 }  // namespace
 
 std::vector<std::string> sac_field_names() {
-  std::vector<std::string> n;
-  for (const Field& f : fields()) n.emplace_back(f.name);
-  return n;
+  return settings().names();
 }
 
 bool set_sac_field(SacConfig& c, std::string_view name, double value) {
-  for (const Field& f : fields()) {
-    if (name != f.name) continue;
-    require_in(f, value, f.real == nullptr);
-    if (f.real)
-      c.*f.real = value;
-    else if (f.whole)
-      c.*f.whole = static_cast<int>(value);
-    else if (name == "hidden_units")
-      c.hidden.assign(c.hidden.size(), static_cast<int>(value));
-    else
-      c.hidden.resize(static_cast<std::size_t>(value), c.hidden.empty() ? 256 : c.hidden.front());
-    return true;
-  }
-  return false;
+  return settings().set(c, name, value);
 }
 
 void validate(const SacConfig& c) {
-  for (const Field& f : fields()) {
-    if (f.real) require_in(f, c.*f.real, false);
-    if (f.whole) require_in(f, c.*f.whole, true);
-  }
-  if (c.hidden.empty() || c.hidden.size() > 8)
-    throw engine::ConfigError("sac: " + std::to_string(c.hidden.size()) + " hidden layers; accepted: 1 .. 8");
-  for (const int h : c.hidden) require_in(Field{"hidden_units", 1, 4096}, h, true);
-}
-
-long sac_checkpoint_iteration(const std::filesystem::path& checkpoint) {
-  if (!std::filesystem::exists(checkpoint)) return 0;
-  torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
-  return Progress::load(ar).iteration;
+  settings().validate(c);
 }
 
 IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& c, const TrainRun& run) {

@@ -37,7 +37,4 @@ bool set_sac_field(SacConfig& c, std::string_view name, double value);
 /// entropy (the mean of -log pi of the sampled actions).
 IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& config, const TrainRun& run);
 
-/// The iteration a SAC checkpoint holds (0 when there is none).
-[[nodiscard]] long sac_checkpoint_iteration(const std::filesystem::path& checkpoint);
-
 }  // namespace gaitsweep::search::rl

@@ -37,6 +37,9 @@ struct TrainRun {
   std::function<void(const engine::rl::EpisodeEnd&)> on_episode;
 };
 
+/// The iteration a checkpoint of either learner holds (0 when there is none), without loading its networks.
+[[nodiscard]] long checkpoint_iteration(const std::filesystem::path& checkpoint);
+
 /// The last `kEpisodeWindow` finished episodes, whose means the stats report.
 inline constexpr std::size_t kEpisodeWindow = 100;
 
