@@ -26,6 +26,10 @@ inline CLI::Range count_range(long long max) {
   return CLI::Range(1LL, max);
 }
 
+/// Parses and runs the app: the subcommand's exit code, or 2 for bad input (CLI11's, ConfigError, ModelError:
+/// every std::invalid_argument) and 1 for any other failure, each with its message on stderr.
+int run_app(CLI::App& app, int argc, char** argv, const int& exit_code);
+
 void add_run_command(CLI::App& app, int& exit_code);
 void add_search_command(CLI::App& app, int& exit_code);
 void add_merge_command(CLI::App& app, int& exit_code);

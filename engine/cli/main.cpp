@@ -1,9 +1,5 @@
 // gaitsweep: find, score and benchmark gaits for the Unitree A1 in headless Bullet simulation.
 
-#include <exception>
-#include <iostream>
-#include <stdexcept>
-
 #include "engine/cli/commands.hpp"
 
 int main(int argc, char** argv) {
@@ -20,21 +16,5 @@ int main(int argc, char** argv) {
   add_tables_command(app, exit_code);
   add_replay_command(app, exit_code);
   add_train_forwarder(app, exit_code);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);  // prints the message
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {  // ConfigError, ModelError: bad input
-    std::cerr << "gaitsweep: error: " << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "gaitsweep: failed: " << e.what() << '\n';
-    return kExitFailure;
-  }
-  return exit_code;
+  return run_app(app, argc, argv, exit_code);
 }

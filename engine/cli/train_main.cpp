@@ -1,8 +1,4 @@
-// gaitsweep-train: the learners' executable (it links LibTorch); `gaitsweep train ...` runs it.
-
-#include <exception>
-#include <iostream>
-#include <stdexcept>
+// gaitsweep-train: the learners' executable (it links LibTorch); `gaitsweep train|eval|bench --suite rl` run it.
 
 #include "engine/cli/commands.hpp"
 
@@ -13,19 +9,5 @@ int main(int argc, char** argv) {
   int exit_code = kExitOk;
   add_train_command(app, exit_code);
   add_rl_bench_command(app, exit_code);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return kExitBadInput;
-  } catch (const std::invalid_argument& e) {  // ConfigError, ModelError: bad input
-    std::cerr << "gaitsweep: error: " << e.what() << '\n';
-    return kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "gaitsweep: failed: " << e.what() << '\n';
-    return kExitFailure;
-  }
-  return exit_code;
+  return run_app(app, argc, argv, exit_code);
 }
