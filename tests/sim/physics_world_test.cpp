@@ -65,6 +65,22 @@ TEST_P(EveryBackend, StandsOnTheSettlingPdWithTheWholeWeightOnTheFeet) {
   for (const FootState& f : w->state().feet) EXPECT_TRUE(f.contact);
   EXPECT_NEAR(total_normal_force(w->state()), w->robot_mass() * 9.8, 0.03 * w->robot_mass() * 9.8);
   EXPECT_NEAR(w->robot_mass(), 12.454, 0.01);
+  // The ground's whole force on the feet (normal and friction, world frame): it holds the weight up, each
+  // foot's normal part is its force along the flat ground's normal, and its horizontal impulse over 0.2 s is
+  // the robot's change of horizontal momentum (standing, the robot rocks a little: a few cm/s).
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), impulse = Eigen::Vector3d::Zero();
+  const Eigen::Vector3d v0 = w->state().v_world;
+  for (int i = 0; i < 200; ++i) {
+    ASSERT_FALSE(w->step(settling_torque({}, w->config(), w->state())));
+    for (const FootState& foot : w->state().feet) {
+      f += foot.force_world / 200;
+      impulse += foot.force_world * w->config().dt;
+      EXPECT_NEAR(foot.force_world.z(), foot.normal_force, 1e-6 * w->robot_mass() * 9.8);
+    }
+  }
+  EXPECT_NEAR(f.z(), w->robot_mass() * 9.8, 0.02 * w->robot_mass() * 9.8);
+  const Eigen::Vector3d dp = w->robot_mass() * (w->state().v_world - v0);
+  for (int a = 0; a < 2; ++a) EXPECT_NEAR(impulse[a], dp[a], 0.02 + 0.2 * std::abs(dp[a])) << "axis " << a;
 }
 
 TEST_P(EveryBackend, CarriesThePayload) {
