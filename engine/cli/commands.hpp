@@ -40,6 +40,7 @@ void add_tables_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, int& exit_code);
 /// The learners' subcommand (gaitsweep-train, which links LibTorch) ...
 void add_train_command(CLI::App& app, int& exit_code);
+void add_eval_command(CLI::App& app, int& exit_code);
 void add_rl_bench_command(CLI::App& app, int& exit_code);
 /// ... and gaitsweep's `train` and `eval`, which hand their arguments to gaitsweep-train.
 void add_train_forwarder(CLI::App& app, int& exit_code);

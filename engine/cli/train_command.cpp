@@ -1,6 +1,6 @@
 // gaitsweep train (in gaitsweep-train): reinforcement learning of an A1 policy (the seed's section III) with
 // checkpoints that a killed training resumes from, its curves (curves.csv and the figures) and an evaluation
-// of the result.
+// of the result (engine/cli/training_setup.hpp).
 
 #include <chrono>
 #include <cstdio>
@@ -11,14 +11,13 @@
 #include <optional>
 
 #include "engine/cli/commands.hpp"
+#include "engine/cli/training_setup.hpp"
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
 #include "engine/rl/vec_env.hpp"
-#include "engine/run_result_json.hpp"
 #include "reports/training_curves.hpp"
-#include "search/rl/policy.hpp"
 #include "search/rl/ppo.hpp"
 #include "search/rl/sac.hpp"
 
@@ -40,29 +39,6 @@ struct TrainOptions {
   bool quiet = false;
   bool no_eval = false;
 };
-
-// "name=value" pairs, each name once.
-std::map<std::string, double> parse_settings(const std::vector<std::string>& set) {
-  std::map<std::string, double> out;
-  for (const std::string& s : set) {
-    const std::size_t eq = s.find('=');
-    std::optional<double> v;
-    if (eq != std::string::npos && eq > 0) {
-      const std::optional<nlohmann::json> j = engine::try_parse_json(s.substr(eq + 1));
-      if (j && j->is_number()) v = j->get<double>();
-    }
-    if (!v) throw engine::ConfigError("--set " + s + ": expected NAME=NUMBER");
-    if (!out.emplace(s.substr(0, eq), *v).second)
-      throw engine::ConfigError("--set " + s.substr(0, eq) + " is given twice");
-  }
-  return out;
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const std::string& n : names) s.append(s.empty() ? "" : ", ").append(n);
-  return s;
-}
 
 // What a training folder is: everything but the step budget, which a resumed training may extend.
 nlohmann::json identity(const TrainOptions& o, const engine::rl::EnvConfig& env,
@@ -102,117 +78,10 @@ void truncate_curves(const std::filesystem::path& p, long iterations) {
   engine::write_file(p, kept);
 }
 
-// What a training is made of: the environment and the learner's settings, from the options (train) or
-// from a folder's train.json (eval).
-struct Setup {
-  engine::rl::EnvConfig env;
-  search::rl::PpoConfig ppo;
-  search::rl::SacConfig sac_config;
-  bool sac = false;
-};
-
-Setup make_setup(const std::string& task, const std::string& algo, const std::string& observation,
-                 const std::string& action, const std::map<std::string, double>& settings) {
-  Setup u;
-  u.env = engine::rl::task_defaults(engine::rl::task_from_string(task));
-  u.sac = algo == "sac";
-  if (algo != "ppo" && !u.sac)
-    throw engine::ConfigError("--algo " + algo + " is unknown; accepted: ppo, sac");
-  if (!observation.empty())
-    u.env.observation = observation == "joints28" ? engine::rl::ObservationSpace::joints28
-                        : observation == "full73"
-                            ? engine::rl::ObservationSpace::full73
-                            : throw engine::ConfigError("--observation " + observation +
-                                                        " is unknown; accepted: joints28, full73");
-  if (!action.empty()) u.env.action = engine::rl::action_space_from_string(action);
-  const std::vector<std::string> env_names = engine::rl::env_field_names();
-  for (const auto& [name, value] : settings) {
-    if (std::find(env_names.begin(), env_names.end(), name) != env_names.end())
-      engine::rl::set_env_field(u.env, name, value);
-    else if (!(u.sac ? search::rl::set_sac_field(u.sac_config, name, value)
-                     : search::rl::set_ppo_field(u.ppo, name, value)))
-      throw engine::ConfigError(
-          "--set " + name + " is no field; accepted: " + joined(env_names) + ", " +
-          joined(u.sac ? search::rl::sac_field_names() : search::rl::ppo_field_names()));
-  }
-  engine::rl::validate(u.env);
-  search::rl::validate(u.ppo);
-  search::rl::validate(u.sac_config);
-  return u;
-}
-
-double mean_of(const std::vector<double>& v) {
-  double m = 0;
-  for (const double x : v) m += x;
-  return v.empty() ? 0.0 : m / static_cast<double>(v.size());
-}
-
-// The policy of a training folder played for `episodes` episodes (seeds from the training's seed), as JSON:
-// means over the episodes (speed, CoT of eq. 32, reward and each of its terms), falls, and every episode.
-nlohmann::json evaluate(const Setup& u, const std::filesystem::path& dir, std::uint64_t seed, int episodes,
-                        const std::string& trace_path, int trace_every) {
-  const sim::A1Model model = sim::default_a1_model();
-  engine::rl::A1Env env(model, u.env);
-  const std::filesystem::path checkpoint = dir / "checkpoint.pt";
-  engine::require_input_file(checkpoint, "the training's checkpoint");
-  const search::rl::Policy policy =
-      u.sac ? search::rl::load_sac_policy(checkpoint, env.observation_size(), engine::rl::kActionSize)
-            : search::rl::load_ppo_policy(checkpoint, env.observation_size(), engine::rl::kActionSize);
-  nlohmann::json out, each = nlohmann::json::array();
-  std::vector<double> reward, length, v_base, cot;
-  std::map<std::string, std::vector<double>> terms;
-  int falls = 0;
-  for (int k = 0; k < episodes; ++k) {
-    const std::uint64_t episode_seed = gaits::derive_seed(seed, 0xE7A1 + static_cast<std::uint64_t>(k));
-    std::optional<engine::OutputFile> trace_out;
-    std::unique_ptr<engine::TraceWriter> trace;
-    if (k == 0 && !trace_path.empty()) {  // the first episode, as gaitsweep run --trace writes a run
-      trace_out.emplace(trace_path);
-      trace = std::make_unique<engine::TraceWriter>(trace_out->stream(), trace_every);
-    }
-    const search::rl::PlayedEpisode e = search::rl::play_episode(policy, env, episode_seed, trace.get());
-    if (trace_out) trace_out->commit();
-    nlohmann::json j;
-    j["episode_seed"] = episode_seed;
-    j["reward"] = e.end.reward;
-    j["length"] = e.end.length;
-    j["fell"] = e.end.fell;
-    if (e.end.failure) j["failure"] = *e.end.failure;
-    for (const auto& [name, v] : e.terms) {
-      j["terms"][name] = v;
-      terms[name].push_back(v);
-    }
-    j["run"] = engine::to_json(e.end.metrics);
-    each.push_back(j);
-    reward.push_back(e.end.reward);
-    length.push_back(static_cast<double>(e.end.length));
-    v_base.push_back(e.end.metrics.v_base);
-    if (e.end.metrics.cot) cot.push_back(*e.end.metrics.cot);
-    falls += e.end.fell ? 1 : 0;
-  }
-  out["episodes"] = episodes;
-  out["falls"] = falls;
-  out["mean"]["reward"] = mean_of(reward);
-  out["mean"]["length"] = mean_of(length);
-  out["mean"]["v_base"] = mean_of(v_base);
-  out["mean"]["cot"] = cot.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean_of(cot));
-  for (const auto& [name, v] : terms) out["mean"]["terms"][name] = mean_of(v);
-  out["per_episode"] = each;
-  return out;
-}
-
-void print_evaluation(const nlohmann::json& e) {
-  const nlohmann::json& m = e["mean"];
-  std::printf("%d episode(s): mean reward %.3f over %.1f steps, %d fell, v_base %.3f m/s, CoT %s\n",
-              e["episodes"].get<int>(), m["reward"].get<double>(), m["length"].get<double>(),
-              e["falls"].get<int>(), m["v_base"].get<double>(),
-              m["cot"].is_null() ? "-" : std::to_string(m["cot"].get<double>()).c_str());
-}
-
 int train(const TrainOptions& o) {
   engine::require_output_folder(o.out, "--out");
   const std::map<std::string, double> settings = parse_settings(o.set);
-  const Setup u = make_setup(o.task, o.algo, o.observation, o.action, settings);
+  const TrainingSetup u = make_training_setup(o.task, o.algo, o.observation, o.action, settings);
   const engine::rl::EnvConfig& env = u.env;
   const search::rl::PpoConfig& ppo = u.ppo;
   const search::rl::SacConfig& sac_config = u.sac_config;
@@ -292,7 +161,7 @@ int train(const TrainOptions& o) {
     std::fprintf(stderr, "train: no figures: %s\n", e.what());
   }
   if (!o.no_eval) {
-    const nlohmann::json e = evaluate(u, dir, o.seed, 1, "", 1);
+    const nlohmann::json e = evaluate_policy(u, dir, o.seed, 1, "", 1);
     engine::write_file(dir / "eval.json", e.dump(2) + "\n");
     std::printf("trained %ld iterations (%ld steps); the policy's ", rows.empty() ? 0 : rows.back().iteration,
                 rows.empty() ? 0 : rows.back().env_steps);
@@ -302,39 +171,6 @@ int train(const TrainOptions& o) {
 }
 
 }  // namespace
-
-struct EvalOptions {
-  std::string dir;
-  int episodes = 5;
-  std::string json_file;
-  std::string trace_file;
-  int trace_every = 1;
-};
-
-int eval(const EvalOptions& o) {
-  const std::filesystem::path dir(o.dir);
-  const std::filesystem::path id_file = dir / "train.json";
-  engine::require_input_file(id_file, "the training folder's train.json");
-  if (!o.json_file.empty()) engine::require_output_file(o.json_file, "--json");
-  if (!o.trace_file.empty()) engine::require_output_file(o.trace_file, "--trace");
-  const nlohmann::json id =
-      engine::parse_json_input(engine::read_file(id_file, "train.json"), id_file.string());
-  std::map<std::string, double> settings;
-  try {
-    for (const auto& [k, v] : id.at("set").items()) settings[k] = v.get<double>();
-    const Setup u =
-        make_setup(id.at("task").get<std::string>(), id.at("algo").get<std::string>(),
-                   id.at("observation").get<std::string>(), id.at("action").get<std::string>(), settings);
-    const nlohmann::json e =
-        evaluate(u, dir, id.at("seed").get<std::uint64_t>(), o.episodes, o.trace_file, o.trace_every);
-    print_evaluation(e);
-    if (!o.json_file.empty()) engine::write_file(o.json_file, e.dump(2) + "\n");
-    if (!o.trace_file.empty()) std::printf("wrote %s (the first episode)\n", o.trace_file.c_str());
-  } catch (const nlohmann::json::exception& e) {
-    throw engine::ConfigError(id_file.string() + " is no gaitsweep train.json: " + e.what());
-  }
-  return kExitOk;
-}
 
 void add_train_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TrainOptions>();
@@ -363,21 +199,6 @@ void add_train_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
   cmd->add_flag("--no-eval", o->no_eval, "skip the evaluation episode");
   cmd->callback([o, &exit_code] { exit_code = train(*o); });
-
-  auto e = std::make_shared<EvalOptions>();
-  CLI::App* ev =
-      app.add_subcommand("eval", "Play a trained policy: speed, CoT (eq. 32), falls, reward terms");
-  ev->add_option("dir", e->dir, "a gaitsweep train folder")->required();
-  ev->add_option("--episodes", e->episodes, "episodes, each from its own seed")
-      ->capture_default_str()
-      ->check(count_range(100000));
-  ev->add_option("--json", e->json_file, "write the means and every episode as JSON");
-  ev->add_option("--trace", e->trace_file,
-                 "the first episode's per-step trace (as gaitsweep run --trace; gaitsweep plot reads it)");
-  ev->add_option("--trace-every", e->trace_every, "write every k-th simulation step")
-      ->capture_default_str()
-      ->check(count_range(1000000));
-  ev->callback([e, &exit_code] { exit_code = eval(*e); });
 }
 
 }  // namespace gaitsweep::cli

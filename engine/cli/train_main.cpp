@@ -1,4 +1,5 @@
-// gaitsweep-train: the learners' executable (it links LibTorch); `gaitsweep train|eval|bench --suite rl` run it.
+// gaitsweep-train: the learners' executable (it links LibTorch); `gaitsweep train|eval|bench --suite rl` run
+// it.
 
 #include "engine/cli/commands.hpp"
 
@@ -8,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = kExitOk;
   add_train_command(app, exit_code);
+  add_eval_command(app, exit_code);
   add_rl_bench_command(app, exit_code);
   return run_app(app, argc, argv, exit_code);
 }

@@ -14,6 +14,11 @@ namespace {
 constexpr std::uint64_t kRandomisationStream = 101;
 constexpr std::uint64_t kNoiseStream = 102;
 
+const EnvConfig& validated(const EnvConfig& c) {
+  validate(c);
+  return c;
+}
+
 }  // namespace
 
 double standard_normal(gaits::SplitMix64& g) {
@@ -38,7 +43,7 @@ Scenario episode_scenario(const EnvConfig& c, std::uint64_t episode_seed) {
 
 A1Env::A1Env(const sim::A1Model& model, const EnvConfig& config)
     : model_(model),
-      config_((validate(config), config)),
+      config_(validated(config)),
       observation_size_(rl::observation_size(config.observation)),
       bounds_(observation_bounds(config.observation)),
       cache_(1) {}

@@ -1,0 +1,142 @@
+#include "engine/cli/training_setup.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
+#include "engine/json_input.hpp"
+#include "engine/rl/a1_env.hpp"
+#include "engine/run_result_json.hpp"
+#include "engine/trace.hpp"
+#include "gaits/random.hpp"
+#include "search/rl/policy.hpp"
+
+namespace gaitsweep::cli {
+namespace {
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const std::string& n : names) s.append(s.empty() ? "" : ", ").append(n);
+  return s;
+}
+
+double mean_of(const std::vector<double>& v) {
+  double m = 0;
+  for (const double x : v) m += x;
+  return v.empty() ? 0.0 : m / static_cast<double>(v.size());
+}
+
+}  // namespace
+
+// "name=value" pairs, each name once.
+std::map<std::string, double> parse_settings(const std::vector<std::string>& set) {
+  std::map<std::string, double> out;
+  for (const std::string& s : set) {
+    const std::size_t eq = s.find('=');
+    std::optional<double> v;
+    if (eq != std::string::npos && eq > 0) {
+      const std::optional<nlohmann::json> j = engine::try_parse_json(s.substr(eq + 1));
+      if (j && j->is_number()) v = j->get<double>();
+    }
+    if (!v) throw engine::ConfigError("--set " + s + ": expected NAME=NUMBER");
+    if (!out.emplace(s.substr(0, eq), *v).second)
+      throw engine::ConfigError("--set " + s.substr(0, eq) + " is given twice");
+  }
+  return out;
+}
+
+TrainingSetup make_training_setup(const std::string& task, const std::string& algo,
+                                  const std::string& observation, const std::string& action,
+                                  const std::map<std::string, double>& settings) {
+  TrainingSetup u;
+  u.env = engine::rl::task_defaults(engine::rl::task_from_string(task));
+  u.sac = algo == "sac";
+  if (algo != "ppo" && !u.sac)
+    throw engine::ConfigError("--algo " + algo + " is unknown; accepted: ppo, sac");
+  if (!observation.empty())
+    u.env.observation = observation == "joints28" ? engine::rl::ObservationSpace::joints28
+                        : observation == "full73"
+                            ? engine::rl::ObservationSpace::full73
+                            : throw engine::ConfigError("--observation " + observation +
+                                                        " is unknown; accepted: joints28, full73");
+  if (!action.empty()) u.env.action = engine::rl::action_space_from_string(action);
+  const std::vector<std::string> env_names = engine::rl::env_field_names();
+  for (const auto& [name, value] : settings) {
+    if (std::find(env_names.begin(), env_names.end(), name) != env_names.end())
+      engine::rl::set_env_field(u.env, name, value);
+    else if (!(u.sac ? search::rl::set_sac_field(u.sac_config, name, value)
+                     : search::rl::set_ppo_field(u.ppo, name, value)))
+      throw engine::ConfigError(
+          "--set " + name + " is no field; accepted: " + joined(env_names) + ", " +
+          joined(u.sac ? search::rl::sac_field_names() : search::rl::ppo_field_names()));
+  }
+  engine::rl::validate(u.env);
+  search::rl::validate(u.ppo);
+  search::rl::validate(u.sac_config);
+  return u;
+}
+
+nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::path& dir, std::uint64_t seed,
+                               int episodes, const std::string& trace_path, int trace_every) {
+  const sim::A1Model model = sim::default_a1_model();
+  engine::rl::A1Env env(model, u.env);
+  const std::filesystem::path checkpoint = dir / "checkpoint.pt";
+  engine::require_input_file(checkpoint, "the training's checkpoint");
+  const search::rl::Policy policy =
+      u.sac ? search::rl::load_sac_policy(checkpoint, env.observation_size(), engine::rl::kActionSize)
+            : search::rl::load_ppo_policy(checkpoint, env.observation_size(), engine::rl::kActionSize);
+  nlohmann::json out, each = nlohmann::json::array();
+  std::vector<double> reward, length, v_base, cot;
+  std::map<std::string, std::vector<double>> terms;
+  int falls = 0;
+  for (int k = 0; k < episodes; ++k) {
+    const std::uint64_t episode_seed = gaits::derive_seed(seed, 0xE7A1 + static_cast<std::uint64_t>(k));
+    std::optional<engine::OutputFile> trace_out;
+    std::unique_ptr<engine::TraceWriter> trace;
+    if (k == 0 && !trace_path.empty()) {  // the first episode, as gaitsweep run --trace writes a run
+      trace_out.emplace(trace_path);
+      trace = std::make_unique<engine::TraceWriter>(trace_out->stream(), trace_every);
+    }
+    const search::rl::PlayedEpisode e = search::rl::play_episode(policy, env, episode_seed, trace.get());
+    if (trace_out) trace_out->commit();
+    nlohmann::json j;
+    j["episode_seed"] = episode_seed;
+    j["reward"] = e.end.reward;
+    j["length"] = e.end.length;
+    j["fell"] = e.end.fell;
+    if (e.end.failure) j["failure"] = *e.end.failure;
+    for (const auto& [name, v] : e.terms) {
+      j["terms"][name] = v;
+      terms[name].push_back(v);
+    }
+    j["run"] = engine::to_json(e.end.metrics);
+    each.push_back(j);
+    reward.push_back(e.end.reward);
+    length.push_back(static_cast<double>(e.end.length));
+    v_base.push_back(e.end.metrics.v_base);
+    if (e.end.metrics.cot) cot.push_back(*e.end.metrics.cot);
+    falls += e.end.fell ? 1 : 0;
+  }
+  out["episodes"] = episodes;
+  out["falls"] = falls;
+  out["mean"]["reward"] = mean_of(reward);
+  out["mean"]["length"] = mean_of(length);
+  out["mean"]["v_base"] = mean_of(v_base);
+  out["mean"]["cot"] = cot.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean_of(cot));
+  for (const auto& [name, v] : terms) out["mean"]["terms"][name] = mean_of(v);
+  out["per_episode"] = each;
+  return out;
+}
+
+void print_evaluation(const nlohmann::json& e) {
+  const nlohmann::json& m = e["mean"];
+  std::printf("%d episode(s): mean reward %.3f over %.1f steps, %d fell, v_base %.3f m/s, CoT %s\n",
+              e["episodes"].get<int>(), m["reward"].get<double>(), m["length"].get<double>(),
+              e["falls"].get<int>(), m["v_base"].get<double>(),
+              m["cot"].is_null() ? "-" : std::to_string(m["cot"].get<double>()).c_str());
+}
+
+}  // namespace gaitsweep::cli
