@@ -22,9 +22,9 @@ namespace {
 // The learning check: PPO with the seed's hyper-parameters on the straight task without its energy term
 // (w_e = 0, Table XI's first column), seed 1, four environments, 62 iterations of 4 x 4096 steps,
 // checkpoints every 10: exactly `gaitsweep train --seed 1 --steps 1015808 --set w_e=0`, then its
-// evaluation episode. Measured here (2026-12, LibTorch 1.13.1, 12 min on 2 shared cores): no fall, 26.6 m
-// forward in the 10 s episode (2.66 m/s, CoT 1.77). With the seed's w_e = 0.008 the same budget is not
-// enough: that policy fell after 0.33 m (the seed's plateau needed 0.7-1.5 M steps).
+// evaluation episode. Measured here (2026-12, LibTorch 1.13.1, 5-12 min on 2 shared cores): no fall, 22.7 m
+// forward in the 10 s episode (base speed 2.66 m/s with its drift, CoT 1.77). With the seed's w_e = 0.008 the
+// same budget is not enough: that policy fell after 0.33 m (the seed's plateau needed 0.7-1.5 M steps).
 constexpr long kLearnSteps = 62L * 4 * 4096;
 constexpr double kLearnMinForward = 10.0;  // [m] in the 10 s evaluation episode
 
