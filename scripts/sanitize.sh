@@ -30,11 +30,15 @@ ctest --test-dir "$build" --output-on-failure -j2 \
 
 [ "$seconds" -gt 0 ] || exit 0
 mkdir -p "$build/findings"
+# One fuzzing seed per commit: a run on a commit can be repeated (the same inputs in the same order, up to
+# where the time bound stops it), and each new commit walks a new path. Outside a git checkout: seed 1.
+seed=$((16#$(git rev-parse --short=7 HEAD 2>/dev/null || echo 1)))
+echo "fuzzing seed $seed"
 for target in search_spec results_log trace_csv urdf; do
   corpus="$build/corpus/$target"  # new inputs land here, not in the repository
   mkdir -p "$corpus"
   echo "fuzzing $target for ${seconds}s"
-  "$build/tests/fuzz/${target}_fuzz" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
+  "$build/tests/fuzz/${target}_fuzz" -seed="$seed" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=4096 \
     -print_final_stats=1 -artifact_prefix="$build/findings/${target}-" "$corpus" "tests/fuzz/corpus/$target" \
     >"$build/fuzz-$target.log" 2>&1 || true
   grep -E "^(stat::number_of_executed_units|stat::new_units_added)" "$build/fuzz-$target.log" | tr -s ' \n' ' '
