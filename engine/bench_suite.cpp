@@ -55,6 +55,11 @@ std::vector<BenchFigure> throughput_figures(const sim::A1Model& model, bool quic
            trot_run_vs_replay(model, s50, trot_seconds).run_steps_per_second);
     sample("trot_run_steps_per_s_300_merged_links", "steps/s", true,
            trot_run_vs_replay(model, s300, trot_seconds, true).run_steps_per_second);
+    // Every self-collision pair tested, as PyBullet does: what sim/self_collision.hpp's pruning saves.
+    const double all_pairs = trot_run_vs_replay(model, s300, trot_seconds, false, sim::Backend::bullet, false)
+                                 .run_steps_per_second;
+    sample("trot_run_steps_per_s_300_all_pairs", "steps/s", true, all_pairs);
+    sample("self_collision_pruning_speedup", "x", true, t.run_steps_per_second / all_pairs);
     sample("controller_update_ns", "ns", false, controller_update_ns(quick ? 200000 : 1000000));
     const double one = runs_per_second(model, 1, 4, run_seconds);
     const double all = runs_per_second(model, threads, runs, run_seconds);
@@ -116,6 +121,7 @@ BackendComparison compare_backends(const sim::A1Model& model, sim::Backend peer,
   const TrotTiming ours = trot_run_vs_replay(model, solver, seconds);
   c.ours_trot_steps_per_s = ours.run_steps_per_second;
   c.ours_trot_v_base = ours.result.v_base;
+  c.ours_merged_trot_steps_per_s = trot_run_vs_replay(model, solver, seconds, true).run_steps_per_second;
   sim::WorldConfig wc;
   c.version = sim::make_world(peer, model, wc)->info().version;
   return c;
@@ -131,6 +137,8 @@ nlohmann::json to_json(const BackendComparison& c) {
           {"ours_standing_steps_per_s", c.ours_standing_steps_per_s},
           {"ours_trot_steps_per_s", c.ours_trot_steps_per_s},
           {"ours_trot_v_base", c.ours_trot_v_base},
+          {"ours_merged_trot_steps_per_s", c.ours_merged_trot_steps_per_s},
+          {"merged_trot_ratio", c.ours_merged_trot_steps_per_s / c.trot_steps_per_s},
           {"standing_ratio", c.ours_standing_steps_per_s / c.standing_steps_per_s},
           {"trot_ratio", c.ours_trot_steps_per_s / c.trot_steps_per_s}};
 }

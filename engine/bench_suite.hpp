@@ -46,6 +46,7 @@ struct BackendComparison {
   std::string peer, version;
   double standing_steps_per_s = 0, trot_steps_per_s = 0;            ///< the peer
   double ours_standing_steps_per_s = 0, ours_trot_steps_per_s = 0;  ///< bullet
+  double ours_merged_trot_steps_per_s = 0;                          ///< bullet, merge_fixed_links
   double trot_v_base = 0, ours_trot_v_base = 0;                     ///< [m/s]
   bool trot_fell = false;
 };

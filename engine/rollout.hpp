@@ -52,6 +52,12 @@ class Rollout {
   [[nodiscard]] RunResult metrics() const;
   /// The run's result; a failed simulation is status failed with its reason.
   [[nodiscard]] RunResult finish() const;
+  /// Why the simulation failed (it blew up, or a torque was not finite), when it did; cheap, unlike
+  /// metrics().
+  [[nodiscard]] std::optional<std::string> failure() const {
+    if (!failure_) return std::nullopt;
+    return failure_->failure;
+  }
 
   [[nodiscard]] long steps_done() const { return k_; }
   [[nodiscard]] long steps_total() const { return total_; }

@@ -32,7 +32,7 @@ double standing_steps_per_second(const sim::A1Model& model, const sim::SolverSet
 }
 
 TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver, double seconds,
-                              bool merge_fixed_links, sim::Backend backend) {
+                              bool merge_fixed_links, sim::Backend backend, bool prune_self_collision) {
   Scenario s;
   s.params = preset_params("trot");
   s.duration = seconds;
@@ -41,6 +41,7 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
   s.backend = backend;
   sim::WorldConfig wc = world_config(s);
   wc.solver = solver;
+  wc.prune_self_collision = prune_self_collision;
   std::vector<sim::JointVector> torques;
   TrotTiming t;
   {

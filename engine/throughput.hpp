@@ -27,10 +27,11 @@ struct TrotTiming {
 
 /// Times the trot preset for `seconds` of simulated time through a Rollout, then replays its exact torque
 /// sequence on a fresh world. The replay is bit-identical physics, so the difference is the cost of control
-/// and metrics.
+/// and metrics. `prune_self_collision` false tests every self-collision pair (sim::WorldConfig).
 [[nodiscard]] TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettings& solver,
                                             double seconds, bool merge_fixed_links = false,
-                                            sim::Backend backend = sim::Backend::bullet);
+                                            sim::Backend backend = sim::Backend::bullet,
+                                            bool prune_self_collision = true);
 
 /// Nanoseconds per CpgController::update (trot preset, Cartesian PD with heading VMC).
 [[nodiscard]] double controller_update_ns(int updates);

@@ -10,6 +10,7 @@ add_library(gaitsweep_sim
   a1_model.cpp
   urdf_checks.cpp
   bullet_shapes.cpp
+  self_collision.cpp
   world_config.cpp
   physics_world.cpp
   bullet_world.cpp

@@ -12,6 +12,7 @@
 
 #include "sim/bullet_shapes.hpp"
 #include "sim/model_error.hpp"
+#include "sim/self_collision.hpp"
 #include "sim/urdf_checks.hpp"
 
 namespace gaitsweep::sim {
@@ -240,6 +241,7 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
   }
   model.trunk_link = model.link_index("trunk");
   if (model.trunk_link < 0) throw ModelError("model: no link named 'trunk'");
+  model.self_collision_memo = std::make_shared<SelfCollisionMemo>();
   return model;
 }
 
@@ -292,6 +294,8 @@ A1Model merge_fixed_links(const A1Model& model) {
   };
   A1Model out;
   out.inertia_mode = model.inertia_mode;
+  out.self_collision_memo =
+      model.self_collision_memo;  // keyed by geometry: the merged model has its own entry
   std::vector<int> new_index(model.links.size());
   std::vector<Eigen::Isometry3d> X_new_old(model.links.size());
   std::vector<std::vector<Member>> members;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +13,8 @@
 #include <Eigen/Geometry>
 
 namespace gaitsweep::sim {
+
+class SelfCollisionMemo;  // sim/self_collision.hpp
 
 /// Which inertia tensors the simulation uses.
 enum class InertiaMode {
@@ -64,6 +67,9 @@ struct A1Model {
   std::array<int, 4> foot_shapes{};   ///< index of the foot sphere in that link's shapes
   int trunk_link = 0;
   InertiaMode inertia_mode = InertiaMode::pybullet;
+  /// Which link pairs can ever touch (sim/self_collision.hpp), worked out by the first world built from this
+  /// model and shared by its copies. Set by the parser; a model without one works it out per world.
+  std::shared_ptr<SelfCollisionMemo> self_collision_memo;
 
   [[nodiscard]] double total_mass() const;
   [[nodiscard]] int link_index(std::string_view name) const;  ///< -1 when absent

@@ -15,6 +15,7 @@
 
 #include "sim/bullet_shapes.hpp"
 #include "sim/model_error.hpp"
+#include "sim/self_collision.hpp"
 
 namespace gaitsweep::sim {
 namespace {
@@ -52,6 +53,25 @@ ComFrame principal_com_frame(const ModelLink& link) {
   return f;
 }
 
+// A link collider that also skips the pairs of its multibody that can never touch (sim/self_collision.hpp).
+// Bullet asks it before each narrowphase test, as it asks btMultiBodyLinkCollider for parent and child, so a
+// skipped pair stays in the broadphase exactly as a parent-child pair does.
+class PrunedLinkCollider final : public btMultiBodyLinkCollider {
+ public:
+  PrunedLinkCollider(btMultiBody* body, int link, const SelfCollisionPairs* pairs)
+      : btMultiBodyLinkCollider(body, link), pairs_(pairs) {}
+
+  bool checkCollideWithOverride(const btCollisionObject* other) const override {
+    if (!btMultiBodyLinkCollider::checkCollideWithOverride(other)) return false;
+    const btMultiBodyLinkCollider* o = btMultiBodyLinkCollider::upcast(other);
+    if (!pairs_ || !o || o->m_multiBody != m_multiBody) return true;
+    return pairs_->must_test(m_link + 1, o->m_link + 1);  // model link = multibody link + 1
+  }
+
+ private:
+  const SelfCollisionPairs* pairs_;
+};
+
 }  // namespace
 
 // What restore() needs: the multibody's coordinates and rates, exactly as Bullet stores them.
@@ -74,6 +94,7 @@ struct BulletWorld::Impl {
 
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
+  std::shared_ptr<const SelfCollisionPairs> self_pairs;  // null: every pair but parent-child is tested
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
@@ -208,6 +229,7 @@ struct BulletWorld::Impl {
 
     world.addMultiBody(body.get());
 
+    if (config.self_collision && config.prune_self_collision) self_pairs = self_collision_pairs(model);
     for (int k = 0; k < n; ++k) {
       const ModelLink& l = model.links[k];
       if (l.shapes.empty()) continue;
@@ -219,7 +241,7 @@ struct BulletWorld::Impl {
                                 child);
       }
       btCollisionShape* shape = own(std::move(compound));
-      auto col = std::make_unique<btMultiBodyLinkCollider>(body.get(), k - 1);
+      auto col = std::make_unique<PrunedLinkCollider>(body.get(), k - 1, self_pairs.get());
       col->setCollisionShape(shape);
       col->setFriction(config.robot_friction);
       col->setRestitution(0);

@@ -25,9 +25,12 @@ struct WorldConfig {
   double dt = 0.001;      ///< [s], one solver step per call, no sub-steps
   double gravity = -9.8;  ///< [m/s^2] along world z
   SolverSettings solver;
-  double robot_friction = 1.0;                     ///< lateral friction of every robot link
-  double ground_friction = 1.0;                    ///< of the ground and the terrain boxes (product rule)
-  bool self_collision = true;                      ///< all pairs except parent-child
+  double robot_friction = 1.0;   ///< lateral friction of every robot link
+  double ground_friction = 1.0;  ///< of the ground and the terrain boxes (product rule)
+  bool self_collision = true;    ///< all pairs except parent-child
+  /// Skip the self-collision pairs that provably never come within contact distance (sim/self_collision.hpp):
+  /// the same contacts, less work. Off tests every pair, as PyBullet does.
+  bool prune_self_collision = true;
   double torque_limit = 33.5;                      ///< |tau| clip per motor [N m]
   double max_coordinate_velocity = 100.0;          ///< btMultiBody default [rad/s, m/s]
   Eigen::Vector3d init_position{0.0, 0.0, 0.305};  ///< trunk origin at the start [m]

@@ -15,7 +15,8 @@ function(gaitsweep_test name)
 endfunction()
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_sim TBB::tbb)
-gaitsweep_test(sim_tests sim/a1_model_test.cpp sim/bullet_world_test.cpp sim/physics_world_test.cpp)
+gaitsweep_test(sim_tests sim/a1_model_test.cpp sim/bullet_world_test.cpp sim/physics_world_test.cpp
+               sim/self_collision_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits)
 gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_mapping_test.cpp

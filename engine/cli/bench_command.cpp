@@ -169,6 +169,9 @@ int execute(const BenchOptions& o) {
                  c.standing_steps_per_s, c.ours_standing_steps_per_s / c.standing_steps_per_s);
     std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "trot run steps/s", c.ours_trot_steps_per_s,
                  c.trot_steps_per_s, c.ours_trot_steps_per_s / c.trot_steps_per_s);
+    std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "trot run, merged links",
+                 c.ours_merged_trot_steps_per_s, c.trot_steps_per_s,
+                 c.ours_merged_trot_steps_per_s / c.trot_steps_per_s);
     std::fprintf(text, "%s trot: v_base %.3f m/s (bullet %.3f), %s\n", c.peer.c_str(), c.trot_v_base,
                  c.ours_trot_v_base, c.trot_fell ? "fell" : "did not fall");
     report["peer"] = engine::to_json(c);

@@ -96,8 +96,7 @@ EnvStep A1Env::step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<
     rollout_->step(out_);
     energy += (st.tau.cwiseProduct(st.qd)).cwiseAbs().sum() * config_.dt;
   }
-  const RunResult now = rollout_->metrics();
-  if (now.status == RunStatus::failed) r.failure = now.failure;
+  r.failure = rollout_->failure();
   const bool fallen = r.failure.has_value() || fallen_framework(st);
   r.terminated = fallen;
   r.truncated = !fallen && rollout_->finished();

@@ -1,0 +1,95 @@
+#pragma once
+// Which pairs of the robot's links can ever touch each other. PyBullet's self-collision tests every pair of
+// links but parent and child; most of those pairs cannot meet whatever the joints do (a thigh and its own
+// foot, two hips of one side...), yet Bullet tests them at every step. This analysis proves, from the
+// collision shapes and the joint ranges alone, which pairs can never come within Bullet's contact distance,
+// so that the world skips only those: every pair that can ever make a contact is still tested.
+//
+// The proof is a branch and bound over the box of joint angles between the two links: at the box's centre the
+// shapes are a distance d apart (Bullet's own GJK on Bullet's own shapes, margins included), and no joint
+// angle in the box can move a shape point by more than sum_j rho_j h_j (rho_j: the farthest a shape point can
+// be from joint j's axis, h_j: the box's half-width in joint j). A box with d - sum_j rho_j h_j above the
+// contact distance holds no contact; a centre closer than the contact distance is a witness that the pair can
+// touch; any other box is halved along its widest term. A pair still undecided after the node budget counts
+// as one that can touch.
+
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "sim/a1_model.hpp"
+
+namespace gaitsweep::sim {
+
+struct SelfCollisionSettings {
+  /// Added to Bullet's contact breaking distance (gContactBreakingThreshold, 0.02 m): a pair is kept when
+  /// its shapes can come closer than the sum [m].
+  double distance_margin = 0.01;
+  /// Joint ranges are widened by this on either side, since limits are constraints a hard fall can push
+  /// past [rad].
+  double joint_margin = 0.1;
+  int node_budget = 5000;  ///< boxes evaluated per pair before it is declared undecided
+};
+
+enum class PairVerdict {
+  parent_child,  ///< never tested, as in PyBullet (btMultiBodyLinkCollider's rule)
+  can_touch,     ///< a configuration in range brings the shapes within the contact distance
+  cannot_touch,  ///< proven: no configuration in range does
+  undecided,     ///< the node budget ran out first; treated as can_touch
+};
+
+[[nodiscard]] std::string_view to_string(PairVerdict v);
+
+struct LinkPairVerdict {
+  int a = 0, b = 0;  ///< model link indices, a < b
+  PairVerdict verdict = PairVerdict::undecided;
+  /// can_touch: the witness's shape distance; cannot_touch: the proven lower bound on it over all joint
+  /// angles in range [m] (negative: penetration).
+  double distance = 0.0;
+  int nodes = 0;  ///< boxes evaluated
+  [[nodiscard]] bool tested() const {
+    return verdict == PairVerdict::can_touch || verdict == PairVerdict::undecided;
+  }
+};
+
+/// Every pair of links that both have collision shapes, with its verdict; and a lookup by link index.
+struct SelfCollisionPairs {
+  int links = 0;
+  double contact_distance = 0.0;  ///< the distance the analysis proved against [m]
+  std::vector<LinkPairVerdict> pairs;
+  std::vector<char> tested_matrix;  ///< links x links, 1 where the pair must be tested
+
+  [[nodiscard]] bool must_test(int a, int b) const {
+    return tested_matrix[static_cast<std::size_t>(a) * static_cast<std::size_t>(links) +
+                         static_cast<std::size_t>(b)] != 0;
+  }
+  [[nodiscard]] int count(PairVerdict v) const;
+};
+
+/// The analysis above for any model (PyBullet's layout or merged links).
+[[nodiscard]] SelfCollisionPairs analyse_self_collision(const A1Model& model,
+                                                        const SelfCollisionSettings& settings = {});
+
+/// The analyses of one parsed model and of the models derived from it (with a payload, with merged links),
+/// each keyed by the geometry it was made from, so a copy that was changed afterwards gets its own. Shared by
+/// the copies of an A1Model; thread-safe.
+class SelfCollisionMemo {
+ public:
+  [[nodiscard]] std::shared_ptr<const SelfCollisionPairs> get(const A1Model& model);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, std::shared_ptr<const SelfCollisionPairs>> by_geometry_;
+};
+
+/// analyse_self_collision(model) with the default settings, from the model's memo when it has one (a parsed
+/// model does), so that the worlds of one model share one analysis.
+[[nodiscard]] std::shared_ptr<const SelfCollisionPairs> self_collision_pairs(const A1Model& model);
+
+/// The distance between two links' collision shapes with the given joint angles (one per model link, 0 for
+/// fixed joints and the root) [m], Bullet's GJK with margins; negative when they overlap. For tests.
+[[nodiscard]] double link_distance(const A1Model& model, const std::vector<double>& q, int a, int b);
+
+}  // namespace gaitsweep::sim
