@@ -58,7 +58,7 @@ ComFrame principal_com_frame(const ModelLink& link) {
 // skipped pair stays in the broadphase exactly as a parent-child pair does.
 class PrunedLinkCollider final : public btMultiBodyLinkCollider {
  public:
-  PrunedLinkCollider(btMultiBody* body, int link, const SelfCollisionPairs* pairs)
+  PrunedLinkCollider(btMultiBody* body, int link, const SelfCollisionFilter* pairs)
       : btMultiBodyLinkCollider(body, link), pairs_(pairs) {}
 
   bool checkCollideWithOverride(const btCollisionObject* other) const override {
@@ -69,7 +69,7 @@ class PrunedLinkCollider final : public btMultiBodyLinkCollider {
   }
 
  private:
-  const SelfCollisionPairs* pairs_;
+  const SelfCollisionFilter* pairs_;
 };
 
 }  // namespace
@@ -94,7 +94,7 @@ struct BulletWorld::Impl {
 
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::shared_ptr<const SelfCollisionPairs> self_pairs;  // null: every pair but parent-child is tested
+  std::shared_ptr<const SelfCollisionFilter> self_pairs;  // null: every pair but parent-child is tested
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
@@ -229,7 +229,7 @@ struct BulletWorld::Impl {
 
     world.addMultiBody(body.get());
 
-    if (config.self_collision && config.prune_self_collision) self_pairs = self_collision_pairs(model);
+    if (config.self_collision && config.prune_self_collision) self_pairs = self_collision_filter(model);
     for (int k = 0; k < n; ++k) {
       const ModelLink& l = model.links[k];
       if (l.shapes.empty()) continue;

@@ -1,12 +1,15 @@
 #include "sim/self_collision.hpp"
 
 #include <algorithm>
+#include <array>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <numbers>
 #include <queue>
 #include <sstream>
+#include <stdexcept>
 
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpa2.h>
 #include <BulletCollision/NarrowPhaseCollision/btPersistentManifold.h>
@@ -22,27 +25,44 @@ using detail::to_bullet;
 struct LinkShapes {
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<Eigen::Isometry3d> X_link_shape;
-  std::vector<double> radius;  // of a sphere about each shape's origin holding the shape [m]
+  // Per shape, points in the link frame and a radius such that the balls about them hold the shape: a box's
+  // (or a cylinder's bounding box's) 8 corners with radius 0, a sphere's centre with its radius.
+  std::vector<std::vector<Eigen::Vector3d>> hull;
+  std::vector<double> hull_radius;
 };
 
-double bounding_radius(const CollisionShape& s) {
-  switch (s.kind) {
-    case CollisionShape::Kind::box:
-      return s.size.norm() / 2;  // Bullet keeps a box's outer size
-    case CollisionShape::Kind::sphere:
-      return s.size.x();
-    case CollisionShape::Kind::cylinder:  // the prism's corners, plus its hull's outward margin
-      return std::hypot(s.size.x(), s.size.y() / 2) + detail::kUrdfMargin;
-  }
-  return 0.0;
-}
-
-LinkShapes link_shapes(const ModelLink& link) {
+// Bullet's shapes; or, `enclosing`, each cylinder (a 32-gon prism with a 0.001 margin) replaced by the round
+// cylinder that holds it, which GJK handles ~10 times faster: distances to it are never larger, so a proof of
+// separation stays a proof (a witness may then be one that the prism would have missed: a pair tested more).
+LinkShapes link_shapes(const ModelLink& link, bool enclosing) {
   LinkShapes out;
   for (const CollisionShape& s : link.shapes) {
-    out.shapes.push_back(detail::make_bullet_shape(s));
+    if (enclosing && s.kind == CollisionShape::Kind::cylinder) {
+      const double r = s.size.x() + detail::kUrdfMargin, half = s.size.y() / 2 + detail::kUrdfMargin;
+      auto c = std::make_unique<btCylinderShapeZ>(btVector3(r, r, half));
+      c->setMargin(0.0);
+      out.shapes.push_back(std::move(c));
+    } else {
+      out.shapes.push_back(detail::make_bullet_shape(s));
+    }
     out.X_link_shape.push_back(s.X_link_shape);
-    out.radius.push_back(bounding_radius(s));
+    std::vector<Eigen::Vector3d> corners;
+    if (s.kind == CollisionShape::Kind::sphere) {
+      corners.push_back(s.X_link_shape.translation());
+      out.hull_radius.push_back(s.size.x());
+    } else {
+      const Eigen::Vector3d half =
+          s.kind == CollisionShape::Kind::box
+              ? Eigen::Vector3d(s.size / 2)
+              : Eigen::Vector3d(s.size.x() + detail::kUrdfMargin, s.size.x() + detail::kUrdfMargin,
+                                s.size.y() / 2 + detail::kUrdfMargin);
+      for (int c = 0; c < 8; ++c)
+        corners.push_back(s.X_link_shape * Eigen::Vector3d((c & 1) ? half.x() : -half.x(),
+                                                           (c & 2) ? half.y() : -half.y(),
+                                                           (c & 4) ? half.z() : -half.z()));
+      out.hull_radius.push_back(0.0);
+    }
+    out.hull.push_back(std::move(corners));
   }
   return out;
 }
@@ -90,8 +110,11 @@ struct Bound {
   std::size_t widest = 0;
 };
 
+// Joints between the two links of a pair the search handles; a pair with more is left undecided (tested).
+constexpr std::size_t kMaxJoints = 16;
+
 struct Box {
-  std::vector<double> lo, hi;
+  std::array<double, kMaxJoints> lo{}, hi{};
   double key = 0.0;  // lower bound of the distance inherited from the parent box
 };
 
@@ -117,13 +140,18 @@ class PairSearch {
 
   LinkPairVerdict run(int a, int b) {
     LinkPairVerdict v{a, b, PairVerdict::undecided, 0.0, 0};
+    if (lo_.size() > kMaxJoints) return v;
     std::priority_queue<Box, std::vector<Box>, ByKey> open;
-    open.push(Box{lo_, hi_, -std::numeric_limits<double>::infinity()});
+    Box root;
+    std::copy(lo_.begin(), lo_.end(), root.lo.begin());
+    std::copy(hi_.begin(), hi_.end(), root.hi.begin());
+    root.key = -std::numeric_limits<double>::infinity();
+    open.push(root);
     double proven = std::numeric_limits<double>::infinity();
     std::vector<double> q(lo_.size());
     while (!open.empty()) {
       if (v.nodes >= settings_.node_budget) return v;
-      Box box = open.top();
+      const Box box = open.top();
       open.pop();
       ++v.nodes;
       for (std::size_t k = 0; k < q.size(); ++k) q[k] = 0.5 * (box.lo[k] + box.hi[k]);
@@ -141,8 +169,8 @@ class PairSearch {
       Box low = box, high = box;
       low.hi[bound.widest] = high.lo[bound.widest] = q[bound.widest];
       low.key = high.key = lower;
-      open.push(std::move(low));
-      open.push(std::move(high));
+      open.push(low);
+      open.push(high);
     }
     v.verdict = PairVerdict::cannot_touch;
     v.distance = proven;
@@ -191,23 +219,26 @@ class PairSearch {
   }
 
   // The most a side's shapes can move while its joints sweep the box, joint by joint from the end link up:
-  // turning joint k by up to h_k moves a point by at most h_k times its distance from k's axis, which is at
-  // most the shape centre's distance at the box centre, plus the shape's radius, plus what the joints below k
-  // already moved it (an axis does not move with the joints below it).
+  // turning joint k by up to h_k moves a point by at most h_k times its distance from k's axis. At the box
+  // centre that distance is largest at a corner of the shape (distance to a line is convex), and the joints
+  // below k can only have added what they moved it (an axis does not move with the joints below it).
   void add_slack(const Side& s, const std::vector<Eigen::Isometry3d>& X, const Box& box, double& slack,
                  std::vector<double>& per_var) const {
     double side_slack = 0.0;
     const Eigen::Isometry3d& X_end = X.empty() ? Eigen::Isometry3d::Identity() : X.front();
     for (std::size_t sh = 0; sh < s.shapes->shapes.size(); ++sh) {
-      const Eigen::Vector3d c = X_end * s.shapes->X_link_shape[sh].translation();
       double moved = 0.0;
       for (std::size_t i = 0; i < s.chain.size(); ++i) {
         if (s.var[i] < 0) continue;
         const auto k = static_cast<std::size_t>(s.var[i]);
         const ModelLink& l = model_.links[static_cast<std::size_t>(s.chain[i])];
         const Eigen::Vector3d u = X[i].linear() * l.axis.normalized();
-        const Eigen::Vector3d r = c - X[i].translation();
-        const double lever = (r - r.dot(u) * u).norm() + s.shapes->radius[sh] + moved;
+        double far = 0.0;
+        for (const Eigen::Vector3d& p : s.shapes->hull[sh]) {
+          const Eigen::Vector3d r = X_end * p - X[i].translation();
+          far = std::max(far, (r - r.dot(u) * u).norm());
+        }
+        const double lever = far + s.shapes->hull_radius[sh] + moved;
         const double term = lever * 0.5 * (box.hi[k] - box.lo[k]);
         per_var[k] = std::max(per_var[k], term);
         moved += term;
@@ -262,32 +293,101 @@ int SelfCollisionPairs::count(PairVerdict v) const {
       std::count_if(pairs.begin(), pairs.end(), [v](const auto& p) { return p.verdict == v; }));
 }
 
-SelfCollisionPairs analyse_self_collision(const A1Model& model, const SelfCollisionSettings& settings) {
-  const int n = static_cast<int>(model.links.size());
+struct SelfCollisionFilter::Impl {
+  A1Model model;  // a copy, without its memo (the memo holds this filter)
+  SelfCollisionSettings settings;
+  double contact = 0.0;
   std::vector<LinkShapes> shapes;
-  shapes.reserve(model.links.size());
-  for (const ModelLink& l : model.links) shapes.push_back(link_shapes(l));
+  std::unique_ptr<std::atomic<signed char>[]> state;  // per ordered pair: -1 not judged, 0 skip, 1 test
+  std::unique_ptr<std::atomic<int>[]> asked;          // per ordered pair: times asked before judgement
+  std::mutex mutex;                                   // one judgement at a time
+  std::vector<LinkPairVerdict> verdicts;              // in the order they were judged
+  int n = 0;
 
-  SelfCollisionPairs out;
-  out.links = n;
-  out.contact_distance = gContactBreakingThreshold + settings.distance_margin;
-  out.tested_matrix.assign(static_cast<std::size_t>(n) * static_cast<std::size_t>(n), 0);
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      if (shapes[static_cast<std::size_t>(a)].shapes.empty() ||
-          shapes[static_cast<std::size_t>(b)].shapes.empty())
-        continue;
-      LinkPairVerdict v{a, b, PairVerdict::parent_child, 0.0, 0};
-      if (model.links[static_cast<std::size_t>(a)].parent != b &&
-          model.links[static_cast<std::size_t>(b)].parent != a)
-        v = PairSearch(model, shapes, a, b, settings, out.contact_distance).run(a, b);
-      if (v.tested()) {
-        out.tested_matrix[static_cast<std::size_t>(a * n + b)] = 1;
-        out.tested_matrix[static_cast<std::size_t>(b * n + a)] = 1;
-      }
-      out.pairs.push_back(v);
-    }
+  std::atomic<signed char>& at(int a, int b) {
+    return state[static_cast<std::size_t>(a) * static_cast<std::size_t>(n) + static_cast<std::size_t>(b)];
   }
+
+  LinkPairVerdict judge(int a, int b) const {
+    if (a > b) std::swap(a, b);
+    LinkPairVerdict v{a, b, PairVerdict::parent_child, 0.0, 0};
+    if (model.links[static_cast<std::size_t>(a)].parent == b ||
+        model.links[static_cast<std::size_t>(b)].parent == a)
+      return v;
+    return PairSearch(model, shapes, a, b, settings, contact).run(a, b);
+  }
+};
+
+SelfCollisionFilter::SelfCollisionFilter(const A1Model& model, const SelfCollisionSettings& settings)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.model = model;
+  m.model.self_collision_memo.reset();
+  m.settings = settings;
+  m.contact = gContactBreakingThreshold + settings.distance_margin;
+  m.n = static_cast<int>(model.links.size());
+  for (const ModelLink& l : model.links) m.shapes.push_back(link_shapes(l, true));
+  const std::size_t cells = static_cast<std::size_t>(m.n) * static_cast<std::size_t>(m.n);
+  m.state = std::make_unique<std::atomic<signed char>[]>(cells);
+  m.asked = std::make_unique<std::atomic<int>[]>(cells);
+  for (std::size_t i = 0; i < cells; ++i) {
+    m.state[i].store(-1, std::memory_order_relaxed);
+    m.asked[i].store(0, std::memory_order_relaxed);
+  }
+}
+
+SelfCollisionFilter::~SelfCollisionFilter() = default;
+
+int SelfCollisionFilter::links() const {
+  return impl_->n;
+}
+
+double SelfCollisionFilter::contact_distance() const {
+  return impl_->contact;
+}
+
+bool SelfCollisionFilter::must_test(int a, int b) const {
+  Impl& m = *impl_;
+  const signed char known = m.at(a, b).load(std::memory_order_acquire);
+  if (known >= 0) return known == 1;
+  const std::size_t cell =
+      static_cast<std::size_t>(a) * static_cast<std::size_t>(m.n) + static_cast<std::size_t>(b);
+  if (m.asked[cell].fetch_add(1, std::memory_order_relaxed) < m.settings.asks_before_judging) return true;
+  return verdict(a, b).tested();
+}
+
+LinkPairVerdict SelfCollisionFilter::verdict(int a, int b) const {
+  Impl& m = *impl_;
+  if (a < 0 || b < 0 || a >= m.n || b >= m.n || a == b)
+    throw std::out_of_range("SelfCollisionFilter: no link pair (" + std::to_string(a) + ", " +
+                            std::to_string(b) + ")");
+  std::lock_guard<std::mutex> lock(m.mutex);
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  for (const LinkPairVerdict& v : m.verdicts)
+    if (v.a == lo && v.b == hi) return v;
+  const LinkPairVerdict v = m.judge(lo, hi);
+  m.verdicts.push_back(v);
+  const signed char t = v.tested() ? 1 : 0;
+  m.at(lo, hi).store(t, std::memory_order_release);
+  m.at(hi, lo).store(t, std::memory_order_release);
+  return v;
+}
+
+std::vector<LinkPairVerdict> SelfCollisionFilter::judged() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->verdicts;
+}
+
+SelfCollisionPairs analyse_self_collision(const A1Model& model, const SelfCollisionSettings& settings) {
+  const SelfCollisionFilter filter(model, settings);
+  SelfCollisionPairs out;
+  out.links = filter.links();
+  out.contact_distance = filter.contact_distance();
+  for (int a = 0; a < out.links; ++a)
+    for (int b = a + 1; b < out.links; ++b)
+      if (!model.links[static_cast<std::size_t>(a)].shapes.empty() &&
+          !model.links[static_cast<std::size_t>(b)].shapes.empty())
+        out.pairs.push_back(filter.verdict(a, b));
   return out;
 }
 
@@ -318,19 +418,18 @@ std::string geometry_key(const A1Model& model) {
 
 }  // namespace
 
-std::shared_ptr<const SelfCollisionPairs> SelfCollisionMemo::get(const A1Model& model) {
+std::shared_ptr<const SelfCollisionFilter> SelfCollisionMemo::get(const A1Model& model) {
   const std::string key = geometry_key(model);
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = by_geometry_.find(key);
   if (it == by_geometry_.end())
-    it = by_geometry_.emplace(key, std::make_shared<const SelfCollisionPairs>(analyse_self_collision(model)))
-             .first;
+    it = by_geometry_.emplace(key, std::make_shared<const SelfCollisionFilter>(model)).first;
   return it->second;
 }
 
-std::shared_ptr<const SelfCollisionPairs> self_collision_pairs(const A1Model& model) {
+std::shared_ptr<const SelfCollisionFilter> self_collision_filter(const A1Model& model) {
   if (model.self_collision_memo) return model.self_collision_memo->get(model);
-  return std::make_shared<const SelfCollisionPairs>(analyse_self_collision(model));
+  return std::make_shared<const SelfCollisionFilter>(model);
 }
 
 double link_distance(const A1Model& model, const std::vector<double>& q, int a, int b) {
@@ -339,8 +438,8 @@ double link_distance(const A1Model& model, const std::vector<double>& q, int a, 
     const ModelLink& l = model.links[k];
     X[k] = X[static_cast<std::size_t>(l.parent)] * joint_transform(l, q.at(k));
   }
-  const LinkShapes sa = link_shapes(model.links.at(static_cast<std::size_t>(a)));
-  const LinkShapes sb = link_shapes(model.links.at(static_cast<std::size_t>(b)));
+  const LinkShapes sa = link_shapes(model.links.at(static_cast<std::size_t>(a)), false);
+  const LinkShapes sb = link_shapes(model.links.at(static_cast<std::size_t>(b)), false);
   return shapes_distance(sa, X[static_cast<std::size_t>(a)], sb, X[static_cast<std::size_t>(b)]);
 }
 

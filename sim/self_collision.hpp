@@ -30,7 +30,11 @@ struct SelfCollisionSettings {
   /// Joint ranges are widened by this on either side, since limits are constraints a hard fall can push
   /// past [rad].
   double joint_margin = 0.1;
-  int node_budget = 5000;  ///< boxes evaluated per pair before it is declared undecided
+  int node_budget = 1000;  ///< boxes evaluated per pair before it is declared undecided (then tested)
+  /// A world's filter tests a pair this many times (steps with overlapping bounding boxes) before it judges
+  /// it: a proof can take a few ms, worth it only for pairs that stay near each other. The physics is the
+  /// same either way.
+  int asks_before_judging = 1000;
 };
 
 enum class PairVerdict {
@@ -54,39 +58,58 @@ struct LinkPairVerdict {
   }
 };
 
-/// Every pair of links that both have collision shapes, with its verdict; and a lookup by link index.
+/// Every pair of links that both have collision shapes, with its verdict.
 struct SelfCollisionPairs {
   int links = 0;
   double contact_distance = 0.0;  ///< the distance the analysis proved against [m]
   std::vector<LinkPairVerdict> pairs;
-  std::vector<char> tested_matrix;  ///< links x links, 1 where the pair must be tested
-
-  [[nodiscard]] bool must_test(int a, int b) const {
-    return tested_matrix[static_cast<std::size_t>(a) * static_cast<std::size_t>(links) +
-                         static_cast<std::size_t>(b)] != 0;
-  }
   [[nodiscard]] int count(PairVerdict v) const;
 };
 
-/// The analysis above for any model (PyBullet's layout or merged links).
+/// The analysis above for every pair of any model (PyBullet's layout or merged links): ~0.1 s for the A1.
 [[nodiscard]] SelfCollisionPairs analyse_self_collision(const A1Model& model,
                                                         const SelfCollisionSettings& settings = {});
 
-/// The analyses of one parsed model and of the models derived from it (with a payload, with merged links),
+/// The same analysis, one pair at a time, for a world: Bullet asks about a pair only while the pair's
+/// bounding boxes overlap, and the filter judges it once it has been asked asks_before_judging times (by any
+/// world of the model), so only pairs that stay near each other cost a proof. Thread-safe; the verdicts do
+/// not depend on the order pairs are asked in, and skipping a pair or testing it gives the same physics.
+class SelfCollisionFilter {
+ public:
+  explicit SelfCollisionFilter(const A1Model& model, const SelfCollisionSettings& settings = {});
+  ~SelfCollisionFilter();
+  SelfCollisionFilter(const SelfCollisionFilter&) = delete;
+  SelfCollisionFilter& operator=(const SelfCollisionFilter&) = delete;
+
+  /// Whether Bullet must test model links a and b (either order) for contact.
+  [[nodiscard]] bool must_test(int a, int b) const;
+  /// The pair's verdict, judging it now if nobody asked before. Throws std::out_of_range for a bad pair.
+  [[nodiscard]] LinkPairVerdict verdict(int a, int b) const;
+  /// The pairs judged so far, in the order they were asked about.
+  [[nodiscard]] std::vector<LinkPairVerdict> judged() const;
+  [[nodiscard]] int links() const;
+  [[nodiscard]] double contact_distance() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The filters of one parsed model and of the models derived from it (with a payload, with merged links),
 /// each keyed by the geometry it was made from, so a copy that was changed afterwards gets its own. Shared by
 /// the copies of an A1Model; thread-safe.
 class SelfCollisionMemo {
  public:
-  [[nodiscard]] std::shared_ptr<const SelfCollisionPairs> get(const A1Model& model);
+  [[nodiscard]] std::shared_ptr<const SelfCollisionFilter> get(const A1Model& model);
 
  private:
   std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const SelfCollisionPairs>> by_geometry_;
+  std::map<std::string, std::shared_ptr<const SelfCollisionFilter>> by_geometry_;
 };
 
-/// analyse_self_collision(model) with the default settings, from the model's memo when it has one (a parsed
-/// model does), so that the worlds of one model share one analysis.
-[[nodiscard]] std::shared_ptr<const SelfCollisionPairs> self_collision_pairs(const A1Model& model);
+/// The model's filter, from its memo when it has one (a parsed model does), so that the worlds of one model
+/// share their verdicts.
+[[nodiscard]] std::shared_ptr<const SelfCollisionFilter> self_collision_filter(const A1Model& model);
 
 /// The distance between two links' collision shapes with the given joint angles (one per model link, 0 for
 /// fixed joints and the root) [m], Bullet's GJK with margins; negative when they overlap. For tests.

@@ -19,6 +19,7 @@
 #include "reports/convergence_plot.hpp"
 #include "reports/junit.hpp"
 #include "search/search_bench.hpp"
+#include "sim/self_collision.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -131,10 +132,27 @@ int execute(const BenchOptions& o) {
     std::fprintf(text, "%-40s %12s %12s %12s  %s\n", "throughput (one process, compare as ratios)", "median",
                  "min", "max", "unit");
     const std::vector<engine::BenchFigure> figures = engine::throughput_figures(model, o.quick, threads);
-    for (const engine::BenchFigure& f : figures)
-      std::fprintf(text, "%-40s %12.1f %12.1f %12.1f  %s\n", f.name.c_str(), f.median(), f.min(), f.max(),
-                   f.unit.c_str());
+    for (const engine::BenchFigure& f : figures) {
+      const char* row =
+          f.unit == "x" ? "%-40s %12.3f %12.3f %12.3f  %s\n" : "%-40s %12.1f %12.1f %12.1f  %s\n";
+      std::fprintf(text, row, f.name.c_str(), f.median(), f.min(), f.max(), f.unit.c_str());
+    }
     report["figures"] = engine::figures_json(figures);
+    const sim::SelfCollisionPairs all = sim::analyse_self_collision(model);
+    const sim::SelfCollisionPairs* pairs = &all;
+    const int skipped = pairs->count(sim::PairVerdict::cannot_touch);
+    std::fprintf(text,
+                 "self-collision: %zu link pairs; %d parent-child (never tested), %d can touch, %d proven "
+                 "apart (skipped), %d undecided (tested)\n",
+                 pairs->pairs.size(), pairs->count(sim::PairVerdict::parent_child),
+                 pairs->count(sim::PairVerdict::can_touch), skipped,
+                 pairs->count(sim::PairVerdict::undecided));
+    report["self_collision"] = {{"pairs", pairs->pairs.size()},
+                                {"parent_child", pairs->count(sim::PairVerdict::parent_child)},
+                                {"can_touch", pairs->count(sim::PairVerdict::can_touch)},
+                                {"cannot_touch", skipped},
+                                {"undecided", pairs->count(sim::PairVerdict::undecided)},
+                                {"contact_distance", pairs->contact_distance}};
     const std::vector<engine::BenchCheck> compared = engine::compare_with_baseline(figures, baseline, tol);
     if (!o.compare_file.empty() && compared.empty())
       throw engine::ConfigError(

@@ -291,6 +291,11 @@ TEST(CliBench, ThroughputBelowTheBaselineFails) {
   EXPECT_NE(o.out.find("standing_steps_per_s_300 = "), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("controller_update_ns = "), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("2 check(s) failed"), std::string::npos) << o.out;
+  // The same bench says what the self-collision pruning skipped and what it saved, measured in this process.
+  EXPECT_NE(o.out.find("self-collision: 153 link pairs; 17 parent-child (never tested)"), std::string::npos)
+      << o.out;
+  EXPECT_NE(o.out.find("self_collision_pruning_speedup"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("trot_run_steps_per_s_300_all_pairs"), std::string::npos) << o.out;
 }
 
 }  // namespace

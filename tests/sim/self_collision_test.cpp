@@ -47,11 +47,15 @@ TEST(SelfCollision, EveryPairButParentAndChildIsJudged) {
   EXPECT_EQ(p.pairs.size(), 153u);
   EXPECT_EQ(p.count(PairVerdict::parent_child), 17);
   EXPECT_DOUBLE_EQ(p.contact_distance, 0.03);
-  for (const LinkPairVerdict& v : p.pairs) {
-    EXPECT_EQ(p.must_test(v.a, v.b), v.tested());
-    EXPECT_EQ(p.must_test(v.b, v.a), v.tested());
+  SelfCollisionSettings now;
+  now.asks_before_judging = 0;
+  const SelfCollisionFilter lazy(model(), now);  // judging pairs one by one, in any order, agrees
+  for (auto it = p.pairs.rbegin(); it != p.pairs.rend(); ++it) {
+    EXPECT_EQ(lazy.must_test(it->b, it->a), it->tested());
+    EXPECT_EQ(lazy.must_test(it->a, it->b), it->tested());
+    EXPECT_EQ(lazy.verdict(it->a, it->b).verdict, it->verdict);
   }
-  EXPECT_GE(p.count(PairVerdict::cannot_touch), 50);
+  EXPECT_GE(p.count(PairVerdict::cannot_touch), 40);
 }
 
 // The knee folds the foot towards the thigh: at the calf's lower limit (widened by the analysis's 0.1 rad)
@@ -120,7 +124,7 @@ TEST(SelfCollision, NoSampledConfigurationBeatsAProvenBound) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, 20000);
+  EXPECT_GT(checked, 15000);
 }
 
 // The analysis reads the joint ranges: let the knee fold all the way (a made-up limit) and the thigh can
@@ -142,27 +146,66 @@ TEST(SelfCollision, AMadeUpModelGetsItsOwnVerdicts) {
   EXPECT_EQ(verdict(m, p, "FR_hip", "FL_hip").verdict, PairVerdict::cannot_touch);
 }
 
-TEST(SelfCollision, AParsedModelSharesOneAnalysisPerGeometry) {
+TEST(SelfCollision, AParsedModelSharesOneFilterPerGeometry) {
   const A1Model m = default_a1_model();
-  const auto first = self_collision_pairs(m);
+  const auto first = self_collision_filter(m);
   const A1Model copy = with_payload(m, Payload{3.0, Eigen::Vector3d(0.05, 0, 0)});
-  EXPECT_EQ(self_collision_pairs(copy).get(), first.get());  // a payload moves no shape
+  EXPECT_EQ(self_collision_filter(copy).get(), first.get());  // a payload moves no shape
   const A1Model merged = merge_fixed_links(m);
-  const auto merged_pairs = self_collision_pairs(merged);
-  EXPECT_NE(merged_pairs.get(), first.get());
-  EXPECT_EQ(merged_pairs->links, 13);
-  EXPECT_EQ(self_collision_pairs(merge_fixed_links(m)).get(), merged_pairs.get());
-  A1Model changed = m;  // a copy whose geometry was edited afterwards gets its own analysis
+  const auto merged_filter = self_collision_filter(merged);
+  EXPECT_NE(merged_filter.get(), first.get());
+  EXPECT_EQ(merged_filter->links(), 13);
+  EXPECT_EQ(self_collision_filter(merge_fixed_links(m)).get(), merged_filter.get());
+  A1Model changed = m;  // a copy whose geometry was edited afterwards gets its own filter
   changed.links[static_cast<std::size_t>(m.link_index("FR_calf"))].lower = -3.1;
-  EXPECT_NE(self_collision_pairs(changed).get(), first.get());
+  EXPECT_NE(self_collision_filter(changed).get(), first.get());
+  EXPECT_THROW((void)first->verdict(3, 3), std::out_of_range);
+}
+
+// A world asks only about the pairs whose bounding boxes overlap, and judges those it was asked about 1000
+// times: standing judges a fraction of the 136.
+TEST(SelfCollision, AWorldJudgesOnlyThePairsThatComeNear) {
+  const A1Model m = parse_a1_model(embedded_a1_urdf());  // its own memo: nothing judged yet
+  BulletWorld w(m, WorldConfig{});
+  JointVector q0;
+  for (int leg = 0; leg < 4; ++leg)
+    q0.segment<3>(3 * leg) = Eigen::Vector3d(0.0, std::numbers::pi / 4, -std::numbers::pi / 2);
+  const auto filter = self_collision_filter(m);
+  for (int i = 0; i < 900; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
+  EXPECT_TRUE(filter->judged().empty());  // asked fewer than asks_before_judging = 1000 times: all tested
+  for (int i = 0; i < 300; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
+  const std::vector<LinkPairVerdict> judged = filter->judged();
+  EXPECT_GT(judged.size(), 5u);
+  EXPECT_LT(judged.size(), 60u);
+  // The legs' own hip-calf, hip-foot and thigh-foot pairs overlap in their boxes at every step: judged,
+  // skipped.
+  const auto skipped = [&](const char* a, const char* b) {
+    for (const LinkPairVerdict& v : judged)
+      if (std::min(v.a, v.b) == std::min(m.link_index(a), m.link_index(b)) &&
+          std::max(v.a, v.b) == std::max(m.link_index(a), m.link_index(b)))
+        return v.verdict == PairVerdict::cannot_touch;
+    return false;
+  };
+  EXPECT_TRUE(skipped("FR_hip", "FR_calf"));
+  EXPECT_TRUE(skipped("RL_thigh", "RL_foot"));
 }
 
 // The point of it all: the same physics, bit for bit. Flail every joint with large torques, so that the
 // robot throws its legs about, falls and rolls, with every pair tested and with the pruned pairs skipped.
-std::vector<Eigen::Vector3d> flail(const A1Model& m, bool prune, bool merge) {
+std::vector<Eigen::Vector3d> flail(bool prune, bool merge) {
+  const A1Model m = parse_a1_model(embedded_a1_urdf());  // a memo of its own
   WorldConfig c;
   c.prune_self_collision = prune;
   c.merge_fixed_links = merge;
+  if (prune) {  // judge every pair before the first step, so that every skip is in force from the start
+    const A1Model& layout = merge ? merge_fixed_links(m) : m;
+    const auto filter = self_collision_filter(layout);
+    for (int a = 0; a < filter->links(); ++a)
+      for (int b = a + 1; b < filter->links(); ++b)
+        if (!layout.links[static_cast<std::size_t>(a)].shapes.empty() &&
+            !layout.links[static_cast<std::size_t>(b)].shapes.empty())
+          (void)filter->verdict(a, b);
+  }
   BulletWorld w(m, c);
   std::vector<Eigen::Vector3d> path;
   for (int i = 0; i < 3000; ++i) {
@@ -177,8 +220,8 @@ std::vector<Eigen::Vector3d> flail(const A1Model& m, bool prune, bool merge) {
 
 TEST(SelfCollision, SkippingThePrunedPairsChangesNoBit) {
   for (bool merge : {false, true}) {
-    const std::vector<Eigen::Vector3d> all = flail(model(), false, merge);
-    const std::vector<Eigen::Vector3d> pruned = flail(model(), true, merge);
+    const std::vector<Eigen::Vector3d> all = flail(false, merge);
+    const std::vector<Eigen::Vector3d> pruned = flail(true, merge);
     ASSERT_EQ(all.size(), pruned.size());
     ASSERT_EQ(all.size(), 6000u);
     EXPECT_EQ(std::memcmp(all.data(), pruned.data(), all.size() * sizeof(Eigen::Vector3d)), 0) << merge;
