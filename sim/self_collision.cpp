@@ -32,8 +32,9 @@ struct LinkShapes {
 };
 
 // Bullet's shapes; or, `enclosing`, each cylinder (a 32-gon prism with a 0.001 margin) replaced by the round
-// cylinder that holds it, which GJK handles ~10 times faster: distances to it are never larger, so a proof of
-// separation stays a proof (a witness may then be one that the prism would have missed: a pair tested more).
+// cylinder that holds it, whose GJK support is a formula rather than 64 points: distances to it are never
+// larger, so a proof of separation stays a proof (a witness may be one the prism would miss: a pair tested
+// more).
 LinkShapes link_shapes(const ModelLink& link, bool enclosing) {
   LinkShapes out;
   for (const CollisionShape& s : link.shapes) {
@@ -324,9 +325,19 @@ SelfCollisionFilter::SelfCollisionFilter(const A1Model& model, const SelfCollisi
   m.model = model;
   m.model.self_collision_memo.reset();
   m.settings = settings;
-  m.contact = gContactBreakingThreshold + settings.distance_margin;
   m.n = static_cast<int>(model.links.size());
   for (const ModelLink& l : model.links) m.shapes.push_back(link_shapes(l, true));
+  // Bullet keeps contact points up to gContactBreakingThreshold apart, or (btCollisionDispatcher's relative
+  // threshold, its default) that times the smaller of the two compounds' angular motion discs (the bounding
+  // sphere of their AABB about the COM, |centre| + radius). A disc is at most sqrt(6) times the compound's
+  // reach from its COM, taken as twice the shapes' reach from the link origin (the COM lies within their
+  // reach).
+  double reach = 0.0;
+  for (const LinkShapes& l : m.shapes)
+    for (std::size_t sh = 0; sh < l.hull.size(); ++sh)
+      for (const Eigen::Vector3d& p : l.hull[sh]) reach = std::max(reach, p.norm() + l.hull_radius[sh]);
+  const double disc = std::sqrt(6.0) * 2.0 * reach;
+  m.contact = gContactBreakingThreshold * std::max(1.0, disc) + settings.distance_margin;
   const std::size_t cells = static_cast<std::size_t>(m.n) * static_cast<std::size_t>(m.n);
   m.state = std::make_unique<std::atomic<signed char>[]>(cells);
   m.asked = std::make_unique<std::atomic<int>[]>(cells);

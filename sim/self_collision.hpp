@@ -6,12 +6,12 @@
 // so that the world skips only those: every pair that can ever make a contact is still tested.
 //
 // The proof is a branch and bound over the box of joint angles between the two links: at the box's centre the
-// shapes are a distance d apart (Bullet's own GJK on Bullet's own shapes, margins included), and no joint
-// angle in the box can move a shape point by more than sum_j rho_j h_j (rho_j: the farthest a shape point can
-// be from joint j's axis, h_j: the box's half-width in joint j). A box with d - sum_j rho_j h_j above the
-// contact distance holds no contact; a centre closer than the contact distance is a witness that the pair can
-// touch; any other box is halved along its widest term. A pair still undecided after the node budget counts
-// as one that can touch.
+// shapes are a distance d apart (Bullet's own GJK on Bullet's shapes, margins included), and no joint angle
+// in the box can move a shape point by more than sum_j rho_j h_j (rho_j: the farthest a shape point can be
+// from joint j's axis, joints below j included; h_j: the box's half-width in joint j). A box with d - sum_j
+// rho_j h_j above the contact distance holds no contact; a centre closer than the contact distance is a
+// witness that the pair can touch; any other box is halved along its widest term. A pair still undecided
+// after the node budget counts as one that can touch.
 
 #include <map>
 #include <memory>
@@ -24,8 +24,9 @@
 namespace gaitsweep::sim {
 
 struct SelfCollisionSettings {
-  /// Added to Bullet's contact breaking distance (gContactBreakingThreshold, 0.02 m): a pair is kept when
-  /// its shapes can come closer than the sum [m].
+  /// Added to the farthest Bullet keeps a contact point (gContactBreakingThreshold, 0.02 m, for links under
+  /// ~0.2 m from their origin; more for larger ones): a pair is kept when its shapes can come closer than the
+  /// sum [m].
   double distance_margin = 0.01;
   /// Joint ranges are widened by this on either side, since limits are constraints a hard fall can push
   /// past [rad].
