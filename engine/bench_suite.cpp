@@ -38,6 +38,10 @@ std::vector<BenchFigure> throughput_figures(const sim::A1Model& model, bool quic
       it = figures.insert(figures.end(), BenchFigure{name, unit, higher_is_better, {}});
     it->samples.push_back(value);
   };
+  // One untimed trot first: the self-collision filter judges its pairs during a process's first runs
+  // (sim/self_collision.hpp), which the figures below, all of later runs, should not carry.
+  (void)trot_run_vs_replay(model, s300, trot_seconds);
+  (void)trot_run_vs_replay(model, s300, trot_seconds, true);
   for (int r = 0; r < reps; ++r) {
     sample("standing_steps_per_s_300", "steps/s", true, standing_steps_per_second(model, s300, steps));
     sample("standing_steps_per_s_50", "steps/s", true, standing_steps_per_second(model, s50, steps));

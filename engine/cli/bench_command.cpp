@@ -138,21 +138,18 @@ int execute(const BenchOptions& o) {
       std::fprintf(text, row, f.name.c_str(), f.median(), f.min(), f.max(), f.unit.c_str());
     }
     report["figures"] = engine::figures_json(figures);
-    const sim::SelfCollisionPairs all = sim::analyse_self_collision(model);
-    const sim::SelfCollisionPairs* pairs = &all;
-    const int skipped = pairs->count(sim::PairVerdict::cannot_touch);
+    const sim::SelfCollisionPairs pairs = sim::analyse_self_collision(model);
+    const int parent_child = pairs.count(sim::PairVerdict::parent_child);
+    const int can_touch = pairs.count(sim::PairVerdict::can_touch);
+    const int apart = pairs.count(sim::PairVerdict::cannot_touch);
+    const int undecided = pairs.count(sim::PairVerdict::undecided);
     std::fprintf(text,
                  "self-collision: %zu link pairs; %d parent-child (never tested), %d can touch, %d proven "
                  "apart (skipped), %d undecided (tested)\n",
-                 pairs->pairs.size(), pairs->count(sim::PairVerdict::parent_child),
-                 pairs->count(sim::PairVerdict::can_touch), skipped,
-                 pairs->count(sim::PairVerdict::undecided));
-    report["self_collision"] = {{"pairs", pairs->pairs.size()},
-                                {"parent_child", pairs->count(sim::PairVerdict::parent_child)},
-                                {"can_touch", pairs->count(sim::PairVerdict::can_touch)},
-                                {"cannot_touch", skipped},
-                                {"undecided", pairs->count(sim::PairVerdict::undecided)},
-                                {"contact_distance", pairs->contact_distance}};
+                 pairs.pairs.size(), parent_child, can_touch, apart, undecided);
+    report["self_collision"] = {{"pairs", pairs.pairs.size()}, {"parent_child", parent_child},
+                                {"can_touch", can_touch},      {"cannot_touch", apart},
+                                {"undecided", undecided},      {"contact_distance", pairs.contact_distance}};
     const std::vector<engine::BenchCheck> compared = engine::compare_with_baseline(figures, baseline, tol);
     if (!o.compare_file.empty() && compared.empty())
       throw engine::ConfigError(
