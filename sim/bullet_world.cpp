@@ -62,10 +62,11 @@ class PrunedLinkCollider final : public btMultiBodyLinkCollider {
       : btMultiBodyLinkCollider(body, link), pairs_(pairs) {}
 
   bool checkCollideWithOverride(const btCollisionObject* other) const override {
-    if (!btMultiBodyLinkCollider::checkCollideWithOverride(other)) return false;
+    // The filter first: it is a table look-up, and it skips parent and child too (their verdict).
     const btMultiBodyLinkCollider* o = btMultiBodyLinkCollider::upcast(other);
-    if (!pairs_ || !o || o->m_multiBody != m_multiBody) return true;
-    return pairs_->must_test(m_link + 1, o->m_link + 1);  // model link = multibody link + 1
+    if (pairs_ && o && o->m_multiBody == m_multiBody && !pairs_->must_test(m_link + 1, o->m_link + 1))
+      return false;  // model link = multibody link + 1
+    return btMultiBodyLinkCollider::checkCollideWithOverride(other);
   }
 
  private:
