@@ -299,18 +299,20 @@ struct SelfCollisionFilter::Impl {
   SelfCollisionSettings settings;
   double contact = 0.0;
   std::vector<LinkShapes> shapes;
-  std::unique_ptr<std::atomic<signed char>[]> state;  // per ordered pair: -1 not judged, 0 skip, 1 test
-  std::unique_ptr<std::atomic<int>[]> asked;          // per ordered pair: times asked before judgement
+  std::unique_ptr<std::atomic<signed char>[]> state;  // per pair (cell): -1 not judged, 0 skip, 1 test
+  std::unique_ptr<std::atomic<int>[]> asked;          // per pair (cell): times asked before judgement
   std::mutex mutex;                                   // one judgement at a time
   std::vector<LinkPairVerdict> verdicts;              // in the order they were judged
   int n = 0;
 
-  std::atomic<signed char>& at(int a, int b) {
-    return state[static_cast<std::size_t>(a) * static_cast<std::size_t>(n) + static_cast<std::size_t>(b)];
+  // One cell per unordered pair, whichever way round Bullet asks.
+  [[nodiscard]] std::size_t cell(int a, int b) const {
+    return static_cast<std::size_t>(std::min(a, b)) * static_cast<std::size_t>(n) +
+           static_cast<std::size_t>(std::max(a, b));
   }
 
+  // a < b.
   LinkPairVerdict judge(int a, int b) const {
-    if (a > b) std::swap(a, b);
     LinkPairVerdict v{a, b, PairVerdict::parent_child, 0.0, 0};
     if (model.links[static_cast<std::size_t>(a)].parent == b ||
         model.links[static_cast<std::size_t>(b)].parent == a)
@@ -359,10 +361,9 @@ double SelfCollisionFilter::contact_distance() const {
 
 bool SelfCollisionFilter::must_test(int a, int b) const {
   Impl& m = *impl_;
-  const signed char known = m.at(a, b).load(std::memory_order_acquire);
+  const std::size_t cell = m.cell(a, b);
+  const signed char known = m.state[cell].load(std::memory_order_acquire);
   if (known >= 0) return known == 1;
-  const std::size_t cell =
-      static_cast<std::size_t>(a) * static_cast<std::size_t>(m.n) + static_cast<std::size_t>(b);
   if (m.asked[cell].fetch_add(1, std::memory_order_relaxed) < m.settings.asks_before_judging) return true;
   return verdict(a, b).tested();
 }
@@ -378,9 +379,7 @@ LinkPairVerdict SelfCollisionFilter::verdict(int a, int b) const {
     if (v.a == lo && v.b == hi) return v;
   const LinkPairVerdict v = m.judge(lo, hi);
   m.verdicts.push_back(v);
-  const signed char t = v.tested() ? 1 : 0;
-  m.at(lo, hi).store(t, std::memory_order_release);
-  m.at(hi, lo).store(t, std::memory_order_release);
+  m.state[m.cell(lo, hi)].store(v.tested() ? 1 : 0, std::memory_order_release);
   return v;
 }
 

@@ -32,10 +32,10 @@ struct SelfCollisionSettings {
   /// past [rad].
   double joint_margin = 0.1;
   int node_budget = 1000;  ///< boxes evaluated per pair before it is declared undecided (then tested)
-  /// A world's filter tests a pair this many times (steps with overlapping bounding boxes) before it judges
-  /// it: a proof can take a few ms, worth it only for pairs that stay near each other. The physics is the
-  /// same either way.
-  int asks_before_judging = 1000;
+  /// A world's filter tests a pair this many times before it judges it: a proof can take a few ms, worth it
+  /// only for pairs that stay near each other. Bullet asks both links of a pair at every step their bounding
+  /// boxes overlap, so 2000 asks are 1000 such steps. The physics is the same either way.
+  int asks_before_judging = 2000;
 };
 
 enum class PairVerdict {
@@ -67,7 +67,7 @@ struct SelfCollisionPairs {
   [[nodiscard]] int count(PairVerdict v) const;
 };
 
-/// The analysis above for every pair of any model (PyBullet's layout or merged links): ~0.1 s for the A1.
+/// The analysis above for every pair of any model (PyBullet's layout or merged links): ~0.07 s for the A1.
 [[nodiscard]] SelfCollisionPairs analyse_self_collision(const A1Model& model,
                                                         const SelfCollisionSettings& settings = {});
 

@@ -162,8 +162,8 @@ TEST(SelfCollision, AParsedModelSharesOneFilterPerGeometry) {
   EXPECT_THROW((void)first->verdict(3, 3), std::out_of_range);
 }
 
-// A world asks only about the pairs whose bounding boxes overlap, and judges those it was asked about 1000
-// times: standing judges a fraction of the 136.
+// A world asks only about the pairs whose bounding boxes overlap, and judges those whose boxes overlapped for
+// 1000 steps (2000 asks, one per link): standing judges a fraction of the 136.
 TEST(SelfCollision, AWorldJudgesOnlyThePairsThatComeNear) {
   const A1Model m = parse_a1_model(embedded_a1_urdf());  // its own memo: nothing judged yet
   BulletWorld w(m, WorldConfig{});
@@ -172,7 +172,7 @@ TEST(SelfCollision, AWorldJudgesOnlyThePairsThatComeNear) {
     q0.segment<3>(3 * leg) = Eigen::Vector3d(0.0, std::numbers::pi / 4, -std::numbers::pi / 2);
   const auto filter = self_collision_filter(m);
   for (int i = 0; i < 900; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
-  EXPECT_TRUE(filter->judged().empty());  // asked fewer than asks_before_judging = 1000 times: all tested
+  EXPECT_TRUE(filter->judged().empty());  // fewer than 1000 steps of overlap: all tested
   for (int i = 0; i < 300; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
   const std::vector<LinkPairVerdict> judged = filter->judged();
   EXPECT_GT(judged.size(), 5u);
