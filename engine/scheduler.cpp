@@ -1,5 +1,6 @@
 #include "engine/scheduler.hpp"
 
+#include <chrono>
 #include <exception>
 
 #include <tbb/info.h>
@@ -27,11 +28,14 @@ void Scheduler::for_each(std::size_t n, const std::function<void(std::size_t)>& 
 }
 
 std::vector<RunResult> Scheduler::run_batch(const sim::A1Model& model, const std::vector<Scenario>& scenarios,
-                                            const std::atomic<bool>* stop, std::vector<bool>* ran) {
+                                            const std::atomic<bool>* stop, std::vector<bool>* ran,
+                                            std::vector<double>* seconds) {
   std::vector<RunResult> results(scenarios.size());
   std::vector<char> done(scenarios.size(), 0);
+  if (seconds) seconds->assign(scenarios.size(), 0.0);
   for_each(scenarios.size(), [&](std::size_t i) {
     if (stop && stop->load(std::memory_order_relaxed)) return;
+    const auto t0 = std::chrono::steady_clock::now();
     try {
       results[i] = run_scenario(model, scenarios[i], nullptr, &caches_.local());
     } catch (const std::exception& e) {  // one exception must not cancel the whole sweep
@@ -41,6 +45,7 @@ std::vector<RunResult> Scheduler::run_batch(const sim::A1Model& model, const std
       results[i].w_fall = 0.0;
     }
     done[i] = 1;
+    if (seconds) (*seconds)[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   });
   if (ran) ran->assign(done.begin(), done.end());
   return results;

@@ -32,11 +32,12 @@ class Scheduler {
   /// Runs every scenario and returns results[i] for scenarios[i], whatever the thread count or finishing
   /// order. A run that throws is recorded as failed with the exception text; the others go on. When `stop`
   /// becomes true, runs not yet started are skipped and their slots left empty (ran[i] == false).
-  /// One batch at a time per scheduler.
+  /// One batch at a time per scheduler. `seconds`, when given, receives each run's wall time on its thread.
   [[nodiscard]] std::vector<RunResult> run_batch(const sim::A1Model& model,
                                                  const std::vector<Scenario>& scenarios,
                                                  const std::atomic<bool>* stop = nullptr,
-                                                 std::vector<bool>* ran = nullptr);
+                                                 std::vector<bool>* ran = nullptr,
+                                                 std::vector<double>* seconds = nullptr);
 
  private:
   int threads_;

@@ -16,7 +16,7 @@ struct SearchEstimate {
   std::optional<std::uint64_t> per_gait;  ///< runs per gait
   std::uint64_t done = 0;                 ///< already in the folder's log
   std::uint64_t remaining = 0;
-  double steps_per_second = 0;  ///< per thread, measured on the calibration sample, settling amortised in
+  double steps_per_second = 0;  ///< per busy thread: the sample's steps over its runs' summed wall times
   int threads = 1;
   double run_duration = 0;           ///< simulated seconds per run (unless it falls) [s]
   std::size_t calibration_runs = 0;  ///< candidates of the sample
@@ -25,8 +25,9 @@ struct SearchEstimate {
   double seconds = 0;     ///< estimated wall time of what remains [s]
 };
 
-/// Runs a calibration sample of 4 candidates per thread spread evenly over the space, exactly as the search
-/// would (falls stop runs early when the spec says stop_on_fall), and counts what `out_dir` holds.
+/// Runs a calibration sample of 8 candidates per thread spread evenly over the space, exactly as the search
+/// would (falls stop runs early when the spec says stop_on_fall), timing each run on its thread, and counts
+/// what `out_dir` holds.
 [[nodiscard]] SearchEstimate estimate_search(const sim::A1Model& model, const SearchSpec& spec,
                                              const Shard& shard, const std::filesystem::path& out_dir,
                                              int threads);

@@ -59,18 +59,42 @@ ComFrame principal_com_frame(const ModelLink& link) {
 class PrunedLinkCollider final : public btMultiBodyLinkCollider {
  public:
   PrunedLinkCollider(btMultiBody* body, int link, const SelfCollisionFilter* pairs)
-      : btMultiBodyLinkCollider(body, link), pairs_(pairs) {}
+      : btMultiBodyLinkCollider(body, link),
+        pairs_(pairs),
+        answers_(static_cast<std::size_t>(body->getNumLinks() + 1), -1) {}
 
   bool checkCollideWithOverride(const btCollisionObject* other) const override {
-    // The filter first: it is a table look-up, and it skips parent and child too (their verdict).
     const btMultiBodyLinkCollider* o = btMultiBodyLinkCollider::upcast(other);
-    if (pairs_ && o && o->m_multiBody == m_multiBody && !pairs_->must_test(m_link + 1, o->m_link + 1))
-      return false;  // model link = multibody link + 1
-    return btMultiBodyLinkCollider::checkCollideWithOverride(other);
+    if (!pairs_ || !o || o->m_multiBody != m_multiBody)
+      return btMultiBodyLinkCollider::checkCollideWithOverride(other);
+    // Bullet asks about the same pairs at every step: once the filter has judged a pair, the answer (its
+    // verdict and Bullet's own parent-child rule, neither of which changes) is kept here.
+    signed char& known = answers_[static_cast<std::size_t>(o->m_link + 1)];
+    if (known >= 0) return known == 1;
+    const SelfCollisionFilter::Answer a = pairs_->ask(m_link + 1, o->m_link + 1);  // model link = mb link + 1
+    const bool collide = a.test && btMultiBodyLinkCollider::checkCollideWithOverride(other);
+    if (a.final) known = collide ? 1 : 0;
+    return collide;
   }
 
  private:
   const SelfCollisionFilter* pairs_;
+  mutable std::vector<signed char> answers_;  // per other link of this multibody: -1 not yet final, 0 or 1
+};
+
+// Bullet's multibody world without the "interpolation" transforms it predicts before collision detection.
+// Those transforms (btMultiBody::predictPositionsMultiDof, then each link collider's interpolation world
+// transform) feed only continuous collision detection and motion states, which rigid bodies use; a
+// multibody's link colliders are collided at their world transforms, so nothing this world simulates reads
+// them.
+class MultiBodyWorld final : public btMultiBodyDynamicsWorld {
+ public:
+  using btMultiBodyDynamicsWorld::btMultiBodyDynamicsWorld;
+
+ protected:
+  void predictUnconstraintMotion(btScalar dt) override {
+    btDiscreteDynamicsWorld::predictUnconstraintMotion(dt);  // rigid bodies (none but static ones here)
+  }
 };
 
 }  // namespace
@@ -91,7 +115,7 @@ struct BulletWorld::Impl {
   btCollisionDispatcher dispatcher{&collision_config};
   btDbvtBroadphase broadphase;
   btMultiBodyConstraintSolver solver;
-  btMultiBodyDynamicsWorld world{&dispatcher, &broadphase, &solver, &collision_config};
+  MultiBodyWorld world{&dispatcher, &broadphase, &solver, &collision_config};
 
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;

@@ -359,13 +359,14 @@ double SelfCollisionFilter::contact_distance() const {
   return impl_->contact;
 }
 
-bool SelfCollisionFilter::must_test(int a, int b) const {
+SelfCollisionFilter::Answer SelfCollisionFilter::ask(int a, int b) const {
   Impl& m = *impl_;
   const std::size_t cell = m.cell(a, b);
   const signed char known = m.state[cell].load(std::memory_order_acquire);
-  if (known >= 0) return known == 1;
-  if (m.asked[cell].fetch_add(1, std::memory_order_relaxed) < m.settings.asks_before_judging) return true;
-  return verdict(a, b).tested();
+  if (known >= 0) return {known == 1, true};
+  if (m.asked[cell].fetch_add(1, std::memory_order_relaxed) < m.settings.asks_before_judging)
+    return {true, false};
+  return {verdict(a, b).tested(), true};
 }
 
 LinkPairVerdict SelfCollisionFilter::verdict(int a, int b) const {

@@ -82,8 +82,14 @@ class SelfCollisionFilter {
   SelfCollisionFilter(const SelfCollisionFilter&) = delete;
   SelfCollisionFilter& operator=(const SelfCollisionFilter&) = delete;
 
-  /// Whether Bullet must test model links a and b (either order) for contact.
-  [[nodiscard]] bool must_test(int a, int b) const;
+  /// Whether Bullet must test model links a and b (either order) for contact, and whether that answer is
+  /// final (the pair is judged) or holds only until the pair has been asked enough to be judged.
+  struct Answer {
+    bool test = true;
+    bool final = false;
+  };
+  [[nodiscard]] Answer ask(int a, int b) const;
+  [[nodiscard]] bool must_test(int a, int b) const { return ask(a, b).test; }
   /// The pair's verdict, judging it now if nobody asked before. Throws std::out_of_range for a bad pair.
   [[nodiscard]] LinkPairVerdict verdict(int a, int b) const;
   /// The pairs judged so far, in the order they were asked about.

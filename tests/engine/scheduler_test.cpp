@@ -55,6 +55,25 @@ TEST(Scheduler, StopSkipsRunsNotStarted) {
   for (bool b : ran) EXPECT_FALSE(b);
 }
 
+// The search's --dry-run rates a thread by the time of each run on it: a run is timed from its start to its
+// end on its own thread, and a run left unrun takes no time.
+TEST(Scheduler, EachRunIsTimedOnItsThread) {
+  const sim::A1Model model = sim::default_a1_model();
+  std::vector<Scenario> scenarios = batch();
+  scenarios.resize(2);
+  scenarios[0].duration = 2.0;  // a trot: 2000 steps after the settle
+  scenarios[1].duration = 0.1;  // a pronk: 100
+  std::vector<double> seconds;
+  const std::vector<RunResult> r = Scheduler(1).run_batch(model, scenarios, nullptr, nullptr, &seconds);
+  ASSERT_EQ(seconds.size(), 2u);
+  EXPECT_EQ(r[0].steps, 2000);
+  EXPECT_GT(seconds[1], 0.0);
+  EXPECT_GT(seconds[0], 5 * seconds[1]);  // 20 times the steps: not a speed test, the right run's time
+  std::atomic<bool> stop{true};
+  (void)Scheduler(1).run_batch(model, scenarios, &stop, nullptr, &seconds);
+  EXPECT_EQ(seconds, std::vector<double>(2, 0.0));
+}
+
 }  // namespace
 }  // namespace gaitsweep::engine
 
