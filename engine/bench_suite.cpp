@@ -6,6 +6,7 @@
 #include "engine/config_error.hpp"
 #include "engine/replicate_stats.hpp"
 #include "engine/throughput.hpp"
+#include "sim/self_collision.hpp"
 
 namespace gaitsweep::engine {
 
@@ -18,6 +19,19 @@ double BenchFigure::min() const {
 double BenchFigure::max() const {
   return *std::max_element(samples.begin(), samples.end());
 }
+
+namespace {
+
+// Before any timed run: the self-collision filter of each layout judges every pair now (a process's first
+// runs would judge theirs lazily, sim/self_collision.hpp), and one untimed trot per layout.
+void warm_up(const sim::A1Model& model, const sim::SolverSettings& solver, double trot_seconds) {
+  sim::self_collision_filter(model)->judge_all();
+  sim::self_collision_filter(sim::merge_fixed_links(model))->judge_all();
+  (void)trot_run_vs_replay(model, solver, trot_seconds);
+  (void)trot_run_vs_replay(model, solver, trot_seconds, true);
+}
+
+}  // namespace
 
 std::vector<BenchFigure> throughput_figures(const sim::A1Model& model, bool quick, int threads) {
   const int reps = quick ? 3 : 5;
@@ -38,10 +52,7 @@ std::vector<BenchFigure> throughput_figures(const sim::A1Model& model, bool quic
       it = figures.insert(figures.end(), BenchFigure{name, unit, higher_is_better, {}});
     it->samples.push_back(value);
   };
-  // One untimed trot first: the self-collision filter judges its pairs during a process's first runs
-  // (sim/self_collision.hpp), which the figures below, all of later runs, should not carry.
-  (void)trot_run_vs_replay(model, s300, trot_seconds);
-  (void)trot_run_vs_replay(model, s300, trot_seconds, true);
+  warm_up(model, s300, trot_seconds);
   for (int r = 0; r < reps; ++r) {
     sample("standing_steps_per_s_300", "steps/s", true, standing_steps_per_second(model, s300, steps));
     sample("standing_steps_per_s_50", "steps/s", true, standing_steps_per_second(model, s50, steps));
@@ -111,21 +122,34 @@ std::vector<BenchCheck> compare_with_baseline(const std::vector<BenchFigure>& fi
 }
 
 BackendComparison compare_backends(const sim::A1Model& model, sim::Backend peer, bool quick) {
+  const int reps = quick ? 1 : 5;
   const int steps = quick ? 3000 : 10000;
   const double seconds = quick ? 3.0 : 10.0;
   const sim::SolverSettings solver;
+  warm_up(model, solver, seconds);
+  // The engines take turns, repetition after repetition, and each figure is the median of its repetitions:
+  // a shared machine's slow spell then lands on both sides instead of on one figure.
+  std::vector<double> standing, trot, ours_standing, ours_trot, ours_merged;
   BackendComparison c;
   c.peer = std::string(sim::to_string(peer));
-  c.standing_steps_per_s = standing_steps_per_second(model, solver, steps, false, peer);
-  const TrotTiming theirs = trot_run_vs_replay(model, solver, seconds, false, peer);
-  c.trot_steps_per_s = theirs.run_steps_per_second;
-  c.trot_v_base = theirs.result.v_base;
-  c.trot_fell = theirs.result.fallen;
-  c.ours_standing_steps_per_s = standing_steps_per_second(model, solver, steps);
-  const TrotTiming ours = trot_run_vs_replay(model, solver, seconds);
-  c.ours_trot_steps_per_s = ours.run_steps_per_second;
-  c.ours_trot_v_base = ours.result.v_base;
-  c.ours_merged_trot_steps_per_s = trot_run_vs_replay(model, solver, seconds, true).run_steps_per_second;
+  for (int r = 0; r < reps; ++r) {
+    standing.push_back(standing_steps_per_second(model, solver, steps, false, peer));
+    ours_standing.push_back(standing_steps_per_second(model, solver, steps));
+    const TrotTiming theirs = trot_run_vs_replay(model, solver, seconds, false, peer);
+    trot.push_back(theirs.run_steps_per_second);
+    c.trot_v_base = theirs.result.v_base;
+    c.trot_fell = theirs.result.fallen;
+    const TrotTiming ours = trot_run_vs_replay(model, solver, seconds);
+    ours_trot.push_back(ours.run_steps_per_second);
+    c.ours_trot_v_base = ours.result.v_base;
+    ours_merged.push_back(trot_run_vs_replay(model, solver, seconds, true).run_steps_per_second);
+  }
+  c.standing_steps_per_s = median(standing);
+  c.trot_steps_per_s = median(trot);
+  c.ours_standing_steps_per_s = median(ours_standing);
+  c.ours_trot_steps_per_s = median(ours_trot);
+  c.ours_merged_trot_steps_per_s = median(ours_merged);
+  c.repetitions = reps;
   sim::WorldConfig wc;
   c.version = sim::make_world(peer, model, wc)->info().version;
   return c;
@@ -144,7 +168,8 @@ nlohmann::json to_json(const BackendComparison& c) {
           {"ours_merged_trot_steps_per_s", c.ours_merged_trot_steps_per_s},
           {"merged_trot_ratio", c.ours_merged_trot_steps_per_s / c.trot_steps_per_s},
           {"standing_ratio", c.ours_standing_steps_per_s / c.standing_steps_per_s},
-          {"trot_ratio", c.ours_trot_steps_per_s / c.trot_steps_per_s}};
+          {"trot_ratio", c.ours_trot_steps_per_s / c.trot_steps_per_s},
+          {"repetitions", c.repetitions}};
 }
 
 }  // namespace gaitsweep::engine

@@ -41,9 +41,11 @@ struct BenchCheck {
 [[nodiscard]] std::vector<BenchCheck> compare_with_baseline(const std::vector<BenchFigure>& figures,
                                                             const nlohmann::json& baseline, double tolerance);
 
-/// The same model and trot scenario on the default backend and on `peer`.
+/// The same model and trot scenario on the default backend and on `peer`: each figure the median of
+/// `repetitions` taken in turns (1 with --quick, else 5).
 struct BackendComparison {
   std::string peer, version;
+  int repetitions = 0;
   double standing_steps_per_s = 0, trot_steps_per_s = 0;            ///< the peer
   double ours_standing_steps_per_s = 0, ours_trot_steps_per_s = 0;  ///< bullet
   double ours_merged_trot_steps_per_s = 0;                          ///< bullet, merge_fixed_links

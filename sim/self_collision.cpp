@@ -384,6 +384,15 @@ LinkPairVerdict SelfCollisionFilter::verdict(int a, int b) const {
   return v;
 }
 
+void SelfCollisionFilter::judge_all() const {
+  const A1Model& model = impl_->model;
+  for (int a = 0; a < impl_->n; ++a)
+    for (int b = a + 1; b < impl_->n; ++b)
+      if (!model.links[static_cast<std::size_t>(a)].shapes.empty() &&
+          !model.links[static_cast<std::size_t>(b)].shapes.empty())
+        (void)verdict(a, b);
+}
+
 std::vector<LinkPairVerdict> SelfCollisionFilter::judged() const {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   return impl_->verdicts;
@@ -394,11 +403,8 @@ SelfCollisionPairs analyse_self_collision(const A1Model& model, const SelfCollis
   SelfCollisionPairs out;
   out.links = filter.links();
   out.contact_distance = filter.contact_distance();
-  for (int a = 0; a < out.links; ++a)
-    for (int b = a + 1; b < out.links; ++b)
-      if (!model.links[static_cast<std::size_t>(a)].shapes.empty() &&
-          !model.links[static_cast<std::size_t>(b)].shapes.empty())
-        out.pairs.push_back(filter.verdict(a, b));
+  filter.judge_all();
+  out.pairs = filter.judged();
   return out;
 }
 

@@ -92,6 +92,9 @@ class SelfCollisionFilter {
   [[nodiscard]] bool must_test(int a, int b) const { return ask(a, b).test; }
   /// The pair's verdict, judging it now if nobody asked before. Throws std::out_of_range for a bad pair.
   [[nodiscard]] LinkPairVerdict verdict(int a, int b) const;
+  /// Judges every pair of links with shapes now, instead of when worlds come to ask (a benchmark does, so
+  /// that no timed run pays for proofs).
+  void judge_all() const;
   /// The pairs judged so far, in the order they were asked about.
   [[nodiscard]] std::vector<LinkPairVerdict> judged() const;
   [[nodiscard]] int links() const;

@@ -177,8 +177,10 @@ int execute(const BenchOptions& o) {
     if (peer == sim::Backend::bullet)
       throw engine::ConfigError("--peer bullet compares Bullet with itself; accepted: mujoco");
     const engine::BackendComparison c = engine::compare_backends(model, peer, o.quick);
-    std::fprintf(text, "\npeer: %s %s (the same model and trot scenario through the same rollout)\n",
-                 c.peer.c_str(), c.version.c_str());
+    std::fprintf(text,
+                 "\npeer: %s %s (the same model and trot scenario through the same rollout; medians of %d "
+                 "repetitions in turns)\n",
+                 c.peer.c_str(), c.version.c_str(), c.repetitions);
     std::fprintf(text, "%-28s %14s %14s %10s\n", "", "gaitsweep", c.peer.c_str(), "ratio");
     std::fprintf(text, "%-28s %14.0f %14.0f %10.2f\n", "standing steps/s", c.ours_standing_steps_per_s,
                  c.standing_steps_per_s, c.ours_standing_steps_per_s / c.standing_steps_per_s);
