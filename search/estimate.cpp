@@ -13,7 +13,7 @@
 namespace gaitsweep::search {
 
 namespace {
-constexpr std::uint64_t kCalibrationRunsPerThread = 8;
+constexpr std::uint64_t kCalibrationRunsPerThread = 16;
 }  // namespace
 
 SearchEstimate estimate_search(const sim::A1Model& model, const SearchSpec& spec, const Shard& shard,

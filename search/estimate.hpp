@@ -25,7 +25,7 @@ struct SearchEstimate {
   double seconds = 0;     ///< estimated wall time of what remains [s]
 };
 
-/// Runs a calibration sample of 8 candidates per thread spread evenly over the space, exactly as the search
+/// Runs a calibration sample of 16 candidates per thread spread evenly over the space, exactly as the search
 /// would (falls stop runs early when the spec says stop_on_fall), timing each run on its thread, and counts
 /// what `out_dir` holds.
 [[nodiscard]] SearchEstimate estimate_search(const sim::A1Model& model, const SearchSpec& spec,

@@ -224,7 +224,7 @@ TEST(Cli, DryRunCountsTheSeedGrid) {
   const Outcome o = gaitsweep("search --preset seed-grid --out " + (work_dir() / "dry").string() +
                               " --dry-run --threads 2");
   EXPECT_EQ(o.code, 0) << o.err;
-  EXPECT_NE(o.out.find("calibration: 16 runs spread over the space"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("calibration: 32 runs spread over the space"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("472392 runs (78732 per gait x 6 gaits"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("estimated time"), std::string::npos);
   EXPECT_NE(o.out.find("% fell"), std::string::npos) << o.out;
