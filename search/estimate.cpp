@@ -46,7 +46,8 @@ SearchEstimate estimate_search(const sim::A1Model& model, const SearchSpec& spec
   }
   // Each run is timed on its own thread, while the other threads run theirs: a long search keeps every
   // thread busy, so the rate per busy thread is what it will see. The sample's wall time would also count
-  // the threads left idle at its end waiting for the last run (with a few runs per thread, a quarter of it).
+  // the threads left idle at its end waiting for the last run: with 4 runs per thread, that made the seed
+  // grid's estimate 1.5 times what a 1/2000 shard of it then took.
   std::vector<double> seconds;
   const std::vector<engine::RunResult> results =
       scheduler.run_batch(model, sample, nullptr, nullptr, &seconds);
