@@ -18,8 +18,9 @@ std::string world_key(const sim::A1Model& model, sim::Backend backend, const sim
     << c.dt << ';' << c.gravity << ';' << c.solver.iterations << ';' << c.solver.erp2 << ';'
     << c.solver.friction_erp << ';' << c.solver.warmstarting_factor << ';' << c.solver.residual_threshold
     << ';' << c.solver.linear_slop << ';' << c.robot_friction << ';' << c.ground_friction << ';'
-    << c.self_collision << ';' << c.prune_self_collision << ';' << c.torque_limit << ';'
-    << c.max_coordinate_velocity << ';' << c.count_solver_iterations << ';' << c.merge_fixed_links << ';';
+    << c.self_collision << ';' << c.prune_self_collision << ';' << c.group_joint_limits << ';'
+    << c.torque_limit << ';' << c.max_coordinate_velocity << ';' << c.count_solver_iterations << ';'
+    << c.merge_fixed_links << ';';
   put(o, c.init_position);
   put(o, c.init_leg_q);
   o << c.payload.mass << ';';

@@ -97,6 +97,40 @@ class MultiBodyWorld final : public btMultiBodyDynamicsWorld {
   }
 };
 
+// The robot's joint limits, entered in the world as one constraint. Bullet sorts a world's multibody
+// constraints by island before each step, and all of a robot's are in its island, so the sort only permutes
+// them (btAlignedObjectArray's quicksort with equal keys); this constraint makes each limit's rows in that
+// same permuted order, so the solver sees the very rows it would see with every limit entered on its own.
+// What it saves is the world's per-step handling of twelve constraints: the sort, the island look-ups, the
+// unions.
+class JointLimits final : public btMultiBodyConstraint {
+ public:
+  JointLimits(btMultiBody* body, std::vector<btMultiBodyConstraint*> limits)
+      : btMultiBodyConstraint(body, body, -1, -1, 0, true, MULTIBODY_CONSTRAINT_LIMIT) {
+    struct SameIsland {
+      bool operator()(int, int) const { return false; }
+    };
+    btAlignedObjectArray<int> order;
+    for (int i = 0; i < static_cast<int>(limits.size()); ++i) order.push_back(i);
+    order.quickSort(SameIsland{});
+    for (int i = 0; i < order.size(); ++i) limits_.push_back(limits[static_cast<std::size_t>(order[i])]);
+  }
+
+  void finalizeMultiDof() override {
+    for (btMultiBodyConstraint* l : limits_) l->finalizeMultiDof();
+  }
+  int getIslandIdA() const override { return limits_.empty() ? -1 : limits_.front()->getIslandIdA(); }
+  int getIslandIdB() const override { return limits_.empty() ? -1 : limits_.front()->getIslandIdB(); }
+  void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                            const btContactSolverInfo& info) override {
+    for (btMultiBodyConstraint* l : limits_) l->createConstraintRows(rows, data, info);
+  }
+  void debugDraw(btIDebugDraw*) override {}
+
+ private:
+  std::vector<btMultiBodyConstraint*> limits_;  // in the order the world's sort would put them
+};
+
 }  // namespace
 
 // What restore() needs: the multibody's coordinates and rates, exactly as Bullet stores them.
@@ -122,6 +156,7 @@ struct BulletWorld::Impl {
   std::shared_ptr<const SelfCollisionFilter> self_pairs;  // null: every pair but parent-child is tested
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::unique_ptr<JointLimits> joint_limits;  // how `limits` are entered, unless each is on its own
   std::vector<std::unique_ptr<btCollisionObject>> statics;
 
   std::vector<ComFrame> com;                    // per model link
@@ -152,7 +187,10 @@ struct BulletWorld::Impl {
   }
 
   ~Impl() {
-    for (auto& l : limits) world.removeMultiBodyConstraint(l.get());
+    if (joint_limits)
+      world.removeMultiBodyConstraint(joint_limits.get());
+    else
+      for (auto& l : limits) world.removeMultiBodyConstraint(l.get());
     if (body) world.removeMultiBody(body.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     for (auto& s : statics) world.removeCollisionObject(s.get());
@@ -284,9 +322,16 @@ struct BulletWorld::Impl {
     for (int k = 1; k < n; ++k) {
       const ModelLink& l = model.links[k];
       if (l.joint_type != JointType::revolute || !(l.lower <= l.upper)) continue;
-      auto c = std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), k - 1, l.lower, l.upper);
-      world.addMultiBodyConstraint(c.get());
-      limits.push_back(std::move(c));
+      limits.push_back(
+          std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), k - 1, l.lower, l.upper));
+    }
+    if (config.group_joint_limits) {
+      std::vector<btMultiBodyConstraint*> each;
+      for (auto& l : limits) each.push_back(l.get());
+      joint_limits = std::make_unique<JointLimits>(body.get(), std::move(each));
+      world.addMultiBodyConstraint(joint_limits.get());
+    } else {
+      for (auto& l : limits) world.addMultiBodyConstraint(l.get());
     }
   }
 

@@ -31,6 +31,10 @@ struct WorldConfig {
   /// Skip the self-collision pairs that provably never come within contact distance (sim/self_collision.hpp):
   /// the same contacts, less work. Off tests every pair, as PyBullet does.
   bool prune_self_collision = true;
+  /// Enter the robot's joint limits in the Bullet world as one constraint that makes their rows in the order
+  /// the world would sort them in: the same physics bit for bit, less per-step work. Off enters each limit on
+  /// its own, as PyBullet does (for tests and measurements).
+  bool group_joint_limits = true;
   double torque_limit = 33.5;                      ///< |tau| clip per motor [N m]
   double max_coordinate_velocity = 100.0;          ///< btMultiBody default [rad/s, m/s]
   Eigen::Vector3d init_position{0.0, 0.0, 0.305};  ///< trunk origin at the start [m]

@@ -1,6 +1,8 @@
 #include "sim/bullet_world.hpp"
 #include "sim/world_factory.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <numbers>
 #include <vector>
@@ -103,6 +105,40 @@ TEST(BulletWorld, JointLimitsHoldTheCalf) {
   for (int leg = 0; leg < 4; ++leg) {
     EXPECT_GT(w.state().q[3 * leg + 2], -2.69653369433 - 0.15);
     EXPECT_LT(w.state().q[3 * leg + 2], -2.69653369433 + 0.05);
+  }
+}
+
+// The joint limits entered as one constraint (WorldConfig::group_joint_limits) give the rows Bullet would
+// give them one by one, in the same order: flail every joint so that many limits push at once, and the trunk
+// and the joints follow the same path bit for bit, in both layouts. (With the limits in the order they were
+// created instead of the one the world's sort gives them, the paths part within 20 steps.)
+TEST(BulletWorld, GroupedJointLimitsChangeNoBit) {
+  const double lower[3] = {-0.802851, -1.0471975512, -2.69653369433},
+               upper[3] = {0.802851, 4.18879020479, -0.916297857297};
+  for (bool merge : {false, true}) {
+    std::vector<double> path[2];
+    int most_at_limits = 0;
+    for (bool grouped : {false, true}) {
+      WorldConfig c;
+      c.merge_fixed_links = merge;
+      c.group_joint_limits = grouped;
+      BulletWorld w(model(), c);
+      for (int i = 0; i < 3000; ++i) {
+        JointVector tau;
+        for (int j = 0; j < 12; ++j) tau[j] = 33.5 * std::sin(0.0037 * i * (j + 3) + j);
+        ASSERT_FALSE(w.step(tau).has_value());
+        const SimState& s = w.state();
+        path[grouped].insert(path[grouped].end(), s.p_world_base.data(), s.p_world_base.data() + 3);
+        path[grouped].insert(path[grouped].end(), s.omega_world.data(), s.omega_world.data() + 3);
+        path[grouped].insert(path[grouped].end(), s.q.data(), s.q.data() + 12);
+        int at = 0;
+        for (int j = 0; j < 12; ++j) at += s.q[j] <= lower[j % 3] + 1e-4 || s.q[j] >= upper[j % 3] - 1e-4;
+        most_at_limits = std::max(most_at_limits, at);
+      }
+    }
+    ASSERT_EQ(path[0].size(), path[1].size());
+    EXPECT_EQ(std::memcmp(path[0].data(), path[1].data(), path[0].size() * sizeof(double)), 0) << merge;
+    EXPECT_GE(most_at_limits, 4) << "the flailing must press several limits at once";
   }
 }
 

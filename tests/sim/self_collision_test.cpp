@@ -199,12 +199,7 @@ std::vector<Eigen::Vector3d> flail(bool prune, bool merge) {
   c.merge_fixed_links = merge;
   if (prune) {  // judge every pair before the first step, so that every skip is in force from the start
     const A1Model& layout = merge ? merge_fixed_links(m) : m;
-    const auto filter = self_collision_filter(layout);
-    for (int a = 0; a < filter->links(); ++a)
-      for (int b = a + 1; b < filter->links(); ++b)
-        if (!layout.links[static_cast<std::size_t>(a)].shapes.empty() &&
-            !layout.links[static_cast<std::size_t>(b)].shapes.empty())
-          (void)filter->verdict(a, b);
+    self_collision_filter(layout)->judge_all();
   }
   BulletWorld w(m, c);
   std::vector<Eigen::Vector3d> path;
