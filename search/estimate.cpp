@@ -1,7 +1,6 @@
 #include "search/estimate.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <memory>
 
 #include "engine/results_log.hpp"

@@ -156,7 +156,8 @@ struct BulletWorld::Impl {
   std::shared_ptr<const SelfCollisionFilter> self_pairs;  // null: every pair but parent-child is tested
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
-  std::unique_ptr<JointLimits> joint_limits;  // how `limits` are entered, unless each is on its own
+  std::unique_ptr<JointLimits> joint_limits;  // `limits` as one constraint (WorldConfig::group_joint_limits)
+  std::vector<btMultiBodyConstraint*> entered;  // what the world holds: joint_limits, or each of `limits`
   std::vector<std::unique_ptr<btCollisionObject>> statics;
 
   std::vector<ComFrame> com;                    // per model link
@@ -187,10 +188,7 @@ struct BulletWorld::Impl {
   }
 
   ~Impl() {
-    if (joint_limits)
-      world.removeMultiBodyConstraint(joint_limits.get());
-    else
-      for (auto& l : limits) world.removeMultiBodyConstraint(l.get());
+    for (btMultiBodyConstraint* c : entered) world.removeMultiBodyConstraint(c);
     if (body) world.removeMultiBody(body.get());
     for (auto& c : colliders) world.removeCollisionObject(c.get());
     for (auto& s : statics) world.removeCollisionObject(s.get());
@@ -319,20 +317,25 @@ struct BulletWorld::Impl {
     for (auto& c : colliders)
       world.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
 
+    // Grouping keeps Bullet's row order only while every limit is in the robot's island, i.e. every limited
+    // link has a collider (a limit on a link without one has no island, and the world's sort would move it).
+    bool every_limited_link_collides = true;
+    std::vector<btMultiBodyConstraint*> each;
     for (int k = 1; k < n; ++k) {
       const ModelLink& l = model.links[k];
       if (l.joint_type != JointType::revolute || !(l.lower <= l.upper)) continue;
       limits.push_back(
           std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), k - 1, l.lower, l.upper));
+      each.push_back(limits.back().get());
+      every_limited_link_collides = every_limited_link_collides && !l.shapes.empty();
     }
-    if (config.group_joint_limits) {
-      std::vector<btMultiBodyConstraint*> each;
-      for (auto& l : limits) each.push_back(l.get());
+    if (config.group_joint_limits && every_limited_link_collides && !each.empty()) {
       joint_limits = std::make_unique<JointLimits>(body.get(), std::move(each));
-      world.addMultiBodyConstraint(joint_limits.get());
+      entered = {joint_limits.get()};
     } else {
-      for (auto& l : limits) world.addMultiBodyConstraint(l.get());
+      entered = std::move(each);
     }
+    for (btMultiBodyConstraint* c : entered) world.addMultiBodyConstraint(c);
   }
 
   void read_state() {

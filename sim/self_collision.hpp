@@ -89,7 +89,6 @@ class SelfCollisionFilter {
     bool final = false;
   };
   [[nodiscard]] Answer ask(int a, int b) const;
-  [[nodiscard]] bool must_test(int a, int b) const { return ask(a, b).test; }
   /// The pair's verdict, judging it now if nobody asked before. Throws std::out_of_range for a bad pair.
   [[nodiscard]] LinkPairVerdict verdict(int a, int b) const;
   /// Judges every pair of links with shapes now, instead of when worlds come to ask (a benchmark does, so

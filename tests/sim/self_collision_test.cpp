@@ -51,8 +51,8 @@ TEST(SelfCollision, EveryPairButParentAndChildIsJudged) {
   now.asks_before_judging = 0;
   const SelfCollisionFilter lazy(model(), now);  // judging pairs one by one, in any order, agrees
   for (auto it = p.pairs.rbegin(); it != p.pairs.rend(); ++it) {
-    EXPECT_EQ(lazy.must_test(it->b, it->a), it->tested());
-    EXPECT_EQ(lazy.must_test(it->a, it->b), it->tested());
+    EXPECT_EQ(lazy.ask(it->b, it->a).test, it->tested());
+    EXPECT_EQ(lazy.ask(it->a, it->b).test, it->tested());
     EXPECT_EQ(lazy.verdict(it->a, it->b).verdict, it->verdict);
   }
   EXPECT_GE(p.count(PairVerdict::cannot_touch), 40);
