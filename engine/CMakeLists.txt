@@ -16,6 +16,7 @@ add_library(gaitsweep_engine
   presets.cpp
   metrics.cpp
   world_cache.cpp
+  cpg_control.cpp
   rollout.cpp
   run.cpp
   run_result_json.cpp

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/replicate_stats.hpp"
 #include "engine/throughput.hpp"
 #include "sim/self_collision.hpp"
@@ -131,7 +132,7 @@ BackendComparison compare_backends(const sim::A1Model& model, sim::Backend peer,
   // a shared machine's slow spell then lands on both sides instead of on one figure.
   std::vector<double> standing, trot, ours_standing, ours_trot, ours_merged;
   BackendComparison c;
-  c.peer = std::string(sim::to_string(peer));
+  c.peer = std::string(engine::name_of(peer));
   for (int r = 0; r < reps; ++r) {
     standing.push_back(standing_steps_per_second(model, solver, steps, false, peer));
     ours_standing.push_back(standing_steps_per_second(model, solver, steps));

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "engine/enum_names.hpp"
 #include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
 
@@ -84,7 +85,7 @@ nlohmann::json to_json(const CandidateRow& c, ScoreKind score) {
                       {"max", s.max},
                       {"fall_rate", s.fall_rate},
                       {"score", s.score},
-                      {"score_kind", std::string(to_string(score))},
+                      {"score_kind", std::string(name_of(score))},
                       {"v_base_mean", c.v_base_mean}};
   j["cot_mean"] = c.cot_mean ? nlohmann::json(*c.cot_mean) : nlohmann::json(nullptr);
   j["rung"] = c.rung ? nlohmann::json(*c.rung) : nlohmann::json(nullptr);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/presets.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scheduler.hpp"
@@ -64,7 +65,8 @@ std::vector<GaitCheck> run_gait_checks(const sim::A1Model& model, const nlohmann
       if (c.contains("controller")) {
         if (!c["controller"].is_string())
           throw ConfigError("expectations: " + s.preset + ".controller must be a name");
-        s.params.controller = gaits::controller_from_string(c["controller"].get<std::string>());
+        s.params.controller =
+            engine::parse_enum<gaits::ControllerKind>("controller", c["controller"].get<std::string>());
       }
       s.duration = duration;
       s.replicate = r;

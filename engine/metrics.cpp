@@ -7,29 +7,19 @@
 
 namespace gaitsweep::engine {
 
-std::string_view to_string(RunStatus s) {
-  switch (s) {
-    case RunStatus::finished:
-      return "finished";
-    case RunStatus::fallen:
-      return "fallen";
-    case RunStatus::failed:
-      return "failed";
-  }
-  return "failed";
-}
-
 double objective_eq16(const ObjectiveWeights& w, double w_fb, double o_bv, double o_fw, double o_fb,
                       double w_fall) {
   return (w.w_bv * o_bv + w.w_fw * o_fw + w_fb * o_fb) * w_fall;
 }
 
-MetricsRecorder::MetricsRecorder(const Scenario& scenario, const sim::SimState& start, double torque_limit)
+MetricsRecorder::MetricsRecorder(const Scenario& scenario, const ControllerTerms& terms,
+                                 const sim::SimState& start, double torque_limit)
     : scenario_(scenario),
       dt_(scenario.dt),
       torque_limit_(torque_limit),
       x0_(start.p_world_base),
-      groups_(gaits::synchronized_groups(scenario.params.gait)) {
+      groups_(terms.synchronized_groups),
+      psi_target_(terms.psi_target) {
   for (int leg = 0; leg < gaits::kNumLegs; ++leg) {
     contact_[leg].state = start.feet[leg].contact;
     foot_err_[leg].setZero();
@@ -88,8 +78,8 @@ void MetricsRecorder::record(const gaits::ControllerOutput& out, const sim::SimS
   pitch_sum_ += pitch;
   pitch_sq_ += pitch * pitch;
   pitch_max_ = std::max(pitch_max_, std::abs(pitch));
-  if (scenario_.params.heading_control) {
-    const double e = std::abs(gaits::wrap_pi(scenario_.params.psi_target - s.rpy.z()));
+  if (psi_target_) {
+    const double e = std::abs(gaits::wrap_pi(*psi_target_ - s.rpy.z()));
     yaw_err_sum_ += e;
     yaw_err_last_ = e;
     if (e >= 0.05) yaw_last_outside_ = t;
@@ -137,7 +127,7 @@ RunResult MetricsRecorder::finish(const sim::SimState& last) const {
   }
   if (stance_legs == 4) r.stance_time = stance_sum / 4;
   if (swing_legs == 4) r.swing_time = swing_sum / 4;
-  if (r.stance_time && r.swing_time) r.duty_cycle = *r.stance_time + *r.swing_time;
+  if (r.stance_time && r.swing_time) r.period_T = *r.stance_time + *r.swing_time;
   if (ratio_legs == 4) r.duty_ratio = ratio_sum / 4;
 
   r.cot_mass = scenario_.cot.mass;
@@ -176,7 +166,7 @@ RunResult MetricsRecorder::finish(const sim::SimState& last) const {
   r.pitch_mean = pitch_sum_ / n;
   r.pitch_std = stdev(pitch_sum_, pitch_sq_);
   r.pitch_max_abs = pitch_max_;
-  if (scenario_.params.heading_control && steps_ > 0) {
+  if (psi_target_ && steps_ > 0) {
     r.yaw_error_mean = yaw_err_sum_ / n;
     r.yaw_error_final = yaw_err_last_;
     if (yaw_err_last_ < 0.05) r.heading_settle_time = yaw_last_outside_;

@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "engine/controller.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "gaits/cpg_controller.hpp"
@@ -12,8 +13,10 @@ namespace gaitsweep::engine {
 
 class MetricsRecorder {
  public:
-  /// `start` is the state at t = 0 (after settling); torque_limit is the actuator clip [N m].
-  MetricsRecorder(const Scenario& scenario, const sim::SimState& start, double torque_limit);
+  /// `start` is the state at t = 0 (after settling); `terms` what only the controller defines (eq. 16-17's
+  /// synchronised legs, the heading target); torque_limit is the actuator clip [N m].
+  MetricsRecorder(const Scenario& scenario, const ControllerTerms& terms, const sim::SimState& start,
+                  double torque_limit);
 
   /// One control step: the controller's output for this step and the state after it.
   void record(const gaits::ControllerOutput& out, const sim::SimState& after);
@@ -39,6 +42,7 @@ class MetricsRecorder {
   long steps_ = 0;
   gaits::PerLeg<ContactRun> contact_{};
   std::vector<std::vector<int>> groups_;
+  std::optional<double> psi_target_;
   long synchronous_ = 0;
   double power_sum_ = 0;
   gaits::PerLeg<Eigen::Vector3d> foot_err_{}, joint_err_{};

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 
 namespace gaitsweep::engine {
 namespace {
@@ -61,7 +62,7 @@ void apply_params_json(gaits::GaitParams& p, const nlohmann::json& object, std::
   // gait first: it resets phi to the gait's matrix, which an explicit "phi" may then override.
   if (object.contains("gait")) {
     if (!object["gait"].is_string()) throw ConfigError(at + "gait must be a string");
-    p.gait = gaits::gait_from_string(object["gait"].get<std::string>());
+    p.gait = engine::parse_enum<gaits::Gait>("gait", object["gait"].get<std::string>());
     if (p.gait != gaits::Gait::custom) p.phi = gaits::phase_offsets(p.gait);
   }
   for (const auto& [key, value] : object.items()) {
@@ -72,15 +73,11 @@ void apply_params_json(gaits::GaitParams& p, const nlohmann::json& object, std::
         if (!value.is_string()) throw ConfigError(key + " must be a string");
         const std::string v = value.get<std::string>();
         if (key == "controller")
-          p.controller = gaits::controller_from_string(v);
+          p.controller = parse_enum<gaits::ControllerKind>(key, v);
         else if (key == "direction")
-          p.foot.direction = gaits::direction_from_string(v);
-        else if (v == "euler")
-          p.integrator = gaits::Integrator::euler;
-        else if (v == "rk4")
-          p.integrator = gaits::Integrator::rk4;
+          p.foot.direction = parse_enum<gaits::Direction>(key, v);
         else
-          throw ConfigError("integrator = '" + v + "' is unknown; accepted: euler, rk4");
+          p.integrator = parse_enum<gaits::Integrator>(key, v);
       } else if (key == "heading_control") {
         if (!value.is_boolean()) throw ConfigError("heading_control must be true or false");
         p.heading_control = value.get<bool>();
@@ -114,13 +111,13 @@ void apply_params_json(gaits::GaitParams& p, const nlohmann::json& object, std::
 
 nlohmann::json params_to_json(const gaits::GaitParams& p) {
   nlohmann::json j;
-  j["gait"] = std::string(gaits::to_string(p.gait));
-  j["controller"] = std::string(gaits::to_string(p.controller));
-  j["direction"] = std::string(gaits::to_string(p.foot.direction));
-  j["integrator"] = p.integrator == gaits::Integrator::euler ? "euler" : "rk4";
+  j["gait"] = name_of(p.gait);
+  j["controller"] = name_of(p.controller);
+  j["direction"] = name_of(p.foot.direction);
+  j["integrator"] = name_of(p.integrator);
   j["heading_control"] = p.heading_control;
   for (const gaits::ParamInfo& info : gaits::param_table()) {
-    const std::string_view n = info.name;
+    const std::string_view n = info.key;
     if (n.starts_with("G_")) continue;  // the gain vectors below are the full truth
     j[std::string(n)] = gaits::get_param(p, n);
   }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/params_json.hpp"
 
 namespace gaitsweep::engine {
@@ -57,7 +58,7 @@ std::vector<std::string> preset_names() {
 gaits::GaitParams preset_params(std::string_view name) {
   const Located at = locate(name);
   gaits::GaitParams p;
-  p.gait = gaits::gait_from_string(at.file["gait"].get<std::string>());
+  p.gait = engine::parse_enum<gaits::Gait>("gait", at.file["gait"].get<std::string>());
   p.phi = gaits::phase_offsets(p.gait);
   apply_variant(p, at.file["variants"], at.variant, 0);
   return p;

@@ -8,26 +8,6 @@
 
 namespace gaitsweep::engine {
 
-std::string_view to_string(ScoreKind k) {
-  switch (k) {
-    case ScoreKind::mean:
-      return "mean";
-    case ScoreKind::median:
-      return "median";
-    case ScoreKind::cvar:
-      return "cvar";
-    case ScoreKind::min:
-      return "min";
-  }
-  return "mean";
-}
-
-ScoreKind score_kind_from_string(std::string_view name) {
-  for (ScoreKind k : {ScoreKind::mean, ScoreKind::median, ScoreKind::cvar, ScoreKind::min})
-    if (to_string(k) == name) return k;
-  throw ConfigError("score = '" + std::string(name) + "' is unknown; accepted: mean, median, cvar, min");
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());

@@ -1,6 +1,7 @@
 #pragma once
 // A candidate measured over replicates: the spread of its objective and the score a search ranks it by.
 
+#include <array>
 #include <cstddef>
 #include <string_view>
 #include <vector>
@@ -14,9 +15,10 @@ enum class ScoreKind {
   cvar,    ///< conditional value at risk: the mean of the worst quarter (at least one run)
   min,     ///< the worst replicate
 };
-[[nodiscard]] std::string_view to_string(ScoreKind k);
-/// Throws ConfigError naming the value and the accepted names.
-[[nodiscard]] ScoreKind score_kind_from_string(std::string_view name);
+/// The score kinds' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 4> enum_names(ScoreKind) {
+  return {"mean", "median", "cvar", "min"};
+}
 
 struct ReplicateStats {
   std::size_t runs = 0;

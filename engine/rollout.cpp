@@ -2,7 +2,6 @@
 
 #include <stdexcept>
 
-#include "engine/run.hpp"
 #include "engine/sensing.hpp"
 #include "sim/world_factory.hpp"
 
@@ -16,17 +15,18 @@ const Scenario& validated(const Scenario& s) {
 
 }  // namespace
 
-Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace, WorldCache* cache)
-    : Rollout(model, scenario, world_config(scenario), trace, cache) {}
+Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, std::unique_ptr<Controller> controller,
+                 TraceWriter* trace, WorldCache* cache)
+    : Rollout(model, scenario, world_config(scenario), std::move(controller), trace, cache) {}
 
 Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, const sim::WorldConfig& world,
-                 TraceWriter* trace, WorldCache* cache)
+                 std::unique_ptr<Controller> controller, TraceWriter* trace, WorldCache* cache)
     : scenario_(validated(scenario)),
       model_(model),
       world_config_(world),
       own_cache_(cache ? nullptr : std::make_unique<WorldCache>(1)),
       cache_(cache ? cache : own_cache_.get()),
-      controller_(scenario_controller(scenario_)),
+      controller_(std::move(controller)),
       trace_(trace),
       total_(static_cast<long>(scenario_.duration / scenario_.dt + 0.5)) {}
 
@@ -45,13 +45,14 @@ RunResult Rollout::failed(const sim::SimFailure& f, long steps) const {
 
 void Rollout::start() {
   if (metrics_ || failure_) throw std::logic_error("Rollout::start called twice");
+  if (trace_) trace_->begin(*controller_);
   const SettledWorld settled = cache_->settled(model_, scenario_.backend, world_config_);
   world_ = settled.world;
   if (settled.failure) {
     failure_ = failed(*settled.failure, 0);
     return;
   }
-  metrics_.emplace(scenario_, world_->state(), world_->config().torque_limit);
+  metrics_.emplace(scenario_, controller_->terms(), world_->state(), world_->config().torque_limit);
 }
 
 void Rollout::require_running() const {
@@ -61,7 +62,7 @@ void Rollout::require_running() const {
 void Rollout::step() {
   require_running();
   sense(world_->state(), in_);
-  const gaits::ControllerOutput& out = controller_.update(in_);
+  const gaits::ControllerOutput& out = controller_->update(in_);
   after_step(out, world_->step(out.tau));
 }
 
@@ -78,7 +79,7 @@ void Rollout::after_step(const gaits::ControllerOutput& out, std::optional<sim::
     return;
   }
   metrics_->record(out, world_->state());
-  if (trace_) trace_->record(k, controller_, out, world_->state());
+  if (trace_) trace_->record(k, *controller_, out, world_->state());
 }
 
 bool Rollout::finished() const {
@@ -89,10 +90,6 @@ RunResult Rollout::metrics() const {
   if (failure_) return *failure_;
   if (!metrics_) return RunResult{};
   return metrics_->finish(world_->state());
-}
-
-RunResult Rollout::finish() const {
-  return metrics();
 }
 
 }  // namespace gaitsweep::engine

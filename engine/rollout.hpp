@@ -1,22 +1,23 @@
 #pragma once
-// The one closed loop of the engine: a scenario's world and controller stepped dt by dt and measured.
-// run_scenario, the benchmarks, the backend comparison and the tests all drive a Rollout; so can a policy
-// (step with its own controller output) and a pruner (the metrics so far at any step).
+// The one closed loop of the engine: a scenario's world and a controller stepped dt by dt and measured.
+// run_scenario, the benchmarks, the backend comparison, the learning environment and the tests all drive a
+// Rollout; a pruner reads the metrics so far at any step. The controller is any engine::Controller (the
+// CPG of engine/cpg_control.hpp, a policy's tracker of engine/rl/policy_control.hpp).
 //
-//   Rollout r(model, scenario);
+//   Rollout r(model, scenario, scenario_control(scenario));
 //   r.start();                      // build -> settle 1 s -> t = 0
 //   while (!r.finished()) r.step();  // sense -> controller -> clip -> step -> measure
-//   RunResult result = r.finish();
+//   RunResult result = r.metrics();
 
 #include <memory>
 #include <optional>
 
+#include "engine/controller.hpp"
 #include "engine/metrics.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "engine/trace.hpp"
 #include "engine/world_cache.hpp"
-#include "gaits/cpg_controller.hpp"
 #include "sim/a1_model.hpp"
 #include "sim/physics_world.hpp"
 
@@ -27,11 +28,11 @@ class Rollout {
   /// Validates the scenario (ConfigError). start() takes its world from `cache` (this thread's settled
   /// worlds, engine/world_cache.hpp) or, without one, builds its own; either way the run starts from the
   /// world's settled snapshot, so the physics is the same. With a trace, every k-th step is written to it.
-  Rollout(const sim::A1Model& model, const Scenario& scenario, TraceWriter* trace = nullptr,
-          WorldCache* cache = nullptr);
+  Rollout(const sim::A1Model& model, const Scenario& scenario, std::unique_ptr<Controller> controller,
+          TraceWriter* trace = nullptr, WorldCache* cache = nullptr);
   /// The same in a world the caller configured (tests: a single box under one foot).
   Rollout(const sim::A1Model& model, const Scenario& scenario, const sim::WorldConfig& world,
-          TraceWriter* trace = nullptr, WorldCache* cache = nullptr);
+          std::unique_ptr<Controller> controller, TraceWriter* trace = nullptr, WorldCache* cache = nullptr);
   ~Rollout();
   Rollout(const Rollout&) = delete;
   Rollout& operator=(const Rollout&) = delete;
@@ -40,18 +41,18 @@ class Rollout {
   /// world), then starts the clock, the controller and the metrics at t = 0. A settling that blows up
   /// finishes the rollout as failed.
   void start();
-  /// One control step with the scenario's CPG controller: sense -> update -> clip -> step -> measure.
+  /// One control step: sense -> controller update -> clip -> step -> measure.
   void step();
-  /// One control step with an output computed elsewhere (a policy): its torques are applied, its desired
-  /// feet and joints are what the tracking metrics compare with.
+  /// One control step with an output computed elsewhere instead of the controller's (tests: a broken
+  /// torque): its torques are applied, its desired feet and joints are what the tracking metrics compare
+  /// with.
   void step(const gaits::ControllerOutput& out);
 
   /// The duration is reached, the simulation failed, or eq. 18 fired with stop_on_fall.
   [[nodiscard]] bool finished() const;
-  /// Every metric as of now (the objective of eq. 16 so far, for a pruner).
+  /// Every metric as of now: the objective of eq. 16 so far for a pruner, the run's result once finished;
+  /// a failed simulation is status failed with its reason.
   [[nodiscard]] RunResult metrics() const;
-  /// The run's result; a failed simulation is status failed with its reason.
-  [[nodiscard]] RunResult finish() const;
   /// Why the simulation failed (it blew up, or a torque was not finite), when it did; cheap, unlike
   /// metrics().
   [[nodiscard]] std::optional<std::string> failure() const {
@@ -65,7 +66,7 @@ class Rollout {
   [[nodiscard]] const gaits::ControllerInput& sensed() const { return in_; }
   [[nodiscard]] const sim::SimState& state() const { return world_->state(); }
   [[nodiscard]] const sim::PhysicsWorld& world() const { return *world_; }
-  [[nodiscard]] const gaits::CpgController& controller() const { return controller_; }
+  [[nodiscard]] const Controller& controller() const { return *controller_; }
   [[nodiscard]] const Scenario& scenario() const { return scenario_; }
 
  private:
@@ -79,7 +80,7 @@ class Rollout {
   std::unique_ptr<WorldCache> own_cache_;
   WorldCache* cache_;
   sim::PhysicsWorld* world_ = nullptr;
-  gaits::CpgController controller_;
+  std::unique_ptr<Controller> controller_;
   std::optional<MetricsRecorder> metrics_;
   TraceWriter* trace_;
   gaits::ControllerInput in_;

@@ -4,21 +4,15 @@
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "engine/trace.hpp"
-#include "gaits/cpg_controller.hpp"
 #include "sim/a1_model.hpp"
 
 namespace gaitsweep::engine {
 
-/// The scenario's controller at t = 0: CPG amplitudes drawn from derive_seed(seed, 0) (another stream per
-/// replicate) within [r0_min, r0_max), phases on row 0 of phi. Every loop that drives a scenario (the run,
-/// the benchmarks, the MuJoCo peer) starts here.
-[[nodiscard]] gaits::CpgController scenario_controller(const Scenario& scenario);
-
-/// A Rollout (engine/rollout.hpp) from start to finish: build the world on the scenario's backend, settle 1
-/// s, then each dt sense -> controller update -> clip -> apply -> step -> measure, for scenario.duration
-/// seconds (or until eq. 18 fires, with stop_on_fall). Throws ConfigError for an invalid scenario; a
-/// simulation that blows up is returned as status `failed` with its reason. With a trace, every k-th step is
-/// written to it.
+/// A Rollout (engine/rollout.hpp) of the scenario's CPG (engine/cpg_control.hpp) from start to finish: build
+/// the world on the scenario's backend, settle 1 s, then each dt sense -> controller update -> clip -> apply
+/// -> step -> measure, for scenario.duration seconds (or until eq. 18 fires, with stop_on_fall). Throws
+/// ConfigError for an invalid scenario; a simulation that blows up is returned as status `failed` with its
+/// reason. With a trace, every k-th step is written to it.
 [[nodiscard]] RunResult run_scenario(const sim::A1Model& model, const Scenario& scenario,
                                      TraceWriter* trace = nullptr, class WorldCache* cache = nullptr);
 

@@ -3,8 +3,10 @@
 // undefined for a run (a duty ratio without a complete swing, a CoT without displacement) is empty, never
 // NaN.
 
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -17,7 +19,10 @@ enum class RunStatus {
   fallen,    ///< the framework's fall rule fired (R22 < 0.85 or trunk z < 0.18 m)
   failed,    ///< the simulation blew up; see failure
 };
-[[nodiscard]] std::string_view to_string(RunStatus s);
+/// The statuses' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 3> enum_names(RunStatus) {
+  return {"finished", "fallen", "failed"};
+}
 
 struct LegTiming {
   std::optional<double> stance;  ///< mean stance duration T_stance [s]
@@ -43,8 +48,9 @@ struct RunResult {
   // Footfall timing from the contact flags.
   gaits::PerLeg<LegTiming> legs{};
   std::optional<double> stance_time, swing_time;  ///< averaged over legs [s]
-  std::optional<double> duty_cycle;               ///< T = T_stance + T_swing [s]
-  std::optional<double> duty_ratio;               ///< D = T_stance / T_swing, mean over legs [-]
+  /// The gait period T = T_stance + T_swing [s]; the seed (and the JSON key) call it the "duty cycle".
+  std::optional<double> period_T;
+  std::optional<double> duty_ratio;  ///< D = T_stance / T_swing, mean over legs [-]
 
   // Energy.
   std::optional<double> cot;  ///< eq. 27 [-]

@@ -22,7 +22,7 @@ void for_each_metric(R& r, V&& v) {
   v("xf", r.xf);
   v("stance_time", r.stance_time);
   v("swing_time", r.swing_time);
-  v("duty_cycle", r.duty_cycle);
+  v("duty_cycle", r.period_T);  // the seed calls the gait period T its "duty cycle"
   v("duty_ratio", r.duty_ratio);
   v("cot", r.cot);
   v("cot_mass", r.cot_mass);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/run_result_fields.hpp"
 #include "gaits/legs.hpp"
 
@@ -86,7 +87,7 @@ struct Reader {
 
 json to_json(const RunResult& r) {
   json j;
-  j["status"] = std::string(to_string(r.status));
+  j["status"] = std::string(name_of(r.status));
   if (r.status == RunStatus::failed) j["failure"] = r.failure;
   for_each_metric(r, Writer{j});
   json legs = json::array();

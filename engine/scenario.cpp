@@ -4,29 +4,20 @@
 #include <sstream>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/scenario_fields.hpp"
 #include "engine/terrain_field.hpp"
 #include "gaits/random.hpp"
 
 namespace gaitsweep::engine {
-std::string_view to_string(TerrainKind t) {
-  return t == TerrainKind::flat ? "flat" : "boxes";
-}
-
-TerrainKind terrain_from_string(std::string_view name) {
-  if (name == "flat") return TerrainKind::flat;
-  if (name == "boxes") return TerrainKind::boxes;
-  throw ConfigError("terrain = '" + std::string(name) + "' is unknown; accepted: flat, boxes");
-}
-
 void validate(const Scenario& s) {
   gaits::validate(s.params);
   for (const ScenarioField& f : scenario_fields())
-    if (f.kind == FieldKind::number || f.kind == FieldKind::integer)
-      gaits::require_in_range(f.name, f.get(s).get<double>(), f.min, f.max, f.unit);
+    if (f.kind == FieldKind::real || f.kind == FieldKind::whole)
+      gaits::require_in_range(f.key, f.get(s).get<double>(), f.min, f.max, f.unit);
   if (!sim::backend_available(s.backend))
     throw ConfigError(
-        "backend = '" + std::string(sim::to_string(s.backend)) +
+        "backend = '" + std::string(engine::name_of(s.backend)) +
         "' is not built into this gaitsweep (install libmujoco-dev and rebuild); accepted here: bullet");
 }
 

@@ -2,6 +2,7 @@
 // A scenario: everything one run needs besides the robot model — the gait parameters, the world, how long,
 // which seed, and how the run is scored.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -13,8 +14,10 @@
 namespace gaitsweep::engine {
 
 enum class TerrainKind { flat, boxes };
-[[nodiscard]] std::string_view to_string(TerrainKind t);
-[[nodiscard]] TerrainKind terrain_from_string(std::string_view name);  ///< throws ConfigError
+/// The terrains' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(TerrainKind) {
+  return {"flat", "boxes"};
+}
 
 /// Eq. 16-17 weights. w_fb applies only to gaits with synchronised legs (zero for walk, gallop and custom,
 /// eq. 17).

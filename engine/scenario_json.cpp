@@ -16,7 +16,7 @@ nlohmann::json& slot(nlohmann::json& j, std::string_view name) {
 
 bool is_group(std::string_view key) {
   for (const ScenarioField& f : scenario_fields())
-    if (f.name.size() > key.size() && f.name.substr(0, key.size()) == key && f.name[key.size()] == '.')
+    if (f.key.size() > key.size() && f.key.substr(0, key.size()) == key && f.key[key.size()] == '.')
       return true;
   return false;
 }
@@ -24,22 +24,17 @@ bool is_group(std::string_view key) {
 std::string group_keys(std::string_view group) {
   std::string keys;
   for (const ScenarioField& f : scenario_fields())
-    if (f.name.size() > group.size() && f.name.substr(0, group.size()) == group &&
-        f.name[group.size()] == '.')
-      keys += (keys.empty() ? "" : ", ") + std::string(f.name.substr(group.size() + 1));
+    if (f.key.size() > group.size() && f.key.substr(0, group.size()) == group && f.key[group.size()] == '.')
+      keys += (keys.empty() ? "" : ", ") + std::string(f.key.substr(group.size() + 1));
   return keys;
 }
 
 }  // namespace
 
 nlohmann::json to_json(const Scenario& s) {
-  const Scenario defaults;
   nlohmann::json j = nlohmann::json::object();
-  for (const ScenarioField& f : scenario_fields()) {
-    nlohmann::json v = f.get(s);
-    if (f.omitted_when_default && v == f.get(defaults)) continue;
-    slot(j, f.name) = std::move(v);
-  }
+  for (const ScenarioField& f : scenario_fields())
+    if (!f.written || f.written(s)) slot(j, f.key) = f.get(s);
   j["params"] = params_to_json(s.params);
   return j;
 }

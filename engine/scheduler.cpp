@@ -12,11 +12,11 @@
 
 namespace gaitsweep::engine {
 
-Scheduler::Scheduler(int threads) : threads_(threads > 0 ? threads : tbb::info::default_concurrency()) {}
+Scheduler::Scheduler(int threads)
+    : threads_(threads > 0 ? threads : tbb::info::default_concurrency()), arena_(threads_) {}
 
 void Scheduler::for_each(std::size_t n, const std::function<void(std::size_t)>& body) const {
-  tbb::task_arena arena(threads_);
-  arena.execute([&] {
+  arena_.execute([&] {
     // One index per task: runs differ in length (falls stop early), so let TBB balance them one by one.
     tbb::parallel_for(
         tbb::blocked_range<std::size_t>(0, n, 1),

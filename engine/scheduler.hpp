@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/task_arena.h>
 
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
@@ -41,6 +42,7 @@ class Scheduler {
 
  private:
   int threads_;
+  mutable tbb::task_arena arena_;                       ///< made once: the cap on this scheduler's threads
   tbb::enumerable_thread_specific<WorldCache> caches_;  ///< per thread, across batches
 };
 

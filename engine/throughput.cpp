@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "engine/cpg_control.hpp"
 #include "engine/presets.hpp"
 #include "engine/rollout.hpp"
 #include "engine/run.hpp"
@@ -45,7 +46,7 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
   std::vector<sim::JointVector> torques;
   TrotTiming t;
   {
-    Rollout r(model, s, wc);
+    Rollout r(model, s, wc, scenario_control(s));
     torques.reserve(static_cast<std::size_t>(r.steps_total()));
     r.start();
     const auto t0 = Clock::now();
@@ -54,7 +55,7 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
       torques.push_back(r.state().tau);
     }
     t.run_steps_per_second = r.steps_done() / since(t0);
-    t.result = r.finish();
+    t.result = r.metrics();
   }
   const std::unique_ptr<sim::PhysicsWorld> w = sim::make_world(backend, model, wc);
   (void)w->settle();

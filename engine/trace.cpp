@@ -11,9 +11,7 @@ namespace {
 constexpr const char* kJointNames[3] = {"hip", "thigh", "calf"};
 
 std::vector<std::string> make_columns() {
-  std::vector<std::string> c = {"t"};
-  for (const char* leg : gaits::kLegNames)
-    for (const char* q : {"r", "theta", "r_dot", "theta_dot"}) c.push_back(std::string(q) + "_" + leg);
+  std::vector<std::string> c;
   for (const char* leg : gaits::kLegNames)
     for (const char* what : {"p_des", "p"})
       for (const char* axis : {"x", "y", "z"}) c.push_back(std::string(what) + "_" + leg + "_" + axis);
@@ -35,41 +33,42 @@ std::vector<std::string> make_columns() {
 }
 
 void append(std::string& line, double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  line.push_back(',');
-  line.append(buf, res.ptr);
+  append_csv_value(line, v);
 }
 
 }  // namespace
 
-const std::vector<std::string>& TraceWriter::columns() {
+void append_csv_value(std::string& row, double v) {
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  row.push_back(',');
+  row.append(buf, res.ptr);
+}
+
+const std::vector<std::string>& TraceWriter::common_columns() {
   static const std::vector<std::string> c = make_columns();
   return c;
 }
 
 TraceWriter::TraceWriter(std::ostream& out, int every) : out_(out), every_(every < 1 ? 1 : every) {
-  std::string header;
-  for (const std::string& c : columns()) header += (header.empty() ? "" : ",") + c;
-  out_ << header << '\n';
   line_.reserve(4096);
 }
 
-void TraceWriter::record(long step, const gaits::CpgController& c, const gaits::ControllerOutput& o,
+void TraceWriter::begin(const Controller& controller) {
+  std::string header = "t";
+  for (const std::string& c : controller.trace_columns()) header += "," + c;
+  for (const std::string& c : common_columns()) header += "," + c;
+  out_ << header << '\n';
+}
+
+void TraceWriter::record(long step, const Controller& c, const gaits::ControllerOutput& o,
                          const sim::SimState& s) {
   if (step % every_ != 0) return;
   line_.clear();
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, s.t);
   line_.append(buf, res.ptr);
-  const gaits::HopfState& h = c.cpg_state();
-  const gaits::HopfRates d = c.cpg_rates();
-  for (int leg = 0; leg < 4; ++leg) {
-    append(line_, h.r[leg]);
-    append(line_, h.theta[leg]);
-    append(line_, d.r_dot[leg]);
-    append(line_, d.theta_dot[leg]);
-  }
+  c.append_trace(line_);
   for (int leg = 0; leg < 4; ++leg) {
     for (int a = 0; a < 3; ++a) append(line_, o.p_desired[leg][a]);
     for (int a = 0; a < 3; ++a) append(line_, o.p_actual[leg][a]);

@@ -4,23 +4,29 @@
 
 #include <ostream>
 #include <string>
+#include <vector>
 
-#include "gaits/cpg_controller.hpp"
+#include "engine/controller.hpp"
 #include "sim/sim_state.hpp"
 
 namespace gaitsweep::engine {
 
+/// Appends ",value" to a CSV row, the shortest text that reads back to the same double.
+void append_csv_value(std::string& row, double v);
+
 class TraceWriter {
  public:
-  /// Writes the header at once; then every `every`-th step is a row.
+  /// Every `every`-th step is a row.
   TraceWriter(std::ostream& out, int every = 1);
 
-  /// The controller's CPG state and the output that acted (the controller's own, or a policy's).
-  void record(long step, const gaits::CpgController& controller, const gaits::ControllerOutput& out,
+  /// Writes the header: "t", the controller's own columns, then the columns every run has.
+  void begin(const Controller& controller);
+  /// One step: the controller's columns, the output that acted and the state after it.
+  void record(long step, const Controller& controller, const gaits::ControllerOutput& out,
               const sim::SimState& state);
 
-  /// The column names, in order.
-  [[nodiscard]] static const std::vector<std::string>& columns();
+  /// The columns every run has, in order (after "t" and the controller's).
+  [[nodiscard]] static const std::vector<std::string>& common_columns();
 
  private:
   std::ostream& out_;

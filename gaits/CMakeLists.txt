@@ -6,6 +6,7 @@ add_library(gaitsweep_gaits
   leg_kinematics.cpp
   pd_control.cpp
   vmc.cpp
+  field.cpp
   gait_params.cpp
   cpg_controller.cpp)
 target_include_directories(gaitsweep_gaits PUBLIC ${GAITSWEEP_SOURCE_DIR})

@@ -8,30 +8,6 @@
 
 namespace gaitsweep::gaits {
 
-std::string_view to_string(Direction d) {
-  switch (d) {
-    case Direction::forward:
-      return "forward";
-    case Direction::backward:
-      return "backward";
-    case Direction::left:
-      return "left";
-    case Direction::right:
-      return "right";
-    case Direction::diagonal:
-      return "diagonal";
-  }
-  return "forward";
-}
-
-Direction direction_from_string(std::string_view name) {
-  for (Direction d :
-       {Direction::forward, Direction::backward, Direction::left, Direction::right, Direction::diagonal})
-    if (to_string(d) == name) return d;
-  throw ConfigError("direction = '" + std::string(name) +
-                    "' is unknown; accepted: forward, backward, left, right, diagonal");
-}
-
 Eigen::Vector2d direction_weights(const FootMappingParams& p) {
   switch (p.direction) {
     case Direction::forward:

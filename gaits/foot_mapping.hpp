@@ -1,6 +1,7 @@
 #pragma once
 // From CPG state to a desired foot position in the leg frame (seed eq. 8-11).
 
+#include <array>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -9,9 +10,10 @@ namespace gaitsweep::gaits {
 
 enum class Direction { forward, backward, left, right, diagonal };
 
-[[nodiscard]] std::string_view to_string(Direction d);
-/// Throws ConfigError listing the accepted names.
-[[nodiscard]] Direction direction_from_string(std::string_view name);
+/// The directions' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 5> enum_names(Direction) {
+  return {"forward", "backward", "left", "right", "diagonal"};
+}
 
 struct FootMappingParams {
   double d_step = 0.04;  ///< step length [m]

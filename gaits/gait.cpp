@@ -20,34 +20,6 @@ PhaseOffsets from_row0(double p1, double p2, double p3) {
 }
 }  // namespace
 
-std::string_view to_string(Gait g) {
-  switch (g) {
-    case Gait::trot:
-      return "trot";
-    case Gait::walk:
-      return "walk";
-    case Gait::bound:
-      return "bound";
-    case Gait::pace:
-      return "pace";
-    case Gait::pronk:
-      return "pronk";
-    case Gait::gallop:
-      return "gallop";
-    case Gait::custom:
-      return "custom";
-  }
-  return "custom";
-}
-
-Gait gait_from_string(std::string_view name) {
-  for (Gait g : kSeedGaits)
-    if (to_string(g) == name) return g;
-  if (name == "custom") return Gait::custom;
-  throw ConfigError("gait = '" + std::string(name) +
-                    "' is unknown; accepted: trot, walk, bound, pace, pronk, gallop, custom");
-}
-
 PhaseOffsets phase_offsets(Gait g) {
   switch (g) {
     case Gait::trot:

@@ -2,6 +2,7 @@
 // The six gaits of the seed as phase-offset matrices (eq. 2-7), and the checks a user-supplied matrix must
 // pass.
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -20,9 +21,10 @@ using PhaseOffsets = Eigen::Matrix4d;
 inline constexpr std::array<Gait, 6> kSeedGaits = {Gait::trot, Gait::walk,  Gait::bound,
                                                    Gait::pace, Gait::pronk, Gait::gallop};
 
-[[nodiscard]] std::string_view to_string(Gait g);
-/// Throws ConfigError listing the accepted names.
-[[nodiscard]] Gait gait_from_string(std::string_view name);
+/// The gaits' names, in enumerator order (engine/enum_names.hpp turns names and values into each other).
+constexpr std::array<std::string_view, 7> enum_names(Gait) {
+  return {"trot", "walk", "bound", "pace", "pronk", "gallop", "custom"};
+}
 
 /// Eq. 2-7: the seed's phase-offset matrix of a named gait (not `custom`).
 [[nodiscard]] PhaseOffsets phase_offsets(Gait g);

@@ -15,98 +15,172 @@ constexpr double kPi = std::numbers::pi;
 
 void require_in_range(std::string_view field, double value, double lo, double hi, std::string_view unit) {
   if (value >= lo && value <= hi) return;
-  std::ostringstream s;
-  s << field << " = " << value << " is out of range; expected " << lo << " <= " << field << " <= " << hi;
-  if (!unit.empty()) s << " [" << unit << "]";
-  throw ConfigError(s.str());
+  throw ConfigError(out_of_range_message("", FieldKind::real, field, value, lo, hi, unit));
 }
 
-std::string_view to_string(ControllerKind k) {
-  switch (k) {
-    case ControllerKind::joint:
-      return "joint";
-    case ControllerKind::cartesian:
-      return "cartesian";
-    case ControllerKind::both:
-      return "both";
-  }
-  return "cartesian";
-}
-
-ControllerKind controller_from_string(std::string_view name) {
-  for (ControllerKind k : {ControllerKind::joint, ControllerKind::cartesian, ControllerKind::both})
-    if (to_string(k) == name) return k;
-  throw ConfigError("controller = '" + std::string(name) + "' is unknown; accepted: joint, cartesian, both");
-}
-
-const std::vector<ParamInfo>& param_table() {
+const FieldTable<GaitParams, double>& param_table() {
   // One row per name: range, unit, and how to read and write it (simplified gains write whole gain vectors).
-  static const std::vector<ParamInfo> table = {
-      {"omega_swing", "rad/s", 0.0, 100 * kPi, "swing frequency of the oscillators",
-       [](const GaitParams& p) { return p.hopf.omega_swing; },
-       [](GaitParams& p, double v) { p.hopf.omega_swing = v; }},
-      {"omega_stance", "rad/s", 0.0, 100 * kPi, "stance frequency of the oscillators",
-       [](const GaitParams& p) { return p.hopf.omega_stance; },
-       [](GaitParams& p, double v) { p.hopf.omega_stance = v; }},
-      {"mu", "-", 1e-3, 4.0, "squared target amplitude", [](const GaitParams& p) { return p.hopf.mu; },
-       [](GaitParams& p, double v) { p.hopf.mu = v; }},
-      {"alpha", "1/s", 0.0, 1000.0, "convergence rate to the limit cycle",
-       [](const GaitParams& p) { return p.hopf.alpha; }, [](GaitParams& p, double v) { p.hopf.alpha = v; }},
-      {"w", "1/s", 0.0, 10.0, "coupling weight", [](const GaitParams& p) { return p.hopf.w; },
-       [](GaitParams& p, double v) { p.hopf.w = v; }},
-      {"d_step", "m", 0.0, 0.15, "step length", [](const GaitParams& p) { return p.foot.d_step; },
-       [](GaitParams& p, double v) { p.foot.d_step = v; }},
-      {"h", "m", 0.1, 0.35, "nominal robot height", [](const GaitParams& p) { return p.foot.h; },
-       [](GaitParams& p, double v) { p.foot.h = v; }},
-      {"g_c", "m", 0.0, 0.15, "ground clearance in swing", [](const GaitParams& p) { return p.foot.g_c; },
-       [](GaitParams& p, double v) { p.foot.g_c = v; }},
-      {"g_p", "m", 0.0, 0.1, "ground penetration in stance", [](const GaitParams& p) { return p.foot.g_p; },
-       [](GaitParams& p, double v) { p.foot.g_p = v; }},
-      {"G_p_joint", "N m/rad", 0.0, 2000.0, "simplified joint stiffness: K_p = [2G, G, G]",
-       [](const GaitParams& p) { return p.joint_gains.kp[1]; },
-       [](GaitParams& p, double v) { p.joint_gains.kp = simplified_joint_gains(v, 0).kp; }},
-      {"G_d_joint", "N m s/rad", 0.0, 100.0, "simplified joint damping: K_d = [G, G/4, G/4]",
-       [](const GaitParams& p) { return p.joint_gains.kd[0]; },
-       [](GaitParams& p, double v) { p.joint_gains.kd = simplified_joint_gains(0, v).kd; }},
-      {"G_p_cart", "N/m", 0.0, 20000.0, "simplified Cartesian stiffness: K_p = 2G I",
-       [](const GaitParams& p) { return p.cartesian_gains.kp[0] / 2; },
-       [](GaitParams& p, double v) { p.cartesian_gains.kp = simplified_cartesian_gains(v, 0).kp; }},
-      {"G_d_cart", "N s/m", 0.0, 1000.0, "simplified Cartesian damping: K_d = G I",
-       [](const GaitParams& p) { return p.cartesian_gains.kd[0]; },
-       [](GaitParams& p, double v) { p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd; }},
-      {"k_att", "N/m", 0.0, 2000.0, "attitude VMC stiffness (0 = off)",
-       [](const GaitParams& p) { return p.k_att; }, [](GaitParams& p, double v) { p.k_att = v; }},
-      {"d_att", "N s/m", 0.0, 2000.0, "attitude VMC damping (our extension; 0 = the seed's springs only)",
-       [](const GaitParams& p) { return p.d_att; }, [](GaitParams& p, double v) { p.d_att = v; }},
-      {"psi_target", "rad", -kPi, kPi, "heading VMC target yaw",
-       [](const GaitParams& p) { return p.psi_target; }, [](GaitParams& p, double v) { p.psi_target = v; }},
-      {"k_heading", "N", 0.0, 200.0, "heading VMC force amplitude",
-       [](const GaitParams& p) { return p.k_heading; }, [](GaitParams& p, double v) { p.k_heading = v; }},
-      {"dir_alpha", "-", -1.0, 1.0, "eq. 11 forward weight (diagonal direction)",
-       [](const GaitParams& p) { return p.foot.dir_alpha; },
-       [](GaitParams& p, double v) { p.foot.dir_alpha = v; }},
-      {"dir_beta", "-", -1.0, 1.0, "eq. 11 lateral weight (diagonal direction)",
-       [](const GaitParams& p) { return p.foot.dir_beta; },
-       [](GaitParams& p, double v) { p.foot.dir_beta = v; }},
-      {"r0_min", "-", 0.0, 2.0, "lower bound of the initial amplitudes",
-       [](const GaitParams& p) { return p.r0_min; }, [](GaitParams& p, double v) { p.r0_min = v; }},
-      {"r0_max", "-", 0.0, 2.0, "upper bound of the initial amplitudes",
-       [](const GaitParams& p) { return p.r0_max; }, [](GaitParams& p, double v) { p.r0_max = v; }},
+  static const FieldTable<GaitParams, double> table = {
+      {.key = "omega_swing",
+       .unit = "rad/s",
+       .min = 0.0,
+       .max = 100 * kPi,
+       .help = "swing frequency of the oscillators",
+       .get = [](const GaitParams& p) { return p.hopf.omega_swing; },
+       .set = [](GaitParams& p, double v) { p.hopf.omega_swing = v; }},
+      {.key = "omega_stance",
+       .unit = "rad/s",
+       .min = 0.0,
+       .max = 100 * kPi,
+       .help = "stance frequency of the oscillators",
+       .get = [](const GaitParams& p) { return p.hopf.omega_stance; },
+       .set = [](GaitParams& p, double v) { p.hopf.omega_stance = v; }},
+      {.key = "mu",
+       .unit = "-",
+       .min = 1e-3,
+       .max = 4.0,
+       .help = "squared target amplitude",
+       .get = [](const GaitParams& p) { return p.hopf.mu; },
+       .set = [](GaitParams& p, double v) { p.hopf.mu = v; }},
+      {.key = "alpha",
+       .unit = "1/s",
+       .min = 0.0,
+       .max = 1000.0,
+       .help = "convergence rate to the limit cycle",
+       .get = [](const GaitParams& p) { return p.hopf.alpha; },
+       .set = [](GaitParams& p, double v) { p.hopf.alpha = v; }},
+      {.key = "w",
+       .unit = "1/s",
+       .min = 0.0,
+       .max = 10.0,
+       .help = "coupling weight",
+       .get = [](const GaitParams& p) { return p.hopf.w; },
+       .set = [](GaitParams& p, double v) { p.hopf.w = v; }},
+      {.key = "d_step",
+       .unit = "m",
+       .min = 0.0,
+       .max = 0.15,
+       .help = "step length",
+       .get = [](const GaitParams& p) { return p.foot.d_step; },
+       .set = [](GaitParams& p, double v) { p.foot.d_step = v; }},
+      {.key = "h",
+       .unit = "m",
+       .min = 0.1,
+       .max = 0.35,
+       .help = "nominal robot height",
+       .get = [](const GaitParams& p) { return p.foot.h; },
+       .set = [](GaitParams& p, double v) { p.foot.h = v; }},
+      {.key = "g_c",
+       .unit = "m",
+       .min = 0.0,
+       .max = 0.15,
+       .help = "ground clearance in swing",
+       .get = [](const GaitParams& p) { return p.foot.g_c; },
+       .set = [](GaitParams& p, double v) { p.foot.g_c = v; }},
+      {.key = "g_p",
+       .unit = "m",
+       .min = 0.0,
+       .max = 0.1,
+       .help = "ground penetration in stance",
+       .get = [](const GaitParams& p) { return p.foot.g_p; },
+       .set = [](GaitParams& p, double v) { p.foot.g_p = v; }},
+      {.key = "G_p_joint",
+       .unit = "N m/rad",
+       .min = 0.0,
+       .max = 2000.0,
+       .help = "simplified joint stiffness: K_p = [2G, G, G]",
+       .get = [](const GaitParams& p) { return p.joint_gains.kp[1]; },
+       .set = [](GaitParams& p, double v) { p.joint_gains.kp = simplified_joint_gains(v, 0).kp; }},
+      {.key = "G_d_joint",
+       .unit = "N m s/rad",
+       .min = 0.0,
+       .max = 100.0,
+       .help = "simplified joint damping: K_d = [G, G/4, G/4]",
+       .get = [](const GaitParams& p) { return p.joint_gains.kd[0]; },
+       .set = [](GaitParams& p, double v) { p.joint_gains.kd = simplified_joint_gains(0, v).kd; }},
+      {.key = "G_p_cart",
+       .unit = "N/m",
+       .min = 0.0,
+       .max = 20000.0,
+       .help = "simplified Cartesian stiffness: K_p = 2G I",
+       .get = [](const GaitParams& p) { return p.cartesian_gains.kp[0] / 2; },
+       .set = [](GaitParams& p, double v) { p.cartesian_gains.kp = simplified_cartesian_gains(v, 0).kp; }},
+      {.key = "G_d_cart",
+       .unit = "N s/m",
+       .min = 0.0,
+       .max = 1000.0,
+       .help = "simplified Cartesian damping: K_d = G I",
+       .get = [](const GaitParams& p) { return p.cartesian_gains.kd[0]; },
+       .set = [](GaitParams& p, double v) { p.cartesian_gains.kd = simplified_cartesian_gains(0, v).kd; }},
+      {.key = "k_att",
+       .unit = "N/m",
+       .min = 0.0,
+       .max = 2000.0,
+       .help = "attitude VMC stiffness (0 = off)",
+       .get = [](const GaitParams& p) { return p.k_att; },
+       .set = [](GaitParams& p, double v) { p.k_att = v; }},
+      {.key = "d_att",
+       .unit = "N s/m",
+       .min = 0.0,
+       .max = 2000.0,
+       .help = "attitude VMC damping (our extension; 0 = the seed's springs only)",
+       .get = [](const GaitParams& p) { return p.d_att; },
+       .set = [](GaitParams& p, double v) { p.d_att = v; }},
+      {.key = "psi_target",
+       .unit = "rad",
+       .min = -kPi,
+       .max = kPi,
+       .help = "heading VMC target yaw",
+       .get = [](const GaitParams& p) { return p.psi_target; },
+       .set = [](GaitParams& p, double v) { p.psi_target = v; }},
+      {.key = "k_heading",
+       .unit = "N",
+       .min = 0.0,
+       .max = 200.0,
+       .help = "heading VMC force amplitude",
+       .get = [](const GaitParams& p) { return p.k_heading; },
+       .set = [](GaitParams& p, double v) { p.k_heading = v; }},
+      {.key = "dir_alpha",
+       .unit = "-",
+       .min = -1.0,
+       .max = 1.0,
+       .help = "eq. 11 forward weight (diagonal direction)",
+       .get = [](const GaitParams& p) { return p.foot.dir_alpha; },
+       .set = [](GaitParams& p, double v) { p.foot.dir_alpha = v; }},
+      {.key = "dir_beta",
+       .unit = "-",
+       .min = -1.0,
+       .max = 1.0,
+       .help = "eq. 11 lateral weight (diagonal direction)",
+       .get = [](const GaitParams& p) { return p.foot.dir_beta; },
+       .set = [](GaitParams& p, double v) { p.foot.dir_beta = v; }},
+      {.key = "r0_min",
+       .unit = "-",
+       .min = 0.0,
+       .max = 2.0,
+       .help = "lower bound of the initial amplitudes",
+       .get = [](const GaitParams& p) { return p.r0_min; },
+       .set = [](GaitParams& p, double v) { p.r0_min = v; }},
+      {.key = "r0_max",
+       .unit = "-",
+       .min = 0.0,
+       .max = 2.0,
+       .help = "upper bound of the initial amplitudes",
+       .get = [](const GaitParams& p) { return p.r0_max; },
+       .set = [](GaitParams& p, double v) { p.r0_max = v; }},
   };
   return table;
 }
 
 const ParamInfo& param_info(std::string_view name) {
-  for (const ParamInfo& p : param_table())
-    if (p.name == name) return p;
-  std::string names;
-  for (const ParamInfo& p : param_table()) names += (names.empty() ? "" : ", ") + std::string(p.name);
-  throw ConfigError("parameter '" + std::string(name) + "' is unknown; accepted: " + names);
+  if (const ParamInfo* f = find_field(param_table(), name)) return *f;
+  throw ConfigError("parameter '" + std::string(name) +
+                    "' is unknown; accepted: " + field_keys(param_table()));
 }
 
 void set_param(GaitParams& p, std::string_view name, double v) {
   const ParamInfo& info = param_info(name);
-  require_in_range(info.name, v, info.min, info.max, info.unit);
+  gaits::require_in_range("", info, v);
   info.set(p, v);
 }
 
@@ -115,8 +189,7 @@ double get_param(const GaitParams& p, std::string_view name) {
 }
 
 void validate(const GaitParams& p) {
-  for (const ParamInfo& info : param_table())
-    require_in_range(info.name, info.get(p), info.min, info.max, info.unit);
+  validate_fields("", param_table(), p);
   if (p.r0_min > p.r0_max) {
     std::ostringstream s;
     s << "r0_min = " << p.r0_min << " exceeds r0_max = " << p.r0_max << "; expected r0_min <= r0_max";

@@ -1,10 +1,12 @@
 #pragma once
 // Everything a gait run varies: oscillator, foot mapping, tracker gains, VMC. One value type, validated once.
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "gaits/field.hpp"
 #include "gaits/foot_mapping.hpp"
 #include "gaits/gait.hpp"
 #include "gaits/hopf.hpp"
@@ -14,9 +16,10 @@ namespace gaitsweep::gaits {
 
 enum class ControllerKind { joint, cartesian, both };
 
-[[nodiscard]] std::string_view to_string(ControllerKind k);
-/// Throws ConfigError listing the accepted names.
-[[nodiscard]] ControllerKind controller_from_string(std::string_view name);
+/// The trackers' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 3> enum_names(ControllerKind) {
+  return {"joint", "cartesian", "both"};
+}
 
 struct GaitParams {
   Gait gait = Gait::trot;
@@ -35,19 +38,12 @@ struct GaitParams {
   double k_heading = 1.0;        ///< amplitude of the eq. 24 forces [N] (seed: 1)
 };
 
-/// A scalar parameter that `--set`, parameter files and search dimensions can name.
-struct ParamInfo {
-  std::string_view name;
-  std::string_view unit;
-  double min;
-  double max;
-  std::string_view description;
-  double (*get)(const GaitParams&);
-  void (*set)(GaitParams&, double);  ///< unchecked; set_param checks the range first
-};
+/// A scalar parameter that `--set`, parameter files and search dimensions can name (gaits/field.hpp); its
+/// setter is unchecked, set_param checks the range first.
+using ParamInfo = Field<GaitParams, double>;
 
 /// All nameable parameters, in a stable order.
-[[nodiscard]] const std::vector<ParamInfo>& param_table();
+[[nodiscard]] const FieldTable<GaitParams, double>& param_table();
 /// Throws ConfigError for an unknown name, listing the accepted ones.
 [[nodiscard]] const ParamInfo& param_info(std::string_view name);
 /// Sets a named parameter (after range-checking it); simplified gains G_* set whole gain vectors.

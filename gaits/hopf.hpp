@@ -1,7 +1,9 @@
 #pragma once
 // The CPG: four coupled Hopf oscillators in polar form (seed eq. 1).
 
+#include <array>
 #include <cstdint>
+#include <string_view>
 
 #include <Eigen/Core>
 
@@ -28,6 +30,10 @@ struct HopfRates {
 };
 
 enum class Integrator { euler, rk4 };
+/// The integrators' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(Integrator) {
+  return {"euler", "rk4"};
+}
 
 /// omega_i of eq. 1: omega_swing in swing (0 <= theta < π), omega_stance otherwise.
 [[nodiscard]] double natural_frequency(const HopfParams& p, double theta);

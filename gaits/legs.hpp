@@ -7,8 +7,7 @@
 
 namespace gaitsweep::gaits {
 
-/// Legs in the seed's order: L0 = FR (RF), L1 = FL (LF), L2 = RR (RH), L3 = RL (LH).
-enum class Leg { FR = 0, FL = 1, RR = 2, RL = 3 };
+/// Legs in the seed's order: L0 = FR (RF), L1 = FL (LF), L2 = RR (RH), L3 = RL (LH); a leg is its index.
 inline constexpr int kNumLegs = 4;
 
 template <typename T>

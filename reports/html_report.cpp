@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/candidate_table.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/run_record.hpp"
 #include "reports/html_page.hpp"
@@ -46,7 +47,7 @@ nlohmann::json html_report_data(const std::filesystem::path& log, const HtmlRepo
                         {"id", r.index},
                         {"point", point_object(r.point)},
                         {"score", number_or_null(objective)},
-                        {"status", std::string(engine::to_string(r.result.status))},
+                        {"status", std::string(engine::name_of(r.result.status))},
                         {"v_base", number_or_null(r.result.v_base)},
                         {"cot", number_or_null(r.result.cot)}});
       },
@@ -91,7 +92,7 @@ nlohmann::json html_report_data(const std::filesystem::path& log, const HtmlRepo
           {"gaits", spec.gaits},
           {"dimensions", spec.dimensions},
           {"replicated", spec.replicated},
-          {"score", std::string(engine::to_string(spec.score))},
+          {"score", std::string(engine::name_of(spec.score))},
           {"outcomes", out_outcomes},
           {"rows", rows},
           {"total_rows", total_rows},

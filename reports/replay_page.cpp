@@ -67,7 +67,7 @@ nlohmann::json replay_data(const Trace& trace, const sim::A1Model& model, const 
   group("base", base);
   group("q", q);
   group("contact", contact);
-  group("cpg", cpg);
+  if (trace.has(cpg[0])) group("cpg", cpg);  // a policy's trace has no CPG
   if (has_feet) group("feet", feet);
   return {{"title", options.title},           {"meta", options.meta},     {"model", model_json(model)},
           {"terrain", terrain_json(terrain)}, {"legs", gaits::kLegNames}, {"frames", frames}};

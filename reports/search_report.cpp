@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/results_log.hpp"
 #include "engine/run_record.hpp"
@@ -118,7 +119,7 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
           "base, "
           "from CPG starts no search run used (so the pick's score is free of the winner's curse). ± is the "
           "standard error.\n\n| gait | what | "
-       << engine::to_string(r.score)
+       << engine::name_of(r.score)
        << " objective | mean ± s.e. | fell | v_base [m/s] |\n|---|---|---:|---:|---:|---:|\n";
     for (const SearchReport::Comparison& c : r.comparison)
       md << "| " << r.gaits[c.gait_index] << " | " << (c.found ? "**" + c.label + "**" : c.label) << " | "
@@ -131,7 +132,7 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
     md << "## Best candidates per gait, over their replicates\n\nEach point ran several times with "
           "independent "
           "CPG starts; ranked by the "
-       << engine::to_string(r.score)
+       << engine::name_of(r.score)
        << " objective at the highest fidelity reached, among the points with the most replicates. ± is the "
           "standard error of the mean.\n\n";
     for (std::size_t g = 0; g < r.gaits.size(); ++g) {

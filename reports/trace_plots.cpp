@@ -146,7 +146,7 @@ std::vector<std::filesystem::path> plot_trace(const Trace& t, const std::filesys
     render(f, dir / name);
     out.push_back(dir / name);
   };
-  emit(cpg_states_figure(t), "cpg_states");
+  if (t.has("r_FR")) emit(cpg_states_figure(t), "cpg_states");  // a policy's trace has no CPG
   emit(footfall_figure(t), "footfall");
   emit(tracking_figure(t, 0), "tracking_L0");
   emit(attitude_figure(t, "run"), "attitude");

@@ -25,7 +25,8 @@ struct Window {
 [[nodiscard]] Figure attitude_figure(const Trace& t, const std::string& label, const Trace* other = nullptr,
                                      const std::string& other_label = "");
 
-/// Renders every figure a single trace supports into dir: cpg_states, footfall, tracking_L0, attitude, and
+/// Renders every figure a single trace supports into dir: cpg_states (when the controller has a CPG),
+/// footfall, tracking_L0, attitude, and
 /// yaw when the trace ran heading control. Returns the stems written.
 std::vector<std::filesystem::path> plot_trace(const Trace& t, const std::filesystem::path& dir,
                                               double psi_target = 0.0, bool heading = false);

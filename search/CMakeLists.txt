@@ -20,6 +20,8 @@ add_library(gaitsweep_search
   cmaes.cpp
   cmaes_sampler.cpp
   shard.cpp
+  search_folder.cpp
+  batch_builder.cpp
   sweep.cpp
   merge.cpp
   record_filter.cpp
@@ -27,6 +29,7 @@ add_library(gaitsweep_search
   baselines.cpp
   search_bench.cpp
   rl/advantage.cpp
+  rl/learner_settings.cpp
   rl/play_episode.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)

@@ -15,7 +15,7 @@ namespace {
 Candidate candidate_at(const SearchSpec& spec, const engine::CandidateRow& row) {
   Candidate c;
   c.gait_index = row.gait_index;
-  c.point = row.candidate;
+  c.point_id = row.candidate;
   for (const Dimension& d : spec.dimensions) {
     nlohmann::json v;
     for (const auto& [k, x] : row.point)

@@ -26,7 +26,7 @@ engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& ga
     // The world's draws of replicate k: a seed of its own for the box field and payload offset, and
     // friction and payload mass drawn from the point's stream.
     gaits::SplitMix64 rng(
-        gaits::derive_seed(gaits::derive_seed(spec.seed ^ 0x7661727931ull, c.point), c.replicate));
+        gaits::derive_seed(gaits::derive_seed(spec.seed ^ 0x7661727931ull, c.point_id), c.replicate));
     if (spec.vary.terrain) s.seed = gaits::derive_seed(s.seed, 0x1000 + c.replicate);
     if (spec.vary.friction)
       s.ground_friction = rng.uniform(spec.vary.friction->first, spec.vary.friction->second);

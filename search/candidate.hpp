@@ -16,7 +16,7 @@ namespace gaitsweep::search {
 /// One run a sampler asks for: a point of the space, which replicate of it, at which fidelity.
 struct Candidate {
   std::uint64_t index = 0;      ///< the run's position in the search's order (increasing as asked)
-  std::uint64_t point = 0;      ///< the point of the space; its replicates and rungs share it
+  std::uint64_t point_id = 0;   ///< which point of the space; its replicates and rungs share it
   std::size_t gait_index = 0;   ///< into SearchSpec::gaits
   std::vector<double> values;   ///< one per SearchSpec::dimensions
   std::uint64_t replicate = 0;  ///< independent CPG start (and world draw, per the spec's vary block)

@@ -48,7 +48,7 @@ void CmaesSampler::next_generation() {
     population_points_.push_back(p);
     for (std::uint64_t r = 0; r < spec_.replicates; ++r) {
       Candidate c;
-      c.point = p;
+      c.point_id = p;
       c.gait_index = gait_;
       c.values = decode(x);
       c.replicate = r;

@@ -55,7 +55,7 @@ Dimension parse_field_dimension(const nlohmann::json& j, const engine::ScenarioF
   if (f.kind == FieldKind::choice || f.kind == FieldKind::flag) {
     check_keys(j, {"name", "values"});
     if (!j.contains("values") || !j["values"].is_array() || j["values"].empty())
-      throw ConfigError("\"values\" must be a non-empty array; accepted: " + engine::accepted_values(f));
+      throw ConfigError("\"values\" must be a non-empty array; accepted: " + gaits::accepted_values(f));
     for (const nlohmann::json& v : j["values"]) {
       d.labels.push_back(engine::checked_value(f, v, where));
       d.values.push_back(static_cast<double>(d.values.size()));
@@ -64,7 +64,7 @@ Dimension parse_field_dimension(const nlohmann::json& j, const engine::ScenarioF
     return d;
   }
   check_keys(j, {"name", "values", "min", "max", "step"});
-  const bool whole = f.kind == FieldKind::integer || f.kind == FieldKind::count;
+  const bool whole = f.kind == FieldKind::whole || f.kind == FieldKind::count;
   const double lo = f.kind == FieldKind::count ? 0 : f.min;
   const double hi = f.kind == FieldKind::count ? 9.007199254740992e15 : f.max;
   auto accept = [&](const nlohmann::json& v, const std::string& key) {
@@ -72,7 +72,7 @@ Dimension parse_field_dimension(const nlohmann::json& j, const engine::ScenarioF
     if (!(x >= lo && x <= hi) || (whole && x != std::floor(x)))
       throw ConfigError(key + " = " + v.dump() + " is invalid; accepted: " +
                         (f.kind == FieldKind::count ? std::string("whole numbers from 0 to 2^53")
-                                                    : engine::accepted_values(f)));
+                                                    : gaits::accepted_values(f)));
     return x;
   };
   if (j.contains("values")) {

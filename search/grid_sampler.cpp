@@ -10,7 +10,7 @@ GridSampler::GridSampler(const SearchSpec& spec) : spec_(spec) {
 Candidate GridSampler::point(std::uint64_t p) const {
   Candidate c;
   c.index = p;
-  c.point = p;
+  c.point_id = p;
   c.gait_index = static_cast<std::size_t>(p / per_gait_);
   std::uint64_t rest = p % per_gait_;
   c.values.resize(spec_.dimensions.size());

@@ -14,7 +14,7 @@ namespace gaitsweep::search {
 class PointScores {
  public:
   void add(const Candidate& c, const engine::RunRecord& r) {
-    Runs& runs = points_[c.point];
+    Runs& runs = points_[c.point_id];
     runs.objectives.push_back(engine::replicate_objective(r));
     runs.fell.push_back(engine::replicate_fell(r));
   }

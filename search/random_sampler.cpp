@@ -18,7 +18,7 @@ Candidate RandomSampler::at(std::uint64_t index) const {
 Candidate RandomSampler::point(std::uint64_t p) const {
   Candidate c;
   c.index = p;
-  c.point = p;
+  c.point_id = p;
   c.gait_index = static_cast<std::size_t>(p / spec_.trials);
   gaits::SplitMix64 rng(gaits::derive_seed(spec_.seed, p));
   for (const Dimension& d : spec_.dimensions) {

@@ -60,7 +60,7 @@ class IndexedSampler : public Sampler {
   std::uint64_t next_ = 0;
 };
 
-/// The sampler the specification names (the registry: grid, random).
+/// The sampler the specification names: grid, random or cmaes, with racing or halving when it asks for them.
 [[nodiscard]] std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec);
 
 }  // namespace gaitsweep::search

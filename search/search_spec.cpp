@@ -5,9 +5,11 @@
 #include <functional>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/presets.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_json.hpp"
+#include "gaits/field.hpp"
 #include "gaits/gait_params.hpp"
 #include "search/candidate.hpp"
 
@@ -144,203 +146,243 @@ void read_block(const nlohmann::json& v, const std::string& name,
   }
 }
 
-/// One top-level key of a specification: its help, how it is read and how it is written back (nothing when
-/// at its default, so that specs of earlier versions keep their search.json).
-struct SpecField {
-  const char* name;
-  const char* help;
-  void (*read)(SearchSpec&, const nlohmann::json&);
-  void (*write)(const SearchSpec&, nlohmann::json&);
-};
+using gaits::FieldKind;
+/// One top-level key of a specification (gaits/field.hpp): its help, how it is read (set) and written back
+/// (get), and when it is written at all (nothing at its default, so that specs of earlier versions keep their
+/// search.json).
+using SpecField = gaits::Field<SearchSpec, nlohmann::json>;
 
-const std::vector<SpecField>& spec_fields() {
-  static const std::vector<SpecField> table = {
-      {"description", "free text",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         if (!v.is_string()) throw ConfigError("description must be a string");
-         s.description = v.get<std::string>();
-       },
-       [](const SearchSpec& s, nlohmann::json& j) { j["description"] = s.description; }},
-      {"base", "scenario keys applied on top of each gait's preset",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         if (!v.is_object()) throw ConfigError("base must be an object of scenario keys");
-         if (v.contains("preset")) throw ConfigError("base.preset is not allowed; list presets in \"gaits\"");
-         s.base = v;
-       },
-       [](const SearchSpec& s, nlohmann::json& j) { j["base"] = s.base; }},
-      {"gaits", "preset names, each searched on its own",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         if (!v.is_array() || v.empty()) throw ConfigError("gaits must be a non-empty array of preset names");
-         for (const auto& g : v) {
-           if (!g.is_string()) throw ConfigError("gaits must hold preset names (strings); got " + g.dump());
-           (void)engine::preset_params(
-               g.get<std::string>());  // unknown names fail here, listing the known ones
-           if (std::find(s.gaits.begin(), s.gaits.end(), g.get<std::string>()) != s.gaits.end())
-             throw ConfigError("gait " + g.get<std::string>() + " is listed twice");
-           s.gaits.push_back(g.get<std::string>());
-         }
-       },
-       [](const SearchSpec& s, nlohmann::json& j) { j["gaits"] = s.gaits; }},
-      {"dimensions", "the parameters (or scenario fields) varied",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         if (!v.is_array()) throw ConfigError("dimensions must be an array");
-         for (std::size_t i = 0; i < v.size(); ++i) {
-           Dimension d = parse_dimension(v[i], "dimensions[" + std::to_string(i) + "]");
-           for (const Dimension& other : s.dimensions)
-             if (other.name == d.name) throw ConfigError("dimension " + d.name + " is listed twice");
-           s.dimensions.push_back(std::move(d));
-         }
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         nlohmann::json dims = nlohmann::json::array();
-         for (const Dimension& d : s.dimensions) dims.push_back(to_json(d));
-         j["dimensions"] = dims;
-       }},
-      {"sampler", "grid | random | cmaes",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         if (v == "grid")
-           s.sampler = SamplerKind::grid;
-         else if (v == "random")
-           s.sampler = SamplerKind::random;
-         else if (v == "cmaes")
-           s.sampler = SamplerKind::cmaes;
-         else
-           throw ConfigError("sampler = " + v.dump() + " is unknown; accepted: grid, random, cmaes");
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         j["sampler"] = s.sampler == SamplerKind::grid     ? "grid"
-                        : s.sampler == SamplerKind::random ? "random"
-                                                           : "cmaes";
-       }},
-      {"trials", "random sampler: points per gait",
-       [](SearchSpec& s, const nlohmann::json& v) { s.trials = positive_count(v, "trials"); },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (s.sampler == SamplerKind::random) j["trials"] = s.trials;
-       }},
-      {"seed", "seed of the random and CMA-ES draws and of the world variation",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         if (!is_count(v)) throw ConfigError("seed must be a non-negative integer; got " + v.dump());
-         s.seed = v.get<std::uint64_t>();
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (s.sampler != SamplerKind::grid || s.seed != 0) j["seed"] = s.seed;
-       }},
-      {"replicates", "runs per point, each with an independent CPG start",
-       [](SearchSpec& s, const nlohmann::json& v) { s.replicates = positive_count(v, "replicates"); },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (s.replicates != 1) j["replicates"] = s.replicates;
-       }},
-      {"score", "how replicates rank a point: mean | median | cvar | min",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         if (!v.is_string()) throw ConfigError("score must be one of mean, median, cvar, min");
-         s.score = engine::score_kind_from_string(v.get<std::string>());
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (s.score != engine::ScoreKind::mean) j["score"] = std::string(engine::to_string(s.score));
-       }},
-      {"vary", "what replicates vary besides the CPG start: {terrain, friction, payload}",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         read_block(
-             v, "vary",
-             {{"terrain",
-               [&](const nlohmann::json& x) {
-                 if (!x.is_boolean()) throw ConfigError("vary.terrain must be true or false");
-                 s.vary.terrain = x.get<bool>();
-               }},
-              {"friction",
-               [&](const nlohmann::json& x) { s.vary.friction = range_of(x, "vary.friction", 0, 10, ""); }},
-              {"payload", [&](const nlohmann::json& x) {
-                 s.vary.payload = range_of(x, "vary.payload", 0, 8, "[kg]");
-               }}});
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (!s.vary.any()) return;
-         nlohmann::json v = {{"terrain", s.vary.terrain}};
-         if (s.vary.friction) v["friction"] = {s.vary.friction->first, s.vary.friction->second};
-         if (s.vary.payload) v["payload"] = {s.vary.payload->first, s.vary.payload->second};
-         j["vary"] = v;
-       }},
-      {"race", "racing: {min_replicates, max_replicates, eta}",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         RaceSpec r;
-         read_block(
-             v, "race",
-             {{"min_replicates",
-               [&](const nlohmann::json& x) { r.min_replicates = positive_count(x, "race.min_replicates"); }},
-              {"max_replicates",
-               [&](const nlohmann::json& x) { r.max_replicates = positive_count(x, "race.max_replicates"); }},
-              {"eta", [&](const nlohmann::json& x) { r.eta = positive_count(x, "race.eta"); }}});
-         if (r.eta < 2)
-           throw ConfigError("race.eta = " + std::to_string(r.eta) + " is invalid; expected eta >= 2");
-         if (r.max_replicates < r.min_replicates)
-           throw ConfigError("race.max_replicates is below race.min_replicates");
-         s.race = r;
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (s.race)
-           j["race"] = {{"min_replicates", s.race->min_replicates},
-                        {"max_replicates", s.race->max_replicates},
-                        {"eta", s.race->eta}};
-       }},
-      {"halving", "successive halving over duration: {durations, eta}",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         HalvingSpec h;
-         read_block(
-             v, "halving",
-             {{"durations",
-               [&](const nlohmann::json& x) {
-                 if (!x.is_array() || x.size() < 2)
-                   throw ConfigError("halving.durations must be an array of at least two durations [s]");
-                 for (const auto& d : x) {
-                   if (!d.is_number() || !(d.get<double>() > 0) ||
-                       (!h.durations.empty() && !(d.get<double>() > h.durations.back())))
-                     throw ConfigError("halving.durations = " + x.dump() +
-                                       " is invalid; expected increasing durations > 0 [s]");
-                   h.durations.push_back(d.get<double>());
-                 }
-               }},
-              {"eta", [&](const nlohmann::json& x) { h.eta = positive_count(x, "halving.eta"); }}});
-         if (h.durations.empty()) throw ConfigError("halving needs \"durations\", e.g. [2.5, 5, 10]");
-         if (h.eta < 2)
-           throw ConfigError("halving.eta = " + std::to_string(h.eta) + " is invalid; expected eta >= 2");
-         s.halving = h;
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (s.halving) j["halving"] = {{"durations", s.halving->durations}, {"eta", s.halving->eta}};
-       }},
-      {"cmaes", "CMA-ES settings: {generations, popsize, sigma0, restarts}",
-       [](SearchSpec& s, const nlohmann::json& v) {
-         CmaesSpec c;
-         read_block(
-             v, "cmaes",
-             {{"generations",
-               [&](const nlohmann::json& x) {
-                 c.generations = count_in(x, "cmaes.generations", 1, 1000000);
-               }},
-              {"popsize",
-               [&](const nlohmann::json& x) {
-                 c.popsize = count_in(x, "cmaes.popsize", 0, 100000, " (0: the default 4 + floor(3 ln n))");
-               }},
-              {"sigma0",
-               [&](const nlohmann::json& x) {
-                 if (!x.is_number() || !(x.get<double>() > 0) || !(x.get<double>() <= 1))
-                   throw ConfigError("cmaes.sigma0 = " + x.dump() + " is invalid; expected 0 < sigma0 <= 1");
-                 c.sigma0 = x.get<double>();
-               }},
-              {"restarts", [&](const nlohmann::json& x) {
-                 if (!is_count(x) || x.get<std::uint64_t>() > 10)
-                   throw ConfigError("cmaes.restarts = " + x.dump() + " is invalid; expected 0 to 10");
-                 c.restarts = x.get<std::uint64_t>();
-               }}});
-         s.cmaes = c;
-       },
-       [](const SearchSpec& s, nlohmann::json& j) {
-         if (s.cmaes && s.sampler == SamplerKind::cmaes)
-           j["cmaes"] = {{"generations", s.cmaes->generations},
-                         {"popsize", s.cmaes->popsize},
-                         {"sigma0", s.cmaes->sigma0},
-                         {"restarts", s.cmaes->restarts}};
-       }},
+const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
+  static const gaits::FieldTable<SearchSpec, nlohmann::json> table = {
+      {.key = "description",
+       .kind = FieldKind::text,
+       .help = "free text",
+       .get = [](const SearchSpec& s) { return nlohmann::json(s.description); },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_string()) throw ConfigError("description must be a string");
+             s.description = v.get<std::string>();
+           }},
+      {.key = "base",
+       .kind = FieldKind::object,
+       .help = "scenario keys applied on top of each gait's preset",
+       .get = [](const SearchSpec& s) { return s.base; },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_object()) throw ConfigError("base must be an object of scenario keys");
+             if (v.contains("preset"))
+               throw ConfigError("base.preset is not allowed; list presets in \"gaits\"");
+             s.base = v;
+           }},
+      {.key = "gaits",
+       .kind = FieldKind::object,
+       .help = "preset names, each searched on its own",
+       .get = [](const SearchSpec& s) { return nlohmann::json(s.gaits); },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_array() || v.empty())
+               throw ConfigError("gaits must be a non-empty array of preset names");
+             for (const auto& g : v) {
+               if (!g.is_string())
+                 throw ConfigError("gaits must hold preset names (strings); got " + g.dump());
+               (void)engine::preset_params(
+                   g.get<std::string>());  // unknown names fail here, listing the known ones
+               if (std::find(s.gaits.begin(), s.gaits.end(), g.get<std::string>()) != s.gaits.end())
+                 throw ConfigError("gait " + g.get<std::string>() + " is listed twice");
+               s.gaits.push_back(g.get<std::string>());
+             }
+           }},
+      {.key = "dimensions",
+       .kind = FieldKind::object,
+       .help = "the parameters (or scenario fields) varied",
+       .get =
+           [](const SearchSpec& s) {
+             nlohmann::json dims = nlohmann::json::array();
+             for (const Dimension& d : s.dimensions) dims.push_back(to_json(d));
+             return dims;
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_array()) throw ConfigError("dimensions must be an array");
+             for (std::size_t i = 0; i < v.size(); ++i) {
+               Dimension d = parse_dimension(v[i], "dimensions[" + std::to_string(i) + "]");
+               for (const Dimension& other : s.dimensions)
+                 if (other.name == d.name) throw ConfigError("dimension " + d.name + " is listed twice");
+               s.dimensions.push_back(std::move(d));
+             }
+           }},
+      {.key = "sampler",
+       .kind = FieldKind::choice,
+       .choices = engine::name_list<SamplerKind>,
+       .help = "how points are drawn",
+       .get = [](const SearchSpec& s) { return nlohmann::json(std::string(engine::name_of(s.sampler))); },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_string())
+               throw ConfigError("sampler = " + v.dump() +
+                                 " is not a name; accepted: " + engine::accepted_names<SamplerKind>());
+             s.sampler = engine::parse_enum<SamplerKind>("sampler", v.get<std::string>());
+           }},
+      {.key = "trials",
+       .kind = FieldKind::count,
+       .help = "random sampler: points per gait",
+       .written = [](const SearchSpec& s) { return s.sampler == SamplerKind::random; },
+       .get = [](const SearchSpec& s) { return nlohmann::json(s.trials); },
+       .set = [](SearchSpec& s, const nlohmann::json& v) { s.trials = positive_count(v, "trials"); }},
+      {.key = "seed",
+       .kind = FieldKind::count,
+       .help = "seed of the random and CMA-ES draws and of the world variation",
+       .written = [](const SearchSpec& s) { return s.sampler != SamplerKind::grid || s.seed != 0; },
+       .get = [](const SearchSpec& s) { return nlohmann::json(s.seed); },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!is_count(v)) throw ConfigError("seed must be a non-negative integer; got " + v.dump());
+             s.seed = v.get<std::uint64_t>();
+           }},
+      {.key = "replicates",
+       .kind = FieldKind::count,
+       .help = "runs per point, each with an independent CPG start",
+       .written = [](const SearchSpec& s) { return s.replicates != 1; },
+       .get = [](const SearchSpec& s) { return nlohmann::json(s.replicates); },
+       .set = [](SearchSpec& s, const nlohmann::json& v) { s.replicates = positive_count(v, "replicates"); }},
+      {.key = "score",
+       .kind = FieldKind::choice,
+       .choices = engine::name_list<engine::ScoreKind>,
+       .help = "how replicates rank a point",
+       .written = [](const SearchSpec& s) { return s.score != engine::ScoreKind::mean; },
+       .get = [](const SearchSpec& s) { return nlohmann::json(std::string(engine::name_of(s.score))); },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_string())
+               throw ConfigError("score must be one of " + engine::accepted_names<engine::ScoreKind>());
+             s.score = engine::parse_enum<engine::ScoreKind>("score", v.get<std::string>());
+           }},
+      {.key = "vary",
+       .kind = FieldKind::object,
+       .help = "what replicates vary besides the CPG start: {terrain, friction, payload}",
+       .written = [](const SearchSpec& s) { return s.vary.any(); },
+       .get =
+           [](const SearchSpec& s) {
+             nlohmann::json v = {{"terrain", s.vary.terrain}};
+             if (s.vary.friction) v["friction"] = {s.vary.friction->first, s.vary.friction->second};
+             if (s.vary.payload) v["payload"] = {s.vary.payload->first, s.vary.payload->second};
+             return v;
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             read_block(v, "vary",
+                        {{"terrain",
+                          [&](const nlohmann::json& x) {
+                            if (!x.is_boolean()) throw ConfigError("vary.terrain must be true or false");
+                            s.vary.terrain = x.get<bool>();
+                          }},
+                         {"friction",
+                          [&](const nlohmann::json& x) {
+                            s.vary.friction = range_of(x, "vary.friction", 0, 10, "");
+                          }},
+                         {"payload", [&](const nlohmann::json& x) {
+                            s.vary.payload = range_of(x, "vary.payload", 0, 8, "[kg]");
+                          }}});
+           }},
+      {.key = "race",
+       .kind = FieldKind::object,
+       .help = "racing: {min_replicates, max_replicates, eta}",
+       .written = [](const SearchSpec& s) { return s.race.has_value(); },
+       .get =
+           [](const SearchSpec& s) {
+             return nlohmann::json{{"min_replicates", s.race->min_replicates},
+                                   {"max_replicates", s.race->max_replicates},
+                                   {"eta", s.race->eta}};
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             RaceSpec r;
+             read_block(v, "race",
+                        {{"min_replicates",
+                          [&](const nlohmann::json& x) {
+                            r.min_replicates = positive_count(x, "race.min_replicates");
+                          }},
+                         {"max_replicates",
+                          [&](const nlohmann::json& x) {
+                            r.max_replicates = positive_count(x, "race.max_replicates");
+                          }},
+                         {"eta", [&](const nlohmann::json& x) { r.eta = positive_count(x, "race.eta"); }}});
+             if (r.eta < 2)
+               throw ConfigError("race.eta = " + std::to_string(r.eta) + " is invalid; expected eta >= 2");
+             if (r.max_replicates < r.min_replicates)
+               throw ConfigError("race.max_replicates is below race.min_replicates");
+             s.race = r;
+           }},
+      {.key = "halving",
+       .kind = FieldKind::object,
+       .help = "successive halving over duration: {durations, eta}",
+       .written = [](const SearchSpec& s) { return s.halving.has_value(); },
+       .get =
+           [](const SearchSpec& s) {
+             return nlohmann::json{{"durations", s.halving->durations}, {"eta", s.halving->eta}};
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             HalvingSpec h;
+             read_block(
+                 v, "halving",
+                 {{"durations",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_array() || x.size() < 2)
+                       throw ConfigError("halving.durations must be an array of at least two durations [s]");
+                     for (const auto& d : x) {
+                       if (!d.is_number() || !(d.get<double>() > 0) ||
+                           (!h.durations.empty() && !(d.get<double>() > h.durations.back())))
+                         throw ConfigError("halving.durations = " + x.dump() +
+                                           " is invalid; expected increasing durations > 0 [s]");
+                       h.durations.push_back(d.get<double>());
+                     }
+                   }},
+                  {"eta", [&](const nlohmann::json& x) { h.eta = positive_count(x, "halving.eta"); }}});
+             if (h.durations.empty()) throw ConfigError("halving needs \"durations\", e.g. [2.5, 5, 10]");
+             if (h.eta < 2)
+               throw ConfigError("halving.eta = " + std::to_string(h.eta) + " is invalid; expected eta >= 2");
+             s.halving = h;
+           }},
+      {.key = "cmaes",
+       .kind = FieldKind::object,
+       .help = "CMA-ES settings: {generations, popsize, sigma0, restarts}",
+       .written = [](const SearchSpec& s) { return s.cmaes && s.sampler == SamplerKind::cmaes; },
+       .get =
+           [](const SearchSpec& s) {
+             return nlohmann::json{{"generations", s.cmaes->generations},
+                                   {"popsize", s.cmaes->popsize},
+                                   {"sigma0", s.cmaes->sigma0},
+                                   {"restarts", s.cmaes->restarts}};
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             CmaesSpec c;
+             read_block(
+                 v, "cmaes",
+                 {{"generations",
+                   [&](const nlohmann::json& x) {
+                     c.generations = count_in(x, "cmaes.generations", 1, 1000000);
+                   }},
+                  {"popsize",
+                   [&](const nlohmann::json& x) {
+                     c.popsize =
+                         count_in(x, "cmaes.popsize", 0, 100000, " (0: the default 4 + floor(3 ln n))");
+                   }},
+                  {"sigma0",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_number() || !(x.get<double>() > 0) || !(x.get<double>() <= 1))
+                       throw ConfigError("cmaes.sigma0 = " + x.dump() +
+                                         " is invalid; expected 0 < sigma0 <= 1");
+                     c.sigma0 = x.get<double>();
+                   }},
+                  {"restarts", [&](const nlohmann::json& x) {
+                     if (!is_count(x) || x.get<std::uint64_t>() > 10)
+                       throw ConfigError("cmaes.restarts = " + x.dump() + " is invalid; expected 0 to 10");
+                     c.restarts = x.get<std::uint64_t>();
+                   }}});
+             s.cmaes = c;
+           }},
   };
   return table;
 }
@@ -348,9 +390,7 @@ const std::vector<SpecField>& spec_fields() {
 }  // namespace
 
 std::string accepted_spec_keys() {
-  std::string keys;
-  for (const SpecField& f : spec_fields()) keys += (keys.empty() ? "" : ", ") + std::string(f.name);
-  return keys;
+  return gaits::field_keys(spec_fields());
 }
 
 SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) {
@@ -359,13 +399,10 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
   for (const auto& item : j.items()) {
     const std::string& key = item.key();  // not a structured binding: the lambda below captures it
     const nlohmann::json& v = item.value();
-    const auto& table = spec_fields();
-    const auto f =
-        std::find_if(table.begin(), table.end(), [&](const SpecField& x) { return key == x.name; });
-    if (f == table.end())
-      throw ConfigError(where + ": key '" + key + "' is unknown; accepted: " + accepted_spec_keys());
+    const SpecField* f = gaits::find_field(spec_fields(), key);
+    if (!f) throw ConfigError(where + ": key '" + key + "' is unknown; accepted: " + accepted_spec_keys());
     try {
-      f->read(s, v);
+      f->set(s, v);
     } catch (const std::invalid_argument& e) {
       throw ConfigError(where + ": " + e.what());
     }
@@ -417,7 +454,8 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
 
 nlohmann::json to_json(const SearchSpec& s) {
   nlohmann::json j = nlohmann::json::object();
-  for (const SpecField& f : spec_fields()) f.write(s, j);
+  for (const SpecField& f : spec_fields())
+    if (!f.written || f.written(s)) j[std::string(f.key)] = f.get(s);
   return j;
 }
 

@@ -13,6 +13,7 @@
 //
 // Every key is declared once, with its help text, in search_spec.cpp (spec_fields()).
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,6 +29,10 @@
 namespace gaitsweep::search {
 
 enum class SamplerKind { grid, random, cmaes };
+/// The samplers' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 3> enum_names(SamplerKind) {
+  return {"grid", "random", "cmaes"};
+}
 
 /// What of the world a replicate varies besides the CPG start.
 struct VarySpec {

@@ -1,6 +1,8 @@
 #pragma once
-// A sweep: the engine's loop over a search space. It asks the sampler for a batch, has an executor run the
-// batch, appends the records to DIR/results.jsonl in candidate order, tells the sampler, and repeats.
+// A sweep: the engine's loop over a search space, joining a sampler (search/sampler.hpp), the folder that
+// stores the search (search/search_folder.hpp) and an executor: the batch builder (search/batch_builder.hpp)
+// turns the sampler's asks into runs, the executor runs them, the folder appends their records to
+// DIR/results.jsonl in candidate order, the sampler is told them, and it repeats.
 // Killed at any moment, the same call on the same folder resumes: the sampler is asked again from the start,
 // candidates whose run is in the log are told their logged record instead of running, the rest run; a torn
 // last line is ignored.
@@ -17,6 +19,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/executor.hpp"
+#include "search/search_folder.hpp"
 #include "search/search_spec.hpp"
 #include "search/shard.hpp"
 #include "sim/a1_model.hpp"
@@ -57,12 +60,5 @@ struct SweepOutcome {
 /// The same on this machine's cores (options.threads).
 [[nodiscard]] SweepOutcome run_sweep(const sim::A1Model& model, const SearchSpec& spec,
                                      const SweepOptions& options);
-
-/// The search.json document of a sweep: the spec and shard (what resume compares), counts, the version and
-/// what the runs simulate with (backend, its version, solver settings).
-[[nodiscard]] nlohmann::json search_record(const SearchSpec& spec, const Shard& shard, int threads);
-
-/// The runs of `spec` that a shard owns (every run for an unsharded search), when the sampler knows.
-[[nodiscard]] std::optional<std::uint64_t> shard_runs(const SearchSpec& spec, const Shard& shard);
 
 }  // namespace gaitsweep::search

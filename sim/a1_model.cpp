@@ -112,24 +112,6 @@ CollisionShape to_shape(const urdf::Collision& c, const std::string& link_name) 
 
 }  // namespace
 
-std::string_view to_string(InertiaMode m) {
-  switch (m) {
-    case InertiaMode::pybullet:
-      return "pybullet";
-    case InertiaMode::urdf:
-      return "urdf";
-    case InertiaMode::aabb:
-      return "aabb";
-  }
-  return "pybullet";
-}
-
-InertiaMode inertia_mode_from_string(std::string_view name) {
-  for (InertiaMode m : {InertiaMode::pybullet, InertiaMode::urdf, InertiaMode::aabb})
-    if (to_string(m) == name) return m;
-  throw ModelError("inertia = '" + std::string(name) + "' is unknown; accepted: pybullet, urdf, aabb");
-}
-
 double A1Model::total_mass() const {
   double m = 0;
   for (const ModelLink& l : links) m += l.mass;

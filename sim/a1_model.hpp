@@ -26,9 +26,10 @@ enum class InertiaMode {
   aabb,  ///< the AABB box for every link, feet included: gaitsweep 0.1's rule, kept to reproduce its numbers.
 };
 
-/// "pybullet", "urdf", "aabb"; inertia_mode_from_string throws ModelError listing them.
-[[nodiscard]] std::string_view to_string(InertiaMode m);
-[[nodiscard]] InertiaMode inertia_mode_from_string(std::string_view name);
+/// The inertia modes' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 3> enum_names(InertiaMode) {
+  return {"pybullet", "urdf", "aabb"};
+}
 
 struct CollisionShape {
   enum class Kind { box, sphere, cylinder };

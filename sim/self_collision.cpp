@@ -275,20 +275,6 @@ class PairSearch {
 
 }  // namespace
 
-std::string_view to_string(PairVerdict v) {
-  switch (v) {
-    case PairVerdict::parent_child:
-      return "parent_child";
-    case PairVerdict::can_touch:
-      return "can_touch";
-    case PairVerdict::cannot_touch:
-      return "cannot_touch";
-    case PairVerdict::undecided:
-      return "undecided";
-  }
-  return "?";
-}
-
 int SelfCollisionPairs::count(PairVerdict v) const {
   return static_cast<int>(
       std::count_if(pairs.begin(), pairs.end(), [v](const auto& p) { return p.verdict == v; }));

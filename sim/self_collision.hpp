@@ -13,6 +13,7 @@
 // witness that the pair can touch; any other box is halved along its widest term. A pair still undecided
 // after the node budget counts as one that can touch.
 
+#include <array>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -45,7 +46,10 @@ enum class PairVerdict {
   undecided,     ///< the node budget ran out first; treated as can_touch
 };
 
-[[nodiscard]] std::string_view to_string(PairVerdict v);
+/// The verdicts' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 4> enum_names(PairVerdict) {
+  return {"parent_child", "can_touch", "cannot_touch", "undecided"};
+}
 
 struct LinkPairVerdict {
   int a = 0, b = 0;  ///< model link indices, a < b

@@ -10,20 +10,6 @@
 
 namespace gaitsweep::sim {
 
-std::string_view to_string(Backend b) {
-  return b == Backend::mujoco ? "mujoco" : "bullet";
-}
-
-std::vector<std::string_view> backend_names() {
-  return {"bullet", "mujoco"};
-}
-
-Backend backend_from_string(std::string_view name) {
-  if (name == "bullet") return Backend::bullet;
-  if (name == "mujoco") return Backend::mujoco;
-  throw ModelError("backend = '" + std::string(name) + "' is unknown; accepted: bullet, mujoco");
-}
-
 bool backend_available(Backend b) {
 #ifdef GAITSWEEP_HAVE_MUJOCO
   (void)b;

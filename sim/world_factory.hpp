@@ -1,6 +1,7 @@
 #pragma once
 // The physics backends and the one place that builds a world by name.
 
+#include <array>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -16,11 +17,10 @@ enum class Backend {
   mujoco,  ///< MuJoCo, its default Newton solver (built when Debian's libmujoco-dev is present)
 };
 
-[[nodiscard]] std::string_view to_string(Backend b);
-/// Throws ModelError naming the value and the accepted names.
-[[nodiscard]] Backend backend_from_string(std::string_view name);
-/// Every backend name, whether built in or not.
-[[nodiscard]] std::vector<std::string_view> backend_names();
+/// Every backend's name, built in or not, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(Backend) {
+  return {"bullet", "mujoco"};
+}
 /// Whether this build has the backend.
 [[nodiscard]] bool backend_available(Backend b);
 

@@ -24,7 +24,7 @@ gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_ma
                gaits/cpg_controller_test.cpp gaits/pd_control_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
-gaitsweep_test(engine_tests engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
+gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
                engine/params_json_test.cpp engine/scenario_test.cpp engine/scenario_fields_test.cpp
                engine/run_record_test.cpp engine/results_log_test.cpp engine/scheduler_test.cpp
                engine/world_cache_test.cpp engine/file_io_test.cpp engine/json_input_test.cpp

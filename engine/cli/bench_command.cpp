@@ -13,6 +13,7 @@
 #include "engine/bench_suite.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/gait_checks.hpp"
 #include "engine/json_input.hpp"
@@ -173,7 +174,7 @@ int execute(const BenchOptions& o) {
     report["gait_checks"] = gait_json;
   }
   if (!o.peer.empty()) {
-    const sim::Backend peer = sim::backend_from_string(o.peer);
+    const sim::Backend peer = engine::parse_enum<sim::Backend>("backend", o.peer);
     if (peer == sim::Backend::bullet)
       throw engine::ConfigError("--peer bullet compares Bullet with itself; accepted: mujoco");
     const engine::BackendComparison c = engine::compare_backends(model, peer, o.quick);

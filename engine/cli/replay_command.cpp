@@ -6,6 +6,7 @@
 
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "engine/scenario.hpp"
@@ -56,8 +57,8 @@ void add_replay_command(CLI::App& app, int& exit_code) {
 
 nlohmann::json replay_meta(const engine::Scenario& s, const nlohmann::json& result) {
   nlohmann::json m = {{"gait", s.preset},
-                      {"controller", std::string(gaits::to_string(s.params.controller))},
-                      {"terrain", std::string(engine::to_string(s.terrain))},
+                      {"controller", std::string(engine::name_of(s.params.controller))},
+                      {"terrain", std::string(engine::name_of(s.terrain))},
                       {"duration", s.duration}};
   if (result.contains("status")) m["outcome"] = result["status"];
   if (result.contains("v_base") && result["v_base"].is_number()) m["v_base [m/s]"] = result["v_base"];

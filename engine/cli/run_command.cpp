@@ -10,6 +10,7 @@
 
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "engine/params_json.hpp"
@@ -67,13 +68,15 @@ engine::Scenario build_scenario(const RunOptions& o) {
         engine::parse_json_input(engine::read_file(o.params_file, "--params"), o.params_file);
     engine::apply_params_json(s.params, j, o.params_file);
   }
-  if (!o.controller.empty()) s.params.controller = gaits::controller_from_string(o.controller);
-  if (!o.direction.empty()) s.params.foot.direction = gaits::direction_from_string(o.direction);
+  if (!o.controller.empty())
+    s.params.controller = engine::parse_enum<gaits::ControllerKind>("controller", o.controller);
+  if (!o.direction.empty())
+    s.params.foot.direction = engine::parse_enum<gaits::Direction>("direction", o.direction);
   if (o.alpha || o.beta) {
     if (s.params.foot.direction != gaits::Direction::diagonal && !o.direction.empty() &&
         o.direction != "diagonal")
-      throw engine::ConfigError("--alpha/--beta apply to --direction diagonal only; got --direction " +
-                                o.direction);
+      throw engine::ConfigError(
+          "--dir-alpha/--dir-beta apply to --direction diagonal only; got --direction " + o.direction);
     s.params.foot.direction = gaits::Direction::diagonal;
     if (o.alpha) gaits::set_param(s.params, "dir_alpha", *o.alpha);
     if (o.beta) gaits::set_param(s.params, "dir_beta", *o.beta);
@@ -101,7 +104,7 @@ engine::Scenario build_scenario(const RunOptions& o) {
     const nlohmann::json v = f.field->kind == engine::FieldKind::flag
                                  ? nlohmann::json(f.on)
                                  : engine::value_from_text(*f.field, f.text);
-    f.field->set(s, engine::checked_value(*f.field, v, flag_name(f.field->name)));
+    f.field->set(s, engine::checked_value(*f.field, v, flag_name(f.field->key)));
   }
   engine::validate(s);
   return s;
@@ -130,7 +133,7 @@ void check_files(const RunOptions& o) {
 int execute(const RunOptions& o) {
   check_files(o);
   const engine::Scenario s = build_scenario(o);
-  const sim::InertiaMode inertia = sim::inertia_mode_from_string(o.inertia);
+  const sim::InertiaMode inertia = engine::parse_enum<sim::InertiaMode>("inertia", o.inertia);
   const sim::A1Model model =
       o.model_file.empty() ? sim::default_a1_model(inertia) : sim::load_a1_model(o.model_file, inertia);
 
@@ -148,16 +151,16 @@ int execute(const RunOptions& o) {
   if (trace_out) trace_out->commit();
 
   std::printf("%s, %s PD%s, %s, %s, %.1f s: %s\n", o.gait.c_str(),
-              std::string(gaits::to_string(s.params.controller)).c_str(),
+              std::string(engine::name_of(s.params.controller)).c_str(),
               s.params.k_att > 0 || s.params.d_att > 0 || s.params.heading_control ? " + VMC" : "",
-              std::string(gaits::to_string(s.params.foot.direction)).c_str(),
-              std::string(sim::to_string(s.backend)).c_str(), r.t_end,
-              std::string(engine::to_string(r.status)).c_str());
+              std::string(engine::name_of(s.params.foot.direction)).c_str(),
+              std::string(engine::name_of(s.backend)).c_str(), r.t_end,
+              std::string(engine::name_of(r.status)).c_str());
   if (r.status == engine::RunStatus::failed) std::printf("  failure: %s\n", r.failure.c_str());
   std::printf("  v_base %.3f m/s  forward %.3f m  drift %.3f m  yaw %.3f rad\n", r.v_base, r.displacement_x,
               r.displacement_y, r.final_yaw);
   std::printf("  CoT %s  duty cycle T %s s  duty ratio D %s  objective %.2f\n", fmt(r.cot).c_str(),
-              fmt(r.duty_cycle).c_str(), fmt(r.duty_ratio).c_str(), r.objective);
+              fmt(r.period_T).c_str(), fmt(r.duty_ratio).c_str(), r.objective);
   if (r.fallen) std::printf("  fell at t = %.3f s (framework rule)\n", *r.fall_time);
 
   if (!o.json_file.empty()) {
@@ -186,14 +189,17 @@ void add_run_command(CLI::App& app, int& exit_code) {
          "--gait", o->gait,
          "preset: trot, walk, bound, pace, pronk, gallop, or GAIT/VARIANT (grid-best, hand, fast, slow)")
       ->capture_default_str();
-  cmd->add_option("--controller", o->controller, "joint | cartesian | both (default: the preset's)");
+  cmd->add_option("--controller", o->controller,
+                  engine::accepted_names<gaits::ControllerKind>(" | ") + " (default: the preset's)");
   cmd->add_option("--vmc-attitude", o->vmc_attitude, "attitude VMC stiffness k_att [N/m] (seed: 80)");
   cmd->add_option("--vmc-damping", o->vmc_damping,
                   "attitude VMC damper d_att [N s/m] in parallel with the springs (our extension; try 100)");
   cmd->add_option("--heading", o->heading, "heading VMC target yaw psi_target [rad]");
-  cmd->add_option("--direction", o->direction, "forward | backward | left | right | diagonal");
-  cmd->add_option("--alpha", o->alpha, "eq. 11 forward weight in [-1, 1] (diagonal)");
-  cmd->add_option("--beta", o->beta, "eq. 11 lateral weight in [-1, 1] (diagonal; +1 = left)");
+  cmd->add_option("--direction", o->direction, engine::accepted_names<gaits::Direction>(" | "));
+  cmd->add_option(
+      "--dir-alpha", o->alpha,
+      "eq. 11 forward weight dir_alpha in [-1, 1] (diagonal; not the Hopf alpha, which is --set alpha=)");
+  cmd->add_option("--dir-beta", o->beta, "eq. 11 lateral weight dir_beta in [-1, 1] (diagonal; +1 = left)");
   const engine::Scenario defaults;
   o->fields.reserve(engine::scenario_fields().size());  // CLI11 keeps references into it
   for (const engine::ScenarioField& f : engine::scenario_fields()) {
@@ -203,11 +209,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
     const std::string help =
         std::string(f.help) + (f.unit.empty() || f.unit == "-" ? "" : " [" + std::string(f.unit) + "]");
     if (f.kind == engine::FieldKind::flag) {
-      flag.option = cmd->add_flag(flag_name(f.name), flag.on, help);
+      flag.option = cmd->add_flag(flag_name(f.key), flag.on, help);
     } else {
       const nlohmann::json d = f.get(defaults);
-      flag.option = cmd->add_option(flag_name(f.name), flag.text,
-                                    help + "; accepted: " + engine::accepted_values(f) + " (default: " +
+      flag.option = cmd->add_option(flag_name(f.key), flag.text,
+                                    help + "; accepted: " + gaits::accepted_values(f) + " (default: " +
                                         (d.is_string() ? d.get<std::string>() : d.dump()) + ")");
     }
   }
@@ -225,7 +231,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
          "--inertia", o->inertia,
          "pybullet (PyBullet's rule: AABB boxes, a lone shape at the COM its own inertia) | urdf (the "
          "file's tensors) | aabb (AABB boxes for every link: gaitsweep 0.1)")
-      ->check(CLI::IsMember({"pybullet", "urdf", "aabb"}))
+      ->check(CLI::IsMember(engine::name_list<sim::InertiaMode>()))
       ->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = execute(*o); });
 }

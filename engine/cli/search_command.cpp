@@ -10,6 +10,7 @@
 
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #ifdef GAITSWEEP_HAVE_MPI
 #include "engine/mpi/mpi_executor.hpp"
@@ -210,7 +211,7 @@ void write_search_outputs(const std::filesystem::path& dir, const search::Search
   if (out.replicated) {
     std::printf("%-18s %6s %10s %20s %6s %9s  best candidate (by %s of its replicates)\n", "gait", "runs",
                 "candidates", "score +- std. error", "reps", "fell",
-                std::string(engine::to_string(spec.score)).c_str());
+                std::string(engine::name_of(spec.score)).c_str());
     for (const nlohmann::json& g : summary["by_gait"]) {
       const nlohmann::json& b = g["best_candidate"];
       if (b.is_null()) {
@@ -255,13 +256,16 @@ void add_search_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("search", "Run a parameter search over every core, resumable and shardable");
   auto* spec = cmd->add_option("--spec", o->spec_file, "search specification (JSON)");
-  auto* preset = cmd->add_option("--preset", o->preset, "a shipped specification: smoke, seed-grid");
+  std::string presets;
+  for (const std::string& n : search::search_preset_names()) presets += (presets.empty() ? "" : ", ") + n;
+  auto* preset = cmd->add_option("--preset", o->preset, "a shipped specification: " + presets);
   spec->excludes(preset);
   cmd->add_option("--out", o->out, "output folder; running again on it resumes")->required();
   cmd->add_option("--threads", o->threads, "worker threads (default: all cores; results do not depend on it)")
       ->check(threads_range());
-  cmd->add_option("--sampler", o->sampler, "grid | random (default: the specification's)")
-      ->check(CLI::IsMember({"grid", "random"}));
+  cmd->add_option("--sampler", o->sampler,
+                  engine::accepted_names<search::SamplerKind>(" | ") + " (default: the specification's)")
+      ->check(CLI::IsMember(engine::name_list<search::SamplerKind>()));
   cmd->add_option("--trials", o->trials, "random sampler: points per gait")
       ->check(count_range(static_cast<long long>(search::kMaxSearchRuns)));
   cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")

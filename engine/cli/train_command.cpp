@@ -13,6 +13,7 @@
 #include "engine/cli/commands.hpp"
 #include "engine/cli/training_setup.hpp"
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
@@ -47,8 +48,8 @@ nlohmann::json identity(const TrainOptions& o, const engine::rl::EnvConfig& env,
   j["format"] = "gaitsweep-train/1";
   j["task"] = o.task;
   j["algo"] = o.algo;
-  j["observation"] = std::string(engine::rl::to_string(env.observation));
-  j["action"] = std::string(engine::rl::to_string(env.action));
+  j["observation"] = std::string(engine::name_of(env.observation));
+  j["action"] = std::string(engine::name_of(env.action));
   j["seed"] = o.seed;
   j["envs"] = o.envs;
   j["checkpoint_every"] = o.checkpoint_every;
@@ -176,9 +177,14 @@ void add_train_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TrainOptions>();
   CLI::App* cmd =
       app.add_subcommand("train", "Learn an A1 policy with PPO or SAC (the seed's section III), resumable");
-  cmd->add_option("--task", o->task, "straight (eq. 31, flat, 28-D) or rough (eq. 39, box field, 73-D)")
+  cmd->add_option(
+         "--task", o->task,
+         engine::accepted_names<engine::rl::Task>(" | ") +
+             ": straight is eq. 31 on flat ground with 28-D observations, rough eq. 39 on the box field "
+             "with 73-D")
       ->capture_default_str();
-  cmd->add_option("--algo", o->algo, "ppo (the seed's choice) or sac")->capture_default_str();
+  cmd->add_option("--algo", o->algo, engine::accepted_names<Algorithm>(" | ") + " (ppo: the seed's choice)")
+      ->capture_default_str();
   cmd->add_option("--steps", o->steps, "policy steps over all environments")
       ->required()
       ->check(count_range(1LL << 40));
@@ -193,8 +199,10 @@ void add_train_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "iterations between checkpoints")
       ->capture_default_str()
       ->check(count_range(1000000));
-  cmd->add_option("--observation", o->observation, "joints28 or full73 (default: the task's)");
-  cmd->add_option("--action", o->action, "cartesian or joint (default cartesian)");
+  cmd->add_option("--observation", o->observation,
+                  engine::accepted_names<engine::rl::ObservationSpace>(" | ") + " (default: the task's)");
+  cmd->add_option("--action", o->action,
+                  engine::accepted_names<engine::rl::ActionSpace>(" | ") + " (default: cartesian)");
   cmd->add_option("--set", o->set, "NAME=VALUE for a reward weight, a randomisation range or a PPO setting");
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
   cmd->add_flag("--no-eval", o->no_eval, "skip the evaluation episode");

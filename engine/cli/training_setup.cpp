@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "engine/rl/a1_env.hpp"
@@ -52,17 +53,11 @@ TrainingSetup make_training_setup(const std::string& task, const std::string& al
                                   const std::string& observation, const std::string& action,
                                   const std::map<std::string, double>& settings) {
   TrainingSetup u;
-  u.env = engine::rl::task_defaults(engine::rl::task_from_string(task));
-  u.sac = algo == "sac";
-  if (algo != "ppo" && !u.sac)
-    throw engine::ConfigError("--algo " + algo + " is unknown; accepted: ppo, sac");
+  u.env = engine::rl::task_defaults(engine::parse_enum<engine::rl::Task>("task", task));
+  u.sac = engine::parse_enum<Algorithm>("algo", algo) == Algorithm::sac;
   if (!observation.empty())
-    u.env.observation = observation == "joints28" ? engine::rl::ObservationSpace::joints28
-                        : observation == "full73"
-                            ? engine::rl::ObservationSpace::full73
-                            : throw engine::ConfigError("--observation " + observation +
-                                                        " is unknown; accepted: joints28, full73");
-  if (!action.empty()) u.env.action = engine::rl::action_space_from_string(action);
+    u.env.observation = engine::parse_enum<engine::rl::ObservationSpace>("observation", observation);
+  if (!action.empty()) u.env.action = engine::parse_enum<engine::rl::ActionSpace>("action", action);
   const std::vector<std::string> env_names = engine::rl::env_field_names();
   for (const auto& [name, value] : settings) {
     if (std::find(env_names.begin(), env_names.end(), name) != env_names.end())

@@ -2,10 +2,12 @@
 // What gaitsweep train and gaitsweep eval share: a training's make-up from its options (or its train.json),
 // and the evaluation of its policy.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,12 +18,18 @@
 
 namespace gaitsweep::cli {
 
+/// The learners (gaitsweep train --algo).
+enum class Algorithm { ppo, sac };
+constexpr std::array<std::string_view, 2> enum_names(Algorithm) {
+  return {"ppo", "sac"};
+}
+
 /// The environment and the learner's settings of a training.
 struct TrainingSetup {
   engine::rl::EnvConfig env;
   search::rl::PpoConfig ppo;
   search::rl::SacConfig sac_config;
-  bool sac = false;
+  bool sac = false;  ///< the learner: SAC, else PPO
 };
 
 /// "NAME=NUMBER" pairs of --set, each name once; ConfigError otherwise.

@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "engine/fall_rules.hpp"
-#include "engine/sensing.hpp"
 
 namespace gaitsweep::engine::rl {
 namespace {
@@ -75,7 +74,10 @@ void A1Env::observe_noisy(Eigen::Ref<Eigen::VectorXd> obs) {
 
 void A1Env::reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs, TraceWriter* trace) {
   rollout_.reset();
-  rollout_ = std::make_unique<Rollout>(model_, episode_scenario(config_, episode_seed), trace, &cache_);
+  auto policy = std::make_unique<PolicyControl>(config_.action, config_.gains);
+  policy_ = policy.get();
+  rollout_ = std::make_unique<Rollout>(model_, episode_scenario(config_, episode_seed), std::move(policy),
+                                       trace, &cache_);
   rollout_->start();
   noise_ = gaits::SplitMix64(gaits::derive_seed(episode_seed, kNoiseStream));
   ended_ = false;
@@ -85,15 +87,13 @@ void A1Env::reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs, T
 EnvStep A1Env::step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<Eigen::VectorXd> obs) {
   if (ended_ || !rollout_) throw std::logic_error("A1Env::step outside reset() .. the episode's end");
   EnvStep r;
-  const ActionTargets targets = action_targets(config_.action, action);
+  policy_->set_targets(action_targets(config_.action, action));
   const sim::SimState& st = rollout_->state();
   const Eigen::Vector3d p_before = st.p_world_base;
   double energy = 0.0;
   long steps = 0;
   for (int k = 0; k < config_.action_repeat && !rollout_->finished(); ++k, ++steps) {
-    sense(st, in_);
-    track(config_.action, config_.gains, targets, in_, out_);
-    rollout_->step(out_);
+    rollout_->step();
     energy += (st.tau.cwiseProduct(st.qd)).cwiseAbs().sum() * config_.dt;
   }
   r.failure = rollout_->failure();

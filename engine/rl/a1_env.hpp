@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 
 #include "engine/rl/env_config.hpp"
+#include "engine/rl/policy_control.hpp"
 #include "engine/rollout.hpp"
 #include "engine/world_cache.hpp"
 #include "gaits/random.hpp"
@@ -70,8 +71,7 @@ class A1Env {
   WorldCache cache_;
   std::unique_ptr<Rollout> rollout_;
   gaits::SplitMix64 noise_{0};
-  gaits::ControllerInput in_;
-  gaits::ControllerOutput out_;
+  PolicyControl* policy_ = nullptr;  ///< the controller of the current episode's rollout
   bool ended_ = true;
 };
 

@@ -10,16 +10,6 @@
 
 namespace gaitsweep::engine::rl {
 
-std::string_view to_string(ActionSpace a) {
-  return a == ActionSpace::cartesian ? "cartesian" : "joint";
-}
-
-ActionSpace action_space_from_string(std::string_view name) {
-  if (name == "cartesian") return ActionSpace::cartesian;
-  if (name == "joint") return ActionSpace::joint;
-  throw ConfigError("action = \"" + std::string(name) + "\" is unknown; accepted: cartesian, joint");
-}
-
 ActionTargets action_targets(ActionSpace space, const Eigen::Ref<const Eigen::VectorXd>& u) {
   ActionTargets t;
   const Eigen::Vector3d cartesian_box(0.1, 0.05, 0.08);

@@ -6,6 +6,7 @@
 //   joint:                         q_d = (0, pi/4, -pi/2) + (0.2, 0.4, 0.4) * u per leg [rad],
 //                                  tracked by the joint PD of eq. 13 (K_p 55, K_d 0.8, the framework's 2021).
 
+#include <array>
 #include <string_view>
 
 #include <Eigen/Core>
@@ -16,8 +17,10 @@
 namespace gaitsweep::engine::rl {
 
 enum class ActionSpace { cartesian, joint };
-[[nodiscard]] std::string_view to_string(ActionSpace a);
-[[nodiscard]] ActionSpace action_space_from_string(std::string_view name);  ///< throws ConfigError
+/// The action spaces' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(ActionSpace) {
+  return {"cartesian", "joint"};
+}
 
 inline constexpr int kActionSize = 12;
 

@@ -1,65 +1,159 @@
 #include "engine/rl/env_config.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <functional>
-#include <sstream>
 
 #include "engine/config_error.hpp"
+#include "gaits/field.hpp"
 
 namespace gaitsweep::engine::rl {
 namespace {
 
-struct Field {
-  const char* name;
-  double lo, hi;
-  std::function<double&(EnvConfig&)> at;
-};
+using gaits::FieldKind;
 
-const std::vector<Field>& fields() {
-  static const std::vector<Field> f = {
-      {"w_b", 0, 1e6, [](EnvConfig& c) -> double& { return c.straight.w_b; }},
-      {"w_e", 0, 1e6, [](EnvConfig& c) -> double& { return c.straight.w_e; }},
-      {"w_f", 0, 1e6,
-       [](EnvConfig& c) -> double& { return c.task == Task::straight ? c.straight.w_f : c.rough.w_f; }},
-      {"v_max", 0.01, 100, [](EnvConfig& c) -> double& { return c.straight.v_max; }},
-      {"w_lv", 0, 1e6, [](EnvConfig& c) -> double& { return c.rough.w_lv; }},
-      {"w_bs", 0, 1e6, [](EnvConfig& c) -> double& { return c.rough.w_bs; }},
-      {"w_adv", 0, 1e6, [](EnvConfig& c) -> double& { return c.rough.w_adv; }},
-      {"w_hb", 0, 1e6, [](EnvConfig& c) -> double& { return c.rough.w_hb; }},
-      {"v_cmd_x", -5, 5, [](EnvConfig& c) -> double& { return c.rough.v_cmd.x(); }},
-      {"v_cmd_y", -5, 5, [](EnvConfig& c) -> double& { return c.rough.v_cmd.y(); }},
-      {"friction_min", 0.05, 10, [](EnvConfig& c) -> double& { return c.randomisation.friction_min; }},
-      {"friction_max", 0.05, 10, [](EnvConfig& c) -> double& { return c.randomisation.friction_max; }},
-      {"payload_max", 0, 8, [](EnvConfig& c) -> double& { return c.randomisation.payload_max; }},
-      {"observation_noise", 0, 1, [](EnvConfig& c) -> double& { return c.observation_noise; }},
-      {"episode_length", 0.01, 600, [](EnvConfig& c) -> double& { return c.episode_length; }},
+// The fields of a config (gaits/field.hpp); those with .cli are what `--set` reaches. w_f is the fall
+// weight of whichever task the config is.
+const gaits::FieldTable<EnvConfig, double>& env_fields() {
+  static const gaits::FieldTable<EnvConfig, double> table = {
+      {.key = "w_b",
+       .min = 0,
+       .max = 1e6,
+       .help = "eq. 31 weight of the forward progress",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.straight.w_b; },
+       .set = [](EnvConfig& c, double v) { c.straight.w_b = v; }},
+      {.key = "w_e",
+       .min = 0,
+       .max = 1e6,
+       .help = "eq. 31 weight of the energy",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.straight.w_e; },
+       .set = [](EnvConfig& c, double v) { c.straight.w_e = v; }},
+      {.key = "w_f",
+       .min = 0,
+       .max = 1e6,
+       .help = "eq. 31 / 39 weight of a fall",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.task == Task::straight ? c.straight.w_f : c.rough.w_f; },
+       .set = [](EnvConfig& c, double v) { (c.task == Task::straight ? c.straight.w_f : c.rough.w_f) = v; }},
+      {.key = "v_max",
+       .unit = "m/s",
+       .min = 0.01,
+       .max = 100,
+       .help = "eq. 28 speed cap",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.straight.v_max; },
+       .set = [](EnvConfig& c, double v) { c.straight.v_max = v; }},
+      {.key = "w_lv",
+       .min = 0,
+       .max = 1e6,
+       .help = "eq. 39 weight of the direction",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.rough.w_lv; },
+       .set = [](EnvConfig& c, double v) { c.rough.w_lv = v; }},
+      {.key = "w_bs",
+       .min = 0,
+       .max = 1e6,
+       .help = "eq. 39 weight of the stabilisation",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.rough.w_bs; },
+       .set = [](EnvConfig& c, double v) { c.rough.w_bs = v; }},
+      {.key = "w_adv",
+       .min = 0,
+       .max = 1e6,
+       .help = "eq. 39 weight of the advancement",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.rough.w_adv; },
+       .set = [](EnvConfig& c, double v) { c.rough.w_adv = v; }},
+      {.key = "w_hb",
+       .min = 0,
+       .max = 1e6,
+       .help = "eq. 39 weight of the base height",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.rough.w_hb; },
+       .set = [](EnvConfig& c, double v) { c.rough.w_hb = v; }},
+      {.key = "v_cmd_x",
+       .unit = "m/s",
+       .min = -5,
+       .max = 5,
+       .help = "commanded velocity, x",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.rough.v_cmd.x(); },
+       .set = [](EnvConfig& c, double v) { c.rough.v_cmd.x() = v; }},
+      {.key = "v_cmd_y",
+       .unit = "m/s",
+       .min = -5,
+       .max = 5,
+       .help = "commanded velocity, y",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.rough.v_cmd.y(); },
+       .set = [](EnvConfig& c, double v) { c.rough.v_cmd.y() = v; }},
+      {.key = "friction_min",
+       .min = 0.05,
+       .max = 10,
+       .help = "lowest ground friction drawn",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.randomisation.friction_min; },
+       .set = [](EnvConfig& c, double v) { c.randomisation.friction_min = v; }},
+      {.key = "friction_max",
+       .min = 0.05,
+       .max = 10,
+       .help = "highest ground friction drawn",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.randomisation.friction_max; },
+       .set = [](EnvConfig& c, double v) { c.randomisation.friction_max = v; }},
+      {.key = "payload_max",
+       .unit = "kg",
+       .min = 0,
+       .max = 8,
+       .help = "heaviest payload drawn",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.randomisation.payload_max; },
+       .set = [](EnvConfig& c, double v) { c.randomisation.payload_max = v; }},
+      {.key = "observation_noise",
+       .min = 0,
+       .max = 1,
+       .help = "standard deviation of the observation noise",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.observation_noise; },
+       .set = [](EnvConfig& c, double v) { c.observation_noise = v; }},
+      {.key = "episode_length",
+       .unit = "s",
+       .min = 0.01,
+       .max = 600,
+       .help = "simulated seconds per episode",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.episode_length; },
+       .set = [](EnvConfig& c, double v) { c.episode_length = v; }},
+      {.key = "boxes",
+       .kind = FieldKind::flag,
+       .help = "the random box field, a new one each episode (0 or 1)",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return c.randomisation.boxes ? 1.0 : 0.0; },
+       .set = [](EnvConfig& c, double v) { c.randomisation.boxes = v == 1.0; }},
+      {.key = "action_repeat",
+       .kind = FieldKind::whole,
+       .min = 1,
+       .max = 1000,
+       .help = "simulation steps per policy step",
+       .get = gaits::read_member<&EnvConfig::action_repeat>,
+       .set = gaits::write_member<&EnvConfig::action_repeat>},
+      {.key = "solver_iterations",
+       .kind = FieldKind::whole,
+       .min = 1,
+       .max = 10000,
+       .help = "solver iterations per simulation step",
+       .get = gaits::read_member<&EnvConfig::solver_iterations>,
+       .set = gaits::write_member<&EnvConfig::solver_iterations>},
   };
-  return f;
+  return table;
 }
 
 std::string str(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
-void require_in(const char* name, double v, double lo, double hi) {
-  if (!(std::isfinite(v) && v >= lo && v <= hi))
-    throw ConfigError(std::string("env: ") + name + " = " + str(v) +
-                      " is out of range; accepted: " + str(lo) + " .. " + str(hi));
+  return gaits::out_of_range_value(v);
 }
 
 }  // namespace
-
-std::string_view to_string(Task t) {
-  return t == Task::straight ? "straight" : "rough";
-}
-
-Task task_from_string(std::string_view name) {
-  if (name == "straight") return Task::straight;
-  if (name == "rough") return Task::rough;
-  throw ConfigError("task = \"" + std::string(name) + "\" is unknown; accepted: straight, rough");
-}
 
 EnvConfig task_defaults(Task t) {
   EnvConfig c;
@@ -73,42 +167,27 @@ EnvConfig task_defaults(Task t) {
 
 std::vector<std::string> env_field_names() {
   std::vector<std::string> n;
-  for (const Field& f : fields()) n.emplace_back(f.name);
-  n.emplace_back("boxes");
+  for (const auto& f : env_fields())
+    if (f.cli) n.emplace_back(f.key);
   return n;
 }
 
 void set_env_field(EnvConfig& c, std::string_view name, double value) {
-  if (name == "boxes") {
-    if (value != 0.0 && value != 1.0)
-      throw ConfigError("env: boxes = " + str(value) + " is not accepted; accepted: 0 (flat), 1 (box field)");
-    c.randomisation.boxes = value == 1.0;
-    return;
+  const std::vector<std::string> names = env_field_names();
+  if (std::find(names.begin(), names.end(), name) == names.end()) {
+    std::string accepted;
+    for (const std::string& n : names) accepted.append(accepted.empty() ? "" : ", ").append(n);
+    throw ConfigError("env: '" + std::string(name) + "' is no field; accepted: " + accepted);
   }
-  for (const Field& f : fields())
-    if (name == f.name) {
-      require_in(f.name, value, f.lo, f.hi);
-      f.at(c) = value;
-      return;
-    }
-  std::string accepted;
-  for (const std::string& n : env_field_names()) accepted.append(accepted.empty() ? "" : ", ").append(n);
-  throw ConfigError("env: \"" + std::string(name) + "\" is no field; accepted: " + accepted);
+  gaits::set_field("env", env_fields(), c, name, value);
 }
 
 void validate(const EnvConfig& c) {
-  EnvConfig copy = c;
-  for (const Field& f : fields()) require_in(f.name, f.at(copy), f.lo, f.hi);
+  gaits::validate_fields("env", env_fields(), c);
   if (c.randomisation.friction_min > c.randomisation.friction_max)
     throw ConfigError("env: friction_min = " + str(c.randomisation.friction_min) +
                       " exceeds friction_max = " + str(c.randomisation.friction_max) +
                       "; accepted: friction_min <= friction_max");
-  if (c.action_repeat < 1 || c.action_repeat > 1000)
-    throw ConfigError("env: action_repeat = " + std::to_string(c.action_repeat) +
-                      " is out of range; accepted: 1 .. 1000");
-  if (c.solver_iterations < 1 || c.solver_iterations > 10000)
-    throw ConfigError("env: solver_iterations = " + std::to_string(c.solver_iterations) +
-                      " is out of range; accepted: 1 .. 10000");
 }
 
 }  // namespace gaitsweep::engine::rl

@@ -3,6 +3,7 @@
 // policy rate, the episode, the noise and the domain randomisation. task_defaults() gives the seed's two
 // tasks; set_env_field() changes one field by name (gaitsweep train --set NAME=VALUE).
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -17,8 +18,10 @@ enum class Task {
   straight,  ///< III.C.1: forward on flat ground with the least energy (eq. 31), 28-D observations
   rough,     ///< III.C.2: cross the random box field at a commanded velocity (eq. 39), 73-D observations
 };
-[[nodiscard]] std::string_view to_string(Task t);
-[[nodiscard]] Task task_from_string(std::string_view name);  ///< throws ConfigError
+/// The tasks' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(Task) {
+  return {"straight", "rough"};
+}
 
 /// Drawn anew for each episode from its seed.
 struct DomainRandomisation {

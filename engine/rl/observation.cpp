@@ -15,10 +15,6 @@ constexpr const char* kAxes[3] = {"x", "y", "z"};
 
 }  // namespace
 
-std::string_view to_string(ObservationSpace s) {
-  return s == ObservationSpace::joints28 ? "joints28" : "full73";
-}
-
 int observation_size(ObservationSpace s) {
   return s == ObservationSpace::joints28 ? 28 : 73;
 }

@@ -18,6 +18,7 @@
 // sizes; a contact force per foot (what the pressure sensors it names would give) is our reading of its
 // "contact information" that makes the sum 73.
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,7 +30,10 @@
 namespace gaitsweep::engine::rl {
 
 enum class ObservationSpace { joints28, full73 };
-[[nodiscard]] std::string_view to_string(ObservationSpace s);
+/// The observation spaces' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(ObservationSpace) {
+  return {"joints28", "full73"};
+}
 
 [[nodiscard]] int observation_size(ObservationSpace s);
 /// The name of every index ("q_FR_hip", "quat_x", "foot_force_RL_z", ...).

@@ -185,10 +185,11 @@
         g.stroke();
       });
     }
-    const cpg = [0, 1, 2, 3].map(function (leg) {
+    // A controller without oscillators (a policy) has no CPG curves.
+    const cpg = !F.cpg ? [] : [0, 1, 2, 3].map(function (leg) {
       return F.cpg.map(function (row) { return row[2 * leg] * Math.cos(row[2 * leg + 1]); });
     });
-    panel(4, 100, cpg, 'CPG x = r cos(theta): ' + D.legs.join(', '), legColors);
+    if (cpg.length) panel(4, 100, cpg, 'CPG x = r cos(theta): ' + D.legs.join(', '), legColors);
     const att = [3, 4].map(function (a) { return F.base.map(function (row) { return row[a]; }); });
     panel(112, 100, att, 'roll, pitch [rad]', ['#9467bd', '#8c564b']);
     body.dataset.series = String(cpg.length + att.length);

@@ -3,7 +3,6 @@
 #include "search/rl/advantage.hpp"
 #include "search/rl/losses.hpp"
 #include "search/rl/policy.hpp"
-#include "search/rl/settings_table.hpp"
 #include "search/rl/torch_support.hpp"
 
 #include <chrono>
@@ -58,38 +57,7 @@ torch::Tensor value_of(ActorCritic& ac, const torch::Tensor& o) {
   return ac->vf->forward(o).squeeze(-1);
 }
 
-const SettingsTable<PpoConfig>& settings() {
-  static const SettingsTable<PpoConfig> table("ppo",
-                                              {
-                                                  {"gamma", 0, 1, &PpoConfig::gamma},
-                                                  {"n_steps", 1, 1 << 20, nullptr, &PpoConfig::n_steps},
-                                                  {"batch_size", 1, 1 << 24, nullptr, &PpoConfig::batch_size},
-                                                  {"learning_rate", 0, 1, &PpoConfig::learning_rate},
-                                                  {"n_epochs", 1, 1000, nullptr, &PpoConfig::n_epochs},
-                                                  {"clip_range", 0, 1, &PpoConfig::clip_range},
-                                                  {"clip_range_vf", 0, 100, &PpoConfig::clip_range_vf},
-                                                  {"gae_lambda", 0, 1, &PpoConfig::gae_lambda},
-                                                  {"vf_coef", 0, 100, &PpoConfig::vf_coef},
-                                                  {"max_grad_norm", 0, 1e6, &PpoConfig::max_grad_norm},
-                                                  {"ent_coef", 0, 10, &PpoConfig::ent_coef},
-                                                  {"log_std_init", -10, 2, &PpoConfig::log_std_init},
-                                              });
-  return table;
-}
-
 }  // namespace
-
-std::vector<std::string> ppo_field_names() {
-  return settings().names();
-}
-
-bool set_ppo_field(PpoConfig& c, std::string_view name, double value) {
-  return settings().set(c, name, value);
-}
-
-void validate(const PpoConfig& c) {
-  settings().validate(c);
-}
 
 // Declared in training.hpp: both learners write the same Progress.
 long checkpoint_iteration(const std::filesystem::path& checkpoint) {

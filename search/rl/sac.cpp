@@ -6,7 +6,6 @@
 #include "gaits/random.hpp"
 #include "search/rl/losses.hpp"
 #include "search/rl/policy.hpp"
-#include "search/rl/settings_table.hpp"
 #include "search/rl/torch_support.hpp"
 
 namespace gaitsweep::search::rl {
@@ -209,36 +208,7 @@ void save_checkpoint(const std::filesystem::path& path, const SacConfig& c, Nets
   commit_archive(ar, path);
 }
 
-const SettingsTable<SacConfig>& settings() {
-  static const SettingsTable<SacConfig> table(
-      "sac", {
-                 {"learning_rate", 0, 1, &SacConfig::learning_rate},
-                 {"buffer_size", 1, 1e8, nullptr, &SacConfig::buffer_size},
-                 {"learning_starts", 0, 1e8, nullptr, &SacConfig::learning_starts},
-                 {"batch_size", 1, 1 << 20, nullptr, &SacConfig::batch_size},
-                 {"tau", 0, 1, &SacConfig::tau},
-                 {"gamma", 0, 1, &SacConfig::gamma},
-                 {"train_freq", 1, 1e6, nullptr, &SacConfig::train_freq},
-                 {"gradient_steps", 1, 1e4, nullptr, &SacConfig::gradient_steps},
-                 {"init_ent_coef", 1e-8, 100, &SacConfig::init_ent_coef},
-                 {"iteration_steps", 1, 1e8, nullptr, &SacConfig::iteration_steps},
-             });
-  return table;
-}
-
 }  // namespace
-
-std::vector<std::string> sac_field_names() {
-  return settings().names();
-}
-
-bool set_sac_field(SacConfig& c, std::string_view name, double value) {
-  return settings().set(c, name, value);
-}
-
-void validate(const SacConfig& c) {
-  settings().validate(c);
-}
 
 IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& c, const TrainRun& run) {
   validate(c);

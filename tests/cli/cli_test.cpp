@@ -50,7 +50,7 @@ TEST(Cli, UnknownGaitIsBadInput) {
 }
 
 TEST(Cli, OutOfRangeValuesAreBadInput) {
-  Outcome o = gaitsweep("run --alpha 3");
+  Outcome o = gaitsweep("run --dir-alpha 3");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("dir_alpha = 3 is out of range; expected -1 <= dir_alpha <= 1"), std::string::npos)
       << o.err;

@@ -247,17 +247,18 @@ TEST(Train, BadInputIsNamedWithExitCode2) {
     std::string args, expect;
   };
   const Case cases[] = {
-      {"--task fly", "task = \"fly\" is unknown; accepted: straight, rough"},
-      {"--algo ddpg", "--algo ddpg is unknown; accepted: ppo, sac"},
+      {"--task fly", "task = 'fly' is unknown; accepted: straight, rough"},
+      {"--algo ddpg", "algo = 'ddpg' is unknown; accepted: ppo, sac"},
       {"--algo sac --set n_epochs=3", "--set n_epochs is no field; accepted: w_b"},
-      {"--algo sac --set tau=2", "sac: tau = 2 is out of range; accepted: 0 .. 1"},
+      {"--algo sac --set tau=2", "sac: tau = 2 is out of range; expected 0 <= tau <= 1"},
       {"--set w_q=1", "--set w_q is no field; accepted: w_b, w_e"},
-      {"--set w_e=-1", "env: w_e = -1 is out of range; accepted: 0 .. 1e+06"},
-      {"--set gamma=2", "ppo: gamma = 2 is out of range; accepted: 0 .. 1"},
-      {"--set n_steps=1.5", "ppo: n_steps = 1.5 is out of range; accepted: whole numbers 1"},
+      {"--set w_e=-1", "env: w_e = -1 is out of range; expected 0 <= w_e <= 1e+06"},
+      {"--set gamma=2", "ppo: gamma = 2 is out of range; expected 0 <= gamma <= 1"},
+      {"--set n_steps=1.5",
+       "ppo: n_steps = 1.5 is out of range; expected 1 <= n_steps <= 1.04858e+06, a whole number"},
       {"--set w_e", "--set w_e: expected NAME=NUMBER"},
-      {"--observation pixels", "--observation pixels is unknown; accepted: joints28, full73"},
-      {"--action torque", "action = \"torque\" is unknown; accepted: cartesian, joint"},
+      {"--observation pixels", "observation = 'pixels' is unknown; accepted: joints28, full73"},
+      {"--action torque", "action = 'torque' is unknown; accepted: cartesian, joint"},
       {"--set friction_min=2 --set friction_max=1", "friction_min = 2 exceeds friction_max = 1"},
   };
   for (const Case& c : cases) {

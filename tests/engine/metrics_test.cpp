@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/cpg_control.hpp"
+
 namespace gaitsweep::engine {
 namespace {
 
@@ -33,7 +35,7 @@ struct Synthetic {
   }
   RunResult run(long steps) {
     set(0);
-    MetricsRecorder m(scenario, state, 33.5);
+    MetricsRecorder m(scenario, CpgControl(scenario).terms(), state, 33.5);
     for (long k = 1; k <= steps; ++k) {
       set(k);
       m.record(out, state);
@@ -47,10 +49,10 @@ struct Synthetic {
 TEST(Metrics, FootfallTimingFromContactRuns) {
   Synthetic s;
   const RunResult r = s.run(1000);
-  ASSERT_TRUE(r.stance_time && r.swing_time && r.duty_cycle && r.duty_ratio);
+  ASSERT_TRUE(r.stance_time && r.swing_time && r.period_T && r.duty_ratio);
   EXPECT_NEAR(*r.stance_time, 0.030, 1e-12);
   EXPECT_NEAR(*r.swing_time, 0.020, 1e-12);
-  EXPECT_NEAR(*r.duty_cycle, 0.050, 1e-12);
+  EXPECT_NEAR(*r.period_T, 0.050, 1e-12);
   EXPECT_NEAR(*r.duty_ratio, 1.5, 1e-12);
   EXPECT_GE(r.legs[0].stance_count, 18);
 }
@@ -137,7 +139,7 @@ TEST(Metrics, Eq18FiresAboveTheUpperBoundToo) {
 TEST(Metrics, UndefinedQuantitiesAreEmpty) {
   Synthetic s;
   Scenario& sc = s.scenario;
-  MetricsRecorder m(sc, s.state, 33.5);
+  MetricsRecorder m(sc, CpgControl(sc).terms(), s.state, 33.5);
   const RunResult r = m.finish(s.state);  // no step at all
   EXPECT_FALSE(r.duty_ratio.has_value());
   EXPECT_FALSE(r.cot.has_value());

@@ -3,12 +3,18 @@
 #include "engine/rollout.hpp"
 
 #include <limits>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "engine/cpg_control.hpp"
+#include "engine/enum_names.hpp"
 #include "engine/presets.hpp"
+#include "engine/rl/policy_control.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/trace.hpp"
+#include "gaits/leg_kinematics.hpp"
 #include "sim/model_error.hpp"
 
 namespace gaitsweep::engine {
@@ -28,17 +34,17 @@ Scenario trot(double duration) {
 
 TEST(Rollout, SteppedByHandGivesRunScenariosResultExactly) {
   const Scenario s = trot(2.0);
-  Rollout r(model(), s);
+  Rollout r(model(), s, scenario_control(s));
   EXPECT_EQ(r.steps_total(), 2000);
   r.start();
   while (!r.finished()) r.step();
-  EXPECT_EQ(to_json(r.finish()).dump(), to_json(run_scenario(model(), s)).dump());
+  EXPECT_EQ(to_json(r.metrics()).dump(), to_json(run_scenario(model(), s)).dump());
 }
 
 TEST(Rollout, APolicyThatReplaysTheControllerGivesTheSameRun) {
   // The "policy" is a second copy of the scenario's controller, fed what the rollout sensed.
   const Scenario s = trot(1.0);
-  Rollout r(model(), s);
+  Rollout r(model(), s, scenario_control(s));
   gaits::CpgController policy = scenario_controller(s);
   r.start();
   gaits::ControllerInput in;
@@ -52,11 +58,11 @@ TEST(Rollout, APolicyThatReplaysTheControllerGivesTheSameRun) {
     for (int leg = 0; leg < 4; ++leg) in.contact[leg] = now.feet[leg].contact;
     r.step(policy.update(in));
   }
-  EXPECT_EQ(to_json(r.finish()).dump(), to_json(run_scenario(model(), s)).dump());
+  EXPECT_EQ(to_json(r.metrics()).dump(), to_json(run_scenario(model(), s)).dump());
 }
 
 TEST(Rollout, MetricsSoFarGrowWithTheRun) {
-  Rollout r(model(), trot(3.0));
+  Rollout r(model(), trot(3.0), scenario_control(trot(3.0)));
   r.start();
   std::vector<double> objective, distance;
   while (!r.finished()) {
@@ -72,11 +78,37 @@ TEST(Rollout, MetricsSoFarGrowWithTheRun) {
   EXPECT_LT(distance[0], distance[1]);
   EXPECT_LT(distance[1], distance[2]);
   EXPECT_LT(objective[0], objective[2]);  // eq. 16 grows with the forward displacement
-  EXPECT_EQ(to_json(r.metrics()).dump(), to_json(r.finish()).dump());
+}
+
+TEST(Rollout, EachControllerOwnsItsTraceColumnsAndMetricTerms) {
+  const Scenario s = trot(0.2);
+  std::ostringstream cpg_csv, policy_csv;
+  TraceWriter cpg_trace(cpg_csv), policy_trace(policy_csv);
+  Rollout cpg(model(), s, scenario_control(s), &cpg_trace);
+  rl::ActionTargets stand;
+  for (int leg = 0; leg < 4; ++leg)
+    stand.p_desired[leg] = Eigen::Vector3d(0, 0.0838 * gaits::kSideSign[leg], -0.25);
+  auto tracker = std::make_unique<rl::PolicyControl>(rl::ActionSpace::cartesian, rl::TrackingGains{});
+  tracker->set_targets(stand);
+  Rollout policy(model(), s, std::move(tracker), &policy_trace);
+  for (Rollout* r : {&cpg, &policy}) {
+    r->start();
+    while (!r->finished()) r->step();
+  }
+  const std::string cpg_header = cpg_csv.str().substr(0, cpg_csv.str().find('\n'));
+  const std::string policy_header = policy_csv.str().substr(0, policy_csv.str().find('\n'));
+  // The CPG's states come right after t, as the seed's Fig. 15 plots them; a policy has none.
+  EXPECT_EQ(cpg_header.rfind("t,r_FR,theta_FR,r_dot_FR,theta_dot_FR,r_FL,", 0), 0u) << cpg_header;
+  EXPECT_EQ(policy_header.rfind("t,p_des_FR_x,", 0), 0u) << policy_header;
+  EXPECT_EQ(cpg_header.substr(cpg_header.find(",p_des_FR_x,")), policy_header.substr(1));
+  // Eq. 17: the trot's synchronised pairs weigh o_fb; a policy has no gait, so w_fb = 0.
+  EXPECT_EQ(cpg.metrics().w_fb, s.objective.w_fb);
+  EXPECT_GT(cpg.metrics().o_fb, 0.0);
+  EXPECT_EQ(policy.metrics().w_fb, 0.0);
 }
 
 TEST(Rollout, StepOutsideStartIsALogicError) {
-  Rollout r(model(), trot(0.01));
+  Rollout r(model(), trot(0.01), scenario_control(trot(0.01)));
   EXPECT_THROW(r.step(), std::logic_error);
   r.start();
   while (!r.finished()) r.step();
@@ -84,14 +116,14 @@ TEST(Rollout, StepOutsideStartIsALogicError) {
 }
 
 TEST(Rollout, ASimulationFailureEndsTheRunAsFailedWithItsReason) {
-  Rollout r(model(), trot(1.0));
+  Rollout r(model(), trot(1.0), scenario_control(trot(1.0)));
   r.start();
   for (int i = 0; i < 10; ++i) r.step();
   gaits::ControllerOutput broken = r.controller().output();
   broken.tau[4] = std::numeric_limits<double>::quiet_NaN();  // a policy gone wrong
   r.step(broken);
   EXPECT_TRUE(r.finished());
-  const RunResult result = r.finish();
+  const RunResult result = r.metrics();
   EXPECT_EQ(result.status, RunStatus::failed);
   EXPECT_NE(result.failure.find("non-finite torque command on motor 4"), std::string::npos);
   EXPECT_EQ(result.steps, 11);
@@ -103,7 +135,7 @@ TEST(Rollout, ASimulationFailureEndsTheRunAsFailedWithItsReason) {
 TEST(Rollout, AnInvalidScenarioIsRefusedBeforeAnyWorldIsBuilt) {
   Scenario s = trot(1.0);
   s.payload_mass = 9.0;
-  EXPECT_THROW(Rollout(model(), s), std::invalid_argument);
+  EXPECT_THROW(Rollout(model(), s, scenario_control(s)), std::invalid_argument);
 }
 
 TEST(Rollout, MujocoGivesACompleteRunWithTerrainAndPayload) {
@@ -113,7 +145,7 @@ TEST(Rollout, MujocoGivesACompleteRunWithTerrainAndPayload) {
   const RunResult flat = run_scenario(model(), s);
   EXPECT_EQ(flat.status, RunStatus::finished);
   EXPECT_GT(flat.displacement_x, 1.0);
-  ASSERT_TRUE(flat.cot && flat.duty_cycle && flat.duty_ratio && flat.stance_time);
+  ASSERT_TRUE(flat.cot && flat.period_T && flat.duty_ratio && flat.stance_time);
   EXPECT_GT(flat.objective, 0.0);
   // Every metric key is there, as for Bullet.
   const nlohmann::json j = to_json(flat);
@@ -135,7 +167,7 @@ TEST(Rollout, FrictionIsHonouredOnEveryBackend) {
     const double grip = run_scenario(model(), s).displacement_x;
     s.ground_friction = 0.05;
     const double ice = run_scenario(model(), s).displacement_x;
-    EXPECT_LT(std::abs(ice), 0.5 * std::abs(grip)) << sim::to_string(b);
+    EXPECT_LT(std::abs(ice), 0.5 * std::abs(grip)) << name_of(b);
   }
 }
 

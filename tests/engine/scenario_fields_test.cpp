@@ -41,7 +41,7 @@ TEST(ScenarioFields, EveryFieldRoundTripsThroughJson) {
   Scenario back;
   apply_scenario_json(back, to_json(s), "test");
   EXPECT_EQ(to_json(back), to_json(s));
-  for (const ScenarioField& f : scenario_fields()) EXPECT_EQ(f.get(back), f.get(s)) << f.name;
+  for (const ScenarioField& f : scenario_fields()) EXPECT_EQ(f.get(back), f.get(s)) << f.key;
   EXPECT_EQ(to_json(s)["backend"], "mujoco");
   EXPECT_EQ(to_json(s)["objective"]["w_fb"], 3.0);
 }
@@ -50,8 +50,8 @@ TEST(ScenarioFields, NewFieldsAtTheirDefaultStayOutOfTheJsonSoOldRunIdsHold) {
   const nlohmann::json j = to_json(Scenario{});
   EXPECT_FALSE(j.contains("backend"));
   for (const ScenarioField& f : scenario_fields())
-    if (!f.omitted_when_default) {
-      const std::string name(f.name);
+    if (!f.written) {
+      const std::string name(f.key);
       const std::size_t dot = name.find('.');
       EXPECT_TRUE(dot == std::string::npos ? j.contains(name)
                                            : j[name.substr(0, dot)].contains(name.substr(dot + 1)))
@@ -86,7 +86,7 @@ TEST(ScenarioFields, TheAcceptedKeysListEveryTopLevelKeyOnce) {
       "preset, backend, terrain, payload, friction, iterations, duration, dt, seed, replicate, stop_on_fall, "
       "merge_fixed_links, objective, cot, params");
   std::set<std::string_view> names;
-  for (const ScenarioField& f : scenario_fields()) EXPECT_TRUE(names.insert(f.name).second) << f.name;
+  for (const ScenarioField& f : scenario_fields()) EXPECT_TRUE(names.insert(f.key).second) << f.key;
 }
 
 TEST(ScenarioFields, CommandLineWordsBecomeTheFieldsJsonType) {

@@ -1,4 +1,5 @@
 #include "engine/scenario.hpp"
+#include "engine/enum_names.hpp"
 
 #include <gtest/gtest.h>
 
@@ -47,7 +48,7 @@ TEST(Scenario, WorldOfAScenarioCarriesTerrainPayloadAndFriction) {
   EXPECT_DOUBLE_EQ(c.ground_friction, 0.8);
   s.payload_mass = 9.0;
   EXPECT_THROW(validate(s), std::invalid_argument);
-  EXPECT_THROW((void)terrain_from_string("mud"), std::invalid_argument);
+  EXPECT_THROW((void)parse_enum<TerrainKind>("terrain", "mud"), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "gaits/foot_mapping.hpp"
+#include "engine/enum_names.hpp"
 
 #include <numbers>
 
@@ -69,8 +70,8 @@ TEST(FootMapping, DiagonalOneZeroIsForward) {
 }
 
 TEST(FootMapping, UnknownDirectionIsNamed) {
-  EXPECT_THROW((void)direction_from_string("up"), ConfigError);
-  EXPECT_EQ(direction_from_string("left"), Direction::left);
+  EXPECT_THROW((void)engine::parse_enum<Direction>("direction", "up"), ConfigError);
+  EXPECT_EQ(engine::parse_enum<Direction>("direction", "left"), Direction::left);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "gaits/gait_params.hpp"
+#include "engine/enum_names.hpp"
 
 #include <gtest/gtest.h>
 
@@ -40,8 +41,8 @@ TEST(GaitParams, SetAndGetRoundTripEveryName) {
   for (const ParamInfo& info : param_table()) {
     GaitParams p = trot();
     const double v = info.min + 0.37 * (info.max - info.min);
-    set_param(p, info.name, v);
-    EXPECT_DOUBLE_EQ(get_param(p, info.name), v) << info.name;
+    set_param(p, info.key, v);
+    EXPECT_DOUBLE_EQ(get_param(p, info.key), v) << info.key;
   }
 }
 
@@ -84,8 +85,8 @@ TEST(GaitParams, InconsistentPhiIsRefused) {
 }
 
 TEST(GaitParams, ControllerNames) {
-  EXPECT_EQ(controller_from_string("both"), ControllerKind::both);
-  EXPECT_THROW((void)controller_from_string("mpc"), ConfigError);
+  EXPECT_EQ(engine::parse_enum<ControllerKind>("controller", "both"), ControllerKind::both);
+  EXPECT_THROW((void)engine::parse_enum<ControllerKind>("controller", "mpc"), ConfigError);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "gaits/gait.hpp"
+#include "engine/enum_names.hpp"
 
 #include <array>
 #include <numbers>
@@ -27,7 +28,7 @@ TEST(Gait, PresetsEqualTheSeedMatricesModulo2Pi) {
     const PhaseOffsets p = phase_offsets(g);
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)
-        EXPECT_NEAR(wrap_pi(p(i, j) - m(i, j)), 0.0, 1e-12) << to_string(g) << i << j;
+        EXPECT_NEAR(wrap_pi(p(i, j) - m(i, j)), 0.0, 1e-12) << engine::name_of(g) << i << j;
     EXPECT_NO_THROW(validate_phase_offsets(m));
   }
 }
@@ -52,7 +53,7 @@ TEST(Gait, AllSixPresetsAreEquations2To7EntryByEntry) {
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j)
         EXPECT_NEAR(wrap_pi(phi(i, j) - m[4 * i + j]), 0.0, 1e-12)
-            << to_string(g) << " (" << i << ", " << j << ")";
+            << engine::name_of(g) << " (" << i << ", " << j << ")";
   }
   // The test can fail: bound's front legs are in phase with each other and half a cycle from the rear.
   EXPECT_GT(std::abs(wrap_pi(phase_offsets(Gait::bound)(0, 2))), 3.0);
@@ -60,7 +61,7 @@ TEST(Gait, AllSixPresetsAreEquations2To7EntryByEntry) {
 }
 
 TEST(Gait, EverySeedGaitIsConsistent) {
-  for (Gait g : kSeedGaits) EXPECT_NO_THROW(validate_phase_offsets(phase_offsets(g))) << to_string(g);
+  for (Gait g : kSeedGaits) EXPECT_NO_THROW(validate_phase_offsets(phase_offsets(g))) << engine::name_of(g);
 }
 
 TEST(Gait, NonAntisymmetricMatrixIsRefused) {
@@ -88,13 +89,13 @@ TEST(Gait, InconsistentMatrixIsRefused) {
 
 TEST(Gait, UnknownNameListsTheAcceptedOnes) {
   try {
-    (void)gait_from_string("canter");
+    (void)engine::parse_enum<Gait>("gait", "canter");
     FAIL();
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("'canter'"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("trot, walk, bound, pace, pronk, gallop"), std::string::npos);
   }
-  EXPECT_EQ(gait_from_string("gallop"), Gait::gallop);
+  EXPECT_EQ(engine::parse_enum<Gait>("gait", "gallop"), Gait::gallop);
 }
 
 TEST(Gait, SynchronizedPairsFollowTheFootfallPatterns) {

@@ -1,4 +1,5 @@
 #include "gaits/hopf.hpp"
+#include "engine/enum_names.hpp"
 
 #include <numbers>
 
@@ -33,12 +34,12 @@ TEST(Hopf, ConvergesToAmplitudeAndPhaseOffsetsOfEveryGait) {
       for (Integrator integ : {Integrator::euler, Integrator::rk4}) {
         const HopfState end = run(p, phi, s, 10.0, integ);
         for (int i = 0; i < 4; ++i) {
-          EXPECT_NEAR(end.r[i], std::sqrt(2.0), 1e-9) << to_string(g);
+          EXPECT_NEAR(end.r[i], std::sqrt(2.0), 1e-9) << engine::name_of(g);
           EXPECT_GE(end.theta[i], 0.0);
           EXPECT_LT(end.theta[i], 2 * kPi);
           for (int j = 0; j < 4; ++j)
             EXPECT_NEAR(wrap_pi(end.theta[j] - end.theta[i] - phi(i, j)), 0.0, 1e-3)
-                << to_string(g) << i << j;
+                << engine::name_of(g) << i << j;
         }
       }
     }

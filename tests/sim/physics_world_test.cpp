@@ -1,6 +1,7 @@
 // The physics-world interface, on every backend this build has: standing, terrain, payload, snapshots.
 
 #include "sim/physics_world.hpp"
+#include "engine/enum_names.hpp"
 
 #include <cmath>
 #include <cstring>
@@ -23,7 +24,7 @@ const A1Model& model() {
 class EveryBackend : public ::testing::TestWithParam<Backend> {
  protected:
   void SetUp() override {
-    if (!backend_available(GetParam())) GTEST_SKIP() << to_string(GetParam()) << " is not built in";
+    if (!backend_available(GetParam())) GTEST_SKIP() << engine::name_of(GetParam()) << " is not built in";
   }
   std::unique_ptr<PhysicsWorld> world(const WorldConfig& c = {}) const {
     return make_world(GetParam(), model(), c);
@@ -148,7 +149,7 @@ TEST_P(EveryBackend, ResetReturnsToTheBuiltState) {
 
 TEST_P(EveryBackend, InfoNamesTheBackendAndItsSettings) {
   const PhysicsInfo info = world()->info();
-  EXPECT_EQ(info.backend, to_string(GetParam()));
+  EXPECT_EQ(info.backend, engine::name_of(GetParam()));
   EXPECT_FALSE(info.version.empty());
   bool has_dt = false;
   for (const auto& [k, v] : info.settings) has_dt = has_dt || (k == "dt" && v == 0.001);
@@ -157,7 +158,7 @@ TEST_P(EveryBackend, InfoNamesTheBackendAndItsSettings) {
 
 INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::Values(Backend::bullet, Backend::mujoco),
                          [](const ::testing::TestParamInfo<Backend>& i) {
-                           return std::string(to_string(i.param));
+                           return std::string(engine::name_of(i.param));
                          });
 
 TEST(WorldFactory, ASnapshotOfAnotherBackendIsRefused) {
@@ -169,11 +170,12 @@ TEST(WorldFactory, ASnapshotOfAnotherBackendIsRefused) {
 }
 
 TEST(WorldFactory, BackendNamesRoundTripAndUnknownOnesAreNamed) {
-  for (std::string_view n : backend_names()) EXPECT_EQ(to_string(backend_from_string(n)), n);
+  for (std::string_view n : engine::names_of<Backend>())
+    EXPECT_EQ(engine::name_of(engine::parse_enum<Backend>("backend", n)), n);
   try {
-    (void)backend_from_string("ode");
+    (void)engine::parse_enum<Backend>("backend", "ode");
     FAIL();
-  } catch (const ModelError& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'ode'"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("bullet, mujoco"), std::string::npos);
   }

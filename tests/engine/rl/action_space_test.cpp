@@ -1,4 +1,5 @@
 #include "engine/rl/action_space.hpp"
+#include "engine/enum_names.hpp"
 
 #include <numbers>
 
@@ -50,7 +51,7 @@ TEST(ActionSpace, TrackingIsTheCartesianPdOfEq14) {
   const Eigen::Matrix3d J = gaits::leg_jacobian(in.q.segment<3>(0), -1.0);
   EXPECT_TRUE(out.tau.segment<3>(0).isApprox(J.transpose() * Eigen::Vector3d(0, 0, -7.0), 1e-12));
   EXPECT_LT(out.tau.segment<9>(3).norm(), 1e-9);
-  EXPECT_THROW((void)action_space_from_string("torque"), std::invalid_argument);
+  EXPECT_THROW((void)engine::parse_enum<ActionSpace>("action", "torque"), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,0 +1,39 @@
+#pragma once
+// The seed's controller under the rollout: four coupled Hopf oscillators (eq. 1) of the scenario's gait
+// (eq. 2-7), mapped to foot targets (eq. 8-11) and tracked by joint and/or Cartesian PD with VMC (eq. 13-26).
+// Its trace columns are the CPG states of the seed's Fig. 15; its metric terms, the gait's synchronised legs
+// (eq. 16-17) and the heading target.
+
+#include <memory>
+
+#include "engine/controller.hpp"
+#include "engine/scenario.hpp"
+#include "gaits/cpg_controller.hpp"
+
+namespace gaitsweep::engine {
+
+/// The scenario's CPG at t = 0: amplitudes drawn from derive_seed(seed, 0) (another stream per replicate)
+/// within [r0_min, r0_max), phases on row 0 of phi. Every loop that drives a scenario starts here.
+[[nodiscard]] gaits::CpgController scenario_controller(const Scenario& scenario);
+
+class CpgControl final : public Controller {
+ public:
+  /// Validates the scenario (ConfigError), then starts its CPG (scenario_controller).
+  explicit CpgControl(const Scenario& scenario);
+
+  const gaits::ControllerOutput& update(const gaits::ControllerInput& in) override { return cpg_.update(in); }
+  [[nodiscard]] const gaits::ControllerOutput& output() const override { return cpg_.output(); }
+  [[nodiscard]] ControllerTerms terms() const override;
+  [[nodiscard]] std::vector<std::string> trace_columns() const override;
+  void append_trace(std::string& row) const override;
+
+  [[nodiscard]] const gaits::CpgController& cpg() const { return cpg_; }
+
+ private:
+  gaits::CpgController cpg_;
+};
+
+/// The scenario's own controller: its CPG.
+[[nodiscard]] std::unique_ptr<Controller> scenario_control(const Scenario& scenario);
+
+}  // namespace gaitsweep::engine
