@@ -1,5 +1,5 @@
 #pragma once
-// The seed's parameter sets for the six gaits (gaits/presets/*.json, embedded at build time), by name:
+// The seed's parameter sets for the six gaits (engine/presets/*.json, embedded at build time), by name:
 // "trot" (the hand-modified set the seed's tables use), "trot/grid-best", "trot/fast", "trot/slow", ...
 
 #include <string>

@@ -32,24 +32,13 @@ Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, const sim:
 
 Rollout::~Rollout() = default;
 
-RunResult Rollout::failed(const sim::SimFailure& f, long steps) const {
-  RunResult r;
-  r.status = RunStatus::failed;
-  r.failure = f.reason;
-  r.t_end = world_->state().t;
-  r.steps = steps;
-  r.w_fall = 0.0;
-  r.objective = 0.0;
-  return r;
-}
-
 void Rollout::start() {
   if (metrics_ || failure_) throw std::logic_error("Rollout::start called twice");
   if (trace_) trace_->begin(*controller_);
   const SettledWorld settled = cache_->settled(model_, scenario_.backend, world_config_);
   world_ = settled.world;
   if (settled.failure) {
-    failure_ = failed(*settled.failure, 0);
+    failure_ = failed_run(settled.failure->reason, world_->state().t, 0);
     return;
   }
   metrics_.emplace(scenario_, controller_->terms(), world_->state(), world_->config().torque_limit);
@@ -75,7 +64,7 @@ void Rollout::step(const gaits::ControllerOutput& out) {
 void Rollout::after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure) {
   const long k = k_++;
   if (failure) {
-    failure_ = failed(*failure, k + 1);
+    failure_ = failed_run(failure->reason, world_->state().t, k + 1);
     return;
   }
   metrics_->record(out, world_->state());

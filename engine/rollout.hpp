@@ -72,7 +72,6 @@ class Rollout {
  private:
   void require_running() const;
   void after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure);
-  [[nodiscard]] RunResult failed(const sim::SimFailure& f, long steps) const;
 
   Scenario scenario_;
   const sim::A1Model& model_;

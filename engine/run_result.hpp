@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -91,5 +92,18 @@ struct RunResult {
   double saturation_time = 0.0;                              ///< time any motor sat at the torque limit [s]
   long ik_clamped_steps = 0;  ///< steps with at least one foot target out of reach
 };
+
+/// A run that failed (its simulation blew up, or it threw): status failed with its reason, no metrics, the
+/// objective 0 as eq. 18 scores a fall (w_fall = 0). The one way a failed result is made.
+[[nodiscard]] inline RunResult failed_run(std::string reason, double t_end = 0.0, long steps = 0) {
+  RunResult r;
+  r.status = RunStatus::failed;
+  r.failure = std::move(reason);
+  r.t_end = t_end;
+  r.steps = steps;
+  r.w_fall = 0.0;
+  r.objective = 0.0;
+  return r;
+}
 
 }  // namespace gaitsweep::engine

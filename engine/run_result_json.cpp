@@ -104,18 +104,14 @@ json to_json(const RunResult& r) {
 RunResult run_result_from_json(const json& j, std::string_view where) {
   if (!j.is_object()) throw ConfigError(std::string(where) + ": a run result must be a JSON object");
   RunResult r;
-  const std::string status =
-      j.contains("status") && j["status"].is_string() ? j["status"].get<std::string>() : "";
-  if (status == "finished")
-    r.status = RunStatus::finished;
-  else if (status == "fallen")
-    r.status = RunStatus::fallen;
-  else if (status == "failed")
-    r.status = RunStatus::failed;
-  else
+  const std::optional<RunStatus> status = j.contains("status") && j["status"].is_string()
+                                              ? find_enum<RunStatus>(j["status"].get<std::string>())
+                                              : std::nullopt;
+  if (!status)
     throw ConfigError(std::string(where) +
                       ": status = " + (j.contains("status") ? j["status"].dump() : "missing") +
-                      " is invalid; accepted: finished, fallen, failed");
+                      " is invalid; accepted: " + accepted_names<RunStatus>());
+  r.status = *status;
   if (r.status == RunStatus::failed) r.failure = j.value("failure", std::string());
   for_each_metric(r, Reader{j, where});
   if (j.contains("legs")) {

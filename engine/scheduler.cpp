@@ -39,10 +39,7 @@ std::vector<RunResult> Scheduler::run_batch(const sim::A1Model& model, const std
     try {
       results[i] = run_scenario(model, scenarios[i], nullptr, &caches_.local());
     } catch (const std::exception& e) {  // one exception must not cancel the whole sweep
-      results[i] = RunResult{};
-      results[i].status = RunStatus::failed;
-      results[i].failure = e.what();
-      results[i].w_fall = 0.0;
+      results[i] = failed_run(e.what());
     }
     done[i] = 1;
     if (seconds) (*seconds)[i] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -131,6 +131,14 @@ template <class Owner, class Value>
                     "' is unknown; accepted: " + field_keys(table));
 }
 
+/// Whether two owners agree on every field of the table (the equality the table defines).
+template <class Owner, class Value>
+[[nodiscard]] bool equal_fields(const FieldTable<Owner, Value>& table, const Owner& a, const Owner& b) {
+  for (const Field<Owner, Value>& f : table)
+    if (!(f.get(a) == f.get(b))) return false;
+  return true;
+}
+
 /// Range-checks every real and whole field of a table of numbers (the first one out of range throws).
 template <class Owner>
 void validate_fields(std::string_view owner, const FieldTable<Owner, double>& table, const Owner& o) {

@@ -1,11 +1,11 @@
 #pragma once
-// candidates.csv: a search's candidates (engine/candidate_table.hpp), one row per point and rung.
+// candidates.csv: a search's candidates (engine/records/candidate_table.hpp), one row per point and rung.
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
-#include "engine/candidate_table.hpp"
+#include "engine/records/candidate_table.hpp"
 
 namespace gaitsweep::reports {
 

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/candidate_table.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/candidate_table.hpp"
+#include "engine/records/run_record.hpp"
 #include "reports/html_page.hpp"
 
 namespace gaitsweep::reports {

@@ -9,8 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/replicate_stats.hpp"
-#include "engine/results_log.hpp"
+#include "engine/records/replicate_stats.hpp"
+#include "engine/records/results_log.hpp"
 
 namespace gaitsweep::reports {
 

@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "engine/bench_suite.hpp"
+#include "engine/bench/bench_suite.hpp"
 
 namespace gaitsweep::reports {
 

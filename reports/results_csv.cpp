@@ -5,8 +5,8 @@
 #include <stdexcept>
 
 #include "engine/file_io.hpp"
-#include "engine/results_log.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/results_log.hpp"
+#include "engine/records/run_record.hpp"
 #include "engine/run_result_json.hpp"
 #include "reports/flatten.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 
 namespace gaitsweep::reports {
 

@@ -8,8 +8,8 @@
 
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
-#include "engine/results_log.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/results_log.hpp"
+#include "engine/records/run_record.hpp"
 #include "reports/figure.hpp"
 
 namespace gaitsweep::reports {

@@ -1,7 +1,7 @@
 #include "reports/summary.hpp"
 
-#include "engine/results_log.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/results_log.hpp"
+#include "engine/records/run_record.hpp"
 
 namespace gaitsweep::reports {
 

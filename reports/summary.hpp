@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 
 namespace gaitsweep::reports {
 

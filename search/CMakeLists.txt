@@ -27,21 +27,9 @@ add_library(gaitsweep_search
   record_filter.cpp
   estimate.cpp
   baselines.cpp
-  search_bench.cpp
-  rl/advantage.cpp
-  rl/learner_settings.cpp
-  rl/play_episode.cpp
+  bench/search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)
 target_include_directories(gaitsweep_search PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_search PUBLIC gaitsweep_engine)
 target_compile_definitions(gaitsweep_search PRIVATE GAITSWEEP_VERSION="${PROJECT_VERSION}")
-
-# The learners (reinforcement learning, the seed's section III) on Debian's LibTorch, built when found:
-# gaitsweep train. Torch stays inside rl/ppo.cpp and rl/sac.cpp (through rl/torch_support.hpp).
-if(Torch_FOUND)
-  add_library(gaitsweep_learn rl/ppo.cpp rl/sac.cpp)
-  target_link_libraries(gaitsweep_learn PUBLIC gaitsweep_search ${TORCH_LIBRARIES})
-  target_compile_definitions(gaitsweep_learn PUBLIC GAITSWEEP_HAVE_TORCH=1)
-  message(STATUS "gaitsweep: LibTorch ${Torch_VERSION} found; building the learners (gaitsweep train)")
-endif()

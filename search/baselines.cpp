@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "engine/config_error.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 #include "engine/scenario_json.hpp"
 #include "engine/scheduler.hpp"
 #include "search/candidate.hpp"

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/candidate_table.hpp"
-#include "engine/replicate_stats.hpp"
+#include "engine/records/candidate_table.hpp"
+#include "engine/records/replicate_stats.hpp"
 #include "search/search_spec.hpp"
 #include "sim/a1_model.hpp"
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "search/candidate.hpp"

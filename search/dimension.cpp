@@ -1,9 +1,11 @@
 #include "search/dimension.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <initializer_list>
 #include <sstream>
+#include <string_view>
 
 #include "engine/config_error.hpp"
 #include "engine/params_json.hpp"
@@ -140,9 +142,13 @@ Dimension parse_dimension(const nlohmann::json& j, const std::string& where) {
       throw ConfigError(d.name + " cannot be a dimension; list presets in \"gaits\"");
     if (field) return parse_field_dimension(j, *field, d);
     const gaits::ParamInfo& info = gaits::param_info(d.name);
+    constexpr std::array<std::string_view, 6> kKeys = {"name", "values", "min", "max", "step", "log"};
     for (const auto& [key, v] : j.items())
-      if (key != "name" && key != "values" && key != "min" && key != "max" && key != "step" && key != "log")
-        throw ConfigError("key '" + key + "' is unknown; accepted: name, values, min, max, step, log");
+      if (std::find(kKeys.begin(), kKeys.end(), key) == kKeys.end()) {
+        std::string accepted;
+        for (std::string_view k : kKeys) accepted.append(accepted.empty() ? "" : ", ").append(k);
+        throw ConfigError("key '" + key + "' is unknown; accepted: " + accepted);
+      }
     auto in_range = [&](double v) {
       if (!(v >= info.min && v <= info.max))
         throw ConfigError("value " + str(v) + " is out of range; expected " + str(info.min) +

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 #include "engine/scheduler.hpp"
 #include "search/candidate.hpp"
 #include "search/sampler.hpp"

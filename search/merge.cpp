@@ -11,7 +11,7 @@
 #include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 #include "search/record_filter.hpp"
 #include "search/search_spec.hpp"
 

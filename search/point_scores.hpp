@@ -5,8 +5,8 @@
 #include <map>
 #include <vector>
 
-#include "engine/replicate_stats.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/replicate_stats.hpp"
+#include "engine/records/run_record.hpp"
 #include "search/candidate.hpp"
 
 namespace gaitsweep::search {

@@ -2,7 +2,7 @@
 // Which lines of a results log belong to a search: a line from another search (appended by hand, or left by
 // a different specification after search.json was removed) must never be counted or become a "best".
 
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::search {

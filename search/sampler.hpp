@@ -13,7 +13,7 @@
 #include <memory>
 #include <optional>
 
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 #include "search/candidate.hpp"
 #include "search/search_spec.hpp"
 

@@ -14,8 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/folder_lock.hpp"
-#include "engine/results_log.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/results_log.hpp"
+#include "engine/records/run_record.hpp"
 #include "search/search_spec.hpp"
 #include "search/shard.hpp"
 

@@ -22,7 +22,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/replicate_stats.hpp"
+#include "engine/records/replicate_stats.hpp"
 #include "engine/scenario.hpp"
 #include "search/dimension.hpp"
 

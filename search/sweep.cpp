@@ -3,7 +3,7 @@
 #include <chrono>
 
 #include "engine/config_error.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 #include "search/batch_builder.hpp"
 #include "search/sampler.hpp"
 #include "search/search_folder.hpp"

@@ -161,7 +161,10 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
       } else if (j->type == urdf::Joint::FIXED) {
         out.joint_type = JointType::fixed;
       } else {
-        throw ModelError("model: joint '" + j->name + "' has an unsupported type; accepted: revolute, fixed");
+        std::string accepted;
+        for (std::string_view t : enum_names(JointType{}))
+          accepted.append(accepted.empty() ? "" : ", ").append(t);
+        throw ModelError("model: joint '" + j->name + "' has an unsupported type; accepted: " + accepted);
       }
     }
     if (link.inertial) {

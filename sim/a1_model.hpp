@@ -41,6 +41,10 @@ struct CollisionShape {
 };
 
 enum class JointType { fixed, revolute };
+/// The joint types the model supports, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(JointType) {
+  return {"fixed", "revolute"};
+}
 
 struct ModelLink {
   std::string name;

@@ -2,6 +2,7 @@
 // output.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,20 +11,26 @@
 #include <tbb/info.h>
 #include <nlohmann/json.hpp>
 
-#include "engine/bench_suite.hpp"
+#include "engine/bench/bench_suite.hpp"
+#include "engine/bench/gait_checks.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
-#include "engine/gait_checks.hpp"
 #include "engine/json_input.hpp"
 #include "reports/convergence_plot.hpp"
 #include "reports/junit.hpp"
-#include "search/search_bench.hpp"
+#include "search/bench/search_bench.hpp"
 #include "sim/self_collision.hpp"
 
 namespace gaitsweep::cli {
 namespace {
+
+/// The suites of gaitsweep bench.
+enum class BenchSuite { all, throughput, gaits, search, rl };
+constexpr std::array<std::string_view, 5> enum_names(BenchSuite) {
+  return {"all", "throughput", "gaits", "search", "rl"};
+}
 
 struct BenchOptions {
   bool quick = false;
@@ -62,9 +69,7 @@ int execute(const BenchOptions& o) {
     run_learners(args);
   }
   check_files(o);
-  if (o.suite != "all" && o.suite != "throughput" && o.suite != "gaits" && o.suite != "search")
-    throw engine::ConfigError("--suite " + o.suite +
-                              " is unknown; accepted: all, throughput, gaits, search, rl");
+  (void)engine::parse_enum<BenchSuite>("--suite", o.suite);
   if (!o.regenerate_truth.empty()) {
     const sim::A1Model model = sim::default_a1_model();
     const nlohmann::json truth =
@@ -218,9 +223,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quick", o->quick, "fewer and shorter repetitions (under a minute)");
   cmd->add_flag("--no-learn", o->no_learn, "rl suite: skip the learning check (about 5 minutes on 2 cores)");
   cmd->add_option("--suite", o->suite,
-                  "all (throughput and gaits) | throughput | gaits | search (strategies against a known "
-                  "truth) | rl (the "
-                  "learners: env steps/s, PPO update time, a learning check)")
+                  engine::accepted_names<BenchSuite>(" | ") +
+                      ": all is throughput and gaits; search the strategies against a known truth; rl the "
+                      "learners (env steps/s, PPO update time, a learning check)")
+      ->check(CLI::IsMember(engine::name_list<BenchSuite>()))
       ->capture_default_str();
   cmd->add_option("--out", o->out, "folder for the search suite's runs and convergence plot")
       ->capture_default_str();

@@ -5,10 +5,10 @@
 #include <memory>
 
 #include "engine/cli/commands.hpp"
-#include "engine/cli/training_setup.hpp"
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
+#include "engine/rl/learn/training_setup.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -32,12 +32,12 @@ int eval(const EvalOptions& o) {
   std::map<std::string, double> settings;
   try {
     for (const auto& [k, v] : id.at("set").items()) settings[k] = v.get<double>();
-    const TrainingSetup u = make_training_setup(
+    const engine::rl::TrainingSetup u = engine::rl::make_training_setup(
         id.at("task").get<std::string>(), id.at("algo").get<std::string>(),
         id.at("observation").get<std::string>(), id.at("action").get<std::string>(), settings);
-    const nlohmann::json e =
-        evaluate_policy(u, dir, id.at("seed").get<std::uint64_t>(), o.episodes, o.trace_file, o.trace_every);
-    print_evaluation(e);
+    const nlohmann::json e = engine::rl::evaluate_policy(u, dir, id.at("seed").get<std::uint64_t>(),
+                                                         o.episodes, o.trace_file, o.trace_every);
+    engine::rl::print_evaluation(e);
     if (!o.json_file.empty()) engine::write_file(o.json_file, e.dump(2) + "\n");
     if (!o.trace_file.empty()) std::printf("wrote %s (the first episode)\n", o.trace_file.c_str());
   } catch (const nlohmann::json::exception& e) {

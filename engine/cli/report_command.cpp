@@ -6,12 +6,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/candidate_table.hpp"
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
-#include "engine/results_log.hpp"
+#include "engine/records/candidate_table.hpp"
+#include "engine/records/results_log.hpp"
 #include "reports/html_report.hpp"
 #include "reports/search_report.hpp"
 #include "search/baselines.hpp"

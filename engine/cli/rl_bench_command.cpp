@@ -11,10 +11,10 @@
 #include "engine/cli/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
+#include "engine/rl/learn/policy.hpp"
+#include "engine/rl/learn/ppo.hpp"
 #include "engine/rl/vec_env.hpp"
 #include "gaits/random.hpp"
-#include "search/rl/policy.hpp"
-#include "search/rl/ppo.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -43,19 +43,19 @@ struct Throughput {
 
 Throughput measure(const sim::A1Model& model, int threads, bool quick, const std::filesystem::path& dir) {
   engine::rl::VecEnv envs(model, engine::rl::task_defaults(engine::rl::Task::straight), 4, 1, threads);
-  search::rl::PpoConfig c;
+  engine::rl::PpoConfig c;
   c.n_steps = quick ? 256 : 1024;
-  search::rl::TrainRun run;
+  engine::rl::TrainRun run;
   run.total_steps = 2L * c.n_steps * 4;
   run.seed = 1;
   run.checkpoint = dir / ("throughput-" + std::to_string(threads) + ".pt");
   std::filesystem::remove(run.checkpoint);
   Throughput t;
-  run.on_iteration = [&](const search::rl::IterationStats& s) {  // the second iteration: caches warm
+  run.on_iteration = [&](const engine::rl::IterationStats& s) {  // the second iteration: caches warm
     t.env_steps_per_s = static_cast<double>(c.n_steps * 4) / s.collect_seconds;
     t.update_s = s.update_seconds;
   };
-  (void)search::rl::train_ppo(envs, c, run);
+  (void)engine::rl::train_ppo(envs, c, run);
   return t;
 }
 
@@ -84,23 +84,23 @@ int rl_bench(const RlBenchOptions& o) {
     engine::rl::EnvConfig straight = engine::rl::task_defaults(engine::rl::Task::straight);
     straight.straight.w_e = 0.0;
     engine::rl::VecEnv envs(model, straight, 4, 1, all);
-    search::rl::TrainRun run;
+    engine::rl::TrainRun run;
     run.total_steps = kLearnSteps;
     run.seed = 1;
     run.checkpoint_every = 10;  // as gaitsweep train: the check is `gaitsweep train --seed 1 --steps 1015808`
     run.checkpoint = std::filesystem::path(o.out) / "learn.pt";
     std::filesystem::remove(run.checkpoint);
-    run.on_iteration = [](const search::rl::IterationStats& s) {
+    run.on_iteration = [](const engine::rl::IterationStats& s) {
       if (s.iteration % 10 == 0)
         std::fprintf(stderr, "rl: learning check, %ld of %ld steps, reward %.2f\n", s.env_steps, kLearnSteps,
                      s.reward_mean.value_or(0.0));
     };
     const auto t0 = std::chrono::steady_clock::now();
-    (void)search::rl::train_ppo(envs, search::rl::PpoConfig{}, run);
+    (void)engine::rl::train_ppo(envs, engine::rl::PpoConfig{}, run);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     engine::rl::A1Env env(model, straight);
-    const search::rl::PlayedEpisode e = search::rl::play_episode(
-        search::rl::load_ppo_policy(run.checkpoint, env.observation_size(), engine::rl::kActionSize), env,
+    const engine::rl::PlayedEpisode e = engine::rl::play_episode(
+        engine::rl::load_ppo_policy(run.checkpoint, env.observation_size(), engine::rl::kActionSize), env,
         gaits::derive_seed(1, 0xE7A1));
     const bool pass = !e.end.fell && e.end.metrics.displacement_x >= kLearnMinForward;
     std::printf(

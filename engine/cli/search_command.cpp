@@ -16,7 +16,7 @@
 #include "engine/mpi/mpi_executor.hpp"
 #endif
 #include "engine/json_input.hpp"
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/estimate.hpp"
 #include "search/record_filter.hpp"

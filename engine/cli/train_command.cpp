@@ -1,6 +1,6 @@
 // gaitsweep train (in gaitsweep-train): reinforcement learning of an A1 policy (the seed's section III) with
 // checkpoints that a killed training resumes from, its curves (curves.csv and the figures) and an evaluation
-// of the result (engine/cli/training_setup.hpp).
+// of the result (engine/rl/learn/training_setup.hpp).
 
 #include <chrono>
 #include <cstdio>
@@ -11,16 +11,16 @@
 #include <optional>
 
 #include "engine/cli/commands.hpp"
-#include "engine/cli/training_setup.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
+#include "engine/rl/learn/ppo.hpp"
+#include "engine/rl/learn/sac.hpp"
+#include "engine/rl/learn/training_setup.hpp"
 #include "engine/rl/vec_env.hpp"
 #include "reports/training_curves.hpp"
-#include "search/rl/ppo.hpp"
-#include "search/rl/sac.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -58,7 +58,7 @@ nlohmann::json identity(const TrainOptions& o, const engine::rl::EnvConfig& env,
   return j;
 }
 
-reports::CurvesRow curves_row(const search::rl::IterationStats& s) {
+reports::CurvesRow curves_row(const engine::rl::IterationStats& s) {
   reports::CurvesRow r{s.iteration, s.env_steps, s.episodes, s.reward_mean, s.length_mean, {}};
   for (const auto& d : s.diagnostics) r.diagnostics.push_back(d.second);
   return r;
@@ -81,11 +81,12 @@ void truncate_curves(const std::filesystem::path& p, long iterations) {
 
 int train(const TrainOptions& o) {
   engine::require_output_folder(o.out, "--out");
-  const std::map<std::string, double> settings = parse_settings(o.set);
-  const TrainingSetup u = make_training_setup(o.task, o.algo, o.observation, o.action, settings);
+  const std::map<std::string, double> settings = engine::rl::parse_settings(o.set);
+  const engine::rl::TrainingSetup u =
+      engine::rl::make_training_setup(o.task, o.algo, o.observation, o.action, settings);
   const engine::rl::EnvConfig& env = u.env;
-  const search::rl::PpoConfig& ppo = u.ppo;
-  const search::rl::SacConfig& sac_config = u.sac_config;
+  const engine::rl::PpoConfig& ppo = u.ppo;
+  const engine::rl::SacConfig& sac_config = u.sac_config;
   const bool sac = u.sac;
 
   const std::filesystem::path dir(o.out);
@@ -107,7 +108,7 @@ int train(const TrainOptions& o) {
 
   const std::filesystem::path checkpoint = dir / "checkpoint.pt";
   const std::filesystem::path curves = dir / "curves.csv";
-  const long done = search::rl::checkpoint_iteration(checkpoint);
+  const long done = engine::rl::checkpoint_iteration(checkpoint);
   truncate_curves(curves, done);
   if (done > 0 && !o.quiet)
     std::fprintf(stderr, "train: resuming from the checkpoint of iteration %ld\n", done);
@@ -120,12 +121,12 @@ int train(const TrainOptions& o) {
   const long iterations = (o.steps + per_iteration - 1) / per_iteration;
   const auto t0 = std::chrono::steady_clock::now();
   long steps_at_start = -1;
-  search::rl::TrainRun run;
+  engine::rl::TrainRun run;
   run.total_steps = o.steps;
   run.seed = o.seed;
   run.checkpoint_every = o.checkpoint_every;
   run.checkpoint = checkpoint;
-  run.on_iteration = [&](const search::rl::IterationStats& s) {
+  run.on_iteration = [&](const engine::rl::IterationStats& s) {
     if (need_header) {
       need_header = false;
       std::vector<std::string> names;
@@ -148,9 +149,9 @@ int train(const TrainOptions& o) {
   };
   if (done < iterations) {
     if (sac)
-      (void)search::rl::train_sac(envs, sac_config, run);
+      (void)engine::rl::train_sac(envs, sac_config, run);
     else
-      (void)search::rl::train_ppo(envs, ppo, run);
+      (void)engine::rl::train_ppo(envs, ppo, run);
   }
   curves_out.close();
 
@@ -162,11 +163,11 @@ int train(const TrainOptions& o) {
     std::fprintf(stderr, "train: no figures: %s\n", e.what());
   }
   if (!o.no_eval) {
-    const nlohmann::json e = evaluate_policy(u, dir, o.seed, 1, "", 1);
+    const nlohmann::json e = engine::rl::evaluate_policy(u, dir, o.seed, 1, "", 1);
     engine::write_file(dir / "eval.json", e.dump(2) + "\n");
     std::printf("trained %ld iterations (%ld steps); the policy's ", rows.empty() ? 0 : rows.back().iteration,
                 rows.empty() ? 0 : rows.back().env_steps);
-    print_evaluation(e);
+    engine::rl::print_evaluation(e);
   }
   return kExitOk;
 }
@@ -183,7 +184,8 @@ void add_train_command(CLI::App& app, int& exit_code) {
              ": straight is eq. 31 on flat ground with 28-D observations, rough eq. 39 on the box field "
              "with 73-D")
       ->capture_default_str();
-  cmd->add_option("--algo", o->algo, engine::accepted_names<Algorithm>(" | ") + " (ppo: the seed's choice)")
+  cmd->add_option("--algo", o->algo,
+                  engine::accepted_names<engine::rl::Algorithm>(" | ") + " (ppo: the seed's choice)")
       ->capture_default_str();
   cmd->add_option("--steps", o->steps, "policy steps over all environments")
       ->required()

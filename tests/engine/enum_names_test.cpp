@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/replicate_stats.hpp"
+#include "engine/records/replicate_stats.hpp"
 #include "engine/rl/env_config.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"

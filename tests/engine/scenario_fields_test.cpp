@@ -42,6 +42,8 @@ TEST(ScenarioFields, EveryFieldRoundTripsThroughJson) {
   apply_scenario_json(back, to_json(s), "test");
   EXPECT_EQ(to_json(back), to_json(s));
   for (const ScenarioField& f : scenario_fields()) EXPECT_EQ(f.get(back), f.get(s)) << f.key;
+  EXPECT_TRUE(gaits::equal_fields(scenario_fields(), back, s));
+  EXPECT_FALSE(gaits::equal_fields(scenario_fields(), Scenario{}, s));
   EXPECT_EQ(to_json(s)["backend"], "mujoco");
   EXPECT_EQ(to_json(s)["objective"]["w_fb"], 3.0);
 }

@@ -77,7 +77,7 @@ TEST(Scheduler, EachRunIsTimedOnItsThread) {
 }  // namespace
 }  // namespace gaitsweep::engine
 
-#include "engine/gait_checks.hpp"
+#include "engine/bench/gait_checks.hpp"
 
 namespace gaitsweep::engine {
 namespace {

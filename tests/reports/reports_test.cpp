@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 #include "reports/candidates.hpp"
 #include "reports/energy_table.hpp"
 #include "reports/figure.hpp"

@@ -73,7 +73,7 @@ TEST(Cmaes, IsDeterministicForASeed) {
 }  // namespace
 }  // namespace gaitsweep::search
 
-#include "search/search_bench.hpp"
+#include "search/bench/search_bench.hpp"
 
 namespace gaitsweep::search {
 namespace {

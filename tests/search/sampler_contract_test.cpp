@@ -12,7 +12,7 @@
 
 #include "engine/executor.hpp"
 #include "engine/presets.hpp"
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 #include "search/sampler.hpp"
 #include "search/sweep.hpp"
 #include "test_support.hpp"

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 #include "engine/run.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/summary.hpp"

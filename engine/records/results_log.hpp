@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 
 namespace gaitsweep::engine {
 

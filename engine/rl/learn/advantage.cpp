@@ -1,6 +1,6 @@
-#include "search/rl/advantage.hpp"
+#include "engine/rl/learn/advantage.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 Advantages gae(const engine::rl::RowMatrix& rewards, const engine::rl::RowMatrix& values,
                const engine::rl::RowMatrix& done, const Eigen::VectorXd& last_value, double gamma,
@@ -21,4 +21,4 @@ Advantages gae(const engine::rl::RowMatrix& rewards, const engine::rl::RowMatrix
   return out;
 }
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

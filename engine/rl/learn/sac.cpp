@@ -1,14 +1,14 @@
-#include "search/rl/sac.hpp"
+#include "engine/rl/learn/sac.hpp"
 
 #include <numbers>
 
 #include "engine/rl/a1_env.hpp"
+#include "engine/rl/learn/losses.hpp"
+#include "engine/rl/learn/policy.hpp"
+#include "engine/rl/learn/torch_support.hpp"
 #include "gaits/random.hpp"
-#include "search/rl/losses.hpp"
-#include "search/rl/policy.hpp"
-#include "search/rl/torch_support.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 namespace {
 
 using namespace detail;
@@ -358,4 +358,4 @@ Policy load_sac_policy(const std::filesystem::path& checkpoint, int observation_
   };
 }
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

@@ -1,6 +1,6 @@
-#include "search/rl/policy.hpp"
+#include "engine/rl/learn/policy.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 PlayedEpisode play_episode(const Policy& policy, engine::rl::A1Env& env, std::uint64_t episode_seed,
                            engine::TraceWriter* trace) {
@@ -24,4 +24,4 @@ PlayedEpisode play_episode(const Policy& policy, engine::rl::A1Env& env, std::ui
   return out;
 }
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

@@ -1,14 +1,14 @@
-#include "search/search_bench.hpp"
+#include "search/bench/search_bench.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <map>
 #include <set>
 
-#include "engine/candidate_table.hpp"
 #include "engine/config_error.hpp"
 #include "engine/executor.hpp"
-#include "engine/results_log.hpp"
+#include "engine/records/candidate_table.hpp"
+#include "engine/records/results_log.hpp"
 #include "search/search_spec.hpp"
 #include "search/sweep.hpp"
 

@@ -1,4 +1,4 @@
-#include "engine/replicate_stats.hpp"
+#include "engine/records/replicate_stats.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,16 +1,16 @@
-#include "search/rl/ppo.hpp"
+#include "engine/rl/learn/ppo.hpp"
 
-#include "search/rl/advantage.hpp"
-#include "search/rl/losses.hpp"
-#include "search/rl/policy.hpp"
-#include "search/rl/torch_support.hpp"
+#include "engine/rl/learn/advantage.hpp"
+#include "engine/rl/learn/losses.hpp"
+#include "engine/rl/learn/policy.hpp"
+#include "engine/rl/learn/torch_support.hpp"
 
 #include <chrono>
 #include <numbers>
 
 #include "gaits/random.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 namespace {
 
 using namespace detail;
@@ -228,4 +228,4 @@ Policy load_ppo_policy(const std::filesystem::path& checkpoint, int observation_
   };
 }
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

@@ -6,7 +6,7 @@
 //
 // Training is deterministic for a seed: Torch runs on one intra-op thread, every random draw (initial
 // weights aside, which come from torch::manual_seed) is ours, and the environments do not depend on the
-// thread count. Checkpoints and resume: search/rl/training.hpp.
+// thread count. Checkpoints and resume: engine/rl/learn/training.hpp.
 
 #include <cstdint>
 #include <filesystem>
@@ -14,9 +14,9 @@
 #include <optional>
 #include <vector>
 
-#include "search/rl/training.hpp"
+#include "engine/rl/learn/training.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 /// The seed's hyper-parameters (section III.B, stable-baselines3's names) as the defaults.
 struct PpoConfig {
@@ -46,4 +46,4 @@ bool set_ppo_field(PpoConfig& c, std::string_view name, double value);
 /// clip_fraction, std_mean (the actions' mean standard deviation).
 IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& config, const TrainRun& run);
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

@@ -14,13 +14,13 @@
 
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
+#include "engine/rl/learn/training.hpp"
 #include "engine/rl/vector_env.hpp"
-#include "search/rl/training.hpp"
 
 // OpenBLAS (under Torch's BLAS calls) keeps its own thread pool; pinned to one thread when it is the BLAS.
 extern "C" void openblas_set_num_threads(int) __attribute__((weak));
 
-namespace gaitsweep::search::rl::detail {
+namespace gaitsweep::engine::rl::detail {
 
 using engine::rl::RowMatrix;
 
@@ -216,4 +216,4 @@ inline std::vector<int> read_hidden(torch::serialize::InputArchive& ar) {
   return h;
 }
 
-}  // namespace gaitsweep::search::rl::detail
+}  // namespace gaitsweep::engine::rl::detail

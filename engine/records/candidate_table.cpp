@@ -1,4 +1,4 @@
-#include "engine/candidate_table.hpp"
+#include "engine/records/candidate_table.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -7,8 +7,8 @@
 #include <tuple>
 
 #include "engine/enum_names.hpp"
-#include "engine/results_log.hpp"
-#include "engine/run_record.hpp"
+#include "engine/records/results_log.hpp"
+#include "engine/records/run_record.hpp"
 
 namespace gaitsweep::engine {
 

@@ -1,4 +1,4 @@
-#include "engine/gait_checks.hpp"
+#include "engine/bench/gait_checks.hpp"
 
 #include <cmath>
 #include <limits>

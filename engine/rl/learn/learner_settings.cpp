@@ -3,11 +3,11 @@
 // config's list of hidden widths. Kept out of the Torch units, so that checking a training's settings
 // needs no Torch.
 
+#include "engine/rl/learn/ppo.hpp"
+#include "engine/rl/learn/sac.hpp"
 #include "gaits/field.hpp"
-#include "search/rl/ppo.hpp"
-#include "search/rl/sac.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 namespace {
 
 using gaits::FieldKind;
@@ -244,4 +244,4 @@ void validate(const SacConfig& c) {
   validate_learner("sac", sac_fields(), c);
 }
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

@@ -5,7 +5,7 @@
 
 #include "engine/rl/vector_env.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 struct Advantages {
   engine::rl::RowMatrix advantage, returns;  ///< T x N, like the inputs
@@ -19,4 +19,4 @@ struct Advantages {
                              const engine::rl::RowMatrix& done, const Eigen::VectorXd& last_value,
                              double gamma, double lambda);
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

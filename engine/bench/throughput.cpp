@@ -1,4 +1,4 @@
-#include "engine/throughput.hpp"
+#include "engine/bench/throughput.hpp"
 
 #include <chrono>
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 /// A diagonal Gaussian's log-density of each row of `a`, summed over the action's dimensions.
 inline torch::Tensor gaussian_log_prob(const torch::Tensor& a, const torch::Tensor& mean,
@@ -36,4 +36,4 @@ inline torch::Tensor sac_soft_target(const torch::Tensor& reward, const torch::T
   return reward + (1.0 - terminated) * gamma * (torch::min(q1_next, q2_next) - alpha * logp_next);
 }
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

@@ -3,15 +3,15 @@
 // Gaussian MLP policy, twin Q networks with Polyak-averaged targets (tau), automatic entropy tuning towards
 // -dim(A), a replay buffer, learning_starts, train_freq and gradient_steps (stable-baselines3's SAC).
 // Observations are normalised by running statistics when sampled (the buffer keeps them raw). Torch stays
-// inside sac.cpp; checkpoints (which hold the replay buffer) and resume: search/rl/training.hpp.
+// inside sac.cpp; checkpoints (which hold the replay buffer) and resume: engine/rl/learn/training.hpp.
 
 #include <string>
 #include <string_view>
 #include <vector>
 
-#include "search/rl/training.hpp"
+#include "engine/rl/learn/training.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 /// stable-baselines3's defaults.
 struct SacConfig {
@@ -37,4 +37,4 @@ bool set_sac_field(SacConfig& c, std::string_view name, double value);
 /// entropy (the mean of -log pi of the sampled actions).
 IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& config, const TrainRun& run);
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

@@ -1,4 +1,4 @@
-#include "engine/cli/training_setup.hpp"
+#include "engine/rl/learn/training_setup.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -10,12 +10,12 @@
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "engine/rl/a1_env.hpp"
+#include "engine/rl/learn/policy.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/trace.hpp"
 #include "gaits/random.hpp"
-#include "search/rl/policy.hpp"
 
-namespace gaitsweep::cli {
+namespace gaitsweep::engine::rl {
 namespace {
 
 std::string joined(const std::vector<std::string>& names) {
@@ -62,15 +62,15 @@ TrainingSetup make_training_setup(const std::string& task, const std::string& al
   for (const auto& [name, value] : settings) {
     if (std::find(env_names.begin(), env_names.end(), name) != env_names.end())
       engine::rl::set_env_field(u.env, name, value);
-    else if (!(u.sac ? search::rl::set_sac_field(u.sac_config, name, value)
-                     : search::rl::set_ppo_field(u.ppo, name, value)))
+    else if (!(u.sac ? engine::rl::set_sac_field(u.sac_config, name, value)
+                     : engine::rl::set_ppo_field(u.ppo, name, value)))
       throw engine::ConfigError(
           "--set " + name + " is no field; accepted: " + joined(env_names) + ", " +
-          joined(u.sac ? search::rl::sac_field_names() : search::rl::ppo_field_names()));
+          joined(u.sac ? engine::rl::sac_field_names() : engine::rl::ppo_field_names()));
   }
   engine::rl::validate(u.env);
-  search::rl::validate(u.ppo);
-  search::rl::validate(u.sac_config);
+  engine::rl::validate(u.ppo);
+  engine::rl::validate(u.sac_config);
   return u;
 }
 
@@ -80,9 +80,9 @@ nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::pa
   engine::rl::A1Env env(model, u.env);
   const std::filesystem::path checkpoint = dir / "checkpoint.pt";
   engine::require_input_file(checkpoint, "the training's checkpoint");
-  const search::rl::Policy policy =
-      u.sac ? search::rl::load_sac_policy(checkpoint, env.observation_size(), engine::rl::kActionSize)
-            : search::rl::load_ppo_policy(checkpoint, env.observation_size(), engine::rl::kActionSize);
+  const engine::rl::Policy policy =
+      u.sac ? engine::rl::load_sac_policy(checkpoint, env.observation_size(), engine::rl::kActionSize)
+            : engine::rl::load_ppo_policy(checkpoint, env.observation_size(), engine::rl::kActionSize);
   nlohmann::json out, each = nlohmann::json::array();
   std::vector<double> reward, length, v_base, cot;
   std::map<std::string, std::vector<double>> terms;
@@ -95,7 +95,7 @@ nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::pa
       trace_out.emplace(trace_path);
       trace = std::make_unique<engine::TraceWriter>(trace_out->stream(), trace_every);
     }
-    const search::rl::PlayedEpisode e = search::rl::play_episode(policy, env, episode_seed, trace.get());
+    const engine::rl::PlayedEpisode e = engine::rl::play_episode(policy, env, episode_seed, trace.get());
     if (trace_out) trace_out->commit();
     nlohmann::json j;
     j["episode_seed"] = episode_seed;
@@ -134,4 +134,4 @@ void print_evaluation(const nlohmann::json& e) {
               m["cot"].is_null() ? "-" : std::to_string(m["cot"].get<double>()).c_str());
 }
 
-}  // namespace gaitsweep::cli
+}  // namespace gaitsweep::engine::rl

@@ -1,12 +1,12 @@
-#include "engine/bench_suite.hpp"
+#include "engine/bench/bench_suite.hpp"
 
 #include <algorithm>
 #include <cstdio>
 
+#include "engine/bench/throughput.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
-#include "engine/replicate_stats.hpp"
-#include "engine/throughput.hpp"
+#include "engine/records/replicate_stats.hpp"
 #include "sim/self_collision.hpp"
 
 namespace gaitsweep::engine {

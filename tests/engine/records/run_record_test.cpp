@@ -1,4 +1,4 @@
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/presets.hpp"
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
 #include "test_support.hpp"

@@ -4,15 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/rl/learn/advantage.hpp"
+#include "engine/rl/learn/losses.hpp"
+#include "engine/rl/learn/ppo.hpp"
+#include "engine/rl/learn/sac.hpp"
 #include "engine/rl/vector_env.hpp"
 #include "gaits/random.hpp"
-#include "search/rl/advantage.hpp"
-#include "search/rl/losses.hpp"
-#include "search/rl/ppo.hpp"
-#include "search/rl/sac.hpp"
 #include "test_support.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 namespace {
 
 using engine::rl::RowMatrix;
@@ -170,4 +170,4 @@ TEST(Learners, SacPushesThePointMassHome) {
 }
 
 }  // namespace
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

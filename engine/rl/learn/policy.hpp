@@ -16,7 +16,7 @@
 #include "engine/rl/vector_env.hpp"
 #include "engine/trace.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 using Policy = std::function<Eigen::VectorXd(const Eigen::VectorXd& observation)>;
 
@@ -35,4 +35,4 @@ struct PlayedEpisode {
 PlayedEpisode play_episode(const Policy& policy, engine::rl::A1Env& env, std::uint64_t episode_seed,
                            engine::TraceWriter* trace = nullptr);
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

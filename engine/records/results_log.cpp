@@ -1,4 +1,4 @@
-#include "engine/results_log.hpp"
+#include "engine/records/results_log.hpp"
 
 #include <algorithm>
 #include <fstream>

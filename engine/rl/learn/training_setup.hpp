@@ -13,10 +13,10 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/rl/env_config.hpp"
-#include "search/rl/ppo.hpp"
-#include "search/rl/sac.hpp"
+#include "engine/rl/learn/ppo.hpp"
+#include "engine/rl/learn/sac.hpp"
 
-namespace gaitsweep::cli {
+namespace gaitsweep::engine::rl {
 
 /// The learners (gaitsweep train --algo).
 enum class Algorithm { ppo, sac };
@@ -27,8 +27,8 @@ constexpr std::array<std::string_view, 2> enum_names(Algorithm) {
 /// The environment and the learner's settings of a training.
 struct TrainingSetup {
   engine::rl::EnvConfig env;
-  search::rl::PpoConfig ppo;
-  search::rl::SacConfig sac_config;
+  engine::rl::PpoConfig ppo;
+  engine::rl::SacConfig sac_config;
   bool sac = false;  ///< the learner: SAC, else PPO
 };
 
@@ -51,4 +51,4 @@ struct TrainingSetup {
 /// "N episode(s): mean reward ... over ... steps, k fell, v_base ... m/s, CoT ..." on stdout.
 void print_evaluation(const nlohmann::json& evaluation);
 
-}  // namespace gaitsweep::cli
+}  // namespace gaitsweep::engine::rl

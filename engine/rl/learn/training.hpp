@@ -14,7 +14,7 @@
 
 #include "engine/rl/vector_env.hpp"
 
-namespace gaitsweep::search::rl {
+namespace gaitsweep::engine::rl {
 
 struct IterationStats {
   long iteration = 0;                              ///< 1-based
@@ -43,4 +43,4 @@ struct TrainRun {
 /// The last `kEpisodeWindow` finished episodes, whose means the stats report.
 inline constexpr std::size_t kEpisodeWindow = 100;
 
-}  // namespace gaitsweep::search::rl
+}  // namespace gaitsweep::engine::rl

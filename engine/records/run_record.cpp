@@ -1,4 +1,4 @@
-#include "engine/run_record.hpp"
+#include "engine/records/run_record.hpp"
 
 #include <algorithm>
 #include <cmath>
