@@ -6,15 +6,6 @@
 #include "gaits/random.hpp"
 
 namespace gaitsweep::engine {
-namespace {
-
-const Scenario& validated(const Scenario& s) {
-  validate(s);
-  return s;
-}
-
-}  // namespace
-
 gaits::CpgController scenario_controller(const Scenario& s) {
   const gaits::GaitParams& p = s.params;
   const std::uint64_t start = s.replicate == 0

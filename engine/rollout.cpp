@@ -6,15 +6,6 @@
 #include "sim/world_factory.hpp"
 
 namespace gaitsweep::engine {
-namespace {
-
-const Scenario& validated(const Scenario& s) {
-  validate(s);
-  return s;
-}
-
-}  // namespace
-
 Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, std::unique_ptr<Controller> controller,
                  TraceWriter* trace, WorldCache* cache)
     : Rollout(model, scenario, world_config(scenario), std::move(controller), trace, cache) {}

@@ -59,6 +59,11 @@ struct Scenario {
 /// Throws ConfigError naming the first invalid field, its value and what is accepted (the gait parameters
 /// first, then every scenario field in table order, then whether this build has the backend).
 void validate(const Scenario& s);
+/// The scenario, validated (for member initialisers): throws as validate() does.
+[[nodiscard]] inline const Scenario& validated(const Scenario& s) {
+  validate(s);
+  return s;
+}
 
 /// The world a scenario runs in: the framework's settings plus terrain, payload and friction from the
 /// scenario.
