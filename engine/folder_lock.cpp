@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,12 +13,38 @@
 
 namespace gaitsweep::engine {
 
+namespace {
+
+ConfigError a_link(const std::filesystem::path& path) {
+  return ConfigError(path.string() +
+                     " is a symbolic link; gaitsweep never reads or writes a folder's own files through one "
+                     "(it would change the link's target): remove it, or choose another --out");
+}
+
+}  // namespace
+
+void refuse_links(const std::filesystem::path& dir, std::initializer_list<std::string_view> names) {
+  for (std::string_view n : names) {
+    std::error_code ec;
+    const std::filesystem::path path = dir / n;
+    if (std::filesystem::symlink_status(path, ec).type() == std::filesystem::file_type::symlink)
+      throw a_link(path);
+  }
+}
+
 FolderLock::FolderLock(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / ".gaitsweep.lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd_ < 0 && errno == ELOOP) throw a_link(path);
   if (fd_ < 0)
     throw ConfigError(dir.string() + ": cannot create the folder lock " + path.string() + ": " +
                       std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw ConfigError(path.string() + " is not a regular file; remove it, or choose another --out");
+  }
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     char holder[32] = {0};
     const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);

@@ -1,14 +1,22 @@
 #pragma once
-// Exclusive ownership of an output folder: a search or a merge holds DIR/.gaitsweep.lock (flock) while it
-// writes. The kernel releases it when the process ends, however it ends, so a kill -9 leaves no stale lock.
+// Exclusive ownership of an output folder: a search, a training or a merge holds DIR/.gaitsweep.lock (flock)
+// while it writes. The kernel releases it when the process ends, however it ends, so a kill -9 leaves no
+// stale lock. A folder's own files are never opened through a symbolic link: anyone who can write into a
+// shared results folder could otherwise make its owner's search overwrite or truncate the link's target.
 
 #include <filesystem>
+#include <initializer_list>
+#include <string_view>
 
 namespace gaitsweep::engine {
 
+/// Throws ConfigError naming the first of `names` in `dir` that is a symbolic link (dangling or not).
+void refuse_links(const std::filesystem::path& dir, std::initializer_list<std::string_view> names);
+
 class FolderLock {
  public:
-  /// Takes the lock or throws ConfigError naming the folder and the process that holds it.
+  /// Takes the lock or throws ConfigError naming the folder and the process that holds it, or the lock file
+  /// when it is a symbolic link or no regular file. The lock file is never truncated before it is held.
   explicit FolderLock(const std::filesystem::path& dir);
   ~FolderLock();
   FolderLock(const FolderLock&) = delete;

@@ -69,6 +69,8 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
                       std::to_string(first_missing) + "); run or resume the missing shards first");
   }
   fs::create_directories(out);
+  engine::refuse_links(out, {".gaitsweep.lock", "search.json", "results.jsonl", "results.csv",
+                             "candidates.csv", "summary.json", "report.md", "report.html"});
   const engine::FolderLock lock(out);
   if (fs::exists(out / "results.jsonl")) fs::remove(out / "results.jsonl");
   {

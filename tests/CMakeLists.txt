@@ -26,7 +26,7 @@ gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_ma
 set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
 gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
                engine/params_json_test.cpp engine/scenario_test.cpp engine/scenario_fields_test.cpp
-               engine/records/run_record_test.cpp engine/records/results_log_test.cpp engine/scheduler_test.cpp
+               engine/records/run_record_test.cpp engine/records/results_log_test.cpp engine/folder_lock_test.cpp engine/scheduler_test.cpp
                engine/world_cache_test.cpp engine/file_io_test.cpp engine/json_input_test.cpp
                engine/rl/rewards_test.cpp engine/rl/observation_test.cpp engine/rl/action_space_test.cpp
                engine/rl/a1_env_test.cpp)

@@ -8,8 +8,10 @@
 #include <system_error>
 #include <unordered_map>
 
+#include <fcntl.h>
 #include <unistd.h>
 
+#include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
 
 namespace gaitsweep::engine {
@@ -153,13 +155,19 @@ std::size_t for_each_record_sorted(const std::filesystem::path& path,
 }
 
 ResultsLog::ResultsLog(const std::filesystem::path& path) : path_(path) {
-  if (std::filesystem::exists(path)) {
-    const std::string text = read_all(path);
-    const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
-    if (keep != text.size()) std::filesystem::resize_file(path, keep);
+  refuse_links(path.parent_path(), {path.filename().string()});
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd < 0) throw std::runtime_error("cannot open results log '" + path.string() + "' for appending");
+  file_ = ::fdopen(fd, "ab");
+  if (!file_) {
+    ::close(fd);
+    throw std::runtime_error("cannot open results log '" + path.string() + "' for appending");
   }
-  file_ = std::fopen(path.c_str(), "ab");
-  if (!file_) throw std::runtime_error("cannot open results log '" + path.string() + "' for appending");
+  // A torn tail left by a crash is cut off, on the file this log opened (never through a link).
+  const std::string text = read_all(path);
+  const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
+  if (keep != text.size() && ::ftruncate(fd, static_cast<off_t>(keep)) != 0)
+    throw std::runtime_error("cannot cut the torn last line of results log '" + path.string() + "'");
 }
 
 ResultsLog::~ResultsLog() {

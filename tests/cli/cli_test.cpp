@@ -521,3 +521,41 @@ TEST(CliReliability, SilentAmbiguityIsNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 26, class 1: a results folder cannot be turned against its owner. Whoever can write into a shared
+// folder may plant links; a search, a merge or a training refuses them by name (exit 2) before it writes,
+// and every link's target is left exactly as it was.
+TEST(CliReliability, LinksInAResultsFolderAreRefusedAndTheirTargetsKept) {
+  const fs::path dir = work_dir() / "links";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string owners = "the owner's file\nits last line, without a newline";
+  for (const char* name : {"results.jsonl", ".gaitsweep.lock", "search.json"}) {
+    const fs::path victim = dir / (std::string("victim-") + name);
+    write(victim, owners);
+    const fs::path out = dir / (std::string("out-") + name);
+    fs::create_directories(out);
+    fs::create_symlink(victim, out / name);
+    const Outcome o = gaitsweep("search --preset smoke --out " + out.string());
+    EXPECT_EQ(o.code, 2) << name << ": " << o.err;
+    EXPECT_TRUE(mentions(o.err, (out / name).string() + " is a symbolic link")) << o.err;
+    EXPECT_EQ(slurp(victim), owners) << name;
+    EXPECT_FALSE(fs::exists(out / "results.csv")) << name;  // nothing ran
+  }
+  // A dangling link makes no file anywhere; a merge into a folder with a linked log is refused too.
+  fs::create_directories(dir / "dangling");
+  fs::create_symlink(dir / "nowhere.jsonl", dir / "dangling" / "results.jsonl");
+  Outcome o = gaitsweep("search --preset smoke --out " + (dir / "dangling").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_FALSE(fs::exists(dir / "nowhere.jsonl"));
+  o = gaitsweep("search --preset smoke --quiet --out " + (dir / "shard").string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  o = gaitsweep("merge " + (dir / "shard").string() + " --out " + (dir / "dangling").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_TRUE(mentions(o.err, "results.jsonl is a symbolic link")) << o.err;
+  EXPECT_FALSE(fs::exists(dir / "nowhere.jsonl"));
+}
+
+}  // namespace

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <set>
 #include <thread>
 
@@ -272,6 +273,25 @@ TEST(Train, BadInputIsNamedWithExitCode2) {
   const Outcome other = gaitsweep(small_args(dir) + " --seed 3");
   EXPECT_EQ(other.code, 2);
   EXPECT_NE(other.err.find("train.json holds another training"), std::string::npos) << other.err;
+}
+
+}  // namespace
+
+namespace {
+
+// Issue 26, class 1: a training folder's own files are never written through a symbolic link.
+TEST(Train, LinksInTheFolderAreRefusedAndTheirTargetsKept) {
+  const fs::path dir = work_dir() / "links";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "out");
+  std::ofstream(dir / "victim.pt") << "the owner's checkpoint";
+  fs::create_symlink(dir / "victim.pt", dir / "out" / "checkpoint.pt");
+  const Outcome o = gaitsweep("train --steps 64 --out " + (dir / "out").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find((dir / "out" / "checkpoint.pt").string() + " is a symbolic link"), std::string::npos)
+      << o.err;
+  EXPECT_EQ(slurp(dir / "victim.pt"), "the owner's checkpoint");
+  EXPECT_FALSE(fs::exists(dir / "out" / "train.json"));
 }
 
 }  // namespace

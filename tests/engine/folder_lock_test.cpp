@@ -1,0 +1,78 @@
+// A results folder cannot be turned against its owner: a lock or a log that is a symbolic link is refused by
+// name, and the link's target is left exactly as it was (issue: a search truncated a linked lock's target and
+// appended its runs to a linked log's target, cutting that file's last line as "torn").
+
+#include "engine/folder_lock.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "engine/config_error.hpp"
+#include "engine/records/results_log.hpp"
+#include "test_support.hpp"
+
+namespace gaitsweep::engine {
+namespace {
+namespace fs = std::filesystem;
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "(no ConfigError)";
+}
+
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+TEST(FolderLock, ALinkedLockIsRefusedAndItsTargetKept) {
+  const fs::path d = testing::scratch_dir("lock_link");
+  const fs::path victim = d / "victim.txt";
+  write(victim, "the owner's data\nlast line without newline");
+  fs::create_directories(d / "out");
+  fs::create_symlink(victim, d / "out" / ".gaitsweep.lock");
+  EXPECT_NE(message_of([&] { FolderLock lock(d / "out"); }).find(".gaitsweep.lock is a symbolic link"),
+            std::string::npos);
+  EXPECT_EQ(testing::slurp(victim), "the owner's data\nlast line without newline");
+}
+
+TEST(FolderLock, ADanglingLinkCreatesNothing) {
+  const fs::path d = testing::scratch_dir("lock_dangling");
+  fs::create_directories(d / "out");
+  fs::create_symlink(d / "elsewhere.txt", d / "out" / ".gaitsweep.lock");
+  EXPECT_NE(message_of([&] { FolderLock lock(d / "out"); }).find("is a symbolic link"), std::string::npos);
+  EXPECT_FALSE(fs::exists(d / "elsewhere.txt"));
+  EXPECT_NE(message_of([&] {
+              refuse_links(d / "out", {"search.json", ".gaitsweep.lock"});
+            }).find(".gaitsweep.lock"),
+            std::string::npos);
+}
+
+TEST(FolderLock, AHeldLockKeepsItsHoldersPid) {
+  const fs::path d = testing::scratch_dir("lock_held");
+  FolderLock first(d);
+  const std::string pid = testing::slurp(d / ".gaitsweep.lock");
+  EXPECT_EQ(pid, std::to_string(::getpid()));
+  EXPECT_NE(message_of([&] { FolderLock second(d); }).find("(pid " + pid + ")"), std::string::npos);
+  EXPECT_EQ(testing::slurp(d / ".gaitsweep.lock"), pid);  // the refused second taker truncated nothing
+}
+
+TEST(ResultsLog, ALinkedLogIsRefusedAndItsTargetKept) {
+  const fs::path d = testing::scratch_dir("log_link");
+  const fs::path victim = d / "victim.jsonl";
+  write(victim, "{\"a\": 1}\n{\"b\": 2}");  // a last line without newline looks torn
+  fs::create_symlink(victim, d / "results.jsonl");
+  EXPECT_NE(message_of([&] { ResultsLog log(d / "results.jsonl"); }).find("results.jsonl is a symbolic link"),
+            std::string::npos);
+  EXPECT_EQ(testing::slurp(victim), "{\"a\": 1}\n{\"b\": 2}");
+}
+
+}  // namespace
+}  // namespace gaitsweep::engine
