@@ -102,6 +102,18 @@ void require_output_file(const fs::path& p, std::string_view what) {
 void require_output_folder(const fs::path& p, std::string_view what) {
   if (p.empty()) bad(what, p, "an empty path; a folder is expected");
   std::error_code ec;
+  // A link that leads nowhere, or round in a loop, is named as such rather than left to a filesystem error.
+  for (fs::path part = p; !part.empty() && part != part.parent_path(); part = part.parent_path()) {
+    if (fs::symlink_status(part, ec).type() != fs::file_type::symlink) continue;
+    std::error_code resolve;
+    (void)fs::status(part, resolve);
+    if (resolve == std::errc::too_many_symbolic_link_levels)
+      bad(what, p, quoted(part) + " is a loop of symbolic links; a folder is expected");
+    if (!fs::exists(part, resolve))
+      bad(what, p,
+          quoted(part) + " is a symbolic link to nothing (" + quoted(fs::read_symlink(part, resolve)) +
+              " does not exist); a folder is expected");
+  }
   fs::path existing = p;
   while (!fs::exists(existing, ec)) {
     const fs::path up = parent_of(existing);

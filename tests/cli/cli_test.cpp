@@ -556,6 +556,16 @@ TEST(CliReliability, LinksInAResultsFolderAreRefusedAndTheirTargetsKept) {
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_TRUE(mentions(o.err, "results.jsonl is a symbolic link")) << o.err;
   EXPECT_FALSE(fs::exists(dir / "nowhere.jsonl"));
+  // --out itself a link to nothing, or a loop of links: named, exit 2, not a raw filesystem error.
+  fs::create_symlink(dir / "no-folder", dir / "out-dangling");
+  fs::create_symlink(dir / "out-loop", dir / "out-loop");
+  o = gaitsweep("search --preset smoke --out " + (dir / "out-dangling").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_TRUE(mentions(o.err, "is a symbolic link to nothing")) << o.err;
+  EXPECT_FALSE(fs::exists(dir / "no-folder"));
+  o = gaitsweep("search --preset smoke --out " + (dir / "out-loop" / "sub").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_TRUE(mentions(o.err, "is a loop of symbolic links")) << o.err;
 }
 
 }  // namespace
