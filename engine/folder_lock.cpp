@@ -32,6 +32,19 @@ void refuse_links(const std::filesystem::path& dir, std::initializer_list<std::s
   }
 }
 
+void refuse_other_kind(const std::filesystem::path& dir, FolderKind mine, std::string_view command) {
+  const bool search = mine == FolderKind::search;
+  static constexpr const char* kTraining[] = {"train.json", "checkpoint.pt"};
+  static constexpr const char* kSearch[] = {"search.json", "results.jsonl"};
+  for (const char* marker : search ? kTraining : kSearch) {
+    std::error_code ec;
+    if (std::filesystem::exists(dir / marker, ec))
+      throw ConfigError(std::string(command) + ": " + dir.string() + " holds a " +
+                        (search ? "training" : "search") + " (" + (dir / marker).string() +
+                        "); choose another --out");
+  }
+}
+
 FolderLock::FolderLock(const std::filesystem::path& dir) {
   const std::filesystem::path path = dir / ".gaitsweep.lock";
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);

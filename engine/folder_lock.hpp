@@ -13,6 +13,12 @@ namespace gaitsweep::engine {
 /// Throws ConfigError naming the first of `names` in `dir` that is a symbolic link (dangling or not).
 void refuse_links(const std::filesystem::path& dir, std::initializer_list<std::string_view> names);
 
+/// What a folder holds, by the file that marks it: a search (search.json) or a training (train.json).
+enum class FolderKind { search, training };
+/// Throws ConfigError when `dir` holds the other kind of folder, naming the file that says so; `command`
+/// names who refuses ("search", "train", "merge").
+void refuse_other_kind(const std::filesystem::path& dir, FolderKind mine, std::string_view command);
+
 class FolderLock {
  public:
   /// Takes the lock or throws ConfigError naming the folder and the process that holds it, or the lock file

@@ -71,7 +71,17 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
   fs::create_directories(out);
   engine::refuse_links(out, {".gaitsweep.lock", "search.json", "results.jsonl", "results.csv",
                              "candidates.csv", "summary.json", "report.md", "report.html"});
+  engine::refuse_other_kind(out, engine::FolderKind::search, "merge");
   const engine::FolderLock lock(out);
+  // A folder of another search is not ours to replace; the same search merged again is.
+  if (fs::exists(out / "search.json")) {
+    const nlohmann::json old = engine::try_parse_json(engine::read_file(out / "search.json", "merge --out"))
+                                   .value_or(nlohmann::json());
+    if (!old.is_object() || old.value("spec", nlohmann::json()) != spec)
+      throw ConfigError("merge: " + out.string() +
+                        " holds another search (its search.json is not this specification); choose another "
+                        "--out or remove that folder");
+  }
   if (fs::exists(out / "results.jsonl")) fs::remove(out / "results.jsonl");
   {
     nlohmann::json record = {{"spec", spec}, {"shard", "0/1"}, {"total_runs", total}, {"shard_runs", total}};

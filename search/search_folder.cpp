@@ -49,6 +49,7 @@ nlohmann::json physics_record(const SearchSpec& spec) {
 // The folder, created, with none of its own files a symbolic link, before its lock is taken.
 const fs::path& created(const fs::path& dir) {
   fs::create_directories(dir);
+  engine::refuse_other_kind(dir, engine::FolderKind::search, "search");
   engine::refuse_links(dir, {".gaitsweep.lock", "search.json", "results.jsonl", "results.csv",
                              "candidates.csv", "summary.json", "report.md", "report.html"});
   return dir;

@@ -568,4 +568,32 @@ TEST(CliReliability, LinksInAResultsFolderAreRefusedAndTheirTargetsKept) {
   EXPECT_TRUE(mentions(o.err, "is a loop of symbolic links")) << o.err;
 }
 
+// Issue 26, class 3: commands never overwrite a folder they do not own. A merge into another complete search
+// is refused (its results stay), as a search into a training folder is; the same search merged again is not.
+TEST(CliReliability, CommandsRefuseFoldersOfAnotherKindOrSearch) {
+  const fs::path dir = work_dir() / "owners";
+  fs::remove_all(dir);
+  ASSERT_EQ(gaitsweep("search --preset smoke --quiet --out " + (dir / "smoke").string()).code, 0);
+  ASSERT_EQ(gaitsweep("search --preset smoke-race --quiet --out " + (dir / "race").string()).code, 0);
+  const std::string race_log = slurp(dir / "race" / "results.jsonl");
+  Outcome o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "race").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_TRUE(mentions(o.err, "holds another search")) << o.err;
+  EXPECT_EQ(slurp(dir / "race" / "results.jsonl"), race_log);
+  o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "merged").string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "merged").string());
+  EXPECT_EQ(o.code, 0) << o.err;  // the same search again
+  EXPECT_EQ(slurp(dir / "merged" / "results.jsonl"), slurp(dir / "smoke" / "results.jsonl"));
+  fs::create_directories(dir / "training");
+  write(dir / "training" / "train.json", "{}");
+  o = gaitsweep("search --preset smoke --out " + (dir / "training").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_TRUE(mentions(o.err, "holds a training")) << o.err;
+  EXPECT_FALSE(fs::exists(dir / "training" / "results.jsonl"));
+  o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "training").string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_TRUE(mentions(o.err, "holds a training")) << o.err;
+}
+
 }  // namespace

@@ -294,4 +294,16 @@ TEST(Train, LinksInTheFolderAreRefusedAndTheirTargetsKept) {
   EXPECT_FALSE(fs::exists(dir / "out" / "train.json"));
 }
 
+// Issue 26, class 3: a training into a search folder is refused, naming what the folder holds.
+TEST(Train, ASearchFolderIsNotATrainingFolder) {
+  const fs::path dir = work_dir() / "a_search";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "results.jsonl") << "";
+  const Outcome o = gaitsweep("train --steps 64 --out " + dir.string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("holds a search"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir / "train.json"));
+}
+
 }  // namespace
