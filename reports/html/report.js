@@ -172,7 +172,10 @@
   window.location.hash.replace(/^#/, '').split('&').forEach(function (kv) {
     const at = kv.indexOf('=');
     if (at < 0) return;
-    const k = kv.slice(0, at), v = decodeURIComponent(kv.slice(at + 1));
+    // A value that is no valid escape ("%" alone) is taken as written rather than stopping the page.
+    const k = kv.slice(0, at), raw = kv.slice(at + 1);
+    let v = raw;
+    try { v = decodeURIComponent(raw); } catch (e) { v = raw; }
     if (k === 'gait') gaitFilter.value = v;
     if (k === 'filter') textFilter.value = v;
     if (k === 'sort' && columns.some(function (c) { return c.key === v; })) { sortKey = v; sortDir = v === 'score' ? -1 : 1; }

@@ -101,6 +101,10 @@ TEST_F(Pages, TheReportOfASearchHoldsEveryRunAndItsSeries) {
   p = load(dir / "report.html", "#gait=walk&filter=g_c=0.05");
   expect_clean(p);
   EXPECT_EQ(body_data(p, "rows"), "4");
+  // Issue 26, class 5: a hash that is no valid escape still renders; "%" matches no run.
+  p = load(dir / "report.html", "#filter=%");
+  expect_clean(p);
+  EXPECT_EQ(body_data(p, "rows"), "0");
 }
 
 TEST_F(Pages, TheReportOfARacedSearchListsCandidates) {
