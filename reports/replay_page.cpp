@@ -58,7 +58,14 @@ nlohmann::json replay_data(const Trace& trace, const sim::A1Model& model, const 
     const auto c = columns(names);
     for (const std::size_t r : rows) {
       nlohmann::json row = nlohmann::json::array();
-      for (const auto* col : c) row.push_back((*col)[r]);
+      for (std::size_t k = 0; k < c.size(); ++k) {
+        const double v = (*c[k])[r];
+        // A pose that is not a number draws nothing: name it instead of writing a blank page.
+        if (!std::isfinite(v))
+          throw engine::ConfigError(trace.source + ": row " + std::to_string(r + 2) + ", column '" +
+                                    names[k] + "' is not finite; a replay needs every pose");
+        row.push_back(v);
+      }
       g.push_back(std::move(row));
     }
     frames[key] = std::move(g);
