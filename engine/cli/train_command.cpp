@@ -100,6 +100,10 @@ int train(const TrainOptions& o) {
   if (std::filesystem::exists(id_file)) {
     nlohmann::json before =
         engine::parse_json_input(engine::read_file(id_file, "train.json"), id_file.string());
+    if (!before.is_object())
+      throw engine::ConfigError(id_file.string() + " is no gaitsweep train.json (" +
+                                std::string(before.type_name()) +
+                                ", not an object); remove it, or use another --out");
     before.erase("steps");
     if (before != id)
       throw engine::ConfigError(id_file.string() + " holds another training (" + before.dump() +

@@ -306,4 +306,17 @@ TEST(Train, ASearchFolderIsNotATrainingFolder) {
   EXPECT_FALSE(fs::exists(dir / "train.json"));
 }
 
+// Issue 26, class 5: a train.json that is no object is named, not a raw JSON type error.
+TEST(Train, ATrainJsonThatIsNoObjectIsNamed) {
+  const fs::path dir = work_dir() / "array_id";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::ofstream(dir / "train.json") << "[]";
+  const Outcome o = gaitsweep("train --steps 64 --out " + dir.string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("train.json is no gaitsweep train.json (array, not an object)"), std::string::npos)
+      << o.err;
+  EXPECT_EQ(slurp(dir / "train.json"), "[]");
+}
+
 }  // namespace
