@@ -150,7 +150,7 @@ TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
   const std::string expected = slurp(whole / "results.csv");
   ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 25);
 
-  gaitsweep::gaits::SplitMix64 rng(static_cast<std::uint64_t>(::getpid()));
+  gaitsweep::gaits::SplitMix64 rng(26);  // fixed: a failing kill moment replays
   int cut_short = 0;
   for (int attempt = 0; attempt < 3; ++attempt) {
     const fs::path dir = work_dir() / ("killed" + std::to_string(attempt));

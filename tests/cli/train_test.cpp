@@ -67,6 +67,17 @@ long rows(const fs::path& curves) {
   return std::max(0L, static_cast<long>(std::count(t.begin(), t.end(), '\n')) - 1);
 }
 
+// Waits until curves.csv has `n` rows, at most a minute and only while the child runs: a test never hangs.
+bool wait_for_rows(pid_t child, const fs::path& dir, long n) {
+  for (int i = 0; i < 30000; ++i) {
+    if (rows(dir / "curves.csv") >= n) return true;
+    int status = 0;
+    if (::waitpid(child, &status, WNOHANG) == child) return rows(dir / "curves.csv") >= n;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
 // The folder of a training: its identity, a checkpoint, one curves row per iteration with the steps and
 // episodes they count, the figures, and the trained policy's episode measured as a run.
 TEST(Train, TheFolderHoldsCurvesFiguresAndTheEvaluatedPolicy) {
@@ -124,7 +135,7 @@ TEST(Train, KilledAtRandomMomentsItResumesToTheSameCurvesAndPolicy) {
   ASSERT_EQ(gaitsweep(small_args(whole)).code, 0);
   const std::string curves = slurp(whole / "curves.csv");
   const std::string eval = slurp(whole / "eval.json");
-  gaitsweep::gaits::SplitMix64 rng(static_cast<std::uint64_t>(::getpid()));
+  gaitsweep::gaits::SplitMix64 rng(26);  // fixed: a failing kill moment replays
   int cut_short = 0;
   for (int attempt = 0; attempt < 3; ++attempt) {
     const fs::path dir = work_dir() / ("killed" + std::to_string(attempt));
@@ -140,7 +151,8 @@ TEST(Train, KilledAtRandomMomentsItResumesToTheSameCurvesAndPolicy) {
       ::_exit(127);
     }
     const long after = 1 + static_cast<long>(rng.uniform(0, 12));
-    while (rows(dir / "curves.csv") < after) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    EXPECT_TRUE(wait_for_rows(pid, dir, after))
+        << "attempt " << attempt << ": no row " << after << " in a minute";
     std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int>(rng.uniform(0, 30000))));
     ::kill(pid, SIGKILL);
     int status = 0;
@@ -193,7 +205,7 @@ TEST(Train, SacResumesExactlyWhateverTheThreadCount) {
     ::execl("/bin/sh", "sh", "-c", ("exec " + cmd).c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
-  while (rows(dir / "curves.csv") < 4) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  EXPECT_TRUE(wait_for_rows(pid, dir, 4)) << "no 4th row in a minute";
   ::kill(pid, SIGKILL);
   int status = 0;
   ::waitpid(pid, &status, 0);
