@@ -88,11 +88,17 @@ int execute(const BenchOptions& o) {
     baseline = engine::parse_json_input(engine::read_file(o.compare_file, "--compare"), o.compare_file);
     if (!baseline.is_object())
       throw engine::ConfigError(o.compare_file + ": not a gaitsweep bench JSON file");
-    if (!baseline.contains("figures") || !baseline["figures"].is_object())
+    const bool gaits_only = o.suite == "gaits";
+    if (!gaits_only && (!baseline.contains("figures") || !baseline["figures"].is_object()))
       throw engine::ConfigError(o.compare_file +
                                 ": figures is missing or not an object; expected the file of "
                                 "`gaitsweep bench --json FILE`");
-    for (const auto& [name, f] : baseline["figures"].items())
+    if (gaits_only && (!baseline.contains("gait_checks") || !baseline["gait_checks"].is_array()))
+      throw engine::ConfigError(o.compare_file +
+                                ": gait_checks is missing; --suite gaits compares with the file of a bench "
+                                "that ran the gait checks (`gaitsweep bench --suite gaits --json FILE`)");
+    const nlohmann::json figures = baseline.value("figures", nlohmann::json::object());
+    for (const auto& [name, f] : figures.items())
       if (!f.is_object() || !f.contains("median") || !f["median"].is_number())
         throw engine::ConfigError(o.compare_file + ": figures." + name +
                                   ".median is missing or not a number");
@@ -166,8 +172,25 @@ int execute(const BenchOptions& o) {
   if (o.suite != "throughput" && o.suite != "search") {
     std::fprintf(text, "\n%-28s %10s %20s  %s\n", "gait check", "value", "band", "result");
     nlohmann::json gait_json = nlohmann::json::array();
+    int compared = 0;
+    const nlohmann::json baseline_checks = baseline.is_object() && baseline.contains("gait_checks")
+                                               ? baseline["gait_checks"]
+                                               : nlohmann::json::array();
     for (const engine::GaitCheck& g :
          engine::run_gait_checks(model, expectations, threads, o.compare_file.empty() ? 0.0 : tol)) {
+      // Against the baseline's value of the same check, when it has one (the runs are deterministic).
+      for (const nlohmann::json& b : baseline_checks) {
+        if (!b.is_object() || b.value("name", "") != g.name || !b.contains("value") ||
+            !b["value"].is_number())
+          continue;
+        const double base = b["value"].get<double>();
+        const bool same = std::abs(g.value - base) <= tol * std::abs(base) + 1e-12;
+        char m[256];
+        std::snprintf(m, sizeof m, "%s = %.4g against a baseline of %.4g (tolerance %.0f %%)", g.name.c_str(),
+                      g.value, base, 100 * tol);
+        checks.push_back({"gaits-baseline", g.name, same ? "" : m, same});
+        ++compared;
+      }
       char band[64];
       std::snprintf(band, sizeof band, "[%.3g, %.3g]", g.lo, g.hi);
       std::fprintf(text, "%-28s %10.3f %20s  %s\n", g.name.c_str(), g.value, band,
@@ -177,6 +200,10 @@ int execute(const BenchOptions& o) {
       checks.push_back({"gaits", g.name, g.message, g.passed});
     }
     report["gait_checks"] = gait_json;
+    if (o.suite == "gaits" && !o.compare_file.empty() && compared == 0)
+      throw engine::ConfigError(
+          "--compare " + o.compare_file +
+          ": the baseline has none of this bench's gait checks, so nothing can be compared");
   }
   if (!o.peer.empty()) {
     const sim::Backend peer = engine::parse_enum<sim::Backend>("backend", o.peer);

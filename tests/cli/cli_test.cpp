@@ -242,8 +242,22 @@ TEST(CliBench, GaitSuitePassesTheShippedExpectationsAndWritesJunit) {
   const std::string xml = slurp(junit);
   EXPECT_NE(xml.find("name=\"trot.v_base\""), std::string::npos);
   EXPECT_EQ(xml.find("<failure"), std::string::npos);
-  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  nlohmann::json j = nlohmann::json::parse(slurp(json));
   EXPECT_GE(j["gait_checks"].size(), 20u);
+  // Issue 26, class 5: --compare reads a gaits baseline's values; a baseline of another suite is refused.
+  Outcome c = gaitsweep("bench --suite gaits --compare " + json.string());
+  EXPECT_EQ(c.code, 0) << c.out << c.err;  // deterministic runs: every value equals its baseline
+  j["gait_checks"][0]["value"] = j["gait_checks"][0]["value"].get<double>() * 2 + 1;
+  const fs::path moved = work_dir() / "bench_moved.json", other = work_dir() / "bench_throughput.json";
+  write(moved, j.dump());
+  c = gaitsweep("bench --suite gaits --compare " + moved.string());
+  EXPECT_EQ(c.code, 1) << c.out << c.err;
+  EXPECT_NE(c.out.find("against a baseline of"), std::string::npos) << c.out;
+  write(other, R"({"figures": {"standing_steps_per_s_300": {"median": 1}}})");
+  c = gaitsweep("bench --suite gaits --compare " + other.string());
+  EXPECT_EQ(c.code, 2) << c.out << c.err;
+  EXPECT_NE(c.err.find("gait_checks is missing"), std::string::npos) << c.err;
+  EXPECT_TRUE(c.out.empty()) << c.out;  // refused before any run
 }
 
 TEST(CliBench, AGaitLeavingItsBandFailsTheRunAndTheJunitCase) {
