@@ -32,10 +32,6 @@ std::vector<std::string> make_columns() {
   return c;
 }
 
-void append(std::string& line, double v) {
-  append_csv_value(line, v);
-}
-
 }  // namespace
 
 void append_csv_value(std::string& row, double v) {
@@ -70,23 +66,23 @@ void TraceWriter::record(long step, const Controller& c, const gaits::Controller
   line_.append(buf, res.ptr);
   c.append_trace(line_);
   for (int leg = 0; leg < 4; ++leg) {
-    for (int a = 0; a < 3; ++a) append(line_, o.p_desired[leg][a]);
-    for (int a = 0; a < 3; ++a) append(line_, o.p_actual[leg][a]);
+    for (int a = 0; a < 3; ++a) append_csv_value(line_, o.p_desired[leg][a]);
+    for (int a = 0; a < 3; ++a) append_csv_value(line_, o.p_actual[leg][a]);
   }
   for (int leg = 0; leg < 4; ++leg) {
-    for (int j = 0; j < 3; ++j) append(line_, o.q_desired[3 * leg + j]);
-    for (int j = 0; j < 3; ++j) append(line_, s.q[3 * leg + j]);
+    for (int j = 0; j < 3; ++j) append_csv_value(line_, o.q_desired[3 * leg + j]);
+    for (int j = 0; j < 3; ++j) append_csv_value(line_, s.q[3 * leg + j]);
   }
-  for (int leg = 0; leg < 4; ++leg) append(line_, s.feet[leg].contact ? 1 : 0);
-  for (int leg = 0; leg < 4; ++leg) append(line_, s.feet[leg].normal_force);
-  for (int a = 0; a < 3; ++a) append(line_, s.p_world_base[a]);
-  for (int a = 0; a < 3; ++a) append(line_, s.rpy[a]);
-  for (int a = 0; a < 3; ++a) append(line_, s.v_world[a]);
-  for (int a = 0; a < 3; ++a) append(line_, s.omega_world[a]);
-  for (int i = 0; i < 12; ++i) append(line_, s.tau[i]);
-  append(line_, o.vmc_applied ? 1 : 0);
+  for (int leg = 0; leg < 4; ++leg) append_csv_value(line_, s.feet[leg].contact ? 1 : 0);
+  for (int leg = 0; leg < 4; ++leg) append_csv_value(line_, s.feet[leg].normal_force);
+  for (int a = 0; a < 3; ++a) append_csv_value(line_, s.p_world_base[a]);
+  for (int a = 0; a < 3; ++a) append_csv_value(line_, s.rpy[a]);
+  for (int a = 0; a < 3; ++a) append_csv_value(line_, s.v_world[a]);
+  for (int a = 0; a < 3; ++a) append_csv_value(line_, s.omega_world[a]);
+  for (int i = 0; i < 12; ++i) append_csv_value(line_, s.tau[i]);
+  append_csv_value(line_, o.vmc_applied ? 1 : 0);
   for (int leg = 0; leg < 4; ++leg)
-    for (int a = 0; a < 3; ++a) append(line_, s.feet[leg].p_world[a]);
+    for (int a = 0; a < 3; ++a) append_csv_value(line_, s.feet[leg].p_world[a]);
   line_.push_back('\n');
   out_ << line_;
 }

@@ -13,6 +13,7 @@
 #include "engine/json_input.hpp"
 #include "engine/records/results_log.hpp"
 #include "search/record_filter.hpp"
+#include "search/search_folder.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::search {
@@ -69,8 +70,7 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
                       std::to_string(first_missing) + "); run or resume the missing shards first");
   }
   fs::create_directories(out);
-  engine::refuse_links(out, {".gaitsweep.lock", "search.json", "results.jsonl", "results.csv",
-                             "candidates.csv", "summary.json", "report.md", "report.html"});
+  refuse_search_folder_links(out);
   engine::refuse_other_kind(out, engine::FolderKind::search, "merge");
   const engine::FolderLock lock(out);
   // A folder of another search is not ours to replace; the same search merged again is.

@@ -1,6 +1,5 @@
 #include "engine/rl/env_config.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 #include "engine/config_error.hpp"
@@ -173,10 +172,10 @@ std::vector<std::string> env_field_names() {
 }
 
 void set_env_field(EnvConfig& c, std::string_view name, double value) {
-  const std::vector<std::string> names = env_field_names();
-  if (std::find(names.begin(), names.end(), name) == names.end()) {
+  const auto* f = gaits::find_field(env_fields(), name);
+  if (!f || !f->cli) {
     std::string accepted;
-    for (const std::string& n : names) accepted.append(accepted.empty() ? "" : ", ").append(n);
+    for (const std::string& n : env_field_names()) accepted.append(accepted.empty() ? "" : ", ").append(n);
     throw ConfigError("env: '" + std::string(name) + "' is no field; accepted: " + accepted);
   }
   gaits::set_field("env", env_fields(), c, name, value);
