@@ -9,9 +9,12 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library is position independent, so that the Python module (python/) can link them.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 option(GAITSWEEP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GAITSWEEP_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(GAITSWEEP_PYTHON "Build the Python module (python/) when pybind11 and NumPy are found" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
@@ -101,4 +104,9 @@ if(GAITSWEEP_BUILD_TESTS)
   add_subdirectory(tests)
 elseif(GAITSWEEP_FUZZ)
   add_subdirectory(tests/fuzz)  # the fuzz targets alone (scripts/sanitize.sh)
+endif()
+
+# python/: the gaitsweep Python module (pybind11), its tests (pytest, run by ctest) and examples.
+if(GAITSWEEP_PYTHON AND NOT GAITSWEEP_SANITIZE AND NOT GAITSWEEP_FUZZ)
+  add_subdirectory(python)
 endif()

@@ -64,4 +64,17 @@ nlohmann::json parse_json_input(std::string_view text, std::string_view where) {
   }
 }
 
+std::string json_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  if (!a.is_object() || !b.is_object()) return a == b ? "" : a.dump() + " (" + b.dump() + ")";
+  nlohmann::json keys = nlohmann::json::object();
+  for (const auto& [k, v] : a.items()) keys[k] = true;
+  for (const auto& [k, v] : b.items()) keys[k] = true;
+  std::string out;
+  for (const auto& [k, unused] : keys.items()) {
+    const nlohmann::json x = a.value(k, nlohmann::json()), y = b.value(k, nlohmann::json());
+    if (x != y) out += (out.empty() ? "" : ", ") + k + " " + x.dump() + " (" + y.dump() + ")";
+  }
+  return out;
+}
+
 }  // namespace gaitsweep::engine

@@ -3,6 +3,7 @@
 // when its nesting is within a limit, so a hostile file cannot exhaust the stack of any code that walks it.
 
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -17,5 +18,9 @@ inline constexpr int kMaxJsonDepth = 64;
 
 /// The parsed document; otherwise ConfigError "WHERE: not valid JSON (...)" or "WHERE: nested deeper ...".
 [[nodiscard]] nlohmann::json parse_json_input(std::string_view text, std::string_view where);
+
+/// The top-level keys whose values differ between two objects, as "key A (B)" joined by ", " (a key missing
+/// on one side shows as null); empty when they are equal. For messages that name what changed.
+[[nodiscard]] std::string json_difference(const nlohmann::json& a, const nlohmann::json& b);
 
 }  // namespace gaitsweep::engine

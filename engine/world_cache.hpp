@@ -9,7 +9,6 @@
 #include <list>
 #include <memory>
 #include <optional>
-#include <string>
 
 #include "sim/a1_model.hpp"
 #include "sim/physics_world.hpp"
@@ -35,8 +34,12 @@ class WorldCache {
   [[nodiscard]] std::size_t reuses() const { return reuses_; }  ///< runs that reused a world
 
  private:
+  /// A world is known by what it was built from, by contents (another model at a reused address, or one
+  /// edited in place, is another world): the model, the backend and the config, each compared with ==.
   struct Entry {
-    std::string key;
+    sim::A1Model model;
+    sim::Backend backend;
+    sim::WorldConfig config;
     std::unique_ptr<sim::PhysicsWorld> world;
     std::unique_ptr<sim::WorldSnapshot> settled;
   };
@@ -45,10 +48,5 @@ class WorldCache {
   std::unique_ptr<sim::PhysicsWorld> failed_;  // the last world that failed to settle, kept for its state
   std::size_t builds_ = 0, reuses_ = 0;
 };
-
-/// What identifies a settled world: the model (its address and inertia mode), the backend and every
-/// setting of the config, exactly.
-[[nodiscard]] std::string world_key(const sim::A1Model& model, sim::Backend backend,
-                                    const sim::WorldConfig& c);
 
 }  // namespace gaitsweep::engine

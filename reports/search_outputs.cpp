@@ -10,7 +10,7 @@
 
 namespace gaitsweep::reports {
 
-nlohmann::json write_search_outputs(const std::filesystem::path& dir, const SearchOutputsSpec& spec) {
+nlohmann::json write_search_outputs(const std::filesystem::path& dir, const engine::SearchOutputsSpec& spec) {
   const std::filesystem::path log = dir / "results.jsonl";
   write_results_csv(log, dir / "results.csv", spec.dimensions, spec.filter);
   nlohmann::json summary = search_summary(log, spec.gaits, spec.filter);

@@ -9,20 +9,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/records/replicate_stats.hpp"
-#include "engine/records/results_log.hpp"
+#include "engine/records/search_outputs_spec.hpp"
 
 namespace gaitsweep::reports {
 
-struct SearchOutputsSpec {
-  std::vector<std::string> gaits;
-  std::vector<std::string> dimensions;
-  engine::ScoreKind score = engine::ScoreKind::mean;
-  bool replicated = false;      ///< replicates > 1, racing or halving: write the candidate table
-  engine::RecordFilter filter;  ///< which lines of the log belong to the search (search::record_filter)
-};
-
 /// Writes the files into `dir` (from dir/results.jsonl) and returns the summary.
-nlohmann::json write_search_outputs(const std::filesystem::path& dir, const SearchOutputsSpec& spec);
+nlohmann::json write_search_outputs(const std::filesystem::path& dir, const engine::SearchOutputsSpec& spec);
 
 }  // namespace gaitsweep::reports

@@ -24,6 +24,12 @@ packages=(
   slurm-wlm munge        # scripts/slurm-test.sh: a single-node Slurm for the array-job and MPI recipes
   libtorch-dev           # the learners of gaitsweep train (PPO), in the gaitsweep-train executable
   libopenblas-dev        # the BLAS under LibTorch, chosen explicitly (and pinned to one thread by gaitsweep-train)
+  python3-dev pybind11-dev python3-pybind11  # the Python module (python/): `import gaitsweep`
+  pybind11-json-dev      # nlohmann::json <-> Python objects in the bindings
+  python3-numpy          # the module's arrays (traces, observations, actions)
+  python3-pytest         # the module's tests, run by ctest
+  python3-optuna         # Optuna's samplers beside ours in bench --suite search, and the Optuna example
+  python3-matplotlib     # the plotting example
 )
 
 missing=()

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The checking build, in its own folder (build-sanitize): clang with AddressSanitizer + UndefinedBehaviorSanitizer
 # and libFuzzer's coverage, then
-#   1. the whole test suite there, but for the two tests that pin GCC's exact bit patterns of chaotic
-#      trajectories (a v0.1 fixture on the box field, a damped-VMC run on the box field): clang rounds a few
-#      operations differently, and such trajectories amplify the last bit (README: chaotic cases);
+#   1. the whole test suite there, but for the test that pins GCC's exact bit pattern of a chaotic
+#      trajectory (a v0.1 fixture on the box field): clang rounds a few operations differently, and such
+#      trajectories amplify the last bit (README: chaotic cases); claims about chaotic runs are tested over
+#      replicates and hold under either compiler;
 #   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
 # Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
 # build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
@@ -26,7 +27,7 @@ CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_
   -DGAITSWEEP_TORCH=OFF >/dev/null
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|Run\.DampedAttitudeVmcLowersRollAndPitchOnTheBoxField)$'
+  -E '^Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged$'
 
 [ "$seconds" -gt 0 ] || exit 0
 mkdir -p "$build/findings"

@@ -78,10 +78,11 @@ cat >"$tmp/spec.json" <<'SPEC'
 SPEC
 "$gs" search --quiet --spec "$tmp/spec.json" --out "$tmp/single"
 
-# 1. An array job of three shards (--shard auto reads SLURM_ARRAY_TASK_ID / _COUNT), then the merge after it.
+# 1. An array job of three shards (--shard auto reads SLURM_ARRAY_TASK_ID / _COUNT), then the merge after it
+#    (afterany: a shard with failed runs exits 1 yet is complete; the merge refuses incomplete shards itself).
 array=$(sbatch --parsable --array=0-2 -c 1 -o "$tmp/jobs/shard-%a.out" --wrap \
   "'$gs' search --quiet --threads 1 --spec '$tmp/spec.json' --shard auto --out $tmp/shard-\$SLURM_ARRAY_TASK_ID")
-merge=$(sbatch --parsable --dependency=afterok:"$array" --kill-on-invalid-dep=yes -c 1 -o "$tmp/jobs/merge.out" --wrap \
+merge=$(sbatch --parsable --dependency=afterany:"$array" -c 1 -o "$tmp/jobs/merge.out" --wrap \
   "'$gs' merge --quiet '$tmp/shard-0' '$tmp/shard-1' '$tmp/shard-2' --out '$tmp/merged'")
 # 2. An MPI search: rank 0 logs, the other ranks run (mpirun takes the allocation from Slurm).
 mpi=$(sbatch --parsable -n 3 --overcommit -o "$tmp/jobs/mpi.out" --wrap \
@@ -89,7 +90,7 @@ mpi=$(sbatch --parsable -n 3 --overcommit -o "$tmp/jobs/mpi.out" --wrap \
 # 3. The same MPI search started by Slurm itself: srun with PMIx (Debian's slurm-wlm ships mpi_pmix).
 srun_mpi=$(sbatch --parsable -n 3 --overcommit -o "$tmp/jobs/srun.out" --wrap \
   "srun --mpi=pmix '$gs' search --quiet --mpi --threads 1 --spec '$tmp/spec.json' --out '$tmp/srun'")
-say "submitted array $array, merge $merge (afterok), MPI search $mpi (mpirun), $srun_mpi (srun --mpi=pmix)"
+say "submitted array $array, merge $merge (afterany), MPI search $mpi (mpirun), $srun_mpi (srun --mpi=pmix)"
 
 for i in $(seq 900); do  # at most 3 minutes
   [ -z "$(squeue -h -o %i 2>/dev/null)" ] && break

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "engine/config_error.hpp"
+#include "engine/presets.hpp"
 #include "engine/records/run_record.hpp"
 #include "engine/scenario_json.hpp"
 #include "engine/scheduler.hpp"
@@ -48,11 +49,13 @@ std::vector<Evaluated> evaluate_against_baselines(
                        scenario_for(spec, base_scenario(spec, g), c)});
     }
     for (const std::string& name : baselines) {
-      // "hand" is the gait's own variant (trot/grid-best -> trot/hand); "trot/hand" is that preset for every
-      // gait.
-      const std::string preset = name.find('/') == std::string::npos
-                                     ? spec.gaits[g].substr(0, spec.gaits[g].find('/')) + "/" + name
-                                     : name;
+      // "hand" is the gait's own variant (trot/grid-best -> trot/hand); a preset's name ("pronk",
+      // "trot/hand") is that preset for every gait.
+      const std::string own = spec.gaits[g].substr(0, spec.gaits[g].find('/')) + "/" + name;
+      const std::vector<std::string> presets = engine::preset_names();
+      const bool variant = name.find('/') == std::string::npos &&
+                           std::find(presets.begin(), presets.end(), own) != presets.end();
+      const std::string preset = variant ? own : name;
       engine::Scenario s;
       nlohmann::json base = spec.base;
       base["preset"] = preset;

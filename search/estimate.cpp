@@ -34,13 +34,17 @@ SearchEstimate estimate_search(const sim::A1Model& model, const SearchSpec& spec
       spec.total_runs().value_or(kCalibrationRunsPerThread * static_cast<std::uint64_t>(e.threads));
   const std::uint64_t n =
       std::min<std::uint64_t>(total, kCalibrationRunsPerThread * static_cast<std::uint64_t>(e.threads));
+  // A fixed sequence is read at its positions k * stride (O(n), whatever the run count); an adaptive one
+  // gives its first n asks.
   std::unique_ptr<Sampler> sampler = make_sampler(spec);
+  const auto* fixed = dynamic_cast<const IndexedSampler*>(sampler.get());
   std::vector<engine::Scenario> sample;
   const std::uint64_t stride = n ? std::max<std::uint64_t>(1, total / n) : 1;
-  for (std::uint64_t i = 0; sample.size() < n; ++i) {
-    const std::optional<Candidate> c = sampler->ask();
+  for (std::uint64_t k = 0; sample.size() < n; ++k) {
+    const std::optional<Candidate> c =
+        fixed ? (k * stride < fixed->count() ? std::optional<Candidate>(fixed->at(k * stride)) : std::nullopt)
+              : sampler->ask();
     if (!c) break;
-    if (i % stride != 0) continue;
     sample.push_back(scenario_for(spec, base_scenario(spec, c->gait_index), *c));
   }
   // Each run is timed on its own thread, while the other threads run theirs: a long search keeps every

@@ -1,5 +1,6 @@
 #include "search/record_filter.hpp"
 
+#include <algorithm>
 #include <memory>
 #include <string>
 
@@ -8,15 +9,77 @@
 
 namespace gaitsweep::search {
 
+namespace {
+
+std::string rung_text(const std::optional<double>& rung) {
+  return rung ? ", rung " + nlohmann::json(*rung).dump() + " s" : "";
+}
+
+// An adaptive search's line: the candidate its fields name (point, candidate, replicate, rung), checked
+// against what the sampler can ask, and the run id that candidate's scenario has.
+std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedSampler* points,
+                                          const engine::Scenario& base, const engine::RunRecord& r) {
+  Candidate c;
+  c.index = r.index;
+  c.point_id = r.candidate;
+  c.gait_index = r.gait_index;
+  c.replicate = r.replicate;
+  c.rung = r.rung;
+  for (const Dimension& d : spec.dimensions) {
+    const auto it =
+        std::find_if(r.point.begin(), r.point.end(), [&](const auto& kv) { return kv.first == d.name; });
+    if (it == r.point.end()) return "its point has no " + d.name;
+    if (!d.labels.empty()) {
+      const auto label = std::find(d.labels.begin(), d.labels.end(), it->second);
+      if (label == d.labels.end()) return d.name + " = " + it->second.dump() + " is not one of this search's";
+      c.values.push_back(static_cast<double>(label - d.labels.begin()));
+    } else if (it->second.is_number()) {
+      c.values.push_back(it->second.get<double>());
+    } else {
+      return d.name + " = " + it->second.dump() + " is not a number";
+    }
+  }
+  const std::uint64_t replicates = spec.race ? spec.race->max_replicates : spec.replicates;
+  if (r.replicate >= replicates)
+    return "replicate " + std::to_string(r.replicate) + " is outside this search (" +
+           std::to_string(replicates) + " per point)";
+  if (spec.halving) {
+    const std::vector<double>& rungs = spec.halving->durations;
+    if (!r.rung || std::find(rungs.begin(), rungs.end(), *r.rung) == rungs.end())
+      return "rung" + (r.rung ? " " + nlohmann::json(*r.rung).dump() + " s" : std::string(" (none)")) +
+             " is not one of this search's halving.durations";
+  } else if (r.rung) {
+    return "rung " + nlohmann::json(*r.rung).dump() + " s in a search without halving";
+  }
+  if (points) {  // racing and halving: the candidate is a point of their fixed set
+    if (r.candidate >= points->points())
+      return "candidate " + std::to_string(r.candidate) + " is outside this search (" +
+             std::to_string(points->points()) + " points)";
+    const Candidate p = points->point(r.candidate);
+    if (p.gait_index != r.gait_index || p.values != c.values)
+      return "candidate " + std::to_string(r.candidate) + " is another point than the line's " +
+             point_json(spec, c).dump();
+  }
+  const std::string id = run_id(scenario_for(spec, base, c));
+  if (id != r.run_id)
+    return "run " + r.run_id + " (candidate " + std::to_string(r.candidate) + ", replicate " +
+           std::to_string(r.replicate) + rung_text(r.rung) + ") is not this search's (its fields give " + id +
+           ")";
+  return std::nullopt;
+}
+
+}  // namespace
+
 engine::RecordFilter record_filter(const SearchSpec& spec) {
   std::shared_ptr<const Sampler> sampler = make_sampler(spec);
+  std::shared_ptr<const IndexedSampler> points = make_point_set(spec);
   auto bases = std::make_shared<std::vector<engine::Scenario>>();
   for (std::size_t g = 0; g < spec.gaits.size(); ++g) bases->push_back(base_scenario(spec, g));
-  return [&spec, sampler, bases](const engine::RunRecord& r) -> std::optional<std::string> {
+  return [&spec, sampler, points, bases](const engine::RunRecord& r) -> std::optional<std::string> {
     if (r.gait_index >= spec.gaits.size() || spec.gaits[r.gait_index] != r.gait)
       return "gait " + r.gait + " (index " + std::to_string(r.gait_index) + ") is not one of this search's";
     const auto* fixed = dynamic_cast<const IndexedSampler*>(sampler.get());
-    if (!fixed) return std::nullopt;
+    if (!fixed) return check_adaptive(spec, points.get(), (*bases)[r.gait_index], r);
     if (r.index >= fixed->count())
       return "index " + std::to_string(r.index) + " is outside this search (" +
              std::to_string(fixed->count()) + " runs)";
@@ -27,6 +90,13 @@ engine::RecordFilter record_filter(const SearchSpec& spec) {
              id + ")";
     return std::nullopt;
   };
+}
+
+engine::SearchOutputsSpec outputs_spec(const SearchSpec& spec) {
+  engine::SearchOutputsSpec out{
+      spec.gaits, {}, spec.score, spec.replicates > 1 || spec.adaptive(), record_filter(spec)};
+  for (const Dimension& d : spec.dimensions) out.dimensions.push_back(d.name);
+  return out;
 }
 
 }  // namespace gaitsweep::search

@@ -3,6 +3,7 @@
 // a different specification after search.json was removed) must never be counted or become a "best".
 
 #include "engine/records/results_log.hpp"
+#include "engine/records/search_outputs_spec.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::search {
@@ -11,5 +12,9 @@ namespace gaitsweep::search {
 /// run_id the one the spec gives that index. For an adaptive sampler (racing, halving, CMA-ES), whose runs
 /// depend on results, the gait must be the spec's. `spec` must outlive the filter.
 [[nodiscard]] engine::RecordFilter record_filter(const SearchSpec& spec);
+
+/// What the search folder's outputs (reports/search_outputs.hpp) are computed from: the spec's gaits,
+/// dimensions and score, its filter, and whether it replicates points. `spec` must outlive it.
+[[nodiscard]] engine::SearchOutputsSpec outputs_spec(const SearchSpec& spec);
 
 }  // namespace gaitsweep::search

@@ -62,5 +62,8 @@ class IndexedSampler : public Sampler {
 
 /// The sampler the specification names: grid, random or cmaes, with racing or halving when it asks for them.
 [[nodiscard]] std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec);
+/// The fixed sequence a specification's points come from (grid or random; racing and halving draw their
+/// points from it); empty for CMA-ES, whose points depend on results.
+[[nodiscard]] std::unique_ptr<IndexedSampler> make_point_set(const SearchSpec& spec);
 
 }  // namespace gaitsweep::search

@@ -8,13 +8,15 @@
 
 namespace gaitsweep::search {
 
+std::unique_ptr<IndexedSampler> make_point_set(const SearchSpec& spec) {
+  if (spec.sampler == SamplerKind::cmaes) return nullptr;
+  if (spec.sampler == SamplerKind::random) return std::make_unique<RandomSampler>(spec);
+  return std::make_unique<GridSampler>(spec);
+}
+
 std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec) {
   if (spec.sampler == SamplerKind::cmaes) return std::make_unique<CmaesSampler>(spec);
-  std::unique_ptr<IndexedSampler> points;
-  if (spec.sampler == SamplerKind::random)
-    points = std::make_unique<RandomSampler>(spec);
-  else
-    points = std::make_unique<GridSampler>(spec);
+  std::unique_ptr<IndexedSampler> points = make_point_set(spec);
   if (spec.race) return std::make_unique<RaceSampler>(spec, std::move(points));
   if (spec.halving) return std::make_unique<HalvingSampler>(spec, std::move(points));
   return points;

@@ -80,14 +80,19 @@ SearchFolder::SearchFolder(const fs::path& dir, const SearchSpec& spec, const Sh
   }
 }
 
-engine::LogScan SearchFolder::replay(const std::function<void(const engine::RunRecord&)>& visit) {
+engine::LogScan SearchFolder::replay(const std::function<void(const engine::RunRecord&)>& visit,
+                                     const engine::RecordFilter& filter) {
   if (log_) throw std::logic_error("SearchFolder::replay called twice");
   const fs::path log_path = dir_ / "results.jsonl";
-  const engine::LogScan scan = engine::for_each_record(log_path, [&](const engine::RunRecord& r) {
-    if (runs_.count(r.run_id)) return;
-    runs_.emplace(r.run_id, Logged{keep_records_ ? std::optional<engine::RunRecord>(r) : std::nullopt});
-    visit(r);
-  });
+  // A line the filter refuses is named and never reused: its run is run again.
+  const engine::LogScan scan = engine::for_each_record(
+      log_path,
+      [&](const engine::RunRecord& r) {
+        if (runs_.count(r.run_id)) return;
+        runs_.emplace(r.run_id, Logged{keep_records_ ? std::optional<engine::RunRecord>(r) : std::nullopt});
+        visit(r);
+      },
+      filter);
   log_.emplace(log_path);  // cuts a torn tail before the first append
   return scan;
 }

@@ -34,9 +34,11 @@ class SearchFolder {
                bool keep_records);
 
   /// Reads the log once, streaming: visits the first line of each run id in file order and remembers the id
-  /// (and the record when kept). Returns the torn lines and the lines that are no run records. Call it once,
-  /// before any append.
-  engine::LogScan replay(const std::function<void(const engine::RunRecord&)>& visit);
+  /// (and the record when kept). Returns the torn lines, and the lines that are no run records or that the
+  /// filter refuses (search::record_filter: lines this search could not have written), which are never
+  /// reused. Call it once, before any append.
+  engine::LogScan replay(const std::function<void(const engine::RunRecord&)>& visit,
+                         const engine::RecordFilter& filter = {});
 
   /// What the folder knows of a run: nothing (it never ran), or that it ran, with its record when kept.
   struct Logged {

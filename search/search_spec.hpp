@@ -64,9 +64,9 @@ struct CmaesSpec {
   std::uint64_t restarts = 0;      ///< IPOP restarts (population doubled each time)
 };
 
-/// The most runs a specification may describe (10^12: about 30 000 core-years of 10 s runs); counted with
-/// checked arithmetic before anything is allocated.
-inline constexpr std::uint64_t kMaxSearchRuns = 1'000'000'000'000ull;
+/// The most runs a specification may describe (10^9: about 300 core-years of 10 s runs and a results log of
+/// over a terabyte); counted with checked arithmetic before anything is allocated.
+inline constexpr std::uint64_t kMaxSearchRuns = 1'000'000'000ull;
 
 struct SearchSpec {
   std::string description;

@@ -5,6 +5,7 @@
 #include "engine/config_error.hpp"
 #include "engine/records/run_record.hpp"
 #include "search/batch_builder.hpp"
+#include "search/record_filter.hpp"
 #include "search/sampler.hpp"
 #include "search/search_folder.hpp"
 
@@ -33,7 +34,10 @@ SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor, const
     if (r.gait_index < spec.gaits.size() && best.best(r.gait_index))
       p.best[r.gait_index] = best.best(r.gait_index)->result.objective;
   };
-  const engine::LogScan scan = folder.replay(note);
+  // The spec's own sampler: every line must be one it could have written (search/record_filter.hpp); a
+  // sampler given from outside (a test's) is not checked.
+  const engine::LogScan scan =
+      folder.replay(note, opt.sampler ? engine::RecordFilter{} : record_filter(spec));
   outcome.torn_lines = scan.torn;
   outcome.rejected = scan.rejected;
 

@@ -341,4 +341,21 @@ A1Model merge_fixed_links(const A1Model& model) {
   return out;
 }
 
+bool operator==(const CollisionShape& a, const CollisionShape& b) {
+  return a.kind == b.kind && a.size == b.size && a.X_link_shape.matrix() == b.X_link_shape.matrix() &&
+         a.source_link == b.source_link;
+}
+
+bool operator==(const ModelLink& a, const ModelLink& b) {
+  return a.name == b.name && a.parent == b.parent && a.joint_name == b.joint_name &&
+         a.joint_type == b.joint_type && a.X_parent_joint.matrix() == b.X_parent_joint.matrix() &&
+         a.axis == b.axis && a.lower == b.lower && a.upper == b.upper && a.effort == b.effort &&
+         a.mass == b.mass && a.p_link_com == b.p_link_com && a.I_com == b.I_com && a.shapes == b.shapes;
+}
+
+bool operator==(const A1Model& a, const A1Model& b) {
+  return a.links == b.links && a.motor_links == b.motor_links && a.foot_links == b.foot_links &&
+         a.foot_shapes == b.foot_shapes && a.trunk_link == b.trunk_link && a.inertia_mode == b.inertia_mode;
+}
+
 }  // namespace gaitsweep::sim

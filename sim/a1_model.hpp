@@ -93,10 +93,17 @@ struct A1Model {
 /// The text of sim/models/a1.urdf.
 [[nodiscard]] std::string_view embedded_a1_urdf();
 
+/// The same robot: every link, joint, mass property and collision shape, the motor and foot indices and the
+/// inertia mode, exactly (the self-collision memo, a cache of what follows from them, aside).
+[[nodiscard]] bool operator==(const CollisionShape& a, const CollisionShape& b);
+[[nodiscard]] bool operator==(const ModelLink& a, const ModelLink& b);
+[[nodiscard]] bool operator==(const A1Model& a, const A1Model& b);
+
 /// A rigid payload fixed to the trunk.
 struct Payload {
   double mass = 0.0;                                  ///< [kg], 0..8 in the framework's randomisation
   Eigen::Vector3d p_trunk = Eigen::Vector3d::Zero();  ///< position in the trunk frame [m]
+  bool operator==(const Payload&) const = default;
 };
 
 /// The model with a point-mass payload merged into the trunk's mass, COM and inertia (a rigid attachment).

@@ -19,6 +19,7 @@ struct SolverSettings {
   double warmstarting_factor = 0.1;
   double residual_threshold = 1e-7;  ///< least-squares residual early exit; 0 disables it
   double linear_slop = 1e-5;         ///< [m]
+  bool operator==(const SolverSettings&) const = default;
 };
 
 struct WorldConfig {
@@ -43,6 +44,8 @@ struct WorldConfig {
   Payload payload;
   bool count_solver_iterations = false;  ///< record the iterations each step used (slower)
   bool merge_fixed_links = false;  ///< simulate merge_fixed_links(model): faster, not PyBullet's link layout
+  /// Every setting, exactly: one field list (the members), so a field added here is compared too.
+  bool operator==(const WorldConfig&) const = default;
 };
 
 /// Throws ModelError naming the first invalid field.

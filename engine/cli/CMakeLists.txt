@@ -7,6 +7,7 @@ add_executable(gaitsweep
   search_command.cpp
   merge_command.cpp
   bench_command.cpp
+  optuna_peer.cpp
   plot_command.cpp
   report_command.cpp
   tables_command.cpp

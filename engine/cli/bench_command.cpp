@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <variant>
 
 #include <tbb/info.h>
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "engine/bench/bench_suite.hpp"
 #include "engine/bench/gait_checks.hpp"
 #include "engine/cli/commands.hpp"
+#include "engine/cli/optuna_peer.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
@@ -127,6 +129,20 @@ int execute(const BenchOptions& o) {
     for (const search::StrategySummary& s : r.summaries)
       std::fprintf(text, "%-26s %12.2f %9.2f%% %12.2f %8d/5\n", s.strategy.c_str(), s.cost_pct,
                    100 * s.median_regret, s.true_score, s.top5_overlap);
+    // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
+    // budget before falls cut runs short).
+    const auto optuna = run_optuna_peer(search::search_bench_space(), search::shipped_search_truth(), o.seeds,
+                                        static_cast<int>(search::shipped_search_truth()["points"].size()),
+                                        threads, std::filesystem::path(o.out) / "optuna-runs");
+    if (const auto* rows = std::get_if<nlohmann::json>(&optuna)) {
+      for (const nlohmann::json& s : (*rows)["strategies"])
+        std::fprintf(text, "%-26s %12.2f %9.2f%% %12.2f %8d/5\n",
+                     (s["strategy"].get<std::string>() + " (1 run/trial)").c_str(),
+                     s["cost_pct_of_replicated_grid"].get<double>(), 100 * s["median_regret"].get<double>(),
+                     s["median_true_score"].get<double>(), s["top5_overlap_of_two_seeds"].get<int>());
+    } else {
+      std::fprintf(text, "(no Optuna rows: %s)\n", std::get<std::string>(optuna).c_str());
+    }
     std::fprintf(text,
                  "(cost: simulated seconds, %% of the 16-replicate grid's %.0f s; medians over %d seeds)\n",
                  r.replicated_grid_seconds, o.seeds);
@@ -139,6 +155,7 @@ int execute(const BenchOptions& o) {
     std::fprintf(text, "wrote %s.png and .svg\n",
                  (std::filesystem::path(o.out) / "search_convergence").string().c_str());
     report["search"] = search::to_json(r);
+    if (const auto* rows = std::get_if<nlohmann::json>(&optuna)) report["search"]["optuna"] = *rows;
   }
   if (o.suite != "gaits" && o.suite != "search") {
     std::fprintf(text, "%-40s %12s %12s %12s  %s\n", "throughput (one process, compare as ratios)", "median",

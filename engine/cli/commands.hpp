@@ -51,7 +51,10 @@ void add_train_forwarder(CLI::App& app, int& exit_code);
 /// What a replay page shows above its view: gait, controller, terrain, duration, outcome, speed.
 nlohmann::json replay_meta(const engine::Scenario& s, const nlohmann::json& result);
 
-/// results.csv and summary.json of a finished search folder, and the per-gait table on stdout.
-void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet);
+/// results.csv and summary.json of a finished search folder, and the per-gait table on stdout. Returns the
+/// exit code: kExitFailure when some runs failed (their simulation blew up; each is recorded with its reason,
+/// and the search is complete), as `run` does for its one run; else kExitOk.
+[[nodiscard]] int write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec,
+                                       bool quiet);
 
 }  // namespace gaitsweep::cli

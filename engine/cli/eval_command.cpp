@@ -1,13 +1,10 @@
 // gaitsweep eval (in gaitsweep-train): a trained policy played for some episodes, measured as runs.
 
 #include <cstdio>
-#include <map>
 #include <memory>
 
 #include "engine/cli/commands.hpp"
-#include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
-#include "engine/json_input.hpp"
 #include "engine/rl/learn/training_setup.hpp"
 
 namespace gaitsweep::cli {
@@ -23,26 +20,14 @@ struct EvalOptions {
 
 int eval(const EvalOptions& o) {
   const std::filesystem::path dir(o.dir);
-  const std::filesystem::path id_file = dir / "train.json";
-  engine::require_input_file(id_file, "the training folder's train.json");
+  const engine::rl::TrainingFolder folder = engine::rl::read_training_folder(dir);
   if (!o.json_file.empty()) engine::require_output_file(o.json_file, "--json");
   if (!o.trace_file.empty()) engine::require_output_file(o.trace_file, "--trace");
-  const nlohmann::json id =
-      engine::parse_json_input(engine::read_file(id_file, "train.json"), id_file.string());
-  std::map<std::string, double> settings;
-  try {
-    for (const auto& [k, v] : id.at("set").items()) settings[k] = v.get<double>();
-    const engine::rl::TrainingSetup u = engine::rl::make_training_setup(
-        id.at("task").get<std::string>(), id.at("algo").get<std::string>(),
-        id.at("observation").get<std::string>(), id.at("action").get<std::string>(), settings);
-    const nlohmann::json e = engine::rl::evaluate_policy(u, dir, id.at("seed").get<std::uint64_t>(),
-                                                         o.episodes, o.trace_file, o.trace_every);
-    engine::rl::print_evaluation(e);
-    if (!o.json_file.empty()) engine::write_file(o.json_file, e.dump(2) + "\n");
-    if (!o.trace_file.empty()) std::printf("wrote %s (the first episode)\n", o.trace_file.c_str());
-  } catch (const nlohmann::json::exception& e) {
-    throw engine::ConfigError(id_file.string() + " is no gaitsweep train.json: " + e.what());
-  }
+  const nlohmann::json e =
+      engine::rl::evaluate_policy(folder.setup, dir, folder.seed, o.episodes, o.trace_file, o.trace_every);
+  engine::rl::print_evaluation(e);
+  if (!o.json_file.empty()) engine::write_file(o.json_file, e.dump(2) + "\n");
+  if (!o.trace_file.empty()) std::printf("wrote %s (the first episode)\n", o.trace_file.c_str());
   return kExitOk;
 }
 

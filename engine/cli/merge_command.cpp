@@ -34,8 +34,7 @@ void add_merge_command(CLI::App& app, int& exit_code) {
     const std::string merged = (std::filesystem::path(o->out) / "search.json").string();
     const nlohmann::json record = engine::parse_json_input(engine::read_file(merged, "--out"), merged);
     const search::SearchSpec spec = search::parse_search_spec(record["spec"], o->out + "/search.json");
-    write_search_outputs(o->out, spec, o->quiet);
-    exit_code = kExitOk;
+    exit_code = write_search_outputs(o->out, spec, o->quiet);
   });
 }
 

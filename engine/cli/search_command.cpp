@@ -186,21 +186,16 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
                  o.out.c_str());
     return kExitInterrupted;
   }
-  write_search_outputs(o.out, spec, o.quiet);
-  return kExitOk;
+  return write_search_outputs(o.out, spec, o.quiet);
 }
 
 }  // namespace
 
-void write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet) {
-  reports::SearchOutputsSpec out{
-      spec.gaits, {}, spec.score, spec.replicates > 1 || spec.adaptive(), search::record_filter(spec)};
-  for (const search::Dimension& d : spec.dimensions) out.dimensions.push_back(d.name);
-  const nlohmann::json summary = reports::write_search_outputs(dir, out);
-  if (summary.contains("rejected"))
-    for (const nlohmann::json& why : summary["rejected"])
-      std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.get<std::string>().c_str());
-  if (quiet) return;
+namespace {
+
+// The table of the search's outcome on stdout.
+void print_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec,
+                          const engine::SearchOutputsSpec& out, const nlohmann::json& summary) {
   std::printf("%llu runs in %s\n", static_cast<unsigned long long>(summary["runs"].get<std::uint64_t>()),
               dir.string().c_str());
   auto point_text = [](const nlohmann::json& point) {
@@ -249,6 +244,26 @@ void write_search_outputs(const std::filesystem::path& dir, const search::Search
   }
   std::printf("wrote %s, %s, %s\n", (dir / "results.jsonl").string().c_str(),
               (dir / "results.csv").string().c_str(), (dir / "summary.json").string().c_str());
+}
+
+}  // namespace
+
+int write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet) {
+  const engine::SearchOutputsSpec out = search::outputs_spec(spec);
+  const nlohmann::json summary = reports::write_search_outputs(dir, out);
+  if (summary.contains("rejected"))
+    for (const nlohmann::json& why : summary["rejected"])
+      std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.get<std::string>().c_str());
+  if (!quiet) print_search_outputs(dir, spec, out, summary);
+  std::uint64_t failed = 0;
+  for (const nlohmann::json& g : summary["by_gait"]) failed += g["failed"].get<std::uint64_t>();
+  if (failed == 0) return kExitOk;
+  std::fprintf(stderr,
+               "gaitsweep: %llu of %llu runs failed (their simulation blew up; each reason is in "
+               "results.jsonl, \"failure\"); the search is complete (exit 1)\n",
+               static_cast<unsigned long long>(failed),
+               static_cast<unsigned long long>(summary["runs"].get<std::uint64_t>()));
+  return kExitFailure;
 }
 
 void add_search_command(CLI::App& app, int& exit_code) {

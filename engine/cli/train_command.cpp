@@ -2,6 +2,8 @@
 // checkpoints that a killed training resumes from, its curves (curves.csv and the figures) and an evaluation
 // of the result (engine/rl/learn/training_setup.hpp).
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -66,17 +68,60 @@ reports::CurvesRow curves_row(const engine::rl::IterationStats& s) {
 
 // curves.csv holds exactly the iterations up to the checkpoint: rows a killed training wrote after its last
 // checkpoint are dropped (the resumed training writes them again, the same).
+// A file that lacks some of them (deleted, cut short, only its header) is named: those rows cannot be
+// recomputed, and a resumed training would leave a hole in its curves without a word.
 void truncate_curves(const std::filesystem::path& p, long iterations) {
-  if (!std::filesystem::exists(p)) return;
   if (iterations == 0) {
-    std::filesystem::remove(p);
+    if (std::filesystem::exists(p)) std::filesystem::remove(p);
     return;
   }
+  const std::string restore = "; the checkpoint is at iteration " + std::to_string(iterations) +
+                              ": restore the file, or train again into another --out";
+  if (!std::filesystem::exists(p)) throw engine::ConfigError(p.string() + " is missing" + restore);
   const reports::Curves c = reports::read_curves(p);
   std::string kept = reports::curves_header(c.diagnostic_names);
-  for (const reports::CurvesRow& r : c.rows)
-    if (r.iteration <= iterations) kept += reports::curves_line(r);
+  long expected = 1;
+  for (const reports::CurvesRow& r : c.rows) {
+    if (r.iteration > iterations) break;
+    if (r.iteration != expected)
+      throw engine::ConfigError(p.string() + " has iteration " + std::to_string(r.iteration) + " where " +
+                                std::to_string(expected) + " belongs" + restore);
+    kept += reports::curves_line(r);
+    ++expected;
+  }
+  if (expected <= iterations)
+    throw engine::ConfigError(p.string() + " holds " + std::to_string(expected - 1) + " of the " +
+                              std::to_string(iterations) + " iterations" + restore);
   engine::write_file(p, kept);
+}
+
+std::string gigabytes(double bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f GB", bytes / 1e9);
+  return buf;
+}
+std::string megabytes(double bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f MB", bytes / 1e6);
+  return buf;
+}
+
+// A training that would not fit this machine's memory is refused before it allocates anything; one that
+// holds more than a gigabyte says so.
+void check_memory(const engine::rl::TrainingMemory& m, const TrainOptions& o) {
+  const double physical =
+      static_cast<double>(::sysconf(_SC_PHYS_PAGES)) * static_cast<double>(::sysconf(_SC_PAGESIZE));
+  const std::string what = std::to_string(o.envs) + " environments x " +
+                           megabytes(engine::rl::kEnvironmentBytes) + " = " + gigabytes(m.environments) +
+                           ", and the " + (o.algo == "sac" ? "replay" : "rollout") + " buffer " +
+                           gigabytes(m.buffer);
+  if (physical > 0 && m.total() > 0.8 * physical)
+    throw engine::ConfigError("--envs " + std::to_string(o.envs) + ": the training would hold about " +
+                              gigabytes(m.total()) + " (" + what + "), more than 80 % of this machine's " +
+                              gigabytes(physical) + "; use fewer --envs or a smaller n_steps / buffer_size");
+  if (m.total() > 1e9 && !o.quiet)
+    std::fprintf(stderr, "train: this training holds about %s of memory (%s)\n", gigabytes(m.total()).c_str(),
+                 what.c_str());
 }
 
 int train(const TrainOptions& o) {
@@ -88,6 +133,8 @@ int train(const TrainOptions& o) {
   const engine::rl::PpoConfig& ppo = u.ppo;
   const engine::rl::SacConfig& sac_config = u.sac_config;
   const bool sac = u.sac;
+
+  check_memory(engine::rl::training_memory(u, o.envs, o.steps), o);
 
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
@@ -115,6 +162,13 @@ int train(const TrainOptions& o) {
 
   const std::filesystem::path checkpoint = dir / "checkpoint.pt";
   const std::filesystem::path curves = dir / "curves.csv";
+  if (std::filesystem::exists(checkpoint)) {  // copied from another folder: refused, naming what differs
+    const std::string trained = engine::rl::checkpoint_identity(checkpoint);
+    if (!trained.empty() && trained != id.dump())
+      throw engine::ConfigError("checkpoint " + checkpoint.string() +
+                                " belongs to another training; this one has (the checkpoint's): " +
+                                engine::json_difference(id, nlohmann::json::parse(trained)));
+  }
   const long done = engine::rl::checkpoint_iteration(checkpoint);
   truncate_curves(curves, done);
   if (done > 0 && !o.quiet)
@@ -133,6 +187,7 @@ int train(const TrainOptions& o) {
   run.seed = o.seed;
   run.checkpoint_every = o.checkpoint_every;
   run.checkpoint = checkpoint;
+  run.identity = id.dump();
   run.on_iteration = [&](const engine::rl::IterationStats& s) {
     if (need_header) {
       need_header = false;

@@ -97,13 +97,20 @@ std::optional<RunRecord> parse_line(const std::filesystem::path& path, std::size
 
 }  // namespace
 
-LogScan for_each_record(const std::filesystem::path& path,
-                        const std::function<void(const RunRecord&)>& visit) {
+LogScan for_each_record(const std::filesystem::path& path, const std::function<void(const RunRecord&)>& visit,
+                        const RecordFilter& filter) {
   LogScan scan;
   for_each_line(
       path,
       [&](std::streamoff, std::size_t number, const std::string& text) {
-        if (std::optional<RunRecord> r = parse_line(path, number, text, scan)) visit(*r);
+        std::optional<RunRecord> r = parse_line(path, number, text, scan);
+        if (!r) return;
+        if (filter)
+          if (const std::optional<std::string> why = filter(*r)) {
+            scan.rejected.push_back(path.string() + ":" + std::to_string(number) + ": " + *why);
+            return;
+          }
+        visit(*r);
       },
       scan.torn);
   return scan;

@@ -30,9 +30,10 @@ struct LogScan {
 /// Decides whether a record belongs to the folder's search: empty to accept it, else why not.
 using RecordFilter = std::function<std::optional<std::string>(const RunRecord&)>;
 
-/// Visits every run record of the log in file order, streaming. Returns what it skipped.
-LogScan for_each_record(const std::filesystem::path& path,
-                        const std::function<void(const RunRecord&)>& visit);
+/// Visits every run record of the log in file order, streaming. Returns what it skipped: with a filter, the
+/// lines it refuses are rejected ("FILE:LINE: why") and never visited.
+LogScan for_each_record(const std::filesystem::path& path, const std::function<void(const RunRecord&)>& visit,
+                        const RecordFilter& filter = {});
 
 /// Visits every run record in index order (stable for equal indices), holding only file offsets in memory.
 /// Returns how many it visited; *scan (if given) gets what it skipped.

@@ -3,7 +3,9 @@
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+#include <string>
 
+#include "engine/config_error.hpp"
 #include "engine/fall_rules.hpp"
 
 namespace gaitsweep::engine::rl {
@@ -86,6 +88,13 @@ void A1Env::reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs, T
 
 EnvStep A1Env::step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<Eigen::VectorXd> obs) {
   if (ended_ || !rollout_) throw std::logic_error("A1Env::step outside reset() .. the episode's end");
+  if (action.size() != kActionSize)
+    throw ConfigError("action has " + std::to_string(action.size()) + " values; expected " +
+                      std::to_string(kActionSize) + " (three per leg, FR FL RR RL, each in [-1, 1])");
+  for (Eigen::Index i = 0; i < action.size(); ++i)
+    if (!std::isfinite(action[i]))
+      throw ConfigError("action[" + std::to_string(i) + "] = " + std::to_string(action[i]) +
+                        " is not a number; expected a finite value in [-1, 1]");
   EnvStep r;
   policy_->set_targets(action_targets(config_.action, action));
   const sim::SimState& st = rollout_->state();

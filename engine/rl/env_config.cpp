@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
 #include "gaits/field.hpp"
 
 namespace gaitsweep::engine::rl {
@@ -187,6 +188,16 @@ void validate(const EnvConfig& c) {
     throw ConfigError("env: friction_min = " + str(c.randomisation.friction_min) +
                       " exceeds friction_max = " + str(c.randomisation.friction_max) +
                       "; accepted: friction_min <= friction_max");
+}
+
+EnvConfig make_env_config(std::string_view task, std::string_view observation, std::string_view action,
+                          const std::map<std::string, double>& fields) {
+  EnvConfig c = task_defaults(parse_enum<Task>("task", task));
+  if (!observation.empty()) c.observation = parse_enum<ObservationSpace>("observation", observation);
+  if (!action.empty()) c.action = parse_enum<ActionSpace>("action", action);
+  for (const auto& [name, value] : fields) set_env_field(c, name, value);
+  validate(c);
+  return c;
 }
 
 }  // namespace gaitsweep::engine::rl

@@ -4,6 +4,7 @@
 // tasks; set_env_field() changes one field by name (gaitsweep train --set NAME=VALUE).
 
 #include <array>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -56,5 +57,10 @@ void set_env_field(EnvConfig& c, std::string_view name, double value);
 [[nodiscard]] std::vector<std::string> env_field_names();
 /// Throws ConfigError for the first field out of range.
 void validate(const EnvConfig& c);
+
+/// A task's defaults (task: straight | rough), with the observation and action spaces named (empty: the
+/// task's) and each of `fields` set by name (set_env_field), validated. ConfigError naming what is wrong.
+[[nodiscard]] EnvConfig make_env_config(std::string_view task, std::string_view observation,
+                                        std::string_view action, const std::map<std::string, double>& fields);
 
 }  // namespace gaitsweep::engine::rl

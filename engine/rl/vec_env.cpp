@@ -1,6 +1,8 @@
 #include "engine/rl/vec_env.hpp"
 
+#include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -48,7 +50,14 @@ void VecEnv::reset_all(RowMatrix& obs) {
 void VecEnv::step(const RowMatrix& actions, RowMatrix& obs, VecStep& out) {
   const int n = size();
   if (actions.rows() != n || actions.cols() != kActionSize)
-    throw std::invalid_argument("VecEnv::step: actions must be num_envs x 12");
+    throw std::invalid_argument("VecEnv::step: actions must be " + std::to_string(n) +
+                                " x 12 (num_envs x 12); got " + std::to_string(actions.rows()) + " x " +
+                                std::to_string(actions.cols()));
+  for (Eigen::Index i = 0; i < actions.rows(); ++i)  // refused before any environment steps
+    for (Eigen::Index j = 0; j < actions.cols(); ++j)
+      if (!std::isfinite(actions(i, j)))
+        throw std::invalid_argument("VecEnv::step: actions[" + std::to_string(i) + ", " + std::to_string(j) +
+                                    "] is not a number; expected finite values in [-1, 1]");
   obs.resize(n, observation_size());
   out.reward.setZero(n);
   out.terminated.assign(static_cast<std::size_t>(n), 0);

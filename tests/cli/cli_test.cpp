@@ -30,10 +30,12 @@ fs::path work_dir() {
 }
 using gaitsweep::testing::slurp;
 
-Outcome gaitsweep(const std::string& args) {
+// Runs gaitsweep ARGS; with a bound, coreutils' timeout ends it after that many seconds (exit 124).
+Outcome gaitsweep(const std::string& args, int bound_seconds = 0) {
   const fs::path out = work_dir() / "stdout.txt", err = work_dir() / "stderr.txt";
-  const std::string cmd =
-      std::string(GAITSWEEP_BIN) + " " + args + " >" + out.string() + " 2>" + err.string();
+  const std::string cmd = (bound_seconds > 0 ? "timeout " + std::to_string(bound_seconds) + " " : "") +
+                          std::string(GAITSWEEP_BIN) + " " + args + " >" + out.string() + " 2>" +
+                          err.string();
   const int status = std::system(cmd.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -231,6 +233,67 @@ TEST(Cli, DryRunCountsTheSeedGrid) {
   EXPECT_NE(o.out.find("% fell"), std::string::npos) << o.out;
 }
 
+// Issue 26, class 5: --baseline takes a gait's own variant ("hand": trot/hand beside trot) or any preset's
+// name ("pronk": the pronk preset beside every gait), where "pronk" used to be refused as "trot/pronk".
+TEST(Cli, ReportBaselinesAreVariantsOrPresets) {
+  const fs::path dir = work_dir() / "baselines";
+  fs::remove_all(dir);
+  ASSERT_EQ(gaitsweep("search --preset smoke --quiet --out " + dir.string()).code, 0);
+  const Outcome o =
+      gaitsweep("report " + dir.string() + " --baseline pronk --baseline hand --baseline-replicates 2");
+  EXPECT_EQ(o.code, 0) << o.err;
+  const std::string md = slurp(dir / "report.md");
+  EXPECT_NE(md.find("| trot | pronk |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| walk | pronk |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| trot | trot/hand |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| walk | walk/hand |"), std::string::npos) << md;
+  const Outcome bad = gaitsweep("report " + dir.string() + " --baseline canter");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("'canter' is unknown"), std::string::npos) << bad.err;
+}
+
+// Issue 26, class 6: a search in which runs failed (their simulation blew up) says so in its exit code, as
+// run does: 1, after writing every output, the failures counted in summary.json. Here one logged run is
+// made a failure (a blown-up simulation is hard to provoke on purpose) and the completed search resumed.
+TEST(Cli, ASearchWithFailedRunsExitsOne) {
+  const fs::path dir = work_dir() / "failed_runs";
+  fs::remove_all(dir);
+  ASSERT_EQ(gaitsweep("search --preset smoke --quiet --out " + dir.string()).code, 0);
+  std::string log = slurp(dir / "results.jsonl");
+  const std::size_t at = log.find("\"status\":\"finished\"");
+  ASSERT_NE(at, std::string::npos);
+  log.replace(at, 19, "\"failure\":\"a blown-up simulation\",\"status\":\"failed\"");
+  write(dir / "results.jsonl", log);
+  const Outcome o = gaitsweep("search --preset smoke --out " + dir.string());
+  EXPECT_EQ(o.code, 1) << o.err;
+  EXPECT_NE(o.err.find("1 of 24 runs failed"), std::string::npos) << o.err;
+  const std::string summary = slurp(dir / "summary.json");
+  EXPECT_NE(summary.find("\"failed\": 1"), std::string::npos) << summary;
+  EXPECT_NE(o.out.find("24 runs in"), std::string::npos) << o.out;  // the outputs were written
+}
+
+// A dry run costs what its calibration costs, whatever the run count: 9.6e8 runs are counted and sampled in
+// the time of 32 short runs (30 s is a bound no working dry run comes near; the run-by-run walk took
+// minutes), and a count past the cap is refused before anything runs.
+TEST(Cli, DryRunOfHugeCountsIsBoundedAndTheCapIsNamed) {
+  const fs::path spec = work_dir() / "huge.json";
+  write(spec, R"({"gaits": ["trot"], "base": {"duration": 0.05}, "replicates": 240000000,
+                  "dimensions": [{"name": "g_c", "values": [0.04, 0.05]}, {"name": "h", "values": [0.25, 0.26]}]})");
+  Outcome o = gaitsweep("search --spec " + spec.string() + " --out " + (work_dir() / "huge").string() +
+                            " --dry-run --threads 2",
+                        30);
+  EXPECT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("960000000 runs (960000000 per gait x 1 gaits"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("calibration: 32 runs spread over the space"), std::string::npos) << o.out;
+  write(
+      spec,
+      R"({"gaits": ["trot"], "replicates": 4294967296, "dimensions": [{"name": "g_c", "values": [0.04]}]})");
+  o = gaitsweep("search --spec " + spec.string() + " --out " + (work_dir() / "huge2").string() +
+                " --dry-run");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("more than 1000000000 runs"), std::string::npos) << o.err;
+}
+
 }  // namespace
 
 namespace {
@@ -245,12 +308,22 @@ TEST(CliBench, GaitSuitePassesTheShippedExpectationsAndWritesJunit) {
   nlohmann::json j = nlohmann::json::parse(slurp(json));
   EXPECT_GE(j["gait_checks"].size(), 20u);
   // Issue 26, class 5: --compare reads a gaits baseline's values; a baseline of another suite is refused.
-  Outcome c = gaitsweep("bench --suite gaits --compare " + json.string());
+  // The comparisons run the trot's checks only (an expectations file of one preset): the same code, a
+  // fraction of the runs.
+  const fs::path trot_only = work_dir() / "trot_expectations.json";
+  nlohmann::json expectations = nlohmann::json::parse(
+      slurp(fs::path(GAITSWEEP_SOURCE_DIR) / "engine" / "bench" / "gait_expectations.json"));
+  ASSERT_EQ(expectations["checks"][0]["preset"], "trot");
+  expectations["checks"] = nlohmann::json::array({expectations["checks"][0]});
+  write(trot_only, expectations.dump());
+  const std::string gaits = "bench --suite gaits --expectations " + trot_only.string() + " --compare ";
+  Outcome c = gaitsweep(gaits + json.string());
   EXPECT_EQ(c.code, 0) << c.out << c.err;  // deterministic runs: every value equals its baseline
+  ASSERT_EQ(j["gait_checks"][0]["name"].get<std::string>().rfind("trot.", 0), 0u) << j["gait_checks"][0];
   j["gait_checks"][0]["value"] = j["gait_checks"][0]["value"].get<double>() * 2 + 1;
   const fs::path moved = work_dir() / "bench_moved.json", other = work_dir() / "bench_throughput.json";
   write(moved, j.dump());
-  c = gaitsweep("bench --suite gaits --compare " + moved.string());
+  c = gaitsweep(gaits + moved.string());
   EXPECT_EQ(c.code, 1) << c.out << c.err;
   EXPECT_NE(c.out.find("against a baseline of"), std::string::npos) << c.out;
   write(other, R"({"figures": {"standing_steps_per_s_300": {"median": 1}}})");

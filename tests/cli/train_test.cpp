@@ -318,6 +318,83 @@ TEST(Train, ASearchFolderIsNotATrainingFolder) {
   EXPECT_FALSE(fs::exists(dir / "train.json"));
 }
 
+// Issue 26, class 4: a training that cannot fit the machine is refused before it allocates anything, with
+// what it would hold (1024 worlds of 7.5 MB and a rollout of 2^20 steps per environment: ~380 GB).
+TEST(Train, ATrainingBeyondTheMachinesMemoryIsRefusedBeforeItStarts) {
+  const fs::path dir = work_dir() / "huge";
+  fs::remove_all(dir);
+  const Outcome o = gaitsweep("train --steps 64 --envs 1024 --set n_steps=1048576 --out " + dir.string());
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("--envs 1024: the training would hold about 3"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("1024 environments x 7.5 MB = 7.7 GB, and the rollout buffer 3"), std::string::npos)
+      << o.err;
+  EXPECT_NE(o.err.find("more than 80 % of this machine's"), std::string::npos) << o.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+// Issue 26, class 5: a checkpoint carries the train.json it was trained under. eval refuses a train.json
+// edited since (here the action space: the policy would act in a space it never learned), naming the field;
+// a resume refuses a checkpoint of another training (another observation size: before, a raw LibTorch
+// error with its backtrace).
+TEST(Train, ACheckpointBelongsToItsTrainingAndSaysSo) {
+  const fs::path a = work_dir() / "belongs_a", b = work_dir() / "belongs_b";
+  fs::remove_all(a);
+  fs::remove_all(b);
+  ASSERT_EQ(gaitsweep(small_args(a) + " --no-eval").code, 0);
+  ASSERT_EQ(gaitsweep("eval " + a.string() + " --episodes 1").code, 0);
+  std::string id = slurp(a / "train.json");
+  const std::size_t at = id.find("\"cartesian\"");
+  ASSERT_NE(at, std::string::npos) << id;
+  std::ofstream(a / "train.json") << id.replace(at, 11, "\"joint\"");
+  Outcome o = gaitsweep("eval " + a.string() + " --episodes 1");
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("train.json was changed after the training"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("action \"joint\" (\"cartesian\")"), std::string::npos) << o.err;
+
+  ASSERT_EQ(gaitsweep(small_args(b) + " --observation full73 --no-eval").code, 0);
+  fs::copy_file(a / "checkpoint.pt", b / "checkpoint.pt", fs::copy_options::overwrite_existing);
+  o = gaitsweep(small_args(b) + " --observation full73 --no-eval");
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("belongs to another training"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("observation \"full73\" (\"joints28\")"), std::string::npos) << o.err;
+  EXPECT_EQ(o.err.find("Exception raised from"), std::string::npos) << o.err;  // no LibTorch backtrace
+}
+
+// Issue 26, class 5: on resume, curves.csv must hold every iteration up to the checkpoint; cut short, only
+// its header, or deleted, it is named (the rows cannot be recomputed), where the resumed training used to
+// leave a hole in its curves without a word. Restored, the training resumes.
+TEST(Train, CurvesThatLostIterationsAreNamedOnResume) {
+  const fs::path dir = work_dir() / "curves_lost";
+  fs::remove_all(dir);
+  ASSERT_EQ(gaitsweep(small_args(dir) + " --no-eval").code, 0);
+  const std::string whole = slurp(dir / "curves.csv");
+  ASSERT_EQ(rows(dir / "curves.csv"), 16);
+  std::string more = small_args(dir) + " --no-eval";  // twice the steps: the training resumes
+  more.replace(more.find("--steps 4096"), 12, "--steps 8192");
+  const std::string header = whole.substr(0, whole.find('\n') + 1);
+  struct Case {
+    std::string text, expect;
+  };
+  const Case cases[] = {
+      {whole.substr(0, whole.size() / 2), "holds "},  // cut mid-line: the torn row and the rest are gone
+      {header, "holds 0 of the 16 iterations"},
+      {"", "is missing"},
+  };
+  for (const Case& c : cases) {
+    if (c.expect == "is missing")
+      fs::remove(dir / "curves.csv");
+    else
+      std::ofstream(dir / "curves.csv", std::ios::binary) << c.text;
+    const Outcome o = gaitsweep(more);
+    EXPECT_EQ(o.code, 2) << c.expect << ": " << o.err;
+    EXPECT_NE(o.err.find("curves.csv " + c.expect), std::string::npos) << o.err;
+    EXPECT_NE(o.err.find("the checkpoint is at iteration 16"), std::string::npos) << o.err;
+  }
+  std::ofstream(dir / "curves.csv", std::ios::binary) << whole;
+  ASSERT_EQ(gaitsweep(more).code, 0);
+  EXPECT_EQ(rows(dir / "curves.csv"), 32);
+}
+
 // Issue 26, class 5: a train.json that is no object is named, not a raw JSON type error.
 TEST(Train, ATrainJsonThatIsNoObjectIsNamed) {
   const fs::path dir = work_dir() / "array_id";

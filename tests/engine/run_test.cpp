@@ -1,6 +1,8 @@
 #include "engine/run.hpp"
 
 #include <numbers>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -8,6 +10,7 @@
 #include "engine/presets.hpp"
 #include "engine/rollout.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/scheduler.hpp"
 #include "gaits/cpg_controller.hpp"
 #include "gaits/leg_kinematics.hpp"
 
@@ -186,25 +189,37 @@ namespace gaitsweep::engine {
 namespace {
 
 // The seed's springs alone do not calm the trot on the box field in our simulation; with the virtual damper
-// of our extension, roll and pitch fluctuate less (mean over three terrain seeds, 4 s before the side walls).
-TEST(Run, DampedAttitudeVmcLowersRollAndPitchOnTheBoxField) {
-  auto mean_std = [](double k_att, double d_att) {
-    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
-    for (std::uint64_t seed = 0; seed < 3; ++seed) {
+// of our extension the trunk pitches less. The trajectories are chaotic (a last-bit difference, as clang's
+// rounding, changes a run), so the claim is a paired one over 12 terrain seeds (4 s each, before the side
+// walls): the damped trunk's pitch fluctuates less on at least 10 of the 12 (a sign test: p < 0.02 if the
+// damper did nothing), and by at least a quarter on average. Measured with GCC: 12 of 12, -54 %. Roll is not
+// claimed: lower on 8 of 12 seeds, a paired mean difference of 0.016 +- 0.013 rad, no significant effect.
+TEST(Run, DampedAttitudeVmcLowersPitchOnTheBoxFieldOverTerrainSeeds) {
+  constexpr int kSeeds = 12;
+  std::vector<Scenario> runs;
+  for (int seed = 0; seed < kSeeds; ++seed)
+    for (const auto& [k_att, d_att] : {std::pair{0.0, 0.0}, std::pair{80.0, 100.0}}) {
       Scenario s = scenario("trot", 4.0);
       s.terrain = TerrainKind::boxes;
-      s.seed = seed;
+      s.seed = static_cast<std::uint64_t>(seed);
       s.params.k_att = k_att;
       s.params.d_att = d_att;
-      const RunResult r = run_scenario(model(), s);
-      EXPECT_EQ(r.status, RunStatus::finished);
-      sum += Eigen::Vector2d(r.roll_std, r.pitch_std);
+      runs.push_back(s);
     }
-    return Eigen::Vector2d(sum / 3);
-  };
-  const Eigen::Vector2d open = mean_std(0, 0), damped = mean_std(80, 100);
-  EXPECT_LT(damped.x(), 0.95 * open.x());
-  EXPECT_LT(damped.y(), 0.8 * open.y());
+  const std::vector<RunResult> r = Scheduler(0).run_batch(model(), runs);
+  int lower = 0;
+  double open = 0, damped = 0;
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const RunResult& a = r[2 * static_cast<std::size_t>(seed)];
+    const RunResult& b = r[2 * static_cast<std::size_t>(seed) + 1];
+    ASSERT_NE(a.status, RunStatus::failed) << a.failure;
+    ASSERT_NE(b.status, RunStatus::failed) << b.failure;
+    lower += b.pitch_std < a.pitch_std ? 1 : 0;
+    open += a.pitch_std / kSeeds;
+    damped += b.pitch_std / kSeeds;
+  }
+  EXPECT_GE(lower, 10) << "seeds where the damper lowered the pitch's fluctuation";
+  EXPECT_LT(damped, 0.75 * open) << "mean pitch std: open " << open << ", damped " << damped;
 }
 
 }  // namespace

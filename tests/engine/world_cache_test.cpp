@@ -59,8 +59,32 @@ TEST(WorldCache, DifferentWorldsAreNotConfused) {
   EXPECT_NE(ra, rc);
   EXPECT_EQ(to_json(run_scenario(model(), a, nullptr, &cache)).dump(), ra);
   EXPECT_EQ(cache.builds(), 4u);
-  EXPECT_NE(world_key(model(), sim::Backend::bullet, world_config(a)),
-            world_key(model(), sim::Backend::mujoco, world_config(a)));
+}
+
+// Issue 26, class 6: a world is known by the contents of what it was built from. A copy of the model at
+// another address reuses it; the same address holding an edited model (a heavier trunk) is another world,
+// where the address-keyed cache restored the old model's settled state.
+TEST(WorldCache, TheModelIsKnownByItsContentsNotItsAddress) {
+  WorldCache cache(4);
+  const Scenario a = scenario("trot", false);
+  sim::A1Model m = model();
+  const std::string first = to_json(run_scenario(m, a, nullptr, &cache)).dump();
+  const sim::A1Model copy = m;
+  EXPECT_EQ(to_json(run_scenario(copy, a, nullptr, &cache)).dump(), first);
+  EXPECT_EQ(cache.builds(), 1u);
+  EXPECT_EQ(cache.reuses(), 1u);
+  m.links[static_cast<std::size_t>(m.trunk_link)].mass += 1.0;
+  const std::string heavier = to_json(run_scenario(m, a, nullptr, &cache)).dump();
+  EXPECT_EQ(cache.builds(), 2u);
+  EXPECT_NE(heavier, first);
+  WorldCache fresh;
+  EXPECT_EQ(to_json(run_scenario(m, a, nullptr, &fresh)).dump(), heavier);  // as a fresh world runs it
+  EXPECT_FALSE(m == copy);
+  EXPECT_TRUE(copy == model());
+  sim::WorldConfig c = world_config(a), d = c;
+  EXPECT_TRUE(c == d);
+  d.solver.linear_slop *= 2;
+  EXPECT_FALSE(c == d);
 }
 
 }  // namespace

@@ -2,8 +2,10 @@
 // adaptive one written here: an interrupted-and-resumed search equals an uninterrupted one, the batch size
 // does not matter, and 1 thread equals 2 threads.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <set>
@@ -12,7 +14,9 @@
 
 #include "engine/executor.hpp"
 #include "engine/presets.hpp"
+#include "engine/records/candidate_table.hpp"
 #include "engine/records/results_log.hpp"
+#include "search/record_filter.hpp"
 #include "search/sampler.hpp"
 #include "search/sweep.hpp"
 #include "test_support.hpp"
@@ -281,6 +285,90 @@ TEST(SamplerContract, AnAdaptiveSamplerRefusesShards) {
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be split into independent shards"), std::string::npos);
+  }
+}
+
+// An adaptive search's log is checked line by line as a grid's is: each line's run id is recomputed from the
+// candidate, replicate and rung it states and the point the sampler gives that candidate. A tampered line is
+// named (FILE:LINE: why), never counted, and its run is run again, so the resumed folder equals the
+// untouched one.
+TEST(SamplerContract, TamperedAdaptiveLinesAreNamedNeverCountedAndRunAgain) {
+  const std::vector<Case> cases = registry();
+  const std::string grid_log = sweep(cases[0], "tamper_grid_source", 64);
+  const nlohmann::json grid_line = nlohmann::json::parse(grid_log.substr(0, grid_log.find('\n')));
+  for (const std::string name : {"race", "halving", "cmaes"}) {
+    const Case& c = *std::find_if(cases.begin(), cases.end(), [&](const Case& k) { return k.name == name; });
+    const std::string reference = sweep(c, "tamper_" + name + "_ref", 64);
+    const SearchSpec spec = spec_for(name);
+    std::vector<nlohmann::json> lines;
+    for (std::size_t at = 0, next; (next = reference.find('\n', at)) != std::string::npos; at = next + 1)
+      lines.push_back(nlohmann::json::parse(reference.substr(at, next - at)));
+    ASSERT_GT(lines.size(), 12u) << name;
+    // Edits a real line (its run is then missing) or adds a forged one.
+    std::vector<nlohmann::json> tampered = lines;
+    std::vector<std::string> expect;  // a word of each rejection, in line order
+    ASSERT_EQ(lines[1].value("replicate", 0), 1) << name;
+    tampered[1]["replicate"] = 0;  // the run claimed as another replicate of its point
+    expect.push_back("is not this search's");
+    if (name != "cmaes") {
+      tampered[3]["candidate"] =
+          (lines[3].value("candidate", lines[3]["index"].get<std::uint64_t>()) + 1) % 25;
+      expect.push_back("is another point");
+    } else {
+      tampered[3]["point"]["g_c"] = lines[3]["point"]["g_c"].get<double>() + 1e-3;  // another point
+      expect.push_back("is not this search's");
+    }
+    if (name == "halving") {
+      tampered[5]["rung"] = 0.03;  // a duration no rung has
+      expect.push_back("halving.durations");
+    } else {
+      tampered[5]["rung"] = 0.02;  // a rung in a search without halving
+      expect.push_back("without halving");
+    }
+    nlohmann::json forged = lines[7];  // the best objective ever, on a made-up run id
+    forged["objective"] = 999.0;
+    forged["run_id"] = "0123456789abcdef";
+    tampered.push_back(forged);
+    expect.push_back("is not this search's");
+    nlohmann::json fifth = grid_line;  // a grid search's line, as a replicate the search never asks
+    fifth["replicate"] = 9;
+    tampered.push_back(fifth);
+    expect.push_back("is outside this search");
+
+    const fs::path dir = testing::scratch_dir("contract") / ("tamper_" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    fs::copy_file(testing::scratch_dir("contract") / ("tamper_" + name + "_ref") / "search.json",
+                  dir / "search.json");
+    std::string text;
+    for (const nlohmann::json& j : tampered) text += j.dump() + "\n";
+    std::ofstream(dir / "results.jsonl", std::ios::binary) << text;
+
+    SyntheticExecutor executor(nullptr, -1);
+    SweepOptions o;  // the spec's own sampler, as gaitsweep search runs it
+    o.out_dir = dir;
+    const SweepOutcome out = run_sweep(spec, executor, o);
+    ASSERT_EQ(out.rejected.size(), expect.size()) << name;
+    const std::vector<std::size_t> numbers = {2, 4, 6, lines.size() + 1, lines.size() + 2};
+    for (std::size_t k = 0; k < expect.size(); ++k) {
+      const std::string& why = out.rejected[k];
+      EXPECT_NE(why.find("results.jsonl:" + std::to_string(numbers[k]) + ": "), std::string::npos)
+          << name << ": " << why;
+      EXPECT_NE(why.find(expect[k]), std::string::npos) << name << ": " << why;
+    }
+    EXPECT_EQ(out.progress.ran, 3u) << name;  // the three edited runs, and nothing else, ran again
+    // What the folder reports equals what the untouched search reports.
+    const auto table = [&](const fs::path& folder) {
+      std::string rows;
+      for (const engine::CandidateRow& r :
+           engine::candidate_table(folder / "results.jsonl", spec.gaits, spec.score, record_filter(spec)))
+        rows += engine::to_json(r, spec.score).dump() + "\n";
+      return rows;
+    };
+    EXPECT_EQ(table(dir), table(testing::scratch_dir("contract") / ("tamper_" + name + "_ref"))) << name;
+    for (const engine::CandidateRow& r :
+         engine::candidate_table(dir / "results.jsonl", spec.gaits, spec.score, record_filter(spec)))
+      EXPECT_LT(r.stats.max, 999.0) << name;  // the forged objective is never counted
   }
 }
 

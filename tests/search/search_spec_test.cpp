@@ -122,14 +122,14 @@ TEST(SearchSpec, CountsBeyondTheCapsAreRefusedBeforeAnythingIsBuilt) {
   const double lo[] = {0.04, 0.24, 0.03, 0.8, 0.5, 1.0};
   for (std::size_t d = 0; d < 6; ++d)
     for (int k = 0; k < 1000; ++k) huge["dimensions"][d]["values"].push_back(lo[d] + 1e-5 * k);
-  EXPECT_NE(error_of(huge).find("more than 1000000000000 runs"), std::string::npos) << error_of(huge);
+  EXPECT_NE(error_of(huge).find("more than 1000000000 runs"), std::string::npos) << error_of(huge);
   nlohmann::json wraps = huge;  // 10^24: past 2^64, where unchecked arithmetic wrapped
   for (const char* name : {"G_p_joint", "G_d_joint"}) {
     nlohmann::json d = {{"name", name}, {"values", nlohmann::json::array()}};
     for (int k = 0; k < 1000; ++k) d["values"].push_back(0.05 * k);
     wraps["dimensions"].push_back(d);
   }
-  EXPECT_NE(error_of(wraps).find("more than 1000000000000 runs"), std::string::npos) << error_of(wraps);
+  EXPECT_NE(error_of(wraps).find("more than 1000000000 runs"), std::string::npos) << error_of(wraps);
   const nlohmann::json fine = {
       {"gaits", {"trot"}},
       {"dimensions", {{{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}, {"step", 1e-13}}}}};
@@ -138,7 +138,7 @@ TEST(SearchSpec, CountsBeyondTheCapsAreRefusedBeforeAnythingIsBuilt) {
                                  {"sampler", "random"},
                                  {"trials", 10000000000000ull},
                                  {"dimensions", {{{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}}}}};
-  EXPECT_NE(error_of(trials).find("more than 1000000000000 runs"), std::string::npos) << error_of(trials);
+  EXPECT_NE(error_of(trials).find("more than 1000000000 runs"), std::string::npos) << error_of(trials);
   nlohmann::json replicated = {
       {"gaits", {"trot", "pace"}}, {"replicates", 1000000}, {"dimensions", nlohmann::json::array()}};
   for (const char* name : {"g_c", "h"}) {
@@ -146,7 +146,7 @@ TEST(SearchSpec, CountsBeyondTheCapsAreRefusedBeforeAnythingIsBuilt) {
     for (int k = 0; k < 1000; ++k) d["values"].push_back((name[0] == 'g' ? 0.04 : 0.24) + 1e-5 * k);
     replicated["dimensions"].push_back(d);
   }
-  EXPECT_NE(error_of(replicated).find("more than 1000000000000 runs"), std::string::npos)
+  EXPECT_NE(error_of(replicated).find("more than 1000000000 runs"), std::string::npos)
       << error_of(replicated);
 }
 

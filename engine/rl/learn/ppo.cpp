@@ -43,14 +43,12 @@ void save_checkpoint(const std::filesystem::path& path, const PpoConfig& c, Acto
   commit_archive(ar, path);
 }
 
-void load_networks(torch::serialize::InputArchive& ar, ActorCritic& ac, RunningNorm& norm) {
-  try {
-    ac->load(ar);
-  } catch (const c10::Error& e) {
-    throw engine::ConfigError("checkpoint does not fit this network (observation size, hidden layers): " +
-                              std::string(e.what_without_backtrace()));
-  }
-  norm.load(ar);
+void load_networks(const std::filesystem::path& checkpoint, torch::serialize::InputArchive& ar,
+                   ActorCritic& ac, RunningNorm& norm) {
+  load_naming(checkpoint, [&] {
+    load_same_shapes(*ac, ar);
+    norm.load(ar);
+  });
 }
 
 torch::Tensor value_of(ActorCritic& ac, const torch::Tensor& o) {
@@ -66,6 +64,11 @@ long checkpoint_iteration(const std::filesystem::path& checkpoint) {
   return Progress::load(ar).iteration;
 }
 
+std::string checkpoint_identity(const std::filesystem::path& checkpoint) {
+  torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
+  return Progress::load(ar).identity;
+}
+
 IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const TrainRun& run) {
   validate(c);
   pin_threads();
@@ -78,13 +81,16 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
   RunningNorm norm(d);
   Progress p;
   p.rng_state = gaits::derive_seed(run.seed, 1);
+  p.identity = run.identity;
   if (std::filesystem::exists(run.checkpoint)) {
     torch::serialize::InputArchive ar = open_checkpoint(run.checkpoint);
-    load_networks(ar, ac, norm);
+    load_networks(run.checkpoint, ar, ac, norm);
     torch::serialize::InputArchive opt_ar;
     ar.read("optimizer", opt_ar);
     opt.load(opt_ar);
     p = Progress::load(ar);
+    require_identity(p, run);
+    p.identity = run.identity;
     load_episodes_started(ar, envs);
   }
   gaits::SplitMix64 rng(p.rng_state);
@@ -219,7 +225,7 @@ Policy load_ppo_policy(const std::filesystem::path& checkpoint, int observation_
   c.hidden = read_hidden(ar);
   auto ac = std::make_shared<ActorCritic>(observation_size, action_size, c);
   auto norm = std::make_shared<RunningNorm>(observation_size);
-  load_networks(ar, *ac, *norm);
+  load_networks(checkpoint, ar, *ac, *norm);
   return [ac, norm](const Eigen::VectorXd& obs) {
     torch::NoGradGuard no_grad;
     const RowMatrix row = obs.transpose();

@@ -168,7 +168,7 @@ struct Nets {
     for (auto& [name, m] : modules()) {
       torch::serialize::InputArchive sub;
       ar.read(name, sub);
-      m->load(sub);
+      load_same_shapes(*m, sub);
     }
     torch::Tensor a;
     ar.read("log_alpha", a);
@@ -222,17 +222,17 @@ IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& c, const 
   Replay replay(std::min<long>(c.buffer_size, std::max<long>(run.total_steps, 1)), d, a_dim);
   Progress p;
   p.rng_state = gaits::derive_seed(run.seed, 1);
+  p.identity = run.identity;
   if (std::filesystem::exists(run.checkpoint)) {
     torch::serialize::InputArchive ar = open_checkpoint(run.checkpoint);
-    try {
+    load_naming(run.checkpoint, [&] {
       nets.load(ar);
-    } catch (const c10::Error& e) {
-      throw engine::ConfigError("checkpoint does not fit this network (observation size, hidden layers): " +
-                                std::string(e.what_without_backtrace()));
-    }
-    norm.load(ar);
-    replay.load(ar);
+      norm.load(ar);
+      replay.load(ar);
+    });
     p = Progress::load(ar);
+    require_identity(p, run);
+    p.identity = run.identity;
     load_episodes_started(ar, envs);
   }
   gaits::SplitMix64 rng(p.rng_state);
@@ -340,16 +340,13 @@ Policy load_sac_policy(const std::filesystem::path& checkpoint, int observation_
   pin_threads();
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
   auto actor = std::make_shared<Actor>(observation_size, action_size, read_hidden(ar));
-  try {
+  auto norm = std::make_shared<RunningNorm>(observation_size);
+  load_naming(checkpoint, [&] {
     torch::serialize::InputArchive sub;
     ar.read("actor", sub);
-    (*actor)->load(sub);
-  } catch (const c10::Error& e) {
-    throw engine::ConfigError("checkpoint does not fit this network (observation size, hidden layers): " +
-                              std::string(e.what_without_backtrace()));
-  }
-  auto norm = std::make_shared<RunningNorm>(observation_size);
-  norm->load(ar);
+    load_same_shapes(**actor, sub);
+    norm->load(ar);
+  });
   return [actor, norm](const Eigen::VectorXd& obs) {
     torch::NoGradGuard no_grad;
     const RowMatrix row = obs.transpose();

@@ -14,6 +14,7 @@
 
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
+#include "engine/json_input.hpp"
 #include "engine/rl/learn/training.hpp"
 #include "engine/rl/vector_env.hpp"
 
@@ -106,6 +107,9 @@ struct RunningNorm {
   void load(torch::serialize::InputArchive& ar) {
     torch::Tensor t;
     ar.read("norm_mean", t);
+    if (t.numel() != mean.size())
+      throw engine::ConfigError("the checkpoint normalises observations of " + std::to_string(t.numel()) +
+                                " values; this training observes " + std::to_string(mean.size()));
     mean = to_vector(t);
     ar.read("norm_var", t);
     var = to_vector(t);
@@ -116,11 +120,51 @@ struct RunningNorm {
   double count = 1e-4;
 };
 
+/// Loads a network from a checkpoint and checks that every parameter and buffer kept the shape the network
+/// was built with: LibTorch's Module::load replaces a tensor whatever its shape, and the mismatch would only
+/// surface later as a raw error deep in a forward pass.
+inline void load_same_shapes(torch::nn::Module& m, torch::serialize::InputArchive& ar) {
+  auto shapes = [&m] {
+    std::vector<std::pair<std::string, std::vector<std::int64_t>>> out;
+    for (const auto& p : m.named_parameters(true)) out.emplace_back(p.key(), p.value().sizes().vec());
+    for (const auto& b : m.named_buffers(true)) out.emplace_back(b.key(), b.value().sizes().vec());
+    return out;
+  };
+  auto text = [](const std::vector<std::int64_t>& sizes) {
+    std::string s;
+    for (const std::int64_t n : sizes) s += (s.empty() ? "" : " x ") + std::to_string(n);
+    return s.empty() ? std::string("a scalar") : s;
+  };
+  const auto before = shapes();
+  m.load(ar);
+  const auto after = shapes();
+  for (std::size_t i = 0; i < before.size() && i < after.size(); ++i)
+    if (before[i].second != after[i].second)
+      throw engine::ConfigError("the checkpoint's " + before[i].first + " is " + text(after[i].second) +
+                                "; this training's network has " + text(before[i].second) +
+                                " (another observation size or hidden layers)");
+}
+
+/// Calls load(); a checkpoint that does not fit (ConfigError or LibTorch's error) is named with its path.
+template <class Load>
+void load_naming(const std::filesystem::path& checkpoint, Load load) {
+  try {
+    load();
+  } catch (const std::invalid_argument& e) {
+    throw engine::ConfigError("checkpoint " + checkpoint.string() +
+                              " does not fit this training: " + e.what());
+  } catch (const c10::Error& e) {
+    throw engine::ConfigError("checkpoint " + checkpoint.string() +
+                              " does not fit this training: " + e.what_without_backtrace());
+  }
+}
+
 /// A training's progress: counters, its random stream, the last finished episodes.
 struct Progress {
   long iteration = 0, env_steps = 0, episodes = 0;
   std::uint64_t rng_state = 0;
   std::deque<std::pair<double, long>> window;  // return, length
+  std::string identity;  ///< the training's train.json (without steps) it belongs to; empty in older files
 
   void add(const engine::rl::EpisodeEnd& e) {
     ++episodes;
@@ -159,6 +203,7 @@ struct Progress {
     }
     ar.write("window_return", torch::tensor(returns, torch::kFloat64));
     ar.write("window_length", torch::tensor(lengths, torch::kInt64));
+    if (!identity.empty()) ar.write("identity", c10::IValue(identity));
   }
   static Progress load(torch::serialize::InputArchive& ar) {
     torch::Tensor t;
@@ -173,9 +218,21 @@ struct Progress {
     ar.read("window_length", l);
     for (std::int64_t i = 0; i < r.numel(); ++i)
       p.window.emplace_back(r[i].item<double>(), static_cast<long>(l[i].item<std::int64_t>()));
+    c10::IValue id;
+    if (ar.try_read("identity", id) && id.isString()) p.identity = id.toStringRef();
     return p;
   }
 };
+
+/// A resumed checkpoint must belong to this training (its train.json); one copied from another folder is
+/// refused, naming both.
+inline void require_identity(const Progress& p, const TrainRun& run) {
+  if (!p.identity.empty() && !run.identity.empty() && p.identity != run.identity)
+    throw engine::ConfigError(
+        "checkpoint " + run.checkpoint.string() +
+        " belongs to another training; this one has (the checkpoint's): " +
+        engine::json_difference(nlohmann::json::parse(run.identity), nlohmann::json::parse(p.identity)));
+}
 
 /// The environments' episode counters from a checkpoint.
 inline void load_episodes_started(torch::serialize::InputArchive& ar, engine::rl::VectorEnv& envs) {

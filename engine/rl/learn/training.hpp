@@ -33,12 +33,15 @@ struct TrainRun {
   std::uint64_t seed = 0;            ///< weights, action noise, minibatches (the environments have their own)
   int checkpoint_every = 10;         ///< iterations
   std::filesystem::path checkpoint;  ///< resumed from when present, rewritten every checkpoint_every
+  std::string identity;              ///< written into the checkpoint; a resumed one must carry the same
   std::function<void(const IterationStats&)> on_iteration;
   std::function<void(const engine::rl::EpisodeEnd&)> on_episode;
 };
 
 /// The iteration a checkpoint of either learner holds (0 when there is none), without loading its networks.
 [[nodiscard]] long checkpoint_iteration(const std::filesystem::path& checkpoint);
+/// The identity a checkpoint was written with (TrainRun::identity), empty for older checkpoints.
+[[nodiscard]] std::string checkpoint_identity(const std::filesystem::path& checkpoint);
 
 /// The last `kEpisodeWindow` finished episodes, whose means the stats report.
 inline constexpr std::size_t kEpisodeWindow = 100;

@@ -11,6 +11,7 @@
 #include "engine/json_input.hpp"
 #include "engine/rl/a1_env.hpp"
 #include "engine/rl/learn/policy.hpp"
+#include "engine/rl/learn/training.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/trace.hpp"
 #include "gaits/random.hpp"
@@ -53,36 +54,81 @@ TrainingSetup make_training_setup(const std::string& task, const std::string& al
                                   const std::string& observation, const std::string& action,
                                   const std::map<std::string, double>& settings) {
   TrainingSetup u;
-  u.env = engine::rl::task_defaults(engine::parse_enum<engine::rl::Task>("task", task));
   u.sac = engine::parse_enum<Algorithm>("algo", algo) == Algorithm::sac;
-  if (!observation.empty())
-    u.env.observation = engine::parse_enum<engine::rl::ObservationSpace>("observation", observation);
-  if (!action.empty()) u.env.action = engine::parse_enum<engine::rl::ActionSpace>("action", action);
   const std::vector<std::string> env_names = engine::rl::env_field_names();
+  std::map<std::string, double> env_settings;
   for (const auto& [name, value] : settings) {
     if (std::find(env_names.begin(), env_names.end(), name) != env_names.end())
-      engine::rl::set_env_field(u.env, name, value);
+      env_settings[name] = value;
     else if (!(u.sac ? engine::rl::set_sac_field(u.sac_config, name, value)
                      : engine::rl::set_ppo_field(u.ppo, name, value)))
       throw engine::ConfigError(
           "--set " + name + " is no field; accepted: " + joined(env_names) + ", " +
           joined(u.sac ? engine::rl::sac_field_names() : engine::rl::ppo_field_names()));
   }
-  engine::rl::validate(u.env);
+  u.env = engine::rl::make_env_config(task, observation, action, env_settings);
   engine::rl::validate(u.ppo);
   engine::rl::validate(u.sac_config);
   return u;
+}
+
+TrainingMemory training_memory(const TrainingSetup& u, int envs, long steps) {
+  const double d = engine::rl::observation_size(u.env.observation), a = kActionSize;
+  TrainingMemory m;
+  m.environments = kEnvironmentBytes * envs;
+  if (u.sac) {  // float observations, next observations, actions, reward, done; vectors grow up to twice
+    const double kept = std::min<double>(u.sac_config.buffer_size, static_cast<double>(steps));
+    m.buffer = 2 * kept * (2 * d + a + 2) * sizeof(float);
+  } else {  // float tensors of observations, actions, log-probabilities, values, rewards, dones, and the
+            // minibatches' copies
+    m.buffer = 2 * static_cast<double>(u.ppo.n_steps) * envs * (d + a + 4) * sizeof(float);
+  }
+  return m;
+}
+
+TrainingFolder read_training_folder(const std::filesystem::path& dir) {
+  const std::filesystem::path id_file = dir / "train.json";
+  engine::require_input_file(id_file, "the training folder's train.json");
+  const nlohmann::json id =
+      engine::parse_json_input(engine::read_file(id_file, "train.json"), id_file.string());
+  // The checkpoint records the train.json it was trained under: an edited one (another task, action,
+  // observation, ...) would play the policy in a world it never learned.
+  const std::filesystem::path checkpoint = dir / "checkpoint.pt";
+  if (std::filesystem::exists(checkpoint) && id.is_object()) {
+    nlohmann::json recorded = id;
+    recorded.erase("steps");
+    const std::string trained = checkpoint_identity(checkpoint);
+    if (!trained.empty() && trained != recorded.dump())
+      throw engine::ConfigError(
+          id_file.string() + " was changed after the training; it says (the checkpoint " +
+          checkpoint.string() +
+          " was trained with): " + engine::json_difference(recorded, nlohmann::json::parse(trained)));
+  }
+  try {
+    std::map<std::string, double> settings;
+    for (const auto& [k, v] : id.at("set").items()) settings[k] = v.get<double>();
+    return {make_training_setup(id.at("task").get<std::string>(), id.at("algo").get<std::string>(),
+                                id.at("observation").get<std::string>(), id.at("action").get<std::string>(),
+                                settings),
+            id.at("seed").get<std::uint64_t>()};
+  } catch (const nlohmann::json::exception& e) {
+    throw engine::ConfigError(id_file.string() + " is no gaitsweep train.json: " + e.what());
+  }
+}
+
+Policy load_folder_policy(const TrainingSetup& u, const std::filesystem::path& dir) {
+  const std::filesystem::path checkpoint = dir / "checkpoint.pt";
+  engine::require_input_file(checkpoint, "the training's checkpoint");
+  const int observations = engine::rl::observation_size(u.env.observation);
+  return u.sac ? load_sac_policy(checkpoint, observations, kActionSize)
+               : load_ppo_policy(checkpoint, observations, kActionSize);
 }
 
 nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::path& dir, std::uint64_t seed,
                                int episodes, const std::string& trace_path, int trace_every) {
   const sim::A1Model model = sim::default_a1_model();
   engine::rl::A1Env env(model, u.env);
-  const std::filesystem::path checkpoint = dir / "checkpoint.pt";
-  engine::require_input_file(checkpoint, "the training's checkpoint");
-  const engine::rl::Policy policy =
-      u.sac ? engine::rl::load_sac_policy(checkpoint, env.observation_size(), engine::rl::kActionSize)
-            : engine::rl::load_ppo_policy(checkpoint, env.observation_size(), engine::rl::kActionSize);
+  const engine::rl::Policy policy = load_folder_policy(u, dir);
   nlohmann::json out, each = nlohmann::json::array();
   std::vector<double> reward, length, v_base, cot;
   std::map<std::string, std::vector<double>> terms;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "engine/rl/env_config.hpp"
+#include "engine/rl/learn/policy.hpp"
 #include "engine/rl/learn/ppo.hpp"
 #include "engine/rl/learn/sac.hpp"
 
@@ -40,6 +41,29 @@ struct TrainingSetup {
 [[nodiscard]] TrainingSetup make_training_setup(const std::string& task, const std::string& algo,
                                                 const std::string& observation, const std::string& action,
                                                 const std::map<std::string, double>& settings);
+
+/// What a training will hold in memory, roughly, before it allocates any of it.
+struct TrainingMemory {
+  double environments = 0;  ///< [bytes] every environment's world and settled snapshot
+  double buffer = 0;        ///< [bytes] PPO's rollout of n_steps per environment, or SAC's replay buffer
+  [[nodiscard]] double total() const { return environments + buffer; }
+};
+/// One A1 environment's share, measured: VecEnv(64) of the straight task grew the resident set by 476 MB
+/// (python/gaitsweep/bench.py's way of reading VmRSS; 7.4 MB each). The rough task's box field adds little.
+inline constexpr double kEnvironmentBytes = 7.5e6;
+[[nodiscard]] TrainingMemory training_memory(const TrainingSetup& u, int envs, long steps);
+
+/// A training folder as gaitsweep eval reads it: the make-up and seed its train.json records.
+struct TrainingFolder {
+  TrainingSetup setup;
+  std::uint64_t seed = 0;
+};
+/// ConfigError naming DIR/train.json when it is missing or is no gaitsweep train.json.
+[[nodiscard]] TrainingFolder read_training_folder(const std::filesystem::path& dir);
+
+/// The deterministic policy in DIR/checkpoint.pt of a training of this make-up; ConfigError when it is
+/// missing or does not fit the environment's sizes.
+[[nodiscard]] Policy load_folder_policy(const TrainingSetup& u, const std::filesystem::path& dir);
 
 /// The policy in DIR/checkpoint.pt played for `episodes` episodes (their seeds from the training's seed), as
 /// JSON: means (reward and each term, length, v_base, CoT of eq. 32), falls, and every episode with its run's

@@ -1,0 +1,67 @@
+"""gaitsweep.Env and VecEnv: the C++ environment on NumPy arrays, the Gymnasium step convention."""
+
+import numpy as np
+import pytest
+
+import gaitsweep
+
+
+def test_env_steps_equal_the_vectorised_environment():
+    # Env(seed) plays environment 0 of VecEnv(n, seed): the same episode seeds, observations and rewards
+    env = gaitsweep.Env(task="straight", seed=7, episode_length=0.3)
+    vec = gaitsweep.VecEnv(2, task="straight", seed=7, threads=2, episode_length=0.3)
+    rng = np.random.default_rng(1)
+    obs = env.reset()
+    vobs = vec.reset()
+    np.testing.assert_array_equal(obs, vobs[0])
+    assert obs.shape == (env.observation_size,) == (28,)
+    for step in range(40):  # past the end of the first episode (30 steps): both reset the same way
+        a = rng.uniform(-1, 1, size=(2, 12))
+        obs, reward, terminated, truncated, info = env.step(a[0])
+        vobs, vreward, vterm, vtrunc, vinfo = vec.step(a)
+        if terminated or truncated:
+            np.testing.assert_array_equal(obs, vinfo["final_observation"][0])
+            obs = env.reset()
+        np.testing.assert_array_equal(obs, vobs[0])
+        assert reward == vreward[0] and terminated == vterm[0] and truncated == vtrunc[0]
+
+
+def test_an_episode_ends_truncated_at_its_length():
+    env = gaitsweep.Env(task="straight", seed=1, episode_length=0.5)
+    env.reset()
+    for n in range(1, 100):
+        obs, reward, terminated, truncated, info = env.step(np.zeros(12))
+        assert set(info) >= {"r_b", "r_e", "r_f", "failure"}
+        if terminated or truncated:
+            break
+    assert truncated and not terminated and n == 50  # 0.5 s of 10 ms policy steps
+    assert info["failure"] is None
+    assert info["metrics"]["steps"] == 500
+    assert abs(info["metrics"]["v_base"]) < 0.5  # a zero action stands
+
+
+def test_rough_task_and_spaces():
+    env = gaitsweep.Env(task="rough", seed=2, action="joint")
+    assert env.observation_size == 73 == len(env.observation_names)
+    assert env.reset().shape == (73,)
+
+
+def test_bad_input_raises_value_error():
+    with pytest.raises(ValueError, match="task = 'swim' is unknown; accepted: straight, rough"):
+        gaitsweep.Env(task="swim")
+    with pytest.raises(ValueError, match="w_e"):
+        gaitsweep.Env(w_e=-1)
+    env = gaitsweep.Env(seed=1)
+    with pytest.raises(RuntimeError):
+        env.step(np.zeros(12))  # before reset
+    env.reset()
+    with pytest.raises(ValueError, match="action has 11 values; expected 12"):
+        env.step(np.zeros(11))
+    a = np.zeros(12)
+    a[4] = np.nan
+    with pytest.raises(ValueError, match=r"action\[4\]"):
+        env.step(a)
+    vec = gaitsweep.VecEnv(2, seed=1)
+    vec.reset()
+    with pytest.raises(ValueError, match="actions must be 2 x 12"):
+        vec.step(np.zeros((3, 12)))

@@ -1,0 +1,52 @@
+"""gaitsweep.search writes the CLI's folder: the same files, byte for byte; it resumes; threads do not matter."""
+
+import json
+
+import gaitsweep
+
+SPEC = {
+    "gaits": ["trot", "pace"],
+    "base": {"duration": 1.0},
+    "replicates": 2,
+    "dimensions": [{"name": "g_c", "values": [0.04, 0.06]}, {"name": "h", "values": [0.25, 0.27]}],
+}
+
+
+def test_search_writes_what_the_cli_writes(cli, tmp_path):
+    spec_file = tmp_path / "spec.json"
+    spec_file.write_text(json.dumps(SPEC))
+    cli("search", "--spec", spec_file, "--out", tmp_path / "cli", "--quiet", "--threads", "2")
+    summary = gaitsweep.search(SPEC, out=tmp_path / "py", threads=1)
+    for name in ("results.jsonl", "results.csv", "candidates.csv", "summary.json"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    assert summary["runs"] == 16
+    best = summary["by_gait"][0]["best_candidate"]
+    assert best["runs"] == 2 and "std_error" in best
+    assert summary["ignored_lines"] == [] and summary["torn_lines"] == 0
+
+
+def test_search_resumes_without_running_again(tmp_path):
+    first = gaitsweep.search(SPEC, out=tmp_path / "s")
+    log = (tmp_path / "s" / "results.jsonl").read_bytes()
+    again = gaitsweep.search(SPEC, out=tmp_path / "s")
+    assert (tmp_path / "s" / "results.jsonl").read_bytes() == log
+    assert again["by_gait"] == first["by_gait"]
+
+
+def test_search_from_a_preset_and_a_path(tmp_path):
+    spec_file = tmp_path / "spec.json"
+    spec_file.write_text(json.dumps(SPEC))
+    by_path = gaitsweep.search(spec_file, out=tmp_path / "a")
+    assert by_path["runs"] == 16
+    assert "smoke" in gaitsweep.search_presets()
+
+
+def test_search_refuses_another_specification_in_its_folder(tmp_path):
+    gaitsweep.search(SPEC, out=tmp_path / "s")
+    other = dict(SPEC, replicates=3)
+    try:
+        gaitsweep.search(other, out=tmp_path / "s")
+    except ValueError as e:
+        assert "search.json" in str(e) or "specification" in str(e)
+    else:
+        raise AssertionError("a different specification was accepted into the folder")
