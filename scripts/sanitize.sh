@@ -4,7 +4,9 @@
 #   1. the whole test suite there, but for the test that pins GCC's exact bit pattern of a chaotic
 #      trajectory (a v0.1 fixture on the box field): clang rounds a few operations differently, and such
 #      trajectories amplify the last bit (README: chaotic cases); claims about chaotic runs are tested over
-#      replicates and hold under either compiler;
+#      replicates and hold under either compiler; and for the two tests that time the throughput suite only to
+#      check its baseline comparison (the comparison and the suite's code run in the normal build's ctest and
+#      in CI's bench --quick; under ASan they are 90 s of timing loops);
 #   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
 # Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
 # build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
@@ -27,7 +29,7 @@ CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_
   -DGAITSWEEP_TORCH=OFF >/dev/null
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E '^Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged$'
+  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused))$'
 
 [ "$seconds" -gt 0 ] || exit 0
 mkdir -p "$build/findings"
