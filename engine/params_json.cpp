@@ -118,7 +118,8 @@ nlohmann::json params_to_json(const gaits::GaitParams& p) {
   j["heading_control"] = p.heading_control;
   for (const gaits::ParamInfo& info : gaits::param_table()) {
     const std::string_view n = info.key;
-    if (n.starts_with("G_")) continue;  // the gain vectors below are the full truth
+    if (n.starts_with("G_")) continue;               // the gain vectors below are the full truth
+    if (info.written && !info.written(p)) continue;  // a field added later, at its default: as before it
     j[std::string(n)] = gaits::get_param(p, n);
   }
   j["kp_joint"] = to_json(p.joint_gains.kp);

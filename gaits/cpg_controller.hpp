@@ -19,6 +19,7 @@ struct ControllerInput {
   double yaw = 0.0;                                      ///< base yaw [rad]
   Eigen::Vector3d omega_base = Eigen::Vector3d::Zero();  ///< base angular velocity, base frame [rad/s] (gyro)
   PerLeg<bool> contact{};                                ///< feet in contact with the ground
+  PerLeg<double> normal_force{};  ///< each foot's normal ground reaction [N] (the Tegotae feedback's N_i)
 };
 
 /// What the controller produced in its last update.

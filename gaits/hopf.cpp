@@ -1,5 +1,6 @@
 #include "gaits/hopf.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include "gaits/random.hpp"
@@ -10,7 +11,8 @@ double natural_frequency(const HopfParams& p, double theta) {
   return theta < std::numbers::pi ? p.omega_swing : p.omega_stance;
 }
 
-HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s) {
+HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s,
+                     const Eigen::Vector4d& normal_force) {
   HopfRates d;
   for (int i = 0; i < 4; ++i) {
     d.r_dot[i] = p.alpha * (p.mu - s.r[i] * s.r[i]) * s.r[i];
@@ -18,15 +20,16 @@ HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfSta
     for (int j = 0; j < 4; ++j)
       if (j != i) coupling += s.r[j] * p.w * std::sin(s.theta[j] - s.theta[i] - phi(i, j));
     d.theta_dot[i] = natural_frequency(p, wrap_2pi(s.theta[i])) + coupling;
+    if (p.sigma > 0) d.theta_dot[i] -= p.sigma * normal_force[i] * std::cos(s.theta[i]);  // Tegotae
   }
   return d;
 }
 
 HopfState hopf_step(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s, double dt,
-                    Integrator integrator) {
+                    Integrator integrator, const Eigen::Vector4d& normal_force) {
   HopfState next;
   if (integrator == Integrator::euler) {
-    const HopfRates k = hopf_rates(p, phi, s);
+    const HopfRates k = hopf_rates(p, phi, s, normal_force);
     next.r = s.r + dt * k.r_dot;
     next.theta = s.theta + dt * k.theta_dot;
   } else {
@@ -36,10 +39,10 @@ HopfState hopf_step(const HopfParams& p, const PhaseOffsets& phi, const HopfStat
       x.theta = s.theta + h * k.theta_dot;
       return x;
     };
-    const HopfRates k1 = hopf_rates(p, phi, s);
-    const HopfRates k2 = hopf_rates(p, phi, advance(k1, dt / 2));
-    const HopfRates k3 = hopf_rates(p, phi, advance(k2, dt / 2));
-    const HopfRates k4 = hopf_rates(p, phi, advance(k3, dt));
+    const HopfRates k1 = hopf_rates(p, phi, s, normal_force);
+    const HopfRates k2 = hopf_rates(p, phi, advance(k1, dt / 2), normal_force);
+    const HopfRates k3 = hopf_rates(p, phi, advance(k2, dt / 2), normal_force);
+    const HopfRates k4 = hopf_rates(p, phi, advance(k3, dt), normal_force);
     next.r = s.r + dt / 6 * (k1.r_dot + 2 * k2.r_dot + 2 * k3.r_dot + k4.r_dot);
     next.theta = s.theta + dt / 6 * (k1.theta_dot + 2 * k2.theta_dot + 2 * k3.theta_dot + k4.theta_dot);
   }

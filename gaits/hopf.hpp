@@ -17,6 +17,7 @@ struct HopfParams {
   double w = 1.0;             ///< coupling weight, the same for every pair [1/s]
   double omega_swing = 0.0;   ///< natural frequency while 0 <= theta < π [rad/s]
   double omega_stance = 0.0;  ///< natural frequency while π <= theta < 2π [rad/s]
+  double sigma = 0.0;         ///< Tegotae feedback gain [rad/(N s)]; 0: the seed's open-loop CPG
 };
 
 struct HopfState {
@@ -39,12 +40,19 @@ constexpr std::array<std::string_view, 2> enum_names(Integrator) {
 [[nodiscard]] double natural_frequency(const HopfParams& p, double theta);
 
 /// Eq. 1: r_dot_i = alpha (mu - r_i^2) r_i;  theta_dot_i = omega_i + sum_j r_j w sin(theta_j - theta_i -
-/// phi_ij).
-[[nodiscard]] HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s);
+/// phi_ij), plus, with sigma > 0, the Tegotae term - sigma N_i cos(theta_i) of each leg's normal ground
+/// reaction N_i [N] (Owaki et al. 2013/2017: d phi_i/dt = omega - sigma N_i cos phi_i). The mapping onto the
+/// Hopf network: Owaki's phase phi_i is our theta_i, with the same convention (swing while 0 <= theta < π,
+/// where sin theta > 0 lifts the foot; stance while π <= theta < 2π), so a loaded leg is held in stance near
+/// lift-off (cos > 0: slower) and hurried into it near touch-down (cos < 0: faster); r is left alone.
+[[nodiscard]] HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s,
+                                   const Eigen::Vector4d& normal_force = Eigen::Vector4d::Zero());
 
 /// One step of length dt (forward Euler as the course framework, or classic RK4); theta wrapped to [0, 2π).
+/// The normal forces (Tegotae, sigma > 0) are held over the step.
 [[nodiscard]] HopfState hopf_step(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s, double dt,
-                                  Integrator integrator = Integrator::euler);
+                                  Integrator integrator = Integrator::euler,
+                                  const Eigen::Vector4d& normal_force = Eigen::Vector4d::Zero());
 
 /// Start state: r_i uniform in [r_min, r_max) from `seed`, theta_i = phi(0, i) (the framework's choice).
 [[nodiscard]] HopfState initial_hopf_state(const PhaseOffsets& phi, std::uint64_t seed, double r_min = 0.0,

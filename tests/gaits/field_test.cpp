@@ -82,8 +82,9 @@ TEST(Field, TheGaitParametersAreATableOfTheTemplate) {
   // The unknown-name error lists the table's own keys, in its order.
   EXPECT_EQ(error_of([] { (void)param_info("step_length"); }),
             "parameter 'step_length' is unknown; accepted: " + field_keys(param_table()));
-  EXPECT_EQ(
-      field_keys(param_table()).rfind("omega_swing, omega_stance, mu, alpha, w, d_step, h, g_c, g_p", 0), 0u);
+  EXPECT_EQ(field_keys(param_table())
+                .rfind("omega_swing, omega_stance, sigma, mu, alpha, w, d_step, h, g_c, g_p", 0),
+            0u);
   GaitParams p;
   EXPECT_EQ(error_of([&] { set_param(p, "g_c", -0.02); }),
             "g_c = -0.02 is out of range; expected 0 <= g_c <= 0.15 [m]");

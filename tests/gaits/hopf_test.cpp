@@ -1,6 +1,7 @@
 #include "gaits/hopf.hpp"
 #include "engine/enum_names.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
@@ -86,6 +87,36 @@ TEST(Hopf, InitialStateIsSeededAndStartsOnRowZero) {
   EXPECT_NE(a.r, c.r);
   EXPECT_TRUE((a.r.array() >= 0).all() && (a.r.array() < 0.1).all());
   EXPECT_NEAR(a.theta[2], 3 * kPi / 2, 1e-12);
+}
+
+// The Tegotae term (Owaki et al.): theta_dot_i gains - sigma N_i cos(theta_i). A loaded leg is held back near
+// lift-off (theta just past 0, cos > 0) and hurried into stance near touch-down (theta just below π, cos <
+// 0); an unloaded leg, and every leg with sigma = 0, keeps eq. 1's rate bit for bit.
+TEST(Hopf, TegotaeHoldsALoadedLegInStanceAndLeavesTheOthersAlone) {
+  HopfParams open{.mu = 1.0, .alpha = 50, .w = 1.0, .omega_swing = 16 * kPi, .omega_stance = 4 * kPi};
+  HopfParams fed = open;
+  fed.sigma = 0.1;
+  const PhaseOffsets phi = phase_offsets(Gait::trot);
+  HopfState s;
+  s.r = Eigen::Vector4d(1, 1, 1, 1);
+  s.theta = Eigen::Vector4d(0.2, 3.0, 4.0, 5.5);
+  const Eigen::Vector4d load(50, 50, 0, 30);
+  const HopfRates a = hopf_rates(open, phi, s, load), b = hopf_rates(fed, phi, s, load);
+  EXPECT_EQ(a.theta_dot, hopf_rates(open, phi, s).theta_dot);  // sigma 0: the load changes nothing
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_DOUBLE_EQ(b.theta_dot[i], a.theta_dot[i] - 0.1 * load[i] * std::cos(s.theta[i])) << i;
+    EXPECT_EQ(b.r_dot[i], a.r_dot[i]) << i;  // the amplitudes are left alone
+  }
+  EXPECT_LT(b.theta_dot[0], a.theta_dot[0]);  // loaded just after lift-off: held back
+  EXPECT_GT(b.theta_dot[1], a.theta_dot[1]);  // loaded just before touch-down: hurried
+  EXPECT_EQ(b.theta_dot[2], a.theta_dot[2]);  // no load, no feedback
+  // Over a step, the same: RK4 and Euler both carry the term, and sigma 0 with a load is eq. 1's step.
+  for (Integrator integ : {Integrator::euler, Integrator::rk4}) {
+    const HopfState x = hopf_step(open, phi, s, 0.001, integ, load),
+                    y = hopf_step(open, phi, s, 0.001, integ);
+    EXPECT_EQ(x.theta, y.theta);
+    EXPECT_LT(hopf_step(fed, phi, s, 0.001, integ, load).theta[0], y.theta[0]);
+  }
 }
 
 }  // namespace
