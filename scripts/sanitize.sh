@@ -6,7 +6,9 @@
 #      trajectories amplify the last bit (README: chaotic cases); claims about chaotic runs are tested over
 #      replicates and hold under either compiler; and for the two tests that time the throughput suite only to
 #      check its baseline comparison (the comparison and the suite's code run in the normal build's ctest and
-#      in CI's bench --quick; under ASan they are 90 s of timing loops);
+#      in CI's bench --quick; under ASan they are 90 s of timing loops); and the page tests in headless
+#      Chromium (the browser is not instrumented; the pages' writers run under the sanitizers in the reports
+#      and CLI tests);
 #   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
 # Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
 # build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
@@ -29,7 +31,7 @@ CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_
   -DGAITSWEEP_TORCH=OFF >/dev/null
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused))$'
+  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*)$'
 
 [ "$seconds" -gt 0 ] || exit 0
 mkdir -p "$build/findings"
