@@ -14,6 +14,9 @@ void add_run_bindings(pybind11::module_& m);     ///< run, evaluate, presets (ru
 void add_search_bindings(pybind11::module_& m);  ///< search (search_bindings.cpp)
 void add_env_bindings(pybind11::module_& m);     ///< Env, VecEnv (env_bindings.cpp)
 
+/// Refuses a thread count outside 0 (every core) .. 4096, as the CLI's --threads does (ValueError).
+void require_threads(int threads);
+
 /// A Python value as JSON (pybind11_json), with `where` named when it has no JSON form (ValueError).
 [[nodiscard]] nlohmann::json to_json(const pybind11::handle& value, std::string_view where);
 

@@ -108,9 +108,7 @@ class VecEnv {
          const py::kwargs& fields) {
     if (n < 1 || n > 4096)
       throw engine::ConfigError("n = " + std::to_string(n) + " is out of range; expected 1 <= n <= 4096");
-    if (threads < 0 || threads > 4096)
-      throw engine::ConfigError("threads = " + std::to_string(threads) +
-                                " is out of range; expected 0 (every core) <= threads <= 4096");
+    require_threads(threads);
     const engine::rl::EnvConfig config = config_from(task, observation, action, fields);
     model_ = std::make_unique<sim::A1Model>(sim::default_a1_model());
     envs_ = std::make_unique<engine::rl::VecEnv>(*model_, config, n, seed, threads);

@@ -30,6 +30,12 @@ namespace gaitsweep::python {
 namespace py = pybind11;
 using nlohmann::json;
 
+void require_threads(int threads) {
+  if (threads < 0 || threads > 4096)
+    throw engine::ConfigError("threads = " + std::to_string(threads) +
+                              " is out of range; expected 0 (every core) <= threads <= 4096");
+}
+
 json to_json(const py::handle& value, std::string_view where) {
   try {
     return value.cast<json>();
@@ -96,9 +102,7 @@ py::list evaluate(const py::list& points, std::uint64_t replicates, int threads,
   if (replicates < 1 || replicates > 1000000)
     throw engine::ConfigError("replicates = " + std::to_string(replicates) +
                               " is out of range; expected 1 <= replicates <= 1000000");
-  if (threads < 0 || threads > 4096)
-    throw engine::ConfigError("threads = " + std::to_string(threads) +
-                              " is out of range; expected 0 (every core) <= threads <= 4096");
+  require_threads(threads);
   const engine::ScoreKind kind = engine::parse_enum<engine::ScoreKind>("score", score);
   const engine::Scenario base = scenario_from(gait, params, keywords, "gaitsweep.evaluate");
   std::vector<engine::Scenario> scenarios;

@@ -54,9 +54,7 @@ json spec_json(const py::object& spec, std::string& where) {
 }
 
 py::dict search(const py::object& spec, const fs::path& out, int threads, std::size_t batch) {
-  if (threads < 0 || threads > 4096)
-    throw engine::ConfigError("threads = " + std::to_string(threads) +
-                              " is out of range; expected 0 (every core) <= threads <= 4096");
+  require_threads(threads);
   engine::require_output_folder(out, "out");
   std::string where;
   const search::SearchSpec parsed = search::parse_search_spec(spec_json(spec, where), where);
