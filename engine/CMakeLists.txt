@@ -5,6 +5,9 @@
 file(GLOB preset_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.json)
 gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp gaitsweep::engine embedded_preset_files
                       ${preset_files})
+file(GLOB schedule_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/schedules/*.json)
+gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_schedules.cpp gaitsweep::engine embedded_schedule_files
+                      ${schedule_files})
 gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp gaitsweep::engine
                       embedded_expectation_files ${CMAKE_CURRENT_SOURCE_DIR}/bench/gait_expectations.json)
 
@@ -17,12 +20,15 @@ add_library(gaitsweep_engine
   metrics.cpp
   world_cache.cpp
   cpg_control.cpp
+  schedule_json.cpp
+  segment_metrics.cpp
   rollout.cpp
   run.cpp
   run_result_json.cpp
   records/run_record.cpp
   records/replicate_stats.cpp
   records/candidate_table.cpp
+  records/envelope_cell.cpp
   scenario_json.cpp
   trace.cpp
   scheduler.cpp
@@ -44,6 +50,7 @@ add_library(gaitsweep_engine
   rl/learn/learner_settings.cpp
   rl/learn/play_episode.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_schedules.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb)

@@ -32,6 +32,9 @@ class Controller {
   [[nodiscard]] virtual std::vector<std::string> trace_columns() const = 0;
   /// Appends this step's values of trace_columns() to a trace row (engine/trace.hpp's append_csv_value).
   virtual void append_trace(std::string& row) const = 0;
+  /// The oscillator phases theta_i [rad], for a controller that has them (the segment metrics of a gait
+  /// schedule read their lags); none by default.
+  [[nodiscard]] virtual std::optional<Eigen::Vector4d> phases() const { return std::nullopt; }
 };
 
 }  // namespace gaitsweep::engine

@@ -2,7 +2,8 @@
 // The seed's controller under the rollout: four coupled Hopf oscillators (eq. 1) of the scenario's gait
 // (eq. 2-7), mapped to foot targets (eq. 8-11) and tracked by joint and/or Cartesian PD with VMC (eq. 13-26).
 // Its trace columns are the CPG states of the seed's Fig. 15; its metric terms, the gait's synchronised legs
-// (eq. 16-17) and the heading target.
+// (eq. 16-17) and the heading target. With a gait schedule (gaits/gait_schedule.hpp) it follows the schedule,
+// and its trace adds the segment and each leg's lag behind FR in its cycle (gaits::cycle_phase).
 
 #include <memory>
 
@@ -21,16 +22,23 @@ class CpgControl final : public Controller {
   /// Validates the scenario (ConfigError), then starts its CPG (scenario_controller).
   explicit CpgControl(const Scenario& scenario);
 
-  const gaits::ControllerOutput& update(const gaits::ControllerInput& in) override { return cpg_.update(in); }
+  /// With a schedule, first moves the CPG's parameters to the schedule's at this step's time.
+  const gaits::ControllerOutput& update(const gaits::ControllerInput& in) override;
   [[nodiscard]] const gaits::ControllerOutput& output() const override { return cpg_.output(); }
   [[nodiscard]] ControllerTerms terms() const override;
   [[nodiscard]] std::vector<std::string> trace_columns() const override;
   void append_trace(std::string& row) const override;
+  [[nodiscard]] std::optional<Eigen::Vector4d> phases() const override { return cpg_.cpg_state().theta; }
 
   [[nodiscard]] const gaits::CpgController& cpg() const { return cpg_; }
 
  private:
   gaits::CpgController cpg_;
+  gaits::GaitSchedule schedule_;  ///< empty: the scenario's parameters throughout
+  double dt_;
+  long k_ = 0;  ///< updates so far: this update is at t = k_ dt
+  int segment_ = 0;
+  bool blending_ = false;
 };
 
 /// The scenario's own controller: its CPG.

@@ -1,5 +1,6 @@
 #include "engine/rollout.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "engine/sensing.hpp"
@@ -19,7 +20,12 @@ Rollout::Rollout(const sim::A1Model& model, const Scenario& scenario, const sim:
       cache_(cache ? cache : own_cache_.get()),
       controller_(std::move(controller)),
       trace_(trace),
-      total_(static_cast<long>(scenario_.duration / scenario_.dt + 0.5)) {}
+      total_(static_cast<long>(scenario_.duration / scenario_.dt + 0.5)) {
+  if (scenario_.push.impulse != 0) {
+    push_begin_ = static_cast<long>(scenario_.push.time / scenario_.dt + 0.5);
+    push_end_ = push_begin_ + std::max(1L, static_cast<long>(scenario_.push.duration / scenario_.dt + 0.5));
+  }
+}
 
 Rollout::~Rollout() = default;
 
@@ -33,6 +39,7 @@ void Rollout::start() {
     return;
   }
   metrics_.emplace(scenario_, controller_->terms(), world_->state(), world_->config().torque_limit);
+  if (!scenario_.schedule.empty()) segments_.emplace(scenario_, world_->state());
 }
 
 void Rollout::require_running() const {
@@ -43,13 +50,26 @@ void Rollout::step() {
   require_running();
   sense(world_->state(), in_);
   const gaits::ControllerOutput& out = controller_->update(in_);
+  apply_push();
   after_step(out, world_->step(out.tau));
 }
 
 void Rollout::step(const gaits::ControllerOutput& out) {
   require_running();
   sense(world_->state(), in_);
+  apply_push();
   after_step(out, world_->step(out.tau));
+}
+
+void Rollout::apply_push() {
+  if (k_ == push_begin_) {
+    // The impulse spread evenly over the steps it acts in (eq.: J = F n dt).
+    const double force =
+        scenario_.push.impulse / (static_cast<double>(push_end_ - push_begin_) * scenario_.dt);
+    world_->set_base_force(Eigen::Vector3d(0, force, 0));
+  } else if (k_ == push_end_) {
+    world_->set_base_force(Eigen::Vector3d::Zero());
+  }
 }
 
 void Rollout::after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure) {
@@ -59,6 +79,7 @@ void Rollout::after_step(const gaits::ControllerOutput& out, std::optional<sim::
     return;
   }
   metrics_->record(out, world_->state());
+  if (segments_) segments_->record(world_->state(), controller_->phases());
   if (trace_) trace_->record(k, *controller_, out, world_->state());
 }
 
@@ -69,7 +90,9 @@ bool Rollout::finished() const {
 RunResult Rollout::metrics() const {
   if (failure_) return *failure_;
   if (!metrics_) return RunResult{};
-  return metrics_->finish(world_->state());
+  RunResult r = metrics_->finish(world_->state());
+  if (segments_) r.segments = segments_->finish(world_->state());
+  return r;
 }
 
 }  // namespace gaitsweep::engine

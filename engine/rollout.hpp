@@ -16,6 +16,7 @@
 #include "engine/metrics.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
+#include "engine/segment_metrics.hpp"
 #include "engine/trace.hpp"
 #include "engine/world_cache.hpp"
 #include "sim/a1_model.hpp"
@@ -71,6 +72,8 @@ class Rollout {
 
  private:
   void require_running() const;
+  /// Starts or ends the scenario's push before the step that begins or ends it.
+  void apply_push();
   void after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure);
 
   Scenario scenario_;
@@ -81,10 +84,12 @@ class Rollout {
   sim::PhysicsWorld* world_ = nullptr;
   std::unique_ptr<Controller> controller_;
   std::optional<MetricsRecorder> metrics_;
+  std::optional<SegmentMeter> segments_;  ///< with a gait schedule
   TraceWriter* trace_;
   gaits::ControllerInput in_;
   long k_ = 0;
   long total_ = 0;
+  long push_begin_ = -1, push_end_ = -1;  ///< the steps the push acts in: [begin, end)
   std::optional<RunResult> failure_;
 };
 

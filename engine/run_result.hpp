@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -30,6 +31,24 @@ struct LegTiming {
   std::optional<double> swing;   ///< mean swing duration T_swing [s]
   int stance_count = 0,
       swing_count = 0;  ///< complete phases measured (partial first and last ones are dropped)
+};
+
+/// One segment of a gait schedule (gaits/gait_schedule.hpp), measured on its own.
+struct SegmentResult {
+  std::string label;                ///< what the segment ran
+  double t_start = 0, t_end = 0;    ///< [s]
+  std::optional<double> v_command;  ///< the commanded speed that chose it [m/s]
+  double v_forward = 0;             ///< forward displacement over the segment / its length [m/s]
+  double v_base = 0;                ///< ||displacement|| / length [m/s]
+  double energy = 0;                ///< sum |q_dot tau| dt over the segment [J]
+  std::optional<double> cot;        ///< eq. 27 over the segment
+  bool fell = false;                ///< the framework's fall rule first fired in this segment
+  bool fell_in_switch = false;      ///< ... within the blend into it or the second after
+  /// How far FL, RR and RL run behind FR in their cycles [rad, 0..2π): the circular mean over the segment's
+  /// settled second half of cycle_phase(theta_j) - cycle_phase(theta_FR) (gaits/hopf.hpp), footfall timing.
+  Eigen::Vector3d phase_lag = Eigen::Vector3d::Zero();
+  std::string nearest_gait;   ///< the seed gait whose eq. 2-7 row phi(0, .) is closest to phase_lag
+  double phase_distance = 0;  ///< sum over the three legs of |wrap_pi(lag - phi(0, j))| to it [rad]
 };
 
 struct RunResult {
@@ -91,6 +110,9 @@ struct RunResult {
   gaits::Vector12d tau_peak = gaits::Vector12d::Zero();      ///< [N m]
   double saturation_time = 0.0;                              ///< time any motor sat at the torque limit [s]
   long ik_clamped_steps = 0;  ///< steps with at least one foot target out of reach
+
+  /// With a gait schedule: each segment's own metrics, in order; empty otherwise.
+  std::vector<SegmentResult> segments;
 };
 
 /// A run that failed (its simulation blew up, or it threw): status failed with its reason, no metrics, the

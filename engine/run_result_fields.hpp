@@ -63,4 +63,21 @@ void for_each_metric(R& r, V&& v) {
   v("ik_clamped_steps", r.ik_clamped_steps);
 }
 
+/// Calls v(key, member) for every number of a schedule segment's metrics (label and nearest_gait are
+/// written by run_result_json.cpp). S is SegmentResult or const SegmentResult.
+template <class S, class V>
+void for_each_segment_metric(S& s, V&& v) {
+  v("t_start", s.t_start);
+  v("t_end", s.t_end);
+  v("v_command", s.v_command);
+  v("v_forward", s.v_forward);
+  v("v_base", s.v_base);
+  v("energy", s.energy);
+  v("cot", s.cot);
+  v("fell", s.fell);
+  v("fell_in_switch", s.fell_in_switch);
+  v("phase_lag", s.phase_lag);
+  v("phase_distance", s.phase_distance);
+}
+
 }  // namespace gaitsweep::engine

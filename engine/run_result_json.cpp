@@ -98,6 +98,15 @@ json to_json(const RunResult& r) {
                     {"stance_count", r.legs[i].stance_count},
                     {"swing_count", r.legs[i].swing_count}});
   j["legs"] = legs;
+  if (!r.segments.empty()) {
+    json segments = json::array();
+    for (const SegmentResult& seg : r.segments) {
+      json o = {{"label", seg.label}, {"nearest_gait", seg.nearest_gait}};
+      for_each_segment_metric(seg, Writer{o});
+      segments.push_back(o);
+    }
+    j["segments"] = segments;
+  }
   return j;
 }
 
@@ -131,6 +140,20 @@ RunResult run_result_from_json(const json& j, std::string_view where) {
       n = 0;
       read("swing_count", n);
       r.legs[i].swing_count = static_cast<int>(n);
+    }
+  }
+  if (j.contains("segments")) {
+    const json& segments = j["segments"];
+    if (!segments.is_array()) throw ConfigError(std::string(where) + ": segments must be an array");
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+      const json& o = segments[k];
+      const std::string at = std::string(where) + ": segments[" + std::to_string(k) + "]";
+      if (!o.is_object()) throw ConfigError(at + " is not an object");
+      SegmentResult seg;
+      seg.label = o.value("label", std::string());
+      seg.nearest_gait = o.value("nearest_gait", std::string());
+      for_each_segment_metric(seg, Reader{o, at});
+      r.segments.push_back(std::move(seg));
     }
   }
   return r;

@@ -12,6 +12,15 @@
 namespace gaitsweep::engine {
 void validate(const Scenario& s) {
   gaits::validate(s.params);
+  if (!s.schedule.empty()) {
+    gaits::validate(s.schedule);
+    const gaits::ScheduleSegment& last = s.schedule.segments.back();
+    if (last.t_start >= s.duration)
+      throw ConfigError("schedule.segments[" + std::to_string(s.schedule.segments.size() - 1) +
+                        "].t = " + std::to_string(last.t_start) +
+                        " s is not before the run's end (duration = " + std::to_string(s.duration) +
+                        " s); give the run a longer duration");
+  }
   for (const ScenarioField& f : scenario_fields())
     if (f.kind == FieldKind::real || f.kind == FieldKind::whole)
       gaits::require_in_range(f.key, f.get(s).get<double>(), f.min, f.max, f.unit);
@@ -28,7 +37,8 @@ sim::WorldConfig world_config(const Scenario& s) {
   c.ground_friction = s.ground_friction;
   c.merge_fixed_links = s.merge_fixed_links;
   gaits::SplitMix64 rng(gaits::derive_seed(s.seed, 1));
-  if (s.terrain == TerrainKind::boxes) c.terrain = random_box_field(gaits::derive_seed(s.seed, 2));
+  if (s.terrain == TerrainKind::boxes)
+    c.terrain = random_box_field(gaits::derive_seed(s.seed, 2), s.box_height);
   if (s.payload_mass > 0) {
     c.payload.mass = s.payload_mass;
     c.payload.p_trunk =

@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "gaits/gait_params.hpp"
+#include "gaits/gait_schedule.hpp"
 #include "sim/world_config.hpp"
 #include "sim/world_factory.hpp"
 
@@ -33,16 +34,29 @@ struct CotConstants {
   double g = 9.81;     ///< [m/s^2]
 };
 
+/// A lateral push: an impulse on the trunk's centre of mass along world y, spread evenly over `duration`
+/// from `time` on (a force of impulse / duration). Zero impulse: no push.
+struct Push {
+  double impulse = 0.0;   ///< [N s], + pushes towards the robot's start-left (world +y)
+  double time = 2.0;      ///< [s] after t = 0
+  double duration = 0.1;  ///< [s]
+};
+
 /// Every field of a scenario is declared once, with its JSON key, type, unit, range, help text and
 /// command-line flag, in engine/scenario_fields.cpp; JSON reading and writing, validation and `gaitsweep
 /// run`'s flags come from that table. Adding a field: a member here, a row there, its test.
 struct Scenario {
   std::string preset = "trot";  ///< the preset the parameters started from (informational)
   gaits::GaitParams params;     ///< what the controller runs
+  /// Gait transitions on command (gaits/gait_schedule.hpp); empty: `params` throughout. With a schedule,
+  /// `params` are its first segment's.
+  gaits::GaitSchedule schedule;
   sim::Backend backend = sim::Backend::bullet;
   TerrainKind terrain = TerrainKind::flat;
-  double payload_mass = 0.0;  ///< [kg], 0..8, at an offset drawn from the seed within ±(0.15, 0.05, 0.05) m
+  double payload_mass = 0.0;  ///< [kg], 0..20, at an offset drawn from the seed within ±(0.15, 0.05, 0.05) m
   double ground_friction = 1.0;  ///< [-]
+  double box_height = 0.04;      ///< the box field's tallest box [m]; heights are uniform in [h/8, h]
+  Push push;
   int solver_iterations = 300;
   double duration = 10.0;  ///< simulated seconds after the 1 s settling [s]
   double dt = 0.001;       ///< [s]

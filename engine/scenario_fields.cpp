@@ -9,6 +9,7 @@
 #include "engine/json_input.hpp"
 #include "engine/params_json.hpp"
 #include "engine/presets.hpp"
+#include "engine/schedule_json.hpp"
 
 namespace gaitsweep::engine {
 
@@ -28,6 +29,18 @@ const gaits::FieldTable<Scenario, json>& scenario_fields() {
              } catch (const std::invalid_argument& e) {
                throw ConfigError(e.what());
              }
+           }},
+      {.key = "schedule",
+       .kind = FieldKind::object,
+       .help =
+           "gait transitions on command: {blend, segments: [{t, preset, params}]} or {blend, speed, gaits}",
+       .written = [](const Scenario& s) { return !s.schedule.empty(); },
+       .get = [](const Scenario& s) { return schedule_to_json(s.schedule); },
+       .set =
+           [](Scenario& s, const json& v) {
+             s.schedule = schedule_from_json(v, s.params, "schedule");
+             gaits::validate(s.schedule);
+             s.params = s.schedule.segments[0].params;
            }},
       {.key = "backend",
        .kind = FieldKind::choice,
@@ -49,7 +62,7 @@ const gaits::FieldTable<Scenario, json>& scenario_fields() {
       {.key = "payload",
        .unit = "kg",
        .min = 0,
-       .max = 8,
+       .max = 20,
        .help = "payload mass at a seeded offset on the trunk",
        .cli = true,
        .get = [](const Scenario& s) { return json(s.payload_mass); },
@@ -62,6 +75,42 @@ const gaits::FieldTable<Scenario, json>& scenario_fields() {
        .cli = true,
        .get = [](const Scenario& s) { return json(s.ground_friction); },
        .set = [](Scenario& s, const json& v) { s.ground_friction = v.get<double>(); }},
+      {.key = "box_height",
+       .unit = "m",
+       .min = 0.005,
+       .max = 0.3,
+       .help = "the box field's tallest box; heights uniform in [box_height/8, box_height] (terrain boxes)",
+       .cli = true,
+       .written = [](const Scenario& s) { return s.box_height != 0.04; },
+       .get = [](const Scenario& s) { return json(s.box_height); },
+       .set = [](Scenario& s, const json& v) { s.box_height = v.get<double>(); }},
+      {.key = "push.impulse",
+       .unit = "N s",
+       .min = -1000,
+       .max = 1000,
+       .help = "a lateral push on the trunk along world y (0: none)",
+       .cli = true,
+       .written = [](const Scenario& s) { return s.push.impulse != 0; },
+       .get = [](const Scenario& s) { return json(s.push.impulse); },
+       .set = [](Scenario& s, const json& v) { s.push.impulse = v.get<double>(); }},
+      {.key = "push.time",
+       .unit = "s",
+       .min = 0,
+       .max = 3600,
+       .help = "when the push starts",
+       .cli = true,
+       .written = [](const Scenario& s) { return s.push.impulse != 0; },
+       .get = [](const Scenario& s) { return json(s.push.time); },
+       .set = [](Scenario& s, const json& v) { s.push.time = v.get<double>(); }},
+      {.key = "push.duration",
+       .unit = "s",
+       .min = 1e-3,
+       .max = 1,
+       .help = "over how long the push's impulse is spread",
+       .cli = true,
+       .written = [](const Scenario& s) { return s.push.impulse != 0; },
+       .get = [](const Scenario& s) { return json(s.push.duration); },
+       .set = [](Scenario& s, const json& v) { s.push.duration = v.get<double>(); }},
       {.key = "iterations",
        .kind = FieldKind::whole,
        .min = 1,

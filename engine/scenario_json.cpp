@@ -48,7 +48,7 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
   if (o.contains("preset")) apply(*find_scenario_field("preset"), o["preset"]);
   nlohmann::json flat_params = nlohmann::json::object();
   for (const auto& [key, v] : o.items()) {
-    if (key == "preset") continue;
+    if (key == "preset" || key == "schedule") continue;
     if (key == "params") {
       apply_params_json(s.params, v, std::string(where) + " params");
     } else if (const ScenarioField* f = find_scenario_field(key)) {
@@ -69,6 +69,8 @@ void apply_scenario_json(Scenario& s, const nlohmann::json& o, std::string_view 
   } catch (const std::invalid_argument& e) {
     throw ConfigError(std::string(e.what()) + " (scenario keys: " + accepted_scenario_keys() + ")");
   }
+  // Last: a schedule's first segment without a preset starts from the parameters set above.
+  if (o.contains("schedule")) apply(*find_scenario_field("schedule"), o["schedule"]);
 }
 
 }  // namespace gaitsweep::engine

@@ -8,6 +8,7 @@ add_library(gaitsweep_gaits
   vmc.cpp
   field.cpp
   gait_params.cpp
-  cpg_controller.cpp)
+  cpg_controller.cpp
+  gait_schedule.cpp)
 target_include_directories(gaitsweep_gaits PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_gaits PUBLIC Eigen3::Eigen)

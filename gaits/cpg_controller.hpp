@@ -40,6 +40,10 @@ class CpgController {
   /// Advances the CPG by dt and computes the torques for the sensed state. Allocation-free.
   const ControllerOutput& update(const ControllerInput& in);
 
+  /// Runs new parameters from the next update on, keeping the oscillators' state (a gait transition,
+  /// gaits/gait_schedule.hpp). params must have passed validate() or be a blend of two that did.
+  void set_params(const GaitParams& params) { params_ = params; }
+
   [[nodiscard]] const HopfState& cpg_state() const { return cpg_; }
   /// Eq. 1 rates at the current state (computed on request: only traces need them).
   [[nodiscard]] HopfRates cpg_rates() const { return hopf_rates(params_.hopf, params_.phi, cpg_); }

@@ -11,6 +11,14 @@ double natural_frequency(const HopfParams& p, double theta) {
   return theta < std::numbers::pi ? p.omega_swing : p.omega_stance;
 }
 
+double cycle_phase(const HopfParams& p, double theta) {
+  const double th = wrap_2pi(theta);
+  const double t_swing = std::numbers::pi / p.omega_swing, t_stance = std::numbers::pi / p.omega_stance;
+  const double elapsed =
+      th < std::numbers::pi ? th / p.omega_swing : t_swing + (th - std::numbers::pi) / p.omega_stance;
+  return wrap_2pi(2 * std::numbers::pi * elapsed / (t_swing + t_stance));
+}
+
 HopfRates hopf_rates(const HopfParams& p, const PhaseOffsets& phi, const HopfState& s,
                      const Eigen::Vector4d& normal_force) {
   HopfRates d;

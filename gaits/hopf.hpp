@@ -39,6 +39,12 @@ constexpr std::array<std::string_view, 2> enum_names(Integrator) {
 /// omega_i of eq. 1: omega_swing in swing (0 <= theta < π), omega_stance otherwise.
 [[nodiscard]] double natural_frequency(const HopfParams& p, double theta);
 
+/// The phase as time rather than angle: 2π times the fraction of an open-loop cycle (eq. 1 at its natural
+/// frequencies) elapsed since theta = 0, in [0, 2π). theta runs at omega_swing in swing and omega_stance in
+/// stance, so theta differences between legs swing within a cycle when the two differ; differences of
+/// cycle_phase do not (they are the legs' footfall timing), which is what the gait metrics compare.
+[[nodiscard]] double cycle_phase(const HopfParams& p, double theta);
+
 /// Eq. 1: r_dot_i = alpha (mu - r_i^2) r_i;  theta_dot_i = omega_i + sum_j r_j w sin(theta_j - theta_i -
 /// phi_ij), plus, with sigma > 0, the Tegotae term - sigma N_i cos(theta_i) of each leg's normal ground
 /// reaction N_i [N] (Owaki et al. 2013/2017: d phi_i/dt = omega - sigma N_i cos phi_i). The mapping onto the

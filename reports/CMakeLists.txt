@@ -22,6 +22,7 @@ add_library(gaitsweep_reports
   flatten.cpp
   results_csv.cpp
   summary.cpp
+  envelope_report.cpp
   figure.cpp
   trace_csv.cpp
   trace_plots.cpp

@@ -1,7 +1,10 @@
 #include "reports/trace_plots.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
+#include "gaits/gait.hpp"
 #include "gaits/legs.hpp"
 
 namespace gaitsweep::reports {
@@ -46,6 +49,46 @@ Figure cpg_states_figure(const Trace& t, Window w) {
     b.series.push_back(series(t, "theta_dot_" + n, r, "theta_dot", Color::red));
     f.panels.push_back(a);
     f.panels.push_back(b);
+  }
+  return f;
+}
+
+Figure phase_lag_figure(const Trace& t) {
+  // Lags shown in [-π/4, 7π/4), so that the seed's values 0, π/2, π and 3π/2 do not sit on the wrap.
+  auto shown = [](double lag) { return gaits::wrap_2pi(lag + std::numbers::pi / 4) - std::numbers::pi / 4; };
+  const std::vector<double>& time = t.column("t");
+  Figure f;
+  f.rows = 3;
+  f.height = 1000;
+  f.title = "Phase lags behind FR under the schedule (dashed: the seed's gait matrices)";
+  const Color colors[] = {Color::green, Color::red, Color::purple, Color::orange};
+  for (int leg = 1; leg < gaits::kNumLegs; ++leg) {
+    const std::string n = gaits::kLegNames[leg];
+    Panel p{n + " behind FR in its cycle", "t [s]", "lag [rad]", {}, {}, {}, {}};
+    p.y_range = std::make_pair(-std::numbers::pi / 4, 7 * std::numbers::pi / 4);
+    Series lag{"CPG", time, {}, Color::blue, false, false};
+    for (double v : t.column("lag_" + n)) lag.y.push_back(shown(v));
+    p.series.push_back(std::move(lag));
+    // One dashed line per distinct value of phi(0, leg), labelled with the gaits that have it.
+    std::vector<std::pair<double, std::string>> levels;
+    for (gaits::Gait g : gaits::kSeedGaits) {
+      const double v = shown(gaits::phase_offsets(g)(0, leg));
+      const std::string name(enum_names(g)[static_cast<std::size_t>(g)]);
+      auto it = std::find_if(levels.begin(), levels.end(),
+                             [&](const auto& l) { return std::abs(l.first - v) < 1e-9; });
+      if (it == levels.end())
+        levels.emplace_back(v, name);
+      else
+        it->second += ", " + name;
+    }
+    for (std::size_t k = 0; k < levels.size(); ++k)
+      p.series.push_back(Series{levels[k].second,
+                                {time.front(), time.back()},
+                                {levels[k].first, levels[k].first},
+                                colors[k % 4],
+                                true,
+                                false});
+    f.panels.push_back(std::move(p));
   }
   return f;
 }
@@ -150,6 +193,7 @@ std::vector<std::filesystem::path> plot_trace(const Trace& t, const std::filesys
   emit(footfall_figure(t), "footfall");
   emit(tracking_figure(t, 0), "tracking_L0");
   emit(attitude_figure(t, "run"), "attitude");
+  if (t.has("lag_FL") && t.rows() > 0) emit(phase_lag_figure(t), "phase_lags");
   if (heading) emit(yaw_figure(t, psi_target), "yaw");
   return out;
 }

@@ -21,13 +21,17 @@ struct Window {
 [[nodiscard]] Figure footfall_figure(const Trace& t, Window w = {1.0});
 [[nodiscard]] Figure tracking_figure(const Trace& t, int leg = 0, Window w = {1.0});
 [[nodiscard]] Figure yaw_figure(const Trace& t, double psi_target);
+/// A gait schedule's lags of FL, RR and RL behind FR in their cycles (the trace's lag_ columns, footfall
+/// timing) over time, one panel per leg, with the seed's gait matrices' values phi(0, j) (eq. 2-7) dashed:
+/// the phases moving between the gait matrices.
+[[nodiscard]] Figure phase_lag_figure(const Trace& t);
 /// Roll and pitch over time and pitch against roll; `other` (may be null) is drawn dashed as the comparison.
 [[nodiscard]] Figure attitude_figure(const Trace& t, const std::string& label, const Trace* other = nullptr,
                                      const std::string& other_label = "");
 
 /// Renders every figure a single trace supports into dir: cpg_states (when the controller has a CPG),
-/// footfall, tracking_L0, attitude, and
-/// yaw when the trace ran heading control. Returns the stems written.
+/// footfall, tracking_L0, attitude, phase_lags with a gait schedule, and yaw when the trace ran heading
+/// control. Returns the stems written.
 std::vector<std::filesystem::path> plot_trace(const Trace& t, const std::filesystem::path& dir,
                                               double psi_target = 0.0, bool heading = false);
 

@@ -27,6 +27,7 @@ add_library(gaitsweep_search
   record_filter.cpp
   estimate.cpp
   baselines.cpp
+  envelope.cpp
   bench/search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)

@@ -169,6 +169,7 @@ struct BulletWorld::Impl {
 
   SimState state;
   std::unique_ptr<BulletSnapshot> initial;
+  Eigen::Vector3d base_force = Eigen::Vector3d::Zero();  // world frame, at the base COM [N]
   int last_iterations = -1;
   btAlignedObjectArray<btQuaternion> scratch_q;
   btAlignedObjectArray<btVector3> scratch_m;
@@ -452,6 +453,7 @@ struct BulletWorld::Impl {
     rebuild_collision_state();
     state = s.state;
     last_iterations = -1;
+    base_force.setZero();
   }
 
   std::optional<SimFailure> step(const JointVector& tau) {
@@ -467,6 +469,7 @@ struct BulletWorld::Impl {
       state.tau[i] = t;
       body->addJointTorque(motor_mb[i], t);
     }
+    if (!base_force.isZero()) body->addBaseForce(btVector3(base_force.x(), base_force.y(), base_force.z()));
     world.stepSimulation(config.dt, 0);
     if (config.count_solver_iterations) {
       world.getAnalyticsData(analytics);
@@ -486,6 +489,9 @@ BulletWorld::~BulletWorld() = default;
 
 std::optional<SimFailure> BulletWorld::step(const JointVector& tau) {
   return impl_->step(tau);
+}
+void BulletWorld::set_base_force(const Eigen::Vector3d& force_world) {
+  impl_->base_force = force_world;
 }
 const SimState& BulletWorld::state() const {
   return impl_->state;

@@ -21,6 +21,7 @@ class BulletWorld final : public PhysicsWorld {
 
   /// Allocation-free.
   std::optional<SimFailure> step(const JointVector& tau) override;
+  void set_base_force(const Eigen::Vector3d& force_world) override;
   [[nodiscard]] const SimState& state() const override;
   [[nodiscard]] const WorldConfig& config() const override;
   [[nodiscard]] double robot_mass() const override;

@@ -59,6 +59,9 @@ class PhysicsWorld {
 
   /// Clips tau to ±torque_limit, applies it for one dt step and updates state().
   virtual std::optional<SimFailure> step(const JointVector& tau) = 0;
+  /// An external force on the trunk's centre of mass, world frame [N] (a push), acting in every step from
+  /// now until it is set again; restore() and reset() set it back to zero.
+  virtual void set_base_force(const Eigen::Vector3d& force_world) = 0;
 
   [[nodiscard]] virtual const SimState& state() const = 0;
   [[nodiscard]] virtual const WorldConfig& config() const = 0;

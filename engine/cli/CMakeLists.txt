@@ -12,6 +12,7 @@ add_executable(gaitsweep
   report_command.cpp
   tables_command.cpp
   replay_command.cpp
+  envelope_command.cpp
   train_forwarder.cpp)
 target_link_libraries(gaitsweep PRIVATE gaitsweep_engine gaitsweep_search gaitsweep_reports)
 if(TARGET CLI11::CLI11)

@@ -1,7 +1,10 @@
 // gaitsweep run: one complete run, printed as a short summary and optionally written as JSON and a CSV trace.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -19,6 +22,8 @@
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_fields.hpp"
 #include "engine/scenario_json.hpp"
+#include "engine/schedule_json.hpp"
+#include "engine/scheduler.hpp"
 #include "reports/html_page.hpp"
 #include "reports/replay_page.hpp"
 #include "sim/a1_model.hpp"
@@ -36,6 +41,9 @@ struct RunOptions {
   std::optional<double> alpha, beta;
   std::vector<std::string> sets;
   std::string params_file;
+  std::string schedule;
+  int replicates = 1;
+  int threads = 0;
   std::string trace_file;
   int trace_every = 1;
   std::string json_file;
@@ -106,6 +114,11 @@ engine::Scenario build_scenario(const RunOptions& o) {
                                  : engine::value_from_text(*f.field, f.text);
     f.field->set(s, engine::checked_value(*f.field, v, flag_name(f.field->key)));
   }
+  if (!o.schedule.empty()) {
+    s.schedule = engine::schedule_from_json(engine::schedule_argument(o.schedule), s.params, "--schedule");
+    gaits::validate(s.schedule);
+    s.params = s.schedule.segments[0].params;
+  }
   engine::validate(s);
   return s;
 }
@@ -117,12 +130,114 @@ std::string fmt(const std::optional<double>& v, const char* f = "%.3f") {
   return buf;
 }
 
+double mean_of(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m += x;
+  return v.empty() ? 0.0 : m / static_cast<double>(v.size());
+}
+double sd_of(const std::vector<double>& v) {
+  if (v.size() < 2) return 0.0;
+  const double m = mean_of(v);
+  double q = 0;
+  for (double x : v) q += (x - m) * (x - m);
+  return std::sqrt(q / static_cast<double>(v.size() - 1));
+}
+
+// The schedule's segments over the runs: speed and CoT of the runs that stood through the segment, falls in
+// it (and in its switch), and the gait the phases settled into.
+void print_segments(const std::vector<engine::RunResult>& runs) {
+  std::size_t n_segments = 0;
+  for (const engine::RunResult& r : runs) n_segments = std::max(n_segments, r.segments.size());
+  std::printf("  %-3s %-10s %6s %6s %7s  %-15s %-13s %8s %5s %6s  %s\n", "seg", "label", "t [s]", "to",
+              "v_cmd", "v_forward [m/s]", "CoT", "standing", "falls", "switch", "phases settled into");
+  std::vector<bool> fallen(runs.size(), false);
+  for (std::size_t k = 0; k < n_segments; ++k) {
+    std::vector<double> v, cot;
+    int falls = 0, in_switch = 0;
+    std::map<std::string, int> nearest;
+    const engine::SegmentResult* first = nullptr;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      if (k >= runs[i].segments.size()) continue;
+      const engine::SegmentResult& seg = runs[i].segments[k];
+      if (!first) first = &seg;
+      falls += seg.fell ? 1 : 0;
+      in_switch += seg.fell_in_switch ? 1 : 0;
+      fallen[i] = fallen[i] || seg.fell;
+      if (!seg.nearest_gait.empty()) ++nearest[seg.nearest_gait];
+      if (fallen[i]) continue;
+      v.push_back(seg.v_forward);
+      if (seg.cot) cot.push_back(*seg.cot);
+    }
+    if (!first) break;
+    std::string settled;
+    for (const auto& [g, c] : nearest) settled += (settled.empty() ? "" : ", ") + g + " " + std::to_string(c);
+    char vbuf[40], cbuf[40];
+    std::snprintf(vbuf, sizeof vbuf,
+                  v.empty()         ? "-"
+                  : runs.size() > 1 ? "%.3f ± %.3f"
+                                    : "%.3f",
+                  mean_of(v), sd_of(v));
+    std::snprintf(cbuf, sizeof cbuf,
+                  cot.empty()       ? "-"
+                  : runs.size() > 1 ? "%.2f ± %.2f"
+                                    : "%.2f",
+                  mean_of(cot), sd_of(cot));
+    std::printf("  %-3zu %-10s %6.2f %6.2f %7s  %-15s %-13s %8zu %5d %6d  %s\n", k, first->label.c_str(),
+                first->t_start, first->t_end, fmt(first->v_command).c_str(), vbuf, cbuf, v.size(), falls,
+                in_switch, settled.empty() ? "-" : settled.c_str());
+  }
+}
+
+int execute_replicates(const RunOptions& o, const engine::Scenario& base, const sim::A1Model& model) {
+  std::vector<engine::Scenario> scenarios;
+  for (int k = 0; k < o.replicates; ++k) {
+    engine::Scenario s = base;
+    s.replicate = base.replicate + static_cast<std::uint64_t>(k);
+    scenarios.push_back(s);
+  }
+  engine::Scheduler scheduler(o.threads);
+  const std::vector<engine::RunResult> runs = scheduler.run_batch(model, scenarios);
+  int finished = 0, fallen = 0, failed = 0;
+  std::vector<double> v, cot;
+  for (const engine::RunResult& r : runs) {
+    finished += r.status == engine::RunStatus::finished ? 1 : 0;
+    fallen += r.status == engine::RunStatus::fallen ? 1 : 0;
+    failed += r.status == engine::RunStatus::failed ? 1 : 0;
+    v.push_back(r.v_base);
+    if (r.cot) cot.push_back(*r.cot);
+  }
+  std::printf(
+      "%s, %s PD, %s, %.1f s, %d replicates (from %llu): %d finished, %d fallen, %d failed: no fall in "
+      "%.0f %%\n",
+      o.schedule.empty() ? o.gait.c_str() : ("schedule " + o.schedule).c_str(),
+      std::string(engine::name_of(base.params.controller)).c_str(),
+      std::string(engine::name_of(base.backend)).c_str(), base.duration, o.replicates,
+      static_cast<unsigned long long>(base.replicate), finished, fallen, failed,
+      100.0 * finished / o.replicates);
+  std::printf("  v_base %.3f ± %.3f m/s  CoT %.3f ± %.3f (mean ± sd over replicates)\n", mean_of(v), sd_of(v),
+              mean_of(cot), sd_of(cot));
+  for (const engine::RunResult& r : runs)
+    if (r.status == engine::RunStatus::failed) std::printf("  replicate failed: %s\n", r.failure.c_str());
+  if (!base.schedule.empty()) print_segments(runs);
+  if (!o.json_file.empty()) {
+    nlohmann::json results = nlohmann::json::array();
+    for (const engine::RunResult& r : runs) results.push_back(engine::to_json(r));
+    const nlohmann::json j = {
+        {"scenario", engine::to_json(base)}, {"replicates", o.replicates}, {"results", results}};
+    engine::write_file(o.json_file, j.dump(2) + '\n');
+  }
+  return failed > 0 ? kExitFailure : kExitOk;
+}
+
 // Every file the run reads or writes is checked before it starts (exit 2).
 void check_files(const RunOptions& o) {
   if (!o.params_file.empty()) engine::require_input_file(o.params_file, "--params");
   if (!o.model_file.empty()) engine::require_input_file(o.model_file, "--model");
   if (!o.trace_file.empty()) engine::require_output_file(o.trace_file, "--trace");
   if (!o.json_file.empty()) engine::require_output_file(o.json_file, "--json");
+  if (o.replicates > 1 && (!o.trace_file.empty() || !o.replay_file.empty()))
+    throw engine::ConfigError("--trace and --replay record one run; got --replicates " +
+                              std::to_string(o.replicates) + " (drop one, or pick a run with --replicate K)");
   if (!o.replay_file.empty()) {
     engine::require_output_file(o.replay_file, "--replay");
     if (!reports::replay_pages_available())
@@ -147,10 +262,12 @@ int execute(const RunOptions& o) {
   } else if (!o.replay_file.empty()) {
     trace = std::make_unique<engine::TraceWriter>(trace_text, o.trace_every);
   }
+  if (o.replicates > 1) return execute_replicates(o, s, model);
   const engine::RunResult r = engine::run_scenario(model, s, trace.get());
   if (trace_out) trace_out->commit();
 
-  std::printf("%s, %s PD%s, %s, %s, %.1f s: %s\n", o.gait.c_str(),
+  std::printf("%s, %s PD%s, %s, %s, %.1f s: %s\n",
+              o.schedule.empty() ? o.gait.c_str() : ("schedule " + o.schedule).c_str(),
               std::string(engine::name_of(s.params.controller)).c_str(),
               s.params.k_att > 0 || s.params.d_att > 0 || s.params.heading_control ? " + VMC" : "",
               std::string(engine::name_of(s.params.foot.direction)).c_str(),
@@ -162,6 +279,7 @@ int execute(const RunOptions& o) {
   std::printf("  CoT %s  duty cycle T %s s  duty ratio D %s  objective %.2f\n", fmt(r.cot).c_str(),
               fmt(r.period_T).c_str(), fmt(r.duty_ratio).c_str(), r.objective);
   if (r.fallen) std::printf("  fell at t = %.3f s (framework rule)\n", *r.fall_time);
+  if (!r.segments.empty()) print_segments(std::vector<engine::RunResult>{r});
 
   if (!o.json_file.empty()) {
     nlohmann::json j = {{"scenario", engine::to_json(s)}, {"result", engine::to_json(r)}};
@@ -220,6 +338,20 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--set", o->sets,
                   "override a parameter, name=value (repeatable; e.g. g_c=0.05, omega_swing=16pi)");
   cmd->add_option("--params", o->params_file, "JSON file of parameters applied on top of the preset");
+  cmd->add_option(
+      "--schedule",
+      o->schedule, "gait transitions on command: a schedule JSON file, or a shipped one (" + [] {
+        std::string n;
+        for (const std::string& s : engine::schedule_names()) n += (n.empty() ? "" : ", ") + s;
+        return n;
+      }() + ")");
+  cmd->add_option("--replicates", o->replicates,
+                  "run N replicates (independent CPG starts, from --replicate on) and print their spread")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  cmd->add_option("--threads", o->threads, "threads for --replicates (0: every core)")
+      ->check(CLI::Range(0, 4096))
+      ->capture_default_str();
   cmd->add_option("--trace", o->trace_file, "write a per-step CSV trace");
   cmd->add_option("--trace-every", o->trace_every, "write every k-th step to the trace")
       ->check(CLI::Range(1, 1000000))

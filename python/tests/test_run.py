@@ -55,3 +55,20 @@ def test_a_trot_walks_forward():
     assert r["status"] == "finished"
     assert 0.1 < r["v_base"] < 2.0  # m/s: the hand-tuned trot moves forward
     assert r["cot"] is not None and r["cot"] > 0
+
+
+def test_a_schedule_and_a_push_are_scenario_keys_like_any_other(cli, tmp_path):
+    schedule = {"blend": 0.5, "segments": [{"t": 0, "preset": "trot"}, {"t": 1.5, "preset": "pace"}]}
+    r = gaitsweep.run(schedule=schedule, duration=3)
+    assert [s["label"] for s in r["segments"]] == ["trot", "pace"]
+    assert [s["nearest_gait"] for s in r["segments"]] == ["trot", "pace"]
+    # the same as the CLI's --schedule FILE
+    path = tmp_path / "schedule.json"
+    path.write_text(__import__("json").dumps(schedule))
+    out = tmp_path / "run.json"
+    cli("run", "--schedule", path, "--duration", "3", "--json", out)
+    assert read_json(out)["result"]["segments"] == r["segments"]
+    pushed = gaitsweep.run(gait="trot", duration=3, push={"impulse": 40, "time": 1})
+    assert pushed["status"] == "fallen" and pushed["fall_time"] > 1.0
+    with pytest.raises(ValueError, match="schedule.segments\\[1\\].t"):
+        gaitsweep.run(schedule={"segments": [{"t": 0, "preset": "trot"}, {"t": 0, "preset": "pace"}]})

@@ -156,6 +156,7 @@ struct MujocoWorld::Impl {
   std::unique_ptr<mjData, DataDeleter> data;
   std::array<int, 12> qpos{}, qvel{};
   std::array<int, 4> foot_geom{};
+  int trunk_body = -1;
   SimState state;
   std::unique_ptr<MujocoSnapshot> initial;
 
@@ -179,9 +180,15 @@ struct MujocoWorld::Impl {
       foot_geom[f] =
           mj_name2id(mj.get(), mjOBJ_GEOM,
                      geom_name(model.foot_links[f], static_cast<std::size_t>(model.foot_shapes[f])).c_str());
+    trunk_body = mj_name2id(mj.get(), mjOBJ_BODY, model.links[0].name.c_str());
+    if (trunk_body < 0) throw ModelError("mujoco: the trunk body is missing from the compiled model");
     mj_forward(mj.get(), data.get());
     read_state();
     initial = take_snapshot();
+  }
+
+  void set_base_force(const Eigen::Vector3d& f) {
+    for (int k = 0; k < 3; ++k) data->xfrc_applied[6 * trunk_body + k] = f[k];  // at the body's COM
   }
 
   void read_state() {
@@ -268,6 +275,7 @@ struct MujocoWorld::Impl {
     std::copy(s.qacc_warmstart.begin(), s.qacc_warmstart.end(), data->qacc_warmstart);
     std::copy(s.act.begin(), s.act.end(), data->act);
     std::copy(s.ctrl.begin(), s.ctrl.end(), data->ctrl);
+    set_base_force(Eigen::Vector3d::Zero());
     mj_forward(mj.get(), data.get());
     state = s.state;
   }
@@ -279,6 +287,9 @@ MujocoWorld::~MujocoWorld() = default;
 
 std::optional<SimFailure> MujocoWorld::step(const JointVector& tau) {
   return impl_->step(tau);
+}
+void MujocoWorld::set_base_force(const Eigen::Vector3d& force_world) {
+  impl_->set_base_force(force_world);
 }
 const SimState& MujocoWorld::state() const {
   return impl_->state;

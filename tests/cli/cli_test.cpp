@@ -12,6 +12,8 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include "gaits/random.hpp"
@@ -80,6 +82,79 @@ TEST(Cli, MalformedParamsFileIsBadInput) {
   o = gaitsweep("run --params " + p.string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("g_c"), std::string::npos) << o.err;
+}
+
+TEST(Cli, RunFollowsAScheduleOverReplicatesAndPrintsEachSegment) {
+  const fs::path json = work_dir() / "schedule_runs.json";
+  Outcome o =
+      gaitsweep("run --schedule walk-trot-bound --duration 15 --replicates 4 --json " + json.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("4 replicates (from 0): 4 finished, 0 fallen, 0 failed: no fall in 100 %"),
+            std::string::npos)
+      << o.out;
+  EXPECT_NE(o.out.find("walk 4"), std::string::npos)
+      << o.out;  // every replicate's phases, segment by segment
+  EXPECT_NE(o.out.find("trot 4"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("bound 4"), std::string::npos) << o.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  ASSERT_EQ(j["results"].size(), 4u);
+  EXPECT_EQ(j["results"][3]["segments"][2]["label"], "bound/fast");
+  EXPECT_EQ(j["results"][3]["segments"][2]["nearest_gait"], "bound");
+  EXPECT_EQ(j["scenario"]["schedule"]["segments"].size(), 3u);
+  // A file of the first form, a trace with its lags, and the errors.
+  const fs::path file = work_dir() / "two_gaits.json";
+  write(file, R"({"blend": 0.5, "segments": [{"t": 0, "preset": "trot"}, {"t": 1, "preset": "pace"}]})");
+  const fs::path trace = work_dir() / "two_gaits.csv";
+  o = gaitsweep("run --schedule " + file.string() + " --duration 2 --trace " + trace.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(slurp(trace).find(",segment,lag_FL,lag_RR,lag_RL"), std::string::npos);
+  o = gaitsweep("run --schedule no-such-schedule");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("shipped: walk-trot-bound"), std::string::npos) << o.err;
+  o = gaitsweep("run --schedule walk-trot-bound");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("is not before the run's end (duration = 10"), std::string::npos) << o.err;
+  o = gaitsweep("run --replicates 2 --trace " + trace.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("--trace and --replay record one run"), std::string::npos) << o.err;
+  write(file, R"({"blend": 0.5, "segments": [{"t": 0, "preset": "trot"}, {"t": 1, "controller": "joint"}]})");
+  o = gaitsweep("run --schedule " + file.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("segments[1].controller is unknown"), std::string::npos) << o.err;
+}
+
+TEST(Cli, EnvelopeWritesItsTableCsvAndFigureAndRefusesBadInput) {
+  const fs::path dir = work_dir() / "envelope";
+  fs::remove_all(dir);
+  Outcome o = gaitsweep(
+      "envelope --gait trot --vary push --range push=0:30 --replicates 4 --grid 3 "
+      "--bisections 1 --duration 3 --out " +
+      dir.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("| trot | "), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("16 runs simulated"), std::string::npos) << o.out;  // 3 grid levels + 1 bisection
+  const std::string md = slurp(dir / "envelope.md");
+  EXPECT_NE(md.find("N s ("), std::string::npos) << md;
+  EXPECT_NE(md.find("--range push=0:30"), std::string::npos) << md;
+  const std::string csv = slurp(dir / "envelope.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // the header and 4 levels
+  EXPECT_TRUE(fs::exists(dir / "envelope.png"));
+  EXPECT_TRUE(fs::exists(dir / "envelope.svg"));
+  o = gaitsweep("envelope --vary mud --out " + dir.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("accepted: payload, friction, box-height, push"), std::string::npos) << o.err;
+  o = gaitsweep("envelope --vary push --range push=0:x --out " + dir.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("EASY and HARD must be numbers"), std::string::npos) << o.err;
+  o = gaitsweep("envelope --gait trot --vary payload --range payload=0:30 --out " + (dir / "x").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("payload = 30 is out of range"), std::string::npos) << o.err;
+  o = gaitsweep(
+      "envelope --gait trot --vary push --range push=0:30 --replicates 8 --grid 3 --bisections 1 "
+      "--duration 3 --out " +
+      dir.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("holds another envelope (replicates 4 (8))"), std::string::npos) << o.err;
 }
 
 TEST(Cli, RunWritesTheSeedsMetricsAsJsonAndATrace) {

@@ -13,7 +13,9 @@
 #include "engine/rl/policy_control.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
+#include "engine/scenario_json.hpp"
 #include "engine/trace.hpp"
+#include "engine/world_cache.hpp"
 #include "gaits/leg_kinematics.hpp"
 #include "sim/model_error.hpp"
 
@@ -132,9 +134,32 @@ TEST(Rollout, ASimulationFailureEndsTheRunAsFailedWithItsReason) {
   EXPECT_EQ(to_json(result)["status"], "failed");
 }
 
+TEST(Rollout, APushMovesTheTrunkSidewaysOnceAndIsWrittenOnlyWhenGiven) {
+  Scenario s = trot(3.0);
+  const RunResult calm = run_scenario(model(), s);
+  EXPECT_FALSE(to_json(s).contains("push"));  // no push: the scenario (and its run id) as before
+  s.push = {6.0, 1.0, 0.05};                  // 6 N s towards +y at t = 1 s
+  EXPECT_TRUE(to_json(s).contains("push"));
+  Rollout r(model(), s, scenario_control(s));
+  r.start();
+  double v_y_before = 0, v_y_after = 0;
+  while (!r.finished()) {
+    r.step();
+    if (r.steps_done() == 1000) v_y_before = r.state().v_world.y();
+    if (r.steps_done() == 1050) v_y_after = r.state().v_world.y();
+  }
+  const double mass = r.world().robot_mass();
+  EXPECT_GT(v_y_after - v_y_before, 0.3 * 6.0 / mass);
+  EXPECT_LT(v_y_after - v_y_before, 1.3 * 6.0 / mass);
+  // The same world cache runs a calm scenario next exactly as a fresh world does: the push did not stay.
+  WorldCache cache(2);
+  (void)run_scenario(model(), s, nullptr, &cache);
+  EXPECT_EQ(to_json(run_scenario(model(), trot(3.0), nullptr, &cache)), to_json(calm));
+}
+
 TEST(Rollout, AnInvalidScenarioIsRefusedBeforeAnyWorldIsBuilt) {
   Scenario s = trot(1.0);
-  s.payload_mass = 9.0;
+  s.payload_mass = 21.0;
   EXPECT_THROW(Rollout(model(), s, scenario_control(s)), std::invalid_argument);
 }
 

@@ -62,8 +62,8 @@ TEST(ScenarioFields, NewFieldsAtTheirDefaultStayOutOfTheJsonSoOldRunIdsHold) {
 }
 
 TEST(ScenarioFields, ErrorsNameTheFieldTheValueAndWhatIsAccepted) {
-  EXPECT_NE(error_of({{"payload", 9}}).find("payload = 9"), std::string::npos);
-  EXPECT_NE(error_of({{"payload", 9}}).find("8"), std::string::npos);
+  EXPECT_NE(error_of({{"payload", 21}}).find("payload = 21"), std::string::npos);
+  EXPECT_NE(error_of({{"payload", 21}}).find("20"), std::string::npos);
   EXPECT_NE(error_of({{"iterations", 4294967297}}).find("iterations = 4294967297 is out of range"),
             std::string::npos);
   EXPECT_NE(error_of({{"iterations", 2.5}}).find("not a whole number"), std::string::npos);
@@ -83,10 +83,11 @@ TEST(ScenarioFields, ErrorsNameTheFieldTheValueAndWhatIsAccepted) {
 
 TEST(ScenarioFields, TheAcceptedKeysListEveryTopLevelKeyOnce) {
   const std::string keys = accepted_scenario_keys();
-  EXPECT_EQ(
-      keys,
-      "preset, backend, terrain, payload, friction, iterations, duration, dt, seed, replicate, stop_on_fall, "
-      "merge_fixed_links, objective, cot, params");
+  EXPECT_EQ(keys,
+            "preset, schedule, backend, terrain, payload, friction, box_height, push, iterations, duration, "
+            "dt, seed, "
+            "replicate, stop_on_fall, "
+            "merge_fixed_links, objective, cot, params");
   std::set<std::string_view> names;
   for (const ScenarioField& f : scenario_fields()) EXPECT_TRUE(names.insert(f.key).second) << f.key;
 }

@@ -28,6 +28,13 @@ TEST(TerrainField, TheFrameworksRandomBoxesAndTwoWalls) {
   EXPECT_DOUBLE_EQ(std::abs(t.boxes[100].center.y()), 3.0);  // the walls
   EXPECT_DOUBLE_EQ(2 * t.boxes[101].half_extents.x(), 20.0);
   EXPECT_EQ(random_box_field(5).boxes[17].center, t.boxes[17].center);
+  EXPECT_EQ(0.04 / 8, 0.005);  // so the default draws the framework's heights [0.005, 0.04] bit for bit
+  const sim::Terrain tall = random_box_field(5, 0.2);
+  for (std::size_t i = 0; i < 100; ++i) {
+    EXPECT_GE(2 * tall.boxes[i].half_extents.z(), 0.2 / 8);
+    EXPECT_LE(2 * tall.boxes[i].half_extents.z(), 0.2);
+    EXPECT_EQ(tall.boxes[i].center.x(), t.boxes[i].center.x());  // the same field, taller
+  }
   EXPECT_NE(random_box_field(6).boxes[17].center, t.boxes[17].center);
 }
 
@@ -46,7 +53,7 @@ TEST(Scenario, WorldOfAScenarioCarriesTerrainPayloadAndFriction) {
   EXPECT_LE(std::abs(c.payload.p_trunk.y()), 0.05);
   EXPECT_LE(std::abs(c.payload.p_trunk.z()), 0.05);
   EXPECT_DOUBLE_EQ(c.ground_friction, 0.8);
-  s.payload_mass = 9.0;
+  s.payload_mass = 21.0;
   EXPECT_THROW(validate(s), std::invalid_argument);
   EXPECT_THROW((void)parse_enum<TerrainKind>("terrain", "mud"), std::invalid_argument);
 }

@@ -137,6 +137,30 @@ TEST_P(EveryBackend, ARestoredSnapshotContinuesBitForBit) {
   EXPECT_NE(reference[12 * 0 + 1], reference[reference.size() - 17 + 1]);
 }
 
+TEST_P(EveryBackend, ABaseForceGivesTheTrunkItsImpulseAndARestoreClearsIt) {
+  // A sideways push of J = 6 N s over 20 ms while the PD holds the stance: the trunk's lateral speed right
+  // after it is of the order of J / M: less what the feet's friction takes back in those 20 ms, more because
+  // the legs, held by their feet, lag behind the trunk the force acts on.
+  const std::unique_ptr<PhysicsWorld> w = world();
+  ASSERT_FALSE(w->settle().has_value());
+  const std::unique_ptr<WorldSnapshot> snap = w->snapshot();
+  const double impulse = 6.0, duration = 0.02, mass = w->robot_mass();
+  w->set_base_force(Eigen::Vector3d(0, impulse / duration, 0));
+  for (int i = 0; i < 20; ++i)
+    ASSERT_FALSE(w->step(settling_torque({}, w->config(), w->state())).has_value());
+  w->set_base_force(Eigen::Vector3d::Zero());
+  const double v_y = w->state().v_world.y();
+  EXPECT_GT(v_y, 0.3 * impulse / mass);
+  EXPECT_LT(v_y, 1.3 * impulse / mass);
+  // restore() drops a force still set: the world continues as one never pushed.
+  w->restore(*snap);
+  const std::vector<double> unpushed = trajectory(*w);
+  w->restore(*snap);
+  w->set_base_force(Eigen::Vector3d(0, 500, 0));
+  w->restore(*snap);
+  EXPECT_TRUE(bit_identical(unpushed, trajectory(*w)));
+}
+
 TEST_P(EveryBackend, ResetReturnsToTheBuiltState) {
   const std::unique_ptr<PhysicsWorld> w = world();
   const SimState built = w->state();

@@ -1,0 +1,281 @@
+#include "search/envelope.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
+#include "engine/file_io.hpp"
+#include "engine/folder_lock.hpp"
+#include "engine/json_input.hpp"
+#include "engine/presets.hpp"
+#include "engine/records/results_log.hpp"
+#include "engine/scenario_json.hpp"
+
+namespace gaitsweep::search {
+namespace {
+
+using nlohmann::json;
+
+std::string level_key(const std::string& gait, Disturbance d, double level) {
+  return gait + "|" + std::string(engine::name_of(d)) + "|" + json(level).dump();
+}
+
+double grid_level(const DisturbanceRange& r, int i, int grid) {
+  return r.easy + (r.hard - r.easy) * static_cast<double>(i) / static_cast<double>(grid - 1);
+}
+
+// Where a cell stands: its grid levels still to run, or its next bisection level, or done.
+struct CellState {
+  int grid_done = 0;
+  int bisections_done = 0;
+};
+
+// Sets the cell's verdict and bracket from its grid levels (called once the grid is complete).
+void judge_grid(EnvelopeCell& c) {
+  const std::vector<LevelResult> curve = c.curve();
+  if (curve.front().fall_rate() >= 0.5) {
+    c.verdict = EnvelopeCell::Verdict::falls_undisturbed;
+    return;
+  }
+  for (std::size_t i = 1; i < curve.size(); ++i)
+    if (curve[i].fall_rate() >= 0.5) {
+      c.verdict = EnvelopeCell::Verdict::crossed;
+      c.bracket = std::make_pair(curve[i - 1].level, curve[i].level);
+      return;
+    }
+  c.verdict = EnvelopeCell::Verdict::holds_throughout;
+}
+
+}  // namespace
+
+DisturbanceRange default_range(Disturbance d) {
+  switch (d) {
+    case Disturbance::payload:
+      return {0.0, 16.0, "kg", "payload"};
+    case Disturbance::friction:
+      return {1.0, 0.05, "-", "friction"};
+    case Disturbance::box_height:
+      return {0.005, 0.15, "m", "box_height"};
+    case Disturbance::push:
+      return {0.0, 40.0, "N s", "push.impulse"};
+  }
+  return {};
+}
+
+engine::Scenario envelope_scenario(const engine::Scenario& base, const std::string& gait, Disturbance d,
+                                   double level, int replicate) {
+  engine::Scenario s = base;
+  s.preset = gait;
+  s.params = engine::preset_params(gait);
+  s.seed = base.seed + static_cast<std::uint64_t>(replicate);
+  s.replicate = 0;
+  s.stop_on_fall = true;
+  switch (d) {
+    case Disturbance::payload:
+      s.payload_mass = level;
+      break;
+    case Disturbance::friction:
+      s.ground_friction = level;
+      break;
+    case Disturbance::box_height:
+      s.terrain = engine::TerrainKind::boxes;
+      s.box_height = level;
+      break;
+    case Disturbance::push:
+      s.push.impulse = level;
+      break;
+  }
+  return s;
+}
+
+void validate(const EnvelopeSpec& spec) {
+  if (spec.gaits.empty()) throw engine::ConfigError("--gait: no gaits given; accepted: the presets");
+  for (const std::string& g : spec.gaits) (void)engine::preset_params(g);  // names the known presets
+  if (spec.vary.empty())
+    throw engine::ConfigError("--vary: nothing to vary; accepted: " + engine::accepted_names<Disturbance>());
+  if (spec.ranges.size() != spec.vary.size()) throw engine::ConfigError("envelope: one range per --vary");
+  if (spec.replicates < 2)
+    throw engine::ConfigError("--replicates = " + std::to_string(spec.replicates) +
+                              " is out of range; a fall rate needs at least 2 replicates per level");
+  if (spec.grid < 2)
+    throw engine::ConfigError("--grid = " + std::to_string(spec.grid) + " is out of range; expected >= 2");
+  if (spec.bisections < 0 || spec.bisections > 30)
+    throw engine::ConfigError("--bisections = " + std::to_string(spec.bisections) +
+                              " is out of range; expected 0 <= bisections <= 30");
+  for (std::size_t k = 0; k < spec.vary.size(); ++k) {
+    // Every level must be a valid scenario: check the two ends.
+    for (double level : {spec.ranges[k].easy, spec.ranges[k].hard}) {
+      try {
+        engine::validate(envelope_scenario(spec.base, spec.gaits[0], spec.vary[k], level, 0));
+      } catch (const std::invalid_argument& e) {
+        throw engine::ConfigError("--vary " + std::string(engine::name_of(spec.vary[k])) + " level " +
+                                  json(level).dump() + ": " + e.what());
+      }
+    }
+    if (spec.ranges[k].easy == spec.ranges[k].hard)
+      throw engine::ConfigError("--vary " + std::string(engine::name_of(spec.vary[k])) +
+                                ": the range's two ends are equal");
+  }
+  for (const std::string& g : spec.gaits)
+    engine::validate(envelope_scenario(spec.base, g, spec.vary[0], spec.ranges[0].easy, 0));
+}
+
+json to_json(const EnvelopeSpec& spec) {
+  json vary = json::array();
+  for (std::size_t k = 0; k < spec.vary.size(); ++k)
+    vary.push_back({{"name", engine::name_of(spec.vary[k])},
+                    {"easy", spec.ranges[k].easy},
+                    {"hard", spec.ranges[k].hard},
+                    {"unit", spec.ranges[k].unit}});
+  json base = engine::to_json(spec.base);
+  base.erase("preset");
+  base.erase("params");
+  return {{"gaits", spec.gaits},           {"vary", vary},
+          {"replicates", spec.replicates}, {"grid", spec.grid},
+          {"bisections", spec.bisections}, {"base", base}};
+}
+
+EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model, engine::Scheduler& scheduler,
+                            const std::filesystem::path& dir) {
+  validate(spec);
+  engine::require_output_folder(dir, "--out");
+  std::filesystem::create_directories(dir);
+  engine::refuse_links(dir, {".gaitsweep.lock", "envelope.json", "levels.jsonl"});
+  for (const char* other : {"search.json", "train.json"})
+    if (std::filesystem::exists(dir / other))
+      throw engine::ConfigError("--out " + dir.string() + " holds " + other +
+                                ": it is another command's folder; give envelope a folder of its own");
+  const engine::FolderLock lock(dir);
+  const json settings = to_json(spec);
+  const std::filesystem::path settings_file = dir / "envelope.json";
+  if (std::filesystem::exists(settings_file)) {
+    const json old =
+        engine::parse_json_input(engine::read_file(settings_file, "envelope.json"), settings_file.string());
+    if (old != settings)
+      throw engine::ConfigError(settings_file.string() + " holds another envelope (" +
+                                engine::json_difference(old, settings) +
+                                "); resume with the same settings or give a new --out");
+  } else {
+    engine::write_file(settings_file, settings.dump(2) + '\n');
+  }
+
+  // What an earlier invocation finished.
+  std::map<std::string, LevelResult> done;
+  for (const json& line : engine::read_results_log(dir / "levels.jsonl")) {
+    if (!line.is_object() || !line.contains("gait") || !line.contains("vary") || !line.contains("level"))
+      continue;
+    const std::optional<Disturbance> d = engine::find_enum<Disturbance>(line["vary"].get<std::string>());
+    if (!d || line.value("runs", 0) != spec.replicates) continue;
+    LevelResult r;
+    r.level = line["level"].get<double>();
+    r.runs = line["runs"].get<int>();
+    r.falls = line.value("falls", 0);
+    r.failed = line.value("failed", 0);
+    r.v_mean = line.value("v_mean", 0.0);
+    done.emplace(level_key(line["gait"].get<std::string>(), *d, r.level), r);
+  }
+  engine::ResultsLog log(dir / "levels.jsonl");
+
+  EnvelopeResult result;
+  std::vector<CellState> state;
+  for (const std::string& g : spec.gaits)
+    for (std::size_t k = 0; k < spec.vary.size(); ++k) {
+      EnvelopeCell c;
+      c.gait = g;
+      c.vary = spec.vary[k];
+      c.range = spec.ranges[k];
+      result.cells.push_back(c);
+      state.emplace_back();
+    }
+
+  struct Pending {
+    std::size_t cell;
+    double level;
+  };
+  const std::size_t chunk_levels = static_cast<std::size_t>(std::max(1, 2 * scheduler.threads()));
+  for (;;) {
+    std::vector<Pending> pending;
+    for (std::size_t i = 0; i < result.cells.size(); ++i) {
+      const EnvelopeCell& c = result.cells[i];
+      const CellState& st = state[i];
+      if (st.grid_done < spec.grid) {
+        for (int g = st.grid_done; g < spec.grid; ++g)
+          pending.push_back({i, grid_level(c.range, g, spec.grid)});
+      } else if (c.bracket && st.bisections_done < spec.bisections) {
+        pending.push_back({i, 0.5 * (c.bracket->first + c.bracket->second)});
+      }
+    }
+    if (pending.empty()) break;
+    // Resumed levels first, then the rest in chunks that are logged as they finish.
+    std::vector<std::pair<Pending, LevelResult>> finished;
+    std::vector<Pending> to_run;
+    for (const Pending& p : pending) {
+      const auto it = done.find(level_key(result.cells[p.cell].gait, result.cells[p.cell].vary, p.level));
+      if (it != done.end()) {
+        finished.emplace_back(p, it->second);
+        ++result.levels_resumed;
+      } else {
+        to_run.push_back(p);
+      }
+    }
+    for (std::size_t from = 0; from < to_run.size(); from += chunk_levels) {
+      const std::size_t to = std::min(to_run.size(), from + chunk_levels);
+      std::vector<engine::Scenario> scenarios;
+      for (std::size_t p = from; p < to; ++p)
+        for (int k = 0; k < spec.replicates; ++k)
+          scenarios.push_back(envelope_scenario(spec.base, result.cells[to_run[p].cell].gait,
+                                                result.cells[to_run[p].cell].vary, to_run[p].level, k));
+      const std::vector<engine::RunResult> runs = scheduler.run_batch(model, scenarios);
+      result.runs_simulated += static_cast<long>(runs.size());
+      std::vector<std::string> lines;
+      for (std::size_t p = from; p < to; ++p) {
+        LevelResult r;
+        r.level = to_run[p].level;
+        for (int k = 0; k < spec.replicates; ++k) {
+          const engine::RunResult& run =
+              runs[(p - from) * static_cast<std::size_t>(spec.replicates) + static_cast<std::size_t>(k)];
+          ++r.runs;
+          const bool failed = run.status == engine::RunStatus::failed;
+          r.failed += failed ? 1 : 0;
+          r.falls += failed || run.status == engine::RunStatus::fallen ? 1 : 0;
+          if (run.status == engine::RunStatus::finished) r.v_mean += run.v_base;
+        }
+        if (r.falls < r.runs) r.v_mean /= r.runs - r.falls;
+        const EnvelopeCell& c = result.cells[to_run[p].cell];
+        lines.push_back(json{
+            {"gait", c.gait},
+            {"vary", engine::name_of(c.vary)},
+            {"level", r.level},
+            {"runs", r.runs},
+            {"falls", r.falls},
+            {"failed", r.failed},
+            {"v_mean",
+             r.v_mean}}.dump());
+        finished.emplace_back(to_run[p], r);
+      }
+      log.append(lines);
+    }
+    // Fold the results into the cells, in the order they were asked for.
+    std::stable_sort(finished.begin(), finished.end(),
+                     [](const auto& a, const auto& b) { return a.first.cell < b.first.cell; });
+    for (const auto& [p, r] : finished) {
+      EnvelopeCell& c = result.cells[p.cell];
+      CellState& st = state[p.cell];
+      c.levels.push_back(r);
+      if (st.grid_done < spec.grid) {
+        if (++st.grid_done == spec.grid) judge_grid(c);
+      } else {
+        ++st.bisections_done;
+        if (r.fall_rate() >= 0.5)
+          c.bracket->second = r.level;
+        else
+          c.bracket->first = r.level;
+      }
+    }
+  }
+  return result;
+}
+
+}  // namespace gaitsweep::search
