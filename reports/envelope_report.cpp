@@ -46,9 +46,13 @@ std::vector<std::string> gaits_of(const std::vector<engine::EnvelopeCell>& cells
 std::string threshold_text(const engine::EnvelopeCell& c) {
   const std::vector<engine::LevelResult> curve = c.curve();
   switch (c.verdict) {
-    case engine::EnvelopeCell::Verdict::crossed:
-      return with_unit(*c.threshold(), c.range.unit) + " (" + num(c.bracket->first) + " to " +
-             num(c.bracket->second) + ")";
+    case engine::EnvelopeCell::Verdict::crossed: {
+      std::string text = with_unit(*c.threshold(), c.range.unit) + " (" + num(c.bracket->first) + " to " +
+                         num(c.bracket->second);
+      if (const auto band = c.fifty_percent_band(); band && band->first != band->second)
+        text += "; ≈ 50 % from " + num(band->first) + " to " + num(band->second);
+      return text + ")";
+    }
     case engine::EnvelopeCell::Verdict::falls_undisturbed:
       return "falls undisturbed (" + percent(curve.front().fall_rate()) + " at " +
              with_unit(curve.front().level, c.range.unit) + ")";

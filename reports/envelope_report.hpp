@@ -12,7 +12,9 @@
 
 namespace gaitsweep::reports {
 
-/// "3.50 kg (3.00 to 4.00)", "falls undisturbed (62 % at 0 kg)", "holds to 8.00 kg (12 %)".
+/// "6.62 kg (6.5 to 6.75; ≈ 50 % from 6 to 7)": the bisection's threshold, its last bracket, and the levels
+/// whose fall rate is not told from 50 % (Wilson 95 %); or "falls undisturbed (100 % at 0 kg)", or "holds to
+/// 16 kg (38 %)".
 [[nodiscard]] std::string threshold_text(const engine::EnvelopeCell& cell);
 /// The gait x disturbance table of thresholds, as Markdown.
 [[nodiscard]] std::string envelope_table(const std::vector<engine::EnvelopeCell>& cells);

@@ -63,7 +63,7 @@ struct RunOptions {
 std::string flag_name(std::string_view field) {
   std::string s = "--" + std::string(field);
   for (char& c : s)
-    if (c == '_') c = '-';
+    if (c == '_' || c == '.') c = '-';  // push.impulse -> --push-impulse
   return s;
 }
 

@@ -31,6 +31,18 @@ std::optional<double> EnvelopeCell::threshold() const {
   return 0.5 * (bracket->first + bracket->second);
 }
 
+std::optional<std::pair<double, double>> EnvelopeCell::fifty_percent_band() const {
+  std::optional<std::pair<double, double>> band;
+  for (const LevelResult& l : levels) {
+    const auto [lo, hi] = wilson_interval(l.falls, l.runs);
+    if (lo > 0.5 || hi < 0.5) continue;
+    if (!band) band = std::make_pair(l.level, l.level);
+    band->first = std::min(band->first, l.level);
+    band->second = std::max(band->second, l.level);
+  }
+  return band;
+}
+
 std::vector<LevelResult> EnvelopeCell::curve() const {
   std::vector<LevelResult> c = levels;
   const bool rising = range.hard > range.easy;

@@ -51,6 +51,9 @@ struct EnvelopeCell {
   enum class Verdict { holds_throughout, crossed, falls_undisturbed } verdict = Verdict::holds_throughout;
   /// The threshold estimate: the bracket's middle when crossed.
   [[nodiscard]] std::optional<double> threshold() const;
+  /// The lowest and highest level run whose fall rate's Wilson 95 % interval holds 50 %: where the rate is
+  /// not told from a coin toss. Wider than the bracket where the curve is flat near 50 %. None when no level.
+  [[nodiscard]] std::optional<std::pair<double, double>> fifty_percent_band() const;
   /// The levels sorted from easy to hard (the curve).
   [[nodiscard]] std::vector<LevelResult> curve() const;
 };

@@ -82,7 +82,7 @@ TEST(EnvelopeReport, TheTableSaysWhereEachGaitCrossesFiftyPercentOrThatItNeverDo
   pronk.verdict = EnvelopeCell::Verdict::falls_undisturbed;
   const std::vector<EnvelopeCell> cells = {bound, trot, pronk};
   const std::string table = reports::envelope_table(cells);
-  EXPECT_NE(table.find("| bound | 6 kg (4 to 8) |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| bound | 6 kg (4 to 8) |"), std::string::npos) << table;  // no level near 50 %
   EXPECT_NE(table.find("| trot | holds to 16 kg (38 %) |"), std::string::npos) << table;
   EXPECT_NE(table.find("falls undisturbed (100 % at 1)"), std::string::npos) << table;
   const std::string csv = reports::envelope_csv(cells);

@@ -33,6 +33,11 @@ TEST(EnvelopeCell, TheCurveRunsFromTheEasyEndToTheHardOne) {
   EXPECT_FALSE(friction.threshold());
   friction.bracket = std::make_pair(0.5, 0.05);
   EXPECT_DOUBLE_EQ(*friction.threshold(), 0.275);
+  // 0/4 and 1/4 are not told from 50 % by Wilson's interval at n = 4 ([0, 0.49] excludes it; [0.05, 0.70]
+  // holds it): the band is the one level.
+  EXPECT_EQ(friction.fifty_percent_band(), std::make_optional(std::make_pair(0.05, 0.05)));
+  friction.levels.push_back({0.2, 16, 8, 0, 0.1});
+  EXPECT_EQ(friction.fifty_percent_band(), std::make_optional(std::make_pair(0.05, 0.2)));
 }
 
 }  // namespace
