@@ -92,10 +92,19 @@ engine::Scenario envelope_scenario(const engine::Scenario& base, const std::stri
 
 void validate(const EnvelopeSpec& spec) {
   if (spec.gaits.empty()) throw engine::ConfigError("--gait: no gaits given; accepted: the presets");
-  for (const std::string& g : spec.gaits) (void)engine::preset_params(g);  // names the known presets
+  for (const std::string& g : spec.gaits) {
+    try {
+      (void)engine::preset_params(g);
+    } catch (const std::invalid_argument& e) {
+      throw engine::ConfigError("--gait " + g + ": " + e.what());  // names the known presets
+    }
+  }
   if (spec.vary.empty())
     throw engine::ConfigError("--vary: nothing to vary; accepted: " + engine::accepted_names<Disturbance>());
   if (spec.ranges.size() != spec.vary.size()) throw engine::ConfigError("envelope: one range per --vary");
+  if (!spec.base.schedule.empty())
+    throw engine::ConfigError(
+        "--base has a schedule; an envelope runs each gait on its own (drop \"schedule\")");
   if (spec.replicates < 2)
     throw engine::ConfigError("--replicates = " + std::to_string(spec.replicates) +
                               " is out of range; a fall rate needs at least 2 replicates per level");

@@ -110,7 +110,7 @@ TEST(Cli, RunFollowsAScheduleOverReplicatesAndPrintsEachSegment) {
   EXPECT_NE(slurp(trace).find(",segment,lag_FL,lag_RR,lag_RL"), std::string::npos);
   o = gaitsweep("run --schedule no-such-schedule");
   EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.err.find("shipped: walk-trot-bound"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("shipped: frequency-ramp, walk-trot-bound"), std::string::npos) << o.err;
   o = gaitsweep("run --schedule walk-trot-bound");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("is not before the run's end (duration = 10"), std::string::npos) << o.err;

@@ -134,6 +134,9 @@ TEST(Envelope, BadSettingsAreRefusedNamingTheField) {
   s.ranges = {{0.0, 30.0, "kg", "payload"}};
   EXPECT_NE(error_of(s).find("payload = 30 is out of range"), std::string::npos);
   s = push_spec();
+  s.base.schedule.segments.push_back({0.0, "trot", engine::preset_params("trot"), {}});
+  EXPECT_NE(error_of(s).find("--base has a schedule"), std::string::npos);
+  s = push_spec();
   s.grid = 1;
   EXPECT_NE(error_of(s).find("--grid = 1"), std::string::npos);
 }
