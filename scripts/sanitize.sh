@@ -8,7 +8,9 @@
 #      check its baseline comparison (the comparison and the suite's code run in the normal build's ctest and
 #      in CI's bench --quick; under ASan they are 90 s of timing loops); and the page tests in headless
 #      Chromium (the browser is not instrumented; the pages' writers run under the sanitizers in the reports
-#      and CLI tests);
+#      and CLI tests); and the two gait-schedule tests that judge 8 replicates of 15 s each (physical
+#      outcomes over replicates; the schedule's code runs under the sanitizers in the other SegmentMetrics,
+#      ScheduleJson and CLI tests);
 #   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
 # Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
 # build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
@@ -31,7 +33,7 @@ CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_
   -DGAITSWEEP_TORCH=OFF >/dev/null
 cmake --build "$build" -j2
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*)$'
+  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*|SegmentMetrics\.(TheWalkTrotBoundRampRunsItsGaitsWithoutFalling|ASpeedRampAloneKeepsAWalkAWalkWithTegotae))$'
 
 [ "$seconds" -gt 0 ] || exit 0
 mkdir -p "$build/findings"
