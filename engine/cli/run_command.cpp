@@ -18,6 +18,7 @@
 #include "engine/json_input.hpp"
 #include "engine/params_json.hpp"
 #include "engine/presets.hpp"
+#include "engine/records/replicate_stats.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_fields.hpp"
@@ -130,17 +131,9 @@ std::string fmt(const std::optional<double>& v, const char* f = "%.3f") {
   return buf;
 }
 
-double mean_of(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m += x;
-  return v.empty() ? 0.0 : m / static_cast<double>(v.size());
-}
-double sd_of(const std::vector<double>& v) {
-  if (v.size() < 2) return 0.0;
-  const double m = mean_of(v);
-  double q = 0;
-  for (double x : v) q += (x - m) * (x - m);
-  return std::sqrt(q / static_cast<double>(v.size() - 1));
+// Mean and sample standard deviation, as the replicate statistics compute them.
+engine::ReplicateStats spread_of(const std::vector<double>& v) {
+  return engine::replicate_stats(v, std::vector<bool>(v.size(), false), engine::ScoreKind::mean);
 }
 
 // The schedule's segments over the runs: speed and CoT of the runs that stood through the segment, falls in
@@ -172,16 +165,17 @@ void print_segments(const std::vector<engine::RunResult>& runs) {
     std::string settled;
     for (const auto& [g, c] : nearest) settled += (settled.empty() ? "" : ", ") + g + " " + std::to_string(c);
     char vbuf[40], cbuf[40];
+    const engine::ReplicateStats vs = spread_of(v), cs = spread_of(cot);
     std::snprintf(vbuf, sizeof vbuf,
                   v.empty()         ? "-"
                   : runs.size() > 1 ? "%.3f ± %.3f"
                                     : "%.3f",
-                  mean_of(v), sd_of(v));
+                  vs.mean, vs.std_dev);
     std::snprintf(cbuf, sizeof cbuf,
                   cot.empty()       ? "-"
                   : runs.size() > 1 ? "%.2f ± %.2f"
                                     : "%.2f",
-                  mean_of(cot), sd_of(cot));
+                  cs.mean, cs.std_dev);
     std::printf("  %-3zu %-10s %6.2f %6.2f %7s  %-15s %-13s %8zu %5d %6d  %s\n", k, first->label.c_str(),
                 first->t_start, first->t_end, fmt(first->v_command).c_str(), vbuf, cbuf, v.size(), falls,
                 in_switch, settled.empty() ? "-" : settled.c_str());
@@ -214,8 +208,9 @@ int execute_replicates(const RunOptions& o, const engine::Scenario& base, const 
       std::string(engine::name_of(base.backend)).c_str(), base.duration, o.replicates,
       static_cast<unsigned long long>(base.replicate), finished, fallen, failed,
       100.0 * finished / o.replicates);
-  std::printf("  v_base %.3f ± %.3f m/s  CoT %.3f ± %.3f (mean ± sd over replicates)\n", mean_of(v), sd_of(v),
-              mean_of(cot), sd_of(cot));
+  const engine::ReplicateStats vs = spread_of(v), cs = spread_of(cot);
+  std::printf("  v_base %.3f ± %.3f m/s  CoT %.3f ± %.3f (mean ± sd over replicates)\n", vs.mean, vs.std_dev,
+              cs.mean, cs.std_dev);
   for (const engine::RunResult& r : runs)
     if (r.status == engine::RunStatus::failed) std::printf("  replicate failed: %s\n", r.failure.c_str());
   if (!base.schedule.empty()) print_segments(runs);

@@ -5,6 +5,7 @@
 
 #include "engine/presets.hpp"
 #include "engine/terrain_field.hpp"
+#include "gaits/random.hpp"
 
 namespace gaitsweep::engine {
 namespace {
@@ -28,7 +29,10 @@ TEST(TerrainField, TheFrameworksRandomBoxesAndTwoWalls) {
   EXPECT_DOUBLE_EQ(std::abs(t.boxes[100].center.y()), 3.0);  // the walls
   EXPECT_DOUBLE_EQ(2 * t.boxes[101].half_extents.x(), 20.0);
   EXPECT_EQ(random_box_field(5).boxes[17].center, t.boxes[17].center);
-  EXPECT_EQ(0.04 / 8, 0.005);  // so the default draws the framework's heights [0.005, 0.04] bit for bit
+  // The default draws the framework's heights, uniform in [0.005, 0.04], bit for bit: the first box's
+  // height is the stream's first draw.
+  gaits::SplitMix64 rng(5);
+  EXPECT_EQ(2 * t.boxes[0].half_extents.z(), rng.uniform(0.005, 0.04));
   const sim::Terrain tall = random_box_field(5, 0.2);
   for (std::size_t i = 0; i < 100; ++i) {
     EXPECT_GE(2 * tall.boxes[i].half_extents.z(), 0.2 / 8);
