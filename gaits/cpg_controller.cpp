@@ -11,8 +11,8 @@ CpgController::CpgController(const GaitParams& params, const HopfState& initial,
     : params_(params), dt_(dt), cpg_(initial) {}
 
 const ControllerOutput& CpgController::update(const ControllerInput& in) {
-  const Eigen::Vector4d load(in.normal_force[0], in.normal_force[1], in.normal_force[2], in.normal_force[3]);
-  cpg_ = hopf_step(params_.hopf, params_.phi, cpg_, dt_, params_.integrator, load);
+  load_ = Eigen::Vector4d(in.normal_force[0], in.normal_force[1], in.normal_force[2], in.normal_force[3]);
+  cpg_ = hopf_step(params_.hopf, params_.phi, cpg_, dt_, params_.integrator, load_);
 
   const bool use_joint = params_.controller != ControllerKind::cartesian;
   const bool use_cartesian = params_.controller != ControllerKind::joint;

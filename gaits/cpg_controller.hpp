@@ -45,8 +45,9 @@ class CpgController {
   void set_params(const GaitParams& params) { params_ = params; }
 
   [[nodiscard]] const HopfState& cpg_state() const { return cpg_; }
-  /// Eq. 1 rates at the current state (computed on request: only traces need them).
-  [[nodiscard]] HopfRates cpg_rates() const { return hopf_rates(params_.hopf, params_.phi, cpg_); }
+  /// Eq. 1 rates at the current state under the last update's foot loads (the Tegotae term when sigma > 0),
+  /// computed on request: only traces need them.
+  [[nodiscard]] HopfRates cpg_rates() const { return hopf_rates(params_.hopf, params_.phi, cpg_, load_); }
   [[nodiscard]] const ControllerOutput& output() const { return out_; }
   [[nodiscard]] const GaitParams& params() const { return params_; }
 
@@ -54,6 +55,7 @@ class CpgController {
   GaitParams params_;
   double dt_;
   HopfState cpg_;
+  Eigen::Vector4d load_ = Eigen::Vector4d::Zero();  ///< the last update's normal forces [N]
   ControllerOutput out_;
 };
 

@@ -154,8 +154,29 @@ void set_field(std::string_view owner, const FieldTable<Owner, double>& table, O
   if (f.kind == FieldKind::flag && value != 0.0 && value != 1.0)
     throw ConfigError((owner.empty() ? std::string() : std::string(owner) + ": ") + std::string(key) + " = " +
                       out_of_range_value(value) + " is not accepted; expected 0 (false) or 1 (true)");
+  if (f.kind == FieldKind::choice)
+    throw ConfigError((owner.empty() ? std::string() : std::string(owner) + ": ") + std::string(key) + " = " +
+                      out_of_range_value(value) + " is not accepted; accepted: " + accepted_values(f));
   if (f.kind == FieldKind::real || f.kind == FieldKind::whole) require_in_range(owner, f, value);
   f.set(o, value);
+}
+
+/// Sets a choice field of a table of numbers by one of its names (held as the name's index); any other
+/// field, or a name it does not accept, throws ConfigError naming the field, the text and what is accepted.
+template <class Owner>
+void set_field_named(std::string_view owner, const FieldTable<Owner, double>& table, Owner& o,
+                     std::string_view key, std::string_view name) {
+  const Field<Owner, double>& f = field_of(owner, table, key);
+  const std::string prefix = (owner.empty() ? std::string() : std::string(owner) + ": ") + std::string(key) +
+                             " = '" + std::string(name) + "' is not accepted; accepted: ";
+  if (f.kind != FieldKind::choice) throw ConfigError(prefix + accepted_values(f));
+  const std::vector<std::string_view> names = f.choices();
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) {
+      f.set(o, static_cast<double>(i));
+      return;
+    }
+  throw ConfigError(prefix + accepted_values(f));
 }
 
 }  // namespace gaitsweep::gaits

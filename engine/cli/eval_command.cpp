@@ -12,7 +12,7 @@ namespace {
 
 struct EvalOptions {
   std::string dir;
-  int episodes = 5;
+  int episodes = 10;
   std::string json_file;
   std::string trace_file;
   int trace_every = 1;
@@ -35,8 +35,9 @@ int eval(const EvalOptions& o) {
 
 void add_eval_command(CLI::App& app, int& exit_code) {
   auto e = std::make_shared<EvalOptions>();
-  CLI::App* ev =
-      app.add_subcommand("eval", "Play a trained policy: speed, CoT (eq. 32), falls, reward terms");
+  CLI::App* ev = app.add_subcommand("eval",
+                                    "Play a trained policy, deterministic and stochastic: speed, CoT (eq. "
+                                    "32, integrated and sampled), falls, reward terms");
   ev->add_option("dir", e->dir, "a gaitsweep train folder")->required();
   ev->add_option("--episodes", e->episodes, "episodes, each from its own seed")
       ->capture_default_str()

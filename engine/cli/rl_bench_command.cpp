@@ -19,14 +19,19 @@
 namespace gaitsweep::cli {
 namespace {
 
-// The learning check: PPO with the seed's hyper-parameters on the straight task without its energy term
-// (w_e = 0, Table XI's first column), seed 1, four environments, 62 iterations of 4 x 4096 steps,
-// checkpoints every 10: exactly `gaitsweep train --seed 1 --steps 1015808 --set w_e=0`, then its
-// evaluation episode. Measured here (2026-12, LibTorch 1.13.1, 5-12 min on 2 shared cores): no fall, 22.7 m
-// forward in the 10 s episode (base speed 2.66 m/s with its drift, CoT 1.77). With the seed's w_e = 0.008 the
-// same budget is not enough: that policy fell after 0.33 m (the seed's plateau needed 0.7-1.5 M steps).
-constexpr long kLearnSteps = 62L * 4 * 4096;
-constexpr double kLearnMinForward = 10.0;  // [m] in the 10 s evaluation episode
+// The learning check: the seed's recipe as gaitsweep train runs it by default (PPO with the seed's
+// hyper-parameters, the framework's shared 256 x 256 network and one update per 4 096 samples, the straight
+// task with w_e = 0.008 and the energy sampled as the seed's authors did), seed 1, four environments,
+// checkpoints every 10 iterations: exactly `gaitsweep train --seed 1 --steps N`, then its first evaluation
+// episode (deterministic). Full: the seed's 1.5 M steps (N = 1 503 232, 367 iterations); measured here
+// (2026-12, LibTorch 1.13.1, 12 min on 2 shared cores): no fall, 5.04 m/s. --quick: 75 iterations (N =
+// 307 200, about 2 min), early on the curve, where the policy already runs forward.
+struct LearnCheck {
+  long steps;
+  double min_forward;  ///< [m] in the 10 s evaluation episode, without a fall
+};
+constexpr LearnCheck kLearnFull{367L * 4096, 40.0};
+constexpr LearnCheck kLearnQuick{75L * 4096, 3.0};
 
 struct RlBenchOptions {
   std::string suite = "rl";
@@ -44,15 +49,15 @@ struct Throughput {
 Throughput measure(const sim::A1Model& model, int threads, bool quick, const std::filesystem::path& dir) {
   engine::rl::VecEnv envs(model, engine::rl::task_defaults(engine::rl::Task::straight), 4, 1, threads);
   engine::rl::PpoConfig c;
-  c.n_steps = quick ? 256 : 1024;
+  c.n_steps = 4 * (quick ? 256 : 1024);
   engine::rl::TrainRun run;
-  run.total_steps = 2L * c.n_steps * 4;
+  run.total_steps = 2L * c.n_steps;
   run.seed = 1;
   run.checkpoint = dir / ("throughput-" + std::to_string(threads) + ".pt");
   std::filesystem::remove(run.checkpoint);
   Throughput t;
   run.on_iteration = [&](const engine::rl::IterationStats& s) {  // the second iteration: caches warm
-    t.env_steps_per_s = static_cast<double>(c.n_steps * 4) / s.collect_seconds;
+    t.env_steps_per_s = static_cast<double>(c.n_steps) / s.collect_seconds;
     t.update_s = s.update_seconds;
   };
   (void)engine::rl::train_ppo(envs, c, run);
@@ -69,8 +74,8 @@ int rl_bench(const RlBenchOptions& o) {
   const Throughput one = measure(model, 1, o.quick, o.out);
   const Throughput many = measure(model, all, o.quick, o.out);
   std::printf(
-      "rl: %.0f env steps/s on 1 thread, %.0f on %d (x%.2f); a PPO update of 4 x %d steps "
-      "(10 epochs of 128) takes %.2f s\n",
+      "rl: %.0f env steps/s on 1 thread, %.0f on %d (x%.2f); a PPO update of 4 x %d samples "
+      "(10 epochs of 128, shared 256 x 256 network) takes %.2f s\n",
       one.env_steps_per_s, many.env_steps_per_s, all, many.env_steps_per_s / one.env_steps_per_s,
       o.quick ? 256 : 1024, many.update_s);
   nlohmann::json j;
@@ -81,18 +86,20 @@ int rl_bench(const RlBenchOptions& o) {
   j["ppo_update_steps"] = 4 * (o.quick ? 256 : 1024);
   int code = kExitOk;
   if (!o.no_learn) {
-    engine::rl::EnvConfig straight = engine::rl::task_defaults(engine::rl::Task::straight);
-    straight.straight.w_e = 0.0;
+    const LearnCheck check = o.quick ? kLearnQuick : kLearnFull;
+    const long learn_steps = check.steps;
+    const double min_forward = check.min_forward;
+    const engine::rl::EnvConfig straight = engine::rl::task_defaults(engine::rl::Task::straight);
     engine::rl::VecEnv envs(model, straight, 4, 1, all);
     engine::rl::TrainRun run;
-    run.total_steps = kLearnSteps;
+    run.total_steps = learn_steps;
     run.seed = 1;
-    run.checkpoint_every = 10;  // as gaitsweep train: the check is `gaitsweep train --seed 1 --steps 1015808`
+    run.checkpoint_every = 10;  // as gaitsweep train: the check is `gaitsweep train --seed 1 --steps N`
     run.checkpoint = std::filesystem::path(o.out) / "learn.pt";
     std::filesystem::remove(run.checkpoint);
-    run.on_iteration = [](const engine::rl::IterationStats& s) {
+    run.on_iteration = [learn_steps](const engine::rl::IterationStats& s) {
       if (s.iteration % 10 == 0)
-        std::fprintf(stderr, "rl: learning check, %ld of %ld steps, reward %.2f\n", s.env_steps, kLearnSteps,
+        std::fprintf(stderr, "rl: learning check, %ld of %ld steps, reward %.2f\n", s.env_steps, learn_steps,
                      s.reward_mean.value_or(0.0));
     };
     const auto t0 = std::chrono::steady_clock::now();
@@ -102,13 +109,13 @@ int rl_bench(const RlBenchOptions& o) {
     const engine::rl::PlayedEpisode e = engine::rl::play_episode(
         engine::rl::load_ppo_policy(run.checkpoint, env.observation_size(), engine::rl::kActionSize), env,
         gaits::derive_seed(1, 0xE7A1));
-    const bool pass = !e.end.fell && e.end.metrics.displacement_x >= kLearnMinForward;
+    const bool pass = !e.end.fell && e.end.metrics.displacement_x >= min_forward;
     std::printf(
         "rl: learning check after %ld steps (%.0f s): %s, %.3f m forward in 10 s (expected >= %.2f m, "
         "no fall): %s\n",
-        kLearnSteps, wall, e.end.fell ? "fell" : "no fall", e.end.metrics.displacement_x, kLearnMinForward,
+        learn_steps, wall, e.end.fell ? "fell" : "no fall", e.end.metrics.displacement_x, min_forward,
         pass ? "pass" : "FAIL");
-    j["learn_steps"] = kLearnSteps;
+    j["learn_steps"] = learn_steps;
     j["learn_wall_s"] = wall;
     j["learn_forward_m"] = e.end.metrics.displacement_x;
     j["learn_fell"] = e.end.fell;
@@ -126,8 +133,11 @@ void add_rl_bench_command(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("bench", "The reinforcement-learning benchmark (gaitsweep bench --suite rl)");
   cmd->add_option("--suite", o->suite, "rl")->check(CLI::IsMember({"rl"}));
-  cmd->add_flag("--quick", o->quick, "shorter throughput iterations");
-  cmd->add_flag("--no-learn", o->no_learn, "skip the learning check (about 5 minutes on 2 cores)");
+  cmd->add_flag(
+      "--quick", o->quick,
+      "shorter throughput iterations and the short learning check (307 200 steps, about 2 minutes)");
+  cmd->add_flag("--no-learn", o->no_learn,
+                "skip the learning check (1.5 M steps, about 10 minutes on 2 cores; --quick: 2 minutes)");
   cmd->add_option("--threads", o->threads, "threads for the all-threads figures (default: all cores)")
       ->check(threads_range());
   cmd->add_option("--json", o->json_file, "write the figures and the check as JSON");

@@ -8,9 +8,15 @@
 #include "engine/cli/commands.hpp"
 #include "engine/file_io.hpp"
 #include "reports/energy_table.hpp"
+#include "reports/figure.hpp"
 #include "reports/seed_tables_report.hpp"
 
 namespace gaitsweep::cli {
+
+namespace {
+// Held-out episodes of each kind a policy's eval.json must hold for Table XI.
+constexpr int kRlEpisodes = 10;
+}  // namespace
 
 void add_tables_command(CLI::App& app, int& exit_code) {
   struct Options {
@@ -31,19 +37,28 @@ void add_tables_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   cmd->add_option("--rl", o->rl,
-                  "gaitsweep train folders of the straight task: write Table XI (table_xi.md, table_xi.csv) "
-                  "from their policies instead of the CPG tables");
+                  "gaitsweep train folders of the straight task (several seeds per w_e), each evaluated on "
+                  ">= 10 episodes: write Table XI (table_xi.md, table_xi.csv) and the learning curves "
+                  "(rl_curves.png) instead of the CPG tables");
   cmd->callback([o, &exit_code] {
     engine::require_output_folder(o->out, "--out");
     if (!o->rl.empty()) {
       std::vector<reports::TrainedPolicy> policies;
-      for (const std::string& d : o->rl) policies.push_back(reports::read_trained_policy(d));
+      for (const std::string& d : o->rl) policies.push_back(reports::read_trained_policy(d, kRlEpisodes));
+      reports::check_energy_cells(policies);
       const std::filesystem::path out(o->out);
       std::filesystem::create_directories(out);
       const std::string md = reports::energy_table_markdown(policies);
       engine::write_file(out / "table_xi.md", md);
       engine::write_file(out / "table_xi.csv", reports::energy_table_csv(policies));
-      std::printf("%s\nwrote %s, table_xi.csv\n", md.c_str(), (out / "table_xi.md").string().c_str());
+      std::string figure = ", rl_curves.png, rl_curves.svg";
+      try {
+        reports::render(reports::energy_curves_figure(policies), out / "rl_curves");
+      } catch (const std::runtime_error& e) {
+        figure = " (no figure: " + std::string(e.what()) + ")";
+      }
+      std::printf("%s\nwrote %s, table_xi.csv%s\n", md.c_str(), (out / "table_xi.md").string().c_str(),
+                  figure.c_str());
       exit_code = kExitOk;
       return;
     }

@@ -41,13 +41,14 @@ struct TrainOptions {
   std::vector<std::string> set;
   bool quiet = false;
   bool no_eval = false;
+  int eval_episodes = 10;
 };
 
 // What a training folder is: everything but the step budget, which a resumed training may extend.
 nlohmann::json identity(const TrainOptions& o, const engine::rl::EnvConfig& env,
-                        const std::map<std::string, double>& settings) {
+                        const std::map<std::string, engine::rl::Setting>& settings) {
   nlohmann::json j;
-  j["format"] = "gaitsweep-train/1";
+  j["format"] = std::string(engine::rl::kTrainFormat);
   j["task"] = o.task;
   j["algo"] = o.algo;
   j["observation"] = std::string(engine::name_of(env.observation));
@@ -56,7 +57,7 @@ nlohmann::json identity(const TrainOptions& o, const engine::rl::EnvConfig& env,
   j["envs"] = o.envs;
   j["checkpoint_every"] = o.checkpoint_every;
   j["set"] = nlohmann::json::object();
-  for (const auto& [k, v] : settings) j["set"][k] = v;
+  for (const auto& [k, v] : settings) j["set"][k] = engine::rl::setting_json(v);
   return j;
 }
 
@@ -126,9 +127,10 @@ void check_memory(const engine::rl::TrainingMemory& m, const TrainOptions& o) {
 
 int train(const TrainOptions& o) {
   engine::require_output_folder(o.out, "--out");
-  const std::map<std::string, double> settings = engine::rl::parse_settings(o.set);
+  const std::map<std::string, engine::rl::Setting> settings = engine::rl::parse_settings(o.set);
   const engine::rl::TrainingSetup u =
       engine::rl::make_training_setup(o.task, o.algo, o.observation, o.action, settings);
+  engine::rl::require_envs_fit(u, o.envs);
   const engine::rl::EnvConfig& env = u.env;
   const engine::rl::PpoConfig& ppo = u.ppo;
   const engine::rl::SacConfig& sac_config = u.sac_config;
@@ -178,7 +180,8 @@ int train(const TrainOptions& o) {
   engine::rl::VecEnv envs(model, env, o.envs, o.seed, o.threads);
   bool need_header = !std::filesystem::exists(curves);
   std::ofstream curves_out(curves, std::ios::app | std::ios::binary);
-  const long per_iteration = static_cast<long>(sac ? sac_config.iteration_steps : ppo.n_steps) * o.envs;
+  const long per_iteration =
+      sac ? static_cast<long>(sac_config.iteration_steps) * o.envs : static_cast<long>(ppo.n_steps);
   const long iterations = (o.steps + per_iteration - 1) / per_iteration;
   const auto t0 = std::chrono::steady_clock::now();
   long steps_at_start = -1;
@@ -225,7 +228,7 @@ int train(const TrainOptions& o) {
     std::fprintf(stderr, "train: no figures: %s\n", e.what());
   }
   if (!o.no_eval) {
-    const nlohmann::json e = engine::rl::evaluate_policy(u, dir, o.seed, 1, "", 1);
+    const nlohmann::json e = engine::rl::evaluate_policy(u, dir, o.seed, o.eval_episodes, "", 1);
     engine::write_file(dir / "eval.json", e.dump(2) + "\n");
     std::printf("trained %ld iterations (%ld steps); the policy's ", rows.empty() ? 0 : rows.back().iteration,
                 rows.empty() ? 0 : rows.back().env_steps);
@@ -269,7 +272,12 @@ void add_train_command(CLI::App& app, int& exit_code) {
                   engine::accepted_names<engine::rl::ActionSpace>(" | ") + " (default: cartesian)");
   cmd->add_option("--set", o->set, "NAME=VALUE for a reward weight, a randomisation range or a PPO setting");
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
-  cmd->add_flag("--no-eval", o->no_eval, "skip the evaluation episode");
+  cmd->add_flag("--no-eval", o->no_eval, "skip the evaluation");
+  cmd->add_option(
+         "--eval-episodes", o->eval_episodes,
+         "held-out episodes the trained policy is played for, deterministic and stochastic (eval.json)")
+      ->capture_default_str()
+      ->check(count_range(100000));
   cmd->callback([o, &exit_code] { exit_code = train(*o); });
 }
 

@@ -46,7 +46,6 @@ A1Env::A1Env(const sim::A1Model& model, const EnvConfig& config)
     : model_(model),
       config_(validated(config)),
       observation_size_(rl::observation_size(config.observation)),
-      bounds_(observation_bounds(config.observation)),
       cache_(1) {}
 
 A1Env::~A1Env() = default;
@@ -70,7 +69,7 @@ void A1Env::observe_noisy(Eigen::Ref<Eigen::VectorXd> obs) {
   observe(rollout_->state(), config_.observation, obs);
   for (int i = 0; i < observation_size_; ++i) {
     const double noisy = obs[i] + config_.observation_noise * standard_normal(noise_);
-    obs[i] = std::isfinite(noisy) ? std::clamp(noisy, bounds_.lo[i], bounds_.hi[i]) : 0.0;
+    obs[i] = std::isfinite(noisy) ? noisy : 0.0;
   }
 }
 
@@ -82,6 +81,7 @@ void A1Env::reset(std::uint64_t episode_seed, Eigen::Ref<Eigen::VectorXd> obs, T
                                        trace, &cache_);
   rollout_->start();
   noise_ = gaits::SplitMix64(gaits::derive_seed(episode_seed, kNoiseStream));
+  sampled_energy_ = 0.0;
   ended_ = false;
   observe_noisy(obs);
 }
@@ -99,13 +99,15 @@ EnvStep A1Env::step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<
   policy_->set_targets(action_targets(config_.action, action));
   const sim::SimState& st = rollout_->state();
   const Eigen::Vector3d p_before = st.p_world_base;
-  double energy = 0.0;
+  double energy = 0.0, power = 0.0;  // [J] over the policy step, [W] on its last simulation step
   long steps = 0;
   for (int k = 0; k < config_.action_repeat && !rollout_->finished(); ++k, ++steps) {
     rollout_->step();
-    energy += (st.tau.cwiseProduct(st.qd)).cwiseAbs().sum() * config_.dt;
+    power = (st.tau.cwiseProduct(st.qd)).cwiseAbs().sum();
+    energy += power * config_.dt;
   }
   r.failure = rollout_->failure();
+  if (!r.failure) sampled_energy_ += power * static_cast<double>(steps) * config_.dt;
   const bool fallen = r.failure.has_value() || fallen_framework(st);
   r.terminated = fallen;
   r.truncated = !fallen && rollout_->finished();
@@ -117,7 +119,8 @@ EnvStep A1Env::step(const Eigen::Ref<const Eigen::VectorXd>& action, Eigen::Ref<
   const double r_f = fall_reward(fallen);
   if (config_.task == Task::straight) {
     const double r_b = progress_reward(p_before.x(), p_before.x() + dp.x(), config_.straight.v_max * elapsed);
-    const double r_e = energy_reward(r.failure ? 0.0 : energy);
+    const double e = config_.straight.energy == EnergyReward::sampled ? power * config_.dt : energy;
+    const double r_e = energy_reward(r.failure ? 0.0 : e);
     r.reward = straight_reward(config_.straight, r_b, r_e, r_f);
     r.terms = {{"r_b", r_b}, {"r_e", r_e}, {"r_f", r_f}};
   } else {

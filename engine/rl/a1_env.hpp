@@ -60,6 +60,10 @@ class A1Env {
   /// The episode measured as a run (distance, base velocity, cost of transport, ...).
   [[nodiscard]] RunResult metrics() const;
   [[nodiscard]] const sim::SimState& state() const;
+  /// The episode's joint energy as the seed's authors' logger sampled it: sum_i |tau_i q_dot_i| on each
+  /// policy step's last simulation step, held over the policy step [J] (metrics().energy integrates every
+  /// simulation step).
+  [[nodiscard]] double sampled_energy() const { return sampled_energy_; }
 
  private:
   void observe_noisy(Eigen::Ref<Eigen::VectorXd> obs);
@@ -67,11 +71,11 @@ class A1Env {
   const sim::A1Model& model_;
   EnvConfig config_;
   int observation_size_;
-  ObservationBounds bounds_;
   WorldCache cache_;
   std::unique_ptr<Rollout> rollout_;
   gaits::SplitMix64 noise_{0};
   PolicyControl* policy_ = nullptr;  ///< the controller of the current episode's rollout
+  double sampled_energy_ = 0.0;
   bool ended_ = true;
 };
 

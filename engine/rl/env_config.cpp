@@ -44,6 +44,19 @@ const gaits::FieldTable<EnvConfig, double>& env_fields() {
        .cli = true,
        .get = [](const EnvConfig& c) { return c.straight.v_max; },
        .set = [](EnvConfig& c, double v) { c.straight.v_max = v; }},
+      {.key = "reward_energy",
+       .kind = FieldKind::choice,
+       .choices =
+           [] {
+             const auto n = enum_names(EnergyReward{});
+             return std::vector<std::string_view>(n.begin(), n.end());
+           },
+       .help = "eq. 29's energy: sampled on each policy step's last simulation step x dt (the seed's "
+               "authors), or the integral over its simulation steps",
+       .cli = true,
+       .get = [](const EnvConfig& c) { return static_cast<double>(c.straight.energy); },
+       .set = [](EnvConfig& c,
+                 double v) { c.straight.energy = static_cast<EnergyReward>(static_cast<int>(v)); }},
       {.key = "w_lv",
        .min = 0,
        .max = 1e6,
@@ -172,14 +185,17 @@ std::vector<std::string> env_field_names() {
   return n;
 }
 
-void set_env_field(EnvConfig& c, std::string_view name, double value) {
+void set_env_field(EnvConfig& c, std::string_view name, const Setting& value) {
   const auto* f = gaits::find_field(env_fields(), name);
   if (!f || !f->cli) {
     std::string accepted;
     for (const std::string& n : env_field_names()) accepted.append(accepted.empty() ? "" : ", ").append(n);
     throw ConfigError("env: '" + std::string(name) + "' is no field; accepted: " + accepted);
   }
-  gaits::set_field("env", env_fields(), c, name, value);
+  if (const auto* text = std::get_if<std::string>(&value))
+    gaits::set_field_named("env", env_fields(), c, name, *text);
+  else
+    gaits::set_field("env", env_fields(), c, name, std::get<double>(value));
 }
 
 void validate(const EnvConfig& c) {
@@ -191,7 +207,7 @@ void validate(const EnvConfig& c) {
 }
 
 EnvConfig make_env_config(std::string_view task, std::string_view observation, std::string_view action,
-                          const std::map<std::string, double>& fields) {
+                          const std::map<std::string, Setting>& fields) {
   EnvConfig c = task_defaults(parse_enum<Task>("task", task));
   if (!observation.empty()) c.observation = parse_enum<ObservationSpace>("observation", observation);
   if (!action.empty()) c.action = parse_enum<ActionSpace>("action", action);

@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "engine/rl/action_space.hpp"
@@ -51,8 +52,11 @@ struct EnvConfig {
 /// in [0.5, 1] and a payload of up to 8 kg (the framework's range).
 [[nodiscard]] EnvConfig task_defaults(Task t);
 
+/// A setting's value: a number, or a name for a field of named values (reward_energy=sampled).
+using Setting = std::variant<double, std::string>;
+
 /// Sets one field by name; throws ConfigError naming the field, the value and what is accepted.
-void set_env_field(EnvConfig& c, std::string_view name, double value);
+void set_env_field(EnvConfig& c, std::string_view name, const Setting& value);
 /// The names set_env_field accepts.
 [[nodiscard]] std::vector<std::string> env_field_names();
 /// Throws ConfigError for the first field out of range.
@@ -61,6 +65,7 @@ void validate(const EnvConfig& c);
 /// A task's defaults (task: straight | rough), with the observation and action spaces named (empty: the
 /// task's) and each of `fields` set by name (set_env_field), validated. ConfigError naming what is wrong.
 [[nodiscard]] EnvConfig make_env_config(std::string_view task, std::string_view observation,
-                                        std::string_view action, const std::map<std::string, double>& fields);
+                                        std::string_view action,
+                                        const std::map<std::string, Setting>& fields);
 
 }  // namespace gaitsweep::engine::rl

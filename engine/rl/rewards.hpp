@@ -3,16 +3,32 @@
 // least energy (eq. 28-31) and crossing rough terrain at a commanded velocity (eq. 33-39). Every weight is a
 // parameter; the defaults are the seed's.
 
+#include <array>
+#include <string_view>
+
 #include <Eigen/Core>
 
 namespace gaitsweep::engine::rl {
 
+/// How eq. 29's energy E of a policy step is measured.
+enum class EnergyReward {
+  sampled,   ///< dt x sum_i |tau_i q_dot_i| on the policy step's last simulation step, as the seed's
+             ///< authors computed it (their FWD_ENERGY_FALL reward)
+  integral,  ///< sum over the policy step's simulation steps of sum_i |tau_i q_dot_i| dt (~ action_repeat
+             ///< times larger)
+};
+/// The energy measures' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(EnergyReward) {
+  return {"sampled", "integral"};
+}
+
 /// Eq. 31's weights and eq. 28's speed cap.
 struct StraightWeights {
-  double w_b = 2.0;    ///< forward progress
-  double w_e = 0.008;  ///< energy (Table XI also trains with 0 and 0.032)
-  double w_f = 10.0;   ///< fall
-  double v_max = 5.0;  ///< eq. 28's cap on the base speed [m/s]
+  double w_b = 2.0;                             ///< forward progress
+  double w_e = 0.008;                           ///< energy (Table XI also trains with 0 and 0.032)
+  double w_f = 10.0;                            ///< fall
+  double v_max = 5.0;                           ///< eq. 28's cap on the base speed [m/s]
+  EnergyReward energy = EnergyReward::sampled;  ///< eq. 29's E
 };
 
 /// Eq. 39's weights and the commanded velocity of eq. 34-35.
@@ -28,8 +44,7 @@ struct RoughWeights {
 
 /// Eq. 28: r_b = min(x_{t+1} - x_t, d_max), with d_max = v_max times the policy step [m].
 [[nodiscard]] double progress_reward(double x_before, double x_after, double d_max);
-/// Eq. 29: r_e = -E, E the joint energy of the policy step, sum over its simulation steps of
-/// sum_i |tau_i q_dot_i| dt [J].
+/// Eq. 29: r_e = -E, E the joint energy of the policy step [J] as StraightWeights::energy measures it.
 [[nodiscard]] double energy_reward(double energy);
 /// Eq. 30 and 33: -1 when the robot fell, else 0.
 [[nodiscard]] double fall_reward(bool fallen);

@@ -32,14 +32,18 @@ namespace {
 
 engine::rl::EnvConfig config_from(const std::string& task, const std::optional<std::string>& observation,
                                   const std::optional<std::string>& action, const py::kwargs& fields) {
-  std::map<std::string, double> values;
+  std::map<std::string, engine::rl::Setting> values;
   for (const auto& [key, value] : fields) {
     const std::string k = py::str(key);
+    if (py::isinstance<py::str>(value)) {  // a field of named values: reward_energy="integral"
+      values[k] = value.cast<std::string>();
+      continue;
+    }
     try {
       values[k] = value.cast<double>();
     } catch (const py::cast_error&) {
       throw engine::ConfigError(k + " = " + std::string(py::str(py::repr(value))) +
-                                " is not a number; accepted fields: " + [] {
+                                " is neither a number nor a name; accepted fields: " + [] {
                                   std::string names;
                                   for (const std::string& n : engine::rl::env_field_names())
                                     names += (names.empty() ? "" : ", ") + n;

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -44,7 +45,7 @@ const std::vector<std::string> kSmall = {"--steps",
                                          "--envs",
                                          "2",
                                          "--set",
-                                         "n_steps=128",
+                                         "n_steps=256",
                                          "--set",
                                          "batch_size=64",
                                          "--set",
@@ -109,15 +110,30 @@ TEST(Train, TheFolderHoldsCurvesFiguresAndTheEvaluatedPolicy) {
   EXPECT_EQ(it, 16);
   for (const char* f : {"curves.png", "curves.svg"}) EXPECT_GT(fs::file_size(dir / f), 1000u) << f;
   const nlohmann::json eval = nlohmann::json::parse(slurp(dir / "eval.json"));
-  ASSERT_EQ(eval["episodes"], 1);
+  // Ten held-out episodes with the deterministic action, the same ten with actions drawn as in training.
+  ASSERT_EQ(eval["episodes"], 10);
+  ASSERT_EQ(eval["stochastic"]["episodes"], 10);
+  for (const nlohmann::json* mode : {&eval, &eval["stochastic"]}) {
+    int falls = 0;
+    for (const auto& ep : (*mode)["per_episode"]) falls += ep["fell"].get<bool>() ? 1 : 0;
+    EXPECT_EQ((*mode)["falls"].get<int>(), falls);
+  }
+  for (int k = 0; k < 10; ++k)
+    EXPECT_EQ(eval["per_episode"][k]["episode_seed"], eval["stochastic"]["per_episode"][k]["episode_seed"]);
+  EXPECT_NE(eval["mean"]["reward"], eval["stochastic"]["mean"]["reward"]);
   const nlohmann::json& e = eval["per_episode"][0];
   const long length = e["length"].get<long>();
   EXPECT_GE(length, 1);
   EXPECT_LE(length, 50);
   EXPECT_EQ(e["fell"].get<bool>(), length < 50);
-  EXPECT_EQ(eval["falls"].get<int>(), length < 50 ? 1 : 0);
   // The episode measured as a run: 10 simulation steps of 1 ms per policy step.
   EXPECT_NEAR(e["run"]["t_end"].get<double>(), 0.01 * static_cast<double>(length), 1e-9);
+  // The CoT with the power sampled once per policy step estimates the integrated one.
+  if (e["run"]["cot"].is_number()) {
+    const double ratio = e["cot_sampled"].get<double>() / e["run"]["cot"].get<double>();
+    EXPECT_GT(ratio, 0.2);
+    EXPECT_LT(ratio, 5.0);
+  }
   // The reward is eq. 31 of its terms: 2 r_b + 0.008 r_e + 10 r_f.
   const nlohmann::json& t = e["terms"];
   EXPECT_NEAR(e["reward"].get<double>(),
@@ -222,35 +238,94 @@ TEST(Train, SacResumesExactlyWhateverTheThreadCount) {
 TEST(Train, EvalPlaysThePolicyAndTablesLayItBesideTheSeed) {
   const fs::path dir = work_dir() / "for_eval";
   fs::remove_all(dir);
-  ASSERT_EQ(gaitsweep(small_args(dir) + " --set w_e=0.032").code, 0);
-  // More episodes than training's own evaluation, into the file tables --rl reads.
+  ASSERT_EQ(gaitsweep(small_args(dir) + " --set w_e=0.032 --eval-episodes 2").code, 0);
   const fs::path json = dir / "eval.json", trace = work_dir() / "eval_trace.csv";
-  const Outcome o = gaitsweep("eval " + dir.string() + " --episodes 3 --json " + json.string() + " --trace " +
-                              trace.string());
+  // Two episodes of each kind are too few for Table XI, and it says how to evaluate again.
+  const Outcome few = gaitsweep("tables --rl " + dir.string() + " --out " + (work_dir() / "few").string());
+  EXPECT_EQ(few.code, 2);
+  EXPECT_NE(few.err.find("holds 2 episode(s) of a kind"), std::string::npos) << few.err;
+  EXPECT_NE(few.err.find("gaitsweep eval " + dir.string() + " --episodes 10 --json"), std::string::npos)
+      << few.err;
+  // More episodes than training's own evaluation, into the file tables --rl reads.
+  const Outcome o = gaitsweep("eval " + dir.string() + " --episodes 10 --json " + json.string() +
+                              " --trace " + trace.string());
   ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("stochastic, 10 episode(s)"), std::string::npos) << o.out;
   const nlohmann::json e = nlohmann::json::parse(slurp(json));
-  ASSERT_EQ(e["per_episode"].size(), 3u);
+  ASSERT_EQ(e["per_episode"].size(), 10u);
   double v = 0;
   std::set<std::uint64_t> seeds;
   for (const auto& ep : e["per_episode"]) {
-    v += ep["run"]["v_base"].get<double>() / 3;
+    v += ep["run"]["v_base"].get<double>() / 10;
     seeds.insert(ep["episode_seed"].get<std::uint64_t>());
   }
   EXPECT_NEAR(e["mean"]["v_base"].get<double>(), v, 1e-12);
-  EXPECT_EQ(seeds.size(), 3u);
+  EXPECT_EQ(seeds.size(), 10u);
   const std::string t = slurp(trace);
   EXPECT_EQ(t.rfind("t,", 0), 0u);
   const long lines = static_cast<long>(std::count(t.begin(), t.end(), '\n'));
   EXPECT_EQ(lines - 1, 10 * e["per_episode"][0]["length"].get<long>());  // every 1 ms step of the episode
   EXPECT_EQ(gaitsweep("plot " + trace.string() + " --out " + (work_dir() / "eval_plots").string()).code, 0);
+
+  // A second seed of the same cell: the table gives the mean +- sd over the two policies' means.
+  const fs::path dir2 = work_dir() / "for_eval_2";
+  fs::remove_all(dir2);
+  ASSERT_EQ(gaitsweep(small_args(dir2) + " --set w_e=0.032 --seed 7").code, 0);
+  const nlohmann::json e2 = nlohmann::json::parse(slurp(dir2 / "eval.json"));
+  const fs::path tables_dir = work_dir() / "tables";
   const Outcome tables =
-      gaitsweep("tables --rl " + dir.string() + " --out " + (work_dir() / "tables").string());
+      gaitsweep("tables --rl " + dir.string() + " " + dir2.string() + " --out " + tables_dir.string());
   ASSERT_EQ(tables.code, 0) << tables.err;
-  const std::string md = slurp(work_dir() / "tables" / "table_xi.md");
-  char expect[64];
-  std::snprintf(expect, sizeof expect, "%.3f (1 policy) — seed 4.610", e["mean"]["v_base"].get<double>());
-  EXPECT_NE(md.find(expect), std::string::npos) << md;
+  const std::string md = slurp(tables_dir / "table_xi.md");
+  for (const char* mode : {"", "stochastic"}) {
+    const double a = (*mode ? e[mode] : e)["mean"]["v_base"].get<double>();
+    const double b = (*mode ? e2[mode] : e2)["mean"]["v_base"].get<double>();
+    const double m = (a + b) / 2, sd = std::abs(a - b) / std::sqrt(2.0);
+    char expect[96];
+    std::snprintf(expect, sizeof expect, "%.3f ± %.3f (2 policies) — seed 4.610", m, sd);
+    EXPECT_NE(md.find(expect), std::string::npos) << expect << "\n" << md;
+  }
+  EXPECT_NE(md.find("| Average speed [m/s], stochastic |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| CoT sampled per policy step, deterministic |"), std::string::npos) << md;
+  const std::string csv = slurp(tables_dir / "table_xi.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);  // header + 2 folders x 2 modes
+  EXPECT_GT(fs::file_size(tables_dir / "rl_curves.png"), 1000u);
+
+  // The same folder twice, and a cell whose trainings differ in more than the seed, are refused.
+  const Outcome twice = gaitsweep("tables --rl " + dir.string() + " " + (dir / ".").string() + " --out " +
+                                  (work_dir() / "twice").string());
+  EXPECT_EQ(twice.code, 2);
+  EXPECT_NE(twice.err.find("is given twice"), std::string::npos) << twice.err;
+  const fs::path longer = work_dir() / "for_eval_longer";
+  fs::remove_all(longer);
+  std::string args = small_args(longer);
+  args.replace(args.find("episode_length=0.5"), 18, "episode_length=0.4");
+  ASSERT_EQ(gaitsweep(args + " --set w_e=0.032").code, 0);
+  const Outcome mixed = gaitsweep("tables --rl " + dir.string() + " " + longer.string() + " --out " +
+                                  (work_dir() / "mixed").string());
+  EXPECT_EQ(mixed.code, 2);
+  EXPECT_NE(mixed.err.find("the trainings of w_e = 0.032 differ in episode_length"), std::string::npos)
+      << mixed.err;
   EXPECT_EQ(gaitsweep("eval " + (work_dir() / "nothing").string()).code, 2);
+}
+
+// Settings under which PPO's update blows up (a step size of 1 with the gradient clip lifted: the
+// actions' standard deviation reaches 1e27 and the KL estimate inf within 30 iterations) end the training
+// with exit 1, naming the iteration and the quantity; curves.csv never holds a non-number.
+TEST(Train, ADivergingTrainingEndsWithExit1NamingTheIterationAndTheQuantity) {
+  const fs::path dir = work_dir() / "diverges";
+  fs::remove_all(dir);
+  std::string args = small_args(dir);
+  args.replace(args.find("--steps 4096"), 12, "--steps 8192");
+  const Outcome o = gaitsweep(args + " --set learning_rate=1 --set max_grad_norm=1000000");
+  EXPECT_EQ(o.code, 1) << o.err;
+  EXPECT_NE(o.err.find("the training diverged at iteration "), std::string::npos) << o.err;
+  EXPECT_TRUE(o.err.find(" = inf") != std::string::npos || o.err.find(" = nan") != std::string::npos)
+      << o.err;
+  const std::string curves = fs::exists(dir / "curves.csv") ? slurp(dir / "curves.csv") : "";
+  EXPECT_EQ(curves.find("inf"), std::string::npos);
+  EXPECT_EQ(curves.find("nan"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "eval.json"));
 }
 
 TEST(Train, BadInputIsNamedWithExitCode2) {
@@ -268,7 +343,14 @@ TEST(Train, BadInputIsNamedWithExitCode2) {
       {"--set w_e=-1", "env: w_e = -1 is out of range; expected 0 <= w_e <= 1e+06"},
       {"--set gamma=2", "ppo: gamma = 2 is out of range; expected 0 <= gamma <= 1"},
       {"--set n_steps=1.5",
-       "ppo: n_steps = 1.5 is out of range; expected 1 <= n_steps <= 1.04858e+06, a whole number"},
+       "ppo: n_steps = 1.5 is out of range; expected 1 <= n_steps <= 1.07374e+09, a whole number"},
+      {"--set n_steps=4095",
+       "n_steps = 4095 is not a multiple of --envs 4: n_steps is the samples per update across all "
+       "environments"},
+      {"--set reward_energy=joules",
+       "env: reward_energy = 'joules' is not accepted; accepted: sampled | integral"},
+      {"--set reward_energy=2", "env: reward_energy = 2 is not accepted; accepted: sampled | integral"},
+      {"--set net=wide", "ppo: net = 'wide' is not accepted; accepted: shared | separate"},
       {"--set w_e", "--set w_e: expected NAME=NUMBER"},
       {"--observation pixels", "observation = 'pixels' is unknown; accepted: joints28, full73"},
       {"--action torque", "action = 'torque' is unknown; accepted: cartesian, joint"},
@@ -319,14 +401,14 @@ TEST(Train, ASearchFolderIsNotATrainingFolder) {
 }
 
 // Issue 26, class 4: a training that cannot fit the machine is refused before it allocates anything, with
-// what it would hold (1024 worlds of 7.5 MB and a rollout of 2^20 steps per environment: ~380 GB).
+// what it would hold (1024 worlds of 7.5 MB and a rollout of 2^27 samples: ~55 GB).
 TEST(Train, ATrainingBeyondTheMachinesMemoryIsRefusedBeforeItStarts) {
   const fs::path dir = work_dir() / "huge";
   fs::remove_all(dir);
-  const Outcome o = gaitsweep("train --steps 64 --envs 1024 --set n_steps=1048576 --out " + dir.string());
+  const Outcome o = gaitsweep("train --steps 64 --envs 1024 --set n_steps=134217728 --out " + dir.string());
   EXPECT_EQ(o.code, 2) << o.err;
-  EXPECT_NE(o.err.find("--envs 1024: the training would hold about 3"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("1024 environments x 7.5 MB = 7.7 GB, and the rollout buffer 3"), std::string::npos)
+  EXPECT_NE(o.err.find("--envs 1024: the training would hold about 5"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("1024 environments x 7.5 MB = 7.7 GB, and the rollout buffer 4"), std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("more than 80 % of this machine's"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir));

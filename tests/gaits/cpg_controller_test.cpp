@@ -89,5 +89,20 @@ TEST(CpgController, TracksTheCpgItIntegrates) {
   EXPECT_EQ(c.cpg_state().r, expected.r);
 }
 
+// With the Tegotae feedback (sigma > 0) the rates a trace reports are those the controller integrated:
+// under the feet's loads of the last update, not the open-loop eq. 1.
+TEST(CpgController, ItsRatesCarryTheTegotaeTermOfTheLastLoads) {
+  GaitParams p = trot(ControllerKind::cartesian);
+  p.hopf.sigma = 0.1;
+  CpgController c(p, initial_hopf_state(p.phi, 9), 0.001);
+  ControllerInput in = standing();
+  in.normal_force = {40.0, 0.0, 10.0, 25.0};
+  (void)c.update(in);
+  const HopfRates loaded = hopf_rates(p.hopf, p.phi, c.cpg_state(), Eigen::Vector4d(40.0, 0.0, 10.0, 25.0));
+  const HopfRates open_loop = hopf_rates(p.hopf, p.phi, c.cpg_state());
+  EXPECT_EQ(c.cpg_rates().theta_dot, loaded.theta_dot);
+  EXPECT_GT((loaded.theta_dot - open_loop.theta_dot).cwiseAbs().maxCoeff(), 0.1);
+}
+
 }  // namespace
 }  // namespace gaitsweep::gaits

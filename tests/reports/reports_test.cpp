@@ -359,26 +359,62 @@ TEST(TrainingCurves, RowsRoundTripAndTheFigureHoldsTheMeans) {
 namespace gaitsweep::reports {
 namespace {
 
-// Table XI: policies grouped by w_e, mean ± sd over each group, the seed's value beside, and a weight the
-// seed did not train gets a column of its own.
+// Table XI: policies grouped by w_e, mean ± sd over each group of the policies' means, deterministic and
+// stochastic apart, the seed's value beside, and a weight the seed did not train gets a column of its own.
 TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
   std::vector<TrainedPolicy> p(4);
-  p[0].w_e = 0.008, p[0].cot = 1.2, p[0].v_base = 1.0, p[0].env_steps = 1000;
-  p[1].w_e = 0.008, p[1].cot = 1.4, p[1].v_base = 2.0, p[1].env_steps = 1000, p[1].fell = true;
-  p[2].w_e = 0.032, p[2].cot = 0.9, p[2].v_base = 0.5, p[2].env_steps = 2000;
-  p[3].w_e = 0.1, p[3].cot = std::nullopt, p[3].v_base = 0.0, p[3].env_steps = 3000;
+  auto eval = [](double v, std::optional<double> cot, int falls) {
+    return PolicyEvaluation{10, falls, v, cot, cot ? std::optional<double>(*cot * 0.9) : std::nullopt};
+  };
+  p[0].w_e = 0.008, p[0].deterministic = eval(1.0, 1.2, 0), p[0].stochastic = eval(0.8, 1.5, 2);
+  p[1].w_e = 0.008, p[1].deterministic = eval(2.0, 1.4, 1), p[1].stochastic = eval(1.6, 1.7, 3);
+  p[2].w_e = 0.032, p[2].deterministic = eval(0.5, 0.9, 0), p[2].stochastic = eval(0.4, 1.0, 0);
+  p[3].w_e = 0.1, p[3].deterministic = eval(0.0, std::nullopt, 10),
+  p[3].stochastic = eval(0.0, std::nullopt, 10);
+  for (int i = 0; i < 4; ++i) {
+    p[static_cast<std::size_t>(i)].folder = "f" + std::to_string(i);
+    p[static_cast<std::size_t>(i)].canonical = "/f" + std::to_string(i);
+    p[static_cast<std::size_t>(i)].env_steps = 1000;
+  }
   const std::string md = energy_table_markdown(p);
   EXPECT_NE(md.find("| | w_e = 0.000 | w_e = 0.008 | w_e = 0.032 | w_e = 0.100 |"), std::string::npos) << md;
-  // CoT 1.2 and 1.4: mean 1.3, sample sd 0.141.
-  EXPECT_NE(md.find("1.300 ± 0.141 (2 policies) — seed 1.400"), std::string::npos) << md;
-  EXPECT_NE(md.find("1.500 ± 0.707 (2 policies) — seed 5.382"), std::string::npos) << md;
-  EXPECT_NE(md.find("0.900 (1 policy) — seed 1.166"), std::string::npos) << md;
-  EXPECT_NE(md.find("| - — seed 1.383 |"), std::string::npos) << md;  // no policy trained without energy
-  EXPECT_NE(md.find("| fell in the evaluation episode | - | 1 of 2 | 0 of 1 | 0 of 1 |"), std::string::npos)
+  // Deterministic CoT 1.2 and 1.4: mean 1.3, sample sd 0.141; stochastic 1.5 and 1.7; sampled 0.9 of them.
+  EXPECT_NE(md.find("| CoT (eq. 32, every 1 ms step), deterministic | - — seed 1.383 | 1.300 ± 0.141 (2 "
+                    "policies) — seed 1.400 | 0.900 (1 policy) — seed 1.166 | - |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("1.600 ± 0.141 (2 policies) — seed 1.400"), std::string::npos) << md;
+  EXPECT_NE(md.find("1.170 ± 0.127 (2 policies) — seed 1.400"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Average speed [m/s], deterministic | - — seed 5.485 | 1.500 ± 0.707 (2 policies) — "
+                    "seed 5.382 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| falls, deterministic episodes | - | 1 of 20 | 0 of 10 | 10 of 10 |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| falls, stochastic episodes | - | 5 of 20 | 0 of 10 | 10 of 10 |"), std::string::npos)
       << md;
   const std::string csv = energy_table_csv(p);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 5);
-  EXPECT_NE(csv.find(",ppo,0.1,0,3000,,0,0\n"), std::string::npos) << csv;
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
+  EXPECT_NE(csv.find("f3,ppo,0.1,0,1000,stochastic,10,0,,,10\n"), std::string::npos) << csv;
+  // The curves figure: per weight with policies, the mean reward and length, and the range when several.
+  for (TrainedPolicy& q : p)
+    q.curves = {CurvesRow{1, 500, 1, -1.0, 10.0, {}},
+                CurvesRow{2, 1000, 2, q.deterministic.v_base, 20.0, {}}};
+  const Figure f = energy_curves_figure(p);
+  ASSERT_EQ(f.panels.size(), 2u);
+  ASSERT_EQ(f.panels[0].series.size(), 5u);  // 0.008: mean, lowest, highest; 0.032 and 0.1: mean
+  EXPECT_EQ(f.panels[0].series[0].label, "w_e = 0.008 (2)");
+  EXPECT_DOUBLE_EQ(f.panels[0].series[0].y[1], 1.5);
+  EXPECT_DOUBLE_EQ(f.panels[0].series[1].y[1], 1.0);
+  EXPECT_DOUBLE_EQ(f.panels[0].series[2].y[1], 2.0);
+  // Replicates of a cell differ only in their seed.
+  check_energy_cells(p);
+  std::vector<TrainedPolicy> twice = {p[0], p[0]};
+  EXPECT_THROW(check_energy_cells(twice), std::invalid_argument);
+  std::vector<TrainedPolicy> mixed = {p[0], p[1]};
+  mixed[1].env_steps = 2000;
+  EXPECT_THROW(check_energy_cells(mixed), std::invalid_argument);
 }
 
 }  // namespace

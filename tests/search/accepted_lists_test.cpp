@@ -66,16 +66,24 @@ TEST(AcceptedLists, EveryErrorListsItsTable) {
   EXPECT_EQ(accepted_spec_keys().rfind("description, base, gaits, dimensions, sampler, trials, seed", 0), 0u);
   // The learning environment and the learners.
   engine::rl::EnvConfig env;
-  EXPECT_EQ(accepted_list([&] { engine::rl::set_env_field(env, "w_q", 1); }),
+  EXPECT_EQ(accepted_list([&] { engine::rl::set_env_field(env, "w_q", 1.0); }),
             joined(engine::rl::env_field_names()));
   engine::rl::PpoConfig ppo;
-  EXPECT_FALSE(engine::rl::set_ppo_field(ppo, "w_q", 1));
-  EXPECT_TRUE(engine::rl::set_ppo_field(ppo, "n_epochs", 3));
+  EXPECT_FALSE(engine::rl::set_ppo_field(ppo, "w_q", 1.0));
+  EXPECT_TRUE(engine::rl::set_ppo_field(ppo, "n_epochs", 3.0));
   EXPECT_EQ(ppo.n_epochs, 3);
+  // Fields of named values take one of their names, and list them otherwise.
+  EXPECT_TRUE(engine::rl::set_ppo_field(ppo, "net", std::string("separate")));
+  EXPECT_EQ(ppo.net, engine::rl::NetArch::separate);
+  EXPECT_EQ(accepted_list([&] { (void)engine::rl::set_ppo_field(ppo, "net", std::string("wide")); }),
+            "shared | separate");
+  EXPECT_EQ(accepted_list([&] { (void)engine::rl::set_ppo_field(ppo, "net", 1.0); }), "shared | separate");
+  engine::rl::set_env_field(env, "reward_energy", std::string("integral"));
+  EXPECT_EQ(env.straight.energy, engine::rl::EnergyReward::integral);
   EXPECT_EQ(joined(engine::rl::ppo_field_names()).rfind("gamma, n_steps, batch_size", 0), 0u);
   engine::rl::SacConfig sac;
-  EXPECT_FALSE(engine::rl::set_sac_field(sac, "n_epochs", 3));
-  EXPECT_TRUE(engine::rl::set_sac_field(sac, "hidden_layers", 3));
+  EXPECT_FALSE(engine::rl::set_sac_field(sac, "n_epochs", 3.0));
+  EXPECT_TRUE(engine::rl::set_sac_field(sac, "hidden_layers", 3.0));
   EXPECT_EQ(sac.hidden.size(), 3u);
 }
 

@@ -49,8 +49,8 @@ const gaits::FieldTable<PpoConfig, double>& ppo_fields() {
         {.key = "n_steps",
          .kind = FieldKind::whole,
          .min = 1,
-         .max = 1 << 20,
-         .help = "steps per environment per iteration",
+         .max = 1 << 30,
+         .help = "samples per update across all environments (n_steps / envs each)",
          .get = read_member<&PpoConfig::n_steps>,
          .set = write_member<&PpoConfig::n_steps>},
         {.key = "batch_size",
@@ -115,6 +115,17 @@ const gaits::FieldTable<PpoConfig, double>& ppo_fields() {
          .help = "initial log standard deviation of the policy",
          .get = read_member<&PpoConfig::log_std_init>,
          .set = write_member<&PpoConfig::log_std_init>},
+        {.key = "net",
+         .kind = FieldKind::choice,
+         .choices =
+             [] {
+               const auto n = enum_names(NetArch{});
+               return std::vector<std::string_view>(n.begin(), n.end());
+             },
+         .help = "shared: one tanh trunk with a policy and a value head (the course framework's); separate: "
+                 "a policy and a value network",
+         .get = [](const PpoConfig& c) { return static_cast<double>(c.net); },
+         .set = [](PpoConfig& c, double v) { c.net = static_cast<NetArch>(static_cast<int>(v)); }},
     };
     add_hidden_rows(t);
     return t;
@@ -216,9 +227,12 @@ std::vector<std::string> keys_of(const gaits::FieldTable<Config, double>& table)
 
 template <class Config>
 bool set_learner_field(std::string_view owner, const gaits::FieldTable<Config, double>& table, Config& c,
-                       std::string_view name, double value) {
+                       std::string_view name, const Setting& value) {
   if (!gaits::find_field(table, name)) return false;
-  gaits::set_field(owner, table, c, name, value);
+  if (const auto* text = std::get_if<std::string>(&value))
+    gaits::set_field_named(owner, table, c, name, *text);
+  else
+    gaits::set_field(owner, table, c, name, std::get<double>(value));
   return true;
 }
 
@@ -227,7 +241,7 @@ bool set_learner_field(std::string_view owner, const gaits::FieldTable<Config, d
 std::vector<std::string> ppo_field_names() {
   return keys_of(ppo_fields());
 }
-bool set_ppo_field(PpoConfig& c, std::string_view name, double value) {
+bool set_ppo_field(PpoConfig& c, std::string_view name, const Setting& value) {
   return set_learner_field("ppo", ppo_fields(), c, name, value);
 }
 void validate(const PpoConfig& c) {
@@ -237,7 +251,7 @@ void validate(const PpoConfig& c) {
 std::vector<std::string> sac_field_names() {
   return keys_of(sac_fields());
 }
-bool set_sac_field(SacConfig& c, std::string_view name, double value) {
+bool set_sac_field(SacConfig& c, std::string_view name, const Setting& value) {
   return set_learner_field("sac", sac_fields(), c, name, value);
 }
 void validate(const SacConfig& c) {

@@ -6,7 +6,10 @@
 #include "engine/rl/learn/torch_support.hpp"
 
 #include <chrono>
+#include <cmath>
+#include <memory>
 #include <numbers>
+#include <optional>
 
 #include "gaits/random.hpp"
 
@@ -15,15 +18,44 @@ namespace {
 
 using namespace detail;
 
+// The Gaussian policy's mean and the value, from one shared tanh trunk with two linear heads or from two
+// networks; log_std is a free parameter per action.
 struct ActorCriticImpl : torch::nn::Module {
   ActorCriticImpl(int obs, int actions, const PpoConfig& c)
-      : pi(register_module("pi", mlp(obs, c.hidden, actions, Activation::tanh, 0.01))),
-        vf(register_module("vf", mlp(obs, c.hidden, 1, Activation::tanh, 1.0))),
-        log_std(register_parameter("log_std", torch::full({actions}, c.log_std_init))) {}
-  torch::nn::Sequential pi, vf;
+      : shared(c.net == NetArch::shared),
+        log_std(register_parameter("log_std", torch::full({actions}, c.log_std_init))) {
+    if (shared) {
+      trunk = register_module("trunk", tanh_trunk(obs, c.hidden));
+      pi = register_module("pi", torch::nn::Sequential(linear_head(c.hidden.back(), actions, 0.01)));
+      vf = register_module("vf", torch::nn::Sequential(linear_head(c.hidden.back(), 1, 1.0)));
+    } else {
+      pi = register_module("pi", mlp(obs, c.hidden, actions, Activation::tanh, 0.01));
+      vf = register_module("vf", mlp(obs, c.hidden, 1, Activation::tanh, 1.0));
+    }
+  }
+  /// The actions' mean and the value of normalised observations.
+  std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& o) {
+    if (!shared) return {pi->forward(o), vf->forward(o).squeeze(-1)};
+    const torch::Tensor h = trunk->forward(o);
+    return {pi->forward(h), vf->forward(h).squeeze(-1)};
+  }
+  torch::Tensor mean(const torch::Tensor& o) { return pi->forward(shared ? trunk->forward(o) : o); }
+  torch::Tensor value(const torch::Tensor& o) {
+    return vf->forward(shared ? trunk->forward(o) : o).squeeze(-1);
+  }
+  bool shared;
+  torch::nn::Sequential trunk{nullptr}, pi{nullptr}, vf{nullptr};
   torch::Tensor log_std;
 };
 TORCH_MODULE(ActorCritic);
+
+// A quantity of the update that is no longer a number ends the training, naming where.
+void require_finite(double v, const char* quantity, long iteration, int epoch) {
+  if (!std::isfinite(v))
+    throw TrainingDiverged("the training diverged at iteration " + std::to_string(iteration) + " (epoch " +
+                           std::to_string(epoch + 1) + "): " + quantity + " = " + std::to_string(v) +
+                           "; lower learning_rate or max_grad_norm, or raise batch_size");
+}
 
 torch::Tensor entropy(const torch::Tensor& log_std) {
   return (0.5 + 0.5 * std::log(2.0 * std::numbers::pi) + log_std).sum();
@@ -38,6 +70,7 @@ void save_checkpoint(const std::filesystem::path& path, const PpoConfig& c, Acto
   opt.save(opt_ar);
   ar.write("optimizer", opt_ar);
   write_hidden(ar, c.hidden);
+  ar.write("net", torch::tensor({static_cast<std::int64_t>(c.net)}, torch::kInt64));
   norm.save(ar);
   p.save(ar, envs);
   commit_archive(ar, path);
@@ -51,8 +84,11 @@ void load_networks(const std::filesystem::path& checkpoint, torch::serialize::In
   });
 }
 
-torch::Tensor value_of(ActorCritic& ac, const torch::Tensor& o) {
-  return ac->vf->forward(o).squeeze(-1);
+// The layout a checkpoint was written with (separate before the layout was recorded).
+NetArch read_net(torch::serialize::InputArchive& ar) {
+  torch::Tensor t;
+  if (!ar.try_read("net", t)) return NetArch::separate;
+  return t[0].item<std::int64_t>() == 0 ? NetArch::shared : NetArch::separate;
 }
 
 }  // namespace
@@ -95,7 +131,10 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
   }
   gaits::SplitMix64 rng(p.rng_state);
 
-  const long T = c.n_steps;
+  if (c.n_steps % n != 0)
+    throw ConfigError("n_steps = " + std::to_string(c.n_steps) + " is not a multiple of the " +
+                      std::to_string(n) + " environments; accepted: a multiple of " + std::to_string(n));
+  const long T = c.n_steps / n;
   const long M = T * n;
   RowMatrix obs;
   envs.reset_all(obs);
@@ -114,8 +153,10 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
       norm.update(obs);
       const torch::Tensor o = norm.normalise(obs);
       torch::NoGradGuard no_grad;
-      const torch::Tensor mean = ac->pi->forward(o);
-      const torch::Tensor value = value_of(ac, o);
+      const auto [mean, value] = ac->forward(o);
+      if (!torch::isfinite(mean).all().item<bool>())
+        throw TrainingDiverged("the training diverged at iteration " + std::to_string(p.iteration + 1) +
+                               ": the policy's mean action is not a number; lower learning_rate");
       RowMatrix eps(n, a_dim);
       for (long i = 0; i < eps.size(); ++i) eps.data()[i] = engine::rl::standard_normal(rng);
       const torch::Tensor a = mean + torch::exp(ac->log_std) * to_float(eps);
@@ -127,8 +168,7 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
       for (int i = 0; i < n; ++i) any_truncated |= vs.truncated[static_cast<std::size_t>(i)] != 0;
       if (any_truncated) {  // a time limit is no end of the task: bootstrap with the value of where it
                             // stopped
-        const torch::Tensor v_end =
-            value_of(ac, norm.normalise(vs.final_obs)).to(torch::kFloat64).contiguous();
+        const torch::Tensor v_end = ac->value(norm.normalise(vs.final_obs)).to(torch::kFloat64).contiguous();
         for (int i = 0; i < n; ++i)
           if (vs.truncated[static_cast<std::size_t>(i)]) r[i] += c.gamma * v_end.data_ptr<double>()[i];
       }
@@ -153,7 +193,7 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
     Eigen::VectorXd last_value;
     {
       torch::NoGradGuard no_grad;
-      last_value = to_vector(value_of(ac, norm.normalise(obs)));
+      last_value = to_vector(ac->value(norm.normalise(obs)));
     }
     const Advantages estimate =
         gae(to_rows(b_rew), to_rows(b_val), to_rows(b_done), last_value, c.gamma, c.gae_lambda);
@@ -178,17 +218,21 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
         const torch::Tensor a = f_act.index_select(0, idx);
         torch::Tensor adv = f_adv.index_select(0, idx);
         if (adv.size(0) > 1) adv = (adv - adv.mean()) / (adv.std() + 1e-8);
-        const torch::Tensor logp = gaussian_log_prob(a, ac->pi->forward(o), ac->log_std);
+        const auto [mean, v] = ac->forward(o);
+        const torch::Tensor logp = gaussian_log_prob(a, mean, ac->log_std);
         const torch::Tensor ratio = torch::exp(logp - f_logp.index_select(0, idx));
         const torch::Tensor pg = ppo_policy_loss(ratio, adv, c.clip_range);
-        const torch::Tensor v = value_of(ac, o);
         const torch::Tensor v_old = f_val.index_select(0, idx);
         const torch::Tensor v_loss = ppo_value_loss(v, v_old, f_ret.index_select(0, idx), c.clip_range_vf);
         const torch::Tensor ent = entropy(ac->log_std);
         const torch::Tensor loss = pg - c.ent_coef * ent + c.vf_coef * v_loss;
+        const long it = p.iteration + 1;
+        require_finite(pg.item<double>(), "policy_loss", it, epoch);
+        require_finite(v_loss.item<double>(), "value_loss", it, epoch);
         opt.zero_grad();
         loss.backward();
-        torch::nn::utils::clip_grad_norm_(ac->parameters(), c.max_grad_norm);
+        require_finite(torch::nn::utils::clip_grad_norm_(ac->parameters(), c.max_grad_norm), "gradient norm",
+                       it, epoch);
         opt.step();
         torch::NoGradGuard no_grad;
         pg_sum += pg.item<double>();
@@ -199,6 +243,9 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
         ++batches;
       }
     }
+    for (const auto& w : ac->parameters())
+      if (!torch::isfinite(w).all().item<bool>())
+        require_finite(std::nan(""), "a weight", p.iteration + 1, c.n_epochs - 1);
     ++p.iteration;
     p.rng_state = rng.state();
     stats = p.stats();
@@ -209,6 +256,7 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
         {"policy_loss", pg_sum / b},     {"value_loss", v_sum / b},
         {"entropy", ent_sum / b},        {"approx_kl", kl_sum / b},
         {"clip_fraction", clip_sum / b}, {"std_mean", torch::exp(ac->log_std).mean().item<double>()}};
+    require_finite_stats(stats);
     if (run.on_iteration) run.on_iteration(stats);
     if (p.iteration % run.checkpoint_every == 0 || p.env_steps >= run.total_steps) {
       save_checkpoint(run.checkpoint, c, ac, opt, norm, p, envs);
@@ -218,19 +266,28 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
   return stats;
 }
 
-Policy load_ppo_policy(const std::filesystem::path& checkpoint, int observation_size, int action_size) {
+Policy load_ppo_policy(const std::filesystem::path& checkpoint, int observation_size, int action_size,
+                       std::optional<std::uint64_t> noise_seed) {
   pin_threads();
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
   PpoConfig c;
   c.hidden = read_hidden(ar);
+  c.net = read_net(ar);
   auto ac = std::make_shared<ActorCritic>(observation_size, action_size, c);
   auto norm = std::make_shared<RunningNorm>(observation_size);
   load_networks(checkpoint, ar, *ac, *norm);
-  return [ac, norm](const Eigen::VectorXd& obs) {
+  std::shared_ptr<gaits::SplitMix64> rng;
+  if (noise_seed) rng = std::make_shared<gaits::SplitMix64>(*noise_seed);
+  return [ac, norm, rng](const Eigen::VectorXd& obs) {
     torch::NoGradGuard no_grad;
     const RowMatrix row = obs.transpose();
-    return Eigen::VectorXd(
-        to_rows((*ac)->pi->forward(norm->normalise(row)).clamp(-1.0, 1.0)).row(0).transpose());
+    torch::Tensor a = (*ac)->mean(norm->normalise(row));
+    if (rng) {  // the training's own sampling: mean + std eps, then clipped to the box
+      RowMatrix eps(1, a.size(1));
+      for (long i = 0; i < eps.size(); ++i) eps.data()[i] = engine::rl::standard_normal(*rng);
+      a = a + torch::exp((*ac)->log_std) * to_float(eps);
+    }
+    return Eigen::VectorXd(to_rows(a.clamp(-1.0, 1.0)).row(0).transpose());
   };
 }
 

@@ -8,20 +8,34 @@
 // weights aside, which come from torch::manual_seed) is ours, and the environments do not depend on the
 // thread count. Checkpoints and resume: engine/rl/learn/training.hpp.
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <optional>
 #include <vector>
 
+#include "engine/rl/env_config.hpp"
 #include "engine/rl/learn/training.hpp"
 
 namespace gaitsweep::engine::rl {
 
-/// The seed's hyper-parameters (section III.B, stable-baselines3's names) as the defaults.
+/// The actor-critic's layout.
+enum class NetArch {
+  shared,    ///< one tanh trunk, a linear policy head and a linear value head (SB3 1.x's net_arch=[256, 256],
+             ///< the course framework's)
+  separate,  ///< a policy MLP and a value MLP of the same hidden widths (SB3's default layout)
+};
+/// The layouts' names, in enumerator order (engine/enum_names.hpp).
+constexpr std::array<std::string_view, 2> enum_names(NetArch) {
+  return {"shared", "separate"};
+}
+
+/// The seed's hyper-parameters (section III.B, stable-baselines3's names) and the course framework's
+/// network as the defaults.
 struct PpoConfig {
   double gamma = 0.99;
-  int n_steps = 4096;    ///< steps per environment per iteration
+  int n_steps = 4096;    ///< samples per update across all environments (each steps n_steps / envs)
   int batch_size = 128;  ///< minibatch size
   double learning_rate = 1e-4;
   int n_epochs = 10;
@@ -31,19 +45,22 @@ struct PpoConfig {
   double vf_coef = 0.5;
   double max_grad_norm = 0.5;
   double ent_coef = 0.0;
-  std::vector<int> hidden = {64, 64};  ///< units per hidden layer (tanh), policy and value alike
+  std::vector<int> hidden = {256, 256};  ///< units per hidden layer (tanh)
+  NetArch net = NetArch::shared;
   double log_std_init = 0.0;
 };
 
 /// Throws ConfigError naming the first field out of range.
 void validate(const PpoConfig& c);
 /// Sets a field by name (gaitsweep train --set NAME=VALUE); false when `name` is no PPO field.
-bool set_ppo_field(PpoConfig& c, std::string_view name, double value);
+bool set_ppo_field(PpoConfig& c, std::string_view name, const Setting& value);
 [[nodiscard]] std::vector<std::string> ppo_field_names();
 
-/// Trains (or resumes) until total_steps; returns the last iteration's stats. One iteration is n_steps in
-/// every environment, then the update; its diagnostics: policy_loss, value_loss, entropy, approx_kl,
-/// clip_fraction, std_mean (the actions' mean standard deviation).
+/// Trains (or resumes) until total_steps; returns the last iteration's stats. One iteration is n_steps
+/// samples (n_steps / envs in every environment; ConfigError unless it divides), then the update. A
+/// training that diverges (a non-finite loss, gradient or weight) throws TrainingDiverged. Its diagnostics:
+/// policy_loss, value_loss, entropy, approx_kl, clip_fraction, std_mean (the actions' mean standard
+/// deviation).
 IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& config, const TrainRun& run);
 
 }  // namespace gaitsweep::engine::rl

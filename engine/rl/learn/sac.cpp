@@ -1,6 +1,8 @@
 #include "engine/rl/learn/sac.hpp"
 
+#include <memory>
 #include <numbers>
+#include <optional>
 
 #include "engine/rl/a1_env.hpp"
 #include "engine/rl/learn/losses.hpp"
@@ -327,6 +329,7 @@ IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& c, const 
                          {"critic_loss", critic_sum / u},
                          {"ent_coef", updates ? alpha_sum / u : std::exp(nets.log_alpha.item<double>())},
                          {"entropy", entropy_sum / u}};
+    require_finite_stats(stats);
     if (run.on_iteration) run.on_iteration(stats);
     if (p.iteration % run.checkpoint_every == 0 || p.env_steps >= run.total_steps) {
       save_checkpoint(run.checkpoint, c, nets, norm, replay, p, envs);
@@ -336,7 +339,8 @@ IterationStats train_sac(engine::rl::VectorEnv& envs, const SacConfig& c, const 
   return stats;
 }
 
-Policy load_sac_policy(const std::filesystem::path& checkpoint, int observation_size, int action_size) {
+Policy load_sac_policy(const std::filesystem::path& checkpoint, int observation_size, int action_size,
+                       std::optional<std::uint64_t> noise_seed) {
   pin_threads();
   torch::serialize::InputArchive ar = open_checkpoint(checkpoint);
   auto actor = std::make_shared<Actor>(observation_size, action_size, read_hidden(ar));
@@ -347,11 +351,18 @@ Policy load_sac_policy(const std::filesystem::path& checkpoint, int observation_
     load_same_shapes(**actor, sub);
     norm->load(ar);
   });
-  return [actor, norm](const Eigen::VectorXd& obs) {
+  std::shared_ptr<gaits::SplitMix64> rng;
+  if (noise_seed) rng = std::make_shared<gaits::SplitMix64>(*noise_seed);
+  return [actor, norm, rng](const Eigen::VectorXd& obs) {
     torch::NoGradGuard no_grad;
     const RowMatrix row = obs.transpose();
-    return Eigen::VectorXd(
-        to_rows(torch::tanh((*actor)->forward(norm->normalise(row)).first)).row(0).transpose());
+    auto [mu, log_std] = (*actor)->forward(norm->normalise(row));
+    if (rng) {
+      RowMatrix eps(1, mu.size(1));
+      for (long i = 0; i < eps.size(); ++i) eps.data()[i] = engine::rl::standard_normal(*rng);
+      mu = mu + torch::exp(log_std) * to_float(eps);
+    }
+    return Eigen::VectorXd(to_rows(torch::tanh(mu)).row(0).transpose());
   };
 }
 

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/rl/env_config.hpp"
 #include "engine/rl/learn/training.hpp"
 
 namespace gaitsweep::engine::rl {
@@ -30,7 +31,7 @@ struct SacConfig {
 
 void validate(const SacConfig& c);
 /// Sets a field by name (gaitsweep train --algo sac --set NAME=VALUE); false when it is no SAC field.
-bool set_sac_field(SacConfig& c, std::string_view name, double value);
+bool set_sac_field(SacConfig& c, std::string_view name, const Setting& value);
 [[nodiscard]] std::vector<std::string> sac_field_names();
 
 /// Trains (or resumes) until total_steps. Diagnostics per iteration: actor_loss, critic_loss, ent_coef,

@@ -60,6 +60,32 @@ inline torch::nn::Sequential mlp(int in, const std::vector<int>& hidden, int out
   return s;
 }
 
+/// A tanh trunk of the hidden widths with stable-baselines3's orthogonal initialisation (gain sqrt 2, zero
+/// biases): a shared actor-critic's body.
+inline torch::nn::Sequential tanh_trunk(int in, const std::vector<int>& hidden) {
+  torch::nn::Sequential s;
+  int width = in;
+  torch::NoGradGuard no_grad;
+  for (const int h : hidden) {
+    torch::nn::Linear lin(width, h);
+    torch::nn::init::orthogonal_(lin->weight, std::sqrt(2.0));
+    torch::nn::init::zeros_(lin->bias);
+    s->push_back(lin);
+    s->push_back(torch::nn::Tanh());
+    width = h;
+  }
+  return s;
+}
+
+/// A linear head, orthogonal with `gain` and a zero bias (0.01 for the policy, 1 for the value).
+inline torch::nn::Linear linear_head(int in, int out, double gain) {
+  torch::nn::Linear lin(in, out);
+  torch::NoGradGuard no_grad;
+  torch::nn::init::orthogonal_(lin->weight, gain);
+  torch::nn::init::zeros_(lin->bias);
+  return lin;
+}
+
 inline torch::Tensor to_tensor(const Eigen::VectorXd& v) {
   return torch::from_blob(const_cast<double*>(v.data()), {v.size()}, torch::kFloat64).clone();
 }
@@ -79,8 +105,9 @@ inline RowMatrix to_rows(const torch::Tensor& t) {
 }
 
 /// Running mean and variance of the observations (Chan's parallel update, as stable-baselines3's
-/// VecNormalize), and the observations they normalise, clipped to +-10.
+/// VecNormalize), and the observations they normalise, clipped to +-100 (the course framework's clip_obs).
 struct RunningNorm {
+  static constexpr double kClipObservation = 100.0;
   explicit RunningNorm(int d) : mean(Eigen::VectorXd::Zero(d)), var(Eigen::VectorXd::Ones(d)) {}
   void update(const RowMatrix& x) {
     const double n = static_cast<double>(x.rows());
@@ -95,8 +122,8 @@ struct RunningNorm {
   [[nodiscard]] torch::Tensor normalise(const RowMatrix& x) const {
     const RowMatrix z =
         ((x.rowwise() - mean.transpose()).array().rowwise() / (var.array() + 1e-8).sqrt().transpose())
-            .cwiseMax(-10.0)
-            .cwiseMin(10.0);
+            .cwiseMax(-kClipObservation)
+            .cwiseMin(kClipObservation);
     return to_float(z);
   }
   void save(torch::serialize::OutputArchive& ar) const {
@@ -223,6 +250,19 @@ struct Progress {
     return p;
   }
 };
+
+/// An iteration whose figures are not all numbers ends the training (TrainingDiverged, naming the
+/// iteration and the figure) before its curves row is written: curves.csv never holds nan or inf.
+inline void require_finite_stats(const IterationStats& s) {
+  auto check = [&](const std::string& name, double v) {
+    if (!std::isfinite(v))
+      throw TrainingDiverged("the training diverged at iteration " + std::to_string(s.iteration) + ": " +
+                             name + " = " + std::to_string(v) +
+                             "; lower learning_rate or max_grad_norm, or raise batch_size");
+  };
+  if (s.reward_mean) check("the mean episode reward", *s.reward_mean);
+  for (const auto& [name, v] : s.diagnostics) check(name, v);
+}
 
 /// A resumed checkpoint must belong to this training (its train.json); one copied from another folder is
 /// refused, naming both.

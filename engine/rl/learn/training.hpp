@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -36,6 +37,12 @@ struct TrainRun {
   std::string identity;              ///< written into the checkpoint; a resumed one must carry the same
   std::function<void(const IterationStats&)> on_iteration;
   std::function<void(const engine::rl::EpisodeEnd&)> on_episode;
+};
+
+/// A training whose update stopped being numbers (a loss, a gradient norm, a weight or the policy's action
+/// not finite); the message names the iteration and the quantity. The command line ends with exit 1.
+struct TrainingDiverged : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 /// The iteration a checkpoint of either learner holds (0 when there is none), without loading its networks.

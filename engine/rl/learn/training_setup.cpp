@@ -1,6 +1,7 @@
 #include "engine/rl/learn/training_setup.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -33,30 +34,40 @@ double mean_of(const std::vector<double>& v) {
 
 }  // namespace
 
-// "name=value" pairs, each name once.
-std::map<std::string, double> parse_settings(const std::vector<std::string>& set) {
-  std::map<std::string, double> out;
+// "name=value" pairs, each name once; a value is a number or a name (reward_energy=sampled).
+std::map<std::string, Setting> parse_settings(const std::vector<std::string>& set) {
+  std::map<std::string, Setting> out;
   for (const std::string& s : set) {
     const std::size_t eq = s.find('=');
-    std::optional<double> v;
-    if (eq != std::string::npos && eq > 0) {
-      const std::optional<nlohmann::json> j = engine::try_parse_json(s.substr(eq + 1));
-      if (j && j->is_number()) v = j->get<double>();
+    std::optional<Setting> v;
+    if (eq != std::string::npos && eq > 0 && eq + 1 < s.size()) {
+      const std::string text = s.substr(eq + 1);
+      const std::optional<nlohmann::json> j = engine::try_parse_json(text);
+      if (j && j->is_number())
+        v = j->get<double>();
+      else if (std::all_of(text.begin(), text.end(),
+                           [](char ch) { return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_'; }))
+        v = text;
     }
-    if (!v) throw engine::ConfigError("--set " + s + ": expected NAME=NUMBER");
+    if (!v) throw engine::ConfigError("--set " + s + ": expected NAME=NUMBER or NAME=WORD");
     if (!out.emplace(s.substr(0, eq), *v).second)
       throw engine::ConfigError("--set " + s.substr(0, eq) + " is given twice");
   }
   return out;
 }
 
+nlohmann::json setting_json(const Setting& v) {
+  if (const auto* text = std::get_if<std::string>(&v)) return *text;
+  return std::get<double>(v);
+}
+
 TrainingSetup make_training_setup(const std::string& task, const std::string& algo,
                                   const std::string& observation, const std::string& action,
-                                  const std::map<std::string, double>& settings) {
+                                  const std::map<std::string, Setting>& settings) {
   TrainingSetup u;
   u.sac = engine::parse_enum<Algorithm>("algo", algo) == Algorithm::sac;
   const std::vector<std::string> env_names = engine::rl::env_field_names();
-  std::map<std::string, double> env_settings;
+  std::map<std::string, Setting> env_settings;
   for (const auto& [name, value] : settings) {
     if (std::find(env_names.begin(), env_names.end(), name) != env_names.end())
       env_settings[name] = value;
@@ -72,6 +83,15 @@ TrainingSetup make_training_setup(const std::string& task, const std::string& al
   return u;
 }
 
+void require_envs_fit(const TrainingSetup& u, int envs) {
+  if (!u.sac && u.ppo.n_steps % envs != 0)
+    throw engine::ConfigError("n_steps = " + std::to_string(u.ppo.n_steps) + " is not a multiple of --envs " +
+                              std::to_string(envs) +
+                              ": n_steps is the samples per update across all environments, each steps "
+                              "n_steps / envs; accepted: a multiple of " +
+                              std::to_string(envs));
+}
+
 TrainingMemory training_memory(const TrainingSetup& u, int envs, long steps) {
   const double d = engine::rl::observation_size(u.env.observation), a = kActionSize;
   TrainingMemory m;
@@ -81,7 +101,7 @@ TrainingMemory training_memory(const TrainingSetup& u, int envs, long steps) {
     m.buffer = 2 * kept * (2 * d + a + 2) * sizeof(float);
   } else {  // float tensors of observations, actions, log-probabilities, values, rewards, dones, and the
             // minibatches' copies
-    m.buffer = 2 * static_cast<double>(u.ppo.n_steps) * envs * (d + a + 4) * sizeof(float);
+    m.buffer = 2 * static_cast<double>(u.ppo.n_steps) * (d + a + 4) * sizeof(float);
   }
   return m;
 }
@@ -104,9 +124,20 @@ TrainingFolder read_training_folder(const std::filesystem::path& dir) {
           checkpoint.string() +
           " was trained with): " + engine::json_difference(recorded, nlohmann::json::parse(trained)));
   }
+  if (id.is_object() && id.value("format", std::string()) != kTrainFormat)
+    throw engine::ConfigError(
+        id_file.string() + " is of format " + id.value("format", std::string("(none)")) +
+        "; this gaitsweep reads " + std::string(kTrainFormat) +
+        " (gaitsweep-train/1 trained with the energy integrated over every simulation step, n_steps per "
+        "environment and 64 x 64 networks): train again into a new folder");
   try {
-    std::map<std::string, double> settings;
-    for (const auto& [k, v] : id.at("set").items()) settings[k] = v.get<double>();
+    std::map<std::string, Setting> settings;
+    for (const auto& [k, v] : id.at("set").items()) {
+      if (v.is_string())
+        settings[k] = v.get<std::string>();
+      else
+        settings[k] = v.get<double>();
+    }
     return {make_training_setup(id.at("task").get<std::string>(), id.at("algo").get<std::string>(),
                                 id.at("observation").get<std::string>(), id.at("action").get<std::string>(),
                                 settings),
@@ -116,21 +147,26 @@ TrainingFolder read_training_folder(const std::filesystem::path& dir) {
   }
 }
 
-Policy load_folder_policy(const TrainingSetup& u, const std::filesystem::path& dir) {
+Policy load_folder_policy(const TrainingSetup& u, const std::filesystem::path& dir,
+                          std::optional<std::uint64_t> noise_seed) {
   const std::filesystem::path checkpoint = dir / "checkpoint.pt";
   engine::require_input_file(checkpoint, "the training's checkpoint");
   const int observations = engine::rl::observation_size(u.env.observation);
-  return u.sac ? load_sac_policy(checkpoint, observations, kActionSize)
-               : load_ppo_policy(checkpoint, observations, kActionSize);
+  return u.sac ? load_sac_policy(checkpoint, observations, kActionSize, noise_seed)
+               : load_ppo_policy(checkpoint, observations, kActionSize, noise_seed);
 }
 
-nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::path& dir, std::uint64_t seed,
-                               int episodes, const std::string& trace_path, int trace_every) {
+namespace {
+
+// Episodes of one mode (deterministic or stochastic actions), from the same episode seeds: the means, the
+// falls and every episode.
+nlohmann::json play_mode(const TrainingSetup& u, const std::filesystem::path& dir, std::uint64_t seed,
+                         int episodes, bool stochastic, const std::string& trace_path, int trace_every) {
   const sim::A1Model model = sim::default_a1_model();
   engine::rl::A1Env env(model, u.env);
-  const engine::rl::Policy policy = load_folder_policy(u, dir);
+  const engine::rl::Policy deterministic = stochastic ? engine::rl::Policy() : load_folder_policy(u, dir);
   nlohmann::json out, each = nlohmann::json::array();
-  std::vector<double> reward, length, v_base, cot;
+  std::vector<double> reward, length, v_base, cot, cot_sampled;
   std::map<std::string, std::vector<double>> terms;
   int falls = 0;
   for (int k = 0; k < episodes; ++k) {
@@ -141,6 +177,9 @@ nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::pa
       trace_out.emplace(trace_path);
       trace = std::make_unique<engine::TraceWriter>(trace_out->stream(), trace_every);
     }
+    const engine::rl::Policy policy =
+        stochastic ? load_folder_policy(u, dir, gaits::derive_seed(episode_seed, kActionNoiseStream))
+                   : deterministic;
     const engine::rl::PlayedEpisode e = engine::rl::play_episode(policy, env, episode_seed, trace.get());
     if (trace_out) trace_out->commit();
     nlohmann::json j;
@@ -154,6 +193,12 @@ nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::pa
       terms[name].push_back(v);
     }
     j["run"] = engine::to_json(e.end.metrics);
+    // Eq. 32 with the energy as the seed's authors' logger sampled it (once per policy step).
+    if (e.end.metrics.cot && e.end.metrics.energy > 0) {
+      const double c = *e.end.metrics.cot * env.sampled_energy() / e.end.metrics.energy;
+      j["cot_sampled"] = c;
+      cot_sampled.push_back(c);
+    }
     each.push_back(j);
     reward.push_back(e.end.reward);
     length.push_back(static_cast<double>(e.end.length));
@@ -167,17 +212,37 @@ nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::pa
   out["mean"]["length"] = mean_of(length);
   out["mean"]["v_base"] = mean_of(v_base);
   out["mean"]["cot"] = cot.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean_of(cot));
+  out["mean"]["cot_sampled"] =
+      cot_sampled.empty() ? nlohmann::json(nullptr) : nlohmann::json(mean_of(cot_sampled));
   for (const auto& [name, v] : terms) out["mean"]["terms"][name] = mean_of(v);
   out["per_episode"] = each;
   return out;
 }
 
+}  // namespace
+
+nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::path& dir, std::uint64_t seed,
+                               int episodes, const std::string& trace_path, int trace_every) {
+  nlohmann::json out = play_mode(u, dir, seed, episodes, false, trace_path, trace_every);
+  out["stochastic"] = play_mode(u, dir, seed, episodes, true, "", 1);
+  return out;
+}
+
 void print_evaluation(const nlohmann::json& e) {
-  const nlohmann::json& m = e["mean"];
-  std::printf("%d episode(s): mean reward %.3f over %.1f steps, %d fell, v_base %.3f m/s, CoT %s\n",
-              e["episodes"].get<int>(), m["reward"].get<double>(), m["length"].get<double>(),
-              e["falls"].get<int>(), m["v_base"].get<double>(),
-              m["cot"].is_null() ? "-" : std::to_string(m["cot"].get<double>()).c_str());
+  auto line = [](const char* mode, const nlohmann::json& x) {
+    const nlohmann::json& m = x["mean"];
+    auto num = [](const nlohmann::json& v) {
+      return v.is_null() ? std::string("-") : std::to_string(v.get<double>());
+    };
+    std::printf(
+        "%s, %d episode(s): mean reward %.3f over %.1f steps, %d fell, v_base %.3f m/s, CoT %s (sampled per "
+        "policy step: %s)\n",
+        mode, x["episodes"].get<int>(), m["reward"].get<double>(), m["length"].get<double>(),
+        x["falls"].get<int>(), m["v_base"].get<double>(), num(m["cot"]).c_str(),
+        num(m.value("cot_sampled", nlohmann::json())).c_str());
+  };
+  line("deterministic", e);
+  if (e.contains("stochastic")) line("stochastic", e["stochastic"]);
 }
 
 }  // namespace gaitsweep::engine::rl

@@ -1,5 +1,7 @@
 #include "engine/rl/a1_env.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 #include "engine/fall_rules.hpp"
@@ -43,6 +45,61 @@ TEST(A1Env, TheNominalActionStandsAndTheFeetCarryTheWeight) {
   EXPECT_NEAR(fz_obs, fz, 0.02 * fz);
   // Each foot sags under a quarter of the weight: 30 N over K_p 700 N/m is 4 cm below the 0.25 m target.
   EXPECT_NEAR(env.state().p_world_base.z(), 0.25 + 0.02 - 0.044, 0.015);
+}
+
+// Eq. 29's energy both ways on the same episode: sampled, r_e is dt times the power of the policy step's
+// last simulation step (the seed's authors' reward); integral, the sum over its ten simulation steps. The
+// episode's sampled energy holds each sample over its policy step, and estimates the integrated one.
+TEST(A1Env, TheEnergyTermIsSampledAsTheSeedsAuthorsDidOrIntegrated) {
+  EnvConfig c = task_defaults(Task::straight);
+  c.observation_noise = 0.0;
+  ASSERT_EQ(c.straight.energy, EnergyReward::sampled);  // the default
+  EnvConfig integral = c;
+  integral.straight.energy = EnergyReward::integral;
+  A1Env a(model(), c), b(model(), integral);
+  Eigen::VectorXd oa(28), ob(28), action(12);
+  a.reset(3, oa);
+  b.reset(3, ob);
+  double r_e_sampled = 0, r_e_integral = 0, held = 0;
+  for (int k = 0; k < 100; ++k) {
+    for (int i = 0; i < 12; ++i) action[i] = 0.5 * std::sin(0.3 * k + i);  // the legs move
+    const EnvStep sa = a.step(action, oa), sb = b.step(action, ob);
+    ASSERT_FALSE(sa.terminated || sb.terminated) << k;
+    const sim::SimState& st = a.state();
+    const double power = st.tau.cwiseProduct(st.qd).cwiseAbs().sum();
+    EXPECT_DOUBLE_EQ(sa.terms[1].second, -power * 0.001) << k;
+    EXPECT_EQ(oa, ob);  // the same dynamics: only the reward differs
+    r_e_sampled += sa.terms[1].second;
+    r_e_integral += sb.terms[1].second;
+    held += power * 0.01;
+  }
+  EXPECT_NEAR(b.metrics().energy, -r_e_integral, 1e-9 * b.metrics().energy);
+  EXPECT_DOUBLE_EQ(a.sampled_energy(), held);
+  // About ten simulation steps' worth apart, the sample standing for the whole policy step.
+  EXPECT_GT(r_e_integral / r_e_sampled, 5.0);
+  EXPECT_LT(r_e_integral / r_e_sampled, 20.0);
+}
+
+// Observations are not clamped to the seed's bounds (the course framework never did): a joint velocity
+// beyond +-21 rad/s reaches the policy as it is.
+TEST(A1Env, ObservationsAreNotClampedToTheBounds) {
+  EnvConfig c = task_defaults(Task::straight);
+  c.observation_noise = 0.0;
+  A1Env env(model(), c);
+  Eigen::VectorXd obs(28);
+  env.reset(5, obs);
+  const ObservationBounds bounds = observation_bounds(c.observation);
+  bool outside = false;
+  for (int k = 0; k < 100 && !outside; ++k) {
+    Eigen::VectorXd action = Eigen::VectorXd::Constant(12, k % 2 ? 1.0 : -1.0);  // bang-bang: fast joints
+    const EnvStep s = env.step(action, obs);
+    if (s.terminated) break;
+    for (int i = 0; i < 28; ++i) outside |= obs[i] < bounds.lo[i] - 1e-9 || obs[i] > bounds.hi[i] + 1e-9;
+    Eigen::VectorXd exact(28);
+    observe(env.state(), c.observation, exact);
+    EXPECT_EQ(obs, exact) << k;
+  }
+  EXPECT_TRUE(outside) << "no observation left the seed's bounds";
 }
 
 // An episode ends truncated when its length is reached, and a step after its end is refused.

@@ -140,7 +140,7 @@ TrainRun run_in(const std::string& name, long steps) {
 TEST(Learners, PpoPushesThePointMassHome) {
   PointMass env(4);
   PpoConfig c;
-  c.n_steps = 250;
+  c.n_steps = 1000;  // 250 in each of the 4 environments
   c.batch_size = 100;
   c.learning_rate = 1e-3;
   c.n_epochs = 10;
