@@ -24,14 +24,15 @@ namespace {
 // task with w_e = 0.008 and the energy sampled as the seed's authors did), seed 1, four environments,
 // checkpoints every 10 iterations: exactly `gaitsweep train --seed 1 --steps N`, then its first evaluation
 // episode (deterministic). Full: the seed's 1.5 M steps (N = 1 503 232, 367 iterations); measured here
-// (2026-12, LibTorch 1.13.1, 12 min on 2 shared cores): no fall, 5.04 m/s. --quick: 75 iterations (N =
-// 307 200, about 2 min), early on the curve, where the policy already runs forward.
+// (2026-12, LibTorch 1.13.1, 12 min on 2 shared cores): no fall, 47.5 m forward (4.75 m/s). --quick: 75
+// iterations (N = 307 200, 130 s here): no fall, 29.1 m forward. Each threshold is about what it measured
+// less a margin for another machine's rounding, far above the 0.06 m a policy that has not learnt walks.
 struct LearnCheck {
   long steps;
   double min_forward;  ///< [m] in the 10 s evaluation episode, without a fall
 };
 constexpr LearnCheck kLearnFull{367L * 4096, 40.0};
-constexpr LearnCheck kLearnQuick{75L * 4096, 3.0};
+constexpr LearnCheck kLearnQuick{75L * 4096, 15.0};
 
 struct RlBenchOptions {
   std::string suite = "rl";

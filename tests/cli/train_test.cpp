@@ -265,6 +265,11 @@ TEST(Train, EvalPlaysThePolicyAndTablesLayItBesideTheSeed) {
   EXPECT_EQ(t.rfind("t,", 0), 0u);
   const long lines = static_cast<long>(std::count(t.begin(), t.end(), '\n'));
   EXPECT_EQ(lines - 1, 10 * e["per_episode"][0]["length"].get<long>());  // every 1 ms step of the episode
+  // A policy is a controller of its own: no CPG in its trace, no gait's synchrony scored (eq. 16-17).
+  const std::string header = t.substr(0, t.find('\n'));
+  EXPECT_EQ(header.find("theta_FR"), std::string::npos) << header;
+  EXPECT_EQ(header.find("r_FR"), std::string::npos) << header;
+  for (const auto& ep : e["per_episode"]) EXPECT_EQ(ep["run"]["o_fb"].get<double>(), 0.0);
   EXPECT_EQ(gaitsweep("plot " + trace.string() + " --out " + (work_dir() / "eval_plots").string()).code, 0);
 
   // A second seed of the same cell: the table gives the mean +- sd over the two policies' means.
