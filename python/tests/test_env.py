@@ -1,5 +1,7 @@
 """gaitsweep.Env and VecEnv: the C++ environment on NumPy arrays, the Gymnasium step convention."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -38,6 +40,28 @@ def test_an_episode_ends_truncated_at_its_length():
     assert info["failure"] is None
     assert info["metrics"]["steps"] == 500
     assert abs(info["metrics"]["v_base"]) < 0.5  # a zero action stands
+
+
+def test_the_energy_term_is_sampled_by_default_or_integrated_by_name():
+    # the same episode and actions: the dynamics agree, the integrated energy is ~10 policy-step samples
+    sampled = gaitsweep.Env(seed=3)
+    integral = gaitsweep.Env(seed=3, reward_energy="integral")
+    sampled.reset()
+    integral.reset()
+    rng = np.random.default_rng(2)
+    e_s = e_i = 0.0
+    for _ in range(50):
+        a = rng.uniform(-1, 1, size=12)
+        obs_s, _, _, _, info_s = sampled.step(a)
+        obs_i, _, _, _, info_i = integral.step(a)
+        np.testing.assert_array_equal(obs_s, obs_i)
+        e_s += info_s["r_e"]
+        e_i += info_i["r_e"]
+    assert e_s < 0 and e_i < 0
+    assert 5 < e_i / e_s < 20
+    expected = "reward_energy = 'joules' is not accepted; accepted: sampled | integral"
+    with pytest.raises(ValueError, match=re.escape(expected)):
+        gaitsweep.Env(reward_energy="joules")
 
 
 def test_rough_task_and_spaces():

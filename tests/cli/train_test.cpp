@@ -495,4 +495,26 @@ TEST(Train, ATrainJsonThatIsNoObjectIsNamed) {
   EXPECT_EQ(slurp(dir / "train.json"), "[]");
 }
 
+// A folder of the earlier format (energy integrated, n_steps per environment, 64 x 64 networks) is not
+// played as if it were of today's: eval names the format and what to do; train refuses to resume into it.
+TEST(Train, AFolderOfTheEarlierFormatIsNamed) {
+  const fs::path dir = work_dir() / "format_1";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string old_id =
+      R"({"action":"cartesian","algo":"ppo","checkpoint_every":10,"envs":4,"format":"gaitsweep-train/1",)"
+      R"("observation":"joints28","seed":1,"set":{},"steps":4096,"task":"straight"})";
+  std::ofstream(dir / "train.json") << old_id;
+  const Outcome e = gaitsweep("eval " + dir.string());
+  EXPECT_EQ(e.code, 2) << e.err;
+  EXPECT_NE(e.err.find("is of format gaitsweep-train/1; this gaitsweep reads gaitsweep-train/2"),
+            std::string::npos)
+      << e.err;
+  EXPECT_NE(e.err.find("train again into a new folder"), std::string::npos) << e.err;
+  const Outcome t = gaitsweep("train --steps 4096 --out " + dir.string());
+  EXPECT_EQ(t.code, 2) << t.err;
+  EXPECT_NE(t.err.find("holds another training"), std::string::npos) << t.err;
+  EXPECT_EQ(slurp(dir / "train.json"), old_id);
+}
+
 }  // namespace
