@@ -141,7 +141,7 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
   engine::rl::VecStep vs;
   IterationStats stats;
   while (p.env_steps < run.total_steps) {
-    // Collect n_steps in every environment with the current stochastic policy.
+    // Collect n_steps / envs in every environment with the current stochastic policy.
     const auto t_collect = std::chrono::steady_clock::now();
     torch::Tensor b_obs = torch::empty({T, n, d});
     torch::Tensor b_act = torch::empty({T, n, a_dim});

@@ -1,6 +1,7 @@
 #pragma once
 // Proximal Policy Optimization (the seed's learner, section III.B.2) on LibTorch, over a VectorEnv: a
-// Gaussian MLP policy and an MLP value function, clipped surrogate, GAE(lambda), clipped value loss, entropy
+// Gaussian policy and a value function on one shared tanh trunk (the course framework's) or on two MLPs,
+// clipped surrogate, GAE(lambda), clipped value loss, entropy
 // bonus, gradient-norm clipping, Adam, minibatches over epochs, running observation normalisation. Torch
 // stays inside ppo.cpp (each translation unit that includes it costs 20-40 s to compile).
 //
