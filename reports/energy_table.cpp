@@ -221,8 +221,8 @@ Figure energy_curves_figure(const std::vector<TrainedPolicy>& policies) {
   f.cols = 2;
   f.width = 1400;
   f.height = 600;
-  Panel reward{"mean episode reward", "environment steps", "reward", {}, {}, {}, {}};
-  Panel length{"mean episode length", "environment steps", "policy steps", {}, {}, {}, {}};
+  Panel reward{"mean episode reward", "environment steps", "reward", {}, {}, {}, {}, {}};
+  Panel length{"mean episode length", "environment steps", "policy steps", {}, {}, {}, {}, {}};
   const Color colors[] = {Color::blue, Color::orange, Color::green, Color::red, Color::purple, Color::brown};
   int k = 0;
   for (const auto& [w, list] : by_weight(policies)) {
@@ -234,7 +234,7 @@ Figure energy_curves_figure(const std::vector<TrainedPolicy>& policies) {
          {std::pair<Panel*, std::optional<double> CurvesRow::*>{&reward, &CurvesRow::reward_mean},
           {&length, &CurvesRow::length_mean}}) {
       Series m{"w_e = " + shortest(w) + " (" + std::to_string(list.size()) + ")", {}, {}, c, false, false};
-      Series lo{"", {}, {}, c, true, false}, hi{"", {}, {}, c, true, false};
+      Band band{{}, {}, {}, c};
       for (std::size_t i = 0; i < n; ++i) {
         std::vector<double> v;
         for (const TrainedPolicy* p : list)
@@ -243,16 +243,12 @@ Figure energy_curves_figure(const std::vector<TrainedPolicy>& policies) {
         const double x = static_cast<double>(list.front()->curves[i].env_steps);
         m.x.push_back(x);
         m.y.push_back(mean(v));
-        lo.x.push_back(x);
-        lo.y.push_back(*std::min_element(v.begin(), v.end()));
-        hi.x.push_back(x);
-        hi.y.push_back(*std::max_element(v.begin(), v.end()));
+        band.x.push_back(x);
+        band.lo.push_back(*std::min_element(v.begin(), v.end()));
+        band.hi.push_back(*std::max_element(v.begin(), v.end()));
       }
       panel->series.push_back(m);
-      if (list.size() > 1) {
-        panel->series.push_back(lo);
-        panel->series.push_back(hi);
-      }
+      if (list.size() > 1) panel->bands.push_back(band);
     }
   }
   f.panels = {reward, length};

@@ -52,8 +52,8 @@ void check_energy_cells(const std::vector<TrainedPolicy>& policies);
 [[nodiscard]] std::string energy_table_markdown(const std::vector<TrainedPolicy>& policies);
 /// The same as CSV: one row per folder.
 [[nodiscard]] std::string energy_table_csv(const std::vector<TrainedPolicy>& policies);
-/// Mean episode reward and length against environment steps, per weight: the mean over its policies and
-/// their lowest and highest (dashed).
+/// Mean episode reward and length against environment steps, per weight: the mean over its policies, and
+/// a band from their lowest to their highest when there are several.
 [[nodiscard]] Figure energy_curves_figure(const std::vector<TrainedPolicy>& policies);
 
 }  // namespace gaitsweep::reports

@@ -68,6 +68,17 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
         pls.fill(4, xs, ys);
       }
     }
+    for (const Band& band : p.bands) {
+      if (band.x.size() < 2) continue;
+      std::vector<PLFLT> xs(band.x.begin(), band.x.end()), ys(band.lo.begin(), band.lo.end());
+      xs.insert(xs.end(), band.x.rbegin(), band.x.rend());
+      ys.insert(ys.end(), band.hi.rbegin(), band.hi.rend());
+      const int* rgb = kRgb[index_of(band.color)];
+      pls.scol0a(index_of(band.color), rgb[0], rgb[1], rgb[2], 0.2);
+      pls.col0(index_of(band.color));
+      pls.fill(static_cast<PLINT>(xs.size()), xs.data(), ys.data());
+      pls.scol0a(index_of(band.color), rgb[0], rgb[1], rgb[2], 1.0);
+    }
     std::vector<const char*> texts;
     std::vector<PLINT> opts, colors, styles, symbol_colors;
     std::vector<PLFLT> widths, scales;
@@ -120,6 +131,14 @@ Extent extent(const Panel& p) {
       e.x_max = std::max(e.x_max, s.x[i]);
       e.y_min = std::min(e.y_min, s.y[i]);
       e.y_max = std::max(e.y_max, s.y[i]);
+    }
+  for (const Band& b : p.bands)
+    for (std::size_t i = 0; i < b.x.size(); ++i) {
+      if (!std::isfinite(b.x[i]) || !std::isfinite(b.lo[i]) || !std::isfinite(b.hi[i])) continue;
+      e.x_min = std::min(e.x_min, b.x[i]);
+      e.x_max = std::max(e.x_max, b.x[i]);
+      e.y_min = std::min(e.y_min, b.lo[i]);
+      e.y_max = std::max(e.y_max, b.hi[i]);
     }
   for (const Bars& b : p.bars)
     for (const auto& [x0, x1] : b.spans) {

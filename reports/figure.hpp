@@ -27,10 +27,17 @@ struct Bars {
   Color color = Color::blue;
 };
 
+/// A shaded band between lo and hi over x (the spread of replicates around their mean line).
+struct Band {
+  std::vector<double> x, lo, hi;
+  Color color = Color::blue;
+};
+
 struct Panel {
   std::string title, xlabel, ylabel;
   std::vector<Series> series;
   std::vector<Bars> bars;
+  std::vector<Band> bands;             ///< drawn under the series, translucent
   std::vector<std::string> row_names;  ///< y tick labels for bar rows (bottom to top)
   std::optional<std::pair<double, double>> y_range;
 };

@@ -204,7 +204,7 @@ void write_search_report(const SearchReport& r, const std::filesystem::path& dir
     Figure f;
     f.width = 900;
     f.height = 520;
-    Panel p{"Objective against " + r.axes[a].name, r.axes[a].name, "objective (eq. 16)", {}, {}, {}, {}};
+    Panel p{"Objective against " + r.axes[a].name, r.axes[a].name, "objective (eq. 16)", {}, {}, {}, {}, {}};
     for (std::size_t g = 0; g < r.gaits.size(); ++g) {
       Series mean{r.gaits[g] + " mean", {}, {}, colors[g % 6], false, true};
       Series best{r.gaits[g] + " best", {}, {}, colors[g % 6], true, true};

@@ -41,10 +41,10 @@ Figure cpg_states_figure(const Trace& t, Window w) {
   f.height = 1100;
   for (int leg = 0; leg < 4; ++leg) {
     const std::string n = gaits::kLegNames[leg];
-    Panel a{n + ": amplitude r and phase theta", "t [s]", "r [-], theta [rad]", {}, {}, {}, {}};
+    Panel a{n + ": amplitude r and phase theta", "t [s]", "r [-], theta [rad]", {}, {}, {}, {}, {}};
     a.series.push_back(series(t, "r_" + n, r, "r", Color::blue));
     a.series.push_back(series(t, "theta_" + n, r, "theta", Color::orange));
-    Panel b{n + ": rates", "t [s]", "r_dot [1/s], theta_dot [rad/s]", {}, {}, {}, {}};
+    Panel b{n + ": rates", "t [s]", "r_dot [1/s], theta_dot [rad/s]", {}, {}, {}, {}, {}};
     b.series.push_back(series(t, "r_dot_" + n, r, "r_dot", Color::green));
     b.series.push_back(series(t, "theta_dot_" + n, r, "theta_dot", Color::red));
     f.panels.push_back(a);
@@ -64,7 +64,7 @@ Figure phase_lag_figure(const Trace& t) {
   const Color colors[] = {Color::green, Color::red, Color::purple, Color::orange};
   for (int leg = 1; leg < gaits::kNumLegs; ++leg) {
     const std::string n = gaits::kLegNames[leg];
-    Panel p{n + " behind FR in its cycle", "t [s]", "lag [rad]", {}, {}, {}, {}};
+    Panel p{n + " behind FR in its cycle", "t [s]", "lag [rad]", {}, {}, {}, {}, {}};
     p.y_range = std::make_pair(-std::numbers::pi / 4, 7 * std::numbers::pi / 4);
     Series lag{"CPG", time, {}, Color::blue, false, false};
     for (double v : t.column("lag_" + n)) lag.y.push_back(shown(v));
@@ -98,7 +98,7 @@ Figure footfall_figure(const Trace& t, Window w) {
   const std::vector<double>& time = t.column("t");
   Figure f;
   f.height = 420;
-  Panel p{"Foot contacts (bars: stance)", "t [s]", "", {}, {}, {}, {}};
+  Panel p{"Foot contacts (bars: stance)", "t [s]", "", {}, {}, {}, {}, {}};
   // Bottom to top: RL, RR, FL, FR, so FR reads first as in the seed's Figure 11.
   for (int leg = 3; leg >= 0; --leg)
     p.row_names.push_back(std::string(gaits::kLegNames[leg]) + " (L" + std::to_string(leg) + ")");
@@ -128,13 +128,14 @@ Figure tracking_figure(const Trace& t, int leg, Window w) {
   const char* axes[3] = {"x", "y", "z"};
   const char* joints[3] = {"hip", "thigh", "calf"};
   for (int a = 0; a < 3; ++a) {
-    Panel p{n + " foot " + axes[a] + " (leg frame)", "t [s]", std::string(axes[a]) + " [m]", {}, {}, {}, {}};
+    Panel p{
+        n + " foot " + axes[a] + " (leg frame)", "t [s]", std::string(axes[a]) + " [m]", {}, {}, {}, {}, {}};
     p.series.push_back(series(t, "p_des_" + n + "_" + axes[a], r, "desired", Color::blue));
     p.series.push_back(series(t, "p_" + n + "_" + axes[a], r, "actual", Color::orange));
     f.panels.push_back(p);
   }
   for (int j = 0; j < 3; ++j) {
-    Panel p{n + " " + joints[j] + " angle q" + std::to_string(j), "t [s]", "q [rad]", {}, {}, {}, {}};
+    Panel p{n + " " + joints[j] + " angle q" + std::to_string(j), "t [s]", "q [rad]", {}, {}, {}, {}, {}};
     p.series.push_back(series(t, "q_des_" + n + "_" + joints[j], r, "desired", Color::blue));
     p.series.push_back(series(t, "q_" + n + "_" + joints[j], r, "actual", Color::orange));
     f.panels.push_back(p);
@@ -147,10 +148,10 @@ Figure yaw_figure(const Trace& t, double psi_target) {
   Figure f;
   f.rows = 2;
   f.height = 700;
-  Panel flag{"Heading VMC applied (1) or not (0)", "t [s]", "VMC [-]", {}, {}, {}, {}};
+  Panel flag{"Heading VMC applied (1) or not (0)", "t [s]", "VMC [-]", {}, {}, {}, {}, {}};
   flag.series.push_back(series(t, "vmc", r, "", Color::blue));
   flag.y_range = std::pair{-0.1, 1.1};
-  Panel yaw{"Yaw of the base", "t [s]", "psi [rad]", {}, {}, {}, {}};
+  Panel yaw{"Yaw of the base", "t [s]", "psi [rad]", {}, {}, {}, {}, {}};
   Series target{"target", slice(t.column("t"), r), {}, Color::blue, true, false};
   target.y.assign(target.x.size(), psi_target);
   yaw.series.push_back(target);
@@ -166,9 +167,9 @@ Figure attitude_figure(const Trace& t, const std::string& label, const Trace* ot
   f.cols = 3;
   f.width = 1500;
   f.height = 480;
-  Panel roll{"Roll", "t [s]", "roll [rad]", {}, {}, {}, {}};
-  Panel pitch{"Pitch", "t [s]", "pitch [rad]", {}, {}, {}, {}};
-  Panel phase{"Pitch against roll", "roll [rad]", "pitch [rad]", {}, {}, {}, {}};
+  Panel roll{"Roll", "t [s]", "roll [rad]", {}, {}, {}, {}, {}};
+  Panel pitch{"Pitch", "t [s]", "pitch [rad]", {}, {}, {}, {}, {}};
+  Panel phase{"Pitch against roll", "roll [rad]", "pitch [rad]", {}, {}, {}, {}, {}};
   auto add = [&](const Trace& tr, const std::string& lab, Color c) {
     const Rows r = rows_of(tr, {});
     roll.series.push_back(series(tr, "roll", r, lab, c));

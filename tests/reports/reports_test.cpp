@@ -403,11 +403,13 @@ TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
                 CurvesRow{2, 1000, 2, q.deterministic.v_base, 20.0, {}}};
   const Figure f = energy_curves_figure(p);
   ASSERT_EQ(f.panels.size(), 2u);
-  ASSERT_EQ(f.panels[0].series.size(), 5u);  // 0.008: mean, lowest, highest; 0.032 and 0.1: mean
+  ASSERT_EQ(f.panels[0].series.size(), 3u);  // the means of 0.008, 0.032 and 0.1
+  ASSERT_EQ(f.panels[0].bands.size(), 1u);   // 0.008's two policies span a band
   EXPECT_EQ(f.panels[0].series[0].label, "w_e = 0.008 (2)");
   EXPECT_DOUBLE_EQ(f.panels[0].series[0].y[1], 1.5);
-  EXPECT_DOUBLE_EQ(f.panels[0].series[1].y[1], 1.0);
-  EXPECT_DOUBLE_EQ(f.panels[0].series[2].y[1], 2.0);
+  EXPECT_DOUBLE_EQ(f.panels[0].bands[0].lo[1], 1.0);
+  EXPECT_DOUBLE_EQ(f.panels[0].bands[0].hi[1], 2.0);
+  EXPECT_EQ(extent(f.panels[0]).y_max, 2.0);  // the band counts in the panel's range
   // Replicates of a cell differ only in their seed.
   check_energy_cells(p);
   std::vector<TrainedPolicy> twice = {p[0], p[0]};
