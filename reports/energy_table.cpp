@@ -118,8 +118,9 @@ void check_energy_cells(const std::vector<TrainedPolicy>& policies) {
       if (policies[i].canonical == policies[j].canonical)
         throw engine::ConfigError("--rl " + policies[i].folder + " is given twice (as " + policies[j].folder +
                                   "); each training is one replicate of its cell");
-  for (const auto& [w, list] : by_weight(policies)) {
+  for (const auto& [weight, list] : by_weight(policies)) {
     if (list.empty()) continue;
+    const double w = weight;  // a lambda may not capture a structured binding before C++20 in clang 14
     const TrainedPolicy& a = *list.front();
     for (const TrainedPolicy* b : list) {
       auto differ = [&](const std::string& what, const std::string& x, const std::string& y) {
