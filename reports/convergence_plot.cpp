@@ -14,6 +14,7 @@ Figure convergence_figure(const std::vector<std::pair<std::string, Curve>>& curv
           {},
           {},
           {},
+          {},
           {}};
   double x_max = 1;
   for (std::size_t i = 0; i < curves.size(); ++i) {

@@ -104,9 +104,9 @@ Figure training_figure(const std::vector<CurvesRow>& rows, const std::string& ti
     }
   }
   f.panels.push_back(
-      Panel{"reward (last 100 episodes)", "environment steps", "reward", {reward}, {}, {}, {}});
-  f.panels.push_back(
-      Panel{"episode length (last 100 episodes)", "environment steps", "policy steps", {length}, {}, {}, {}});
+      Panel{"reward (last 100 episodes)", "environment steps", "reward", {reward}, {}, {}, {}, {}});
+  f.panels.push_back(Panel{
+      "episode length (last 100 episodes)", "environment steps", "policy steps", {length}, {}, {}, {}, {}});
   return f;
 }
 

@@ -46,11 +46,7 @@ const gaits::FieldTable<EnvConfig, double>& env_fields() {
        .set = [](EnvConfig& c, double v) { c.straight.v_max = v; }},
       {.key = "reward_energy",
        .kind = FieldKind::choice,
-       .choices =
-           [] {
-             const auto n = enum_names(EnergyReward{});
-             return std::vector<std::string_view>(n.begin(), n.end());
-           },
+       .choices = name_list<EnergyReward>,
        .help = "eq. 29's energy: sampled on each policy step's last simulation step x dt (the seed's "
                "authors), or the integral over its simulation steps",
        .cli = true,

@@ -3,6 +3,7 @@
 // config's list of hidden widths. Kept out of the Torch units, so that checking a training's settings
 // needs no Torch.
 
+#include "engine/enum_names.hpp"
 #include "engine/rl/learn/ppo.hpp"
 #include "engine/rl/learn/sac.hpp"
 #include "gaits/field.hpp"
@@ -117,11 +118,7 @@ const gaits::FieldTable<PpoConfig, double>& ppo_fields() {
          .set = write_member<&PpoConfig::log_std_init>},
         {.key = "net",
          .kind = FieldKind::choice,
-         .choices =
-             [] {
-               const auto n = enum_names(NetArch{});
-               return std::vector<std::string_view>(n.begin(), n.end());
-             },
+         .choices = name_list<NetArch>,
          .help = "shared: one tanh trunk with a policy and a value head (the course framework's); separate: "
                  "a policy and a value network",
          .get = [](const PpoConfig& c) { return static_cast<double>(c.net); },
