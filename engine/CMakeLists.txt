@@ -28,6 +28,7 @@ add_library(gaitsweep_engine
   records/run_record.cpp
   records/replicate_stats.cpp
   records/candidate_table.cpp
+  records/validation.cpp
   records/envelope_cell.cpp
   scenario_json.cpp
   trace.cpp
@@ -53,7 +54,10 @@ add_library(gaitsweep_engine
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_schedules.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})
-target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb)
+# Boost.Math (header-only, Debian's libboost-dev): the Student t quantiles of the validation stage's intervals.
+find_package(Boost 1.74 REQUIRED)
+target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb
+                      PRIVATE Boost::headers)
 
 # The MPI executor (Debian's libopenmpi-dev), built when found: gaitsweep search --mpi under mpirun or srun.
 find_package(MPI QUIET COMPONENTS CXX)

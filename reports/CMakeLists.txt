@@ -32,6 +32,7 @@ add_library(gaitsweep_reports
   candidates.cpp
   convergence_plot.cpp
   search_outputs.cpp
+  validation_summary.cpp
   seed_tables_report.cpp
   model_json.cpp
   html_page.cpp

@@ -7,6 +7,7 @@
 #include "reports/candidates.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/summary.hpp"
+#include "reports/validation_summary.hpp"
 
 namespace gaitsweep::reports {
 
@@ -23,6 +24,9 @@ nlohmann::json write_search_outputs(const std::filesystem::path& dir, const engi
       summary["by_gait"][g]["best_candidate"] =
           best[g] ? engine::to_json(*best[g], spec.score) : nlohmann::json(nullptr);
   }
+  const std::vector<nlohmann::json> validation = validation_summaries(log, spec);
+  for (std::size_t g = 0; g < spec.gaits.size() && spec.validation_confidence; ++g)
+    summary["by_gait"][g]["validation"] = validation[g];
   engine::write_file(dir / "summary.json", summary.dump(2) + '\n');
   return summary;
 }

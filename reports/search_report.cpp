@@ -10,7 +10,9 @@
 #include "engine/file_io.hpp"
 #include "engine/records/results_log.hpp"
 #include "engine/records/run_record.hpp"
+#include "engine/records/validation.hpp"
 #include "reports/figure.hpp"
+#include "reports/validation_summary.hpp"
 
 namespace gaitsweep::reports {
 namespace {
@@ -75,6 +77,7 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
         const std::size_t g = rec.gait_index;
         if (g >= gaits.size()) return;
         r.outcomes[g].add(rec.result.status);
+        if (engine::is_validation_run(rec)) return;
         const double objective = engine::ranking_objective(rec).value_or(0.0);
         for (std::size_t a = 0; a < axes.size(); ++a) {
           const std::optional<double> v = rec.point_value(axes[a].name);
@@ -113,6 +116,16 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
   md << "\nFinished: walked the whole duration. Fallen: the framework's rule fired (tilt over 31.8° or trunk "
         "below "
         "0.18 m). Failed: the simulation blew up (see the failure column of results.csv).\n\n";
+  if (const std::string table = validation_markdown(r.gaits, r.validation); !table.empty()) {
+    md << "## The answer, validated on fresh replicates\n\nEach gait's best candidates by the search's score "
+          "and its hand-tuned preset (the incumbent), re-run from CPG starts no search run used; replicate k "
+          "of "
+          "each starts the same way, so differences are paired. The candidates the leader beat at the stated "
+          "confidence dropped out; the rest ran on up to the validation's maximum. The answer is the preset "
+          "unless a candidate beat it on those paired runs. ± is the standard error, [ ] the confidence "
+          "interval.\n\n"
+       << table << "\n";
+  }
   if (!r.comparison.empty()) {
     md << "## The search's answer beside the baselines, re-run with " << r.comparison_replicates
        << " fresh replicates\n\nEach gait's best candidate and every baseline preset, under the search's "

@@ -48,9 +48,12 @@ struct SearchReport {
   };
   std::vector<Comparison> comparison;
   std::uint64_t comparison_replicates = 0;
+  /// Per gait, the validation stage's verdict (reports/validation_summary.hpp), null where none ran.
+  std::vector<nlohmann::json> validation;
 };
 
-/// Reads the log in candidate order (memory: the top runs and one accumulator per value).
+/// Reads the log in candidate order (memory: the top runs and one accumulator per value). The validation
+/// stage's runs count in the outcomes only: the top runs and the sensitivity are the search's.
 /// With `replicated`, also the candidate table (points over their replicates, ranked by `score`).
 [[nodiscard]] SearchReport build_search_report(const std::filesystem::path& log,
                                                const std::vector<std::string>& gaits,

@@ -11,6 +11,7 @@ packages=(
   libeigen3-dev          # linear algebra for gaits/
   libtbb-dev             # job scheduler
   nlohmann-json3-dev     # JSON specs and results
+  libboost-dev           # Boost.Math's Student t quantiles (the search's validation intervals), header-only
   libcli11-dev           # command line
   libgtest-dev           # unit tests
   libbenchmark-dev       # micro-benchmarks

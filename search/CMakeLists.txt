@@ -17,6 +17,7 @@ add_library(gaitsweep_search
   point_scores.cpp
   race_sampler.cpp
   halving_sampler.cpp
+  validation_sampler.cpp
   cmaes.cpp
   cmaes_sampler.cpp
   shard.cpp

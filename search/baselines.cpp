@@ -10,31 +10,6 @@
 #include "search/candidate.hpp"
 
 namespace gaitsweep::search {
-namespace {
-
-// The candidate at a point of the log (numbers, or labels of a choice dimension).
-Candidate candidate_at(const SearchSpec& spec, const engine::CandidateRow& row) {
-  Candidate c;
-  c.gait_index = row.gait_index;
-  c.point_id = row.candidate;
-  for (const Dimension& d : spec.dimensions) {
-    nlohmann::json v;
-    for (const auto& [k, x] : row.point)
-      if (k == d.name) v = x;
-    if (!d.labels.empty()) {
-      const auto it = std::find(d.labels.begin(), d.labels.end(), v);
-      c.values.push_back(static_cast<double>(it - d.labels.begin()));
-    } else {
-      if (!v.is_number())
-        throw engine::ConfigError("best candidate " + std::to_string(row.candidate) + " lacks " + d.name);
-      c.values.push_back(v.get<double>());
-    }
-  }
-  return c;
-}
-
-}  // namespace
-
 std::vector<Evaluated> evaluate_against_baselines(
     const sim::A1Model& model, const SearchSpec& spec,
     const std::vector<std::optional<engine::CandidateRow>>& best, const std::vector<std::string>& baselines,
@@ -44,7 +19,7 @@ std::vector<Evaluated> evaluate_against_baselines(
   for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
     std::vector<std::pair<Evaluated, engine::Scenario>> items;
     if (g < best.size() && best[g]) {
-      Candidate c = candidate_at(spec, *best[g]);
+      Candidate c = candidate_of_row(spec, *best[g]);
       items.push_back({{g, "best candidate " + std::to_string(best[g]->candidate), true, {}, 0},
                        scenario_for(spec, base_scenario(spec, g), c)});
     }
@@ -65,7 +40,7 @@ std::vector<Evaluated> evaluate_against_baselines(
     for (auto& [e, s] : items) {
       for (std::uint64_t k = 0; k < replicates; ++k) {
         engine::Scenario r = s;
-        r.replicate = kFreshReplicates + k;
+        r.replicate = engine::kFreshReplicates + k;
         runs.push_back(r);
       }
       out.push_back(e);

@@ -9,6 +9,7 @@
 
 #include "engine/records/candidate_table.hpp"
 #include "engine/records/replicate_stats.hpp"
+#include "engine/records/validation.hpp"
 #include "search/search_spec.hpp"
 #include "sim/a1_model.hpp"
 
@@ -21,9 +22,6 @@ struct Evaluated {
   engine::ReplicateStats stats;
   double v_base_mean = 0;
 };
-
-/// First replicate index of the fresh starts (searches use 0, 1, ...).
-inline constexpr std::uint64_t kFreshReplicates = 1'000'000;
 
 /// For every gait: its best candidate (if any) and every preset of `baselines`, each run `replicates` times
 /// under the spec's base (the preset's own parameters for a baseline). A name without '/' is the gait's own

@@ -15,7 +15,10 @@ std::vector<engine::Scenario> Batch::scenarios() const {
 BatchBuilder::BatchBuilder(const SearchSpec& spec, Sampler& sampler, const Shard& shard,
                            std::size_t batch_size)
     : spec_(spec), sampler_(sampler), shard_(shard), batch_size_(batch_size) {
-  for (std::size_t g = 0; g < spec.gaits.size(); ++g) bases_.push_back(base_scenario(spec, g));
+  for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
+    bases_.push_back(base_scenario(spec, g));
+    incumbents_.push_back(incumbent_scenario(spec, g));
+  }
 }
 
 Batch BatchBuilder::next(const SearchFolder& folder) {
@@ -32,7 +35,10 @@ Batch BatchBuilder::next(const SearchFolder& folder) {
     if (!shard_.owns(c->index)) continue;
     BatchEntry e;
     e.candidate = std::move(*c);
-    e.scenario = scenario_for(spec_, bases_[e.candidate.gait_index], e.candidate);
+    const std::size_t g = e.candidate.gait_index;
+    if (e.candidate.incumbent && !incumbents_.at(g))
+      throw std::logic_error("sampler: an incumbent candidate for a gait without one");
+    e.scenario = scenario_for(spec_, e.candidate.incumbent ? *incumbents_[g] : bases_.at(g), e.candidate);
     e.run_id = run_id(e.scenario);
     if (const SearchFolder::Logged* logged = folder.find(e.run_id)) {
       e.from_log = true;

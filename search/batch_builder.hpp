@@ -61,7 +61,8 @@ class BatchBuilder {
   Sampler& sampler_;
   Shard shard_;
   std::size_t batch_size_;
-  std::vector<engine::Scenario> bases_;  ///< each gait's base scenario
+  std::vector<engine::Scenario> bases_;                      ///< each gait's base scenario
+  std::vector<std::optional<engine::Scenario>> incumbents_;  ///< each gait's incumbent, if any
   std::optional<std::uint64_t> last_index_;
 };
 

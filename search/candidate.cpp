@@ -1,7 +1,10 @@
 #include "search/candidate.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
+#include "engine/config_error.hpp"
+#include "engine/records/validation.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_fields.hpp"
 #include "engine/scenario_json.hpp"
@@ -12,7 +15,7 @@ namespace gaitsweep::search {
 
 engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& gait_base, const Candidate& c) {
   engine::Scenario s = gait_base;
-  for (std::size_t i = 0; i < spec.dimensions.size(); ++i) {
+  for (std::size_t i = 0; !c.incumbent && i < spec.dimensions.size(); ++i) {
     const Dimension& d = spec.dimensions[i];
     if (d.scenario_field) {
       const engine::ScenarioField& f = *engine::find_scenario_field(d.name);
@@ -25,8 +28,9 @@ engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& ga
   if (c.replicate > 0 && spec.vary.any()) {
     // The world's draws of replicate k: a seed of its own for the box field and payload offset, and
     // friction and payload mass drawn from the point's stream.
+    const std::uint64_t stream = c.replicate >= engine::kFreshReplicates ? 0 : c.point_id;
     gaits::SplitMix64 rng(
-        gaits::derive_seed(gaits::derive_seed(spec.seed ^ 0x7661727931ull, c.point_id), c.replicate));
+        gaits::derive_seed(gaits::derive_seed(spec.seed ^ 0x7661727931ull, stream), c.replicate));
     if (spec.vary.terrain) s.seed = gaits::derive_seed(s.seed, 0x1000 + c.replicate);
     if (spec.vary.friction)
       s.ground_friction = rng.uniform(spec.vary.friction->first, spec.vary.friction->second);
@@ -34,6 +38,44 @@ engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& ga
   }
   if (c.rung) s.duration = *c.rung;
   return s;
+}
+
+Candidate candidate_of_row(const SearchSpec& spec, const engine::CandidateRow& row) {
+  Candidate c;
+  c.gait_index = row.gait_index;
+  c.point_id = row.candidate;
+  for (const Dimension& d : spec.dimensions) {
+    nlohmann::json v;
+    for (const auto& [k, x] : row.point)
+      if (k == d.name) v = x;
+    if (!d.labels.empty()) {
+      const auto it = std::find(d.labels.begin(), d.labels.end(), v);
+      c.values.push_back(static_cast<double>(it - d.labels.begin()));
+    } else {
+      if (!v.is_number())
+        throw engine::ConfigError("candidate " + std::to_string(row.candidate) + " lacks " + d.name);
+      c.values.push_back(v.get<double>());
+    }
+  }
+  return c;
+}
+
+std::vector<double> coordinates_of(const SearchSpec& spec, const engine::Scenario& s) {
+  std::vector<double> out;
+  for (const Dimension& d : spec.dimensions) {
+    if (!d.scenario_field) {
+      out.push_back(gaits::get_param(s.params, d.name));
+      continue;
+    }
+    const nlohmann::json v = engine::find_scenario_field(d.name)->get(s);
+    if (!d.labels.empty()) {
+      const auto it = std::find(d.labels.begin(), d.labels.end(), v);
+      out.push_back(it == d.labels.end() ? 0.0 : static_cast<double>(it - d.labels.begin()));
+    } else {
+      out.push_back(v.is_number() ? v.get<double>() : 0.0);
+    }
+  }
+  return out;
 }
 
 nlohmann::json point_json(const SearchSpec& spec, const Candidate& c) {

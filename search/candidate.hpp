@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/records/candidate_table.hpp"
 #include "engine/scenario.hpp"
 #include "search/search_spec.hpp"
 
@@ -21,12 +22,24 @@ struct Candidate {
   std::vector<double> values;   ///< one per SearchSpec::dimensions
   std::uint64_t replicate = 0;  ///< independent CPG start (and world draw, per the spec's vary block)
   std::optional<double> rung;   ///< a shorter duration (successive halving) [s], else the base's
+  /// The gait's incumbent (incumbent_scenario): its own parameters, no dimension set; values are the
+  /// incumbent's coordinates, for the record.
+  bool incumbent = false;
 };
 
-/// The candidate's scenario: the gait's base scenario (base_scenario(spec, c.gait_index)) with every
-/// dimension set, its replicate's CPG start and world draws (spec.vary), its rung's duration.
+/// The candidate's scenario: the gait's base scenario (base_scenario(spec, c.gait_index), or the incumbent's
+/// for an incumbent, whose dimensions stay its own) with every dimension set, its replicate's CPG start and
+/// world draws (spec.vary), its rung's duration. A fresh replicate (engine::kFreshReplicates on) draws the
+/// same world for every point, so the validation's contenders are compared on paired runs.
 [[nodiscard]] engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& gait_base,
                                             const Candidate& c);
+
+/// The candidate (replicate 0) of a row of the candidate table: its gait, point id and coordinates (numbers,
+/// or the index of a choice dimension's label). Throws ConfigError when the row lacks a dimension.
+[[nodiscard]] Candidate candidate_of_row(const SearchSpec& spec, const engine::CandidateRow& row);
+
+/// The coordinates of a scenario in the spec's dimensions (the incumbent's values).
+[[nodiscard]] std::vector<double> coordinates_of(const SearchSpec& spec, const engine::Scenario& s);
 
 /// {"g_c": 0.05, ...} in dimension order.
 [[nodiscard]] nlohmann::json point_json(const SearchSpec& spec, const Candidate& c);

@@ -12,6 +12,7 @@
 #include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
 #include "engine/records/results_log.hpp"
+#include "engine/records/validation.hpp"
 #include "search/record_filter.hpp"
 #include "search/search_folder.hpp"
 #include "search/search_spec.hpp"
@@ -27,6 +28,7 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
   std::uint64_t total = 0;
   std::map<std::uint64_t, engine::RunRecord> by_index;
   std::set<std::string> ids;
+  std::uint64_t searched = 0;  // the search's runs; an unsharded folder also holds its validation's
   std::optional<SearchSpec> parsed;
   engine::RecordFilter filter;
   for (const fs::path& d : dirs) {
@@ -59,14 +61,15 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
             throw ConfigError("merge: run " + r.run_id + " (index " + std::to_string(r.index) +
                               ") appears twice; found again in " + d.string());
           by_index.emplace(r.index, r);
+          searched += engine::is_validation_run(r) ? 0 : 1;
         });
     if (!scan.rejected.empty()) throw ConfigError("merge: " + scan.rejected.front());
   }
-  if (by_index.size() != total) {
+  if (searched != total) {
     std::uint64_t first_missing = 0;
     while (by_index.count(first_missing)) ++first_missing;
-    throw ConfigError("merge: " + std::to_string(total - std::min<std::uint64_t>(total, by_index.size())) +
-                      " of " + std::to_string(total) + " runs are missing (the first is index " +
+    throw ConfigError("merge: " + std::to_string(total - std::min<std::uint64_t>(total, searched)) + " of " +
+                      std::to_string(total) + " runs are missing (the first is index " +
                       std::to_string(first_missing) + "); run or resume the missing shards first");
   }
   fs::create_directories(out);

@@ -4,6 +4,7 @@
 #include <memory>
 #include <string>
 
+#include "engine/records/validation.hpp"
 #include "search/candidate.hpp"
 #include "search/sampler.hpp"
 
@@ -18,8 +19,12 @@ std::string rung_text(const std::optional<double>& rung) {
 // An adaptive search's line: the candidate its fields name (point, candidate, replicate, rung), checked
 // against what the sampler can ask, and the run id that candidate's scenario has.
 std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedSampler* points,
-                                          const engine::Scenario& base, const engine::RunRecord& r) {
+                                          const engine::Scenario& base,
+                                          const std::optional<engine::Scenario>& incumbent,
+                                          const engine::RunRecord& r) {
+  const bool validation = engine::is_validation_run(r);
   Candidate c;
+  c.incumbent = validation && r.candidate == engine::incumbent_point(r.gait_index);
   c.index = r.index;
   c.point_id = r.candidate;
   c.gait_index = r.gait_index;
@@ -39,11 +44,20 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
       return d.name + " = " + it->second.dump() + " is not a number";
     }
   }
+  if (validation) {
+    if (!spec.validate)
+      return "replicate " + std::to_string(r.replicate) + " of a validation in a search without one";
+    if (r.replicate - engine::kFreshReplicates >= spec.validate->max_replicates)
+      return "fresh replicate " + std::to_string(r.replicate - engine::kFreshReplicates) +
+             " is outside this search's validation (" + std::to_string(spec.validate->max_replicates) + ")";
+    if (r.rung) return "a validation run at rung " + nlohmann::json(*r.rung).dump() + " s";
+    if (c.incumbent && !incumbent) return "an incumbent run in a search without an incumbent";
+  }
   const std::uint64_t replicates = spec.race ? spec.race->max_replicates : spec.replicates;
-  if (r.replicate >= replicates)
+  if (!validation && r.replicate >= replicates)
     return "replicate " + std::to_string(r.replicate) + " is outside this search (" +
            std::to_string(replicates) + " per point)";
-  if (spec.halving) {
+  if (spec.halving && !validation) {
     const std::vector<double>& rungs = spec.halving->durations;
     if (!r.rung || std::find(rungs.begin(), rungs.end(), *r.rung) == rungs.end())
       return "rung" + (r.rung ? " " + nlohmann::json(*r.rung).dump() + " s" : std::string(" (none)")) +
@@ -51,7 +65,7 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
   } else if (r.rung) {
     return "rung " + nlohmann::json(*r.rung).dump() + " s in a search without halving";
   }
-  if (points) {  // racing and halving: the candidate is a point of their fixed set
+  if (points && !c.incumbent) {  // a fixed set (grid, random): the candidate is one of its points
     if (r.candidate >= points->points())
       return "candidate " + std::to_string(r.candidate) + " is outside this search (" +
              std::to_string(points->points()) + " points)";
@@ -60,7 +74,7 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
       return "candidate " + std::to_string(r.candidate) + " is another point than the line's " +
              point_json(spec, c).dump();
   }
-  const std::string id = run_id(scenario_for(spec, base, c));
+  const std::string id = run_id(scenario_for(spec, c.incumbent ? *incumbent : base, c));
   if (id != r.run_id)
     return "run " + r.run_id + " (candidate " + std::to_string(r.candidate) + ", replicate " +
            std::to_string(r.replicate) + rung_text(r.rung) + ") is not this search's (its fields give " + id +
@@ -71,15 +85,21 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
 }  // namespace
 
 engine::RecordFilter record_filter(const SearchSpec& spec) {
-  std::shared_ptr<const Sampler> sampler = make_sampler(spec);
+  std::shared_ptr<const Sampler> sampler = make_search_stage(spec);
   std::shared_ptr<const IndexedSampler> points = make_point_set(spec);
   auto bases = std::make_shared<std::vector<engine::Scenario>>();
-  for (std::size_t g = 0; g < spec.gaits.size(); ++g) bases->push_back(base_scenario(spec, g));
-  return [&spec, sampler, points, bases](const engine::RunRecord& r) -> std::optional<std::string> {
+  auto incumbents = std::make_shared<std::vector<std::optional<engine::Scenario>>>();
+  for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
+    bases->push_back(base_scenario(spec, g));
+    incumbents->push_back(incumbent_scenario(spec, g));
+  }
+  return [&spec, sampler, points, bases,
+          incumbents](const engine::RunRecord& r) -> std::optional<std::string> {
     if (r.gait_index >= spec.gaits.size() || spec.gaits[r.gait_index] != r.gait)
       return "gait " + r.gait + " (index " + std::to_string(r.gait_index) + ") is not one of this search's";
     const auto* fixed = dynamic_cast<const IndexedSampler*>(sampler.get());
-    if (!fixed) return check_adaptive(spec, points.get(), (*bases)[r.gait_index], r);
+    if (!fixed || engine::is_validation_run(r))
+      return check_adaptive(spec, points.get(), (*bases)[r.gait_index], (*incumbents)[r.gait_index], r);
     if (r.index >= fixed->count())
       return "index " + std::to_string(r.index) + " is outside this search (" +
              std::to_string(fixed->count()) + " runs)";
@@ -93,9 +113,19 @@ engine::RecordFilter record_filter(const SearchSpec& spec) {
 }
 
 engine::SearchOutputsSpec outputs_spec(const SearchSpec& spec) {
-  engine::SearchOutputsSpec out{
-      spec.gaits, {}, spec.score, spec.replicates > 1 || spec.adaptive(), record_filter(spec)};
+  engine::SearchOutputsSpec out{.gaits = spec.gaits,
+                                .dimensions = {},
+                                .score = spec.score,
+                                .replicated = spec.replicates > 1 || spec.adaptive(),
+                                .filter = record_filter(spec),
+                                .validation_confidence = std::nullopt,
+                                .incumbents = {}};
   for (const Dimension& d : spec.dimensions) out.dimensions.push_back(d.name);
+  if (spec.validate) {
+    out.validation_confidence = spec.validate->confidence;
+    for (std::size_t g = 0; g < spec.gaits.size(); ++g)
+      out.incumbents.push_back(incumbent_scenario(spec, g) ? incumbent_name(spec, g) : "");
+  }
   return out;
 }
 

@@ -60,8 +60,11 @@ class IndexedSampler : public Sampler {
   std::uint64_t next_ = 0;
 };
 
-/// The sampler the specification names: grid, random or cmaes, with racing or halving when it asks for them.
+/// The sampler the specification names: grid, random or cmaes, with racing or halving when it asks for them,
+/// ending with the validation stage (search/validation_sampler.hpp) unless "validate" is false.
 [[nodiscard]] std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec);
+/// The same without the validation stage: what one shard of a sharded search runs.
+[[nodiscard]] std::unique_ptr<Sampler> make_search_stage(const SearchSpec& spec);
 /// The fixed sequence a specification's points come from (grid or random; racing and halving draw their
 /// points from it); empty for CMA-ES, whose points depend on results.
 [[nodiscard]] std::unique_ptr<IndexedSampler> make_point_set(const SearchSpec& spec);

@@ -5,6 +5,7 @@
 #include "search/halving_sampler.hpp"
 #include "search/race_sampler.hpp"
 #include "search/random_sampler.hpp"
+#include "search/validation_sampler.hpp"
 
 namespace gaitsweep::search {
 
@@ -15,6 +16,12 @@ std::unique_ptr<IndexedSampler> make_point_set(const SearchSpec& spec) {
 }
 
 std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec) {
+  std::unique_ptr<Sampler> search = make_search_stage(spec);
+  if (!spec.validate) return search;
+  return std::make_unique<ValidationSampler>(spec, std::move(search));
+}
+
+std::unique_ptr<Sampler> make_search_stage(const SearchSpec& spec) {
   if (spec.sampler == SamplerKind::cmaes) return std::make_unique<CmaesSampler>(spec);
   std::unique_ptr<IndexedSampler> points = make_point_set(spec);
   if (spec.race) return std::make_unique<RaceSampler>(spec, std::move(points));

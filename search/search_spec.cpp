@@ -98,6 +98,23 @@ engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index) {
   return sc;
 }
 
+std::string incumbent_name(const SearchSpec& s, std::size_t gait_index) {
+  const std::string& gait = s.gaits.at(gait_index);
+  if (!s.validate || s.validate->incumbent.empty()) return gait;
+  const std::string own = gait.substr(0, gait.find('/')) + "/" + s.validate->incumbent;
+  const std::vector<std::string> presets = engine::preset_names();
+  return std::find(presets.begin(), presets.end(), own) != presets.end() ? own : gait;
+}
+
+std::optional<engine::Scenario> incumbent_scenario(const SearchSpec& s, std::size_t gait_index) {
+  if (!s.validate || s.validate->incumbent.empty()) return std::nullopt;
+  engine::Scenario sc;
+  nlohmann::json base = s.base;
+  base["preset"] = incumbent_name(s, gait_index);
+  engine::apply_scenario_json(sc, base, "validate.incumbent");
+  return sc;
+}
+
 namespace {
 
 // A whole number >= 0 (JSON text gives unsigned numbers, C++ literals signed ones).
@@ -383,6 +400,64 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                    }}});
              s.cmaes = c;
            }},
+      {.key = "validate",
+       .kind = FieldKind::object,
+       .help =
+           "the closing stage on fresh replicates: false, or {top, replicates, max_replicates, confidence, "
+           "incumbent}",
+       .written = [](const SearchSpec& s) { return s.validate != ValidateSpec{}; },
+       .get =
+           [](const SearchSpec& s) {
+             if (!s.validate) return nlohmann::json(false);
+             return nlohmann::json{
+                 {"top", s.validate->top},
+                 {"replicates", s.validate->replicates},
+                 {"max_replicates", s.validate->max_replicates},
+                 {"confidence", s.validate->confidence},
+                 {"incumbent", s.validate->incumbent.empty() ? nlohmann::json(false)
+                                                             : nlohmann::json(s.validate->incumbent)}};
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (v.is_boolean()) {
+               s.validate = v.get<bool>() ? std::optional<ValidateSpec>(ValidateSpec{}) : std::nullopt;
+               return;
+             }
+             ValidateSpec c;
+             read_block(
+                 v, "validate",
+                 {{"top", [&](const nlohmann::json& x) { c.top = count_in(x, "validate.top", 1, 1000, ""); }},
+                  {"replicates",
+                   [&](const nlohmann::json& x) {
+                     c.replicates = count_in(x, "validate.replicates", 2, 100000, "");
+                   }},
+                  {"max_replicates",
+                   [&](const nlohmann::json& x) {
+                     c.max_replicates = count_in(x, "validate.max_replicates", 2, 100000, "");
+                   }},
+                  {"confidence",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_number() || !(x.get<double>() >= 0.5) || !(x.get<double>() < 1))
+                       throw ConfigError("validate.confidence = " + x.dump() +
+                                         " is invalid; expected 0.5 <= confidence < 1");
+                     c.confidence = x.get<double>();
+                   }},
+                  {"incumbent", [&](const nlohmann::json& x) {
+                     if (x.is_boolean() && !x.get<bool>()) {
+                       c.incumbent.clear();
+                       return;
+                     }
+                     if (!x.is_string() || x.get<std::string>().empty() ||
+                         x.get<std::string>().find('/') != std::string::npos)
+                       throw ConfigError("validate.incumbent = " + x.dump() +
+                                         " is invalid; expected a variant name such as \"hand\", or false");
+                     c.incumbent = x.get<std::string>();
+                   }}});
+             if (c.max_replicates < c.replicates)
+               throw ConfigError("validate.max_replicates = " + std::to_string(c.max_replicates) +
+                                 " is below validate.replicates = " + std::to_string(c.replicates));
+             s.validate = c;
+           }},
   };
   return table;
 }
@@ -449,6 +524,11 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
     throw ConfigError(where + ": the space has more than " + std::to_string(kMaxSearchRuns) +
                       " runs; narrow a dimension or use the random sampler with fewer trials");
   check_space(s, where);
+  for (std::size_t g = 0; s.validate && g < s.gaits.size(); ++g) try {
+      if (const std::optional<engine::Scenario> inc = incumbent_scenario(s, g)) engine::validate(*inc);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(where + ": validate.incumbent " + incumbent_name(s, g) + ": " + e.what());
+    }
   return s;
 }
 

@@ -9,7 +9,8 @@
 //    "vary": {"terrain": true, "friction": [0.8, 1.2], "payload": [0, 3]},
 //    "race": {"min_replicates": 2, "max_replicates": 16, "eta": 2},
 //    "halving": {"durations": [2.5, 5, 10], "eta": 3},
-//    "cmaes": {"generations": 20, "popsize": 8, "sigma0": 0.3, "restarts": 1}}
+//    "cmaes": {"generations": 20, "popsize": 8, "sigma0": 0.3, "restarts": 1},
+//    "validate": {"top": 4, "replicates": 8, "max_replicates": 32, "confidence": 0.95, "incumbent": "hand"}}
 //
 // Every key is declared once, with its help text, in search_spec.cpp (spec_fields()).
 
@@ -64,6 +65,20 @@ struct CmaesSpec {
   std::uint64_t restarts = 0;      ///< IPOP restarts (population doubled each time)
 };
 
+/// The validation stage every search ends with (search/validation_sampler.hpp): per gait the `top` candidates
+/// by the search's score and the incumbent preset re-run on fresh replicates (the same CPG starts for each,
+/// none the search used), `replicates` each, then doubled for those the leader does not beat on paired
+/// replicates at `confidence`, up to `max_replicates`. The answer is chosen and scored on those runs alone.
+struct ValidateSpec {
+  std::uint64_t top = 4;
+  std::uint64_t replicates = 8, max_replicates = 32;
+  double confidence = 0.95;
+  /// The incumbent: the gait's variant of this name ("hand": trot/hand for trot/grid-best) or, when the gait
+  /// has none, the gait's preset under the base; empty for none.
+  std::string incumbent = "hand";
+  bool operator==(const ValidateSpec&) const = default;
+};
+
 /// The most runs a specification may describe (10^9: about 300 core-years of 10 s runs and a results log of
 /// over a terabyte); counted with checked arithmetic before anything is allocated.
 inline constexpr std::uint64_t kMaxSearchRuns = 1'000'000'000ull;
@@ -82,6 +97,7 @@ struct SearchSpec {
   std::optional<RaceSpec> race;
   std::optional<HalvingSpec> halving;
   std::optional<CmaesSpec> cmaes;
+  std::optional<ValidateSpec> validate = ValidateSpec{};  ///< "validate": false turns it off
 
   /// Whether the sampler adapts to results (racing, halving, CMA-ES).
   [[nodiscard]] bool adaptive() const { return race || halving || sampler == SamplerKind::cmaes; }
@@ -105,6 +121,11 @@ struct SearchSpec {
 
 /// The scenario of a gait with the base applied (before any dimension is set).
 [[nodiscard]] engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index);
+
+/// The incumbent of a gait's validation (spec.validate->incumbent), or empty when there is none.
+[[nodiscard]] std::optional<engine::Scenario> incumbent_scenario(const SearchSpec& s, std::size_t gait_index);
+/// The preset a gait's incumbent is ("trot/hand"), or the gait itself when it has no such variant.
+[[nodiscard]] std::string incumbent_name(const SearchSpec& s, std::size_t gait_index);
 
 /// Every top-level key of a specification, for help and errors.
 [[nodiscard]] std::string accepted_spec_keys();

@@ -18,7 +18,11 @@ SweepOutcome run_sweep(const sim::A1Model& model, const SearchSpec& spec, const 
 
 SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor, const SweepOptions& opt) {
   const auto start = std::chrono::steady_clock::now();
-  std::unique_ptr<Sampler> sampler = opt.sampler ? opt.sampler(spec) : make_sampler(spec);
+  // A shard runs the search alone: the validation stage needs every shard's results (run the unsharded
+  // search on the merged folder to validate).
+  std::unique_ptr<Sampler> sampler = opt.sampler           ? opt.sampler(spec)
+                                     : opt.shard.count > 1 ? make_search_stage(spec)
+                                                           : make_sampler(spec);
   if (sampler->adaptive() && opt.shard.count > 1)
     throw engine::ConfigError("--shard " + opt.shard.to_string() +
                               ": this sampler adapts to every result, so its search cannot be split into "

@@ -14,6 +14,7 @@
 #include "engine/records/results_log.hpp"
 #include "reports/html_report.hpp"
 #include "reports/search_report.hpp"
+#include "reports/validation_summary.hpp"
 #include "search/baselines.hpp"
 #include "search/record_filter.hpp"
 #include "search/search_spec.hpp"
@@ -89,6 +90,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
         r.comparison.push_back({e.gait_index, e.label, e.found, e.stats, e.v_base_mean});
       r.comparison_replicates = o->baseline_replicates;
     }
+    r.validation = reports::validation_summaries(log, search::outputs_spec(spec));
     const std::string title =
         "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);
     reports::write_search_report(r, dir, title);

@@ -46,6 +46,7 @@ struct SearchOptions {
   bool quiet = false;
   std::size_t batch = 0;
   bool mpi = false;
+  bool no_validate = false;
 };
 
 std::string duration_text(double seconds) {
@@ -70,6 +71,7 @@ nlohmann::json load_spec_json(const SearchOptions& o, std::string& where) {
   }
   if (!o.sampler.empty()) j["sampler"] = o.sampler;
   if (o.trials > 0) j["trials"] = o.trials;
+  if (o.no_validate) j["validate"] = false;
   return j;
 }
 
@@ -148,6 +150,17 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
     if (!tty && now - last_line < std::chrono::seconds(5) && p.done < p.total.value_or(p.done + 1)) return;
     last_line = now;
     const double rate = p.elapsed > 0 ? p.ran / p.elapsed : 0;
+    if (p.total && p.done > *p.total) {  // the search is done; the validation stage runs
+      char line[160];
+      std::snprintf(line, sizeof line, "validating: %llu runs on fresh replicates after the search's %llu",
+                    static_cast<unsigned long long>(p.done - *p.total),
+                    static_cast<unsigned long long>(*p.total));
+      if (tty)
+        std::fprintf(stderr, "\r%s\033[K", line);
+      else
+        std::fprintf(stderr, "%s\n", line);
+      return;
+    }
     const std::uint64_t total = p.total.value_or(p.done);
     const double eta = rate > 0 && total > p.done ? (total - p.done) / rate : 0;
     std::string best;
@@ -193,6 +206,49 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
 
 namespace {
 
+std::string interval_text(const nlohmann::json& j) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%.1f +- %.1f [%.1f, %.1f]", j["mean"].get<double>(),
+                j["std_error"].get<double>(), j["ci"][0].get<double>(), j["ci"][1].get<double>());
+  return buf;
+}
+
+// The validation stage's verdict per gait, under the search's table.
+void print_validation(const nlohmann::json& summary) {
+  bool header = false;
+  for (const nlohmann::json& g : summary["by_gait"]) {
+    if (!g.contains("validation") || g["validation"].is_null()) continue;
+    const nlohmann::json& v = g["validation"];
+    const nlohmann::json& r = v["recommended"];
+    if (!header)
+      std::printf(
+          "\nvalidated on fresh replicates (CPG starts no search run used), mean +- std. error "
+          "[%.0f %% interval]:\n",
+          100 * v["confidence"].get<double>());
+    header = true;
+    std::string searched;
+    if (!r["search"].is_null()) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "; search-time score %.1f on %llu run(s)",
+                    r["search"]["score"].get<double>(),
+                    static_cast<unsigned long long>(r["search"]["runs"].get<std::uint64_t>()));
+      searched = buf;
+    }
+    std::printf("%-18s %s: %s, validated on %llu fresh replicates%s\n", g["gait"].get<std::string>().c_str(),
+                r["label"].get<std::string>().c_str(), interval_text(r).c_str(),
+                static_cast<unsigned long long>(r["runs"].get<std::uint64_t>()), searched.c_str());
+    if (!v["incumbent"].is_null() && !r["incumbent"].get<bool>())
+      std::printf("%-18s   vs %s: %s; difference %s\n", "",
+                  v["incumbent"]["label"].get<std::string>().c_str(), interval_text(v["incumbent"]).c_str(),
+                  interval_text(v["difference"]).c_str());
+    std::string others;
+    for (const nlohmann::json& i : v["indistinguishable"])
+      others += (others.empty() ? "" : ", ") + i["label"].get<std::string>();
+    std::printf("%-18s   %s; indistinguishable from it: %s\n", "", v["verdict"].get<std::string>().c_str(),
+                others.empty() ? "none" : others.c_str());
+  }
+}
+
 // The table of the search's outcome on stdout.
 void print_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec,
                           const engine::SearchOutputsSpec& out, const nlohmann::json& summary) {
@@ -223,6 +279,7 @@ void print_search_outputs(const std::filesystem::path& dir, const search::Search
                   static_cast<unsigned long long>(b["runs"].get<std::uint64_t>()),
                   100 * b["fall_rate"].get<double>(), point_text(b["point"]).c_str());
     }
+    print_validation(summary);
     std::printf("wrote %s, %s, %s, %s\n", (dir / "results.jsonl").string().c_str(),
                 (dir / "results.csv").string().c_str(), (dir / "candidates.csv").string().c_str(),
                 (dir / "summary.json").string().c_str());
@@ -242,6 +299,7 @@ void print_search_outputs(const std::filesystem::path& dir, const search::Search
         b.is_null() || b["cot"].is_null() ? "-" : std::to_string(b["cot"].get<double>()).substr(0, 5).c_str(),
         b.is_null() ? "" : point_text(b["point"]).c_str());
   }
+  print_validation(summary);
   std::printf("wrote %s, %s, %s\n", (dir / "results.jsonl").string().c_str(),
               (dir / "results.csv").string().c_str(), (dir / "summary.json").string().c_str());
 }
@@ -285,6 +343,9 @@ void add_search_command(CLI::App& app, int& exit_code) {
       ->check(count_range(static_cast<long long>(search::kMaxSearchRuns)));
   cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")
       ->capture_default_str();
+  cmd->add_flag("--no-validate", o->no_validate,
+                "skip the closing validation on fresh replicates (the answer is then the search-time best, "
+                "with the winner's curse of picking the best of many noisy scores); give it again to resume");
   cmd->add_flag("--dry-run", o->dry_run, "print the number of runs and an estimated time, then stop");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_option("--batch", o->batch,

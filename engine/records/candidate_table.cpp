@@ -9,11 +9,12 @@
 #include "engine/enum_names.hpp"
 #include "engine/records/results_log.hpp"
 #include "engine/records/run_record.hpp"
+#include "engine/records/validation.hpp"
 
 namespace gaitsweep::engine {
 
 void CandidateAccumulator::add(const RunRecord& r) {
-  if (r.gait_index >= gaits_.size()) return;
+  if (r.gait_index >= gaits_.size() || is_validation_run(r)) return;
   Acc& a = acc_[{r.gait_index, r.candidate, r.rung.value_or(-1.0)}];
   if (a.objectives.empty()) {
     a.row.gait_index = r.gait_index;
@@ -52,18 +53,19 @@ std::vector<CandidateRow> candidate_table(const std::filesystem::path& log,
   return acc.rows(score);
 }
 
+bool ranks_before(const CandidateRow& a, const CandidateRow& b) {
+  const double ra = a.rung.value_or(1e300), rb = b.rung.value_or(1e300);
+  if (ra != rb) return ra > rb;
+  if (a.stats.runs != b.stats.runs) return a.stats.runs > b.stats.runs;
+  if (a.stats.score != b.stats.score) return a.stats.score > b.stats.score;
+  return a.candidate < b.candidate;
+}
+
 std::vector<std::optional<CandidateRow>> best_candidates(const std::vector<CandidateRow>& rows,
                                                          std::size_t gaits) {
   std::vector<std::optional<CandidateRow>> best(gaits);
-  auto better = [](const CandidateRow& a, const CandidateRow& b) {
-    const double ra = a.rung.value_or(1e300), rb = b.rung.value_or(1e300);
-    if (ra != rb) return ra > rb;
-    if (a.stats.runs != b.stats.runs) return a.stats.runs > b.stats.runs;
-    if (a.stats.score != b.stats.score) return a.stats.score > b.stats.score;
-    return a.candidate < b.candidate;
-  };
   for (const CandidateRow& r : rows)
-    if (r.gait_index < gaits && (!best[r.gait_index] || better(r, *best[r.gait_index])))
+    if (r.gait_index < gaits && (!best[r.gait_index] || ranks_before(r, *best[r.gait_index])))
       best[r.gait_index] = r;
   return best;
 }
@@ -93,17 +95,10 @@ nlohmann::json to_json(const CandidateRow& c, ScoreKind score) {
 }
 
 std::vector<CandidateRow> ranked_candidates(const std::vector<CandidateRow>& rows, std::size_t gait) {
-  std::vector<CandidateRow> left, out;
+  std::vector<CandidateRow> out;
   for (const CandidateRow& c : rows)
-    if (c.gait_index == gait) left.push_back(c);
-  while (!left.empty()) {
-    std::vector<CandidateRow> only(left.begin(), left.end());
-    const CandidateRow best = *best_candidates(only, gait + 1)[gait];
-    out.push_back(best);
-    left.erase(std::find_if(left.begin(), left.end(), [&](const CandidateRow& c) {
-      return c.candidate == best.candidate && c.rung == best.rung;
-    }));
-  }
+    if (c.gait_index == gait) out.push_back(c);
+  std::sort(out.begin(), out.end(), ranks_before);
   return out;
 }
 

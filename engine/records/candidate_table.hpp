@@ -31,6 +31,7 @@ struct CandidateRow {
 };
 
 /// Gathers runs into candidates one record at a time (the log reader below, a benchmark replaying a search).
+/// The validation stage's runs (engine/records/validation.hpp) are not the search's and are left out.
 class CandidateAccumulator {
  public:
   explicit CandidateAccumulator(std::vector<std::string> gaits) : gaits_(std::move(gaits)) {}
@@ -55,6 +56,9 @@ class CandidateAccumulator {
 [[nodiscard]] std::vector<CandidateRow> candidate_table(const std::filesystem::path& log,
                                                         const std::vector<std::string>& gaits,
                                                         ScoreKind score, const RecordFilter& filter = {});
+
+/// Whether a ranks above b (see above): a later rung, more replicates, a higher score, a lower point.
+[[nodiscard]] bool ranks_before(const CandidateRow& a, const CandidateRow& b);
 
 /// The best candidate per gait (see above), empty for a gait without runs.
 [[nodiscard]] std::vector<std::optional<CandidateRow>> best_candidates(const std::vector<CandidateRow>& rows,

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/config_error.hpp"
+#include "engine/records/validation.hpp"
 #include "engine/run_result_json.hpp"
 
 namespace gaitsweep::engine {
@@ -88,7 +89,7 @@ bool replicate_fell(const RunRecord& r) {
 }
 
 void BestPerGait::offer(const RunRecord& r) {
-  if (r.gait_index >= best_.size() || !ranking_objective(r)) return;
+  if (r.gait_index >= best_.size() || !ranking_objective(r) || is_validation_run(r)) return;
   std::optional<RunRecord>& b = best_[r.gait_index];
   if (!b || ranks_above(r, *b)) b = r;
 }

@@ -65,7 +65,8 @@ struct OutcomeCounts {
 class BestPerGait {
  public:
   explicit BestPerGait(std::size_t gaits) : best_(gaits) {}
-  /// Considers a run; failed runs and gait indices out of range are ignored.
+  /// Considers a run; failed runs, gait indices out of range and the validation stage's runs (fresh
+  /// replicates, engine/records/validation.hpp) are ignored.
   void offer(const RunRecord& r);
   [[nodiscard]] const std::optional<RunRecord>& best(std::size_t gait) const { return best_.at(gait); }
   [[nodiscard]] std::size_t gaits() const { return best_.size(); }

@@ -3,6 +3,7 @@
 // search::outputs_spec makes it from a specification): the gaits, the dimensions' names, the score, whether
 // points were replicated, and which lines of the log belong to the search.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,10 @@ struct SearchOutputsSpec {
   ScoreKind score = ScoreKind::mean;
   bool replicated = false;  ///< replicates > 1, racing or halving: write the candidate table
   RecordFilter filter;      ///< which lines of the log belong to the search (search::record_filter)
+  /// The validation stage (engine/records/validation.hpp): its confidence, empty when the search has none.
+  std::optional<double> validation_confidence;
+  /// Per gait, the incumbent preset's name ("" for none).
+  std::vector<std::string> incumbents;
 };
 
 }  // namespace gaitsweep::engine

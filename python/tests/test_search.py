@@ -9,6 +9,7 @@ SPEC = {
     "base": {"duration": 1.0},
     "replicates": 2,
     "dimensions": [{"name": "g_c", "values": [0.04, 0.06]}, {"name": "h", "values": [0.25, 0.27]}],
+    "validate": {"top": 1, "replicates": 2, "max_replicates": 2},
 }
 
 
@@ -19,9 +20,11 @@ def test_search_writes_what_the_cli_writes(cli, tmp_path):
     summary = gaitsweep.search(SPEC, out=tmp_path / "py", threads=1)
     for name in ("results.jsonl", "results.csv", "candidates.csv", "summary.json"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
-    assert summary["runs"] == 16
+    assert summary["runs"] == 16 + 2 * 2 * 2  # the search, then the best and the incumbent of each gait
     best = summary["by_gait"][0]["best_candidate"]
     assert best["runs"] == 2 and "std_error" in best
+    validation = summary["by_gait"][0]["validation"]
+    assert validation["fresh_replicates"] == 2 and validation["incumbent"]["label"] == "trot/hand (incumbent)"
     assert summary["ignored_lines"] == [] and summary["torn_lines"] == 0
 
 
@@ -37,7 +40,7 @@ def test_search_from_a_preset_and_a_path(tmp_path):
     spec_file = tmp_path / "spec.json"
     spec_file.write_text(json.dumps(SPEC))
     by_path = gaitsweep.search(spec_file, out=tmp_path / "a")
-    assert by_path["runs"] == 16
+    assert by_path["runs"] == 24
     assert "smoke" in gaitsweep.search_presets()
 
 

@@ -80,7 +80,9 @@ class Pages : public ::testing::Test {
 TEST_F(Pages, TheReportOfASearchHoldsEveryRunAndItsSeries) {
   const fs::path dir = work() / "search";
   fs::remove_all(dir);
-  ASSERT_EQ(shell(std::string(GAITSWEEP_BIN) + " search --preset smoke --quiet --out " + dir.string()), 0);
+  ASSERT_EQ(shell(std::string(GAITSWEEP_BIN) + " search --preset smoke --no-validate --quiet --out " +
+                  dir.string()),
+            0);
   ASSERT_EQ(shell(std::string(GAITSWEEP_BIN) + " report --html " + dir.string() + " >/dev/null"), 0);
   const std::string log = slurp(dir / "results.jsonl");
   const long runs = std::count(log.begin(), log.end(), '\n');

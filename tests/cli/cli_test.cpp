@@ -178,7 +178,8 @@ TEST(Cli, RunWritesTheSeedsMetricsAsJsonAndATrace) {
 
 const char* kSmallSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
   "gaits": ["trot", "walk"],
-  "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.27]}]})";
+  "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.27]}],
+  "validate": {"top": 1, "replicates": 2, "max_replicates": 2}})";
 
 // Waits (up to 20 s) until the search writing into `dir` has logged its first run, so that a signal lands
 // mid-search whatever the machine's load.
@@ -202,10 +203,12 @@ void wait_for_first_result(const fs::path& dir) {
   }
 }
 
-// Twice the runs of kSmallSpec, twice as long: about a second of work to interrupt.
+// Twice the runs of kSmallSpec, twice as long: about a second of work to interrupt; 24 runs of the search,
+// then 8 of its validation (the best point and the incumbent of each gait on 2 fresh replicates).
 const char* kKillSpec = R"({"base": {"duration": 2.0, "stop_on_fall": true},
   "gaits": ["trot", "walk"],
-  "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.26, 0.27, 0.28]}]})";
+  "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.26, 0.27, 0.28]}],
+  "validate": {"top": 1, "replicates": 2, "max_replicates": 2}})";
 
 TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
   const fs::path spec = work_dir() / "bad_spec.json", out = work_dir() / "bad_out";
@@ -225,7 +228,7 @@ TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
   fs::remove_all(whole);
   ASSERT_EQ(gaitsweep("search --spec " + spec.string() + " --out " + whole.string() + " --quiet").code, 0);
   const std::string expected = slurp(whole / "results.csv");
-  ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 25);
+  ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 33);
 
   gaitsweep::gaits::SplitMix64 rng(26);  // fixed: a failing kill moment replays
   int cut_short = 0;
@@ -238,16 +241,17 @@ TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
               "--batch", "2", "--threads", "2", static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    // A random moment: after 1 to 12 logged lines, plus up to 2 ms into whatever the search does next
-    // (running, or writing a batch: a torn line is part of what resume must handle).
-    stop_after_lines(pid, dir, 1 + static_cast<std::size_t>(rng.uniform(0, 12)));
+    // A random moment: after 1 to 30 logged lines (the search or its validation), plus up to 2 ms into
+    // whatever the search does next (running, or writing a batch: a torn line is part of what resume must
+    // handle).
+    stop_after_lines(pid, dir, 1 + static_cast<std::size_t>(rng.uniform(0, 30)));
     ::kill(pid, SIGCONT);
     std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int>(rng.uniform(0, 2000))));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
-    cut_short += logged_lines(dir) < 24 ? 1 : 0;
+    cut_short += logged_lines(dir) < 32 ? 1 : 0;
     const Outcome resumed =
         gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
     ASSERT_EQ(resumed.code, 0) << resumed.err;
@@ -279,11 +283,38 @@ TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {
   EXPECT_FALSE(fs::exists(dir / "results.csv"));
 }
 
+// The smoke search ends validated: each gait's answer scored on fresh replicates beside its search-time
+// score, the hand-tuned preset on the same replicates, printed and in summary.json.
+TEST(Cli, ASearchEndsValidatedOnFreshReplicates) {
+  const fs::path dir = work_dir() / "validated";
+  fs::remove_all(dir);
+  const Outcome o = gaitsweep("search --preset smoke --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("validated on fresh replicates"), std::string::npos) << o.out;
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  for (const nlohmann::json& g : summary["by_gait"]) {
+    const nlohmann::json& v = g["validation"];
+    ASSERT_TRUE(v.is_object()) << g.dump();
+    const nlohmann::json& r = v["recommended"];
+    EXPECT_GE(r["runs"].get<int>(), 8);
+    EXPECT_EQ(r["runs"], v["fresh_replicates"]);
+    EXPECT_LE(r["ci"][0].get<double>(), r["mean"].get<double>());
+    EXPECT_EQ(v["incumbent"]["label"], g["gait"].get<std::string>() + "/hand (incumbent)");
+    EXPECT_NE(o.out.find(r["label"].get<std::string>() + ": "), std::string::npos) << o.out;
+    // The preset stands, or the answer beat it on paired replicates.
+    if (!v["preset_stands"].get<bool>()) {
+      EXPECT_GT(v["difference"]["ci"][0].get<double>(), 0.0) << v.dump(2);
+    }
+  }
+  // The search's own best run is still the search's: no fresh replicate in it.
+  EXPECT_LT(summary["by_gait"][0]["best"]["index"].get<std::uint64_t>(), 12u);
+}
+
 // A raced search end to end: the candidate table, the best candidate with its uncertainty, the report.
 TEST(Cli, ARacedSearchReportsCandidatesOverReplicates) {
   const fs::path dir = work_dir() / "race";
   fs::remove_all(dir);
-  const Outcome o = gaitsweep("search --preset smoke-race --out " + dir.string());
+  const Outcome o = gaitsweep("search --preset smoke-race --no-validate --out " + dir.string());
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("score +- std. error"), std::string::npos) << o.out;
   const std::string csv = slurp(dir / "candidates.csv");
@@ -333,13 +364,13 @@ TEST(Cli, ReportBaselinesAreVariantsOrPresets) {
 TEST(Cli, ASearchWithFailedRunsExitsOne) {
   const fs::path dir = work_dir() / "failed_runs";
   fs::remove_all(dir);
-  ASSERT_EQ(gaitsweep("search --preset smoke --quiet --out " + dir.string()).code, 0);
+  ASSERT_EQ(gaitsweep("search --preset smoke --no-validate --quiet --out " + dir.string()).code, 0);
   std::string log = slurp(dir / "results.jsonl");
   const std::size_t at = log.find("\"status\":\"finished\"");
   ASSERT_NE(at, std::string::npos);
   log.replace(at, 19, "\"failure\":\"a blown-up simulation\",\"status\":\"failed\"");
   write(dir / "results.jsonl", log);
-  const Outcome o = gaitsweep("search --preset smoke --out " + dir.string());
+  const Outcome o = gaitsweep("search --preset smoke --no-validate --out " + dir.string());
   EXPECT_EQ(o.code, 1) << o.err;
   EXPECT_NE(o.err.find("1 of 24 runs failed"), std::string::npos) << o.err;
   const std::string summary = slurp(dir / "summary.json");
@@ -474,7 +505,7 @@ TEST(CliReports, ReportOfASearchFolder) {
   const Outcome o = gaitsweep("report " + out.string());
   ASSERT_EQ(o.code, 0) << o.err;
   const std::string md = slurp(out / "report.md");
-  EXPECT_NE(md.find("| trot | 6 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| trot | 10 |"), std::string::npos) << md;  // 6 of the search, 4 of its validation
   EXPECT_NE(md.find("![objective against g_c](plots/sensitivity_g_c.png)"), std::string::npos);
   EXPECT_GT(fs::file_size(out / "plots" / "sensitivity_h.png"), 5000u);
   EXPECT_EQ(gaitsweep("report " + (work_dir() / "nowhere").string()).code, 2);
@@ -531,7 +562,7 @@ TEST(CliReliability, ASecondSearchIntoAFolderInUseIsRefused) {
   const Outcome resumed = gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
   EXPECT_EQ(resumed.code, 0) << resumed.err;
   const std::string log = slurp(dir / "results.jsonl");
-  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 24);  // every run once
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 32);  // every run once
 }
 
 // Issue 14, class 2: a line of another search appended to the log is named and never counted.
@@ -547,10 +578,10 @@ TEST(CliReliability, AForeignLineInTheLogIsNotCounted) {
   write(
       work_dir() / "other.json",
       R"({"base": {"duration": 0.3}, "gaits": ["trot"], "dimensions": [{"name": "g_c", "values": [0.05]}]})");
-  ASSERT_EQ(
-      gaitsweep("search --quiet --spec " + (work_dir() / "other.json").string() + " --out " + other.string())
-          .code,
-      0);
+  ASSERT_EQ(gaitsweep("search --quiet --no-validate --spec " + (work_dir() / "other.json").string() +
+                      " --out " + other.string())
+                .code,
+            0);
   nlohmann::json foreign = nlohmann::json::parse(slurp(other / "results.jsonl"));
   foreign["objective"] = 1e9;
   std::ofstream(dir / "results.jsonl", std::ios::app) << foreign.dump() << '\n';

@@ -60,7 +60,7 @@ class Mpi : public ::testing::Test {
 };
 
 const char* kReplicated = R"({"base": {"duration": 0.5, "controller": "both", "stop_on_fall": true},
-  "gaits": ["trot", "pace"], "replicates": 3,
+  "gaits": ["trot", "pace"], "replicates": 3, "validate": false,
   "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.27]}]})";
 
 const char* kHalving = R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot"],

@@ -125,8 +125,17 @@ SearchSpec spec_for(const std::string& sampler) {
                       {"gaits", {"trot"}},
                       {"dimensions",
                        {{{"name", "g_c"}, {"values", {0.03, 0.04, 0.05, 0.06, 0.07}}},
-                        {{"name", "h"}, {"values", {0.24, 0.25, 0.26, 0.27, 0.28}}}}}};
-  if (sampler == "random") {
+                        {{"name", "h"}, {"values", {0.24, 0.25, 0.26, 0.27, 0.28}}}}},
+                      {"validate", false}};
+  if (sampler.starts_with("validated")) {
+    // The validation stage after the search: three contenders and the incumbent, raced on 2 to 8 fresh
+    // replicates.
+    j["validate"] = {{"top", 3}, {"replicates", 2}, {"max_replicates", 8}};
+    if (sampler == "validated_halving") {
+      j["halving"] = {{"durations", {0.02, 0.05}}, {"eta", 3}};
+      j["replicates"] = 2;
+    }
+  } else if (sampler == "random") {
     j["sampler"] = "random";
     j["trials"] = 9;
   } else if (sampler == "race") {
@@ -155,7 +164,9 @@ std::vector<Case> registry() {
           {"hill_climb", [](const SearchSpec& s) { return std::make_unique<HillClimb>(s); }},
           {"race", [](const SearchSpec& s) { return make_sampler(s); }},
           {"halving", [](const SearchSpec& s) { return make_sampler(s); }},
-          {"cmaes", [](const SearchSpec& s) { return make_sampler(s); }}};
+          {"cmaes", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"validated", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"validated_halving", [](const SearchSpec& s) { return make_sampler(s); }}};
 }
 
 // The log after a sweep that is stopped after each of `stops` runs (counted per process) and resumed until

@@ -34,7 +34,8 @@ const sim::A1Model& model() {
 SearchSpec trot_grid() {
   return parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 1.5, "stop_on_fall": true},
     "gaits": ["trot", "bound"],
-    "dimensions": [{"name": "g_c", "values": [0.04, 0.05]}, {"name": "d_step", "values": [0.03, 0.04, 0.05]}]})"),
+    "dimensions": [{"name": "g_c", "values": [0.04, 0.05]}, {"name": "d_step", "values": [0.03, 0.04, 0.05]}],
+    "validate": false})"),
                            "test");
 }
 
@@ -157,7 +158,9 @@ namespace {
 // rollout, the typed records and the sampler contract): the same results.csv byte for byte, the same
 // summary.json.
 TEST(Sweep, TheSmokeSearchReproducesVersion01Outputs) {
-  const SearchSpec spec = parse_search_spec(search_preset("smoke"), "preset smoke");
+  nlohmann::json smoke = search_preset("smoke");
+  smoke["validate"] = false;  // 0.1 had no validation stage
+  const SearchSpec spec = parse_search_spec(smoke, "preset smoke");
   SweepOptions o;
   o.out_dir = fresh_dir("smoke_v01");
   o.threads = 2;
@@ -178,7 +181,8 @@ TEST(Sweep, TheBackendIsADimensionLikeAnyField) {
   if (!sim::backend_available(sim::Backend::mujoco)) GTEST_SKIP() << "mujoco is not built in";
   const SearchSpec spec = parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 1.0},
     "gaits": ["trot"], "dimensions": [{"name": "backend", "values": ["bullet", "mujoco"]},
-                                      {"name": "friction", "values": [0.8, 1.0]}]})"),
+                                      {"name": "friction", "values": [0.8, 1.0]}],
+    "validate": false})"),
                                             "test");
   SweepOptions o;
   o.out_dir = fresh_dir("backend_dimension");

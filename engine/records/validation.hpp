@@ -1,0 +1,80 @@
+#pragma once
+// A search's validation stage as its log records it (search/validation_sampler.hpp runs it): each gait's top
+// candidates and its incumbent (the hand-tuned preset) re-run on fresh replicates, replicate k of every
+// contender with the same CPG start and world draws (paired), and the answer chosen and scored on those runs
+// alone. Here: the statistics the stage decides by, for the sampler (whom a round eliminates) and the reports
+// (the verdict), so both decide the same way.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/records/run_record.hpp"
+
+namespace gaitsweep::engine {
+
+/// First replicate index of the fresh starts: a search's own runs use 0, 1, ...; the validation stage and
+/// `report --baseline` start here, so no CPG start of theirs was seen while searching.
+inline constexpr std::uint64_t kFreshReplicates = 1'000'000;
+/// The point id of gait g's incumbent in the log (search points never reach it).
+[[nodiscard]] constexpr std::uint64_t incumbent_point(std::size_t g) {
+  return (1ull << 62) + g;
+}
+[[nodiscard]] inline bool is_validation_run(const RunRecord& r) {
+  return r.replicate >= kFreshReplicates;
+}
+
+/// A mean with its standard error and two-sided Student-t interval [low, high] at a confidence.
+struct MeanInterval {
+  std::size_t n = 0;
+  double mean = 0, std_error = 0, low = 0, high = 0;
+};
+/// The mean of `x` and its interval (n < 2: the interval is the mean itself, std_error 0).
+[[nodiscard]] MeanInterval mean_interval(const std::vector<double>& x, double confidence);
+/// The paired mean difference a[k] - b[k] over the replicates both have (the first min(|a|, |b|)).
+[[nodiscard]] MeanInterval paired_difference(const std::vector<double>& a, const std::vector<double>& b,
+                                             double confidence);
+
+/// One contender of a gait's validation: its objectives on fresh replicates k = 0, 1, ... (eq. 16-18; a
+/// failed run counts 0).
+struct Contender {
+  std::uint64_t point = 0;
+  bool incumbent = false;
+  std::vector<double> objectives;
+  std::size_t falls = 0;
+};
+
+/// The contender the race follows: the highest mean among those with the most replicates (still racing);
+/// ties go to the incumbent, then to the lower point. Requires a non-empty list.
+[[nodiscard]] std::size_t validation_leader(const std::vector<Contender>& c);
+/// The contenders still racing that the leader beats on their paired replicates at `confidence` (the lower
+/// end of the difference's interval above 0): a round eliminates them.
+[[nodiscard]] std::vector<std::size_t> beaten_by_leader(const std::vector<Contender>& c, double confidence);
+
+/// What the stage concludes for a gait.
+struct ValidationVerdict {
+  std::size_t replicates = 0;   ///< fresh replicates of the contenders still racing at the end
+  std::size_t recommended = 0;  ///< into the contenders
+  std::size_t leader = 0;       ///< the highest fresh mean among those still racing
+  std::optional<std::size_t> incumbent;
+  /// Nothing beat the incumbent on paired replicates: the recommendation is the preset.
+  bool preset_stands = false;
+  MeanInterval best;                             ///< the recommended contender's fresh replicates
+  std::optional<MeanInterval> versus_incumbent;  ///< recommended - incumbent, paired (when not the same)
+  /// Contenders still racing whose paired difference to the recommended one includes 0.
+  std::vector<std::size_t> indistinguishable;
+};
+/// The recommendation: among the contenders still racing that beat the incumbent (paired, at `confidence`),
+/// the highest mean; when none does (and the incumbent was not eliminated), the incumbent. Without an
+/// incumbent, the leader. Requires a non-empty list.
+[[nodiscard]] ValidationVerdict validation_verdict(const std::vector<Contender>& c, double confidence);
+
+/// Per gait, the contenders of the validation runs among `records` (points in increasing order; the incumbent
+/// recognised by its point id).
+[[nodiscard]] std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunRecord>& records,
+                                                                        std::size_t gaits);
+
+}  // namespace gaitsweep::engine

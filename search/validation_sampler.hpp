@@ -1,0 +1,51 @@
+#pragma once
+// The validation stage every search ends with (search spec "validate"): it wraps the search's sampler, passes
+// its asks and tells through, and once the search is told whole it races each gait's top candidates (by the
+// search's score) and the gait's incumbent (the hand-tuned preset) on fresh replicates: replicate k of every
+// contender has the same CPG start and world draws (engine::kFreshReplicates + k), so differences are paired.
+// Every contender still racing runs `replicates`, then twice as many, ... up to max_replicates; after each
+// round the contenders the leader beats on paired replicates at the stated confidence drop out. The verdict
+// (engine/records/validation.hpp) is read back from the log by the reports, so it survives any interruption.
+
+#include <deque>
+#include <memory>
+#include <vector>
+
+#include "engine/records/candidate_table.hpp"
+#include "engine/records/validation.hpp"
+#include "search/sampler.hpp"
+
+namespace gaitsweep::search {
+
+class ValidationSampler final : public Sampler {
+ public:
+  ValidationSampler(const SearchSpec& spec, std::unique_ptr<Sampler> search);
+
+  std::optional<Candidate> ask() override;
+  void tell(const Candidate& c, const engine::RunRecord& r) override;
+  [[nodiscard]] bool exhausted() const override { return done_; }
+  [[nodiscard]] bool adaptive() const override { return true; }
+
+ private:
+  struct Entry {
+    Candidate candidate;  ///< replicate 0 of the contender
+    engine::Contender runs;
+    bool racing = true;
+  };
+  void start();
+  void queue_replicates(std::uint64_t from, std::uint64_t to);
+  void round_told();
+
+  const SearchSpec& spec_;
+  std::unique_ptr<Sampler> search_;
+  engine::CandidateAccumulator told_;  ///< the search's runs, ranked when it is done
+  std::uint64_t next_index_ = 0;       ///< after every index the search gave
+  std::uint64_t search_outstanding_ = 0;
+  bool validating_ = false, done_ = false;
+  std::vector<std::vector<Entry>> contenders_;  ///< per gait
+  std::deque<Candidate> queue_;
+  std::size_t outstanding_ = 0;
+  std::uint64_t replicates_ = 0;  ///< every racing contender's count once the round is told
+};
+
+}  // namespace gaitsweep::search

@@ -1,0 +1,226 @@
+// The validation stage: its statistics (Student-t intervals, paired differences, the verdict), and the stage
+// in real searches: exact under threads and interruption, the preset kept unless a candidate beats it on
+// paired fresh replicates, the reported score computed from the fresh runs alone, and a merged sharded search
+// validated as the unsharded one.
+
+#include <atomic>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "engine/records/results_log.hpp"
+#include "engine/records/validation.hpp"
+#include "reports/results_csv.hpp"
+#include "reports/search_outputs.hpp"
+#include "search/merge.hpp"
+#include "search/record_filter.hpp"
+#include "search/sweep.hpp"
+#include "test_support.hpp"
+
+namespace gaitsweep::search {
+namespace {
+namespace fs = std::filesystem;
+using engine::Contender;
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = testing::scratch_dir("validation") / name;
+  fs::remove_all(d);
+  return d;
+}
+
+const sim::A1Model& model() {
+  static const sim::A1Model m = sim::default_a1_model();
+  return m;
+}
+
+TEST(ValidationStats, TheMeanIntervalIsStudentT) {
+  const engine::MeanInterval m = engine::mean_interval({1, 2, 3, 4}, 0.95);
+  EXPECT_EQ(m.n, 4u);
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  EXPECT_NEAR(m.std_error, std::sqrt(5.0 / 3.0) / 2.0, 1e-12);
+  // t(3 degrees of freedom, 97.5 %) = 3.182446...
+  EXPECT_NEAR(m.low, 2.5 - 3.1824463 * m.std_error, 1e-6);
+  EXPECT_NEAR(m.high, 2.5 + 3.1824463 * m.std_error, 1e-6);
+  const engine::MeanInterval one = engine::mean_interval({7}, 0.95);
+  EXPECT_EQ(one.std_error, 0.0);
+  EXPECT_EQ(one.low, 7.0);
+}
+
+TEST(ValidationStats, APairedDifferenceUsesTheReplicatesBothHave) {
+  const engine::MeanInterval d = engine::paired_difference({5, 6, 7, 100}, {4, 4, 4}, 0.95);
+  EXPECT_EQ(d.n, 3u);
+  EXPECT_DOUBLE_EQ(d.mean, 2.0);
+}
+
+// Replicate k of every contender shares its CPG start, so a contender 3 above the incumbent on every start
+// is better although both spread by +-10: pairing sees it, their separate intervals overlap.
+TEST(ValidationVerdict, PairedReplicatesSeparateWhatTheSpreadHides) {
+  const std::vector<double> preset = {100, 110, 90, 105, 95, 100, 112, 88};
+  Contender inc{.point = engine::incumbent_point(0), .incumbent = true, .objectives = preset, .falls = 0};
+  Contender better{.point = 3, .incumbent = false, .objectives = {}, .falls = 0};
+  Contender same{.point = 5, .incumbent = false, .objectives = {}, .falls = 0};
+  const double wiggle[] = {0.4, -0.3, 0.2, -0.5, 0.1, 0.3, -0.2, 0.0};
+  const double shuffle[] = {2, -2, 1, -1, 3, -3, 0.5, -0.4};
+  for (std::size_t k = 0; k < preset.size(); ++k) {
+    better.objectives.push_back(preset[k] + 3 + wiggle[k]);
+    same.objectives.push_back(preset[k] + shuffle[k]);
+  }
+  const engine::MeanInterval a = engine::mean_interval(better.objectives, 0.95);
+  const engine::MeanInterval b = engine::mean_interval(preset, 0.95);
+  EXPECT_LT(a.low, b.high);  // unpaired, they overlap
+  const engine::ValidationVerdict v = engine::validation_verdict({inc, better, same}, 0.95);
+  EXPECT_FALSE(v.preset_stands);
+  EXPECT_EQ(v.recommended, 1u);
+  ASSERT_TRUE(v.versus_incumbent);
+  EXPECT_GT(v.versus_incumbent->low, 0.0);
+  EXPECT_NEAR(v.versus_incumbent->mean, 3.0, 0.01);
+  EXPECT_NEAR(v.best.mean, a.mean, 1e-12);
+
+  // Without the better one, the other's higher mean (+0.01) is noise: the preset stands and the other is
+  // listed as indistinguishable from it.
+  const engine::ValidationVerdict w = engine::validation_verdict({inc, same}, 0.95);
+  EXPECT_EQ(w.leader, 1u);
+  EXPECT_TRUE(w.preset_stands);
+  EXPECT_EQ(w.recommended, 0u);
+  EXPECT_EQ(w.indistinguishable, std::vector<std::size_t>{1});
+  // The round eliminates nobody there; with the better one the leader beats the preset and the other.
+  EXPECT_TRUE(engine::beaten_by_leader({inc, same}, 0.95).empty());
+  EXPECT_EQ(engine::beaten_by_leader({inc, better, same}, 0.95), (std::vector<std::size_t>{0, 2}));
+}
+
+TEST(ValidationVerdict, AnEliminatedContenderIsNeverTheAnswer) {
+  // Point 1 was eliminated after 2 replicates (its mean since would be the highest); point 2 raced on.
+  Contender out{.point = 1, .incumbent = false, .objectives = {300, 10}, .falls = 0};
+  Contender on{.point = 2, .incumbent = false, .objectives = {150, 140, 160, 150}, .falls = 0};
+  const engine::ValidationVerdict v = engine::validation_verdict({out, on}, 0.95);
+  EXPECT_EQ(v.leader, 1u);
+  EXPECT_EQ(v.recommended, 1u);
+  EXPECT_EQ(v.replicates, 4u);
+  EXPECT_FALSE(v.incumbent);
+  EXPECT_TRUE(v.indistinguishable.empty());
+}
+
+SearchSpec spec_of(const std::string& text) {
+  return parse_search_spec(nlohmann::json::parse(text), "test");
+}
+
+// The fresh objectives of one point of gait 0, by replicate, read from the log by hand.
+std::vector<double> fresh_objectives(const fs::path& dir, std::uint64_t point) {
+  std::vector<std::pair<std::uint64_t, double>> runs;
+  (void)engine::for_each_record(dir / "results.jsonl", [&](const engine::RunRecord& r) {
+    if (r.gait_index == 0 && r.candidate == point && r.replicate >= engine::kFreshReplicates)
+      runs.emplace_back(r.replicate, engine::replicate_objective(r));
+  });
+  std::sort(runs.begin(), runs.end());
+  std::vector<double> out;
+  for (const auto& [k, v] : runs) out.push_back(v);
+  return out;
+}
+
+nlohmann::json outputs(const fs::path& dir, const SearchSpec& spec) {
+  return reports::write_search_outputs(dir, outputs_spec(spec));
+}
+
+TEST(ValidationStage, ThreadsAndInterruptionsDoNotChangeIt) {
+  const SearchSpec spec = spec_of(R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot"],
+    "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}],
+    "validate": {"top": 2, "replicates": 3, "max_replicates": 6}})");
+  SweepOptions whole;
+  whole.out_dir = fresh_dir("whole");
+  whole.threads = 1;
+  const SweepOutcome w = run_sweep(model(), spec, whole);
+  EXPECT_GE(w.progress.done, 3u + 3 * 3);  // the search, then 2 points and the incumbent on >= 3 replicates
+  const std::string reference = testing::slurp(whole.out_dir / "results.jsonl");
+
+  SweepOptions cut;
+  cut.out_dir = fresh_dir("cut");
+  cut.threads = 2;
+  cut.batch_size = 2;
+  for (int stops = 0;; ++stops) {
+    std::atomic<bool> stop{false};
+    cut.stop = &stop;
+    // Stopped once this process has run 3 (a batch and a half): at every stage of the search.
+    cut.on_progress = [&](const SweepProgress& p) { stop = p.ran >= 3; };
+    if (!run_sweep(model(), spec, cut).interrupted) {
+      EXPECT_GE(stops, 5);  // stopped in the search and in the validation
+      break;
+    }
+    ASSERT_LT(stops, 100);
+  }
+  EXPECT_EQ(testing::slurp(cut.out_dir / "results.jsonl"), reference);
+}
+
+TEST(ValidationStage, ThePresetStandsWhenNoPointBeatsIt) {
+  // Short steps: every point walks slower than the hand-tuned trot (d_step 0.04).
+  const SearchSpec spec = spec_of(R"({"base": {"duration": 2.0, "stop_on_fall": true}, "gaits": ["trot"],
+    "dimensions": [{"name": "d_step", "values": [0.01, 0.015]}],
+    "validate": {"top": 2, "replicates": 4, "max_replicates": 8}})");
+  SweepOptions o;
+  o.out_dir = fresh_dir("preset_stands");
+  (void)run_sweep(model(), spec, o);
+  const nlohmann::json v = outputs(o.out_dir, spec)["by_gait"][0]["validation"];
+  ASSERT_TRUE(v.is_object()) << v;
+  EXPECT_TRUE(v["preset_stands"].get<bool>()) << v.dump(2);
+  EXPECT_EQ(v["verdict"], "the preset stands");
+  const nlohmann::json& r = v["recommended"];
+  EXPECT_TRUE(r["incumbent"].get<bool>());
+  EXPECT_EQ(r["label"], "trot/hand (incumbent)");
+  // The validated score is the fresh runs' mean, nothing of the search in it.
+  const std::vector<double> fresh = fresh_objectives(o.out_dir, engine::incumbent_point(0));
+  ASSERT_EQ(fresh.size(), r["runs"].get<std::size_t>());
+  EXPECT_GE(fresh.size(), 4u);
+  EXPECT_NEAR(r["mean"].get<double>(), engine::mean_interval(fresh, 0.95).mean, 1e-9);
+  EXPECT_TRUE(r["search"].is_null());  // the incumbent is not a point of the search
+  // The points it beat are out of the race, not listed as indistinguishable.
+  EXPECT_TRUE(v["indistinguishable"].empty()) << v.dump(2);
+}
+
+TEST(ValidationStage, APointThatBeatsThePresetOnPairedRunsReplacesIt) {
+  // The hand-tuned trot with longer steps runs faster in 2 s.
+  const SearchSpec spec = spec_of(R"({"base": {"duration": 2.0, "stop_on_fall": true}, "gaits": ["trot"],
+    "dimensions": [{"name": "d_step", "values": [0.05, 0.06]}],
+    "validate": {"top": 2, "replicates": 4, "max_replicates": 16}})");
+  SweepOptions o;
+  o.out_dir = fresh_dir("preset_beaten");
+  (void)run_sweep(model(), spec, o);
+  const nlohmann::json v = outputs(o.out_dir, spec)["by_gait"][0]["validation"];
+  ASSERT_TRUE(v.is_object());
+  EXPECT_FALSE(v["preset_stands"].get<bool>()) << v.dump(2);
+  const nlohmann::json& r = v["recommended"];
+  EXPECT_FALSE(r["incumbent"].get<bool>());
+  EXPECT_GT(v["difference"]["ci"][0].get<double>(), 0.0) << v.dump(2);
+  EXPECT_GT(r["mean"].get<double>(), v["incumbent"]["mean"].get<double>());
+  const std::vector<double> fresh = fresh_objectives(o.out_dir, r["candidate"].get<std::uint64_t>());
+  EXPECT_NEAR(r["mean"].get<double>(), engine::mean_interval(fresh, 0.95).mean, 1e-9);
+  EXPECT_FALSE(r["search"].is_null());
+  EXPECT_EQ(r["search"]["runs"], 1);
+}
+
+TEST(ValidationStage, AMergedShardedSearchValidatesAsTheUnshardedOne) {
+  const SearchSpec spec =
+      spec_of(R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot", "walk"],
+    "dimensions": [{"name": "g_c", "values": [0.04, 0.06]}, {"name": "h", "values": [0.25, 0.27]}],
+    "validate": {"top": 1, "replicates": 2, "max_replicates": 2}})");
+  SweepOptions whole;
+  whole.out_dir = fresh_dir("unsharded");
+  (void)run_sweep(model(), spec, whole);
+  std::vector<fs::path> shards;
+  for (std::uint64_t i = 0; i < 2; ++i) {
+    SweepOptions o;
+    o.out_dir = fresh_dir("shard" + std::to_string(i));
+    o.shard = Shard{i, 2};
+    EXPECT_EQ(run_sweep(model(), spec, o).progress.done, 4u);  // a shard runs the search alone
+    shards.push_back(o.out_dir);
+  }
+  SweepOptions merged;
+  merged.out_dir = fresh_dir("merged");
+  EXPECT_EQ(merge_searches(shards, merged.out_dir), 8u);
+  const SweepOutcome m = run_sweep(model(), spec, merged);
+  EXPECT_EQ(m.progress.resumed, 8u);
+  EXPECT_EQ(m.progress.ran, 8u);  // 2 gaits x (its best point and its incumbent) x 2 fresh replicates
+  EXPECT_EQ(testing::slurp(merged.out_dir / "results.jsonl"),
+            testing::slurp(whole.out_dir / "results.jsonl"));
+}
+
+}  // namespace
+}  // namespace gaitsweep::search
