@@ -109,7 +109,9 @@ std::string validation_markdown(const std::vector<std::string>& gaits,
     const nlohmann::json& s = summaries[g];
     if (s.is_null()) continue;
     if (!any)
-      md << "| gait | recommended | validated mean ± s.e. [CI] | search-time score (runs) | incumbent | "
+      md << "| gait | recommended | validated mean ± s.e. [CI] on N fresh replicates | search-time score "
+            "(runs) | "
+            "incumbent | "
             "difference to the incumbent [CI] | verdict | indistinguishable |\n"
             "|---|---|---:|---:|---:|---:|---|---|\n";
     any = true;
@@ -121,8 +123,9 @@ std::string validation_markdown(const std::vector<std::string>& gaits,
     std::string others;
     for (const nlohmann::json& i : s["indistinguishable"])
       others += (others.empty() ? "" : ", ") + i["label"].get<std::string>();
-    md << "| " << gaits[g] << " | " << r["label"].get<std::string>() << " | " << interval_text(r) << " | "
-       << searched << " | " << (s["incumbent"].is_null() ? "—" : interval_text(s["incumbent"])) << " | "
+    md << "| " << gaits[g] << " | " << r["label"].get<std::string>() << " | " << interval_text(r) << " on "
+       << r["runs"].get<std::uint64_t>() << " | " << searched << " | "
+       << (s["incumbent"].is_null() ? "—" : interval_text(s["incumbent"])) << " | "
        << (s["difference"].is_null() ? "—" : interval_text(s["difference"])) << " | "
        << s["verdict"].get<std::string>() << " | " << (others.empty() ? "none" : others) << " |\n";
   }

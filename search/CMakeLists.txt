@@ -5,7 +5,8 @@ gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp ga
                       embedded_search_presets ${preset_files})
 
 gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp gaitsweep::search
-                      embedded_search_bench_files ${CMAKE_CURRENT_SOURCE_DIR}/bench/pace_both_truth.json)
+                      embedded_search_bench_files ${CMAKE_CURRENT_SOURCE_DIR}/bench/pace_both_truth.json
+                      ${CMAKE_CURRENT_SOURCE_DIR}/bench/trot_both_hard_truth.json)
 
 add_library(gaitsweep_search
   dimension.cpp

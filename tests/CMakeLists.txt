@@ -35,7 +35,8 @@ gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engin
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
 gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/sampler_contract_test.cpp search/cmaes_test.cpp
-               search/envelope_test.cpp search/validation_test.cpp)
+               search/envelope_test.cpp search/validation_test.cpp
+               search/search_bench_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
 gaitsweep_test(cli_tests cli/cli_test.cpp)

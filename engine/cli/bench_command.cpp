@@ -46,6 +46,7 @@ struct BenchOptions {
   std::string peer;
   std::string out = "bench";
   int seeds = 3;
+  std::string space = "easy";
   std::string regenerate_truth;
   bool no_learn = false;
 };
@@ -74,12 +75,18 @@ int execute(const BenchOptions& o) {
   (void)engine::parse_enum<BenchSuite>("--suite", o.suite);
   if (!o.regenerate_truth.empty()) {
     const sim::A1Model model = sim::default_a1_model();
+    // The hard space's top 10 (by pooled mean, until they stay the top 10) get 176 more replicates (192 in
+    // all): a standard error near 3 % at the top.
+    const bool hard = o.space == "hard";
     const nlohmann::json truth =
-        search::compute_search_truth(model, 16, o.threads, std::filesystem::path(o.out) / "truth-runs");
+        search::compute_search_truth(model, o.space, 16, hard ? 10 : 0, hard ? 176 : 0, o.threads,
+                                     std::filesystem::path(o.out) / ("truth-runs-" + o.space));
     engine::write_file(o.regenerate_truth, truth.dump(1) + '\n');
-    std::printf("wrote %s: %zu points x 16 replicates in %.0f s; true best %.2f at %s\n",
-                o.regenerate_truth.c_str(), truth["points"].size(), truth["wall_seconds"].get<double>(),
-                truth["best"].get<double>(), truth["best_point"].get<std::string>().c_str());
+    std::printf(
+        "wrote %s: %zu points x 16 replicates (the top %d with %d more) in %.0f s; true best %.2f at %s\n",
+        o.regenerate_truth.c_str(), truth["points"].size(), hard ? 10 : 0, hard ? 176 : 0,
+        truth["wall_seconds"].get<double>(), truth["best"].get<double>(),
+        truth["best_point"].get<std::string>().c_str());
     return kExitOk;
   }
   if (!(o.tolerance >= 0 && o.tolerance < 100))
@@ -119,24 +126,26 @@ int execute(const BenchOptions& o) {
   nlohmann::json report = {{"threads", threads}, {"quick", o.quick}, {"figures", nlohmann::json::object()}};
   std::vector<engine::BenchCheck> checks;
   if (o.suite == "search") {
-    const search::SearchBenchResult r =
-        search::run_search_bench(model, search::shipped_search_truth(), o.seeds, threads,
-                                 std::filesystem::path(o.out) / "search-runs");
-    std::fprintf(text, "search strategies on pace (both trackers, 5 s, 27 points); true best %.2f at %s\n",
-                 r.true_best, r.true_best_point.c_str());
-    std::fprintf(text, "%-26s %12s %10s %12s %10s\n", "strategy", "cost [%]", "regret", "true score",
-                 "top-5");
+    const nlohmann::json truth = search::shipped_search_truth(o.space);
+    const search::SearchBenchResult r = search::run_search_bench(
+        model, o.space, truth, o.seeds, threads, std::filesystem::path(o.out) / "search-runs");
+    std::fprintf(text, "search strategies on the %s space (%s); true best %.2f at %s\n", o.space.c_str(),
+                 search::search_bench_space(o.space)["description"].get<std::string>().c_str(), r.true_best,
+                 r.true_best_point.c_str());
+    std::fprintf(text, "%-36s %9s %9s %11s %8s %13s %11s %8s\n", "strategy", "cost [%]", "regret",
+                 "true score", "top-5", "claimed/true", "within 2se", "2 seeds");
     for (const search::StrategySummary& s : r.summaries)
-      std::fprintf(text, "%-26s %12.2f %9.2f%% %12.2f %8d/5\n", s.strategy.c_str(), s.cost_pct,
-                   100 * s.median_regret, s.true_score, s.top5_overlap);
+      std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5 %13.3f %9d/%d %8s\n", s.strategy.c_str(),
+                   s.cost_pct, 100 * s.median_regret, s.true_score, s.top5_overlap, s.claim_ratio,
+                   s.claims_within_2se, s.seeds, s.two_seeds_near_top ? "near" : "no");
     // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
     // budget before falls cut runs short).
-    const auto optuna = run_optuna_peer(search::search_bench_space(), search::shipped_search_truth(), o.seeds,
-                                        static_cast<int>(search::shipped_search_truth()["points"].size()),
-                                        threads, std::filesystem::path(o.out) / "optuna-runs");
+    const auto optuna = run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds,
+                                        static_cast<int>(truth["points"].size()), threads,
+                                        std::filesystem::path(o.out) / ("optuna-runs-" + o.space));
     if (const auto* rows = std::get_if<nlohmann::json>(&optuna)) {
       for (const nlohmann::json& s : (*rows)["strategies"])
-        std::fprintf(text, "%-26s %12.2f %9.2f%% %12.2f %8d/5\n",
+        std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5\n",
                      (s["strategy"].get<std::string>() + " (1 run/trial)").c_str(),
                      s["cost_pct_of_replicated_grid"].get<double>(), 100 * s["median_regret"].get<double>(),
                      s["median_true_score"].get<double>(), s["top5_overlap_of_two_seeds"].get<int>());
@@ -274,12 +283,19 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--out", o->out, "folder for the search suite's runs and convergence plot")
       ->capture_default_str();
+  cmd->add_option(
+         "--space", o->space,
+         "search suite: easy (pace, 27 points, 5 s: every strategy finds its best) or hard (trot, both "
+         "trackers, 324 points, 10 s: where a winner's curse shows; about 25 min for 3 seeds here)")
+      ->check(CLI::IsMember(search::search_bench_space_names()))
+      ->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "search suite: seeds per strategy")
       ->check(CLI::Range(2, 20))
       ->capture_default_str();
   cmd->add_option(
       "--regenerate-truth", o->regenerate_truth,
-      "recompute the search suite's ground truth (27 points x 16 replicates) into FILE, then stop");
+      "recompute the --space's ground truth into FILE, then stop (easy: 27 points x 16 replicates; hard: 324 "
+      "points x 16, the top 10 with 176 more; resumable in --out)");
   cmd->add_option("--json", o->json_file, "write the figures and checks as JSON (- for one line on stdout)");
   cmd->add_option("--compare", o->compare_file,
                   "a previous --json file: fail when a figure drops beyond --tolerance");

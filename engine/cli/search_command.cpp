@@ -131,6 +131,19 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
         e.mean_steps * base_dt(spec), e.run_duration);
     if (e.runs)
       std::printf("estimated time: %s on %d threads\n", duration_text(e.seconds).c_str(), e.threads);
+    if (spec.validate && shard.count == 1) {
+      const std::uint64_t most = spec.gaits.size() * (spec.validate->top + 1) * spec.validate->max_replicates;
+      // Full-length runs at the base's duration: an upper bound.
+      const double steps = search::base_scenario(spec, 0).duration / base_dt(spec);
+      const double seconds =
+          static_cast<double>(most) * steps / std::max(1.0, e.steps_per_second) / std::max(1, e.threads);
+      std::printf(
+          "then the validation stage: %llu to %llu runs on fresh replicates (the %llu best per gait and the "
+          "incumbent, %llu to %llu replicates each), at most %s\n",
+          u(spec.gaits.size() * (spec.validate->top + 1) * spec.validate->replicates), u(most),
+          u(spec.validate->top), u(spec.validate->replicates), u(spec.validate->max_replicates),
+          duration_text(seconds).c_str());
+    }
     return kExitOk;
   }
 
@@ -238,9 +251,11 @@ void print_validation(const nlohmann::json& summary) {
                 r["label"].get<std::string>().c_str(), interval_text(r).c_str(),
                 static_cast<unsigned long long>(r["runs"].get<std::uint64_t>()), searched.c_str());
     if (!v["incumbent"].is_null() && !r["incumbent"].get<bool>())
-      std::printf("%-18s   vs %s: %s; difference %s\n", "",
+      std::printf("%-18s   vs %s: %s on %llu; paired difference %s on %llu\n", "",
                   v["incumbent"]["label"].get<std::string>().c_str(), interval_text(v["incumbent"]).c_str(),
-                  interval_text(v["difference"]).c_str());
+                  static_cast<unsigned long long>(v["incumbent"]["runs"].get<std::uint64_t>()),
+                  interval_text(v["difference"]).c_str(),
+                  static_cast<unsigned long long>(v["difference"]["runs"].get<std::uint64_t>()));
     std::string others;
     for (const nlohmann::json& i : v["indistinguishable"])
       others += (others.empty() ? "" : ", ") + i["label"].get<std::string>();

@@ -44,7 +44,8 @@ def study_once(name, seed, space, truth, trials, threads):
 
     def objective(trial):
         nonlocal seconds
-        point = {n: values[trial.suggest_int(n, 0, len(values) - 1)] for n, values in dims}
+        # Numbers as floats, as the engine's records (and so the truth's keys) write them: alpha 50 is 50.0.
+        point = {n: float(values[trial.suggest_int(n, 0, len(values) - 1)]) for n, values in dims}
         scored = gaitsweep.evaluate([point], replicates=1, threads=threads, gait=gait,
                                     replicate=trial.number, results=True, **base)[0]
         seconds += scored["results"][0]["steps"] * base.get("dt", 0.001)

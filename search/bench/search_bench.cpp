@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -9,6 +10,7 @@
 #include "engine/executor.hpp"
 #include "engine/records/candidate_table.hpp"
 #include "engine/records/results_log.hpp"
+#include "engine/records/validation.hpp"
 #include "search/search_spec.hpp"
 #include "search/sweep.hpp"
 
@@ -25,98 +27,269 @@ std::string key_of(const std::vector<std::pair<std::string, nlohmann::json>>& po
   return j.dump();
 }
 
-// The strategies compared, as additions to the space's spec.
-std::vector<std::pair<std::string, nlohmann::json>> strategies() {
+// The validation stage the validated strategies end with: the search's 5 best, 8 to 32 fresh replicates,
+// no incumbent (the preset is not a point of these spaces, so the truth has no value for it).
+const nlohmann::json kValidate = {
+    {"top", 5}, {"replicates", 8}, {"max_replicates", 32}, {"incumbent", false}};
+
+// The strategies compared on a space, as additions to its spec.
+std::vector<std::pair<std::string, nlohmann::json>> strategies(const std::string& space) {
+  if (space == "hard")
+    return {
+        {"grid, 1 run per point", {{"validate", kValidate}}},
+        {"halving 2.5/5/10 s x2",
+         {{"halving", {{"durations", {2.5, 5.0, 10.0}}, {"eta", 3}}},
+          {"replicates", 2},
+          {"validate", kValidate}}},
+        {"race 1..8 replicates",
+         {{"race", {{"min_replicates", 1}, {"max_replicates", 8}, {"eta", 3}}}, {"validate", kValidate}}},
+        {"cmaes x4 replicates",
+         {{"sampler", "cmaes"},
+          {"replicates", 4},
+          {"cmaes", {{"generations", 10}, {"popsize", 8}}},
+          {"validate", kValidate}}},
+    };
   return {
-      {"grid, 1 run per point", nlohmann::json::object()},
-      {"grid, 4 replicates", {{"replicates", 4}}},
-      {"random 9 points x 2", {{"sampler", "random"}, {"trials", 9}, {"replicates", 2}}},
-      {"race 1..4 replicates", {{"race", {{"min_replicates", 1}, {"max_replicates", 4}, {"eta", 3}}}}},
-      {"halving 1.25/2.5/5 s", {{"halving", {{"durations", {1.25, 2.5, 5.0}}, {"eta", 3}}}}},
+      {"grid, 1 run per point", {{"validate", false}}},
+      {"grid, 4 replicates", {{"replicates", 4}, {"validate", false}}},
+      {"random 9 points x 2", {{"sampler", "random"}, {"trials", 9}, {"replicates", 2}, {"validate", false}}},
+      {"race 1..4 replicates",
+       {{"race", {{"min_replicates", 1}, {"max_replicates", 4}, {"eta", 3}}}, {"validate", false}}},
+      {"halving 1.25/2.5/5 s",
+       {{"halving", {{"durations", {1.25, 2.5, 5.0}}, {"eta", 3}}}, {"validate", false}}},
       {"halving x2 replicates",
-       {{"halving", {{"durations", {1.25, 2.5, 5.0}}, {"eta", 3}}}, {"replicates", 2}}},
-      {"cmaes, 4 generations", {{"sampler", "cmaes"}, {"cmaes", {{"generations", 4}, {"popsize", 6}}}}},
+       {{"halving", {{"durations", {1.25, 2.5, 5.0}}, {"eta", 3}}}, {"replicates", 2}, {"validate", false}}},
+      {"cmaes, 4 generations",
+       {{"sampler", "cmaes"}, {"cmaes", {{"generations", 4}, {"popsize", 6}}}, {"validate", false}}},
       {"cmaes x2 replicates",
-       {{"sampler", "cmaes"}, {"replicates", 2}, {"cmaes", {{"generations", 3}, {"popsize", 6}}}}},
+       {{"sampler", "cmaes"},
+        {"replicates", 2},
+        {"cmaes", {{"generations", 3}, {"popsize", 6}}},
+        {"validate", false}}},
   };
+}
+
+nlohmann::json point_of(const std::vector<std::pair<std::string, nlohmann::json>>& point) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, v] : point) j[k] = v;
+  return j;
 }
 
 }  // namespace
 
-nlohmann::json search_bench_space() {
-  return {{"description", "pace, both trackers, 5 s: a 3 x 3 x 3 sub-grid of the seed's ranges"},
-          {"base", {{"controller", "both"}, {"duration", 5.0}, {"stop_on_fall", true}}},
-          {"gaits", {"pace"}},
-          {"dimensions",
-           {{{"name", "g_c"}, {"values", {0.04, 0.05, 0.06}}},
-            {{"name", "h"}, {"values", {0.25, 0.26, 0.27}}},
-            {{"name", "d_step"}, {"values", {0.02, 0.03, 0.04}}}}}};
+std::vector<std::string> search_bench_space_names() {
+  return {"easy", "hard"};
 }
 
-nlohmann::json compute_search_truth(const sim::A1Model& model, std::uint64_t replicates, int threads,
-                                    const std::filesystem::path& scratch) {
-  nlohmann::json j = search_bench_space();
+nlohmann::json search_bench_space(const std::string& name) {
+  if (name == "easy")
+    return {{"description", "pace, both trackers, 5 s: a 3 x 3 x 3 sub-grid of the seed's ranges"},
+            {"base", {{"controller", "both"}, {"duration", 5.0}, {"stop_on_fall", true}}},
+            {"gaits", {"pace"}},
+            {"dimensions",
+             {{{"name", "g_c"}, {"values", {0.04, 0.05, 0.06}}},
+              {{"name", "h"}, {"values", {0.25, 0.26, 0.27}}},
+              {{"name", "d_step"}, {"values", {0.02, 0.03, 0.04}}}}}};
+  if (name == "hard")
+    return {{"description",
+             "trot, both trackers, 10 s: 324 points of the seed's ranges of g_c, h, d_step, w, alpha"},
+            {"base", {{"controller", "both"}, {"duration", 10.0}, {"stop_on_fall", true}}},
+            {"gaits", {"trot/grid-best"}},
+            {"dimensions",
+             {{{"name", "g_c"}, {"values", {0.04, 0.05, 0.06}}},
+              {{"name", "h"}, {"values", {0.25, 0.26, 0.27, 0.28}}},
+              {{"name", "d_step"}, {"values", {0.02, 0.03, 0.04}}},
+              {{"name", "w"}, {"values", {0.8, 1.0, 1.2}}},
+              {{"name", "alpha"}, {"values", {40, 50, 60}}}}}};
+  throw engine::ConfigError("search bench: space " + name + " is unknown; accepted: easy | hard");
+}
+
+nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
+                                    std::uint64_t replicates, std::size_t top, std::uint64_t top_replicates,
+                                    int threads, const std::filesystem::path& scratch) {
+  nlohmann::json j = search_bench_space(space);
   j["replicates"] = replicates;
   j["base"]["seed"] = 1000;  // CPG starts apart from every strategy's (seeds 0, 1, ...)
+  j["validate"] = false;
   const SearchSpec spec = parse_search_spec(j, "search bench truth");
-  std::filesystem::remove_all(scratch);
   engine::LocalExecutor executor(model, threads);
-  SweepOptions o;
-  o.out_dir = scratch;
   const auto t0 = std::chrono::steady_clock::now();
+  // Resumable: killed, the same command goes on where it stopped.
+  SweepOptions o;
+  o.out_dir = scratch / "grid";
   (void)run_sweep(spec, executor, o);
+  struct Pooled {
+    nlohmann::json point;
+    std::vector<double> objectives;
+    std::vector<bool> fell;
+  };
+  std::map<std::string, Pooled> pooled;
+  auto pool = [&](const std::filesystem::path& log) {
+    (void)engine::for_each_record_sorted(log, [&](const engine::RunRecord& r) {
+      Pooled& p = pooled[key_of(r.point)];
+      p.point = point_of(r.point);
+      p.objectives.push_back(engine::replicate_objective(r));
+      p.fell.push_back(engine::replicate_fell(r));
+    });
+  };
+  pool(o.out_dir / "results.jsonl");
+  // The top points again, from other CPG starts: selecting the best of hundreds of noisy means is itself a
+  // winner's curse, so the truth needs its replicates where the best candidates are. Repeated until the
+  // `top` best by pooled mean all have them (a point that regresses lets the next one in).
+  std::set<std::string> extended;
+  for (int round = 0; round < 20 && top_replicates > 0; ++round) {
+    std::vector<std::pair<double, std::string>> by_mean;
+    for (const auto& [key, p] : pooled)
+      by_mean.emplace_back(engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean).mean, key);
+    std::sort(by_mean.begin(), by_mean.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    std::vector<std::string> todo;
+    for (std::size_t k = 0; k < top && k < by_mean.size(); ++k)
+      if (!extended.count(by_mean[k].second)) todo.push_back(by_mean[k].second);
+    if (todo.empty()) break;
+    for (const std::string& key : todo) {
+      nlohmann::json t = search_bench_space(space);
+      t["replicates"] = top_replicates;
+      t["base"]["seed"] = 2000;
+      t["validate"] = false;
+      const nlohmann::json point = pooled[key].point;
+      std::string folder = "top";
+      for (nlohmann::json& d : t["dimensions"]) {
+        const std::string name = d["name"].get<std::string>();
+        d["values"] = {point[name]};
+        folder += "_" + name + "=" + point[name].dump();
+      }
+      SweepOptions top_o;
+      top_o.out_dir = scratch / folder;
+      (void)run_sweep(parse_search_spec(t, "search bench truth, top point"), executor, top_o);
+      pool(top_o.out_dir / "results.jsonl");
+      extended.insert(key);
+    }
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json points = nlohmann::json::array();
   double best = -1e300;
   std::string best_point;
-  for (const engine::CandidateRow& c :
-       engine::candidate_table(scratch / "results.jsonl", spec.gaits, spec.score)) {
-    nlohmann::json p = nlohmann::json::object();
-    for (const auto& [k, v] : c.point) p[k] = v;
-    points.push_back({{"point", p},
-                      {"mean", c.stats.mean},
-                      {"std_error", c.stats.std_error},
-                      {"fall_rate", c.stats.fall_rate}});
-    if (c.stats.mean > best) {
-      best = c.stats.mean;
-      best_point = p.dump();
+  for (const auto& [key, p] : pooled) {
+    const engine::ReplicateStats st = engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean);
+    points.push_back({{"point", p.point},
+                      {"runs", st.runs},
+                      {"mean", st.mean},
+                      {"std_error", st.std_error},
+                      {"fall_rate", st.fall_rate}});
+    if (st.mean > best) {
+      best = st.mean;
+      best_point = p.point.dump();
     }
   }
-  return {{"space", search_bench_space()},
+  const std::string file = space == "hard" ? "trot_both_hard_truth.json" : "pace_both_truth.json";
+  return {{"space", search_bench_space(space)},
           {"replicates", replicates},
+          {"top", top},
+          {"top_replicates", top_replicates},
           {"points", points},
           {"best", best},
           {"best_point", best_point},
           {"wall_seconds", wall},
-          {"command", "gaitsweep bench --suite search --regenerate-truth search/bench/pace_both_truth.json"}};
+          {"command", "gaitsweep bench --suite search --space " + space +
+                          " --regenerate-truth search/bench/" + file + " --out OUT"}};
 }
 
-nlohmann::json shipped_search_truth() {
-  return nlohmann::json::parse(embedded_search_bench_files().at(0).second);
+nlohmann::json shipped_search_truth(const std::string& space) {
+  const std::string stem = space == "hard" ? "trot_both_hard_truth" : "pace_both_truth";
+  (void)search_bench_space(space);  // an unknown name fails here
+  for (const auto& [name, text] : embedded_search_bench_files())
+    if (name == stem) return nlohmann::json::parse(text);
+  throw engine::ConfigError("search bench: no shipped truth for space " + space);
 }
 
-SearchBenchResult run_search_bench(const sim::A1Model& model, const nlohmann::json& truth, int seeds,
-                                   int threads, const std::filesystem::path& scratch) {
+namespace {
+
+// A strategy's answer and what it claims for it: the pick, its score and the score's standard error.
+struct Answer {
+  std::string point;
+  double claimed = 0, claimed_se = 0;
+};
+
+// The validated answer of a log (engine/records/validation.hpp), when its validation ran.
+std::optional<Answer> validated_answer(const std::vector<engine::RunRecord>& records, double confidence) {
+  const std::vector<engine::Contender> c = engine::validation_contenders(records, 1)[0];
+  if (c.empty()) return std::nullopt;
+  const engine::ValidationVerdict v = engine::validation_verdict(c, confidence);
+  Answer a;
+  for (const engine::RunRecord& r : records)
+    if (engine::is_validation_run(r) && r.candidate == c[v.recommended].point) a.point = key_of(r.point);
+  a.claimed = v.best.mean;
+  a.claimed_se = v.best.std_error;
+  return a;
+}
+
+StrategySummary summarise(const std::string& name, const std::vector<StrategyRun>& mine, double grid_seconds,
+                          double true_best, const std::map<std::string, double>& true_se,
+                          const std::vector<std::string>& picks) {
+  StrategySummary s;
+  s.strategy = name;
+  s.seeds = static_cast<int>(mine.size());
+  std::vector<double> cost, regret, score, ratio;
+  for (std::size_t i = 0; i < mine.size(); ++i) {
+    const StrategyRun& r = mine[i];
+    cost.push_back(100 * r.simulated_seconds / grid_seconds);
+    regret.push_back(r.regret);
+    score.push_back(r.true_score);
+    ratio.push_back(r.true_score != 0 ? r.claimed / r.true_score : 0.0);
+    const auto se = true_se.find(picks[i]);
+    const double both = std::hypot(r.claimed_se, se == true_se.end() ? 0.0 : se->second);
+    s.claims_within_2se += std::abs(r.claimed - r.true_score) <= 2 * both ? 1 : 0;
+  }
+  s.cost_pct = engine::median(cost);
+  s.median_regret = engine::median(regret);
+  s.true_score = engine::median(score);
+  s.claim_ratio = engine::median(ratio);
+  if (mine.size() >= 2) {
+    const std::set<std::string> a(mine[0].top5.begin(), mine[0].top5.end());
+    for (const std::string& k : mine[1].top5) s.top5_overlap += a.count(k) ? 1 : 0;
+    s.two_seeds_near_top = mine[0].true_score >= 0.9 * true_best && mine[1].true_score >= 0.9 * true_best;
+  }
+  return s;
+}
+
+}  // namespace
+
+SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
+                                   const nlohmann::json& truth, int seeds, int threads,
+                                   const std::filesystem::path& scratch) {
   if (!truth.is_object() || !truth.contains("points") || !truth["points"].is_array() ||
       truth["points"].empty())
     throw engine::ConfigError("search bench: the truth file needs a non-empty \"points\" array");
-  std::map<std::string, double> true_mean;
-  for (const nlohmann::json& p : truth["points"]) true_mean[p["point"].dump()] = p["mean"].get<double>();
+  std::map<std::string, double> true_mean, true_se;
+  for (const nlohmann::json& p : truth["points"]) {
+    true_mean[p["point"].dump()] = p["mean"].get<double>();
+    true_se[p["point"].dump()] = p["std_error"].get<double>();
+  }
   SearchBenchResult out;
+  out.space = space;
   out.true_best = truth["best"].get<double>();
   out.true_best_point = truth["best_point"].get<std::string>();
-  const double duration = search_bench_space()["base"]["duration"].get<double>();
+  const double duration = search_bench_space(space)["base"]["duration"].get<double>();
   out.replicated_grid_seconds = static_cast<double>(true_mean.size()) * 16 * duration;
   engine::LocalExecutor executor(model, threads);
-  for (const auto& [name, extra] : strategies()) {
-    std::vector<StrategyRun> mine;
+  auto truth_of = [&](const std::string& key) {
+    const auto it = true_mean.find(key);
+    return it == true_mean.end() ? 0.0 : it->second;
+  };
+  for (const auto& [name, extra] : strategies(space)) {
+    std::vector<StrategyRun> searched, validated;
+    std::vector<std::string> searched_picks, validated_picks;
     for (int seed = 0; seed < seeds; ++seed) {
-      nlohmann::json j = search_bench_space();
+      nlohmann::json j = search_bench_space(space);
       j.update(extra);
       j["base"]["seed"] = seed;
       if (j.contains("sampler")) j["seed"] = seed;
       const SearchSpec spec = parse_search_spec(j, "search bench " + name);
-      const std::filesystem::path dir = scratch / (std::to_string(out.runs.size()));
+      std::string folder = name + " seed " + std::to_string(seed);
+      std::replace(folder.begin(), folder.end(), '/', '-');
+      const std::filesystem::path dir = scratch / space / folder;
       std::filesystem::remove_all(dir);
       SweepOptions o;
       o.out_dir = dir;
@@ -124,48 +297,65 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const nlohmann::js
       StrategyRun run;
       run.strategy = name;
       run.seed = static_cast<std::uint64_t>(seed);
-      // Replay the log in order: the simulated seconds spent and, after each run, the true score of the
-      // point the strategy would report then.
+      // Replay the log in order: the simulated seconds spent and, after each run of the search, the true
+      // score of the point the strategy would report then.
       std::vector<engine::RunRecord> records;
       (void)engine::for_each_record_sorted(dir / "results.jsonl",
                                            [&](const engine::RunRecord& r) { records.push_back(r); });
       engine::CandidateAccumulator so_far(spec.gaits);
+      double validation_seconds = 0;
+      std::size_t validation_runs = 0;
       for (const engine::RunRecord& r : records) {
+        if (engine::is_validation_run(r)) {
+          validation_seconds += static_cast<double>(r.result.steps) * 0.001;
+          ++validation_runs;
+          continue;
+        }
         run.simulated_seconds += static_cast<double>(r.result.steps) * 0.001;
         ++run.runs;
         so_far.add(r);
         const std::optional<engine::CandidateRow> pick =
             engine::best_candidates(so_far.rows(spec.score), 1)[0];
-        const auto it = pick ? true_mean.find(key_of(pick->point)) : true_mean.end();
-        run.convergence.emplace_back(run.simulated_seconds, it == true_mean.end() ? 0.0 : it->second);
+        run.convergence.emplace_back(run.simulated_seconds, pick ? truth_of(key_of(pick->point)) : 0.0);
       }
-      const std::vector<engine::CandidateRow> ranked = engine::ranked_candidates(
-          engine::candidate_table(dir / "results.jsonl", spec.gaits, spec.score), 0);
+      const std::vector<engine::CandidateRow> ranked = engine::ranked_candidates(so_far.rows(spec.score), 0);
       for (std::size_t k = 0; k < ranked.size() && run.top5.size() < 5; ++k) {
         const std::string key = key_of(ranked[k].point);
         if (std::find(run.top5.begin(), run.top5.end(), key) == run.top5.end()) run.top5.push_back(key);
       }
-      run.true_score = run.convergence.empty() ? 0 : run.convergence.back().second;
+      // Today's answer: the search-time best and its score.
+      const std::string pick = ranked.empty() ? "" : key_of(ranked.front().point);
+      run.true_score = truth_of(pick);
       run.regret = (out.true_best - run.true_score) / out.true_best;
-      mine.push_back(run);
+      run.claimed = ranked.empty() ? 0.0 : ranked.front().stats.score;
+      run.claimed_se = ranked.empty() ? 0.0 : ranked.front().stats.std_error;
+      searched.push_back(run);
+      searched_picks.push_back(pick);
       out.runs.push_back(run);
+      if (spec.validate) {
+        StrategyRun v = run;
+        v.strategy = name + ", validated";
+        v.simulated_seconds += validation_seconds;
+        v.runs += validation_runs;
+        if (const std::optional<Answer> a = validated_answer(records, spec.validate->confidence)) {
+          v.true_score = truth_of(a->point);
+          v.regret = (out.true_best - v.true_score) / out.true_best;
+          v.claimed = a->claimed;
+          v.claimed_se = a->claimed_se;
+          v.convergence.emplace_back(v.simulated_seconds, v.true_score);
+          validated_picks.push_back(a->point);
+        } else {
+          validated_picks.push_back(pick);
+        }
+        validated.push_back(v);
+        out.runs.push_back(v);
+      }
     }
-    StrategySummary s;
-    s.strategy = name;
-    std::vector<double> cost, regret, score;
-    for (const StrategyRun& r : mine) {
-      cost.push_back(100 * r.simulated_seconds / out.replicated_grid_seconds);
-      regret.push_back(r.regret);
-      score.push_back(r.true_score);
-    }
-    s.cost_pct = engine::median(cost);
-    s.median_regret = engine::median(regret);
-    s.true_score = engine::median(score);
-    if (mine.size() >= 2) {
-      const std::set<std::string> a(mine[0].top5.begin(), mine[0].top5.end());
-      for (const std::string& k : mine[1].top5) s.top5_overlap += a.count(k) ? 1 : 0;
-    }
-    out.summaries.push_back(s);
+    out.summaries.push_back(
+        summarise(name, searched, out.replicated_grid_seconds, out.true_best, true_se, searched_picks));
+    if (!validated.empty())
+      out.summaries.push_back(summarise(name + ", validated", validated, out.replicated_grid_seconds,
+                                        out.true_best, true_se, validated_picks));
   }
   return out;
 }
@@ -177,7 +367,11 @@ nlohmann::json to_json(const SearchBenchResult& r) {
                           {"cost_pct_of_replicated_grid", s.cost_pct},
                           {"median_regret", s.median_regret},
                           {"median_true_score", s.true_score},
-                          {"top5_overlap_of_two_seeds", s.top5_overlap}});
+                          {"top5_overlap_of_two_seeds", s.top5_overlap},
+                          {"median_claimed_over_true", s.claim_ratio},
+                          {"claims_within_2se", s.claims_within_2se},
+                          {"seeds", s.seeds},
+                          {"two_seeds_within_10pct_of_best", s.two_seeds_near_top}});
   nlohmann::json runs = nlohmann::json::array();
   for (const StrategyRun& x : r.runs)
     runs.push_back({{"strategy", x.strategy},
@@ -186,8 +380,11 @@ nlohmann::json to_json(const SearchBenchResult& r) {
                     {"runs", x.runs},
                     {"true_score", x.true_score},
                     {"regret", x.regret},
+                    {"claimed", x.claimed},
+                    {"claimed_std_error", x.claimed_se},
                     {"top5", x.top5}});
-  return {{"true_best", r.true_best},
+  return {{"space", r.space},
+          {"true_best", r.true_best},
           {"true_best_point", r.true_best_point},
           {"replicated_grid_seconds", r.replicated_grid_seconds},
           {"strategies", strategies},

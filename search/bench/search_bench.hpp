@@ -1,11 +1,18 @@
 #pragma once
 // `gaitsweep bench --suite search`: how well each search strategy finds the best point of a space whose
-// ground truth is known. The space: pace with both trackers (joint + Cartesian PD, the seed grid's
-// controller), 5 s runs, a 3 x 3 x 3 sub-grid of the seed's ranges of g_c, h and d_step. Its truth (every
-// point over 16 independent CPG starts, standard error below 1 % of the score) ships in
-// search/bench/pace_both_truth.json; `--regenerate-truth FILE` recomputes it. Every strategy runs under
-// several seeds; per strategy: simulated seconds (as % of the replicated grid's), the true score of the
-// candidate it reports, its regret against the true best, and the top-5 overlap between two seeds.
+// ground truth is known, on two spaces.
+//  - easy: pace with both trackers (joint + Cartesian PD, the seed grid's controller), 5 s runs, a 3 x 3 x 3
+//    sub-grid of the seed's ranges of g_c, h and d_step; its truth (every point over 16 independent CPG
+//    starts, standard error below 1 % of the score) ships in search/bench/pace_both_truth.json. Even the
+//    one-run grid finds its best: it cannot tell a good strategy from a lucky one.
+//  - hard: trot with both trackers, 10 s runs, 324 points of the seed's ranges of g_c, h, d_step, w and
+//    alpha; a point's runs spread by tens of objective units, many points lie near the best. Its truth
+//    (16 CPG starts per point, then 176 more for the top 10 by pooled mean) ships in
+//    search/bench/trot_both_hard_truth.json.
+// `--regenerate-truth FILE [--space hard]` recomputes a truth. Every strategy runs under several seeds; per
+// strategy, as the search ends and (for a validated one) after its validation stage: simulated seconds (as %
+// of the 16-replicate grid's), the true score of the candidate it reports and its regret against the true
+// best, the score it claims against the true one, and whether two seeds' picks are both near the top.
 
 #include <filesystem>
 #include <string>
@@ -17,47 +24,61 @@
 
 namespace gaitsweep::search {
 
-/// The benchmark space as a search specification (without a strategy).
-[[nodiscard]] nlohmann::json search_bench_space();
+/// The benchmark spaces' names: "easy", "hard".
+[[nodiscard]] std::vector<std::string> search_bench_space_names();
+/// A benchmark space as a search specification (without a strategy). Throws ConfigError for an unknown name.
+[[nodiscard]] nlohmann::json search_bench_space(const std::string& name = "easy");
 
-/// The truth: every point of the space over `replicates` CPG starts (seeds 1000 + k, apart from every
-/// strategy's). {"replicates", "points": [{"point", "mean", "std_error", "fall_rate"}], "best", "seconds"}.
-[[nodiscard]] nlohmann::json compute_search_truth(const sim::A1Model& model, std::uint64_t replicates,
-                                                  int threads, const std::filesystem::path& scratch);
+/// The truth: every point of the space over `replicates` CPG starts (base seed 1000, apart from every
+/// strategy's), then the `top` best by mean over `top_replicates` more (base seed 2000), pooled.
+/// {"replicates", "points": [{"point", "runs", "mean", "std_error", "fall_rate"}], "best", "best_point",
+/// "wall_seconds", "command"}.
+[[nodiscard]] nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
+                                                  std::uint64_t replicates, std::size_t top,
+                                                  std::uint64_t top_replicates, int threads,
+                                                  const std::filesystem::path& scratch);
 
-/// The shipped truth (search/bench/pace_both_truth.json).
-[[nodiscard]] nlohmann::json shipped_search_truth();
+/// The shipped truth of a space (search/bench/*_truth.json).
+[[nodiscard]] nlohmann::json shipped_search_truth(const std::string& space = "easy");
 
 struct StrategyRun {
   std::string strategy;
   std::uint64_t seed = 0;
   double simulated_seconds = 0;  ///< sum of every run's simulated time (settling excluded)
   std::size_t runs = 0;
-  double true_score = 0;                               ///< the truth's mean at the point the strategy reports
-  double regret = 0;                                   ///< (true best - true_score) / true best
+  double true_score = 0;  ///< the truth's mean at the point the strategy reports
+  double regret = 0;      ///< (true best - true_score) / true best
+  double claimed = 0;     ///< the score it reports for its pick (search-time score, or validated mean)
+  double claimed_se = 0;  ///< the standard error of that claim (0 for one run)
   std::vector<std::string> top5;                       ///< the strategy's own top 5 points (as JSON text)
   std::vector<std::pair<double, double>> convergence;  ///< (simulated seconds, true score of its pick)
 };
 
 struct StrategySummary {
   std::string strategy;
-  double cost_pct = 0;       ///< median simulated seconds, % of the replicated grid's (16 replicates)
-  double median_regret = 0;  ///< over seeds
-  double true_score = 0;     ///< median over seeds
-  int top5_overlap = 0;      ///< points shared by the top 5 of the first two seeds
+  double cost_pct = 0;        ///< median simulated seconds, % of the replicated grid's (16 replicates)
+  double median_regret = 0;   ///< over seeds
+  double true_score = 0;      ///< median over seeds
+  int top5_overlap = 0;       ///< points shared by the top 5 of the first two seeds
+  double claim_ratio = 0;     ///< median over seeds of claimed / true score of the pick
+  int claims_within_2se = 0;  ///< seeds whose claim lies within 2 standard errors (claim's and truth's)
+  int seeds = 0;
+  bool two_seeds_near_top = false;  ///< the first two seeds' picks both within 10 % of the true best
 };
 
 struct SearchBenchResult {
   double true_best = 0;
   std::string true_best_point;
-  double replicated_grid_seconds = 0;  ///< 27 points x 16 replicates x 5 s
+  std::string space;
+  double replicated_grid_seconds = 0;  ///< points x 16 replicates x the duration
   std::vector<StrategyRun> runs;
   std::vector<StrategySummary> summaries;
 };
 
-/// Runs every strategy under `seeds` seeds (folders under `scratch`) on `threads` threads.
-[[nodiscard]] SearchBenchResult run_search_bench(const sim::A1Model& model, const nlohmann::json& truth,
-                                                 int seeds, int threads,
+/// Runs every strategy of the space under `seeds` seeds (folders under `scratch`) on `threads` threads. A
+/// validated strategy gives two rows: "X" as its search ends (today's answer) and "X, validated".
+[[nodiscard]] SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
+                                                 const nlohmann::json& truth, int seeds, int threads,
                                                  const std::filesystem::path& scratch);
 
 [[nodiscard]] nlohmann::json to_json(const SearchBenchResult& r);

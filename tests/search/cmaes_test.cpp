@@ -72,28 +72,3 @@ TEST(Cmaes, IsDeterministicForASeed) {
 
 }  // namespace
 }  // namespace gaitsweep::search
-
-#include "search/bench/search_bench.hpp"
-
-namespace gaitsweep::search {
-namespace {
-
-// The shipped ground truth of `bench --suite search` is the space's: every point once, its best the maximum.
-TEST(SearchBench, TheShippedTruthCoversTheSpaceAndNamesItsBest) {
-  const nlohmann::json t = shipped_search_truth();
-  ASSERT_EQ(t["points"].size(), 27u);
-  EXPECT_EQ(t["replicates"], 16);
-  EXPECT_EQ(t["space"], search_bench_space());
-  double best = -1e300;
-  std::string best_point;
-  for (const nlohmann::json& p : t["points"])
-    if (p["mean"].get<double>() > best) {
-      best = p["mean"].get<double>();
-      best_point = p["point"].dump();
-    }
-  EXPECT_DOUBLE_EQ(t["best"].get<double>(), best);
-  EXPECT_EQ(t["best_point"], best_point);
-}
-
-}  // namespace
-}  // namespace gaitsweep::search

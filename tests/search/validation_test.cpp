@@ -10,6 +10,7 @@
 
 #include "engine/records/results_log.hpp"
 #include "engine/records/validation.hpp"
+#include "gaits/random.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/merge.hpp"
@@ -86,6 +87,34 @@ TEST(ValidationVerdict, PairedReplicatesSeparateWhatTheSpreadHides) {
   // The round eliminates nobody there; with the better one the leader beats the preset and the other.
   EXPECT_TRUE(engine::beaten_by_leader({inc, same}, 0.95).empty());
   EXPECT_EQ(engine::beaten_by_leader({inc, better, same}, 0.95), (std::vector<std::size_t>{0, 2}));
+}
+
+// Whatever the runs: the answer is the incumbent, or a contender whose paired mean over the incumbent's
+// replicates is higher (so a search never recommends something worse than the preset on the same starts).
+TEST(ValidationVerdict, TheAnswerIsNeverBelowThePresetOnTheSameReplicates) {
+  gaits::SplitMix64 rng(7);
+  int replaced = 0;
+  for (int trial = 0; trial < 500; ++trial) {
+    std::vector<Contender> c;
+    const std::size_t n = 2 + static_cast<std::size_t>(rng.uniform(0, 14));
+    for (std::size_t i = 0; i < 4; ++i) {
+      Contender x{.point = i, .incumbent = i == 3, .objectives = {}, .falls = 0};
+      const double level = rng.uniform(100, 200), spread = rng.uniform(0, 60);
+      for (std::size_t k = 0; k < n; ++k) x.objectives.push_back(level + rng.uniform(-spread, spread));
+      c.push_back(x);
+    }
+    const engine::ValidationVerdict v = engine::validation_verdict(c, 0.95);
+    ASSERT_TRUE(v.incumbent);
+    if (v.preset_stands) {
+      EXPECT_EQ(v.recommended, 3u);
+      continue;
+    }
+    ++replaced;
+    EXPECT_GT(engine::paired_difference(c[v.recommended].objectives, c[3].objectives, 0.95).low, 0.0);
+    EXPECT_GT(v.best.mean, engine::mean_interval(c[3].objectives, 0.95).mean);
+  }
+  EXPECT_GT(replaced, 50);  // both outcomes occur
+  EXPECT_LT(replaced, 450);
 }
 
 TEST(ValidationVerdict, AnEliminatedContenderIsNeverTheAnswer) {
