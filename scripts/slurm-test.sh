@@ -80,10 +80,11 @@ SPEC
 
 # 1. An array job of three shards (--shard auto reads SLURM_ARRAY_TASK_ID / _COUNT), then the merge after it
 #    (afterany: a shard with failed runs exits 1 yet is complete; the merge refuses incomplete shards itself).
+#    A shard runs the search alone; the search on the merged folder finds every run and adds the validation.
 array=$(sbatch --parsable --array=0-2 -c 1 -o "$tmp/jobs/shard-%a.out" --wrap \
   "'$gs' search --quiet --threads 1 --spec '$tmp/spec.json' --shard auto --out $tmp/shard-\$SLURM_ARRAY_TASK_ID")
 merge=$(sbatch --parsable --dependency=afterany:"$array" -c 1 -o "$tmp/jobs/merge.out" --wrap \
-  "'$gs' merge --quiet '$tmp/shard-0' '$tmp/shard-1' '$tmp/shard-2' --out '$tmp/merged'")
+  "'$gs' merge --quiet '$tmp/shard-0' '$tmp/shard-1' '$tmp/shard-2' --out '$tmp/merged' && '$gs' search --quiet --threads 1 --spec '$tmp/spec.json' --out '$tmp/merged'")
 # 2. An MPI search: rank 0 logs, the other ranks run (mpirun takes the allocation from Slurm).
 mpi=$(sbatch --parsable -n 3 --overcommit -o "$tmp/jobs/mpi.out" --wrap \
   "mpirun --allow-run-as-root --oversubscribe --bind-to none --mca pml ob1 --mca btl self,vader '$gs' search --quiet --mpi --threads 1 --spec '$tmp/spec.json' --out '$tmp/mpi'")
@@ -105,6 +106,7 @@ for j in "$merge" "$mpi" "$srun_mpi"; do
   fi
 done
 cmp "$tmp/single/results.csv" "$tmp/merged/results.csv"
+cmp "$tmp/single/results.jsonl" "$tmp/merged/results.jsonl"
 cmp "$tmp/single/results.jsonl" "$tmp/mpi/results.jsonl"
 cmp "$tmp/single/results.jsonl" "$tmp/srun/results.jsonl"
 say "the merged array job and both MPI searches equal the single-process search ($(($(wc -l <"$tmp/single/results.jsonl"))) runs)"
