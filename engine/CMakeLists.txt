@@ -24,6 +24,7 @@ add_library(gaitsweep_engine
   segment_metrics.cpp
   rollout.cpp
   run.cpp
+  continuation_store.cpp
   run_result_json.cpp
   records/run_record.cpp
   records/replicate_stats.cpp

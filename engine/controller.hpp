@@ -4,6 +4,7 @@
 // trace columns only it has and the terms of the metrics only it defines. Two exist: the seed's CPG network
 // (engine/cpg_control.hpp) and a learned policy's tracker (engine/rl/policy_control.hpp).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +36,10 @@ class Controller {
   /// The oscillator phases theta_i [rad], for a controller that has them (the segment metrics of a gait
   /// schedule read their lags); none by default.
   [[nodiscard]] virtual std::optional<Eigen::Vector4d> phases() const { return std::nullopt; }
+  /// A copy in the same state, which continues exactly as this one would (a rollout continued from another's
+  /// end state, engine/rollout.hpp); null for a controller that cannot be copied (a run then starts at t =
+  /// 0).
+  [[nodiscard]] virtual std::unique_ptr<Controller> clone() const { return nullptr; }
 };
 
 }  // namespace gaitsweep::engine

@@ -29,6 +29,9 @@ class CpgControl final : public Controller {
   [[nodiscard]] std::vector<std::string> trace_columns() const override;
   void append_trace(std::string& row) const override;
   [[nodiscard]] std::optional<Eigen::Vector4d> phases() const override { return cpg_.cpg_state().theta; }
+  [[nodiscard]] std::unique_ptr<Controller> clone() const override {
+    return std::make_unique<CpgControl>(*this);
+  }
 
   [[nodiscard]] const gaits::CpgController& cpg() const { return cpg_; }
 

@@ -2,7 +2,8 @@
 
 namespace gaitsweep::engine {
 
-LocalExecutor::LocalExecutor(const sim::A1Model& model, int threads) : model_(model), scheduler_(threads) {}
+LocalExecutor::LocalExecutor(const sim::A1Model& model, int threads, bool continue_runs)
+    : model_(model), scheduler_(threads, continue_runs) {}
 
 std::vector<std::optional<RunResult>> LocalExecutor::run(const std::vector<Scenario>& batch,
                                                          const std::atomic<bool>* stop) {

@@ -29,8 +29,9 @@ class Executor {
 /// Runs on this machine's cores, one world per run.
 class LocalExecutor final : public Executor {
  public:
-  /// `model` must outlive the executor. threads <= 0 means every core.
-  LocalExecutor(const sim::A1Model& model, int threads);
+  /// `model` must outlive the executor. threads <= 0 means every core. With `continue_runs`, a run continues
+  /// an earlier one's end state where it can (engine/continuation_store.hpp; same results).
+  LocalExecutor(const sim::A1Model& model, int threads, bool continue_runs = true);
   [[nodiscard]] std::vector<std::optional<RunResult>> run(const std::vector<Scenario>& batch,
                                                           const std::atomic<bool>* stop) override;
   [[nodiscard]] int workers() const override { return scheduler_.threads(); }

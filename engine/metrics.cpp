@@ -14,7 +14,7 @@ double objective_eq16(const ObjectiveWeights& w, double w_fb, double o_bv, doubl
 
 MetricsRecorder::MetricsRecorder(const Scenario& scenario, const ControllerTerms& terms,
                                  const sim::SimState& start, double torque_limit)
-    : scenario_(scenario),
+    : scenario_(&scenario),
       dt_(scenario.dt),
       torque_limit_(torque_limit),
       x0_(start.p_world_base),
@@ -130,8 +130,8 @@ RunResult MetricsRecorder::finish(const sim::SimState& last) const {
   if (r.stance_time && r.swing_time) r.period_T = *r.stance_time + *r.swing_time;
   if (ratio_legs == 4) r.duty_ratio = ratio_sum / 4;
 
-  r.cot_mass = scenario_.cot.mass;
-  r.cot_g = scenario_.cot.g;
+  r.cot_mass = scenario_->cot.mass;
+  r.cot_g = scenario_->cot.g;
   r.energy = power_sum_ * dt_;
   r.mean_power = steps_ > 0 ? power_sum_ / n : 0.0;
   if (r.v_base > 1e-9) r.cot = r.mean_power / (r.cot_mass * r.cot_g * r.v_base);  // eq. 27
@@ -146,12 +146,12 @@ RunResult MetricsRecorder::finish(const sim::SimState& last) const {
   r.o_bv = r.v_base;
   r.o_fw = r.displacement_x;
   r.o_fb = static_cast<double>(synchronous_);
-  r.w_fb = groups_.empty() ? 0.0 : scenario_.objective.w_fb;  // eq. 17
+  r.w_fb = groups_.empty() ? 0.0 : scenario_->objective.w_fb;  // eq. 17
   r.fallen_eq18 = eq18_time_ >= 0;
   if (r.fallen_eq18) r.eq18_time = eq18_time_;
   r.w_fall = r.fallen_eq18 ? 0.0 : 1.0;  // eq. 18
   r.objective =
-      r.w_fall == 0.0 ? 0.0 : objective_eq16(scenario_.objective, r.w_fb, r.o_bv, r.o_fw, r.o_fb, r.w_fall);
+      r.w_fall == 0.0 ? 0.0 : objective_eq16(scenario_->objective, r.w_fb, r.o_bv, r.o_fw, r.o_fb, r.w_fall);
 
   r.fallen = fall_time_ >= 0;
   if (r.fallen) r.fall_time = fall_time_;

@@ -26,6 +26,10 @@ class MetricsRecorder {
 
   [[nodiscard]] RunResult finish(const sim::SimState& last) const;
 
+  /// Reads its constants (eq. 27's, eq. 16's weights) from `scenario` from now on: a rollout continued from
+  /// another's end state carries that one's recorder over (engine/rollout.hpp).
+  void rebind(const Scenario& scenario) { scenario_ = &scenario; }
+
  private:
   struct ContactRun {
     bool state = false;
@@ -35,7 +39,7 @@ class MetricsRecorder {
     int stance_count = 0, swing_count = 0;
   };
 
-  const Scenario& scenario_;
+  const Scenario* scenario_;
   double dt_;
   double torque_limit_;
   Eigen::Vector3d x0_;

@@ -55,6 +55,13 @@ std::vector<std::string> preset_names() {
   return names;
 }
 
+std::optional<std::string> gait_variant(std::string_view preset, std::string_view variant) {
+  const std::string own = std::string(preset.substr(0, preset.find('/'))) + "/" + std::string(variant);
+  const std::vector<std::string> names = preset_names();
+  if (std::find(names.begin(), names.end(), own) == names.end()) return std::nullopt;
+  return own;
+}
+
 gaits::GaitParams preset_params(std::string_view name) {
   const Located at = locate(name);
   gaits::GaitParams p;

@@ -2,6 +2,7 @@
 // The seed's parameter sets for the six gaits (engine/presets/*.json, embedded at build time), by name:
 // "trot" (the hand-modified set the seed's tables use), "trot/grid-best", "trot/fast", "trot/slow", ...
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -16,6 +17,10 @@ namespace gaitsweep::engine {
 
 /// Every preset name, "gait" and "gait/variant", sorted.
 [[nodiscard]] std::vector<std::string> preset_names();
+
+/// The preset `variant` of the gait a preset name starts with ("trot/grid-best", "hand" -> "trot/hand"), when
+/// there is one.
+[[nodiscard]] std::optional<std::string> gait_variant(std::string_view preset, std::string_view variant);
 
 /// The parameters of a preset. Throws ConfigError listing the known names.
 [[nodiscard]] gaits::GaitParams preset_params(std::string_view name);

@@ -8,9 +8,15 @@
 //   r.start();                      // build -> settle 1 s -> t = 0
 //   while (!r.finished()) r.step();  // sense -> controller -> clip -> step -> measure
 //   RunResult result = r.metrics();
+//
+// At each of the scenario's checkpoints the world is restored from its own snapshot, so from there the run
+// depends on its state alone; a rollout that ends at a checkpoint can hand that state (RolloutState) to one
+// of the same scenario with a longer duration, which resumes there instead of simulating the start again
+// and runs bit for bit as it would have from t = 0.
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include "engine/controller.hpp"
 #include "engine/metrics.hpp"
@@ -23,6 +29,16 @@
 #include "sim/physics_world.hpp"
 
 namespace gaitsweep::engine {
+
+/// A rollout's state at the end of a run that stops at one of its checkpoints (or that eq. 18 stopped
+/// before it): everything a longer rollout of the same scenario needs to go on from there.
+struct RolloutState {
+  std::unique_ptr<sim::WorldSnapshot> world;
+  std::unique_ptr<Controller> controller;
+  MetricsRecorder metrics;
+  gaits::ControllerInput in;
+  long k = 0;  ///< control steps done
+};
 
 class Rollout {
  public:
@@ -42,6 +58,15 @@ class Rollout {
   /// world), then starts the clock, the controller and the metrics at t = 0. A settling that blows up
   /// finishes the rollout as failed.
   void start();
+  /// Instead of start(): goes on from another rollout's end state (suspend()) of this scenario with a
+  /// shorter duration, restoring its world at the checkpoint it stopped at. The caller matches the
+  /// scenarios (engine/continuation_store.hpp). Throws std::logic_error with a trace, or after start().
+  void resume(RolloutState state);
+  /// The end state for a longer rollout of this scenario, when this one finished at a checkpoint (or eq. 18
+  /// stopped it first, with stop_on_fall) and its controller can be copied; none for a failed run, a
+  /// schedule's or a traced one. Call once finished; the rollout keeps its metrics.
+  [[nodiscard]] std::optional<RolloutState> suspend() const;
+
   /// One control step: sense -> controller update -> clip -> step -> measure.
   void step();
   /// One control step with an output computed elsewhere instead of the controller's (tests: a broken
@@ -74,6 +99,11 @@ class Rollout {
   void require_running() const;
   /// Starts or ends the scenario's push before the step that begins or ends it.
   void apply_push();
+  void apply_push_force();
+  /// At a checkpoint: the world restored from its own snapshot (its contact cache dropped), the push force
+  /// set again if one acts now.
+  void restore_at_checkpoint(const sim::WorldSnapshot& snapshot);
+  void before_step();
   void after_step(const gaits::ControllerOutput& out, std::optional<sim::SimFailure> failure);
 
   Scenario scenario_;
@@ -90,6 +120,8 @@ class Rollout {
   long k_ = 0;
   long total_ = 0;
   long push_begin_ = -1, push_end_ = -1;  ///< the steps the push acts in: [begin, end)
+  std::vector<long> checkpoints_;         ///< the steps the scenario's checkpoints fall on
+  std::size_t next_checkpoint_ = 0;       ///< the first of them not passed yet
   std::optional<RunResult> failure_;
 };
 

@@ -56,6 +56,10 @@ struct RunResult {
   std::string failure;  ///< reason when status == failed
   double t_end = 0.0;   ///< simulated time reached [s]
   long steps = 0;
+  /// Of `steps`, those taken over from an earlier run's end state instead of simulated again
+  /// (engine/continuation_store.hpp). Not a result: never written, so a continued run's record is the same
+  /// as a re-simulated one's.
+  long continued_steps = 0;
 
   // Motion of the trunk origin.
   Eigen::Vector3d x0 = Eigen::Vector3d::Zero(), xf = Eigen::Vector3d::Zero();  ///< [m]

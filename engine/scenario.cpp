@@ -21,6 +21,13 @@ void validate(const Scenario& s) {
                         " s is not before the run's end (duration = " + std::to_string(s.duration) +
                         " s); give the run a longer duration");
   }
+  for (std::size_t i = 0; i < s.checkpoints.size(); ++i) {
+    const double t = s.checkpoints[i];
+    if (!(t > (i == 0 ? 0.0 : s.checkpoints[i - 1])) || t > s.duration + 0.5 * s.dt)
+      throw ConfigError(
+          "checkpoints[" + std::to_string(i) + "] = " + std::to_string(t) +
+          " s is invalid; expected increasing times in (0, duration = " + std::to_string(s.duration) + " s]");
+  }
   for (const ScenarioField& f : scenario_fields())
     if (f.kind == FieldKind::real || f.kind == FieldKind::whole)
       gaits::require_in_range(f.key, f.get(s).get<double>(), f.min, f.max, f.unit);

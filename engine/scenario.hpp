@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "gaits/gait_params.hpp"
 #include "gaits/gait_schedule.hpp"
@@ -59,6 +60,12 @@ struct Scenario {
   Push push;
   int solver_iterations = 300;
   double duration = 10.0;  ///< simulated seconds after the 1 s settling [s]
+  /// Times [s], increasing, in (0, duration], at which the run restores its world from its own snapshot: from
+  /// there its physics depends on the state alone (no contact cache carried over), so a run of the same
+  /// scenario with a longer duration can continue from this one's state there instead of re-simulating it
+  /// (engine/continuation_store.hpp). One at the duration keeps the end state for such a run. Successive
+  /// halving sets its rungs' durations; empty elsewhere.
+  std::vector<double> checkpoints;
   double dt = 0.001;       ///< [s]
   std::uint64_t seed = 0;  ///< CPG initial amplitudes, terrain and payload draws
   /// Replicate k > 0 of a search point: the CPG's initial amplitudes come from an independent stream

@@ -127,6 +127,26 @@ const gaits::FieldTable<Scenario, json>& scenario_fields() {
        .cli = true,
        .get = [](const Scenario& s) { return json(s.duration); },
        .set = [](Scenario& s, const json& v) { s.duration = v.get<double>(); }},
+      {.key = "checkpoints",
+       .kind = FieldKind::object,
+       .unit = "s",
+       .help = "times at which the run restores its world from its own snapshot, so a longer run can "
+               "continue from there (successive halving's rungs): increasing, in (0, duration]",
+       .written = [](const Scenario& s) { return !s.checkpoints.empty(); },
+       .get = [](const Scenario& s) { return json(s.checkpoints); },
+       .set =
+           [](Scenario& s, const json& v) {
+             if (!v.is_array())
+               throw ConfigError("checkpoints = " + v.dump() + " is invalid; expected an array of times [s]");
+             std::vector<double> times;
+             for (const json& t : v) {
+               if (!t.is_number() || !(t.get<double>() > (times.empty() ? 0.0 : times.back())))
+                 throw ConfigError("checkpoints = " + v.dump() +
+                                   " is invalid; expected increasing times > 0 [s]");
+               times.push_back(t.get<double>());
+             }
+             s.checkpoints = std::move(times);
+           }},
       {.key = "dt",
        .unit = "s",
        .min = 1e-5,

@@ -12,8 +12,10 @@
 
 namespace gaitsweep::engine {
 
-Scheduler::Scheduler(int threads)
-    : threads_(threads > 0 ? threads : tbb::info::default_concurrency()), arena_(threads_) {}
+Scheduler::Scheduler(int threads, bool continue_runs)
+    : threads_(threads > 0 ? threads : tbb::info::default_concurrency()),
+      arena_(threads_),
+      continue_runs_(continue_runs) {}
 
 void Scheduler::for_each(std::size_t n, const std::function<void(std::size_t)>& body) const {
   arena_.execute([&] {
@@ -37,7 +39,8 @@ std::vector<RunResult> Scheduler::run_batch(const sim::A1Model& model, const std
     if (stop && stop->load(std::memory_order_relaxed)) return;
     const auto t0 = std::chrono::steady_clock::now();
     try {
-      results[i] = run_scenario(model, scenarios[i], nullptr, &caches_.local());
+      results[i] = continue_runs_ ? run_continuing(model, scenarios[i], caches_.local(), continuations_)
+                                  : run_scenario(model, scenarios[i], nullptr, &caches_.local());
     } catch (const std::exception& e) {  // one exception must not cancel the whole sweep
       results[i] = failed_run(e.what());
     }

@@ -12,6 +12,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 
+#include "engine/continuation_store.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "engine/world_cache.hpp"
@@ -21,8 +22,9 @@ namespace gaitsweep::engine {
 
 class Scheduler {
  public:
-  /// threads <= 0 means every core.
-  explicit Scheduler(int threads = 0);
+  /// threads <= 0 means every core. With `continue_runs`, a run that can continue another's end state does
+  /// (engine/continuation_store.hpp): the same results, fewer simulated steps.
+  explicit Scheduler(int threads = 0, bool continue_runs = true);
 
   [[nodiscard]] int threads() const { return threads_; }
 
@@ -44,6 +46,8 @@ class Scheduler {
   int threads_;
   mutable tbb::task_arena arena_;                       ///< made once: the cap on this scheduler's threads
   tbb::enumerable_thread_specific<WorldCache> caches_;  ///< per thread, across batches
+  bool continue_runs_;
+  ContinuationStore continuations_;  ///< shared by the threads, across batches
 };
 
 }  // namespace gaitsweep::engine

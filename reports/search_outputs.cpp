@@ -1,6 +1,7 @@
 #include "reports/search_outputs.hpp"
 
 #include <fstream>
+#include <set>
 #include <stdexcept>
 
 #include "engine/file_io.hpp"
@@ -20,9 +21,14 @@ nlohmann::json write_search_outputs(const std::filesystem::path& dir, const engi
     write_candidates_csv(rows, dir / "candidates.csv", spec.dimensions);
     const std::vector<std::optional<CandidateRow>> best = engine::best_candidates(rows, spec.gaits.size());
     summary["candidates"] = rows.size();
-    for (std::size_t g = 0; g < spec.gaits.size(); ++g)
+    std::vector<std::set<std::uint64_t>> points(spec.gaits.size());  // a halving point has a row per rung
+    for (const CandidateRow& r : rows)
+      if (r.gait_index < points.size()) points[r.gait_index].insert(r.candidate);
+    for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
+      summary["by_gait"][g]["candidates"] = points[g].size();
       summary["by_gait"][g]["best_candidate"] =
           best[g] ? engine::to_json(*best[g], spec.score) : nlohmann::json(nullptr);
+    }
   }
   const std::vector<nlohmann::json> validation = validation_summaries(log, spec);
   for (std::size_t g = 0; g < spec.gaits.size() && spec.validation_confidence; ++g)

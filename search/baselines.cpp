@@ -26,11 +26,9 @@ std::vector<Evaluated> evaluate_against_baselines(
     for (const std::string& name : baselines) {
       // "hand" is the gait's own variant (trot/grid-best -> trot/hand); a preset's name ("pronk",
       // "trot/hand") is that preset for every gait.
-      const std::string own = spec.gaits[g].substr(0, spec.gaits[g].find('/')) + "/" + name;
-      const std::vector<std::string> presets = engine::preset_names();
-      const bool variant = name.find('/') == std::string::npos &&
-                           std::find(presets.begin(), presets.end(), own) != presets.end();
-      const std::string preset = variant ? own : name;
+      const std::string preset = name.find('/') == std::string::npos
+                                     ? engine::gait_variant(spec.gaits[g], name).value_or(name)
+                                     : name;
       engine::Scenario s;
       nlohmann::json base = spec.base;
       base["preset"] = preset;

@@ -36,7 +36,18 @@ engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& ga
       s.ground_friction = rng.uniform(spec.vary.friction->first, spec.vary.friction->second);
     if (spec.vary.payload) s.payload_mass = rng.uniform(spec.vary.payload->first, spec.vary.payload->second);
   }
-  if (c.rung) s.duration = *c.rung;
+  if (c.rung) {
+    s.duration = *c.rung;
+    // Every rung restores its world at the earlier rungs' ends, so a survivor continues its run of the rung
+    // before instead of simulating it again (engine/continuation_store.hpp); the last rung keeps no end.
+    if (spec.halving) {
+      const std::vector<double>& d = spec.halving->durations;
+      for (std::size_t k = 0; k + 1 < d.size(); ++k)
+        if (d[k] < s.duration + 0.5 * s.dt) s.checkpoints.push_back(d[k]);
+      std::sort(s.checkpoints.begin(), s.checkpoints.end());
+      s.checkpoints.erase(std::unique(s.checkpoints.begin(), s.checkpoints.end()), s.checkpoints.end());
+    }
+  }
   return s;
 }
 

@@ -30,7 +30,9 @@ struct Candidate {
 /// The candidate's scenario: the gait's base scenario (base_scenario(spec, c.gait_index), or the incumbent's
 /// for an incumbent, whose dimensions stay its own) with every dimension set, its replicate's CPG start and
 /// world draws (spec.vary), its rung's duration. A fresh replicate (engine::kFreshReplicates on) draws the
-/// same world for every point, so the validation's contenders are compared on paired runs.
+/// same world for every point, so the validation's contenders are compared on paired runs. A halving rung's
+/// scenario lists the earlier rungs' durations as its checkpoints, its own among them unless it is the last,
+/// so a survivor continues its previous rung's run (engine/continuation_store.hpp).
 [[nodiscard]] engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& gait_base,
                                             const Candidate& c);
 

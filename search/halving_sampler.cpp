@@ -16,7 +16,7 @@ HalvingSampler::HalvingSampler(const SearchSpec& spec, std::unique_ptr<IndexedSa
 void HalvingSampler::enqueue_rung() {
   for (const std::vector<std::uint64_t>& gait : survivors_)
     for (std::uint64_t p : gait)
-      for (std::uint64_t r = 0; r < spec_.replicates; ++r) {
+      for (std::uint64_t r = 0; r < rung_replicates(spec_, rung_); ++r) {
         Candidate c = points_->point(p);
         c.replicate = r;
         c.rung = spec_.halving->durations[rung_];

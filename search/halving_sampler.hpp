@@ -1,8 +1,10 @@
 #pragma once
 // Multi-fidelity successive halving (search spec "halving"): every point of a fixed set runs at the first
-// duration (with the spec's replicates); the best 1/eta of each gait, by score within that rung, run again at
-// the next duration, and so on to the base's duration. Rungs are synchronous, so the result is
-// deterministic; a fall already ends a run early (eq. 18).
+// duration (with the rung's replicates, halving.replicates); the best 1/eta of each gait, by score within
+// that rung, run again at the next duration, and so on to the base's duration. Rungs are synchronous, so the
+// result is deterministic; a fall already ends a run early (eq. 18). A survivor's run continues its run of
+// the rung before rather than simulating it again (the checkpoints scenario_for sets, continued by the
+// executor: engine/continuation_store.hpp).
 
 #include <memory>
 

@@ -53,15 +53,23 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
     if (r.rung) return "a validation run at rung " + nlohmann::json(*r.rung).dump() + " s";
     if (c.incumbent && !incumbent) return "an incumbent run in a search without an incumbent";
   }
-  const std::uint64_t replicates = spec.race ? spec.race->max_replicates : spec.replicates;
+  std::uint64_t replicates = spec.race ? spec.race->max_replicates : spec.replicates;
+  if (spec.halving)
+    for (std::size_t k = 0; k < spec.halving->durations.size(); ++k)
+      replicates = std::max(replicates, rung_replicates(spec, k));
   if (!validation && r.replicate >= replicates)
     return "replicate " + std::to_string(r.replicate) + " is outside this search (" +
            std::to_string(replicates) + " per point)";
   if (spec.halving && !validation) {
     const std::vector<double>& rungs = spec.halving->durations;
-    if (!r.rung || std::find(rungs.begin(), rungs.end(), *r.rung) == rungs.end())
+    const auto rung = r.rung ? std::find(rungs.begin(), rungs.end(), *r.rung) : rungs.end();
+    if (rung == rungs.end())
       return "rung" + (r.rung ? " " + nlohmann::json(*r.rung).dump() + " s" : std::string(" (none)")) +
              " is not one of this search's halving.durations";
+    const std::uint64_t in_rung = rung_replicates(spec, static_cast<std::size_t>(rung - rungs.begin()));
+    if (r.replicate >= in_rung)
+      return "replicate " + std::to_string(r.replicate) + " is outside rung " +
+             nlohmann::json(*r.rung).dump() + " s (" + std::to_string(in_rung) + " per point)";
   } else if (r.rung) {
     return "rung " + nlohmann::json(*r.rung).dump() + " s in a search without halving";
   }

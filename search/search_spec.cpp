@@ -101,9 +101,7 @@ engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index) {
 std::string incumbent_name(const SearchSpec& s, std::size_t gait_index) {
   const std::string& gait = s.gaits.at(gait_index);
   if (!s.validate || s.validate->incumbent.empty()) return gait;
-  const std::string own = gait.substr(0, gait.find('/')) + "/" + s.validate->incumbent;
-  const std::vector<std::string> presets = engine::preset_names();
-  return std::find(presets.begin(), presets.end(), own) != presets.end() ? own : gait;
+  return engine::gait_variant(gait, s.validate->incumbent).value_or(gait);
 }
 
 std::optional<engine::Scenario> incumbent_scenario(const SearchSpec& s, std::size_t gait_index) {
@@ -332,11 +330,14 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
            }},
       {.key = "halving",
        .kind = FieldKind::object,
-       .help = "successive halving over duration: {durations, eta}",
+       .help = "successive halving over duration: {durations, eta, replicates (per rung; default: the "
+               "spec's)}",
        .written = [](const SearchSpec& s) { return s.halving.has_value(); },
        .get =
            [](const SearchSpec& s) {
-             return nlohmann::json{{"durations", s.halving->durations}, {"eta", s.halving->eta}};
+             nlohmann::json j{{"durations", s.halving->durations}, {"eta", s.halving->eta}};
+             if (!s.halving->replicates.empty()) j["replicates"] = s.halving->replicates;
+             return j;
            },
        .set =
            [](SearchSpec& s, const nlohmann::json& v) {
@@ -355,7 +356,19 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                        h.durations.push_back(d.get<double>());
                      }
                    }},
-                  {"eta", [&](const nlohmann::json& x) { h.eta = positive_count(x, "halving.eta"); }}});
+                  {"eta", [&](const nlohmann::json& x) { h.eta = positive_count(x, "halving.eta"); }},
+                  {"replicates", [&](const nlohmann::json& x) {
+                     if (!x.is_array())
+                       throw ConfigError("halving.replicates = " + x.dump() +
+                                         " is invalid; expected an array of replicates per rung");
+                     for (std::size_t k = 0; k < x.size(); ++k)
+                       h.replicates.push_back(
+                           positive_count(x[k], "halving.replicates[" + std::to_string(k) + "]"));
+                   }}});
+             if (!h.replicates.empty() && h.replicates.size() != h.durations.size())
+               throw ConfigError("halving.replicates has " + std::to_string(h.replicates.size()) +
+                                 " entries; expected one per duration (" +
+                                 std::to_string(h.durations.size()) + ")");
              if (h.durations.empty()) throw ConfigError("halving needs \"durations\", e.g. [2.5, 5, 10]");
              if (h.eta < 2)
                throw ConfigError("halving.eta = " + std::to_string(h.eta) + " is invalid; expected eta >= 2");
@@ -530,6 +543,11 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
       throw ConfigError(where + ": validate.incumbent " + incumbent_name(s, g) + ": " + e.what());
     }
   return s;
+}
+
+std::uint64_t rung_replicates(const SearchSpec& s, std::size_t rung) {
+  if (s.halving && rung < s.halving->replicates.size()) return s.halving->replicates[rung];
+  return s.replicates;
 }
 
 nlohmann::json to_json(const SearchSpec& s) {

@@ -8,7 +8,7 @@
 //    "replicates": 4, "score": "mean" | "median" | "cvar" | "min",
 //    "vary": {"terrain": true, "friction": [0.8, 1.2], "payload": [0, 3]},
 //    "race": {"min_replicates": 2, "max_replicates": 16, "eta": 2},
-//    "halving": {"durations": [2.5, 5, 10], "eta": 3},
+//    "halving": {"durations": [2.5, 5, 10], "eta": 3, "replicates": [2, 4, 8]},
 //    "cmaes": {"generations": 20, "popsize": 8, "sigma0": 0.3, "restarts": 1},
 //    "validate": {"top": 4, "replicates": 8, "max_replicates": 32, "confidence": 0.95, "incumbent": "hand"}}
 //
@@ -55,6 +55,9 @@ struct RaceSpec {
 struct HalvingSpec {
   std::vector<double> durations;  ///< increasing [s]; the last is the base's duration
   std::uint64_t eta = 3;
+  /// Replicates per point in each rung (Hyperband's budget of a rung is duration x replicates, so later
+  /// rungs can hold more); empty: the spec's replicates in every rung.
+  std::vector<std::uint64_t> replicates;
 };
 
 /// CMA-ES over the dimensions (mapped to [0, 1], discrete ones rounded to their nearest value).
@@ -118,6 +121,8 @@ struct SearchSpec {
 
 /// The normalised specification (what search.json records and resume compares).
 [[nodiscard]] nlohmann::json to_json(const SearchSpec& s);
+/// The replicates per point of halving rung `rung` (halving.replicates, else the spec's replicates).
+[[nodiscard]] std::uint64_t rung_replicates(const SearchSpec& s, std::size_t rung);
 
 /// The scenario of a gait with the base applied (before any dimension is set).
 [[nodiscard]] engine::Scenario base_scenario(const SearchSpec& s, std::size_t gait_index);

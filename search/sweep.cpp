@@ -12,7 +12,7 @@
 namespace gaitsweep::search {
 
 SweepOutcome run_sweep(const sim::A1Model& model, const SearchSpec& spec, const SweepOptions& opt) {
-  engine::LocalExecutor executor(model, opt.threads);
+  engine::LocalExecutor executor(model, opt.threads, opt.continue_runs);
   return run_sweep(spec, executor, opt);
 }
 
@@ -59,8 +59,15 @@ SweepOutcome run_sweep(const SearchSpec& spec, engine::Executor& executor, const
       outcome.interrupted = true;
       break;
     }
+    const std::vector<engine::Scenario> scenarios = batch.scenarios();
+    std::vector<std::optional<engine::RunResult>> results = executor.run(scenarios, opt.stop);
+    for (std::size_t i = 0; i < results.size(); ++i)
+      if (results[i]) {
+        p.simulated += static_cast<double>(results[i]->steps - results[i]->continued_steps) * scenarios[i].dt;
+        p.continued += static_cast<double>(results[i]->continued_steps) * scenarios[i].dt;
+      }
     const std::vector<engine::RunRecord> fresh =
-        batches.complete(batch, executor.run(batch.scenarios(), opt.stop), &outcome.interrupted);
+        batches.complete(batch, std::move(results), &outcome.interrupted);
     folder.append(fresh);
     for (const engine::RunRecord& r : fresh) note(r);
     for (const BatchEntry& e : batch.entries) p.done += (e.same_as && e.record) ? 1 : 0;

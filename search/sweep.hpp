@@ -27,17 +27,24 @@
 namespace gaitsweep::search {
 
 struct SweepProgress {
-  std::uint64_t done = 0;                   ///< runs of this shard finished so far (resumed ones included)
-  std::optional<std::uint64_t> total;       ///< runs of this shard, when the sampler knows
-  std::uint64_t resumed = 0;                ///< found finished in the log
-  double elapsed = 0.0;                     ///< wall seconds since the start
-  std::uint64_t ran = 0;                    ///< runs executed by this process
+  std::uint64_t done = 0;              ///< runs of this shard finished so far (resumed ones included)
+  std::optional<std::uint64_t> total;  ///< runs of this shard, when the sampler knows
+  std::uint64_t resumed = 0;           ///< found finished in the log
+  double elapsed = 0.0;                ///< wall seconds since the start
+  std::uint64_t ran = 0;               ///< runs executed by this process
+  double simulated = 0.0;              ///< seconds of A1 time this process simulated
+  /// Seconds of A1 time its runs took over from earlier runs' end states instead of simulating them again
+  /// (halving's survivors, engine/continuation_store.hpp).
+  double continued = 0.0;
   std::vector<std::optional<double>> best;  ///< best objective so far per gait (this process and the log)
 };
 
 struct SweepOptions {
   std::filesystem::path out_dir;
   int threads = 0;  ///< for run_sweep(model, ...): 0 = every core
+  /// For run_sweep(model, ...): halving's survivors continue their previous rung's run (the same results;
+  /// false re-simulates them from t = 0, for comparison).
+  bool continue_runs = true;
   Shard shard;
   std::size_t batch_size = 0;                             ///< 0 = 32 runs per worker
   const std::atomic<bool>* stop = nullptr;                ///< set (e.g. by SIGINT) to stop dispatching

@@ -28,13 +28,13 @@ set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
 gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
                engine/params_json_test.cpp engine/scenario_test.cpp engine/scenario_fields_test.cpp
                engine/records/run_record_test.cpp engine/records/results_log_test.cpp engine/folder_lock_test.cpp engine/scheduler_test.cpp
-               engine/world_cache_test.cpp engine/file_io_test.cpp engine/json_input_test.cpp
+               engine/world_cache_test.cpp engine/continuation_store_test.cpp engine/file_io_test.cpp engine/json_input_test.cpp
                engine/rl/rewards_test.cpp engine/rl/observation_test.cpp engine/rl/action_space_test.cpp
                engine/rl/a1_env_test.cpp
                engine/schedule_json_test.cpp engine/segment_metrics_test.cpp engine/records/envelope_cell_test.cpp)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
-gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/sampler_contract_test.cpp search/cmaes_test.cpp
+gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/cmaes_test.cpp
                search/envelope_test.cpp search/validation_test.cpp
                search/search_bench_test.cpp)
 

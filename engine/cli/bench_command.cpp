@@ -76,17 +76,17 @@ int execute(const BenchOptions& o) {
   if (!o.regenerate_truth.empty()) {
     const sim::A1Model model = sim::default_a1_model();
     // The hard space's top 10 (by pooled mean, until they stay the top 10) get 176 more replicates (192 in
-    // all): a standard error near 3 % at the top.
+    // all), then 176 more at a time until each has a standard error of at most 3 % of its mean.
     const bool hard = o.space == "hard";
     const nlohmann::json truth =
-        search::compute_search_truth(model, o.space, 16, hard ? 10 : 0, hard ? 176 : 0, o.threads,
-                                     std::filesystem::path(o.out) / ("truth-runs-" + o.space));
+        search::compute_search_truth(model, o.space, 16, hard ? 10 : 0, hard ? 176 : 0, hard ? 0.03 : 0.0,
+                                     o.threads, std::filesystem::path(o.out) / ("truth-runs-" + o.space));
     engine::write_file(o.regenerate_truth, truth.dump(1) + '\n');
-    std::printf(
-        "wrote %s: %zu points x 16 replicates (the top %d with %d more) in %.0f s; true best %.2f at %s\n",
-        o.regenerate_truth.c_str(), truth["points"].size(), hard ? 10 : 0, hard ? 176 : 0,
-        truth["wall_seconds"].get<double>(), truth["best"].get<double>(),
-        truth["best_point"].get<std::string>().c_str());
+    std::printf("wrote %s: %zu points x 16 replicates%s in %.0f s; true best %.2f at %s\n",
+                o.regenerate_truth.c_str(), truth["points"].size(),
+                hard ? " (the top 10 with 176 more, then 176 more at a time to a 3 % standard error)" : "",
+                truth["wall_seconds"].get<double>(), truth["best"].get<double>(),
+                truth["best_point"].get<std::string>().c_str());
     return kExitOk;
   }
   if (!(o.tolerance >= 0 && o.tolerance < 100))

@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -43,6 +44,7 @@ struct SearchOptions {
   std::uint64_t trials = 0;
   std::string shard = "0/1";
   bool dry_run = false;
+  bool no_continue = false;
   bool quiet = false;
   std::size_t batch = 0;
   bool mpi = false;
@@ -154,6 +156,7 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
   search::SweepOptions opt;
   opt.out_dir = o.out;
   opt.threads = o.threads;
+  opt.continue_runs = !o.no_continue;
   opt.batch_size = o.batch;
   opt.shard = shard;
   opt.stop = &stop_requested();
@@ -212,7 +215,15 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
                  o.out.c_str());
     return kExitInterrupted;
   }
-  return write_search_outputs(o.out, spec, o.quiet);
+  const int code = write_search_outputs(o.out, spec, o.quiet);
+  const search::SweepProgress& p = outcome.progress;
+  if (!o.quiet && spec.halving && p.ran > 0)
+    std::printf(
+        "\nsimulated %.1f s of A1 time; survivors continued %.1f s from their previous rung's runs instead "
+        "of "
+        "simulating them again (%.1f %% fewer)\n",
+        p.simulated, p.continued, 100 * p.continued / std::max(1e-9, p.simulated + p.continued));
+  return code;
 }
 
 }  // namespace
@@ -290,7 +301,7 @@ void print_search_outputs(const std::filesystem::path& dir, const search::Search
                     b["std_error"].get<double>());
       std::printf("%-18s %6llu %10llu %20s %6llu %8.0f%%  %s\n", g["gait"].get<std::string>().c_str(),
                   static_cast<unsigned long long>(g["runs"].get<std::uint64_t>()),
-                  static_cast<unsigned long long>(summary["candidates"].get<std::uint64_t>()), score,
+                  static_cast<unsigned long long>(g["candidates"].get<std::uint64_t>()), score,
                   static_cast<unsigned long long>(b["runs"].get<std::uint64_t>()),
                   100 * b["fall_rate"].get<double>(), point_text(b["point"]).c_str());
     }
@@ -362,6 +373,9 @@ void add_search_command(CLI::App& app, int& exit_code) {
                 "skip the closing validation on fresh replicates (the answer is then the search-time best, "
                 "with the winner's curse of picking the best of many noisy scores); give it again to resume");
   cmd->add_flag("--dry-run", o->dry_run, "print the number of runs and an estimated time, then stop");
+  cmd->add_flag("--no-continue", o->no_continue,
+                "re-simulate successive halving's survivors from t = 0 instead of continuing their previous "
+                "rung's run (the same results; for comparison)");
   cmd->add_flag("--quiet", o->quiet, "no progress output");
   cmd->add_option("--batch", o->batch,
                   "runs dispatched together; results are synced to disk after each batch "

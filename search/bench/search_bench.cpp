@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <set>
+#include <tuple>
 
 #include "engine/config_error.hpp"
 #include "engine/executor.hpp"
@@ -39,6 +41,10 @@ std::vector<std::pair<std::string, nlohmann::json>> strategies(const std::string
         {"grid, 1 run per point", {{"validate", kValidate}}},
         {"halving 2.5/5/10 s x2",
          {{"halving", {{"durations", {2.5, 5.0, 10.0}}, {"eta", 3}}},
+          {"replicates", 2},
+          {"validate", kValidate}}},
+        {"halving 2.5/5/10 s x2/4/8",
+         {{"halving", {{"durations", {2.5, 5.0, 10.0}}, {"eta", 3}, {"replicates", {2, 4, 8}}}},
           {"replicates", 2},
           {"validate", kValidate}}},
         {"race 1..8 replicates",
@@ -106,7 +112,7 @@ nlohmann::json search_bench_space(const std::string& name) {
 
 nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
                                     std::uint64_t replicates, std::size_t top, std::uint64_t top_replicates,
-                                    int threads, const std::filesystem::path& scratch) {
+                                    double top_std_error, int threads, const std::filesystem::path& scratch) {
   nlohmann::json j = search_bench_space(space);
   j["replicates"] = replicates;
   j["base"]["seed"] = 1000;  // CPG starts apart from every strategy's (seeds 0, 1, ...)
@@ -135,36 +141,55 @@ nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string
   pool(o.out_dir / "results.jsonl");
   // The top points again, from other CPG starts: selecting the best of hundreds of noisy means is itself a
   // winner's curse, so the truth needs its replicates where the best candidates are. Repeated until the
-  // `top` best by pooled mean all have them (a point that regresses lets the next one in).
+  // `top` best by pooled mean all have them (a point that regresses lets the next one in); then those of
+  // the top whose standard error is above top_std_error of their mean get `top_replicates` more at a time.
+  auto extend = [&](const std::string& key, std::uint64_t seed, const std::string& prefix) {
+    nlohmann::json t = search_bench_space(space);
+    t["replicates"] = top_replicates;
+    t["base"]["seed"] = seed;
+    t["validate"] = false;
+    const nlohmann::json point = pooled[key].point;
+    std::string folder = prefix;
+    for (nlohmann::json& d : t["dimensions"]) {
+      const std::string name = d["name"].get<std::string>();
+      d["values"] = {point[name]};
+      folder += "_" + name + "=" + point[name].dump();
+    }
+    SweepOptions top_o;
+    top_o.out_dir = scratch / folder;
+    (void)run_sweep(parse_search_spec(t, "search bench truth, top point"), executor, top_o);
+    pool(top_o.out_dir / "results.jsonl");
+  };
   std::set<std::string> extended;
-  for (int round = 0; round < 20 && top_replicates > 0; ++round) {
+  std::map<std::string, std::uint64_t> chunks;  // the extra batches a top point had for its standard error
+  for (int round = 0; round < 100 && top_replicates > 0; ++round) {
     std::vector<std::pair<double, std::string>> by_mean;
     for (const auto& [key, p] : pooled)
       by_mean.emplace_back(engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean).mean, key);
     std::sort(by_mean.begin(), by_mean.end(), [](const auto& a, const auto& b) {
       return a.first != b.first ? a.first > b.first : a.second < b.second;
     });
-    std::vector<std::string> todo;
-    for (std::size_t k = 0; k < top && k < by_mean.size(); ++k)
-      if (!extended.count(by_mean[k].second)) todo.push_back(by_mean[k].second);
-    if (todo.empty()) break;
-    for (const std::string& key : todo) {
-      nlohmann::json t = search_bench_space(space);
-      t["replicates"] = top_replicates;
-      t["base"]["seed"] = 2000;
-      t["validate"] = false;
-      const nlohmann::json point = pooled[key].point;
-      std::string folder = "top";
-      for (nlohmann::json& d : t["dimensions"]) {
-        const std::string name = d["name"].get<std::string>();
-        d["values"] = {point[name]};
-        folder += "_" + name + "=" + point[name].dump();
+    std::vector<std::string> todo, noisy;
+    for (std::size_t k = 0; k < top && k < by_mean.size(); ++k) {
+      const std::string& key = by_mean[k].second;
+      if (!extended.count(key)) {
+        todo.push_back(key);
+        continue;
       }
-      SweepOptions top_o;
-      top_o.out_dir = scratch / folder;
-      (void)run_sweep(parse_search_spec(t, "search bench truth, top point"), executor, top_o);
-      pool(top_o.out_dir / "results.jsonl");
+      const Pooled& p = pooled[key];
+      const engine::ReplicateStats st =
+          engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean);
+      if (top_std_error > 0 && st.std_error > top_std_error * std::abs(st.mean)) noisy.push_back(key);
+    }
+    for (const std::string& key : todo) {
+      extend(key, 2000, "top");
       extended.insert(key);
+    }
+    if (!todo.empty()) continue;
+    if (noisy.empty()) break;
+    for (const std::string& key : noisy) {
+      const std::uint64_t n = chunks[key]++;
+      extend(key, 3000 + n, "more" + std::to_string(n));
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -188,6 +213,7 @@ nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string
           {"replicates", replicates},
           {"top", top},
           {"top_replicates", top_replicates},
+          {"top_std_error", top_std_error},
           {"points", points},
           {"best", best},
           {"best_point", best_point},
@@ -303,6 +329,17 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
       (void)engine::for_each_record_sorted(dir / "results.jsonl",
                                            [&](const engine::RunRecord& r) { records.push_back(r); });
       engine::CandidateAccumulator so_far(spec.gaits);
+      // A halving survivor continues its run of the rung before (engine/continuation_store.hpp): it costs
+      // only the seconds that run did not simulate.
+      std::map<std::tuple<std::uint64_t, std::uint64_t, double>, long> rung_steps;
+      auto continued_steps = [&](const engine::RunRecord& r) -> long {
+        if (!spec.halving || !r.rung) return 0;
+        const std::vector<double>& d = spec.halving->durations;
+        const auto k = std::find(d.begin(), d.end(), *r.rung);
+        if (k == d.begin() || k == d.end()) return 0;
+        const auto before = rung_steps.find({r.candidate, r.replicate, *std::prev(k)});
+        return before == rung_steps.end() ? 0 : before->second;
+      };
       double validation_seconds = 0;
       std::size_t validation_runs = 0;
       for (const engine::RunRecord& r : records) {
@@ -311,7 +348,8 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
           ++validation_runs;
           continue;
         }
-        run.simulated_seconds += static_cast<double>(r.result.steps) * 0.001;
+        run.simulated_seconds += static_cast<double>(r.result.steps - continued_steps(r)) * 0.001;
+        if (r.rung) rung_steps[{r.candidate, r.replicate, *r.rung}] = r.result.steps;
         ++run.runs;
         so_far.add(r);
         const std::optional<engine::CandidateRow> pick =

@@ -30,13 +30,16 @@ namespace gaitsweep::search {
 [[nodiscard]] nlohmann::json search_bench_space(const std::string& name = "easy");
 
 /// The truth: every point of the space over `replicates` CPG starts (base seed 1000, apart from every
-/// strategy's), then the `top` best by mean over `top_replicates` more (base seed 2000), pooled.
-/// {"replicates", "points": [{"point", "runs", "mean", "std_error", "fall_rate"}], "best", "best_point",
-/// "wall_seconds", "command"}.
+/// strategy's), then the `top` best by mean over `top_replicates` more (base seed 2000), pooled, until the
+/// top stays the top; then those of the top whose standard error exceeds `top_std_error` of their mean (0:
+/// none) over `top_replicates` more at a time (base seeds 3000, 3001, ...). Resumable: each batch is a
+/// search folder under `scratch`.
+/// {"replicates", "top", "top_replicates", "top_std_error", "points": [{"point", "runs", "mean",
+/// "std_error", "fall_rate"}], "best", "best_point", "wall_seconds", "command"}.
 [[nodiscard]] nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
                                                   std::uint64_t replicates, std::size_t top,
-                                                  std::uint64_t top_replicates, int threads,
-                                                  const std::filesystem::path& scratch);
+                                                  std::uint64_t top_replicates, double top_std_error,
+                                                  int threads, const std::filesystem::path& scratch);
 
 /// The shipped truth of a space (search/bench/*_truth.json).
 [[nodiscard]] nlohmann::json shipped_search_truth(const std::string& space = "easy");

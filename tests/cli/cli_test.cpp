@@ -221,19 +221,23 @@ TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
   EXPECT_FALSE(fs::exists(out / "results.jsonl"));
 }
 
-TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
-  const fs::path spec = work_dir() / "kill.json";
-  write(spec, kKillSpec);
-  const fs::path whole = work_dir() / "whole";
+// Runs the search of `spec_text` whole, then three times killed with SIGKILL at a random moment (after 1 to
+// `latest` logged lines of its `lines`, plus up to 2 ms) and resumed: each resumed folder has the whole
+// search's results.
+void expect_kills_resume_to_the_same_results(const std::string& name, const char* spec_text,
+                                             std::size_t lines, std::size_t latest, std::uint64_t seed) {
+  const fs::path spec = work_dir() / (name + ".json");
+  write(spec, spec_text);
+  const fs::path whole = work_dir() / (name + "_whole");
   fs::remove_all(whole);
   ASSERT_EQ(gaitsweep("search --spec " + spec.string() + " --out " + whole.string() + " --quiet").code, 0);
   const std::string expected = slurp(whole / "results.csv");
-  ASSERT_EQ(std::count(expected.begin(), expected.end(), '\n'), 33);
+  ASSERT_EQ(static_cast<std::size_t>(std::count(expected.begin(), expected.end(), '\n')), lines + 1);
 
-  gaitsweep::gaits::SplitMix64 rng(26);  // fixed: a failing kill moment replays
+  gaitsweep::gaits::SplitMix64 rng(seed);  // fixed: a failing kill moment replays
   int cut_short = 0;
   for (int attempt = 0; attempt < 3; ++attempt) {
-    const fs::path dir = work_dir() / ("killed" + std::to_string(attempt));
+    const fs::path dir = work_dir() / (name + "_killed" + std::to_string(attempt));
     fs::remove_all(dir);
     const pid_t pid = ::fork();
     if (pid == 0) {
@@ -241,23 +245,38 @@ TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
               "--batch", "2", "--threads", "2", static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    // A random moment: after 1 to 30 logged lines (the search or its validation), plus up to 2 ms into
-    // whatever the search does next (running, or writing a batch: a torn line is part of what resume must
-    // handle).
-    stop_after_lines(pid, dir, 1 + static_cast<std::size_t>(rng.uniform(0, 30)));
+    // A random moment: after some logged lines, plus up to 2 ms into whatever the search does next
+    // (running, or writing a batch: a torn line is part of what resume must handle).
+    stop_after_lines(pid, dir, 1 + static_cast<std::size_t>(rng.uniform(0, static_cast<double>(latest))));
     ::kill(pid, SIGCONT);
     std::this_thread::sleep_for(std::chrono::microseconds(static_cast<int>(rng.uniform(0, 2000))));
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
-    cut_short += logged_lines(dir) < 32 ? 1 : 0;
+    cut_short += logged_lines(dir) < lines ? 1 : 0;
     const Outcome resumed =
         gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
     ASSERT_EQ(resumed.code, 0) << resumed.err;
-    EXPECT_EQ(slurp(dir / "results.csv"), expected) << "attempt " << attempt;
+    EXPECT_EQ(slurp(dir / "results.csv"), expected) << name << ", attempt " << attempt;
   }
-  EXPECT_EQ(cut_short, 3) << "a kill landed after the search had finished";
+  EXPECT_EQ(cut_short, 3) << name << ": a kill landed after the search had finished";
+}
+
+TEST(Cli, SearchKilledAtARandomMomentResumesToTheSameResults) {
+  // 24 runs of the search, then 8 of the validation: the kills span both.
+  expect_kills_resume_to_the_same_results("kill", kKillSpec, 32, 30, 26);
+}
+
+TEST(Cli, HalvingKilledAtARandomMomentResumesToTheSameResults) {
+  // Survivors continue their previous rung's run in memory; a killed search's resume has none of those end
+  // states and simulates them again, to the same results. 18 + 6 + 2 runs over three rungs.
+  expect_kills_resume_to_the_same_results("kill_halving", R"({
+    "base": {"controller": "both", "duration": 2.0, "stop_on_fall": true},
+    "gaits": ["trot"],
+    "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.26, 0.27]}],
+    "replicates": 2, "halving": {"durations": [0.5, 1.0, 2.0], "eta": 3}, "validate": false})",
+                                          26, 24, 27);
 }
 
 TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {

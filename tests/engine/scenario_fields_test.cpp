@@ -85,7 +85,7 @@ TEST(ScenarioFields, TheAcceptedKeysListEveryTopLevelKeyOnce) {
   const std::string keys = accepted_scenario_keys();
   EXPECT_EQ(keys,
             "preset, schedule, backend, terrain, payload, friction, box_height, push, iterations, duration, "
-            "dt, seed, "
+            "checkpoints, dt, seed, "
             "replicate, stop_on_fall, "
             "merge_fixed_links, objective, cot, params");
   std::set<std::string_view> names;

@@ -6,6 +6,8 @@
 #include <atomic>
 #include <filesystem>
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "engine/records/results_log.hpp"
@@ -158,7 +160,24 @@ TEST(ValidationStage, ThreadsAndInterruptionsDoNotChangeIt) {
   whole.out_dir = fresh_dir("whole");
   whole.threads = 1;
   const SweepOutcome w = run_sweep(model(), spec, whole);
-  EXPECT_GE(w.progress.done, 3u + 3 * 3);  // the search, then 2 points and the incumbent on >= 3 replicates
+  // The search's 3 runs, then its 2 best points and the incumbent on 3 fresh replicates each, 6 at most.
+  std::map<std::uint64_t, int> fresh_runs;
+  int searched = 0;
+  (void)engine::for_each_record(whole.out_dir / "results.jsonl", [&](const engine::RunRecord& r) {
+    if (engine::is_validation_run(r))
+      ++fresh_runs[r.candidate];
+    else
+      ++searched;
+  });
+  EXPECT_EQ(searched, 3);
+  ASSERT_EQ(fresh_runs.size(), 3u);
+  EXPECT_EQ(fresh_runs.count(engine::incumbent_point(0)), 1u);
+  for (const auto& [point, runs] : fresh_runs) {
+    EXPECT_GE(runs, 3) << point;
+    EXPECT_LE(runs, 6) << point;
+  }
+  EXPECT_EQ(w.progress.done, 3u + fresh_runs.begin()->second + std::next(fresh_runs.begin())->second +
+                                 fresh_runs.rbegin()->second);
   const std::string reference = testing::slurp(whole.out_dir / "results.jsonl");
 
   SweepOptions cut;
