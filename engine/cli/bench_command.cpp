@@ -286,7 +286,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option(
          "--space", o->space,
          "search suite: easy (pace, 27 points, 5 s: every strategy finds its best) or hard (trot, both "
-         "trackers, 324 points, 10 s: where a winner's curse shows; about 25 min for 3 seeds here)")
+         "trackers, 324 points, 10 s: where a winner's curse shows; under an hour for 3 seeds here)")
       ->check(CLI::IsMember(search::search_bench_space_names()))
       ->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "search suite: seeds per strategy")
@@ -295,7 +295,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option(
       "--regenerate-truth", o->regenerate_truth,
       "recompute the --space's ground truth into FILE, then stop (easy: 27 points x 16 replicates; hard: 324 "
-      "points x 16, the top 10 with 176 more; resumable in --out)");
+      "points x 16, the top 10 with 176 more, then the top 10 to a 3 % standard error, about 35 min; "
+      "resumable in --out)");
   cmd->add_option("--json", o->json_file, "write the figures and checks as JSON (- for one line on stdout)");
   cmd->add_option("--compare", o->compare_file,
                   "a previous --json file: fail when a figure drops beyond --tolerance");

@@ -36,7 +36,7 @@ TEST(SearchBench, TheShippedTruthsCoverTheirSpacesAndNameTheirBest) {
     EXPECT_EQ(t["best_point"], best_point);
     if (std::string(space) != "hard") continue;
     std::sort(by_mean.rbegin(), by_mean.rend());
-    for (std::size_t k = 0; k < 10; ++k) EXPECT_LE(by_mean[k].second, 0.05 * by_mean[k].first) << k;
+    for (std::size_t k = 0; k < 10; ++k) EXPECT_LE(by_mean[k].second, 0.03 * by_mean[k].first) << k;
   }
   EXPECT_THROW((void)search_bench_space("medium"), std::invalid_argument);
 }
