@@ -32,6 +32,7 @@ CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_
   -DGAITSWEEP_SANITIZE=address,undefined -DGAITSWEEP_FUZZ=ON -DGAITSWEEP_BUILD_BENCHMARKS=OFF \
   -DGAITSWEEP_TORCH=OFF >/dev/null
 cmake --build "$build" -j2
+echo "sanitize: build done at ${SECONDS} s"
 ctest --test-dir "$build" --output-on-failure -j2 \
   -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*|SegmentMetrics\.(TheWalkTrotBoundRampRunsItsGaitsWithoutFalling|ASpeedRampAloneKeepsAWalkAWalkWithTegotae))$'
 

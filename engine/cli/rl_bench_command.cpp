@@ -62,6 +62,7 @@ Throughput measure(const sim::A1Model& model, int threads, bool quick, const std
     t.update_s = s.update_seconds;
   };
   (void)engine::rl::train_ppo(envs, c, run);
+  std::filesystem::remove(run.checkpoint);  // a measurement's scratch, not a policy anyone asked for
   return t;
 }
 

@@ -181,6 +181,13 @@ const char* kSmallSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
   "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.27]}],
   "validate": {"top": 1, "replicates": 2, "max_replicates": 2}})";
 
+// Four half-second runs (trot and walk at two g_c), and two others: finished searches for the tests that
+// need one to exist (their folders, owners, logs and reports), not its results.
+const char* kTinySpec = R"({"base": {"duration": 0.5}, "gaits": ["trot", "walk"],
+  "dimensions": [{"name": "g_c", "values": [0.04, 0.05]}]})";
+const char* kOtherTinySpec = R"({"base": {"duration": 0.5}, "gaits": ["trot"],
+  "dimensions": [{"name": "h", "values": [0.25, 0.27]}]})";
+
 // Waits (up to 20 s) until the search writing into `dir` has logged its first run, so that a signal lands
 // mid-search whatever the machine's load.
 std::size_t logged_lines(const fs::path& dir) {
@@ -363,7 +370,11 @@ TEST(Cli, DryRunCountsTheSeedGrid) {
 TEST(Cli, ReportBaselinesAreVariantsOrPresets) {
   const fs::path dir = work_dir() / "baselines";
   fs::remove_all(dir);
-  ASSERT_EQ(gaitsweep("search --preset smoke --quiet --out " + dir.string()).code, 0);
+  write(work_dir() / "baselines.json", kTinySpec);
+  ASSERT_EQ(gaitsweep("search --spec " + (work_dir() / "baselines.json").string() + " --quiet --out " +
+                      dir.string())
+                .code,
+            0);
   const Outcome o =
       gaitsweep("report " + dir.string() + " --baseline pronk --baseline hand --baseline-replicates 2");
   EXPECT_EQ(o.code, 0) << o.err;
@@ -763,7 +774,9 @@ TEST(CliReliability, LinksInAResultsFolderAreRefusedAndTheirTargetsKept) {
   Outcome o = gaitsweep("search --preset smoke --out " + (dir / "dangling").string());
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_FALSE(fs::exists(dir / "nowhere.jsonl"));
-  o = gaitsweep("search --preset smoke --quiet --out " + (dir / "shard").string());
+  write(dir / "tiny.json", kTinySpec);
+  o = gaitsweep("search --spec " + (dir / "tiny.json").string() + " --no-validate --quiet --out " +
+                (dir / "shard").string());
   ASSERT_EQ(o.code, 0) << o.err;
   o = gaitsweep("merge " + (dir / "shard").string() + " --out " + (dir / "dangling").string());
   EXPECT_EQ(o.code, 2) << o.err;
@@ -786,8 +799,17 @@ TEST(CliReliability, LinksInAResultsFolderAreRefusedAndTheirTargetsKept) {
 TEST(CliReliability, CommandsRefuseFoldersOfAnotherKindOrSearch) {
   const fs::path dir = work_dir() / "owners";
   fs::remove_all(dir);
-  ASSERT_EQ(gaitsweep("search --preset smoke --quiet --out " + (dir / "smoke").string()).code, 0);
-  ASSERT_EQ(gaitsweep("search --preset smoke-race --quiet --out " + (dir / "race").string()).code, 0);
+  fs::create_directories(dir);
+  write(dir / "tiny.json", kTinySpec);
+  write(dir / "other.json", kOtherTinySpec);
+  ASSERT_EQ(gaitsweep("search --spec " + (dir / "tiny.json").string() + " --no-validate --quiet --out " +
+                      (dir / "smoke").string())
+                .code,
+            0);
+  ASSERT_EQ(gaitsweep("search --spec " + (dir / "other.json").string() + " --no-validate --quiet --out " +
+                      (dir / "race").string())
+                .code,
+            0);
   const std::string race_log = slurp(dir / "race" / "results.jsonl");
   Outcome o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "race").string());
   EXPECT_EQ(o.code, 2) << o.err;

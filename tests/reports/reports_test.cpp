@@ -324,7 +324,7 @@ namespace {
 // curves.csv: rows round-trip exactly, an empty mean stays empty (never NaN), a torn last line is dropped,
 // and the figure plots the means against the steps.
 TEST(TrainingCurves, RowsRoundTripAndTheFigureHoldsTheMeans) {
-  const std::filesystem::path p = std::filesystem::temp_directory_path() / "gaitsweep_curves_test.csv";
+  const std::filesystem::path p = testing::scratch_dir("curves") / "curves.csv";
   const std::vector<std::string> names = {"policy_loss", "value_loss"};
   CurvesRow a{1, 256, 0, std::nullopt, std::nullopt, {0.1, 2.5}};
   CurvesRow b{2, 512, 7, -3.25, 43.8, {-0.003818076802417636, 1e-300}};

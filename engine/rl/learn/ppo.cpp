@@ -209,10 +209,11 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
     long batches = 0;
     std::vector<std::int64_t> order(static_cast<std::size_t>(M));
     for (std::int64_t i = 0; i < M; ++i) order[static_cast<std::size_t>(i)] = i;
-    for (int epoch = 0; epoch < c.n_epochs; ++epoch) {
+    bool kl_stop = false;
+    for (int epoch = 0; epoch < c.n_epochs && !kl_stop; ++epoch) {
       for (std::size_t i = order.size() - 1; i > 0; --i) std::swap(order[i], order[rng.next() % (i + 1)]);
       const torch::Tensor perm = torch::tensor(order, torch::kInt64);
-      for (long start = 0; start < M; start += c.batch_size) {
+      for (long start = 0; start < M && !kl_stop; start += c.batch_size) {
         const torch::Tensor idx = perm.slice(0, start, std::min(M, start + c.batch_size));
         const torch::Tensor o = f_obs.index_select(0, idx);
         const torch::Tensor a = f_act.index_select(0, idx);
@@ -221,6 +222,12 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
         const auto [mean, v] = ac->forward(o);
         const torch::Tensor logp = gaussian_log_prob(a, mean, ac->log_std);
         const torch::Tensor ratio = torch::exp(logp - f_logp.index_select(0, idx));
+        double kl = 0.0;  // the approximate KL divergence from the collecting policy
+        {
+          torch::NoGradGuard no_grad;
+          kl = ((ratio - 1.0) - torch::log(ratio)).mean().item<double>();
+        }
+        kl_stop = c.target_kl > 0 && kl > 1.5 * c.target_kl;
         const torch::Tensor pg = ppo_policy_loss(ratio, adv, c.clip_range);
         const torch::Tensor v_old = f_val.index_select(0, idx);
         const torch::Tensor v_loss = ppo_value_loss(v, v_old, f_ret.index_select(0, idx), c.clip_range_vf);
@@ -229,16 +236,18 @@ IterationStats train_ppo(engine::rl::VectorEnv& envs, const PpoConfig& c, const 
         const long it = p.iteration + 1;
         require_finite(pg.item<double>(), "policy_loss", it, epoch);
         require_finite(v_loss.item<double>(), "value_loss", it, epoch);
-        opt.zero_grad();
-        loss.backward();
-        require_finite(torch::nn::utils::clip_grad_norm_(ac->parameters(), c.max_grad_norm), "gradient norm",
-                       it, epoch);
-        opt.step();
+        if (!kl_stop) {  // a minibatch that has moved too far is measured, not stepped
+          opt.zero_grad();
+          loss.backward();
+          require_finite(torch::nn::utils::clip_grad_norm_(ac->parameters(), c.max_grad_norm),
+                         "gradient norm", it, epoch);
+          opt.step();
+        }
         torch::NoGradGuard no_grad;
         pg_sum += pg.item<double>();
         v_sum += v_loss.item<double>();
         ent_sum += ent.item<double>();
-        kl_sum += ((ratio - 1.0) - torch::log(ratio)).mean().item<double>();
+        kl_sum += kl;
         clip_sum += (torch::abs(ratio - 1.0) > c.clip_range).to(torch::kFloat32).mean().item<double>();
         ++batches;
       }

@@ -5,13 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 namespace gaitsweep::engine {
 namespace {
 
 std::filesystem::path temp_file(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("gaitsweep_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const auto p = dir / name;
+  const auto p = testing::scratch_dir("results_log") / name;
   std::filesystem::remove(p);
   return p;
 }

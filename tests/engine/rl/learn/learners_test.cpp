@@ -2,6 +2,8 @@
 // here (a point mass pushed to the origin) that PPO and SAC each solve within a fixed budget (a training is
 // the same every time for its seed: tests/cli/train_test.cpp compares whole trainings byte for byte).
 
+#include <stdexcept>
+
 #include <gtest/gtest.h>
 
 #include "engine/rl/learn/advantage.hpp"
@@ -154,6 +156,30 @@ TEST(Learners, PpoPushesThePointMassHome) {
   EXPECT_LT(*first_seen.reward_mean, -5.0);  // the untrained policy
   EXPECT_GT(*s.reward_mean, -2.5) << "PPO did not learn the point mass";
   std::printf("PPO: %.3f -> %.3f\n", *first_seen.reward_mean, *s.reward_mean);
+}
+
+// target_kl ends an update at the first minibatch that has moved too far from the collecting policy: a
+// vanishing target leaves one gradient step per update, which does not learn the point mass; a target
+// above what the updates reach changes nothing, to the last bit.
+TEST(Learners, PpoTargetKlEndsTheUpdateEarly) {
+  PpoConfig c;
+  c.n_steps = 1000;
+  c.batch_size = 100;
+  c.learning_rate = 1e-3;
+  const auto trained = [&](double target_kl, const std::string& name) {
+    PointMass env(4);
+    c.target_kl = target_kl;
+    const IterationStats s = train_ppo(env, c, run_in(name, 20000));
+    if (!s.reward_mean) throw std::logic_error("no episode ended");
+    return *s.reward_mean;
+  };
+  const double none = trained(0.0, "ppo_kl_none");
+  const double tiny = trained(1e-9, "ppo_kl_tiny");
+  const double loose = trained(10.0, "ppo_kl_loose");
+  EXPECT_GT(none, -3.0);
+  EXPECT_LT(tiny, -5.0) << "target_kl did not stop the updates";
+  EXPECT_EQ(loose, none);
+  std::printf("PPO after 20 000 steps, target_kl 0 / 1e-9 / 10: %.3f / %.3f / %.3f\n", none, tiny, loose);
 }
 
 TEST(Learners, SacPushesThePointMassHome) {
