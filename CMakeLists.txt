@@ -18,6 +18,20 @@ option(GAITSWEEP_PYTHON "Build the Python module (python/) when pybind11 and Num
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# Precompiled headers: parsing the standard library, Eigen and nlohmann-json is most of a file's compile time
+# (g++ -ftime-report: "phase parsing" 50-70 % on engine/, search/ and reports/ files), so each target of
+# several files parses them once. GAITSWEEP_PCH=OFF builds without them, which also checks that every file
+# includes what it uses.
+option(GAITSWEEP_PCH "Precompile the standard library, Eigen and nlohmann-json headers per target" ON)
+set(GAITSWEEP_PCH_STD <algorithm> <array> <chrono> <cmath> <cstdint> <filesystem> <fstream> <functional> <map>
+    <memory> <optional> <set> <sstream> <stdexcept> <string> <string_view> <utility> <vector>)
+# gaitsweep_precompile(TARGET [HEADER...]): the standard headers, Eigen and the HEADERs, precompiled for TARGET.
+function(gaitsweep_precompile target)
+  if(GAITSWEEP_PCH)
+    target_precompile_headers(${target} PRIVATE ${GAITSWEEP_PCH_STD} <Eigen/Core> ${ARGN})
+  endif()
+endfunction()
+
 # Checking builds (scripts/sanitize.sh): sanitizers over everything, e.g. -DGAITSWEEP_SANITIZE=address,undefined,
 # and with clang the libFuzzer targets of tests/fuzz (coverage instrumentation in every library).
 set(GAITSWEEP_SANITIZE "" CACHE STRING "sanitizers for every target (e.g. address,undefined); empty for none")

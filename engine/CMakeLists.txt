@@ -59,6 +59,7 @@ target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})
 find_package(Boost 1.74 REQUIRED)
 target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb
                       PRIVATE Boost::headers)
+gaitsweep_precompile(gaitsweep_engine <nlohmann/json.hpp>)
 
 # The MPI executor (Debian's libopenmpi-dev), built when found: gaitsweep search --mpi under mpirun or srun.
 find_package(MPI QUIET COMPONENTS CXX)

@@ -12,3 +12,4 @@ add_library(gaitsweep_gaits
   gait_schedule.cpp)
 target_include_directories(gaitsweep_gaits PUBLIC ${GAITSWEEP_SOURCE_DIR})
 target_link_libraries(gaitsweep_gaits PUBLIC Eigen3::Eigen)
+gaitsweep_precompile(gaitsweep_gaits)

@@ -20,6 +20,7 @@ target_include_directories(gaitsweep_sim PUBLIC ${GAITSWEEP_SOURCE_DIR})
 # tinyxml (urdfdom's own XML parser, Debian libtinyxml-dev) for the checks of sim/urdf_checks.cpp.
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
 target_link_libraries(gaitsweep_sim PUBLIC Eigen3::Eigen PRIVATE PkgConfig::BULLET PkgConfig::URDFDOM PkgConfig::TINYXML)
+gaitsweep_precompile(gaitsweep_sim)
 
 # The MuJoCo backend (Debian's libmujoco-dev), built in when found.
 find_package(mujoco QUIET)

@@ -17,12 +17,14 @@ endfunction()
 set(GAITSWEEP_TEST_LIBS gaitsweep_sim TBB::tbb)
 gaitsweep_test(sim_tests sim/a1_model_test.cpp sim/bullet_world_test.cpp sim/physics_world_test.cpp
                sim/self_collision_test.cpp)
+gaitsweep_precompile(sim_tests <gtest/gtest.h>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits)
 gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_mapping_test.cpp
                gaits/leg_kinematics_test.cpp gaits/vmc_test.cpp gaits/gait_params_test.cpp
                gaits/cpg_controller_test.cpp gaits/pd_control_test.cpp gaits/field_test.cpp
                gaits/gait_schedule_test.cpp)
+gaitsweep_precompile(gaits_tests <gtest/gtest.h>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
 gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
@@ -32,11 +34,13 @@ gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engin
                engine/rl/rewards_test.cpp engine/rl/observation_test.cpp engine/rl/action_space_test.cpp
                engine/rl/a1_env_test.cpp
                engine/schedule_json_test.cpp engine/segment_metrics_test.cpp engine/records/envelope_cell_test.cpp)
+gaitsweep_precompile(engine_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
 gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/cmaes_test.cpp
                search/envelope_test.cpp search/validation_test.cpp
                search/search_bench_test.cpp)
+gaitsweep_precompile(search_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
 gaitsweep_test(cli_tests cli/cli_test.cpp)
