@@ -803,30 +803,30 @@ TEST(CliReliability, CommandsRefuseFoldersOfAnotherKindOrSearch) {
   write(dir / "tiny.json", kTinySpec);
   write(dir / "other.json", kOtherTinySpec);
   ASSERT_EQ(gaitsweep("search --spec " + (dir / "tiny.json").string() + " --no-validate --quiet --out " +
-                      (dir / "smoke").string())
+                      (dir / "one").string())
                 .code,
             0);
   ASSERT_EQ(gaitsweep("search --spec " + (dir / "other.json").string() + " --no-validate --quiet --out " +
-                      (dir / "race").string())
+                      (dir / "other").string())
                 .code,
             0);
-  const std::string race_log = slurp(dir / "race" / "results.jsonl");
-  Outcome o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "race").string());
+  const std::string other_log = slurp(dir / "other" / "results.jsonl");
+  Outcome o = gaitsweep("merge " + (dir / "one").string() + " --out " + (dir / "other").string());
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_TRUE(mentions(o.err, "holds another search")) << o.err;
-  EXPECT_EQ(slurp(dir / "race" / "results.jsonl"), race_log);
-  o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "merged").string());
+  EXPECT_EQ(slurp(dir / "other" / "results.jsonl"), other_log);
+  o = gaitsweep("merge " + (dir / "one").string() + " --out " + (dir / "merged").string());
   ASSERT_EQ(o.code, 0) << o.err;
-  o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "merged").string());
+  o = gaitsweep("merge " + (dir / "one").string() + " --out " + (dir / "merged").string());
   EXPECT_EQ(o.code, 0) << o.err;  // the same search again
-  EXPECT_EQ(slurp(dir / "merged" / "results.jsonl"), slurp(dir / "smoke" / "results.jsonl"));
+  EXPECT_EQ(slurp(dir / "merged" / "results.jsonl"), slurp(dir / "one" / "results.jsonl"));
   fs::create_directories(dir / "training");
   write(dir / "training" / "train.json", "{}");
   o = gaitsweep("search --preset smoke --out " + (dir / "training").string());
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_TRUE(mentions(o.err, "holds a training")) << o.err;
   EXPECT_FALSE(fs::exists(dir / "training" / "results.jsonl"));
-  o = gaitsweep("merge " + (dir / "smoke").string() + " --out " + (dir / "training").string());
+  o = gaitsweep("merge " + (dir / "one").string() + " --out " + (dir / "training").string());
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_TRUE(mentions(o.err, "holds a training")) << o.err;
 }

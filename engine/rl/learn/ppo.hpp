@@ -46,9 +46,9 @@ struct PpoConfig {
   double vf_coef = 0.5;
   double max_grad_norm = 0.5;
   double ent_coef = 0.0;
-  double target_kl =
-      0.0;  ///< stop an update's epochs at a minibatch whose approximate KL divergence from the
-            ///< collecting policy exceeds 1.5 target_kl (stable-baselines3's rule); 0: never
+  /// Stop an update's epochs at a minibatch whose approximate KL divergence from the collecting policy
+  /// exceeds 1.5 target_kl (stable-baselines3's rule); 0: never.
+  double target_kl = 0.0;
   std::vector<int> hidden = {256, 256};  ///< units per hidden layer (tanh)
   NetArch net = NetArch::shared;
   double log_std_init = 0.0;
