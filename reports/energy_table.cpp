@@ -157,6 +157,7 @@ std::string energy_table_markdown(const std::vector<TrainedPolicy>& policies) {
       {"CoT sampled per policy step, stochastic", ""},
       {"falls, deterministic episodes", ""},
       {"falls, stochastic episodes", ""},
+      {"mean episode reward at 2/3 of the training, % of its last", ""},
       {"trained for [policy steps]", ""}};
   for (const auto& [w, list] : cells) {
     const SeedColumn* seed = nullptr;
@@ -188,7 +189,14 @@ std::string energy_table_markdown(const std::vector<TrainedPolicy>& policies) {
           list.empty() ? "- | " : std::to_string(falls) + " of " + std::to_string(episodes) + " | ";
       ++k;
     }
-    rows[8].second += list.empty() ? "- | " : std::to_string(list.front()->env_steps) + " | ";
+    rows[8].second += spread(over(list,
+                                  [](const TrainedPolicy& p) {
+                                    const std::optional<double> r = reward_share_at(p.curves, 2.0 / 3.0);
+                                    return r ? std::optional<double>(100.0 * *r) : std::nullopt;
+                                  }),
+                             1) +
+                      " | ";
+    rows[9].second += list.empty() ? "- | " : std::to_string(list.front()->env_steps) + " | ";
   }
   std::string table = head + "\n" + rule + "\n";
   for (const auto& [name, cells_text] : rows) table += "| " + name + " | " + cells_text + "\n";
@@ -196,7 +204,10 @@ std::string energy_table_markdown(const std::vector<TrainedPolicy>& policies) {
          "Each trained policy played on held-out episodes (10 s on flat ground unless its training said "
          "otherwise), with its deterministic action and with actions drawn as in training (the seed's "
          "authors played theirs so), each episode measured as a run; a cell is the mean ± sd over the "
-         "policies (training seeds) of their means. The seed trained 1.5 million steps per policy.\n\n" +
+         "policies (training seeds) of their means. The seed trained 1.5 million steps per policy and saw "
+         "its "
+         "reward curves plateau by 0.9 M; the reward row says how near each curve was to its end at 2/3 of "
+         "the training (the mean over the last 100 episodes then, against the same at the end).\n\n" +
          table;
 }
 

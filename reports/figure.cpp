@@ -19,6 +19,21 @@ int index_of(Color c) {
   return 2 + static_cast<int>(c);
 }
 
+// The panel's drawn range: the data's, or its fixed y range.
+Extent drawn_extent(const Panel& p) {
+  Extent e = extent(p);
+  if (p.y_range) {
+    e.y_min = p.y_range->first;
+    e.y_max = p.y_range->second;
+  }
+  if (!(e.x_max > e.x_min)) e.x_max = e.x_min + 1;
+  if (!(e.y_max > e.y_min)) {
+    e.y_min -= 0.5;
+    e.y_max += 0.5;
+  }
+  return e;
+}
+
 void draw(plstream& pls, const Figure& f, const std::string& device, const std::string& file) {
   pls.sdev(device.c_str());
   pls.sfnam(file.c_str());
@@ -36,16 +51,7 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
     const Panel& p = f.panels[k];
     pls.adv(0);
     pls.vsta();
-    Extent e = extent(p);
-    if (p.y_range) {
-      e.y_min = p.y_range->first;
-      e.y_max = p.y_range->second;
-    }
-    if (!(e.x_max > e.x_min)) e.x_max = e.x_min + 1;
-    if (!(e.y_max > e.y_min)) {
-      e.y_min -= 0.5;
-      e.y_max += 0.5;
-    }
+    const Extent e = drawn_extent(p);
     const double pad = 0.05 * (e.y_max - e.y_min);
     const bool has_rows = !p.row_names.empty();
     pls.wind(e.x_min, e.x_max, has_rows ? -0.5 : e.y_min - pad,
@@ -110,16 +116,38 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
       std::vector<PLFLT> fzeros(texts.size(), 0.0);
       pls.col0(1);
       pls.legend(&lw, &lh, PL_LEGEND_BACKGROUND | PL_LEGEND_BOUNDING_BOX,
-                 PL_POSITION_TOP | PL_POSITION_RIGHT | PL_POSITION_INSIDE, 0.01, 0.01, 0.08, 0, 1, 1, 0, 0,
-                 static_cast<PLINT>(texts.size()), opts.data(), 1.0, 0.7, 1.6, 0.0, colors.data(),
-                 texts.data(), zeros.data(), zeros.data(), fzeros.data(), fzeros.data(), colors.data(),
-                 styles.data(), widths.data(), symbol_colors.data(), scales.data(), symbol_numbers.data(),
-                 symbols.data());
+                 (legend_corner(p) == LegendCorner::top_right ? PL_POSITION_TOP : PL_POSITION_BOTTOM) |
+                     PL_POSITION_RIGHT | PL_POSITION_INSIDE,
+                 0.01, 0.01, 0.08, 0, 1, 1, 0, 0, static_cast<PLINT>(texts.size()), opts.data(), 1.0, 0.7,
+                 1.6, 0.0, colors.data(), texts.data(), zeros.data(), zeros.data(), fzeros.data(),
+                 fzeros.data(), colors.data(), styles.data(), widths.data(), symbol_colors.data(),
+                 scales.data(), symbol_numbers.data(), symbols.data());
     }
   }
 }
 
 }  // namespace
+
+LegendCorner legend_corner(const Panel& p) {
+  if (!p.row_names.empty()) return LegendCorner::top_right;
+  const Extent e = drawn_extent(p);
+  // The corners a legend of a few lines takes: the right 40 % of the width, the top or bottom 35 %.
+  const double x0 = e.x_max - 0.4 * (e.x_max - e.x_min), dy = 0.35 * (e.y_max - e.y_min);
+  long top = 0, bottom = 0;
+  auto count = [&](double x, double y) {
+    if (!(x >= x0) || !std::isfinite(y)) return;
+    top += y >= e.y_max - dy ? 1 : 0;
+    bottom += y <= e.y_min + dy ? 1 : 0;
+  };
+  for (const Series& s : p.series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) count(s.x[i], s.y[i]);
+  for (const Band& b : p.bands)
+    for (std::size_t i = 0; i < b.x.size() && i < b.lo.size() && i < b.hi.size(); ++i) {
+      count(b.x[i], b.lo[i]);
+      count(b.x[i], b.hi[i]);
+    }
+  return bottom < top ? LegendCorner::bottom_right : LegendCorner::top_right;
+}
 
 Extent extent(const Panel& p) {
   constexpr double inf = std::numeric_limits<double>::infinity();

@@ -55,6 +55,11 @@ struct Extent {
 };
 [[nodiscard]] Extent extent(const Panel& p);
 
+/// Where render() puts a panel's legend: in the upper right corner, unless the series and bands cross it and
+/// leave the lower right corner freer (curves that rise to the right, like learning curves).
+enum class LegendCorner { top_right, bottom_right };
+[[nodiscard]] LegendCorner legend_corner(const Panel& p);
+
 /// Writes <stem>.png and <stem>.svg. Throws std::runtime_error when the PLplot drivers are missing.
 void render(const Figure& f, const std::filesystem::path& stem);
 

@@ -86,6 +86,17 @@ Curves read_curves(const std::filesystem::path& p) {
   return curves;
 }
 
+std::optional<double> reward_share_at(const std::vector<CurvesRow>& rows, double fraction) {
+  if (rows.size() < 2 || !rows.back().reward_mean || *rows.back().reward_mean <= 0.0) return std::nullopt;
+  const double at = fraction * static_cast<double>(rows.back().env_steps);
+  for (const CurvesRow& r : rows)
+    if (static_cast<double>(r.env_steps) >= at) {
+      if (!r.reward_mean || &r == &rows.back()) return std::nullopt;
+      return *r.reward_mean / *rows.back().reward_mean;
+    }
+  return std::nullopt;
+}
+
 Figure training_figure(const std::vector<CurvesRow>& rows, const std::string& title) {
   Figure f;
   f.title = title;

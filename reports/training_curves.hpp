@@ -32,6 +32,12 @@ struct Curves {
 /// file and line for anything else that is not a row.
 [[nodiscard]] Curves read_curves(const std::filesystem::path& p);
 
+/// How far the reward had come at `fraction` of the training: the mean episode reward (over the last 100
+/// episodes) of the first row at or past that share of the last row's environment steps, divided by the last
+/// row's. At 2/3 of the seed's 1.5 M steps, this is how near the curve is to its end at 1 M. Empty without
+/// two such rows or when the last reward is not positive (a share of it would mean nothing).
+[[nodiscard]] std::optional<double> reward_share_at(const std::vector<CurvesRow>& rows, double fraction);
+
 /// Mean episode reward and mean episode length against environment steps.
 [[nodiscard]] Figure training_figure(const std::vector<CurvesRow>& rows, const std::string& title);
 

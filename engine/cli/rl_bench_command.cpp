@@ -21,12 +21,13 @@ namespace {
 
 // The learning check: the seed's recipe as gaitsweep train runs it by default (PPO with the seed's
 // hyper-parameters, the framework's shared 256 x 256 network and one update per 4 096 samples, the straight
-// task with w_e = 0.008 and the energy sampled as the seed's authors did), seed 1, four environments,
-// checkpoints every 10 iterations: exactly `gaitsweep train --seed 1 --steps N`, then its first evaluation
-// episode (deterministic). Full: the seed's 1.5 M steps (N = 1 503 232, 367 iterations); measured here
-// (2026-12, LibTorch 1.13.1, 12 min on 2 shared cores): no fall, 47.5 m forward (4.75 m/s). --quick: 75
-// iterations (N = 307 200, 130 s here): no fall, 29.1 m forward. Each threshold is about what it measured
-// less a margin for another machine's rounding, far above the 0.06 m a policy that has not learnt walks.
+// task with w_e = 0.008, its 37-D observations and the energy sampled as the seed's authors did), seed 1,
+// four environments, checkpoints every 10 iterations: exactly `gaitsweep train --seed 1 --steps N`, then its
+// first evaluation episode (deterministic). Full: the seed's 1.5 M steps (N = 1 503 232, 367 iterations);
+// measured here (2026-12, LibTorch 1.13.1, 13 min on 2 shared cores): no fall, 53.2 m forward (5.32 m/s).
+// --quick: 75 iterations (N = 307 200, 159 s here beside a training): no fall, 34.5 m forward. With the 28-D
+// observations of the seed's text they were 47.5 and 29.1 m. Each threshold is well below what it measured,
+// a margin for another machine's rounding, and far above the 0.06 m a policy that has not learnt walks.
 struct LearnCheck {
   long steps;
   double min_forward;  ///< [m] in the 10 s evaluation episode, without a fall

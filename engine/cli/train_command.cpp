@@ -246,7 +246,7 @@ void add_train_command(CLI::App& app, int& exit_code) {
   cmd->add_option(
          "--task", o->task,
          engine::accepted_names<engine::rl::Task>(" | ") +
-             ": straight is eq. 31 on flat ground with 28-D observations, rough eq. 39 on the box field "
+             ": straight is eq. 31 on flat ground with 37-D observations, rough eq. 39 on the box field "
              "with 73-D")
       ->capture_default_str();
   cmd->add_option("--algo", o->algo,

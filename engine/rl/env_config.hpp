@@ -17,7 +17,7 @@
 namespace gaitsweep::engine::rl {
 
 enum class Task {
-  straight,  ///< III.C.1: forward on flat ground with the least energy (eq. 31), 28-D observations
+  straight,  ///< III.C.1: forward on flat ground with the least energy (eq. 31), 37-D observations
   rough,     ///< III.C.2: cross the random box field at a commanded velocity (eq. 39), 73-D observations
 };
 /// The tasks' names, in enumerator order (engine/enum_names.hpp).
@@ -35,7 +35,7 @@ struct DomainRandomisation {
 
 struct EnvConfig {
   Task task = Task::straight;
-  ObservationSpace observation = ObservationSpace::joints28;
+  ObservationSpace observation = ObservationSpace::base37;  ///< the seed's authors' LR_BASE
   ActionSpace action = ActionSpace::cartesian;
   TrackingGains gains;
   int action_repeat = 10;           ///< simulation steps per policy step: 100 Hz over 1 kHz
@@ -48,8 +48,9 @@ struct EnvConfig {
   DomainRandomisation randomisation;
 };
 
-/// straight: flat ground, 28-D, eq. 31. rough: the box field, 73-D, eq. 39 at v_cmd (1, 0) m/s, friction
-/// in [0.5, 1] and a payload of up to 8 kg (the framework's range).
+/// straight: flat ground, 37-D (the authors' LR_BASE; the seed's text says 28-D: joints28), eq. 31. rough:
+/// the box field, 73-D, eq. 39 at v_cmd (1, 0) m/s, friction in [0.5, 1] and a payload of up to 8 kg (the
+/// framework's range).
 [[nodiscard]] EnvConfig task_defaults(Task t);
 
 /// A setting's value: a number, or a name for a field of named values (reward_energy=sampled).

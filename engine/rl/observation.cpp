@@ -16,7 +16,15 @@ constexpr const char* kAxes[3] = {"x", "y", "z"};
 }  // namespace
 
 int observation_size(ObservationSpace s) {
-  return s == ObservationSpace::joints28 ? 28 : 73;
+  switch (s) {
+    case ObservationSpace::joints28:
+      return 28;
+    case ObservationSpace::base37:
+      return 37;
+    case ObservationSpace::full73:
+      return 73;
+  }
+  return 0;
 }
 
 std::vector<std::string> observation_names(ObservationSpace s) {
@@ -29,6 +37,7 @@ std::vector<std::string> observation_names(ObservationSpace s) {
   if (s == ObservationSpace::joints28) return n;
   for (const char* what : {"base_p_", "base_v_", "base_omega_"})
     for (const char* a : kAxes) n.push_back(std::string(what) + a);
+  if (s == ObservationSpace::base37) return n;
   for (const char* what : {"foot_p_", "foot_v_", "foot_force_"})
     for (int leg = 0; leg < gaits::kNumLegs; ++leg)
       for (const char* a : kAxes) n.push_back(std::string(what) + gaits::kLegNames[leg] + "_" + a);
@@ -55,6 +64,7 @@ ObservationBounds observation_bounds(ObservationSpace s) {
   set(31, 3, -5.0, 5.0);
   set(34, 2, -2.0, 2.0);
   set(36, 1, -1.0, 1.0);
+  if (s == ObservationSpace::base37) return b;
   set(37, 12, -0.5, 0.5);
   set(49, 12, -20.0, 20.0);
   set(61, 12, -1000.0, 1000.0);
@@ -69,6 +79,7 @@ void observe(const sim::SimState& st, ObservationSpace s, Eigen::Ref<Eigen::Vect
   out.segment<3>(28) = st.p_world_base;
   out.segment<3>(31) = st.v_world;
   out.segment<3>(34) = st.omega_base;
+  if (s == ObservationSpace::base37) return;
   for (int leg = 0; leg < gaits::kNumLegs; ++leg) {
     const gaits::LegFkJacobian fk = gaits::leg_fk_jacobian(st.q.segment<3>(3 * leg), gaits::kSideSign[leg]);
     out.segment<3>(37 + 3 * leg) = fk.p;

@@ -166,7 +166,7 @@ class VecEnv {
 void add_env_bindings(py::module_& m) {
   py::class_<Env>(m, "Env", R"(One A1 learning environment, as `gaitsweep train` steps it.
 
-Env(task="straight" | "rough", observation=None (the task's: joints28 | full73), action=None (cartesian |
+Env(task="straight" | "rough", observation=None (the task's: joints28 | base37 | full73), action=None (cartesian |
 joint), seed=0, **fields): any other keyword sets a field of the environment by name (w_e=0.008,
 episode_length=5, friction_min=0.5, ...; see `gaitsweep train --help`).
 reset(seed=None) -> obs; step(action) -> (obs, reward, terminated, truncated, info), the Gymnasium

@@ -16,7 +16,7 @@ def test_env_steps_equal_the_vectorised_environment():
     obs = env.reset()
     vobs = vec.reset()
     np.testing.assert_array_equal(obs, vobs[0])
-    assert obs.shape == (env.observation_size,) == (28,)
+    assert obs.shape == (env.observation_size,) == (37,)
     for step in range(40):  # past the end of the first episode (30 steps): both reset the same way
         a = rng.uniform(-1, 1, size=(2, 12))
         obs, reward, terminated, truncated, info = env.step(a[0])

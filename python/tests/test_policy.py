@@ -25,7 +25,7 @@ def test_playing_the_policy_in_env_gives_evals_episodes(cli, trained, tmp_path):
     cli("eval", trained, "--episodes", "2", "--json", evaluation)
     expected = read_json(evaluation)["per_episode"]
     policy = gaitsweep.load_policy(trained)
-    assert (policy.algorithm, policy.task, policy.observation) == ("ppo", "straight", "joints28")
+    assert (policy.algorithm, policy.task, policy.observation) == ("ppo", "straight", "base37")
     env = gaitsweep.Env(task="straight", episode_length=0.5)
     for episode in expected:
         obs = env.reset(episode["episode_seed"])
@@ -50,7 +50,7 @@ def test_a_batch_of_observations(trained):
     for i in range(3):
         np.testing.assert_array_equal(batch[i], policy(rows[i]))
     assert np.all(np.isfinite(batch))
-    with pytest.raises(ValueError, match="expects 28"):
+    with pytest.raises(ValueError, match="expects 37"):
         policy(np.zeros(73))
 
 

@@ -210,9 +210,9 @@ void wait_for_first_result(const fs::path& dir) {
   }
 }
 
-// Twice the runs of kSmallSpec, twice as long: about a second of work to interrupt; 24 runs of the search,
-// then 8 of its validation (the best point and the incumbent of each gait on 2 fresh replicates).
-const char* kKillSpec = R"({"base": {"duration": 2.0, "stop_on_fall": true},
+// Twice the runs of kSmallSpec: a second or so of work to interrupt; 24 runs of the search, then 8 of its
+// validation (the best point and the incumbent of each gait on 2 fresh replicates).
+const char* kKillSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
   "gaits": ["trot", "walk"],
   "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.26, 0.27, 0.28]}],
   "validate": {"top": 1, "replicates": 2, "max_replicates": 2}})";
@@ -543,7 +543,7 @@ TEST(CliReports, ReportOfASearchFolder) {
 
 TEST(CliReports, TablesBesideTheSeedsNumbers) {
   const fs::path out = work_dir() / "tables";
-  const Outcome o = gaitsweep("tables --duration 2 --replicates 2 --out " + out.string());
+  const Outcome o = gaitsweep("tables --duration 1 --replicates 2 --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.err;
   EXPECT_NE(o.out.find("(2 replicates per cell)"), std::string::npos) << o.out;
   const std::string md = slurp(out / "tables.md");

@@ -89,7 +89,7 @@ TEST(Train, TheFolderHoldsCurvesFiguresAndTheEvaluatedPolicy) {
   EXPECT_NE(o.out.find("trained 16 iterations (4096 steps)"), std::string::npos) << o.out;
   const nlohmann::json id = nlohmann::json::parse(slurp(dir / "train.json"));
   EXPECT_EQ(id["task"], "straight");
-  EXPECT_EQ(id["observation"], "joints28");
+  EXPECT_EQ(id["observation"], "base37");
   EXPECT_EQ(id["steps"], 4096);
   EXPECT_TRUE(fs::file_size(dir / "checkpoint.pt") > 1000);
   std::istringstream curves(slurp(dir / "curves.csv"));
@@ -357,7 +357,7 @@ TEST(Train, BadInputIsNamedWithExitCode2) {
       {"--set reward_energy=2", "env: reward_energy = 2 is not accepted; accepted: sampled | integral"},
       {"--set net=wide", "ppo: net = 'wide' is not accepted; accepted: shared | separate"},
       {"--set w_e", "--set w_e: expected NAME=NUMBER"},
-      {"--observation pixels", "observation = 'pixels' is unknown; accepted: joints28, full73"},
+      {"--observation pixels", "observation = 'pixels' is unknown; accepted: joints28, base37, full73"},
       {"--action torque", "action = 'torque' is unknown; accepted: cartesian, joint"},
       {"--set friction_min=2 --set friction_max=1", "friction_min = 2 exceeds friction_max = 1"},
   };
@@ -406,14 +406,15 @@ TEST(Train, ASearchFolderIsNotATrainingFolder) {
 }
 
 // Issue 26, class 4: a training that cannot fit the machine is refused before it allocates anything, with
-// what it would hold (1024 worlds of 7.5 MB and a rollout of 2^27 samples: ~55 GB).
+// what it would hold (1024 worlds of 7.5 MB and a rollout of 2^27 samples of 37-D observations: ~65 GB).
 TEST(Train, ATrainingBeyondTheMachinesMemoryIsRefusedBeforeItStarts) {
   const fs::path dir = work_dir() / "huge";
   fs::remove_all(dir);
   const Outcome o = gaitsweep("train --steps 64 --envs 1024 --set n_steps=134217728 --out " + dir.string());
   EXPECT_EQ(o.code, 2) << o.err;
-  EXPECT_NE(o.err.find("--envs 1024: the training would hold about 5"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("1024 environments x 7.5 MB = 7.7 GB, and the rollout buffer 4"), std::string::npos)
+  EXPECT_NE(o.err.find("--envs 1024: the training would hold about 64.6 GB"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("1024 environments x 7.5 MB = 7.7 GB, and the rollout buffer 56.9 GB"),
+            std::string::npos)
       << o.err;
   EXPECT_NE(o.err.find("more than 80 % of this machine's"), std::string::npos) << o.err;
   EXPECT_FALSE(fs::exists(dir));
@@ -443,7 +444,7 @@ TEST(Train, ACheckpointBelongsToItsTrainingAndSaysSo) {
   o = gaitsweep(small_args(b) + " --observation full73 --no-eval");
   EXPECT_EQ(o.code, 2) << o.err;
   EXPECT_NE(o.err.find("belongs to another training"), std::string::npos) << o.err;
-  EXPECT_NE(o.err.find("observation \"full73\" (\"joints28\")"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("observation \"full73\" (\"base37\")"), std::string::npos) << o.err;
   EXPECT_EQ(o.err.find("Exception raised from"), std::string::npos) << o.err;  // no LibTorch backtrace
 }
 

@@ -285,6 +285,21 @@ fs::path replicated_log() {
   return p;
 }
 
+// A legend sits where the data is not: upper right by default, lower right for curves that rise to the right
+// (learning curves), upper right again for those that fall, and a band counts as data.
+TEST(Figure, TheLegendTakesTheFreerRightCorner) {
+  Panel rising{"t", "x", "y", {Series{"a", {0, 1, 2, 3, 4}, {0, 5, 8, 9, 10}}}, {}, {}, {}, {}};
+  EXPECT_EQ(legend_corner(rising), LegendCorner::bottom_right);
+  Panel falling = rising;
+  falling.series[0].y = {10, 5, 2, 1, 0};
+  EXPECT_EQ(legend_corner(falling), LegendCorner::top_right);
+  Panel empty{"t", "x", "y", {}, {}, {}, {}, {}};
+  EXPECT_EQ(legend_corner(empty), LegendCorner::top_right);
+  // A band that fills the lower right corner more than the curve fills the upper: the upper is freer.
+  rising.bands.push_back(Band{{2.5, 3, 3.5, 4}, {0, 0, 0, 0}, {5, 5, 5, 5}, Color::blue});
+  EXPECT_EQ(legend_corner(rising), LegendCorner::top_right);
+}
+
 TEST(Candidates, ReplicatesAreSummarisedAndTheBestHasTheMostReplicates) {
   const std::vector<CandidateRow> rows =
       engine::candidate_table(replicated_log(), {"trot"}, engine::ScoreKind::mean);
@@ -359,6 +374,22 @@ TEST(TrainingCurves, RowsRoundTripAndTheFigureHoldsTheMeans) {
 namespace gaitsweep::reports {
 namespace {
 
+// The share of the final reward a curve had reached: the first row at or past the fraction of the steps,
+// over the last row; nothing when the last reward is not positive or the fraction reaches the last row.
+TEST(TrainingCurves, RewardShareIsTheRowAtTheFractionOverTheLast) {
+  std::vector<CurvesRow> r = {CurvesRow{1, 100, 1, -5.0, 500.0, {}}, CurvesRow{2, 400, 2, 20.0, 800.0, {}},
+                              CurvesRow{3, 700, 3, 45.0, 900.0, {}}, CurvesRow{4, 1000, 4, 50.0, 990.0, {}}};
+  EXPECT_DOUBLE_EQ(*reward_share_at(r, 2.0 / 3.0), 0.9);  // 666.7 steps: the row at 700
+  EXPECT_DOUBLE_EQ(*reward_share_at(r, 0.3), 0.4);        // 300 steps: the row at 400
+  EXPECT_DOUBLE_EQ(*reward_share_at(r, 0.0), -0.1);
+  EXPECT_FALSE(reward_share_at(r, 1.0).has_value());  // the last row against itself
+  r[1].reward_mean.reset();
+  EXPECT_FALSE(reward_share_at(r, 0.3).has_value());
+  r[3].reward_mean = -1.0;
+  EXPECT_FALSE(reward_share_at(r, 2.0 / 3.0).has_value());
+  EXPECT_FALSE(reward_share_at({}, 0.5).has_value());
+}
+
 // Table XI: policies grouped by w_e, mean ± sd over each group of the policies' means, deterministic and
 // stochastic apart, the seed's value beside, and a weight the seed did not train gets a column of its own.
 TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
@@ -410,6 +441,16 @@ TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
   EXPECT_DOUBLE_EQ(f.panels[0].bands[0].lo[1], 1.0);
   EXPECT_DOUBLE_EQ(f.panels[0].bands[0].hi[1], 2.0);
   EXPECT_EQ(extent(f.panels[0]).y_max, 2.0);  // the band counts in the panel's range
+  // How near each curve was to its end at 2/3 of the training: 45 of 50 and 40 of 50.
+  p[0].curves = {CurvesRow{1, 300, 1, 5.0, 900.0, {}}, CurvesRow{2, 700, 2, 45.0, 950.0, {}},
+                 CurvesRow{3, 1000, 3, 50.0, 990.0, {}}};
+  p[1].curves = p[0].curves;
+  p[1].curves[1].reward_mean = 40.0;
+  EXPECT_NE(
+      energy_table_markdown(p).find(
+          "| mean episode reward at 2/3 of the training, % of its last | - | 85.0 ± 7.1 (2 policies) |"),
+      std::string::npos)
+      << energy_table_markdown(p);
   // Replicates of a cell differ only in their seed.
   check_energy_cells(p);
   std::vector<TrainedPolicy> twice = {p[0], p[0]};

@@ -57,7 +57,7 @@ TEST(A1Env, TheEnergyTermIsSampledAsTheSeedsAuthorsDidOrIntegrated) {
   EnvConfig integral = c;
   integral.straight.energy = EnergyReward::integral;
   A1Env a(model(), c), b(model(), integral);
-  Eigen::VectorXd oa(28), ob(28), action(12);
+  Eigen::VectorXd oa(a.observation_size()), ob(b.observation_size()), action(12);
   a.reset(3, oa);
   b.reset(3, ob);
   double r_e_sampled = 0, r_e_integral = 0, held = 0;
@@ -86,7 +86,7 @@ TEST(A1Env, ObservationsAreNotClampedToTheBounds) {
   EnvConfig c = task_defaults(Task::straight);
   c.observation_noise = 0.0;
   A1Env env(model(), c);
-  Eigen::VectorXd obs(28);
+  Eigen::VectorXd obs(env.observation_size());
   env.reset(5, obs);
   const ObservationBounds bounds = observation_bounds(c.observation);
   bool outside = false;
@@ -94,8 +94,9 @@ TEST(A1Env, ObservationsAreNotClampedToTheBounds) {
     Eigen::VectorXd action = Eigen::VectorXd::Constant(12, k % 2 ? 1.0 : -1.0);  // bang-bang: fast joints
     const EnvStep s = env.step(action, obs);
     if (s.terminated) break;
-    for (int i = 0; i < 28; ++i) outside |= obs[i] < bounds.lo[i] - 1e-9 || obs[i] > bounds.hi[i] + 1e-9;
-    Eigen::VectorXd exact(28);
+    for (int i = 0; i < obs.size(); ++i)
+      outside |= obs[i] < bounds.lo[i] - 1e-9 || obs[i] > bounds.hi[i] + 1e-9;
+    Eigen::VectorXd exact(obs.size());
     observe(env.state(), c.observation, exact);
     EXPECT_EQ(obs, exact) << k;
   }
@@ -107,7 +108,7 @@ TEST(A1Env, AnEpisodeIsTruncatedAtItsLength) {
   EnvConfig c = task_defaults(Task::straight);
   c.episode_length = 0.2;
   A1Env env(model(), c);
-  Eigen::VectorXd obs(28);
+  Eigen::VectorXd obs(env.observation_size());
   env.reset(1, obs);
   int steps = 0;
   EnvStep s;
@@ -124,7 +125,7 @@ TEST(A1Env, AFallTerminatesWithThePenalty) {
   c.action = ActionSpace::joint;
   c.randomisation.friction_min = c.randomisation.friction_max = 0.05;
   A1Env env(model(), c);
-  Eigen::VectorXd obs(28);
+  Eigen::VectorXd obs(env.observation_size());
   gaits::SplitMix64 g(3);
   int falls = 0;
   for (std::uint64_t episode = 0; episode < 4 && falls == 0; ++episode) {
@@ -152,7 +153,7 @@ TEST(A1Env, NoiseHasItsSigmaAndAnEpisodeRepeatsForItsSeed) {
   quiet.observation_noise = 0.0;
   EnvConfig noisy = task_defaults(Task::straight);
   A1Env a(model(), quiet), b(model(), noisy), c(model(), noisy);
-  Eigen::VectorXd oa(28), ob(28), oc(28);
+  Eigen::VectorXd oa(a.observation_size()), ob(oa.size()), oc(oa.size());
   a.reset(5, oa);
   b.reset(5, ob);
   c.reset(5, oc);

@@ -9,10 +9,12 @@
 namespace gaitsweep::engine::rl {
 namespace {
 
-TEST(Observation, LayoutsAddUpTo28And73WithEveryIndexNamedOnce) {
+TEST(Observation, LayoutsAddUpTo28And37And73WithEveryIndexNamedOnce) {
   EXPECT_EQ(observation_size(ObservationSpace::joints28), 28);
+  EXPECT_EQ(observation_size(ObservationSpace::base37), 37);
   EXPECT_EQ(observation_size(ObservationSpace::full73), 73);
-  for (ObservationSpace s : {ObservationSpace::joints28, ObservationSpace::full73}) {
+  for (ObservationSpace s :
+       {ObservationSpace::joints28, ObservationSpace::base37, ObservationSpace::full73}) {
     const std::vector<std::string> names = observation_names(s);
     EXPECT_EQ(static_cast<int>(names.size()), observation_size(s));
     EXPECT_EQ(std::set<std::string>(names.begin(), names.end()).size(), names.size());
@@ -43,6 +45,31 @@ TEST(Observation, BoundsAreTheSeeds) {
   EXPECT_DOUBLE_EQ(b.hi[31], 5.0);
   EXPECT_DOUBLE_EQ(b.hi[34], 2.0);
   EXPECT_DOUBLE_EQ(b.hi[36], 1.0);
+}
+
+// The authors' LR_BASE: the 28 joint and orientation entries, then base position, linear and angular
+// velocity, index for index as the first 37 of the 73-D space, with the same bounds and values.
+TEST(Observation, TheBaseSpaceIsTheFirst37OfTheFull) {
+  const std::vector<std::string> base = observation_names(ObservationSpace::base37);
+  const std::vector<std::string> full = observation_names(ObservationSpace::full73);
+  EXPECT_EQ(base, std::vector<std::string>(full.begin(), full.begin() + 37));
+  EXPECT_EQ(base.back(), "base_omega_z");
+  const ObservationBounds b = observation_bounds(ObservationSpace::base37);
+  const ObservationBounds f = observation_bounds(ObservationSpace::full73);
+  EXPECT_TRUE(b.lo == f.lo.head(37) && b.hi == f.hi.head(37));
+  sim::SimState st;
+  st.q.setConstant(0.2);
+  st.qd.setConstant(-1.5);
+  st.p_world_base = {3.0, -0.2, 0.28};
+  st.v_world = {4.5, 0.1, -0.05};
+  st.omega_base = {0.4, -0.3, 0.2};
+  Eigen::VectorXd o37(37), o73(73);
+  observe(st, ObservationSpace::base37, o37);
+  observe(st, ObservationSpace::full73, o73);
+  EXPECT_EQ(o37, o73.head(37));
+  EXPECT_DOUBLE_EQ(o37[28], 3.0);
+  EXPECT_DOUBLE_EQ(o37[31], 4.5);
+  EXPECT_DOUBLE_EQ(o37[36], 0.2);
 }
 
 TEST(Observation, ValuesSitAtTheirIndices) {
