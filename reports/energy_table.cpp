@@ -205,9 +205,8 @@ std::string energy_table_markdown(const std::vector<TrainedPolicy>& policies) {
          "otherwise), with its deterministic action and with actions drawn as in training (the seed's "
          "authors played theirs so), each episode measured as a run; a cell is the mean ± sd over the "
          "policies (training seeds) of their means. The seed trained 1.5 million steps per policy and saw "
-         "its "
-         "reward curves plateau by 0.9 M; the reward row says how near each curve was to its end at 2/3 of "
-         "the training (the mean over the last 100 episodes then, against the same at the end).\n\n" +
+         "its reward curves plateau by 0.9 M; the reward row says how near each curve was to its end at 2/3 "
+         "of the training (the mean over the last 100 episodes then, against the same at the end).\n\n" +
          table;
 }
 
