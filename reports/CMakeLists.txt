@@ -33,6 +33,8 @@ add_library(gaitsweep_reports
   convergence_plot.cpp
   search_outputs.cpp
   validation_summary.cpp
+  range_bounds.cpp
+  expansion_report.cpp
   seed_tables_report.cpp
   model_json.cpp
   html_page.cpp

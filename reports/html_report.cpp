@@ -71,6 +71,21 @@ nlohmann::json html_report_data(const std::filesystem::path& log, const HtmlRepo
                         {"v_base", number_or_null(c.v_base_mean)},
                         {"cot", number_or_null(c.cot_mean)}});
   }
+  nlohmann::json answers = nlohmann::json::array();
+  for (std::size_t g = 0; g < spec.validation.size() && g < spec.gaits.size(); ++g) {
+    const nlohmann::json& v = spec.validation[g];
+    if (!v.is_object()) continue;
+    nlohmann::json a = {{"gait", spec.gaits[g]},
+                        {"label", v["recommended"]["label"]},
+                        {"verdict", v["verdict"]},
+                        {"claim", v.contains("claim") ? v["claim"] : v["recommended"]},
+                        {"bounds", nlohmann::json::array()},
+                        {"undecided", nullptr}};
+    if (v.contains("bounds"))
+      for (const nlohmann::json& b : v["bounds"]) a["bounds"].push_back(b["text"]);
+    if (v.contains("runner_up") && v["runner_up"].is_object()) a["undecided"] = v["runner_up"]["label"];
+    answers.push_back(std::move(a));
+  }
   const std::size_t total_rows = rows.size();
   if (rows.size() > spec.max_rows) {  // keep the best; the page says how many there were
     std::stable_sort(rows.begin(), rows.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
@@ -96,7 +111,8 @@ nlohmann::json html_report_data(const std::filesystem::path& log, const HtmlRepo
           {"outcomes", out_outcomes},
           {"rows", rows},
           {"total_rows", total_rows},
-          {"convergence", convergence}};
+          {"convergence", convergence},
+          {"answers", answers}};
 }
 
 std::size_t write_html_report(const std::filesystem::path& dir, const HtmlReportSpec& spec) {

@@ -22,9 +22,13 @@ struct HtmlReportSpec {
   engine::ScoreKind score = engine::ScoreKind::mean;
   engine::RecordFilter filter;
   std::size_t max_rows = 20000;  ///< the best rows kept when a search has more (the page says so)
+  /// Per gait, the validation stage's verdict (reports/validation_summary.hpp), null where none ran: the page
+  /// lists each answer, its claim, whether it is undecided and the bounds it lies on.
+  std::vector<nlohmann::json> validation = {};
 };
 
-/// The page's data: {title, gaits, dimensions, replicated, score, outcomes, rows, total_rows, convergence}.
+/// The page's data: {title, gaits, dimensions, replicated, score, outcomes, rows, total_rows, convergence,
+/// answers: [{gait, label, claim, undecided, bounds: [text]}]}.
 [[nodiscard]] nlohmann::json html_report_data(const std::filesystem::path& log, const HtmlReportSpec& spec);
 
 /// Writes dir/report.html from dir/results.jsonl; returns how many rows the page holds.

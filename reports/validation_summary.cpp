@@ -6,6 +6,7 @@
 
 #include "engine/records/candidate_table.hpp"
 #include "engine/records/validation.hpp"
+#include "reports/range_bounds.hpp"
 
 namespace gaitsweep::reports {
 namespace {
@@ -33,6 +34,8 @@ std::vector<nlohmann::json> validation_summaries(const std::filesystem::path& lo
   std::vector<nlohmann::json> out(gaits, nlohmann::json(nullptr));
   if (!spec.validation_confidence) return out;
   const double confidence = *spec.validation_confidence;
+  engine::ValidationRules rules = spec.validation_rules;
+  rules.confidence = confidence;
   std::vector<engine::RunRecord> fresh;
   engine::CandidateAccumulator searched(spec.gaits);
   std::map<std::pair<std::size_t, std::uint64_t>, nlohmann::json> points;
@@ -61,7 +64,7 @@ std::vector<nlohmann::json> validation_summaries(const std::filesystem::path& lo
   for (std::size_t g = 0; g < gaits; ++g) {
     const std::vector<engine::Contender>& c = contenders[g];
     if (c.empty()) continue;
-    const engine::ValidationVerdict v = engine::validation_verdict(c, confidence);
+    const engine::ValidationVerdict v = engine::validation_verdict(c, rules);
     auto contender_json = [&](std::size_t i) {
       const engine::Contender& x = c[i];
       nlohmann::json j = interval_json(engine::mean_interval(x.objectives, confidence));
@@ -96,6 +99,28 @@ std::vector<nlohmann::json> validation_summaries(const std::filesystem::path& lo
     for (std::size_t i : v.indistinguishable) j["indistinguishable"].push_back(contender_json(i));
     j["contenders"] = nlohmann::json::array();
     for (std::size_t i = 0; i < c.size(); ++i) j["contenders"].push_back(contender_json(i));
+    // Decided: no contender still racing could be told from the answer. Otherwise the closest one, the
+    // estimated difference, and about how many replicates would separate them.
+    j["decided"] = !v.runner_up.has_value();
+    if (v.runner_up) {
+      nlohmann::json u = contender_json(*v.runner_up);
+      u["difference"] = interval_json(*v.versus_runner_up);
+      u["replicates_to_decide"] =
+          v.replicates_to_decide ? nlohmann::json(*v.replicates_to_decide) : nlohmann::json(nullptr);
+      j["runner_up"] = std::move(u);
+    } else {
+      j["runner_up"] = nullptr;
+    }
+    // The claim: the hold-out's mean when the stage ran one (replicates the choice never saw).
+    j["holdout"] = v.holdout ? interval_json(*v.holdout) : nlohmann::json(nullptr);
+    j["holdout_difference"] =
+        v.holdout_versus_incumbent ? interval_json(*v.holdout_versus_incumbent) : nlohmann::json(nullptr);
+    j["claim"] = v.holdout ? interval_json(*v.holdout) : interval_json(v.best);
+    j["claim"]["from"] = v.holdout ? "holdout" : "race";
+    std::vector<nlohmann::json> best = {points[{g, c[v.recommended].point}]};
+    for (std::size_t i : v.indistinguishable) best.push_back(points[{g, c[i].point}]);
+    j["bounds"] = nlohmann::json::array();
+    for (const BoundFinding& f : bound_findings(spec.ranges, best)) j["bounds"].push_back(to_json(f));
     out[g] = std::move(j);
   }
   return out;
@@ -103,7 +128,7 @@ std::vector<nlohmann::json> validation_summaries(const std::filesystem::path& lo
 
 std::string validation_markdown(const std::vector<std::string>& gaits,
                                 const std::vector<nlohmann::json>& summaries) {
-  std::ostringstream md;
+  std::ostringstream md, holdout_rows, notes;
   bool any = false;
   for (std::size_t g = 0; g < gaits.size() && g < summaries.size(); ++g) {
     const nlohmann::json& s = summaries[g];
@@ -114,6 +139,24 @@ std::string validation_markdown(const std::vector<std::string>& gaits,
             "incumbent | "
             "difference to the incumbent [CI] | verdict | indistinguishable |\n"
             "|---|---|---:|---:|---:|---:|---|---|\n";
+    if (s.contains("holdout") && !s["holdout"].is_null())
+      holdout_rows << "| " << gaits[g] << " | " << interval_text(s["holdout"]) << " on "
+                   << s["holdout"]["runs"].get<std::uint64_t>() << " | "
+                   << (s["holdout_difference"].is_null() ? "—" : interval_text(s["holdout_difference"]))
+                   << " |\n";
+    if (s.contains("runner_up") && !s["runner_up"].is_null()) {
+      const nlohmann::json& u = s["runner_up"];
+      notes << "- " << gaits[g] << ": undecided against " << u["label"].get<std::string>() << " after "
+            << s["fresh_replicates"].get<std::uint64_t>() << " replicates; estimated difference "
+            << interval_text(u["difference"]);
+      if (!u["replicates_to_decide"].is_null())
+        notes << "; about " << u["replicates_to_decide"].get<std::uint64_t>()
+              << " replicates would separate them";
+      notes << "\n";
+    }
+    if (s.contains("bounds"))
+      for (const nlohmann::json& b : s["bounds"])
+        notes << "- " << gaits[g] << ": " << b["text"].get<std::string>() << "\n";
     any = true;
     const nlohmann::json& r = s["recommended"];
     const std::string searched = r["search"].is_null()
@@ -129,6 +172,12 @@ std::string validation_markdown(const std::vector<std::string>& gaits,
        << (s["difference"].is_null() ? "—" : interval_text(s["difference"])) << " | "
        << s["verdict"].get<std::string>() << " | " << (others.empty() ? "none" : others) << " |\n";
   }
+  if (!holdout_rows.str().empty())
+    md << "\nThe claims, on hold-out replicates that the choice did not see:\n\n"
+          "| gait | hold-out mean ± s.e. [CI] on N | paired difference to the incumbent [CI] |\n"
+          "|---|---:|---:|\n"
+       << holdout_rows.str();
+  if (!notes.str().empty()) md << "\n" << notes.str();
   return md.str();
 }
 

@@ -6,7 +6,8 @@ gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp ga
 
 gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp gaitsweep::search
                       embedded_search_bench_files ${CMAKE_CURRENT_SOURCE_DIR}/bench/pace_both_truth.json
-                      ${CMAKE_CURRENT_SOURCE_DIR}/bench/trot_both_hard_truth.json)
+                      ${CMAKE_CURRENT_SOURCE_DIR}/bench/trot_both_hard_truth.json
+                      ${CMAKE_CURRENT_SOURCE_DIR}/bench/bound_both_truth.json)
 
 add_library(gaitsweep_search
   dimension.cpp
@@ -15,7 +16,11 @@ add_library(gaitsweep_search
   sampler_registry.cpp
   grid_sampler.cpp
   random_sampler.cpp
+  lhs_sampler.cpp
+  refine_sampler.cpp
+  expansion.cpp
   point_scores.cpp
+  shrinkage.cpp
   race_sampler.cpp
   halving_sampler.cpp
   validation_sampler.cpp

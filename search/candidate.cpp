@@ -1,6 +1,7 @@
 #include "search/candidate.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 
 #include "engine/config_error.hpp"
@@ -12,6 +13,12 @@
 #include "gaits/random.hpp"
 
 namespace gaitsweep::search {
+
+std::uint64_t point_start(const SearchSpec& spec, const Candidate& c) {
+  std::uint64_t h = gaits::derive_seed(spec.seed ^ 0x7374617274ull, c.gait_index);
+  for (double v : c.values) h = gaits::derive_seed(h, std::bit_cast<std::uint64_t>(v == 0.0 ? 0.0 : v));
+  return 1 + h % kPointStarts;
+}
 
 engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& gait_base, const Candidate& c) {
   engine::Scenario s = gait_base;
@@ -25,6 +32,8 @@ engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& ga
     }
   }
   s.replicate = c.replicate;
+  if (spec.starts == StartKind::per_point && !c.incumbent && c.replicate < engine::kFreshReplicates)
+    s.replicate = point_start(spec, c) + c.replicate;
   if (c.replicate > 0 && spec.vary.any()) {
     // The world's draws of replicate k: a seed of its own for the box field and payload offset, and
     // friction and payload mass drawn from the point's stream.

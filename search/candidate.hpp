@@ -29,12 +29,19 @@ struct Candidate {
 
 /// The candidate's scenario: the gait's base scenario (base_scenario(spec, c.gait_index), or the incumbent's
 /// for an incumbent, whose dimensions stay its own) with every dimension set, its replicate's CPG start and
-/// world draws (spec.vary), its rung's duration. A fresh replicate (engine::kFreshReplicates on) draws the
-/// same world for every point, so the validation's contenders are compared on paired runs. A halving rung's
-/// scenario lists the earlier rungs' durations as its checkpoints, its own among them unless it is the last,
-/// so a survivor continues its previous rung's run (engine/continuation_store.hpp).
+/// world draws (spec.vary; with per-point starts, its CPG start is the point's own), its rung's duration. A
+/// fresh replicate (engine::kFreshReplicates on) draws the same world for every point, so the validation's
+/// contenders are compared on paired runs. A halving rung's scenario lists the earlier rungs' durations as
+/// its checkpoints, its own among them unless it is the last, so a survivor continues its previous rung's run
+/// (engine/continuation_store.hpp).
 [[nodiscard]] engine::Scenario scenario_for(const SearchSpec& spec, const engine::Scenario& gait_base,
                                             const Candidate& c);
+
+/// With "starts": "per_point", the first CPG start of a point (its replicate k starts at this + k): drawn
+/// from the point's gait and coordinates and the search's seed, in [1, kPointStarts], so the same point has
+/// the same starts whichever stage asks for it, and no search start reaches the fresh replicates'.
+inline constexpr std::uint64_t kPointStarts = 400'000;
+[[nodiscard]] std::uint64_t point_start(const SearchSpec& spec, const Candidate& c);
 
 /// The candidate (replicate 0) of a row of the candidate table: its gait, point id and coordinates (numbers,
 /// or the index of a choice dimension's label). Throws ConfigError when the row lacks a dimension.

@@ -6,6 +6,7 @@
 
 #include "engine/records/validation.hpp"
 #include "search/candidate.hpp"
+#include "search/refine_sampler.hpp"
 #include "search/sampler.hpp"
 
 namespace gaitsweep::search {
@@ -47,13 +48,17 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
   if (validation) {
     if (!spec.validate)
       return "replicate " + std::to_string(r.replicate) + " of a validation in a search without one";
-    if (r.replicate - engine::kFreshReplicates >= spec.validate->max_replicates)
+    const std::uint64_t k = r.replicate - engine::kFreshReplicates;
+    const bool holdout = r.replicate >= engine::kHoldoutReplicates &&
+                         r.replicate - engine::kHoldoutReplicates < spec.validate->holdout;
+    if (k >= spec.validate->max_replicates && !holdout)
       return "fresh replicate " + std::to_string(r.replicate - engine::kFreshReplicates) +
              " is outside this search's validation (" + std::to_string(spec.validate->max_replicates) + ")";
     if (r.rung) return "a validation run at rung " + nlohmann::json(*r.rung).dump() + " s";
     if (c.incumbent && !incumbent) return "an incumbent run in a search without an incumbent";
   }
   std::uint64_t replicates = spec.race ? spec.race->max_replicates : spec.replicates;
+  if (spec.refine) replicates = std::max(replicates, spec.refine->replicates.back());
   if (spec.halving)
     for (std::size_t k = 0; k < spec.halving->durations.size(); ++k)
       replicates = std::max(replicates, rung_replicates(spec, k));
@@ -73,7 +78,8 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
   } else if (r.rung) {
     return "rung " + nlohmann::json(*r.rung).dump() + " s in a search without halving";
   }
-  if (points && !c.incumbent) {  // a fixed set (grid, random): the candidate is one of its points
+  const bool refined = spec.refine && r.candidate >= kRefinePoints && !c.incumbent;
+  if (points && !c.incumbent && !refined) {  // a fixed set (grid, random): the candidate is one of its points
     if (r.candidate >= points->points())
       return "candidate " + std::to_string(r.candidate) + " is outside this search (" +
              std::to_string(points->points()) + " points)";
@@ -127,10 +133,25 @@ engine::SearchOutputsSpec outputs_spec(const SearchSpec& spec) {
                                 .replicated = spec.replicates > 1 || spec.adaptive(),
                                 .filter = record_filter(spec),
                                 .validation_confidence = std::nullopt,
+                                .validation_rules = {},
+                                .ranges = {},
                                 .incumbents = {}};
-  for (const Dimension& d : spec.dimensions) out.dimensions.push_back(d.name);
+  for (const Dimension& d : spec.dimensions) {
+    out.dimensions.push_back(d.name);
+    if (!d.labels.empty()) continue;
+    if (d.discrete())
+      out.ranges.push_back({.name = d.name,
+                            .low = *std::min_element(d.values.begin(), d.values.end()),
+                            .high = *std::max_element(d.values.begin(), d.values.end()),
+                            .continuous = false});
+    else
+      out.ranges.push_back({.name = d.name, .low = d.min, .high = d.max, .continuous = true});
+  }
   if (spec.validate) {
     out.validation_confidence = spec.validate->confidence;
+    out.validation_rules = {.confidence = spec.validate->confidence,
+                            .tolerance = spec.validate->tolerance,
+                            .best_estimate = spec.validate->choose == ChooseKind::best_estimate};
     for (std::size_t g = 0; g < spec.gaits.size(); ++g)
       out.incumbents.push_back(incumbent_scenario(spec, g) ? incumbent_name(spec, g) : "");
   }

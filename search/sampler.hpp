@@ -63,9 +63,12 @@ class IndexedSampler : public Sampler {
 /// The sampler the specification names: grid, random or cmaes, with racing or halving when it asks for them,
 /// ending with the validation stage (search/validation_sampler.hpp) unless "validate" is false.
 [[nodiscard]] std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec);
-/// The same without the validation stage: what one shard of a sharded search runs.
+/// The same without the validation stage: what one shard of a sharded search runs (the screen, then the
+/// refinement stage when the spec asks for one).
 [[nodiscard]] std::unique_ptr<Sampler> make_search_stage(const SearchSpec& spec);
-/// The fixed sequence a specification's points come from (grid or random; racing and halving draw their
+/// The screen alone: the fixed points (with racing or halving) or CMA-ES.
+[[nodiscard]] std::unique_ptr<Sampler> make_screen(const SearchSpec& spec);
+/// The fixed sequence a specification's points come from (grid, random or lhs; racing and halving draw their
 /// points from it); empty for CMA-ES, whose points depend on results.
 [[nodiscard]] std::unique_ptr<IndexedSampler> make_point_set(const SearchSpec& spec);
 

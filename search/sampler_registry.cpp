@@ -3,8 +3,10 @@
 #include "search/cmaes_sampler.hpp"
 #include "search/grid_sampler.hpp"
 #include "search/halving_sampler.hpp"
+#include "search/lhs_sampler.hpp"
 #include "search/race_sampler.hpp"
 #include "search/random_sampler.hpp"
+#include "search/refine_sampler.hpp"
 #include "search/validation_sampler.hpp"
 
 namespace gaitsweep::search {
@@ -12,6 +14,7 @@ namespace gaitsweep::search {
 std::unique_ptr<IndexedSampler> make_point_set(const SearchSpec& spec) {
   if (spec.sampler == SamplerKind::cmaes) return nullptr;
   if (spec.sampler == SamplerKind::random) return std::make_unique<RandomSampler>(spec);
+  if (spec.sampler == SamplerKind::lhs) return std::make_unique<LhsSampler>(spec);
   return std::make_unique<GridSampler>(spec);
 }
 
@@ -22,6 +25,12 @@ std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec) {
 }
 
 std::unique_ptr<Sampler> make_search_stage(const SearchSpec& spec) {
+  std::unique_ptr<Sampler> screen = make_screen(spec);
+  if (!spec.refine) return screen;
+  return std::make_unique<RefineSampler>(spec, std::move(screen));
+}
+
+std::unique_ptr<Sampler> make_screen(const SearchSpec& spec) {
   if (spec.sampler == SamplerKind::cmaes) return std::make_unique<CmaesSampler>(spec);
   std::unique_ptr<IndexedSampler> points = make_point_set(spec);
   if (spec.race) return std::make_unique<RaceSampler>(spec, std::move(points));

@@ -72,7 +72,7 @@ std::optional<std::uint64_t> capped_product(std::uint64_t a, std::uint64_t b) {
 
 std::optional<std::uint64_t> SearchSpec::points_per_gait() const {
   if (sampler == SamplerKind::cmaes) return std::nullopt;
-  if (sampler == SamplerKind::random) return capped_product(trials, 1);
+  if (sampler == SamplerKind::random || sampler == SamplerKind::lhs) return capped_product(trials, 1);
   std::optional<std::uint64_t> n = 1;
   for (const Dimension& d : dimensions)
     if (!(n = capped_product(*n, d.values.size()))) return std::nullopt;
@@ -81,6 +81,10 @@ std::optional<std::uint64_t> SearchSpec::points_per_gait() const {
 
 std::optional<std::uint64_t> SearchSpec::runs_per_gait() const {
   if (adaptive()) return std::nullopt;
+  return screen_runs_per_gait();
+}
+
+std::optional<std::uint64_t> SearchSpec::screen_runs_per_gait() const {
   const std::optional<std::uint64_t> points = points_per_gait();
   return points ? capped_product(*points, replicates) : std::nullopt;
 }
@@ -240,8 +244,11 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
            }},
       {.key = "trials",
        .kind = FieldKind::count,
-       .help = "random sampler: points per gait",
-       .written = [](const SearchSpec& s) { return s.sampler == SamplerKind::random; },
+       .help = "random and lhs samplers: points per gait",
+       .written =
+           [](const SearchSpec& s) {
+             return s.sampler == SamplerKind::random || s.sampler == SamplerKind::lhs;
+           },
        .get = [](const SearchSpec& s) { return nlohmann::json(s.trials); },
        .set = [](SearchSpec& s, const nlohmann::json& v) { s.trials = positive_count(v, "trials"); }},
       {.key = "seed",
@@ -413,22 +420,107 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                    }}});
              s.cmaes = c;
            }},
+      {.key = "starts",
+       .kind = FieldKind::choice,
+       .choices = engine::name_list<StartKind>,
+       .help = "where a search run's CPG start comes from: shared (replicate k of every point alike) or "
+               "per_point (each point its own, from its coordinates)",
+       .written = [](const SearchSpec& s) { return s.starts != StartKind::shared; },
+       .get = [](const SearchSpec& s) { return nlohmann::json(std::string(engine::name_of(s.starts))); },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_string())
+               throw ConfigError("starts = " + v.dump() +
+                                 " is not a name; accepted: " + engine::accepted_names<StartKind>());
+             s.starts = engine::parse_enum<StartKind>("starts", v.get<std::string>());
+           }},
+      {.key = "refine",
+       .kind = FieldKind::object,
+       .help = "the refinement stage after the screen: {keep, replicates, poll, step}",
+       .written = [](const SearchSpec& s) { return s.refine.has_value(); },
+       .get =
+           [](const SearchSpec& s) {
+             return nlohmann::json{{"keep", s.refine->keep},
+                                   {"replicates", s.refine->replicates},
+                                   {"poll", s.refine->poll},
+                                   {"step", s.refine->step}};
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             RefineSpec r;
+             auto counts = [](const nlohmann::json& x, const std::string& field, std::uint64_t hi) {
+               if (!x.is_array() || x.empty() || x.size() > 16)
+                 throw ConfigError(field + " = " + x.dump() +
+                                   " is invalid; expected an array of 1 to 16 whole numbers, one per round");
+               std::vector<std::uint64_t> out;
+               for (std::size_t k = 0; k < x.size(); ++k)
+                 out.push_back(count_in(x[k], field + "[" + std::to_string(k) + "]", 1, hi, ""));
+               return out;
+             };
+             if (v.is_boolean()) {
+               if (v.get<bool>()) s.refine = RefineSpec{};
+               return;
+             }
+             read_block(
+                 v, "refine",
+                 {{"keep", [&](const nlohmann::json& x) { r.keep = counts(x, "refine.keep", 100000); }},
+                  {"replicates",
+                   [&](const nlohmann::json& x) { r.replicates = counts(x, "refine.replicates", 10000); }},
+                  {"poll",
+                   [&](const nlohmann::json& x) { r.poll = count_in(x, "refine.poll", 0, 1000, ""); }},
+                  {"step", [&](const nlohmann::json& x) {
+                     if (!x.is_number() || !(x.get<double>() > 0) || !(x.get<double>() <= 1))
+                       throw ConfigError("refine.step = " + x.dump() +
+                                         " is invalid; expected 0 < step <= 1 (a fraction of each range)");
+                     r.step = x.get<double>();
+                   }}});
+             if (r.keep.size() != r.replicates.size())
+               throw ConfigError("refine.keep has " + std::to_string(r.keep.size()) +
+                                 " rounds and refine.replicates " + std::to_string(r.replicates.size()) +
+                                 "; expected one of each per round");
+             for (std::size_t k = 1; k < r.keep.size(); ++k) {
+               if (r.keep[k] > r.keep[k - 1])
+                 throw ConfigError("refine.keep = " + nlohmann::json(r.keep).dump() +
+                                   " is invalid; expected a non-increasing count per round");
+               if (r.replicates[k] < r.replicates[k - 1])
+                 throw ConfigError("refine.replicates = " + nlohmann::json(r.replicates).dump() +
+                                   " is invalid; expected a non-decreasing count per round");
+             }
+             s.refine = r;
+           }},
+      {.key = "expand",
+       .kind = FieldKind::flag,
+       .help = "when an answer lies on a bound, search again in ranges grown past it (into OUT/expand)",
+       .written = [](const SearchSpec& s) { return s.expand; },
+       .get = [](const SearchSpec& s) { return nlohmann::json(s.expand); },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_boolean())
+               throw ConfigError("expand = " + v.dump() + " is invalid; expected true or false");
+             s.expand = v.get<bool>();
+           }},
       {.key = "validate",
        .kind = FieldKind::object,
        .help =
            "the closing stage on fresh replicates: false, or {top, replicates, max_replicates, confidence, "
-           "incumbent}",
+           "incumbent, tolerance, holdout, choose}",
        .written = [](const SearchSpec& s) { return s.validate != ValidateSpec{}; },
        .get =
            [](const SearchSpec& s) {
              if (!s.validate) return nlohmann::json(false);
-             return nlohmann::json{
+             nlohmann::json j{
                  {"top", s.validate->top},
                  {"replicates", s.validate->replicates},
                  {"max_replicates", s.validate->max_replicates},
                  {"confidence", s.validate->confidence},
                  {"incumbent", s.validate->incumbent.empty() ? nlohmann::json(false)
                                                              : nlohmann::json(s.validate->incumbent)}};
+             // Written only when set, so that earlier searches keep their search.json.
+             if (s.validate->tolerance != 0) j["tolerance"] = s.validate->tolerance;
+             if (s.validate->holdout != 0) j["holdout"] = s.validate->holdout;
+             if (s.validate->choose != ChooseKind::elitist)
+               j["choose"] = std::string(engine::name_of(s.validate->choose));
+             return j;
            },
        .set =
            [](SearchSpec& s, const nlohmann::json& v) {
@@ -454,6 +546,25 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                        throw ConfigError("validate.confidence = " + x.dump() +
                                          " is invalid; expected 0.5 <= confidence < 1");
                      c.confidence = x.get<double>();
+                   }},
+                  {"tolerance",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_number() || !(x.get<double>() >= 0) || !(x.get<double>() < 1))
+                       throw ConfigError(
+                           "validate.tolerance = " + x.dump() +
+                           " is invalid; expected 0 <= tolerance < 1 (a fraction of the leader's mean)");
+                     c.tolerance = x.get<double>();
+                   }},
+                  {"holdout",
+                   [&](const nlohmann::json& x) {
+                     c.holdout = count_in(x, "validate.holdout", 0, 100000, "");
+                   }},
+                  {"choose",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_string())
+                       throw ConfigError("validate.choose = " + x.dump() +
+                                         " is not a name; accepted: " + engine::accepted_names<ChooseKind>());
+                     c.choose = engine::parse_enum<ChooseKind>("validate.choose", x.get<std::string>());
                    }},
                   {"incumbent", [&](const nlohmann::json& x) {
                      if (x.is_boolean() && !x.get<bool>()) {
@@ -503,12 +614,18 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
         throw ConfigError(
             where + ": dimension " + d.name +
             " has no values for a grid; give \"values\" or a \"step\" (or use the random or cmaes sampler)");
-  } else if (s.sampler == SamplerKind::random && s.trials == 0) {
-    throw ConfigError(where + ": the random sampler needs \"trials\" (points per gait)");
+  } else if ((s.sampler == SamplerKind::random || s.sampler == SamplerKind::lhs) && s.trials == 0) {
+    throw ConfigError(where + ": the " + std::string(engine::name_of(s.sampler)) +
+                      " sampler needs \"trials\" (points per gait)");
   }
-  if (s.trials != 0 && s.sampler != SamplerKind::random)
+  if (s.trials != 0 && s.sampler != SamplerKind::random && s.sampler != SamplerKind::lhs)
     throw ConfigError(where + ": trials = " + std::to_string(s.trials) +
-                      " applies to the random sampler only");
+                      " applies to the random and lhs samplers only");
+  if (s.sampler == SamplerKind::lhs && s.trials > kMaxLhsTrials)
+    throw ConfigError(where + ": trials = " + std::to_string(s.trials) +
+                      " is too many for the lhs sampler; "
+                      "expected at most " +
+                      std::to_string(kMaxLhsTrials) + " (use random beyond)");
   if (s.sampler == SamplerKind::cmaes) {
     if (!s.cmaes) s.cmaes = CmaesSpec{};
     if (s.dimensions.empty()) throw ConfigError(where + ": the cmaes sampler needs at least one dimension");
@@ -533,7 +650,23 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
         (s.vary.any() && (d.name == "seed" || (s.vary.friction && d.name == "friction") ||
                           (s.vary.payload && d.name == "payload"))))
       throw ConfigError(where + ": dimension " + d.name + " conflicts with what the replicates vary");
-  if (!s.adaptive() && !s.total_runs())
+  if (s.refine && s.halving)
+    throw ConfigError(where +
+                      ": refine follows a screen at the full duration; it cannot follow halving "
+                      "(drop one of them)");
+  if (s.starts == StartKind::per_point) {
+    std::uint64_t most = s.replicates;
+    if (s.race) most = std::max(most, s.race->max_replicates);
+    if (s.halving)
+      for (std::uint64_t r : s.halving->replicates) most = std::max(most, r);
+    if (s.refine) most = std::max(most, s.refine->replicates.back());
+    if (most > kMaxPerPointReplicates)
+      throw ConfigError(where + ": starts = per_point allows at most " +
+                        std::to_string(kMaxPerPointReplicates) +
+                        " search replicates per point; this search asks for " + std::to_string(most));
+  }
+  const std::optional<std::uint64_t> screen = s.screen_runs_per_gait();
+  if (s.fixed_points() && !s.race && !s.halving && !(screen && capped_product(*screen, s.gaits.size())))
     throw ConfigError(where + ": the space has more than " + std::to_string(kMaxSearchRuns) +
                       " runs; narrow a dimension or use the random sampler with fewer trials");
   check_space(s, where);

@@ -10,7 +10,10 @@
 //    "race": {"min_replicates": 2, "max_replicates": 16, "eta": 2},
 //    "halving": {"durations": [2.5, 5, 10], "eta": 3, "replicates": [2, 4, 8]},
 //    "cmaes": {"generations": 20, "popsize": 8, "sigma0": 0.3, "restarts": 1},
-//    "validate": {"top": 4, "replicates": 8, "max_replicates": 32, "confidence": 0.95, "incumbent": "hand"}}
+//    "starts": "shared" | "per_point",
+//    "refine": {"keep": [20, 6, 2], "replicates": [4, 12, 32], "poll": 2, "step": 0.25},
+//    "validate": {"top": 4, "replicates": 8, "max_replicates": 32, "confidence": 0.95, "incumbent": "hand",
+//                 "tolerance": 0.02, "holdout": 16, "choose": "elitist" | "best_estimate"}}
 //
 // Every key is declared once, with its help text, in search_spec.cpp (spec_fields()).
 
@@ -29,10 +32,26 @@
 
 namespace gaitsweep::search {
 
-enum class SamplerKind { grid, random, cmaes };
+enum class SamplerKind { grid, random, cmaes, lhs };
 /// The samplers' names, in enumerator order (engine/enum_names.hpp).
-constexpr std::array<std::string_view, 3> enum_names(SamplerKind) {
-  return {"grid", "random", "cmaes"};
+constexpr std::array<std::string_view, 4> enum_names(SamplerKind) {
+  return {"grid", "random", "cmaes", "lhs"};
+}
+
+/// Where a search run's CPG start comes from. shared: replicate k of every point starts alike (start k of
+/// the search's seed), so one unlucky start marks a whole neighbourhood of a one-run screen; per_point: each
+/// point draws its own starts from its coordinates and the seed (search/candidate.hpp, point_start), the
+/// same for the same point whichever stage asks for it.
+enum class StartKind { shared, per_point };
+constexpr std::array<std::string_view, 2> enum_names(StartKind) {
+  return {"shared", "per_point"};
+}
+
+/// How the validation chooses among contenders it cannot separate. elitist: the incumbent stands unless a
+/// contender beats it on paired replicates; best_estimate: the highest fresh mean, incumbent or not.
+enum class ChooseKind { elitist, best_estimate };
+constexpr std::array<std::string_view, 2> enum_names(ChooseKind) {
+  return {"elitist", "best_estimate"};
 }
 
 /// What of the world a replicate varies besides the CPG start.
@@ -68,6 +87,19 @@ struct CmaesSpec {
   std::uint64_t restarts = 0;      ///< IPOP restarts (population doubled each time)
 };
 
+/// The refinement stage between the screen and the validation (search/refine_sampler.hpp): rounds of
+/// successive racing of the leaders by their shrunk mean (empirical Bayes over the gait's points), round r
+/// keeping the keep[r] best and topping each up to replicates[r] runs; before every round after the first, a
+/// compass poll around the `poll` best points: each dimension moved by +-step x its range (halved each round;
+/// one level for a dimension of values), clamped onto the bounds, each new point run replicates[0] times.
+struct RefineSpec {
+  std::vector<std::uint64_t> keep = {20, 6, 2};
+  std::vector<std::uint64_t> replicates = {4, 12, 32};
+  std::uint64_t poll = 2;
+  double step = 0.25;
+  bool operator==(const RefineSpec&) const = default;
+};
+
 /// The validation stage every search ends with (search/validation_sampler.hpp): per gait the `top` candidates
 /// by the search's score and the incumbent preset re-run on fresh replicates (the same CPG starts for each,
 /// none the search used), `replicates` each, then doubled for those the leader does not beat on paired
@@ -79,12 +111,23 @@ struct ValidateSpec {
   /// The incumbent: the gait's variant of this name ("hand": trot/hand for trot/grid-best) or, when the gait
   /// has none, the gait's preset under the base; empty for none.
   std::string incumbent = "hand";
+  /// Contenders whose paired difference to the leader lies within +-tolerance x |the leader's mean| are
+  /// equal for this purpose and stop racing (the lower one, or the contender tied with the incumbent).
+  double tolerance = 0;
+  /// Fresh replicates of the answer (and the incumbent) that the choice did not use: its claimed value. 0:
+  /// the claim is the race's own mean (earlier searches).
+  std::uint64_t holdout = 0;
+  ChooseKind choose = ChooseKind::elitist;
   bool operator==(const ValidateSpec&) const = default;
 };
 
 /// The most runs a specification may describe (10^9: about 300 core-years of 10 s runs and a results log of
 /// over a terabyte); counted with checked arithmetic before anything is allocated.
 inline constexpr std::uint64_t kMaxSearchRuns = 1'000'000'000ull;
+/// The Latin hypercube keeps a permutation of its trials per dimension and gait.
+inline constexpr std::uint64_t kMaxLhsTrials = 1'000'000ull;
+/// With per-point starts, the search's replicates of a point stay below the fresh replicates' starts.
+inline constexpr std::uint64_t kMaxPerPointReplicates = 100'000ull;
 
 struct SearchSpec {
   std::string description;
@@ -100,10 +143,17 @@ struct SearchSpec {
   std::optional<RaceSpec> race;
   std::optional<HalvingSpec> halving;
   std::optional<CmaesSpec> cmaes;
+  StartKind starts = StartKind::shared;
+  std::optional<RefineSpec> refine;
+  /// When an answer lies on a bound of its range, search again in ranges grown past it (search/expansion.hpp)
+  /// and compare the two answers on paired fresh replicates.
+  bool expand = false;
   std::optional<ValidateSpec> validate = ValidateSpec{};  ///< "validate": false turns it off
 
-  /// Whether the sampler adapts to results (racing, halving, CMA-ES).
-  [[nodiscard]] bool adaptive() const { return race || halving || sampler == SamplerKind::cmaes; }
+  /// Whether the sampler adapts to results (racing, halving, CMA-ES, a refinement stage).
+  [[nodiscard]] bool adaptive() const { return race || halving || refine || sampler == SamplerKind::cmaes; }
+  /// Whether the screen's points are a fixed set (grid, random, Latin hypercube).
+  [[nodiscard]] bool fixed_points() const { return sampler != SamplerKind::cmaes; }
   /// Points of the space per gait (grid size or trials; CMA-ES: none fixed).
   [[nodiscard]] std::optional<std::uint64_t> points_per_gait() const;
 
@@ -112,6 +162,8 @@ struct SearchSpec {
   [[nodiscard]] std::optional<std::uint64_t> total_runs() const;
   /// Runs per gait (a parsed spec is at most kMaxSearchRuns in all).
   [[nodiscard]] std::optional<std::uint64_t> runs_per_gait() const;
+  /// Runs per gait of the screen alone (its fixed points x replicates), adaptive stages after it aside.
+  [[nodiscard]] std::optional<std::uint64_t> screen_runs_per_gait() const;
 };
 
 /// Parses and validates a specification; everything that can be checked before a run starts is checked here

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "search/shrinkage.hpp"
+
 namespace gaitsweep::search {
 
 ValidationSampler::ValidationSampler(const SearchSpec& spec, std::unique_ptr<Sampler> search)
@@ -36,11 +38,33 @@ void ValidationSampler::tell(const Candidate& c, const engine::RunRecord& r) {
   }
   for (Entry& e : contenders_[c.gait_index])
     if (e.candidate.point_id == c.point_id) {
-      e.runs.objectives.push_back(engine::replicate_objective(r));
-      e.runs.falls += engine::replicate_fell(r) ? 1 : 0;
+      const bool holdout = c.replicate >= engine::kHoldoutReplicates;
+      (holdout ? e.runs.holdout : e.runs.objectives).push_back(engine::replicate_objective(r));
+      (holdout ? e.runs.holdout_falls : e.runs.falls) += engine::replicate_fell(r) ? 1 : 0;
     }
   --outstanding_;
   if (outstanding_ == 0 && queue_.empty() && !done_) round_told();
+}
+
+std::vector<engine::CandidateRow> ValidationSampler::contender_order(
+    const std::vector<engine::CandidateRow>& rows, std::size_t gait) const {
+  std::vector<engine::CandidateRow> ranked = engine::ranked_candidates(rows, gait);
+  if (!spec_.refine) return ranked;
+  // After a refinement the points ran from 1 to its last round's replicates: ranked by their shrunk means
+  // (search/shrinkage.hpp), a refined finalist whose mean fell is not taken before a better-measured point.
+  std::vector<PointSummary> s;
+  for (const engine::CandidateRow& r : ranked)
+    s.push_back({.runs = r.stats.runs, .mean = r.stats.mean, .std_dev = r.stats.std_dev});
+  const std::vector<double> m = shrunk_means(s);
+  std::vector<std::size_t> order(ranked.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (m[a] != m[b]) return m[a] > m[b];
+    return ranked[a].candidate < ranked[b].candidate;
+  });
+  std::vector<engine::CandidateRow> out;
+  for (std::size_t i : order) out.push_back(ranked[i]);
+  return out;
 }
 
 void ValidationSampler::start() {
@@ -50,7 +74,7 @@ void ValidationSampler::start() {
   bool any = false;
   for (std::size_t g = 0; g < spec_.gaits.size(); ++g) {
     std::set<std::uint64_t> taken;
-    for (const engine::CandidateRow& row : engine::ranked_candidates(rows, g)) {
+    for (const engine::CandidateRow& row : contender_order(rows, g)) {
       if (taken.size() == v.top) break;
       if (!taken.insert(row.candidate).second) continue;  // the same point at an earlier rung
       Entry e;
@@ -88,7 +112,38 @@ void ValidationSampler::queue_replicates(std::uint64_t from, std::uint64_t to) {
       }
 }
 
+engine::ValidationRules ValidationSampler::rules() const {
+  const ValidateSpec& v = *spec_.validate;
+  return {.confidence = v.confidence,
+          .tolerance = v.tolerance,
+          .best_estimate = v.choose == ChooseKind::best_estimate};
+}
+
+void ValidationSampler::queue_holdout() {
+  holdout_ = true;
+  const std::uint64_t n = spec_.validate->holdout;
+  for (std::vector<Entry>& gait : contenders_) {
+    if (gait.empty()) continue;
+    std::vector<engine::Contender> all;
+    for (const Entry& e : gait) all.push_back(e.runs);
+    const engine::ValidationVerdict verdict = engine::validation_verdict(all, rules());
+    for (std::size_t i = 0; i < gait.size(); ++i) {
+      if (i != verdict.recommended && (!verdict.incumbent || i != *verdict.incumbent)) continue;
+      for (std::uint64_t k = 0; k < n; ++k) {
+        Candidate c = gait[i].candidate;
+        c.replicate = engine::kHoldoutReplicates + k;
+        queue_.push_back(std::move(c));
+      }
+    }
+  }
+  if (queue_.empty()) done_ = true;
+}
+
 void ValidationSampler::round_told() {
+  if (holdout_) {
+    done_ = true;
+    return;
+  }
   const ValidateSpec& v = *spec_.validate;
   bool contested = false;
   for (std::vector<Entry>& gait : contenders_) {
@@ -102,14 +157,18 @@ void ValidationSampler::round_told() {
       }
     if (racing.empty()) continue;
     std::size_t beaten = 0;
-    for (std::size_t i : engine::beaten_by_leader(racing, v.confidence)) {
+    for (std::size_t i : engine::dropped_by_leader(racing, rules())) {
       who[i]->racing = false;
       ++beaten;
     }
     contested = contested || racing.size() - beaten > 1;
   }
   if (!contested || replicates_ >= v.max_replicates) {
-    done_ = true;
+    if (v.holdout > 0) {
+      queue_holdout();
+    } else {
+      done_ = true;
+    }
     return;
   }
   const std::uint64_t next = std::min(2 * replicates_, v.max_replicates);

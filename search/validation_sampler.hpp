@@ -4,7 +4,9 @@
 // search's score) and the gait's incumbent (the hand-tuned preset) on fresh replicates: replicate k of every
 // contender has the same CPG start and world draws (engine::kFreshReplicates + k), so differences are paired.
 // Every contender still racing runs `replicates`, then twice as many, ... up to max_replicates; after each
-// round the contenders the leader beats on paired replicates at the stated confidence drop out. The verdict
+// round the contenders the leader beats on paired replicates at the stated confidence drop out (and, with a
+// tolerance, those shown equal to it); with a hold-out, the answer and the incumbent then run replicates the
+// choice never saw, and the claim is their mean. The verdict
 // (engine/records/validation.hpp) is read back from the log by the reports, so it survives any interruption.
 
 #include <deque>
@@ -33,15 +35,23 @@ class ValidationSampler final : public Sampler {
     bool racing = true;
   };
   void start();
+  /// The order the gait's candidates become contenders in (the search's ranking; after a refinement, by
+  /// shrunk mean).
+  [[nodiscard]] std::vector<engine::CandidateRow> contender_order(
+      const std::vector<engine::CandidateRow>& rows, std::size_t gait) const;
   void queue_replicates(std::uint64_t from, std::uint64_t to);
   void round_told();
+  /// The race is over: the answer (and the incumbent) run validate.holdout more fresh replicates that the
+  /// choice did not see, from kHoldoutReplicates on; their mean is the claim.
+  void queue_holdout();
+  [[nodiscard]] engine::ValidationRules rules() const;
 
   const SearchSpec& spec_;
   std::unique_ptr<Sampler> search_;
   engine::CandidateAccumulator told_;  ///< the search's runs, ranked when it is done
   std::uint64_t next_index_ = 0;       ///< after every index the search gave
   std::uint64_t search_outstanding_ = 0;
-  bool validating_ = false, done_ = false;
+  bool validating_ = false, done_ = false, holdout_ = false;
   std::vector<std::vector<Entry>> contenders_;  ///< per gait
   std::deque<Candidate> queue_;
   std::size_t outstanding_ = 0;

@@ -38,7 +38,8 @@ gaitsweep_precompile(engine_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
 gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/cmaes_test.cpp
-               search/envelope_test.cpp search/validation_test.cpp
+               search/envelope_test.cpp search/validation_test.cpp search/refine_sampler_test.cpp search/expansion_test.cpp
+               search/lhs_sampler_test.cpp search/candidate_test.cpp search/shrinkage_test.cpp
                search/search_bench_test.cpp)
 gaitsweep_precompile(search_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
@@ -54,7 +55,7 @@ if(benchmark_FOUND AND GAITSWEEP_BUILD_BENCHMARKS)
 endif()
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_reports)
-gaitsweep_test(reports_tests reports/reports_test.cpp)
+gaitsweep_test(reports_tests reports/reports_test.cpp reports/range_bounds_test.cpp)
 
 
 add_subdirectory(fuzz)

@@ -46,6 +46,7 @@ struct BenchOptions {
   std::string peer;
   std::string out = "bench";
   int seeds = 3;
+  std::string strategies;  ///< search suite: only the strategies whose name contains this
   std::string space = "easy";
   std::string regenerate_truth;
   bool no_learn = false;
@@ -77,7 +78,7 @@ int execute(const BenchOptions& o) {
     const sim::A1Model model = sim::default_a1_model();
     // The hard space's top 10 (by pooled mean, until they stay the top 10) get 176 more replicates (192 in
     // all), then 176 more at a time until each has a standard error of at most 3 % of its mean.
-    const bool hard = o.space == "hard";
+    const bool hard = o.space != "easy";  // hard and bound: truths with a replicated top
     const nlohmann::json truth =
         search::compute_search_truth(model, o.space, 16, hard ? 10 : 0, hard ? 176 : 0, hard ? 0.03 : 0.0,
                                      o.threads, std::filesystem::path(o.out) / ("truth-runs-" + o.space));
@@ -128,7 +129,8 @@ int execute(const BenchOptions& o) {
   if (o.suite == "search") {
     const nlohmann::json truth = search::shipped_search_truth(o.space);
     const search::SearchBenchResult r = search::run_search_bench(
-        model, o.space, truth, o.seeds, threads, std::filesystem::path(o.out) / "search-runs");
+        model, o.space, truth, o.seeds, threads, std::filesystem::path(o.out) / "search-runs",
+        search::BenchSelection{.strategies = o.strategies});
     std::fprintf(text, "search strategies on the %s space (%s); true best %.2f at %s\n", o.space.c_str(),
                  search::search_bench_space(o.space)["description"].get<std::string>().c_str(), r.true_best,
                  r.true_best_point.c_str());
@@ -140,9 +142,12 @@ int execute(const BenchOptions& o) {
                    s.claims_within_2se, s.seeds, s.two_seeds_near_top ? "near" : "no");
     // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
     // budget before falls cut runs short).
-    const auto optuna = run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds,
-                                        static_cast<int>(truth["points"].size()), threads,
-                                        std::filesystem::path(o.out) / ("optuna-runs-" + o.space));
+    const bool peers = o.strategies.empty() || o.strategies.find("optuna") != std::string::npos;
+    const auto optuna =
+        peers ? run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds,
+                                static_cast<int>(truth["points"].size()), threads,
+                                std::filesystem::path(o.out) / ("optuna-runs-" + o.space))
+              : std::variant<nlohmann::json, std::string>(std::string("not selected by --strategies"));
     if (const auto* rows = std::get_if<nlohmann::json>(&optuna)) {
       for (const nlohmann::json& s : (*rows)["strategies"])
         std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5\n",
@@ -285,17 +290,21 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option(
          "--space", o->space,
-         "search suite: easy (pace, 27 points, 5 s: every strategy finds its best) or hard (trot, both "
-         "trackers, 324 points, 10 s: where a winner's curse shows; under an hour for 3 seeds here)")
+         "search suite: easy (pace, 27 points, 5 s: every strategy finds its best), hard (trot, both "
+         "trackers, 324 points, 10 s: where a winner's curse shows; under an hour for 3 seeds here) or bound "
+         "(bound, both trackers, 243 points, 10 s: the best on the faces of the ranges)")
       ->check(CLI::IsMember(search::search_bench_space_names()))
       ->capture_default_str();
+  cmd->add_option("--strategies", o->strategies,
+                  "search suite: only the strategies whose name contains TEXT (\"optuna\" for the peers)");
   cmd->add_option("--seeds", o->seeds, "search suite: seeds per strategy")
       ->check(CLI::Range(2, 20))
       ->capture_default_str();
   cmd->add_option(
       "--regenerate-truth", o->regenerate_truth,
       "recompute the --space's ground truth into FILE, then stop (easy: 27 points x 16 replicates; hard: 324 "
-      "points x 16, the top 10 with 176 more, then the top 10 to a 3 % standard error, about 35 min; "
+      "points x 16, the top 10 with 176 more, then the top 10 to a 3 % standard error, about 35 min; bound "
+      "the same over its 243 points; "
       "resumable in --out)");
   cmd->add_option("--json", o->json_file, "write the figures and checks as JSON (- for one line on stdout)");
   cmd->add_option("--compare", o->compare_file,

@@ -101,6 +101,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
                                 {},         spec.replicates > 1 || spec.adaptive(),
                                 spec.score, search::record_filter(spec)};
       for (const search::Dimension& d : spec.dimensions) h.dimensions.push_back(d.name);
+      h.validation = r.validation;
       const std::size_t rows = reports::write_html_report(dir, h);
       std::printf("wrote %s (%zu rows)\n", (dir / "report.html").string().c_str(), rows);
     }

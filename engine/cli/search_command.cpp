@@ -18,9 +18,12 @@
 #endif
 #include "engine/json_input.hpp"
 #include "engine/records/results_log.hpp"
+#include "reports/expansion_report.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/estimate.hpp"
+#include "search/expansion.hpp"
 #include "search/record_filter.hpp"
+#include "search/refine_sampler.hpp"
 #include "search/sweep.hpp"
 
 namespace gaitsweep::cli {
@@ -108,6 +111,60 @@ int execute_mpi(const SearchOptions& o) {
 }
 #endif
 
+// "expand": the bounds the validated answers lie on, the search again in ranges grown past them (in
+// OUT/expand, resumable like any search), and the two answers compared on paired replicates.
+int run_expansion(const SearchOptions& o, const search::SearchSpec& spec, search::SweepOptions opt,
+                  engine::Executor* executor, const sim::A1Model& model) {
+  const std::filesystem::path out = o.out;
+  const nlohmann::json summary =
+      nlohmann::json::parse(engine::read_file(out / "summary.json", "summary.json"));
+  std::vector<search::BindingBound> bounds;
+  for (const nlohmann::json& g : summary["by_gait"])
+    if (g.contains("validation") && g["validation"].is_object())
+      for (const nlohmann::json& b : g["validation"]["bounds"])
+        bounds.push_back({.dimension = b["dimension"].get<std::string>(), .upper = b["side"] == "upper"});
+  if (bounds.empty()) {
+    if (!o.quiet) std::printf("\nexpand: no answer lies on a bound of its range; nothing to grow\n");
+    return kExitOk;
+  }
+  const search::Expansion e = search::expanded_spec(spec, bounds);
+  if (!o.quiet) {
+    std::printf("\nexpand: the ranges grown past the bounds the answers lie on:\n");
+    for (const std::string& m : e.moves) std::printf("  %s\n", m.c_str());
+  }
+  if (!e.spec) return kExitOk;
+  const search::SearchSpec grown = search::parse_search_spec(*e.spec, "the expanded search");
+  opt.out_dir = out / "expand";
+  const search::SweepOutcome outcome =
+      executor ? search::run_sweep(grown, *executor, opt) : search::run_sweep(model, grown, opt);
+  if (outcome.interrupted) {
+    std::fprintf(stderr,
+                 "gaitsweep: interrupted in the expanded search; every finished run is saved in %s.\n"
+                 "Run the same command again to resume.\n",
+                 opt.out_dir.c_str());
+    return kExitInterrupted;
+  }
+  const int code = write_search_outputs(opt.out_dir, grown, o.quiet);
+  const std::vector<reports::ExpansionRow> rows =
+      reports::compare_expansion(out / "results.jsonl", search::outputs_spec(spec),
+                                 opt.out_dir / "results.jsonl", search::outputs_spec(grown));
+  engine::write_file(out / "expansion.json", reports::to_json(rows).dump(1) + '\n');
+  engine::write_file(out / "expansion.md", reports::expansion_markdown(rows));
+  if (!o.quiet) {
+    std::printf("\nthe best inside the original ranges against the best of the grown ones (paired):\n");
+    for (const reports::ExpansionRow& r : rows)
+      std::printf(
+          "%-18s inside %.1f, grown %.1f (%s); difference %.1f +- %.1f [%.1f, %.1f] on %zu %s "
+          "replicates: %s\n",
+          r.gait.c_str(), r.inside.mean, r.grown.mean, r.outside ? "outside the ranges" : "inside them",
+          r.difference.mean, r.difference.std_error, r.difference.low, r.difference.high, r.difference.n,
+          r.replicates.c_str(), r.verdict.c_str());
+    std::printf("wrote %s and %s\n", (out / "expansion.json").string().c_str(),
+                (out / "expansion.md").string().c_str());
+  }
+  return code;
+}
+
 int execute(const SearchOptions& o, engine::Executor* executor) {
   engine::require_output_folder(o.out, "--out");
   std::string where;
@@ -121,6 +178,11 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
     if (e.runs)
       std::printf("%llu runs (%llu per gait x %zu gaits, shard %s)\n", u(*e.runs), u(e.per_gait.value_or(0)),
                   spec.gaits.size(), shard.to_string().c_str());
+    else if (spec.refine && spec.screen_runs_per_gait() && !spec.race)
+      std::printf(
+          "%llu runs of the screen (%llu per gait x %zu gaits), then the refinement: at most %llu more\n",
+          u(*spec.screen_runs_per_gait() * spec.gaits.size()), u(*spec.screen_runs_per_gait()),
+          spec.gaits.size(), u(search::refine_runs_at_most(spec) * spec.gaits.size()));
     else
       std::printf("an adaptive search: how many runs it makes depends on their results\n");
     if (e.done > 0)
@@ -215,7 +277,11 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
                  o.out.c_str());
     return kExitInterrupted;
   }
-  const int code = write_search_outputs(o.out, spec, o.quiet);
+  int code = write_search_outputs(o.out, spec, o.quiet);
+  if (spec.expand && shard.count == 1 && spec.validate) {
+    const int grown = run_expansion(o, spec, opt, executor, model);
+    if (grown != kExitOk) return grown;
+  }
   const search::SweepProgress& p = outcome.progress;
   if (!o.quiet && spec.halving && p.ran > 0)
     std::printf(
@@ -272,6 +338,27 @@ void print_validation(const nlohmann::json& summary) {
       others += (others.empty() ? "" : ", ") + i["label"].get<std::string>();
     std::printf("%-18s   %s; indistinguishable from it: %s\n", "", v["verdict"].get<std::string>().c_str(),
                 others.empty() ? "none" : others.c_str());
+    if (v.contains("holdout") && !v["holdout"].is_null()) {
+      std::printf("%-18s   claimed on %llu hold-out replicates the choice did not see: %s", "",
+                  static_cast<unsigned long long>(v["holdout"]["runs"].get<std::uint64_t>()),
+                  interval_text(v["holdout"]).c_str());
+      if (!v["holdout_difference"].is_null())
+        std::printf("; paired difference to the incumbent %s",
+                    interval_text(v["holdout_difference"]).c_str());
+      std::printf("\n");
+    }
+    if (v.contains("runner_up") && !v["runner_up"].is_null()) {
+      const nlohmann::json& u = v["runner_up"];
+      std::printf("%-18s   undecided against %s: estimated difference %s", "",
+                  u["label"].get<std::string>().c_str(), interval_text(u["difference"]).c_str());
+      if (!u["replicates_to_decide"].is_null())
+        std::printf("; about %llu replicates would separate them",
+                    static_cast<unsigned long long>(u["replicates_to_decide"].get<std::uint64_t>()));
+      std::printf("\n");
+    }
+    if (v.contains("bounds"))
+      for (const nlohmann::json& b : v["bounds"])
+        std::printf("%-18s   %s\n", "", b["text"].get<std::string>().c_str());
   }
 }
 
@@ -365,7 +452,7 @@ void add_search_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--sampler", o->sampler,
                   engine::accepted_names<search::SamplerKind>(" | ") + " (default: the specification's)")
       ->check(CLI::IsMember(engine::name_list<search::SamplerKind>()));
-  cmd->add_option("--trials", o->trials, "random sampler: points per gait")
+  cmd->add_option("--trials", o->trials, "random and lhs samplers: points per gait")
       ->check(count_range(static_cast<long long>(search::kMaxSearchRuns)));
   cmd->add_option("--shard", o->shard, "take shard i of N (i/N), or auto from a Slurm job array")
       ->capture_default_str();

@@ -9,8 +9,17 @@
 
 #include "engine/records/replicate_stats.hpp"
 #include "engine/records/results_log.hpp"
+#include "engine/records/validation.hpp"
 
 namespace gaitsweep::engine {
+
+/// A numeric dimension's range: the bounds an answer may sit on (a dimension of values: its least and
+/// greatest value).
+struct DimensionRange {
+  std::string name;
+  double low = 0, high = 0;
+  bool continuous = false;  ///< a min/max range (reports/range_bounds.hpp: near a bound counts as on it)
+};
 
 struct SearchOutputsSpec {
   std::vector<std::string> gaits;
@@ -20,6 +29,10 @@ struct SearchOutputsSpec {
   RecordFilter filter;      ///< which lines of the log belong to the search (search::record_filter)
   /// The validation stage (engine/records/validation.hpp): its confidence, empty when the search has none.
   std::optional<double> validation_confidence;
+  /// Its rules (tolerance, best estimate; the confidence as above).
+  ValidationRules validation_rules;
+  /// The numeric dimensions' ranges, for the bounds the answer lies on.
+  std::vector<DimensionRange> ranges;
   /// Per gait, the incumbent preset's name ("" for none).
   std::vector<std::string> incumbents;
 };

@@ -85,20 +85,57 @@ std::vector<std::size_t> beaten_by_leader(const std::vector<Contender>& c, doubl
   return out;
 }
 
-ValidationVerdict validation_verdict(const std::vector<Contender>& c, double confidence) {
+bool equal_within(const Contender& a, const Contender& b, const ValidationRules& rules) {
+  const std::size_t n = std::min(a.objectives.size(), b.objectives.size());
+  if (rules.tolerance <= 0 || n < 2) return false;
+  const double band =
+      rules.tolerance * std::max(std::abs(mean_of(a.objectives, n)), std::abs(mean_of(b.objectives, n)));
+  const MeanInterval d = paired_difference(a.objectives, b.objectives, rules.confidence);
+  return d.low >= -band && d.high <= band;
+}
+
+bool beats(const Contender& a, const Contender& b, const ValidationRules& rules) {
+  return paired_difference(a.objectives, b.objectives, rules.confidence).low > 0 &&
+         !equal_within(a, b, rules);
+}
+
+std::vector<std::size_t> dropped_by_leader(const std::vector<Contender>& c, const ValidationRules& rules) {
+  std::vector<std::size_t> out;
+  if (c.empty()) return out;
+  const std::size_t n = most_replicates(c), leader = validation_leader(c);
+  bool leader_drops = false;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (i == leader || c[i].objectives.size() != n) continue;
+    if (equal_within(c[leader], c[i], rules)) {
+      if (c[i].incumbent && !rules.best_estimate)
+        leader_drops = true;  // the preset stands against a contender it equals
+      else
+        out.push_back(i);
+    } else if (beats(c[leader], c[i], rules)) {
+      out.push_back(i);
+    }
+  }
+  if (leader_drops) out.push_back(leader);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+ValidationVerdict validation_verdict(const std::vector<Contender>& c, const ValidationRules& rules) {
+  const double confidence = rules.confidence;
   ValidationVerdict v;
   v.replicates = most_replicates(c);
   v.leader = validation_leader(c);
   for (std::size_t i = 0; i < c.size(); ++i)
     if (c[i].incumbent) v.incumbent = i;
   v.recommended = v.leader;
-  if (v.incumbent && c[*v.incumbent].objectives.size() == v.replicates) {
+  if (rules.best_estimate) {
+    v.preset_stands = v.incumbent && *v.incumbent == v.leader;
+  } else if (v.incumbent && c[*v.incumbent].objectives.size() == v.replicates) {
     // The incumbent is still racing: only a contender that beats it on paired replicates replaces it.
     std::optional<std::size_t> best;
     for (std::size_t i = 0; i < c.size(); ++i)
       if (i != *v.incumbent && c[i].objectives.size() == v.replicates &&
-          paired_difference(c[i].objectives, c[*v.incumbent].objectives, confidence).low > 0 &&
-          (!best || ranks_before(c[i], c[*best])))
+          beats(c[i], c[*v.incumbent], rules) && (!best || ranks_before(c[i], c[*best])))
         best = i;
     v.recommended = best.value_or(*v.incumbent);
     v.preset_stands = !best;
@@ -111,22 +148,45 @@ ValidationVerdict validation_verdict(const std::vector<Contender>& c, double con
     if (i != v.recommended && c[i].objectives.size() == v.replicates &&
         paired_difference(r.objectives, c[i].objectives, confidence).low <= 0)
       v.indistinguishable.push_back(i);
+  for (std::size_t i : v.indistinguishable)
+    if (!v.runner_up || ranks_before(c[i], c[*v.runner_up])) v.runner_up = i;
+  if (v.runner_up) {
+    v.versus_runner_up = paired_difference(r.objectives, c[*v.runner_up].objectives, confidence);
+    const MeanInterval& d = *v.versus_runner_up;
+    // The interval's half-width shrinks as 1 / sqrt(n): it excludes 0 once t s / sqrt(n) < |d|.
+    if (d.n >= 2 && d.mean != 0) {
+      const double sd = d.std_error * std::sqrt(static_cast<double>(d.n));
+      const double z = (d.high - d.mean) / std::max(d.std_error, 1e-300);  // the t quantile used
+      const double need = std::ceil(std::pow(z * sd / std::abs(d.mean), 2));
+      v.replicates_to_decide = static_cast<std::size_t>(std::min(need, 1e9));
+    }
+  }
+  if (!r.holdout.empty()) {
+    v.holdout = mean_interval(r.holdout, confidence);
+    if (v.incumbent && *v.incumbent != v.recommended && !c[*v.incumbent].holdout.empty())
+      v.holdout_versus_incumbent = paired_difference(r.holdout, c[*v.incumbent].holdout, confidence);
+  }
   return v;
 }
 
 std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunRecord>& records,
                                                           std::size_t gaits) {
   struct Runs {
-    std::map<std::uint64_t, double> by_replicate;
-    std::size_t falls = 0;
+    std::map<std::uint64_t, double> by_replicate, holdout;
+    std::size_t falls = 0, holdout_falls = 0;
   };
   std::vector<std::map<std::uint64_t, Runs>> per_gait(gaits);
   for (const RunRecord& r : records) {
     if (!is_validation_run(r) || r.gait_index >= gaits) continue;
     Runs& runs = per_gait[r.gait_index][r.candidate];
-    if (runs.by_replicate.emplace(r.replicate - kFreshReplicates, replicate_objective(r)).second &&
-        replicate_fell(r))
+    if (r.replicate >= kHoldoutReplicates) {
+      if (runs.holdout.emplace(r.replicate - kHoldoutReplicates, replicate_objective(r)).second &&
+          replicate_fell(r))
+        ++runs.holdout_falls;
+    } else if (runs.by_replicate.emplace(r.replicate - kFreshReplicates, replicate_objective(r)).second &&
+               replicate_fell(r)) {
       ++runs.falls;
+    }
   }
   std::vector<std::vector<Contender>> out(gaits);
   for (std::size_t g = 0; g < gaits; ++g)
@@ -139,6 +199,11 @@ std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunR
       for (const auto& [k, objective] : runs.by_replicate) {
         if (k != c.objectives.size()) break;
         c.objectives.push_back(objective);
+      }
+      c.holdout_falls = runs.holdout_falls;
+      for (const auto& [k, objective] : runs.holdout) {
+        if (k != c.holdout.size()) break;
+        c.holdout.push_back(objective);
       }
       out[g].push_back(std::move(c));
     }

@@ -19,6 +19,9 @@ namespace gaitsweep::engine {
 /// First replicate index of the fresh starts: a search's own runs use 0, 1, ...; the validation stage and
 /// `report --baseline` start here, so no CPG start of theirs was seen while searching.
 inline constexpr std::uint64_t kFreshReplicates = 1'000'000;
+/// First replicate index of the hold-out: fresh starts that the validation's choice never sees, on which the
+/// answer's claimed value is measured (validate.holdout).
+inline constexpr std::uint64_t kHoldoutReplicates = kFreshReplicates + 500'000;
 /// The point id of gait g's incumbent in the log (search points never reach it).
 [[nodiscard]] constexpr std::uint64_t incumbent_point(std::size_t g) {
   return (1ull << 62) + g;
@@ -45,6 +48,18 @@ struct Contender {
   bool incumbent = false;
   std::vector<double> objectives;
   std::size_t falls = 0;
+  /// The hold-out replicates k = 0, 1, ... (kHoldoutReplicates + k), run once the choice is made.
+  std::vector<double> holdout;
+  std::size_t holdout_falls = 0;
+};
+
+/// How the stage decides: the confidence of its paired tests; the tolerance within which two contenders count
+/// as equal (a fraction of the leader's mean; 0: never); whether the answer is the best estimate rather than
+/// the incumbent unless beaten.
+struct ValidationRules {
+  double confidence = 0.95;
+  double tolerance = 0;
+  bool best_estimate = false;
 };
 
 /// The contender the race follows: the highest mean among those with the most replicates (still racing);
@@ -53,6 +68,17 @@ struct Contender {
 /// The contenders still racing that the leader beats on their paired replicates at `confidence` (the lower
 /// end of the difference's interval above 0): a round eliminates them.
 [[nodiscard]] std::vector<std::size_t> beaten_by_leader(const std::vector<Contender>& c, double confidence);
+
+/// Whether a and b are equal within rules.tolerance: their paired difference's interval lies within
+/// +-tolerance x the larger |mean| (never with tolerance 0 or fewer than 2 replicates).
+[[nodiscard]] bool equal_within(const Contender& a, const Contender& b, const ValidationRules& rules);
+/// Whether a beats b on their paired replicates at rules.confidence, and not merely within the tolerance.
+[[nodiscard]] bool beats(const Contender& a, const Contender& b, const ValidationRules& rules);
+/// The contenders still racing that a round stops: those the leader beats (as above), and those equal to the
+/// leader within the tolerance: the lower of the two, except that the incumbent stays and a contender tied
+/// with it stops (unless rules.best_estimate).
+[[nodiscard]] std::vector<std::size_t> dropped_by_leader(const std::vector<Contender>& c,
+                                                         const ValidationRules& rules);
 
 /// What the stage concludes for a gait.
 struct ValidationVerdict {
@@ -66,11 +92,25 @@ struct ValidationVerdict {
   std::optional<MeanInterval> versus_incumbent;  ///< recommended - incumbent, paired (when not the same)
   /// Contenders still racing whose paired difference to the recommended one includes 0.
   std::vector<std::size_t> indistinguishable;
+  /// When some are: the closest of them (the highest mean), the paired difference to it, and about how many
+  /// replicates in all would separate the two at the stage's confidence (empty when the difference is 0).
+  std::optional<std::size_t> runner_up;
+  std::optional<MeanInterval> versus_runner_up;
+  std::optional<std::size_t> replicates_to_decide;
+  /// The claimed value: the recommended contender's hold-out replicates (empty without a hold-out), and its
+  /// paired difference to the incumbent on them.
+  std::optional<MeanInterval> holdout;
+  std::optional<MeanInterval> holdout_versus_incumbent;
 };
 /// The recommendation: among the contenders still racing that beat the incumbent (paired, at `confidence`),
 /// the highest mean; when none does (and the incumbent was not eliminated), the incumbent. Without an
-/// incumbent, the leader. Requires a non-empty list.
-[[nodiscard]] ValidationVerdict validation_verdict(const std::vector<Contender>& c, double confidence);
+/// incumbent, the leader. With rules.best_estimate, the leader. Requires a non-empty list.
+[[nodiscard]] ValidationVerdict validation_verdict(const std::vector<Contender>& c,
+                                                   const ValidationRules& rules);
+[[nodiscard]] inline ValidationVerdict validation_verdict(const std::vector<Contender>& c,
+                                                          double confidence) {
+  return validation_verdict(c, ValidationRules{.confidence = confidence});
+}
 
 /// Per gait, the contenders of the validation runs among `records` (points in increasing order; the incumbent
 /// recognised by its point id).

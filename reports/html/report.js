@@ -82,6 +82,21 @@
   });
   outcomes.appendChild(ot);
 
+  // ---- the validated answers: their claims, whether undecided, the bounds they lie on ----
+  if (D.answers && D.answers.length) {
+    const ans = section('The validated answers');
+    const ul = el('ul', {id: 'answers'});
+    D.answers.forEach(function (a) {
+      const c = a.claim;
+      let text = a.gait + ': ' + a.label + ', ' + fmt(c.mean, 1) + ' \u00b1 ' + fmt(c.std_error, 1) + ' on ' + c.runs +
+        (c.from === 'holdout' ? ' hold-out' : ' fresh') + ' replicates; ' + a.verdict;
+      if (a.undecided) text += '; undecided against ' + a.undecided;
+      ul.appendChild(el('li', {}, text));
+      a.bounds.forEach(function (b) { ul.appendChild(el('li', {class: 'bound'}, a.gait + ': ' + b)); });
+    });
+    ans.appendChild(ul);
+  }
+
   // ---- sortable, filterable table ----
   const tableSection = section(D.replicated ? 'Candidates (mean ± s.e. over replicates)' : 'Runs');
   const filters = el('div', {class: 'filters'});

@@ -34,10 +34,30 @@ std::string key_of(const std::vector<std::pair<std::string, nlohmann::json>>& po
 const nlohmann::json kValidate = {
     {"top", 5}, {"replicates", 8}, {"max_replicates", 32}, {"incumbent", false}};
 
+// The keys of the shipped preset that answers the seed's question (search/presets/seed-space.json), as
+// shipped: its sampler, starts, refinement and validation (its trials apply to a random or lhs screen of a
+// continuous space; a bench space of values keeps its grid as the screen).
+nlohmann::json shipped_strategy(const nlohmann::json& space) {
+  const nlohmann::json preset = search_preset("seed-space");
+  nlohmann::json keys = nlohmann::json::object();
+  for (const char* k : {"starts", "refine", "validate", "score"})
+    if (preset.contains(k)) keys[k] = preset[k];
+  bool values = true;
+  for (const nlohmann::json& d : space["dimensions"]) values = values && d.contains("values");
+  if (!values && preset.contains("sampler")) {
+    keys["sampler"] = preset["sampler"];
+    if (preset.contains("trials")) keys["trials"] = preset["trials"];
+  }
+  if (keys.contains("validate") && keys["validate"].is_object()) keys["validate"]["incumbent"] = false;
+  return keys;
+}
+
 // The strategies compared on a space, as additions to its spec.
 std::vector<std::pair<std::string, nlohmann::json>> strategies(const std::string& space) {
-  if (space == "hard")
+  if (space != "easy")
     return {
+        {"seed-space preset's keys", shipped_strategy(search_bench_space(space))},
+        {"grid, per-point starts", {{"starts", "per_point"}, {"validate", kValidate}}},
         {"grid, 1 run per point", {{"validate", kValidate}}},
         {"halving 2.5/5/10 s x2",
          {{"halving", {{"durations", {2.5, 5.0, 10.0}}, {"eta", 3}}},
@@ -75,6 +95,13 @@ std::vector<std::pair<std::string, nlohmann::json>> strategies(const std::string
   };
 }
 
+// The shipped truth's file name (without .json) of a space.
+std::string truth_stem(const std::string& space) {
+  if (space == "hard") return "trot_both_hard_truth";
+  if (space == "bound") return "bound_both_truth";
+  return "pace_both_truth";
+}
+
 nlohmann::json point_of(const std::vector<std::pair<std::string, nlohmann::json>>& point) {
   nlohmann::json j = nlohmann::json::object();
   for (const auto& [k, v] : point) j[k] = v;
@@ -83,8 +110,14 @@ nlohmann::json point_of(const std::vector<std::pair<std::string, nlohmann::json>
 
 }  // namespace
 
+std::vector<std::string> search_bench_strategy_names(const std::string& space) {
+  std::vector<std::string> names;
+  for (const auto& [name, keys] : strategies(space)) names.push_back(name);
+  return names;
+}
+
 std::vector<std::string> search_bench_space_names() {
-  return {"easy", "hard"};
+  return {"easy", "hard", "bound"};
 }
 
 nlohmann::json search_bench_space(const std::string& name) {
@@ -107,7 +140,18 @@ nlohmann::json search_bench_space(const std::string& name) {
               {{"name", "d_step"}, {"values", {0.02, 0.03, 0.04}}},
               {{"name", "w"}, {"values", {0.8, 1.0, 1.2}}},
               {{"name", "alpha"}, {"values", {40, 50, 60}}}}}};
-  throw engine::ConfigError("search bench: space " + name + " is unknown; accepted: easy | hard");
+  if (name == "bound")
+    return {{"description",
+             "bound, both trackers, 10 s: 243 points of the seed's ranges of g_c, h, d_step, w, alpha"},
+            {"base", {{"controller", "both"}, {"duration", 10.0}, {"stop_on_fall", true}}},
+            {"gaits", {"bound/grid-best"}},
+            {"dimensions",
+             {{{"name", "g_c"}, {"values", {0.04, 0.05, 0.06}}},
+              {{"name", "h"}, {"values", {0.23, 0.25, 0.27}}},
+              {{"name", "d_step"}, {"values", {0.02, 0.03, 0.04}}},
+              {{"name", "w"}, {"values", {0.8, 1.0, 1.2}}},
+              {{"name", "alpha"}, {"values", {40, 50, 60}}}}}};
+  throw engine::ConfigError("search bench: space " + name + " is unknown; accepted: easy | hard | bound");
 }
 
 nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
@@ -208,7 +252,7 @@ nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string
       best_point = p.point.dump();
     }
   }
-  const std::string file = space == "hard" ? "trot_both_hard_truth.json" : "pace_both_truth.json";
+  const std::string file = truth_stem(space) + ".json";
   return {{"space", search_bench_space(space)},
           {"replicates", replicates},
           {"top", top},
@@ -223,8 +267,8 @@ nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string
 }
 
 nlohmann::json shipped_search_truth(const std::string& space) {
-  const std::string stem = space == "hard" ? "trot_both_hard_truth" : "pace_both_truth";
   (void)search_bench_space(space);  // an unknown name fails here
+  const std::string stem = truth_stem(space);
   for (const auto& [name, text] : embedded_search_bench_files())
     if (name == stem) return nlohmann::json::parse(text);
   throw engine::ConfigError("search bench: no shipped truth for space " + space);
@@ -239,15 +283,21 @@ struct Answer {
 };
 
 // The validated answer of a log (engine/records/validation.hpp), when its validation ran.
-std::optional<Answer> validated_answer(const std::vector<engine::RunRecord>& records, double confidence) {
+std::optional<Answer> validated_answer(const std::vector<engine::RunRecord>& records,
+                                       const ValidateSpec& spec) {
   const std::vector<engine::Contender> c = engine::validation_contenders(records, 1)[0];
   if (c.empty()) return std::nullopt;
-  const engine::ValidationVerdict v = engine::validation_verdict(c, confidence);
+  const engine::ValidationVerdict v = engine::validation_verdict(
+      c, engine::ValidationRules{.confidence = spec.confidence,
+                                 .tolerance = spec.tolerance,
+                                 .best_estimate = spec.choose == ChooseKind::best_estimate});
   Answer a;
   for (const engine::RunRecord& r : records)
     if (engine::is_validation_run(r) && r.candidate == c[v.recommended].point) a.point = key_of(r.point);
-  a.claimed = v.best.mean;
-  a.claimed_se = v.best.std_error;
+  // The claim: the hold-out's mean where the stage ran one, else the race's.
+  const engine::MeanInterval& claim = v.holdout ? *v.holdout : v.best;
+  a.claimed = claim.mean;
+  a.claimed_se = claim.std_error;
   return a;
 }
 
@@ -282,36 +332,89 @@ StrategySummary summarise(const std::string& name, const std::vector<StrategyRun
 
 }  // namespace
 
+namespace {
+
+// The truth of a point: its runs, mean and the sums behind its standard error, so that more runs pool in.
+struct TruthPoint {
+  double runs = 0, mean = 0, std_error = 0;
+  void pool(const std::vector<double>& x) {
+    double ss =
+        std_error * std_error * runs * std::max(runs - 1, 0.0) + runs * mean * mean;  // sum of squares
+    double sum = runs * mean;
+    for (double v : x) {
+      sum += v;
+      ss += v * v;
+    }
+    runs += static_cast<double>(x.size());
+    mean = sum / runs;
+    std_error = runs > 1 ? std::sqrt(std::max(ss - runs * mean * mean, 0.0) / (runs - 1) / runs) : 0.0;
+  }
+};
+
+}  // namespace
+
 SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
                                    const nlohmann::json& truth, int seeds, int threads,
-                                   const std::filesystem::path& scratch) {
+                                   const std::filesystem::path& scratch, const BenchSelection& selection) {
   if (!truth.is_object() || !truth.contains("points") || !truth["points"].is_array() ||
       truth["points"].empty())
     throw engine::ConfigError("search bench: the truth file needs a non-empty \"points\" array");
-  std::map<std::string, double> true_mean, true_se;
-  for (const nlohmann::json& p : truth["points"]) {
-    true_mean[p["point"].dump()] = p["mean"].get<double>();
-    true_se[p["point"].dump()] = p["std_error"].get<double>();
-  }
+  std::map<std::string, TruthPoint> known;
+  for (const nlohmann::json& p : truth["points"])
+    known[p["point"].dump()] = {.runs = p["runs"].get<double>(),
+                                .mean = p["mean"].get<double>(),
+                                .std_error = p["std_error"].get<double>()};
+  const std::map<std::string, TruthPoint> shipped = known;
   SearchBenchResult out;
   out.space = space;
-  out.true_best = truth["best"].get<double>();
-  out.true_best_point = truth["best_point"].get<std::string>();
   const double duration = search_bench_space(space)["base"]["duration"].get<double>();
-  out.replicated_grid_seconds = static_cast<double>(true_mean.size()) * 16 * duration;
+  out.replicated_grid_seconds = static_cast<double>(known.size()) * 16 * duration;
   engine::LocalExecutor executor(model, threads);
-  auto truth_of = [&](const std::string& key) {
-    const auto it = true_mean.find(key);
-    return it == true_mean.end() ? 0.0 : it->second;
+  auto shipped_truth_of = [&](const std::string& key) {
+    const auto it = shipped.find(key);
+    return it == shipped.end() ? 0.0 : it->second.mean;
   };
+  // A pick whose truth rests on fewer than kPickRuns runs gets that many more (CPG starts of base seed
+  // 4000, apart from the truth's and every strategy's), pooled: 16 runs of a chaotic point spread by +-30,
+  // and a strategy must not be scored by that noise.
+  constexpr std::uint64_t kPickRuns = 64;
+  auto extend_truth = [&](const std::string& key) {
+    TruthPoint& t = known[key];
+    if (key.empty() || t.runs >= kPickRuns) return;
+    nlohmann::json j = search_bench_space(space);
+    j["replicates"] = kPickRuns;
+    j["base"]["seed"] = 4000;
+    j["validate"] = false;
+    const nlohmann::json point = nlohmann::json::parse(key);
+    std::string folder = "pick";
+    for (nlohmann::json& d : j["dimensions"]) {
+      const std::string name = d["name"].get<std::string>();
+      d["values"] = {point[name]};
+      folder += "_" + name + "=" + point[name].dump();
+    }
+    SweepOptions o;
+    o.out_dir = scratch / space / "truth-at-picks" / folder;  // resumable; kept for the next bench
+    (void)run_sweep(parse_search_spec(j, "search bench truth at a pick"), executor, o);
+    std::vector<double> x;
+    (void)engine::for_each_record_sorted(o.out_dir / "results.jsonl", [&](const engine::RunRecord& r) {
+      x.push_back(engine::replicate_objective(r));
+    });
+    t.pool(x);
+  };
+  struct Row {
+    std::string name;
+    std::vector<StrategyRun> runs;
+    std::vector<std::string> picks;
+  };
+  std::vector<Row> rows;
   for (const auto& [name, extra] : strategies(space)) {
-    std::vector<StrategyRun> searched, validated;
-    std::vector<std::string> searched_picks, validated_picks;
+    if (!selection.strategies.empty() && name.find(selection.strategies) == std::string::npos) continue;
+    Row searched{name, {}, {}}, validated{name + ", validated", {}, {}};
     for (int seed = 0; seed < seeds; ++seed) {
       nlohmann::json j = search_bench_space(space);
       j.update(extra);
       j["base"]["seed"] = seed;
-      if (j.contains("sampler")) j["seed"] = seed;
+      if (j.contains("sampler") || j.contains("starts")) j["seed"] = seed;
       const SearchSpec spec = parse_search_spec(j, "search bench " + name);
       std::string folder = name + " seed " + std::to_string(seed);
       std::replace(folder.begin(), folder.end(), '/', '-');
@@ -323,8 +426,8 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
       StrategyRun run;
       run.strategy = name;
       run.seed = static_cast<std::uint64_t>(seed);
-      // Replay the log in order: the simulated seconds spent and, after each run of the search, the true
-      // score of the point the strategy would report then.
+      // Replay the log in order: the simulated seconds spent and, after each run of the search, the shipped
+      // truth's score of the point the strategy would report then.
       std::vector<engine::RunRecord> records;
       (void)engine::for_each_record_sorted(dir / "results.jsonl",
                                            [&](const engine::RunRecord& r) { records.push_back(r); });
@@ -354,7 +457,8 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
         so_far.add(r);
         const std::optional<engine::CandidateRow> pick =
             engine::best_candidates(so_far.rows(spec.score), 1)[0];
-        run.convergence.emplace_back(run.simulated_seconds, pick ? truth_of(key_of(pick->point)) : 0.0);
+        run.convergence.emplace_back(run.simulated_seconds,
+                                     pick ? shipped_truth_of(key_of(pick->point)) : 0.0);
       }
       const std::vector<engine::CandidateRow> ranked = engine::ranked_candidates(so_far.rows(spec.score), 0);
       for (std::size_t k = 0; k < ranked.size() && run.top5.size() < 5; ++k) {
@@ -363,37 +467,57 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
       }
       // Today's answer: the search-time best and its score.
       const std::string pick = ranked.empty() ? "" : key_of(ranked.front().point);
-      run.true_score = truth_of(pick);
-      run.regret = (out.true_best - run.true_score) / out.true_best;
       run.claimed = ranked.empty() ? 0.0 : ranked.front().stats.score;
       run.claimed_se = ranked.empty() ? 0.0 : ranked.front().stats.std_error;
-      searched.push_back(run);
-      searched_picks.push_back(pick);
-      out.runs.push_back(run);
+      searched.runs.push_back(run);
+      searched.picks.push_back(pick);
       if (spec.validate) {
         StrategyRun v = run;
         v.strategy = name + ", validated";
         v.simulated_seconds += validation_seconds;
         v.runs += validation_runs;
-        if (const std::optional<Answer> a = validated_answer(records, spec.validate->confidence)) {
-          v.true_score = truth_of(a->point);
-          v.regret = (out.true_best - v.true_score) / out.true_best;
+        std::string vpick = pick;
+        if (const std::optional<Answer> a = validated_answer(records, *spec.validate)) {
+          vpick = a->point;
           v.claimed = a->claimed;
           v.claimed_se = a->claimed_se;
-          v.convergence.emplace_back(v.simulated_seconds, v.true_score);
-          validated_picks.push_back(a->point);
-        } else {
-          validated_picks.push_back(pick);
         }
-        validated.push_back(v);
-        out.runs.push_back(v);
+        validated.runs.push_back(v);
+        validated.picks.push_back(vpick);
       }
     }
+    rows.push_back(std::move(searched));
+    if (!validated.runs.empty()) rows.push_back(std::move(validated));
+  }
+  // Every pick's truth to kPickRuns runs, then the true best among the points the truth knows well (its
+  // top, and the picks now).
+  for (const Row& row : rows)
+    for (const std::string& pick : row.picks) extend_truth(pick);
+  out.true_best = -1e300;
+  for (const auto& [key, t] : known)
+    if ((t.runs >= kPickRuns || t.runs > 16) && t.mean > out.true_best) {
+      out.true_best = t.mean;
+      out.true_best_point = key;
+    }
+  if (out.true_best == -1e300) {
+    out.true_best = truth["best"].get<double>();
+    out.true_best_point = truth["best_point"].get<std::string>();
+  }
+  std::map<std::string, double> true_se;
+  for (const auto& [key, t] : known) true_se[key] = t.std_error;
+  for (Row& row : rows) {
+    for (std::size_t i = 0; i < row.runs.size(); ++i) {
+      StrategyRun& r = row.runs[i];
+      const auto it = known.find(row.picks[i]);
+      r.true_score = it == known.end() ? 0.0 : it->second.mean;
+      r.true_runs = it == known.end() ? 0 : static_cast<std::size_t>(it->second.runs);
+      r.pick = row.picks[i];
+      r.regret = (out.true_best - r.true_score) / out.true_best;
+      if (row.name.ends_with(", validated")) r.convergence.emplace_back(r.simulated_seconds, r.true_score);
+      out.runs.push_back(r);
+    }
     out.summaries.push_back(
-        summarise(name, searched, out.replicated_grid_seconds, out.true_best, true_se, searched_picks));
-    if (!validated.empty())
-      out.summaries.push_back(summarise(name + ", validated", validated, out.replicated_grid_seconds,
-                                        out.true_best, true_se, validated_picks));
+        summarise(row.name, row.runs, out.replicated_grid_seconds, out.true_best, true_se, row.picks));
   }
   return out;
 }
@@ -414,6 +538,8 @@ nlohmann::json to_json(const SearchBenchResult& r) {
   for (const StrategyRun& x : r.runs)
     runs.push_back({{"strategy", x.strategy},
                     {"seed", x.seed},
+                    {"pick", x.pick},
+                    {"pick_truth_runs", x.true_runs},
                     {"simulated_seconds", x.simulated_seconds},
                     {"runs", x.runs},
                     {"true_score", x.true_score},

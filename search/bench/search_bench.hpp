@@ -49,10 +49,12 @@ struct StrategyRun {
   std::uint64_t seed = 0;
   double simulated_seconds = 0;  ///< sum of every run's simulated time (settling excluded)
   std::size_t runs = 0;
-  double true_score = 0;  ///< the truth's mean at the point the strategy reports
-  double regret = 0;      ///< (true best - true_score) / true best
-  double claimed = 0;     ///< the score it reports for its pick (search-time score, or validated mean)
-  double claimed_se = 0;  ///< the standard error of that claim (0 for one run)
+  std::string pick;           ///< the point it reports (as JSON text)
+  double true_score = 0;      ///< the truth's mean at the point the strategy reports
+  std::size_t true_runs = 0;  ///< the runs behind it (the shipped truth's, pooled with 64 more below 64)
+  double regret = 0;          ///< (true best - true_score) / true best
+  double claimed = 0;         ///< the score it reports for its pick (search-time score, or validated mean)
+  double claimed_se = 0;      ///< the standard error of that claim (0 for one run)
   std::vector<std::string> top5;                       ///< the strategy's own top 5 points (as JSON text)
   std::vector<std::pair<double, double>> convergence;  ///< (simulated seconds, true score of its pick)
 };
@@ -78,11 +80,22 @@ struct SearchBenchResult {
   std::vector<StrategySummary> summaries;
 };
 
+/// Which strategies a bench runs: those whose name contains `strategies` (empty: all).
+struct BenchSelection {
+  std::string strategies;
+};
+
+/// The names of the strategies benchmarked on a space.
+[[nodiscard]] std::vector<std::string> search_bench_strategy_names(const std::string& space);
+
 /// Runs every strategy of the space under `seeds` seeds (folders under `scratch`) on `threads` threads. A
-/// validated strategy gives two rows: "X" as its search ends (today's answer) and "X, validated".
+/// validated strategy gives two rows: "X" as its search ends (today's answer) and "X, validated". A pick
+/// whose truth has fewer than 64 runs first gets 64 more (kept under scratch), so that no strategy is scored
+/// by a 16-run mean; the true best is then the best of the points known to 64 runs or more.
 [[nodiscard]] SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
                                                  const nlohmann::json& truth, int seeds, int threads,
-                                                 const std::filesystem::path& scratch);
+                                                 const std::filesystem::path& scratch,
+                                                 const BenchSelection& selection = {});
 
 [[nodiscard]] nlohmann::json to_json(const SearchBenchResult& r);
 

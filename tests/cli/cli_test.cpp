@@ -336,6 +336,46 @@ TEST(Cli, ASearchEndsValidatedOnFreshReplicates) {
   EXPECT_LT(summary["by_gait"][0]["best"]["index"].get<std::uint64_t>(), 12u);
 }
 
+// The answer on a face of its range, said so, and "expand" searching past it: a trot of 1 s runs faster with
+// longer steps, so d_step's upper bound binds; the grown search goes past it and the two answers are compared
+// on the hold-out replicates both ran.
+TEST(Cli, ABindingBoundIsNamedAndExpandSearchesPastIt) {
+  const fs::path dir = work_dir() / "expand";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write(dir.string() + ".json", R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot"],
+    "dimensions": [{"name": "d_step", "values": [0.02, 0.03]}], "starts": "per_point", "expand": true,
+    "refine": {"keep": [2], "replicates": [2]},
+    "validate": {"top": 2, "replicates": 2, "max_replicates": 4, "holdout": 3, "incumbent": false}})");
+  fs::remove_all(dir);
+  const Outcome o =
+      gaitsweep("search --spec " + dir.string() + ".json --out " + dir.string() + " --threads 2");
+  ASSERT_EQ(o.code, 0) << o.err << o.out;
+  const nlohmann::json v = nlohmann::json::parse(slurp(dir / "summary.json"))["by_gait"][0]["validation"];
+  EXPECT_EQ(v["recommended"]["point"]["d_step"], 0.03) << v.dump(1);
+  ASSERT_FALSE(v["bounds"].empty()) << v.dump(1);
+  EXPECT_EQ(v["bounds"][0]["dimension"], "d_step");
+  EXPECT_NE(o.out.find("d_step at its upper bound 0.03 for the answer"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("claimed on 3 hold-out replicates"), std::string::npos) << o.out;
+  // The grown search: d_step up to 0.05, its own folder, and the comparison on paired hold-out runs.
+  EXPECT_NE(o.out.find("d_step: upper bound 0.03 -> 0.05"), std::string::npos) << o.out;
+  const nlohmann::json grown = nlohmann::json::parse(slurp(dir / "expand" / "search.json"));
+  EXPECT_EQ(grown["spec"]["dimensions"][0]["values"], nlohmann::json({0.02, 0.03, 0.04, 0.05}));
+  const nlohmann::json rows = nlohmann::json::parse(slurp(dir / "expansion.json"));
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0]["replicates"], "hold-out");
+  EXPECT_EQ(rows[0]["difference"]["runs"], 3);
+  EXPECT_GT(rows[0]["grown"]["point"]["d_step"].get<double>(), 0.03);  // longer steps again
+  EXPECT_TRUE(rows[0]["grown"]["outside_original_ranges"].get<bool>());
+  EXPECT_FALSE(rows[0]["verdict"].get<std::string>().empty());
+  // Run again: everything is found in the folders, nothing simulated twice, the same comparison.
+  const std::string before = slurp(dir / "expansion.json");
+  const Outcome again =
+      gaitsweep("search --spec " + dir.string() + ".json --out " + dir.string() + " --threads 1");
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(slurp(dir / "expansion.json"), before);
+}
+
 // A raced search end to end: the candidate table, the best candidate with its uncertainty, the report.
 TEST(Cli, ARacedSearchReportsCandidatesOverReplicates) {
   const fs::path dir = work_dir() / "race";

@@ -135,6 +135,19 @@ SearchSpec spec_for(const std::string& sampler) {
       j["halving"] = {{"durations", {0.02, 0.05}}, {"eta", 3}};
       j["replicates"] = 2;
     }
+  } else if (sampler == "refine") {
+    // Per-point starts, the refinement's rounds and poll on the grid, then a validation with a tolerance and
+    // a hold-out.
+    j["starts"] = "per_point";
+    j["refine"] = {{"keep", {6, 2}}, {"replicates", {2, 4}}, {"poll", 1}};
+    j["validate"] = {
+        {"top", 2}, {"replicates", 2}, {"max_replicates", 4}, {"tolerance", 0.01}, {"holdout", 3}};
+  } else if (sampler == "refine_lhs") {
+    // A Latin hypercube over a continuous h, refined with moves clamped onto its bounds.
+    j["sampler"] = "lhs";
+    j["trials"] = 6;
+    j["dimensions"][1] = {{"name", "h"}, {"min", 0.24}, {"max", 0.28}};
+    j["refine"] = {{"keep", {3, 1}}, {"replicates", {2, 3}}, {"poll", 1}, {"step", 0.5}};
   } else if (sampler == "random") {
     j["sampler"] = "random";
     j["trials"] = 9;
@@ -166,6 +179,8 @@ std::vector<Case> registry() {
           {"halving", [](const SearchSpec& s) { return make_sampler(s); }},
           {"cmaes", [](const SearchSpec& s) { return make_sampler(s); }},
           {"validated", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"refine", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"refine_lhs", [](const SearchSpec& s) { return make_sampler(s); }},
           {"validated_halving", [](const SearchSpec& s) { return make_sampler(s); }}};
 }
 

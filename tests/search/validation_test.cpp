@@ -59,9 +59,16 @@ TEST(ValidationStats, APairedDifferenceUsesTheReplicatesBothHave) {
 // is better although both spread by +-10: pairing sees it, their separate intervals overlap.
 TEST(ValidationVerdict, PairedReplicatesSeparateWhatTheSpreadHides) {
   const std::vector<double> preset = {100, 110, 90, 105, 95, 100, 112, 88};
-  Contender inc{.point = engine::incumbent_point(0), .incumbent = true, .objectives = preset, .falls = 0};
-  Contender better{.point = 3, .incumbent = false, .objectives = {}, .falls = 0};
-  Contender same{.point = 5, .incumbent = false, .objectives = {}, .falls = 0};
+  Contender inc{.point = engine::incumbent_point(0),
+                .incumbent = true,
+                .objectives = preset,
+                .falls = 0,
+                .holdout = {},
+                .holdout_falls = 0};
+  Contender better{
+      .point = 3, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+  Contender same{
+      .point = 5, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
   const double wiggle[] = {0.4, -0.3, 0.2, -0.5, 0.1, 0.3, -0.2, 0.0};
   const double shuffle[] = {2, -2, 1, -1, 3, -3, 0.5, -0.4};
   for (std::size_t k = 0; k < preset.size(); ++k) {
@@ -100,7 +107,8 @@ TEST(ValidationVerdict, TheAnswerIsNeverBelowThePresetOnTheSameReplicates) {
     std::vector<Contender> c;
     const std::size_t n = 2 + static_cast<std::size_t>(rng.uniform(0, 14));
     for (std::size_t i = 0; i < 4; ++i) {
-      Contender x{.point = i, .incumbent = i == 3, .objectives = {}, .falls = 0};
+      Contender x{
+          .point = i, .incumbent = i == 3, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
       const double level = rng.uniform(100, 200), spread = rng.uniform(0, 60);
       for (std::size_t k = 0; k < n; ++k) x.objectives.push_back(level + rng.uniform(-spread, spread));
       c.push_back(x);
@@ -121,14 +129,81 @@ TEST(ValidationVerdict, TheAnswerIsNeverBelowThePresetOnTheSameReplicates) {
 
 TEST(ValidationVerdict, AnEliminatedContenderIsNeverTheAnswer) {
   // Point 1 was eliminated after 2 replicates (its mean since would be the highest); point 2 raced on.
-  Contender out{.point = 1, .incumbent = false, .objectives = {300, 10}, .falls = 0};
-  Contender on{.point = 2, .incumbent = false, .objectives = {150, 140, 160, 150}, .falls = 0};
+  Contender out{
+      .point = 1, .incumbent = false, .objectives = {300, 10}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+  Contender on{.point = 2,
+               .incumbent = false,
+               .objectives = {150, 140, 160, 150},
+               .falls = 0,
+               .holdout = {},
+               .holdout_falls = 0};
   const engine::ValidationVerdict v = engine::validation_verdict({out, on}, 0.95);
   EXPECT_EQ(v.leader, 1u);
   EXPECT_EQ(v.recommended, 1u);
   EXPECT_EQ(v.replicates, 4u);
   EXPECT_FALSE(v.incumbent);
   EXPECT_TRUE(v.indistinguishable.empty());
+}
+
+// Two contenders 1 apart on paired runs that spread by +-3: after 8 replicates nothing separates them, and
+// the verdict says so, with the difference and about how many replicates would.
+TEST(ValidationVerdict, UndecidedSaysByHowMuchAndHowManyReplicatesWouldDecide) {
+  const std::vector<double> preset = {100, 110, 90, 105, 95, 100, 112, 88};
+  const double noise[] = {3, -3, 2, -2, 3, -3, 1, -1};
+  Contender inc{.point = engine::incumbent_point(0),
+                .incumbent = true,
+                .objectives = preset,
+                .falls = 0,
+                .holdout = {},
+                .holdout_falls = 0};
+  Contender other{
+      .point = 4, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+  for (std::size_t k = 0; k < preset.size(); ++k) other.objectives.push_back(preset[k] + 1 + noise[k]);
+  const engine::ValidationVerdict v = engine::validation_verdict({inc, other}, 0.95);
+  EXPECT_TRUE(v.preset_stands);
+  ASSERT_TRUE(v.runner_up);
+  EXPECT_EQ(*v.runner_up, 1u);
+  ASSERT_TRUE(v.versus_runner_up);
+  EXPECT_NEAR(v.versus_runner_up->mean, -1.0, 1e-9);
+  ASSERT_TRUE(v.replicates_to_decide);
+  // (t s / d)^2 with s the paired differences' spread (about 2.5) and t(7) = 2.36: about 35.
+  const double sd = v.versus_runner_up->std_error * std::sqrt(8.0);
+  EXPECT_NEAR(static_cast<double>(*v.replicates_to_decide), std::ceil(std::pow(2.3646 * sd / 1.0, 2)), 1.0);
+  EXPECT_GT(*v.replicates_to_decide, 8u);
+  // Decided: nothing indistinguishable, no runner-up.
+  Contender far = other;
+  for (double& x : far.objectives) x += 20;
+  EXPECT_FALSE(engine::validation_verdict({inc, far}, 0.95).runner_up);
+}
+
+TEST(ValidationVerdict, EqualWithinTheToleranceStopsTheContenderNotThePreset) {
+  const std::vector<double> preset = {100, 110, 90, 105, 95, 100, 112, 88};
+  const double wiggle[] = {0.02, -0.01, 0.01, -0.02, 0.01, 0.0, 0.01, -0.01};
+  Contender inc{.point = engine::incumbent_point(0),
+                .incumbent = true,
+                .objectives = preset,
+                .falls = 0,
+                .holdout = {},
+                .holdout_falls = 0};
+  Contender tied{
+      .point = 2, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+  for (std::size_t k = 0; k < preset.size(); ++k) tied.objectives.push_back(preset[k] + 0.1 + wiggle[k]);
+  // Without a tolerance the 0.1 on every start is a difference: the preset is beaten. Within 1 % of the
+  // leader's mean the two are equal: the contender (the leader here) stops and the preset stands; choosing
+  // the best estimate, the preset stops instead.
+  EXPECT_EQ(engine::dropped_by_leader({inc, tied}, engine::ValidationRules{}), std::vector<std::size_t>{0});
+  EXPECT_EQ(engine::dropped_by_leader({inc, tied}, {.confidence = 0.95, .tolerance = 0.01}),
+            std::vector<std::size_t>{1});
+  EXPECT_EQ(
+      engine::dropped_by_leader({inc, tied}, {.confidence = 0.95, .tolerance = 0.01, .best_estimate = true}),
+      std::vector<std::size_t>{0});
+  const engine::ValidationVerdict kept =
+      engine::validation_verdict({inc, tied}, {.confidence = 0.95, .tolerance = 0.01});
+  EXPECT_TRUE(kept.preset_stands);
+  const engine::ValidationVerdict best =
+      engine::validation_verdict({inc, tied}, {.confidence = 0.95, .tolerance = 0, .best_estimate = true});
+  EXPECT_EQ(best.recommended, 1u);
+  EXPECT_FALSE(best.preset_stands);
 }
 
 SearchSpec spec_of(const std::string& text) {

@@ -1,0 +1,84 @@
+#pragma once
+// The refinement stage between a screen and the validation (search spec "refine", RefineSpec): it passes
+// the screen's asks and tells through, and once the screen is told whole it spends on the leaders and moves
+// from them. Per gait, round r:
+//  1. (r >= 1) a compass poll around the `poll` best points by shrunk mean (search/shrinkage.hpp): each
+//     dimension moved by -step_r and +step_r of its range (step_r = step / 2^(r-1); a dimension of values
+//     moves one value), clamped onto the range's bounds, so a search reaches the faces and corners of its
+//     box; then, per centre, the pattern point that takes every improving move at once;
+//  2. the keep[r] best by shrunk mean are topped up to replicates[r] runs. The poll's points run
+//     replicates[0] times, the first round's count: the shrunk means rank points of unequal runs fairly, and
+//     a poll costs 2 x dimensions x replicates[0] runs per centre at most.
+// A point is a point whichever stage asks for it: the same coordinates keep their id (and, with per-point
+// starts, their CPG starts), so no run is made twice. Rounds act only once every run of the one before is
+// told, so what it proposes does not depend on batching (the sampler contract).
+
+#include <array>
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "search/sampler.hpp"
+
+namespace gaitsweep::search {
+
+/// Point ids of the points the refinement adds (the screen's stay below it; the incumbents' above).
+inline constexpr std::uint64_t kRefinePoints = 1ull << 61;
+
+/// The most runs the refinement adds per gait: every round's kept points topped up from nothing, and every
+/// poll's points and pattern points new.
+[[nodiscard]] std::uint64_t refine_runs_at_most(const SearchSpec& spec);
+
+class RefineSampler final : public Sampler {
+ public:
+  RefineSampler(const SearchSpec& spec, std::unique_ptr<Sampler> screen);
+
+  std::optional<Candidate> ask() override;
+  void tell(const Candidate& c, const engine::RunRecord& r) override;
+  [[nodiscard]] bool exhausted() const override { return done_; }
+  [[nodiscard]] bool adaptive() const override { return true; }
+
+ private:
+  struct Point {
+    Candidate candidate;                   ///< replicate 0
+    std::map<std::uint64_t, double> runs;  ///< objective by replicate, as told
+    std::uint64_t asked = 0;               ///< replicates 0 .. asked - 1 asked (told or outstanding)
+  };
+  enum class Phase { poll, pattern, keep };
+  using Key = std::pair<std::size_t, std::vector<double>>;  ///< gait, coordinates
+
+  Point& point_of(const Candidate& c);
+  /// The point at the candidate's coordinates, added with a new id when the search has not seen it.
+  Point& new_or_known(const Candidate& c);
+  void top_up(Point& p, std::uint64_t replicates);
+  /// The gait's points, best shrunk mean first, among those with at least `min_runs` runs.
+  [[nodiscard]] std::vector<Point*> ranked(std::size_t gait, std::size_t min_runs);
+  /// The dimension's coordinate moved by `sign` steps of `step` (its range's fraction), clamped onto the
+  /// bounds; empty when it cannot move (a bound, a dimension of names).
+  [[nodiscard]] std::optional<double> moved(std::size_t dim, double v, int sign, double step) const;
+  void queue_poll();
+  void queue_pattern();
+  void queue_keep();
+  void advance();
+
+  const SearchSpec& spec_;
+  std::unique_ptr<Sampler> screen_;
+  std::map<Key, Point> points_;
+  std::uint64_t next_index_ = 0, next_point_ = kRefinePoints;
+  std::uint64_t screen_outstanding_ = 0;
+  bool refining_ = false, done_ = false;
+  std::size_t round_ = 0;
+  Phase phase_ = Phase::keep;
+  /// Per centre of the current poll: its key and its neighbours' keys (dimension, sign -1 / +1).
+  struct Poll {
+    Key centre;
+    std::vector<std::pair<std::size_t, std::array<std::optional<Key>, 2>>> moves;
+  };
+  std::vector<Poll> polls_;
+  std::deque<Candidate> queue_;
+  std::size_t outstanding_ = 0;
+};
+
+}  // namespace gaitsweep::search
