@@ -84,12 +84,13 @@ std::vector<ExpansionRow> compare_expansion(const std::filesystem::path& inside_
     row.inside = engine::mean_interval(std::vector<double>(x.begin(), x.begin() + n), confidence);
     row.grown = engine::mean_interval(std::vector<double>(y.begin(), y.begin() + n), confidence);
     row.difference = engine::paired_difference(y, x, confidence);
-    if (!row.outside)
+    if (row.difference.high < 0)
+      row.verdict = std::string("the best inside the ranges beats the grown search's answer") +
+                    (row.outside ? "" : " (which lies inside them too)") + " on paired replicates";
+    else if (!row.outside)
       row.verdict = "the grown search's answer lies inside the original ranges: nothing past them did better";
     else if (row.difference.low > 0)
       row.verdict = "a point outside the original ranges beats the best inside them on paired replicates";
-    else if (row.difference.high < 0)
-      row.verdict = "the best inside the ranges beats the best outside them on paired replicates";
     else
       row.verdict = "undecided: the best outside the ranges cannot be told from the best inside on " +
                     std::to_string(n) + " paired replicates";

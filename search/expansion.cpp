@@ -64,7 +64,7 @@ Expansion expanded_spec(const SearchSpec& spec, const std::vector<BindingBound>&
       } else {
         const double width = d.max - d.min;
         const double from = upper ? d.max : d.min;
-        const double to = upper ? std::min(d.max + width, f->max) : std::max(d.min - width, f->min);
+        const double to = tidy(upper ? std::min(d.max + width, f->max) : std::max(d.min - width, f->min));
         if (to == from) {
           out.moves.push_back(d.name + ": its " + side + " bound " + number(from) +
                               " is the parameter's accepted limit");
