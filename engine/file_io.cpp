@@ -76,12 +76,25 @@ class CheckedFileBuffer : public std::streambuf {
   char buffer_[1 << 16];
 };
 
-void require_input_file(const fs::path& p, std::string_view what) {
+void require_input_file(const fs::path& p, std::string_view what, std::uintmax_t max_bytes) {
   std::error_code ec;
   const fs::file_status st = fs::status(p, ec);
   if (!fs::exists(st)) bad(what, p, "no such file");
   if (fs::is_directory(st)) bad(what, p, "is a folder; a file is expected");
+  if (!fs::is_regular_file(st))
+    bad(what, p,
+        std::string("is ") +
+            (fs::is_fifo(st)                                      ? "a FIFO"
+             : fs::is_socket(st)                                  ? "a socket"
+             : fs::is_block_file(st) || fs::is_character_file(st) ? "a device"
+                                                                  : "not a regular file") +
+            "; a regular file is expected");
   if (::access(p.c_str(), R_OK) != 0) bad(what, p, "cannot be read (" + reason() + ")");
+  const std::uintmax_t size = fs::file_size(p, ec);
+  if (!ec && size > max_bytes)
+    bad(what, p,
+        "holds " + std::to_string(size) + " bytes; accepted: at most " + std::to_string(max_bytes) +
+            " bytes");
 }
 
 void require_output_file(const fs::path& p, std::string_view what) {
@@ -129,10 +142,16 @@ std::string read_file(const fs::path& p, std::string_view what) {
   require_input_file(p, what);
   std::ifstream in(p, std::ios::binary);
   if (!in) cannot("read", p, reason());
-  std::ostringstream s;
-  s << in.rdbuf();
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxInputBytes)  // it grew while read
+      bad(what, p,
+          "holds more than " + std::to_string(kMaxInputBytes) + " bytes; accepted: at most that many");
+  }
   if (in.bad()) cannot("read", p, reason());
-  return s.str();
+  return text;
 }
 
 fs::path temp_path_for(const fs::path& p) {

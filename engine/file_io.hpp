@@ -4,6 +4,7 @@
 // through a temporary file beside it and renamed over it, so a reader never sees half a file. Devices and "-"
 // (stdout) are written directly, still checked.
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -18,14 +19,22 @@ struct IoError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// `what` names the option or field in the message, e.g. "--spec".
-void require_input_file(const std::filesystem::path& p, std::string_view what);
+/// The largest file read whole (specs, parameter files, schedules, baselines, records): 64 MiB, a thousand
+/// times the largest any command writes. A policy checkpoint may be larger (kMaxModelBytes).
+inline constexpr std::uintmax_t kMaxInputBytes = 64ull << 20;
+inline constexpr std::uintmax_t kMaxModelBytes = 1ull << 30;
+
+/// `what` names the option or field in the message, e.g. "--spec". A regular file (links followed) that can
+/// be read and holds at most `max_bytes`: a FIFO, a device or a socket is refused without opening it (a read
+/// could block or never end).
+void require_input_file(const std::filesystem::path& p, std::string_view what,
+                        std::uintmax_t max_bytes = kMaxInputBytes);
 /// A file that may be created or replaced: not a folder, in an existing writable folder; or "-", or a device.
 void require_output_file(const std::filesystem::path& p, std::string_view what);
 /// A folder that exists and is writable, or that can be created inside the nearest existing folder.
 void require_output_folder(const std::filesystem::path& p, std::string_view what);
 
-/// The whole file, after require_input_file.
+/// The whole file, after require_input_file (at most kMaxInputBytes, also if it grows while read).
 std::string read_file(const std::filesystem::path& p, std::string_view what);
 
 class CheckedFileBuffer;

@@ -23,12 +23,20 @@ ConfigError a_link(const std::filesystem::path& path) {
 
 }  // namespace
 
-void refuse_links(const std::filesystem::path& dir, std::initializer_list<std::string_view> names) {
+void refuse_foreign_files(const std::filesystem::path& dir, std::initializer_list<std::string_view> names) {
   for (std::string_view n : names) {
     std::error_code ec;
     const std::filesystem::path path = dir / n;
-    if (std::filesystem::symlink_status(path, ec).type() == std::filesystem::file_type::symlink)
-      throw a_link(path);
+    const std::filesystem::file_type type = std::filesystem::symlink_status(path, ec).type();
+    if (type == std::filesystem::file_type::symlink) throw a_link(path);
+    if (type != std::filesystem::file_type::not_found && type != std::filesystem::file_type::none &&
+        type != std::filesystem::file_type::regular)
+      throw ConfigError(path.string() + " is " +
+                        (type == std::filesystem::file_type::fifo        ? "a FIFO"
+                         : type == std::filesystem::file_type::directory ? "a folder"
+                         : type == std::filesystem::file_type::socket    ? "a socket"
+                                                                         : "a device") +
+                        "; a folder's own files are regular files: remove it, or choose another --out");
   }
 }
 

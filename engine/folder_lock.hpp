@@ -10,8 +10,10 @@
 
 namespace gaitsweep::engine {
 
-/// Throws ConfigError naming the first of `names` in `dir` that is a symbolic link (dangling or not).
-void refuse_links(const std::filesystem::path& dir, std::initializer_list<std::string_view> names);
+/// Throws ConfigError naming the first of `names` in `dir` that is not a folder's own file: a symbolic link
+/// (dangling or not), or anything but a regular file (a FIFO, whose open would block for good; a device,
+/// which would swallow the output; a socket; a folder). Absent names are fine.
+void refuse_foreign_files(const std::filesystem::path& dir, std::initializer_list<std::string_view> names);
 
 /// What a folder holds, by the file that marks it: a search (search.json) or a training (train.json).
 enum class FolderKind { search, training };

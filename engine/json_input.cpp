@@ -49,6 +49,16 @@ nlohmann::json parse_json_input(std::string_view text, std::string_view where) {
     message.append(": nested deeper than ").append(limit).append(" levels; accepted: at most ").append(limit);
     throw ConfigError(message);
   }
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < nul; ++i) line += text[i] == '\n' ? 1 : 0;
+    message.append(": a NUL byte at offset ")
+        .append(std::to_string(nul))
+        .append(" (line ")
+        .append(std::to_string(line))
+        .append("); accepted: JSON text, which has none");
+    throw ConfigError(message);
+  }
   try {
     return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {

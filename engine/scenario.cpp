@@ -14,6 +14,19 @@ void validate(const Scenario& s) {
   gaits::validate(s.params);
   if (!s.schedule.empty()) {
     gaits::validate(s.schedule);
+    // Every segment holds at least one step of its own: a shorter one gets no step, and its metrics (and
+    // every later segment's) would be computed from the wrong positions.
+    const std::vector<gaits::ScheduleSegment>& seg = s.schedule.segments;
+    for (std::size_t k = 1; k <= seg.size(); ++k) {
+      const double end = k < seg.size() ? seg[k].t_start : s.duration;
+      if (end - seg[k - 1].t_start < s.dt && (k < seg.size() || seg[k - 1].t_start < s.duration)) {
+        std::ostringstream o;
+        o << "schedule.segments[" << k - 1 << "] (t = " << seg[k - 1].t_start << " s) lasts "
+          << end - seg[k - 1].t_start << " s, less than one step (dt = " << s.dt
+          << " s); accepted: segments at least one step long";
+        throw ConfigError(o.str());
+      }
+    }
     const gaits::ScheduleSegment& last = s.schedule.segments.back();
     if (last.t_start >= s.duration)
       throw ConfigError("schedule.segments[" + std::to_string(s.schedule.segments.size() - 1) +
@@ -35,6 +48,15 @@ void validate(const Scenario& s) {
     throw ConfigError(
         "backend = '" + std::string(engine::name_of(s.backend)) +
         "' is not built into this gaitsweep (install libmujoco-dev and rebuild); accepted here: bullet");
+}
+
+void require_push_within_run(const Scenario& s) {
+  if (s.push.impulse == 0 || s.push.time + s.push.duration < s.duration) return;
+  std::ostringstream o;
+  o << "push.time = " << s.push.time << " s with push.duration = " << s.push.duration << " s ends at "
+    << s.push.time + s.push.duration << " s, not before the run's end (duration = " << s.duration
+    << " s); accepted: a push that ends before the run does";
+  throw ConfigError(o.str());
 }
 
 sim::WorldConfig world_config(const Scenario& s) {

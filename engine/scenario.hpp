@@ -80,6 +80,10 @@ struct Scenario {
 /// Throws ConfigError naming the first invalid field, its value and what is accepted (the gait parameters
 /// first, then every scenario field in table order, then whether this build has the backend).
 void validate(const Scenario& s);
+/// Throws ConfigError when the scenario's push does not end before its run does (a push that never comes).
+/// Not part of validate: a halving rung or a continued run's prefix legitimately ends before a later push.
+/// The commands check it on the run a user states (run, a search's base and corners, an envelope).
+void require_push_within_run(const Scenario& s);
 /// The scenario, validated (for member initialisers): throws as validate() does.
 [[nodiscard]] inline const Scenario& validated(const Scenario& s) {
   validate(s);

@@ -39,8 +39,14 @@ Batch BatchBuilder::next(const SearchFolder& folder) {
     if (e.candidate.incumbent && !incumbents_.at(g))
       throw std::logic_error("sampler: an incumbent candidate for a gait without one");
     e.scenario = scenario_for(spec_, e.candidate.incumbent ? *incumbents_[g] : bases_.at(g), e.candidate);
-    e.run_id = run_id(e.scenario);
-    if (const SearchFolder::Logged* logged = folder.find(e.run_id)) {
+    e.run_id = e.candidate.incumbent ? incumbent_run_id(e.scenario) : run_id(e.scenario);
+    const SearchFolder::Logged* logged = folder.find(e.run_id);
+    if (!logged && e.candidate.incumbent) {
+      // A folder written before incumbents had ids of their own holds its incumbent runs under run_id.
+      const SearchFolder::Logged* earlier = folder.find(run_id(e.scenario));
+      if (earlier && earlier->record && earlier->record->candidate == e.candidate.point_id) logged = earlier;
+    }
+    if (logged) {
       e.from_log = true;
       e.record = logged->record;
     } else if (const auto first = in_batch.find(e.run_id); first != in_batch.end()) {

@@ -105,8 +105,10 @@ nlohmann::json point_json(const SearchSpec& spec, const Candidate& c) {
   return j;
 }
 
-std::string run_id(const engine::Scenario& scenario) {
-  const std::string text = engine::to_json(scenario).dump();
+namespace {
+
+// 16 hex digits of the 64-bit FNV-1a hash of `text`.
+std::string fnv1a_hex(const std::string& text) {
   std::uint64_t h = 0xcbf29ce484222325ull;
   for (unsigned char ch : text) {
     h ^= ch;
@@ -115,6 +117,16 @@ std::string run_id(const engine::Scenario& scenario) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
+}
+
+}  // namespace
+
+std::string run_id(const engine::Scenario& scenario) {
+  return fnv1a_hex(engine::to_json(scenario).dump());
+}
+
+std::string incumbent_run_id(const engine::Scenario& scenario) {
+  return fnv1a_hex("incumbent " + engine::to_json(scenario).dump());
 }
 
 }  // namespace gaitsweep::search

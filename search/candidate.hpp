@@ -57,5 +57,9 @@ inline constexpr std::uint64_t kPointStarts = 400'000;
 /// parameters, world, duration, seed). The same scenario always has the same id, whatever the search it
 /// appears in.
 [[nodiscard]] std::string run_id(const engine::Scenario& scenario);
+/// The id of an incumbent's run of `scenario` (the validation's hand-tuned preset): another hash of the same
+/// text, so that a search point identical to the preset never takes the incumbent's runs for its own (both
+/// run, with the same result, and the log holds each under its own candidate).
+[[nodiscard]] std::string incumbent_run_id(const engine::Scenario& scenario);
 
 }  // namespace gaitsweep::search

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
@@ -90,6 +91,62 @@ engine::Scenario envelope_scenario(const engine::Scenario& base, const std::stri
   return s;
 }
 
+namespace {
+
+// A levels.jsonl line as this envelope's level (its key and result), every field checked; otherwise empty,
+// with `why` naming the field, its value and what is accepted.
+std::optional<std::pair<std::string, LevelResult>> level_from_json(const json& line, const EnvelopeSpec& spec,
+                                                                   std::string& why) {
+  auto bad = [&](const std::string& field, const std::string& accepted) {
+    why = field + " = " + (line.is_object() && line.contains(field) ? line[field].dump() : "(missing)") +
+          "; accepted: " + accepted;
+    return std::nullopt;
+  };
+  if (!line.is_object()) {
+    why = "not a level (a JSON object)";
+    return std::nullopt;
+  }
+  const json gait = line.value("gait", json());
+  if (!gait.is_string() ||
+      std::find(spec.gaits.begin(), spec.gaits.end(), gait.get<std::string>()) == spec.gaits.end())
+    return bad("gait", "one of this envelope's gaits");
+  const json vary = line.value("vary", json());
+  const std::optional<Disturbance> d =
+      vary.is_string() ? engine::find_enum<Disturbance>(vary.get<std::string>()) : std::nullopt;
+  const auto k = d ? std::find(spec.vary.begin(), spec.vary.end(), *d) : spec.vary.end();
+  if (k == spec.vary.end()) return bad("vary", "one of this envelope's --vary");
+  const DisturbanceRange& range = spec.ranges[static_cast<std::size_t>(k - spec.vary.begin())];
+  const json level = line.value("level", json());
+  const double lo = std::min(range.easy, range.hard), hi = std::max(range.easy, range.hard);
+  if (!level.is_number() || !(level.get<double>() >= lo && level.get<double>() <= hi))
+    return bad("level", "a number from " + json(lo).dump() + " to " + json(hi).dump());
+  auto count = [&](const char* field, int most) -> std::optional<int> {
+    const json v = line.value(field, json());
+    if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() > most)
+      return std::nullopt;
+    return static_cast<int>(v.get<std::int64_t>());
+  };
+  LevelResult r;
+  r.level = level.get<double>();
+  if (const json runs = line.value("runs", json());
+      !runs.is_number_integer() || runs.get<std::int64_t>() != spec.replicates)
+    return bad("runs", "this envelope's --replicates, " + std::to_string(spec.replicates));
+  r.runs = spec.replicates;
+  const std::optional<int> falls = count("falls", r.runs);
+  if (!falls) return bad("falls", "a whole number from 0 to runs, " + std::to_string(r.runs));
+  r.falls = *falls;
+  const std::optional<int> failed = count("failed", r.falls);
+  if (!failed) return bad("failed", "a whole number from 0 to falls, " + std::to_string(r.falls));
+  r.failed = *failed;
+  const json v = line.value("v_mean", json());
+  if (!v.is_number() || !std::isfinite(v.get<double>()) || std::abs(v.get<double>()) > 100)
+    return bad("v_mean", "a speed in m/s, |v_mean| <= 100");
+  r.v_mean = v.get<double>();
+  return std::make_pair(level_key(gait.get<std::string>(), *d, r.level), r);
+}
+
+}  // namespace
+
 void validate(const EnvelopeSpec& spec) {
   if (spec.gaits.empty()) throw engine::ConfigError("--gait: no gaits given; accepted: the presets");
   for (const std::string& g : spec.gaits) {
@@ -123,12 +180,28 @@ void validate(const EnvelopeSpec& spec) {
                                   json(level).dump() + ": " + e.what());
       }
     }
+    if (spec.vary[k] == Disturbance::push) {
+      // "Holds" means the robot did not fall after the push: the run must leave it time to.
+      const engine::Scenario pushed = envelope_scenario(spec.base, spec.gaits[0], spec.vary[k], 1.0, 0);
+      const double end = pushed.push.time + pushed.push.duration;
+      if (pushed.duration < end + kAfterPush) {
+        std::ostringstream o;
+        o << "--vary push: the push ends at " << end << " s (push.time + push.duration) and the run at "
+          << pushed.duration << " s; accepted: runs at least " << kAfterPush
+          << " s longer than the push, so that a fall it causes is seen (a longer --duration or an "
+             "earlier push.time)";
+        throw engine::ConfigError(o.str());
+      }
+    }
     if (spec.ranges[k].easy == spec.ranges[k].hard)
       throw engine::ConfigError("--vary " + std::string(engine::name_of(spec.vary[k])) +
                                 ": the range's two ends are equal");
   }
-  for (const std::string& g : spec.gaits)
-    engine::validate(envelope_scenario(spec.base, g, spec.vary[0], spec.ranges[0].easy, 0));
+  for (const std::string& g : spec.gaits) {
+    const engine::Scenario s = envelope_scenario(spec.base, g, spec.vary[0], spec.ranges[0].easy, 0);
+    engine::validate(s);
+    engine::require_push_within_run(s);  // a push of the --base
+  }
 }
 
 json to_json(const EnvelopeSpec& spec) {
@@ -151,7 +224,7 @@ EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model,
   validate(spec);
   engine::require_output_folder(dir, "--out");
   std::filesystem::create_directories(dir);
-  engine::refuse_links(dir, {".gaitsweep.lock", "envelope.json", "levels.jsonl"});
+  engine::refuse_foreign_files(dir, {".gaitsweep.lock", "envelope.json", "levels.jsonl"});
   for (const char* other : {"search.json", "train.json"})
     if (std::filesystem::exists(dir / other))
       throw engine::ConfigError("--out " + dir.string() + " holds " + other +
@@ -170,24 +243,32 @@ EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model,
     engine::write_file(settings_file, settings.dump(2) + '\n');
   }
 
-  // What an earlier invocation finished.
+  // What an earlier invocation finished: every line checked, a bad one named and its level run again.
+  EnvelopeResult result;
   std::map<std::string, LevelResult> done;
-  for (const json& line : engine::read_results_log(dir / "levels.jsonl")) {
-    if (!line.is_object() || !line.contains("gait") || !line.contains("vary") || !line.contains("level"))
-      continue;
-    const std::optional<Disturbance> d = engine::find_enum<Disturbance>(line["vary"].get<std::string>());
-    if (!d || line.value("runs", 0) != spec.replicates) continue;
-    LevelResult r;
-    r.level = line["level"].get<double>();
-    r.runs = line["runs"].get<int>();
-    r.falls = line.value("falls", 0);
-    r.failed = line.value("failed", 0);
-    r.v_mean = line.value("v_mean", 0.0);
-    done.emplace(level_key(line["gait"].get<std::string>(), *d, r.level), r);
+  const std::filesystem::path levels_file = dir / "levels.jsonl";
+  if (std::filesystem::exists(levels_file)) {
+    const std::string text = engine::read_file(levels_file, "levels.jsonl");
+    std::size_t start = 0;
+    for (int number = 1; start < text.size(); ++number) {
+      const std::size_t end = text.find('\n', start);
+      if (end == std::string::npos) break;  // a torn last line: its level runs again
+      const std::optional<json> line =
+          engine::try_parse_json(std::string_view(text).substr(start, end - start));
+      start = end + 1;
+      std::string why;
+      if (!line) {
+        why = "not valid JSON";
+      } else if (std::optional<std::pair<std::string, LevelResult>> level =
+                     level_from_json(*line, spec, why)) {
+        done.insert_or_assign(level->first, level->second);
+        continue;
+      }
+      result.rejected.push_back(levels_file.string() + ":" + std::to_string(number) + ": " + why);
+    }
   }
   engine::ResultsLog log(dir / "levels.jsonl");
 
-  EnvelopeResult result;
   std::vector<CellState> state;
   for (const std::string& g : spec.gaits)
     for (std::size_t k = 0; k < spec.vary.size(); ++k) {

@@ -24,6 +24,10 @@ using engine::DisturbanceRange;
 using engine::EnvelopeCell;
 using engine::LevelResult;
 
+/// How long an envelope's runs must go on after the push ends (--vary push), so that a fall it causes is
+/// seen before the run ends [s].
+inline constexpr double kAfterPush = 0.5;
+
 /// The range a disturbance runs over by default (friction: from 1 down to 0.05).
 [[nodiscard]] DisturbanceRange default_range(Disturbance d);
 
@@ -51,6 +55,9 @@ struct EnvelopeResult {
   std::vector<EnvelopeCell> cells;  ///< gait-major, then vary
   long runs_simulated = 0;          ///< this invocation (resumed levels cost none)
   long levels_resumed = 0;
+  /// "FILE:LINE: why" for levels.jsonl lines that are not this envelope's levels (edited, or of another
+  /// type); their levels run again.
+  std::vector<std::string> rejected;
 };
 
 /// Runs (or resumes) the envelope in `dir` (created; locked while it runs). Throws ConfigError for a

@@ -73,7 +73,7 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
                       std::to_string(first_missing) + "); run or resume the missing shards first");
   }
   fs::create_directories(out);
-  refuse_search_folder_links(out);
+  refuse_search_folder_foreign_files(out);
   engine::refuse_other_kind(out, engine::FolderKind::search, "merge");
   const engine::FolderLock lock(out);
   // A folder of another search is not ours to replace; the same search merged again is.

@@ -88,8 +88,10 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
       return "candidate " + std::to_string(r.candidate) + " is another point than the line's " +
              point_json(spec, c).dump();
   }
-  const std::string id = run_id(scenario_for(spec, c.incumbent ? *incumbent : base, c));
-  if (id != r.run_id)
+  const engine::Scenario scenario = scenario_for(spec, c.incumbent ? *incumbent : base, c);
+  const std::string id = c.incumbent ? incumbent_run_id(scenario) : run_id(scenario);
+  // An incumbent's line of a folder written before incumbents had ids of their own carries run_id.
+  if (id != r.run_id && !(c.incumbent && r.run_id == run_id(scenario)))
     return "run " + r.run_id + " (candidate " + std::to_string(r.candidate) + ", replicate " +
            std::to_string(r.replicate) + rung_text(r.rung) + ") is not this search's (its fields give " + id +
            ")";

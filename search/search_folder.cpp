@@ -50,15 +50,15 @@ nlohmann::json physics_record(const SearchSpec& spec) {
 const fs::path& created(const fs::path& dir) {
   fs::create_directories(dir);
   engine::refuse_other_kind(dir, engine::FolderKind::search, "search");
-  refuse_search_folder_links(dir);
+  refuse_search_folder_foreign_files(dir);
   return dir;
 }
 
 }  // namespace
 
-void refuse_search_folder_links(const fs::path& dir) {
-  engine::refuse_links(dir, {".gaitsweep.lock", "search.json", "results.jsonl", "results.csv",
-                             "candidates.csv", "summary.json", "report.md", "report.html"});
+void refuse_search_folder_foreign_files(const fs::path& dir) {
+  engine::refuse_foreign_files(dir, {".gaitsweep.lock", "search.json", "results.jsonl", "results.csv",
+                                     "candidates.csv", "summary.json", "report.md", "report.html"});
 }
 
 SearchFolder::SearchFolder(const fs::path& dir, const SearchSpec& spec, const Shard& shard, int workers,

@@ -23,7 +23,7 @@ namespace gaitsweep::search {
 
 /// Throws ConfigError naming the first file a search folder owns (the lock, search.json, the log, the
 /// outputs) that is a symbolic link in `dir`.
-void refuse_search_folder_links(const std::filesystem::path& dir);
+void refuse_search_folder_foreign_files(const std::filesystem::path& dir);
 
 class SearchFolder {
  public:

@@ -34,10 +34,22 @@ void check_space(const SearchSpec& s, const std::string& where) {
     const engine::Scenario base = base_scenario(s, g);
     try {
       engine::validate(base);
+      engine::require_push_within_run(base);
     } catch (const std::invalid_argument& e) {
       throw ConfigError(where + ": base for gait " + s.gaits[g] + ": " + e.what());
     }
     const std::uint64_t corners = n <= 12 ? (1ull << n) : 1;
+    // With halving, every rung's shorter runs too (checkpoints, a schedule, a push must fit each of them).
+    std::vector<double> rungs = {base.duration};
+    if (s.halving) rungs.assign(s.halving->durations.begin(), s.halving->durations.end() - 1);
+    for (std::size_t k = 0; s.halving && k < rungs.size(); ++k) try {
+        engine::Scenario sc = base;
+        sc.duration = rungs[k];
+        engine::validate(sc);
+      } catch (const std::invalid_argument& e) {
+        throw ConfigError(where + ": halving.durations[" + std::to_string(k) + "] = " +
+                          nlohmann::json(rungs[k]).dump() + " s, gait " + s.gaits[g] + ": " + e.what());
+      }
     for (std::uint64_t c = 0; c < corners; ++c) {
       engine::Scenario sc = base;
       std::string point;
@@ -50,6 +62,7 @@ void check_space(const SearchSpec& s, const std::string& where) {
       try {
         sc = scenario_for(s, base, corner);
         engine::validate(sc);
+        engine::require_push_within_run(sc);
       } catch (const std::invalid_argument& e) {
         throw ConfigError(where + ": gait " + s.gaits[g] + " at the corner (" + point + "): " + e.what());
       }
@@ -503,7 +516,7 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
        .kind = FieldKind::object,
        .help =
            "the closing stage on fresh replicates: false, or {top, replicates, max_replicates, confidence, "
-           "incumbent, tolerance, holdout, choose}",
+           "incumbent, tolerance, holdout, choose, futility}",
        .written = [](const SearchSpec& s) { return s.validate != ValidateSpec{}; },
        .get =
            [](const SearchSpec& s) {
@@ -520,6 +533,7 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
              if (s.validate->holdout != 0) j["holdout"] = s.validate->holdout;
              if (s.validate->choose != ChooseKind::elitist)
                j["choose"] = std::string(engine::name_of(s.validate->choose));
+             if (s.validate->futility) j["futility"] = true;
              return j;
            },
        .set =
@@ -558,6 +572,13 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                   {"holdout",
                    [&](const nlohmann::json& x) {
                      c.holdout = count_in(x, "validate.holdout", 0, 100000, "");
+                   }},
+                  {"futility",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_boolean())
+                       throw ConfigError("validate.futility = " + x.dump() +
+                                         " is invalid; expected true or false");
+                     c.futility = x.get<bool>();
                    }},
                   {"choose",
                    [&](const nlohmann::json& x) {
@@ -650,6 +671,12 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
         (s.vary.any() && (d.name == "seed" || (s.vary.friction && d.name == "friction") ||
                           (s.vary.payload && d.name == "payload"))))
       throw ConfigError(where + ": dimension " + d.name + " conflicts with what the replicates vary");
+  if (s.halving)
+    for (const Dimension& d : s.dimensions)
+      if (d.name == "duration")
+        throw ConfigError(where +
+                          ": dimension duration conflicts with halving, which sets every rung's duration "
+                          "(halving.durations); drop one of them");
   if (s.refine && s.halving)
     throw ConfigError(where +
                       ": refine follows a screen at the full duration; it cannot follow halving "
@@ -664,6 +691,37 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
       throw ConfigError(where + ": starts = per_point allows at most " +
                         std::to_string(kMaxPerPointReplicates) +
                         " search replicates per point; this search asks for " + std::to_string(most));
+  }
+  // Racing and halving give a point up to their largest replicate count: bounded before a sampler allocates.
+  if (const std::optional<std::uint64_t> points = s.points_per_gait(); points && (s.race || s.halving)) {
+    std::uint64_t most = s.race ? s.race->max_replicates : 0;
+    std::string field = s.race ? "race.max_replicates" : "halving.replicates";
+    if (s.halving)
+      for (std::size_t k = 0; k < s.halving->durations.size(); ++k)
+        most = std::max(most, rung_replicates(s, k));
+    const std::optional<std::uint64_t> per_gait = capped_product(*points, most);
+    if (!per_gait || !capped_product(*per_gait, s.gaits.size()))
+      throw ConfigError(where + ": " + field + " = " + std::to_string(most) + " replicates of " +
+                        std::to_string(*points) + " points per gait x " + std::to_string(s.gaits.size()) +
+                        " gaits may make more than " + std::to_string(kMaxSearchRuns) +
+                        " runs; accepted: at most that many in all");
+  }
+  if (s.sampler == SamplerKind::cmaes) {  // generations x population (doubled per restart) x replicates
+    const CmaesSpec c = s.cmaes.value_or(CmaesSpec{});
+    const auto n = static_cast<double>(s.dimensions.size());
+    std::optional<std::uint64_t> lambda =
+        c.popsize ? c.popsize : 4 + static_cast<std::uint64_t>(std::floor(3 * std::log(std::max(n, 1.0))));
+    std::optional<std::uint64_t> total = 0;
+    for (std::uint64_t r = 0; r <= c.restarts && lambda && total; ++r, lambda = capped_product(*lambda, 2)) {
+      const std::optional<std::uint64_t> one = capped_product(*lambda, c.generations);
+      const std::optional<std::uint64_t> runs = one ? capped_product(*one, s.replicates) : std::nullopt;
+      total = runs && *total + *runs <= kMaxSearchRuns ? std::optional(*total + *runs) : std::nullopt;
+    }
+    if (!lambda || !total || !capped_product(*total, s.gaits.size()))
+      throw ConfigError(where + ": the cmaes sampler with replicates = " + std::to_string(s.replicates) +
+                        ", cmaes.generations = " + std::to_string(c.generations) +
+                        " and cmaes.restarts = " + std::to_string(c.restarts) + " may make more than " +
+                        std::to_string(kMaxSearchRuns) + " runs; accepted: at most that many in all");
   }
   const std::optional<std::uint64_t> screen = s.screen_runs_per_gait();
   if (s.fixed_points() && !s.race && !s.halving && !(screen && capped_product(*screen, s.gaits.size())))

@@ -118,6 +118,9 @@ struct ValidateSpec {
   /// the claim is the race's own mean (earlier searches).
   std::uint64_t holdout = 0;
   ChooseKind choose = ChooseKind::elitist;
+  /// Stop a gait's race once even twice the budget could not decide it (engine::undecidable_within): the
+  /// verdict is then undecided at fewer replicates, with the estimate of how many would decide.
+  bool futility = false;
   bool operator==(const ValidateSpec&) const = default;
 };
 

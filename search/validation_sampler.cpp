@@ -8,7 +8,11 @@
 namespace gaitsweep::search {
 
 ValidationSampler::ValidationSampler(const SearchSpec& spec, std::unique_ptr<Sampler> search)
-    : spec_(spec), search_(std::move(search)), told_(spec.gaits), contenders_(spec.gaits.size()) {}
+    : spec_(spec),
+      search_(std::move(search)),
+      told_(spec.gaits),
+      contenders_(spec.gaits.size()),
+      settled_(spec.gaits.size(), false) {}
 
 std::optional<Candidate> ValidationSampler::ask() {
   if (!validating_) {
@@ -103,9 +107,9 @@ void ValidationSampler::start() {
 }
 
 void ValidationSampler::queue_replicates(std::uint64_t from, std::uint64_t to) {
-  for (const std::vector<Entry>& gait : contenders_)
-    for (const Entry& e : gait)
-      for (std::uint64_t k = from; e.racing && k < to; ++k) {
+  for (std::size_t g = 0; g < contenders_.size(); ++g)
+    for (const Entry& e : contenders_[g])
+      for (std::uint64_t k = from; e.racing && !settled_[g] && k < to; ++k) {
         Candidate c = e.candidate;
         c.replicate = engine::kFreshReplicates + k;
         queue_.push_back(std::move(c));
@@ -146,22 +150,30 @@ void ValidationSampler::round_told() {
   }
   const ValidateSpec& v = *spec_.validate;
   bool contested = false;
-  for (std::vector<Entry>& gait : contenders_) {
+  for (std::size_t g = 0; g < contenders_.size(); ++g) {
+    if (settled_[g]) continue;
     // The contenders still racing have replicates_ runs; those the leader beats stop at that.
     std::vector<engine::Contender> racing;
     std::vector<Entry*> who;
-    for (Entry& e : gait)
+    for (Entry& e : contenders_[g])
       if (e.racing) {
         racing.push_back(e.runs);
         who.push_back(&e);
       }
     if (racing.empty()) continue;
-    std::size_t beaten = 0;
-    for (std::size_t i : engine::dropped_by_leader(racing, rules())) {
-      who[i]->racing = false;
-      ++beaten;
+    const std::vector<std::size_t> dropped = engine::dropped_by_leader(racing, rules());
+    for (std::size_t i : dropped) who[i]->racing = false;
+    if (racing.size() - dropped.size() <= 1) continue;
+    if (v.futility) {
+      std::vector<engine::Contender> left;
+      for (std::size_t i = 0; i < racing.size(); ++i)
+        if (!std::binary_search(dropped.begin(), dropped.end(), i)) left.push_back(racing[i]);
+      if (engine::undecidable_within(left, rules(), v.max_replicates)) {
+        settled_[g] = true;
+        continue;
+      }
     }
-    contested = contested || racing.size() - beaten > 1;
+    contested = true;
   }
   if (!contested || replicates_ >= v.max_replicates) {
     if (v.holdout > 0) {

@@ -6,7 +6,9 @@
 // Every contender still racing runs `replicates`, then twice as many, ... up to max_replicates; after each
 // round the contenders the leader beats on paired replicates at the stated confidence drop out (and, with a
 // tolerance, those shown equal to it); with a hold-out, the answer and the incumbent then run replicates the
-// choice never saw, and the claim is their mean. The verdict
+// choice never saw, and the claim is their mean. With validate.futility, a gait whose race the budget could
+// not decide (engine::undecidable_within) stops doubling there; its verdict says undecided, and by how much.
+// The verdict
 // (engine/records/validation.hpp) is read back from the log by the reports, so it survives any interruption.
 
 #include <deque>
@@ -53,6 +55,7 @@ class ValidationSampler final : public Sampler {
   std::uint64_t search_outstanding_ = 0;
   bool validating_ = false, done_ = false, holdout_ = false;
   std::vector<std::vector<Entry>> contenders_;  ///< per gait
+  std::vector<bool> settled_;                   ///< per gait: its race stopped by futility
   std::deque<Candidate> queue_;
   std::size_t outstanding_ = 0;
   std::uint64_t replicates_ = 0;  ///< every racing contender's count once the round is told

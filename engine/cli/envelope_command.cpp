@@ -99,7 +99,12 @@ int execute(const EnvelopeOptions& o) {
   for (const std::string& g : spec.gaits) settings << " --gait " << g;
   for (const std::string& v : o.vary) settings << " --vary " << v;
   for (const std::string& r : o.ranges) settings << " --range " << r;
-  settings << " --replicates " << spec.replicates << " --duration " << spec.base.duration << "`.";
+  settings << " --replicates " << spec.replicates << " --grid " << spec.grid << " --bisections "
+           << spec.bisections << " --duration " << spec.base.duration;
+  if (!o.base_file.empty()) settings << " --base " << o.base_file;
+  settings << "`.";
+  for (const std::string& why : result.rejected)
+    std::fprintf(stderr, "gaitsweep: %s: not counted; its level ran again\n", why.c_str());
   reports::write_envelope_outputs(o.out, result.cells, settings.str());
   std::printf("%s", reports::envelope_table(result.cells).c_str());
   std::printf(

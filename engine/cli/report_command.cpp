@@ -17,6 +17,7 @@
 #include "reports/validation_summary.hpp"
 #include "search/baselines.hpp"
 #include "search/record_filter.hpp"
+#include "search/search_folder.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::cli {
@@ -55,6 +56,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
     if (!std::filesystem::exists(dir / "search.json"))
       throw engine::ConfigError("report: " + o->dir + " has no search.json; is it a search folder?");
     engine::require_output_folder(dir, "dir");
+    search::refuse_search_folder_foreign_files(dir);  // no FIFO, device or link among the files it writes
     const nlohmann::json record = engine::parse_json_input(engine::read_file(dir / "search.json", "dir"),
                                                            (dir / "search.json").string());
     if (!record.is_object() || !record.contains("spec"))

@@ -121,6 +121,7 @@ engine::Scenario build_scenario(const RunOptions& o) {
     s.params = s.schedule.segments[0].params;
   }
   engine::validate(s);
+  engine::require_push_within_run(s);
   return s;
 }
 
@@ -227,7 +228,7 @@ int execute_replicates(const RunOptions& o, const engine::Scenario& base, const 
 // Every file the run reads or writes is checked before it starts (exit 2).
 void check_files(const RunOptions& o) {
   if (!o.params_file.empty()) engine::require_input_file(o.params_file, "--params");
-  if (!o.model_file.empty()) engine::require_input_file(o.model_file, "--model");
+  if (!o.model_file.empty()) engine::require_input_file(o.model_file, "--model", engine::kMaxModelBytes);
   if (!o.trace_file.empty()) engine::require_output_file(o.trace_file, "--trace");
   if (!o.json_file.empty()) engine::require_output_file(o.json_file, "--json");
   if (o.replicates > 1 && (!o.trace_file.empty() || !o.replay_file.empty()))

@@ -141,8 +141,8 @@ int train(const TrainOptions& o) {
   const std::filesystem::path dir(o.out);
   std::filesystem::create_directories(dir);
   engine::refuse_other_kind(dir, engine::FolderKind::training, "train");
-  engine::refuse_links(dir, {".gaitsweep.lock", "train.json", "curves.csv", "checkpoint.pt", "curves.png",
-                             "curves.svg", "eval.json"});
+  engine::refuse_foreign_files(dir, {".gaitsweep.lock", "train.json", "curves.csv", "checkpoint.pt",
+                                     "curves.png", "curves.svg", "eval.json"});
   const engine::FolderLock lock(dir);
   const nlohmann::json id = identity(o, env, settings);
   const std::filesystem::path id_file = dir / "train.json";

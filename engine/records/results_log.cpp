@@ -162,7 +162,7 @@ std::size_t for_each_record_sorted(const std::filesystem::path& path,
 }
 
 ResultsLog::ResultsLog(const std::filesystem::path& path) : path_(path) {
-  refuse_links(path.parent_path(), {path.filename().string()});
+  refuse_foreign_files(path.parent_path(), {path.filename().string()});
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) throw std::runtime_error("cannot open results log '" + path.string() + "' for appending");
   file_ = ::fdopen(fd, "ab");

@@ -120,6 +120,40 @@ std::vector<std::size_t> dropped_by_leader(const std::vector<Contender>& c, cons
   return out;
 }
 
+std::optional<std::size_t> replicates_to_decide(const Contender& a, const Contender& b,
+                                                const ValidationRules& rules) {
+  const MeanInterval d = paired_difference(a.objectives, b.objectives, rules.confidence);
+  if (d.n < 2) return std::nullopt;
+  // The interval's half-width shrinks as t s / sqrt(n).
+  const double sd = d.std_error * std::sqrt(static_cast<double>(d.n));
+  const double t = d.std_error > 0 ? (d.high - d.mean) / d.std_error : t_quantile(rules.confidence, d.n);
+  std::optional<double> need;
+  if (d.mean != 0) need = std::pow(t * sd / std::abs(d.mean), 2);
+  if (rules.tolerance > 0) {
+    const double band = rules.tolerance *
+                        std::max(std::abs(mean_of(a.objectives, d.n)), std::abs(mean_of(b.objectives, d.n)));
+    if (band > std::abs(d.mean)) {
+      const double equal = std::pow(t * sd / (band - std::abs(d.mean)), 2);
+      need = need ? std::min(*need, equal) : equal;
+    }
+  }
+  if (!need) return std::nullopt;
+  return static_cast<std::size_t>(std::min(std::ceil(*need), 1e9));
+}
+
+bool undecidable_within(const std::vector<Contender>& racing, const ValidationRules& rules,
+                        std::size_t budget) {
+  if (racing.size() < 2) return false;
+  const std::size_t n = most_replicates(racing), leader = validation_leader(racing);
+  if (n < kFutilityFrom) return false;
+  for (std::size_t i = 0; i < racing.size(); ++i) {
+    if (i == leader || racing[i].objectives.size() != n) continue;
+    const std::optional<std::size_t> need = replicates_to_decide(racing[leader], racing[i], rules);
+    if (need && *need <= 2 * budget) return false;
+  }
+  return true;
+}
+
 ValidationVerdict validation_verdict(const std::vector<Contender>& c, const ValidationRules& rules) {
   const double confidence = rules.confidence;
   ValidationVerdict v;
@@ -152,14 +186,8 @@ ValidationVerdict validation_verdict(const std::vector<Contender>& c, const Vali
     if (!v.runner_up || ranks_before(c[i], c[*v.runner_up])) v.runner_up = i;
   if (v.runner_up) {
     v.versus_runner_up = paired_difference(r.objectives, c[*v.runner_up].objectives, confidence);
-    const MeanInterval& d = *v.versus_runner_up;
-    // The interval's half-width shrinks as 1 / sqrt(n): it excludes 0 once t s / sqrt(n) < |d|.
-    if (d.n >= 2 && d.mean != 0) {
-      const double sd = d.std_error * std::sqrt(static_cast<double>(d.n));
-      const double z = (d.high - d.mean) / std::max(d.std_error, 1e-300);  // the t quantile used
-      const double need = std::ceil(std::pow(z * sd / std::abs(d.mean), 2));
-      v.replicates_to_decide = static_cast<std::size_t>(std::min(need, 1e9));
-    }
+    v.replicates_to_decide =
+        replicates_to_decide(r, c[*v.runner_up], ValidationRules{.confidence = confidence});
   }
   if (!r.holdout.empty()) {
     v.holdout = mean_interval(r.holdout, confidence);

@@ -80,6 +80,20 @@ struct ValidationRules {
 [[nodiscard]] std::vector<std::size_t> dropped_by_leader(const std::vector<Contender>& c,
                                                          const ValidationRules& rules);
 
+/// About how many paired replicates in all would decide a against b at rules.confidence, at their present
+/// difference d and spread s: the interval excludes 0 once t s / sqrt(n) < |d|; with a tolerance, it also
+/// lies within the band (tolerance x the larger |mean|) once t s / sqrt(n) < band - |d|. The smaller of the
+/// two; empty when neither can happen (d = 0 and no band, or fewer than 2 replicates).
+[[nodiscard]] std::optional<std::size_t> replicates_to_decide(const Contender& a, const Contender& b,
+                                                              const ValidationRules& rules);
+/// Whether the contenders still racing are beyond `budget` replicates (futility): with at least
+/// kFutilityFrom replicates each, the leader and every other one would need more than twice the budget to be
+/// decided (replicates_to_decide). The factor 2 leaves room for an estimate made on few replicates.
+[[nodiscard]] bool undecidable_within(const std::vector<Contender>& racing, const ValidationRules& rules,
+                                      std::size_t budget);
+/// The fewest replicates on which undecidable_within judges.
+inline constexpr std::size_t kFutilityFrom = 16;
+
 /// What the stage concludes for a gait.
 struct ValidationVerdict {
   std::size_t replicates = 0;   ///< fresh replicates of the contenders still racing at the end

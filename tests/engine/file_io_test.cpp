@@ -4,9 +4,11 @@
 #include "engine/file_io.hpp"
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <stdexcept>
 
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -117,6 +119,37 @@ TEST(FileIo, ReadFileReturnsTheBytes) {
   gaitsweep::engine::write_file(d / "bin", bytes);
   EXPECT_EQ(gaitsweep::engine::read_file(d / "bin", "--x"), bytes);
   EXPECT_THROW((void)gaitsweep::engine::read_file(d, "--x"), ConfigError);
+}
+
+// What cannot be read whole is refused before it is opened: a FIFO (a read would block for good), a device
+// (/dev/zero never ends), a file past the size cap (a 1 GiB sparse file once took 2 GB of memory), each
+// naming the option and what is accepted.
+TEST(FileIo, InputsAreRegularFilesOfBoundedSize) {
+  using gaitsweep::engine::read_file;
+  const fs::path d = dir() / "inputs";
+  fs::remove_all(d);
+  fs::create_directories(d);
+  const fs::path fifo = d / "spec.json";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_NE(
+      message_of([&] { (void)read_file(fifo, "--spec"); }).find("is a FIFO; a regular file is expected"),
+      std::string::npos);
+  EXPECT_NE(message_of([&] {
+              (void)read_file("/dev/zero", "--schedule");
+            }).find("--schedule = '/dev/zero': is a device; a regular file is expected"),
+            std::string::npos)
+      << message_of([&] { (void)read_file("/dev/zero", "--schedule"); });
+  const fs::path big = d / "big.json";
+  { std::ofstream(big) << "{}"; }
+  fs::resize_file(big, gaitsweep::engine::kMaxInputBytes + 1);  // sparse: no disk used
+  const std::string m = message_of([&] { (void)read_file(big, "--params"); });
+  EXPECT_NE(m.find("holds 67108865 bytes; accepted: at most 67108864 bytes"), std::string::npos) << m;
+  EXPECT_THROW((void)read_file(big, "--params"), ConfigError);
+  fs::resize_file(big, gaitsweep::engine::kMaxInputBytes);  // at the cap: read
+  EXPECT_EQ(read_file(big, "--params").size(), gaitsweep::engine::kMaxInputBytes);
+  // A checkpoint may be larger, up to its own cap.
+  EXPECT_NO_THROW(gaitsweep::engine::require_input_file(big, "--model", gaitsweep::engine::kMaxModelBytes));
+  fs::remove(big);
 }
 
 }  // namespace

@@ -50,9 +50,33 @@ TEST(FolderLock, ADanglingLinkCreatesNothing) {
   EXPECT_NE(message_of([&] { FolderLock lock(d / "out"); }).find("is a symbolic link"), std::string::npos);
   EXPECT_FALSE(fs::exists(d / "elsewhere.txt"));
   EXPECT_NE(message_of([&] {
-              refuse_links(d / "out", {"search.json", ".gaitsweep.lock"});
+              refuse_foreign_files(d / "out", {"search.json", ".gaitsweep.lock"});
             }).find(".gaitsweep.lock"),
             std::string::npos);
+}
+
+// A FIFO planted as a folder's file once hung a search for good (its open blocks until a reader comes), and a
+// device swallowed the output: anything but a regular file among a folder's names is refused, named.
+TEST(FolderLock, AFifoADeviceOrAFolderAmongAFoldersFilesIsRefused) {
+  const fs::path d = testing::scratch_dir("lock_fifo");
+  fs::remove_all(d / "out");
+  fs::create_directories(d / "out");
+  ASSERT_EQ(::mkfifo((d / "out" / "results.jsonl").c_str(), 0600), 0);
+  EXPECT_NE(message_of([&] {
+              refuse_foreign_files(d / "out", {"search.json", "results.jsonl"});
+            }).find("results.jsonl is a FIFO; a folder's own files are regular files"),
+            std::string::npos);
+  fs::remove(d / "out" / "results.jsonl");
+  fs::create_directories(d / "out" / "summary.json");
+  EXPECT_NE(
+      message_of([&] { refuse_foreign_files(d / "out", {"summary.json"}); }).find("summary.json is a folder"),
+      std::string::npos);
+  fs::remove(d / "out" / "summary.json");
+  write(d / "out" / "search.json", "{}");
+  EXPECT_EQ(message_of([&] {
+              refuse_foreign_files(d / "out", {"search.json", "results.jsonl"});
+            }),
+            "(no ConfigError)");
 }
 
 TEST(FolderLock, AHeldLockKeepsItsHoldersPid) {

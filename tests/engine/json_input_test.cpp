@@ -50,6 +50,17 @@ TEST(JsonInput, SyntaxErrorsNameTheSourceAndThePlace) {
   }
 }
 
+// A NUL byte (a binary file, /dev/zero's bytes) is named with its place, not "unexpected end of input".
+TEST(JsonInput, ANulByteIsNamedWithItsPlace) {
+  try {
+    (void)parse_json_input(std::string("{\"a\": 1,\n\"b\"\0: 2}", 17), "p.json");
+    FAIL() << "no error";
+  } catch (const gaitsweep::engine::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.json: a NUL byte at offset 12 (line 2)"), std::string::npos)
+        << e.what();
+  }
+}
+
 // A fuzzer's find: a number beyond a double is nlohmann's out_of_range, not a parse_error; it is bad input
 // (exit 2) like any other, naming the number.
 TEST(JsonInput, ANumberBeyondADoubleIsBadInput) {

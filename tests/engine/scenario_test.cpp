@@ -62,5 +62,29 @@ TEST(Scenario, WorldOfAScenarioCarriesTerrainPayloadAndFriction) {
   EXPECT_THROW((void)parse_enum<TerrainKind>("terrain", "mud"), std::invalid_argument);
 }
 
+// A push that does not end before the run does is refused (it was silently ignored): named, with its times.
+TEST(Scenario, APushAfterTheRunsEndIsRefused) {
+  Scenario s;
+  s.params = preset_params("trot");
+  s.duration = 1.0;
+  s.push.impulse = 10;
+  validate(s);  // a prefix of a longer pushed run (a halving rung) is a valid scenario
+  try {
+    require_push_within_run(s);
+    ADD_FAILURE() << "accepted a push at 2 s in a 1 s run";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("push.time = 2 s with push.duration = 0.1 s ends at 2.1 s, not before "
+                                   "the run's end (duration = 1 s)"),
+        std::string::npos)
+        << e.what();
+  }
+  s.push.time = 0.5;
+  require_push_within_run(s);
+  s.push.impulse = 0;  // no push: its time does not matter
+  s.push.time = 5;
+  require_push_within_run(s);
+}
+
 }  // namespace
 }  // namespace gaitsweep::engine

@@ -61,6 +61,38 @@ TEST(SegmentMetrics, SegmentsAddUpToTheRunAndSettleIntoTheirGaits) {
   EXPECT_EQ(r.w_fb, 0.0);  // no one gait's synchrony groups score a schedule
 }
 
+// A segment shorter than one step (blend 0 allows any gap above 0) gets no step of its own: refused, named,
+// before any run. One step long is enough, and every segment then reports its own speed.
+TEST(SegmentMetrics, ASegmentShorterThanAStepIsRefused) {
+  const std::string two =
+      R"({"blend": 0, "segments": [{"t": 0, "preset": "trot"}, {"t": 0.0005, "preset": "pace"},
+      {"t": 0.5, "preset": "trot"}]})";
+  try {
+    validate(scheduled(two, 1.0));
+    ADD_FAILURE() << "accepted a 0.5 ms segment";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("schedule.segments[0] (t = 0 s) lasts 0.0005 s, less than one step"),
+              std::string::npos)
+        << e.what();
+  }
+  Scenario last = scheduled(
+      R"({"blend": 0, "segments": [{"t": 0, "preset": "trot"}, {"t": 0.9995, "preset": "pace"}]})", 1.0);
+  EXPECT_THROW(validate(last), std::invalid_argument);
+  const Scenario ok =
+      scheduled(R"({"blend": 0, "segments": [{"t": 0, "preset": "trot"}, {"t": 0.001, "preset": "pace"},
+      {"t": 0.002, "preset": "trot"}]})",
+                0.5);
+  validate(ok);
+  const RunResult r = run_scenario(model(), ok);
+  ASSERT_EQ(r.segments.size(), 3u);
+  double dx = 0;
+  for (const SegmentResult& seg : r.segments) {
+    EXPECT_LT(std::abs(seg.v_forward), 5.0) << seg.label;  // a few m/s at most: the A1's own speeds
+    dx += seg.v_forward * (seg.t_end - seg.t_start);
+  }
+  EXPECT_NEAR(dx, r.displacement_x, 1e-9);
+}
+
 // The largest step of any foot target, over the run, with the switch inside it.
 double largest_target_step(const Scenario& s) {
   Rollout r(model(), s, scenario_control(s));

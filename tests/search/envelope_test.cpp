@@ -2,6 +2,9 @@
 
 #include "search/envelope.hpp"
 
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "engine/presets.hpp"
@@ -99,6 +102,41 @@ TEST(Envelope, AKilledEnvelopeResumesFromItsLog) {
   EXPECT_EQ(reports::envelope_csv(resumed.cells), reports::envelope_csv(full.cells));
 }
 
+// levels.jsonl is checked field by field on resume: an edited count (falls -3 once gave "holds to 16 kg
+// (-75 %)"), a value of the wrong type, a level outside the range are each named by file and line, never
+// counted, and their levels run again: the result is the unedited one's.
+TEST(Envelope, EditedLevelsAreNamedAndRunAgain) {
+  const std::filesystem::path whole = testing::scratch_dir("envelope") / "whole_for_edits";
+  const std::filesystem::path edited = testing::scratch_dir("envelope") / "edited";
+  std::filesystem::remove_all(whole);
+  std::filesystem::remove_all(edited);
+  engine::Scheduler two(2);
+  const EnvelopeResult full = run_envelope(push_spec(), model(), two, whole);
+  std::filesystem::create_directories(edited);
+  std::filesystem::copy_file(whole / "envelope.json", edited / "envelope.json");
+  std::istringstream lines(testing::slurp(whole / "levels.jsonl"));
+  std::string out, line;
+  for (int n = 1; std::getline(lines, line); ++n) {
+    nlohmann::json j = nlohmann::json::parse(line);
+    if (n == 1) j["falls"] = -3;
+    if (n == 2) j["v_mean"] = "fast";
+    if (n == 3) j["level"] = 1e300;
+    out += j.dump() + "\n";
+  }
+  {
+    std::ofstream f(edited / "levels.jsonl", std::ios::binary);
+    f << out;
+  }
+  const EnvelopeResult resumed = run_envelope(push_spec(), model(), two, edited);
+  ASSERT_EQ(resumed.rejected.size(), 3u);
+  const std::string file = (edited / "levels.jsonl").string();
+  EXPECT_EQ(resumed.rejected[0], file + ":1: falls = -3; accepted: a whole number from 0 to runs, 4");
+  EXPECT_EQ(resumed.rejected[1], file + ":2: v_mean = \"fast\"; accepted: a speed in m/s, |v_mean| <= 100");
+  EXPECT_EQ(resumed.rejected[2], file + ":3: level = 1e+300; accepted: a number from 0.0 to 30.0");
+  EXPECT_EQ(resumed.runs_simulated, 3 * 4);
+  EXPECT_EQ(reports::envelope_csv(resumed.cells), reports::envelope_csv(full.cells));
+}
+
 TEST(Envelope, ScenariosCarryTheDisturbanceAndTheirOwnSeeds) {
   engine::Scenario base;
   base.seed = 40;
@@ -139,6 +177,18 @@ TEST(Envelope, BadSettingsAreRefusedNamingTheField) {
   s = push_spec();
   s.grid = 1;
   EXPECT_NE(error_of(s).find("--grid = 1"), std::string::npos);
+  // A push at or after the run's end (it once "held to 40 N s": nothing came), or too close to it to see a
+  // fall: refused, naming the times.
+  s = push_spec();
+  s.base.duration = 2.05;
+  EXPECT_NE(error_of(s).find("--vary push: the push ends at 2.1 s (push.time + push.duration) and the run at "
+                             "2.05 s"),
+            std::string::npos)
+      << error_of(s);
+  s.base.duration = 2.3;
+  EXPECT_NE(error_of(s).find("--vary push: the push ends at 2.1 s"), std::string::npos) << error_of(s);
+  s.base.duration = 2.6;
+  EXPECT_EQ(error_of(s), "");
 }
 
 }  // namespace

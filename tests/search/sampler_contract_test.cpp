@@ -131,6 +131,8 @@ SearchSpec spec_for(const std::string& sampler) {
     // The validation stage after the search: three contenders and the incumbent, raced on 2 to 8 fresh
     // replicates.
     j["validate"] = {{"top", 3}, {"replicates", 2}, {"max_replicates", 8}};
+    if (sampler == "validated_futility")  // long enough to judge futility (from 16 replicates on)
+      j["validate"] = {{"top", 2}, {"replicates", 16}, {"max_replicates", 64}, {"futility", true}};
     if (sampler == "validated_halving") {
       j["halving"] = {{"durations", {0.02, 0.05}}, {"eta", 3}};
       j["replicates"] = 2;
@@ -181,7 +183,8 @@ std::vector<Case> registry() {
           {"validated", [](const SearchSpec& s) { return make_sampler(s); }},
           {"refine", [](const SearchSpec& s) { return make_sampler(s); }},
           {"refine_lhs", [](const SearchSpec& s) { return make_sampler(s); }},
-          {"validated_halving", [](const SearchSpec& s) { return make_sampler(s); }}};
+          {"validated_halving", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"validated_futility", [](const SearchSpec& s) { return make_sampler(s); }}};
 }
 
 // The log after a sweep that is stopped after each of `stops` runs (counted per process) and resumed until

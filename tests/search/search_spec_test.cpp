@@ -150,6 +150,57 @@ TEST(SearchSpec, CountsBeyondTheCapsAreRefusedBeforeAnythingIsBuilt) {
       << error_of(replicated);
 }
 
+// Racing, halving and CMA-ES give points replicates the screen does not count: a count past the cap is
+// refused at parse time (it once allocated until bad_alloc, even under --dry-run), naming the field.
+TEST(SearchSpec, AdaptiveReplicateCountsPastTheCapAreRefused) {
+  const nlohmann::json two = {{{"name", "g_c"}, {"values", {0.04, 0.05}}}};
+  const nlohmann::json race = {{"gaits", {"trot"}},
+                               {"dimensions", two},
+                               {"race", {{"min_replicates", 1000000000}, {"max_replicates", 1000000000}}}};
+  EXPECT_NE(error_of(race).find("race.max_replicates = 1000000000"), std::string::npos) << error_of(race);
+  nlohmann::json within = race;  // 2 points x 5e8 replicates: at the cap, accepted
+  within["race"] = {{"min_replicates", 1}, {"max_replicates", 500000000}};
+  EXPECT_EQ(error_of(within), "");
+  const nlohmann::json halving = {
+      {"gaits", {"trot"}},
+      {"base", {{"duration", 1.0}}},
+      {"dimensions", two},
+      {"halving", {{"durations", {0.5, 1.0}}, {"eta", 2}, {"replicates", {1, 1000000000}}}}};
+  EXPECT_NE(error_of(halving).find("halving.replicates = 1000000000"), std::string::npos)
+      << error_of(halving);
+  const nlohmann::json cmaes = {{"gaits", {"trot"}},
+                                {"sampler", "cmaes"},
+                                {"replicates", 1000000000},
+                                {"dimensions", {{{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}}}}};
+  EXPECT_NE(error_of(cmaes).find("the cmaes sampler with replicates = 1000000000"), std::string::npos)
+      << error_of(cmaes);
+  nlohmann::json restarts = cmaes;  // 1000 x 10^5 x (2^11 - 1) runs: the doubled populations pass the cap
+  restarts["replicates"] = 1;
+  restarts["cmaes"] = {{"generations", 1000}, {"popsize", 100000}, {"restarts", 10}};
+  EXPECT_NE(error_of(restarts).find("more than 1000000000 runs"), std::string::npos) << error_of(restarts);
+}
+
+// Halving's shorter rungs are scenarios too: each is validated before the first run (a rung that could not
+// hold the base's checkpoints, or shorter than a step, once failed whole at run time), and a duration
+// dimension, which halving would override, is refused.
+TEST(SearchSpec, EveryHalvingRungIsCheckedBeforeAnyRun) {
+  nlohmann::json j = {{"gaits", {"trot"}},
+                      {"base", {{"duration", 2.0}, {"checkpoints", {1.5}}}},
+                      {"dimensions", {{{"name", "g_c"}, {"values", {0.04, 0.05, 0.06}}}}},
+                      {"halving", {{"durations", {0.5, 2.0}}, {"eta", 3}}}};
+  EXPECT_NE(error_of(j).find("halving.durations[0] = 0.5 s, gait trot: checkpoints[0]"), std::string::npos)
+      << error_of(j);
+  j["base"].erase("checkpoints");
+  EXPECT_EQ(error_of(j), "");
+  j["halving"]["durations"] = {0.0001, 2.0};
+  EXPECT_NE(error_of(j).find("halving.durations[0] = 0.0001 s, gait trot: duration = 0.0001 is out of range"),
+            std::string::npos)
+      << error_of(j);
+  j["halving"]["durations"] = {1.0, 2.0};
+  j["dimensions"] = {{{"name", "duration"}, {"values", {0.5, 1.0}}}};
+  EXPECT_NE(error_of(j).find("dimension duration conflicts with halving"), std::string::npos) << error_of(j);
+}
+
 TEST(SearchSpec, MalformedSpecificationsNameTheField) {
   auto with_dim = [](nlohmann::json d) {
     nlohmann::json j = small();

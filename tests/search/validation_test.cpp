@@ -4,7 +4,9 @@
 // validated as the unsharded one.
 
 #include <atomic>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include <map>
 
@@ -15,6 +17,7 @@
 #include "gaits/random.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/search_outputs.hpp"
+#include "search/candidate.hpp"
 #include "search/merge.hpp"
 #include "search/record_filter.hpp"
 #include "search/sweep.hpp"
@@ -227,6 +230,69 @@ nlohmann::json outputs(const fs::path& dir, const SearchSpec& spec) {
   return reports::write_search_outputs(dir, outputs_spec(spec));
 }
 
+// Futility: two contenders 0.1 apart on paired runs that differ by +-3 would need thousands of replicates;
+// 2 apart, about ten. Below kFutilityFrom replicates nothing is judged; a tolerance that shows them equal
+// soon decides too.
+TEST(ValidationFutility, ARaceTwiceTheBudgetCannotDecideIsUndecidable) {
+  auto pair_of = [](double gap, std::size_t n) {
+    std::vector<Contender> c(2);
+    c[1].point = 1;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double base = 100 + 10 * std::sin(static_cast<double>(k));
+      c[0].objectives.push_back(base);
+      c[1].objectives.push_back(base - gap + (k % 2 ? 3.0 : -3.0));
+    }
+    return c;
+  };
+  const engine::ValidationRules rules{.confidence = 0.95};
+  EXPECT_TRUE(engine::undecidable_within(pair_of(0.1, 16), rules, 128));
+  const std::optional<std::size_t> need =
+      engine::replicates_to_decide(pair_of(0.1, 16)[0], pair_of(0.1, 16)[1], rules);
+  ASSERT_TRUE(need);
+  EXPECT_GT(*need, 256u);
+  EXPECT_FALSE(engine::undecidable_within(pair_of(2.0, 16), rules, 128));
+  EXPECT_FALSE(engine::undecidable_within(pair_of(0.1, 8), rules, 128));
+  EXPECT_FALSE(engine::undecidable_within(pair_of(0.1, 16), {.confidence = 0.95, .tolerance = 0.05}, 128));
+  // A bigger budget might decide: 0.1 apart at +-3 needs about 4 400, under twice 4 096.
+  EXPECT_FALSE(engine::undecidable_within(pair_of(0.1, 16), rules, 4096));
+}
+
+// In a real search: two points a hair apart race on the same starts (a chaotic tracker). Without futility the
+// race doubles to its budget of 64; with it, it stops before (here at 32: on 16 the estimate, about 30, was
+// still within the budget), undecided, and says about how many replicates would decide.
+TEST(ValidationStage, FutilityStopsARaceTheBudgetCannotDecide) {
+  const std::string keys =
+      R"({"base": {"duration": 2.0, "controller": "both", "stop_on_fall": true}, "gaits": ["trot"],
+    "dimensions": [{"name": "g_c", "values": [0.05, 0.05001]}],
+    "validate": {"top": 2, "replicates": 16, "max_replicates": 64, "incumbent": false)";
+  auto fresh_runs = [](const fs::path& dir) {
+    std::map<std::uint64_t, int> runs;
+    (void)engine::for_each_record(dir / "results.jsonl", [&](const engine::RunRecord& r) {
+      if (engine::is_validation_run(r)) ++runs[r.candidate];
+    });
+    return runs;
+  };
+  SweepOptions o;
+  o.out_dir = fresh_dir("futility");
+  const SearchSpec spec = spec_of(keys + R"(, "futility": true}})");
+  (void)run_sweep(model(), spec, o);
+  const std::map<std::uint64_t, int> stopped = fresh_runs(o.out_dir);
+  ASSERT_EQ(stopped.size(), 2u);
+  const int n_stopped = stopped.begin()->second;
+  EXPECT_LT(n_stopped, 64);
+  for (const auto& [point, n] : stopped) EXPECT_EQ(n, n_stopped) << point;
+  const nlohmann::json v = outputs(o.out_dir, spec)["by_gait"][0]["validation"];
+  EXPECT_FALSE(v["decided"].get<bool>()) << v.dump(2);
+  ASSERT_TRUE(v["runner_up"].is_object()) << v.dump(2);
+  EXPECT_GT(v["runner_up"]["replicates_to_decide"].get<std::uint64_t>(), 128u) << v.dump(2);
+  EXPECT_EQ(v["fresh_replicates"], n_stopped);
+
+  SweepOptions full;
+  full.out_dir = fresh_dir("no_futility");
+  (void)run_sweep(model(), spec_of(keys + "}}"), full);
+  for (const auto& [point, n] : fresh_runs(full.out_dir)) EXPECT_EQ(n, 64) << point;
+}
+
 TEST(ValidationStage, ThreadsAndInterruptionsDoNotChangeIt) {
   const SearchSpec spec = spec_of(R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot"],
     "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}],
@@ -317,6 +383,68 @@ TEST(ValidationStage, APointThatBeatsThePresetOnPairedRunsReplacesIt) {
   EXPECT_NEAR(r["mean"].get<double>(), engine::mean_interval(fresh, 0.95).mean, 1e-9);
   EXPECT_FALSE(r["search"].is_null());
   EXPECT_EQ(r["search"]["runs"], 1);
+}
+
+// The incumbent is the incumbent whatever its twin among the search points is called: searching trot/hand
+// itself, with d_step 0.04 the preset's own, the preset still runs (under an id of its own), the verdict has
+// an incumbent, and its twin, with the very same runs, cannot beat it.
+TEST(ValidationStage, APointIdenticalToThePresetDoesNotTakeItsPlace) {
+  const SearchSpec spec = spec_of(R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot/hand"],
+    "dimensions": [{"name": "d_step", "values": [0.03, 0.04]}],
+    "validate": {"top": 2, "replicates": 3, "max_replicates": 3}})");
+  SweepOptions o;
+  o.out_dir = fresh_dir("twin");
+  (void)run_sweep(model(), spec, o);
+  const std::vector<double> preset = fresh_objectives(o.out_dir, engine::incumbent_point(0));
+  ASSERT_EQ(preset.size(), 3u);
+  const nlohmann::json v = outputs(o.out_dir, spec)["by_gait"][0]["validation"];
+  EXPECT_EQ(v["verdict"], "the preset stands") << v.dump(2);
+  EXPECT_TRUE(v["recommended"]["incumbent"].get<bool>());
+  bool twin = false;
+  for (const nlohmann::json& c : v["contenders"])
+    if (!c["incumbent"].get<bool>() && c["point"]["d_step"] == 0.04) {
+      twin = true;
+      EXPECT_EQ(fresh_objectives(o.out_dir, c["candidate"].get<std::uint64_t>()), preset);
+    }
+  EXPECT_TRUE(twin) << v.dump(2);
+}
+
+// A folder written before incumbents had run ids of their own (their lines carry the scenario's run_id)
+// resumes as it was: nothing re-run, nothing refused.
+TEST(ValidationStage, AnEarlierFoldersIncumbentRunsAreStillItsOwn) {
+  const SearchSpec spec = spec_of(R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot"],
+    "dimensions": [{"name": "g_c", "values": [0.04, 0.06]}],
+    "validate": {"top": 1, "replicates": 2, "max_replicates": 2}})");
+  SweepOptions o;
+  o.out_dir = fresh_dir("earlier_ids");
+  (void)run_sweep(model(), spec, o);
+  const engine::Scenario inc = *incumbent_scenario(spec, 0);
+  std::string log;
+  int rewritten = 0;
+  (void)engine::for_each_record(o.out_dir / "results.jsonl", [&](const engine::RunRecord& r) {
+    nlohmann::json line = engine::to_json(r);
+    if (r.candidate == engine::incumbent_point(0)) {
+      Candidate c;
+      c.incumbent = true;
+      c.point_id = r.candidate;
+      c.replicate = r.replicate;
+      c.values = coordinates_of(spec, inc);
+      const std::string earlier = run_id(scenario_for(spec, inc, c));
+      EXPECT_NE(earlier, r.run_id);
+      line["run_id"] = earlier;
+      ++rewritten;
+    }
+    log += line.dump() + "\n";
+  });
+  ASSERT_EQ(rewritten, 2);
+  {
+    std::ofstream f(o.out_dir / "results.jsonl", std::ios::trunc);
+    f << log;
+  }
+  const SweepOutcome again = run_sweep(model(), spec, o);
+  EXPECT_EQ(again.progress.ran, 0u);
+  EXPECT_TRUE(again.rejected.empty()) << again.rejected.front();
+  EXPECT_EQ(testing::slurp(o.out_dir / "results.jsonl"), log);
 }
 
 TEST(ValidationStage, AMergedShardedSearchValidatesAsTheUnshardedOne) {

@@ -285,6 +285,7 @@ inline void load_episodes_started(torch::serialize::InputArchive& ar, engine::rl
 }
 
 inline torch::serialize::InputArchive open_checkpoint(const std::filesystem::path& path) {
+  engine::require_input_file(path, "checkpoint", engine::kMaxModelBytes);  // a regular file, bounded
   torch::serialize::InputArchive ar;
   try {
     ar.load_from(path.string());

@@ -150,7 +150,7 @@ TrainingFolder read_training_folder(const std::filesystem::path& dir) {
 Policy load_folder_policy(const TrainingSetup& u, const std::filesystem::path& dir,
                           std::optional<std::uint64_t> noise_seed) {
   const std::filesystem::path checkpoint = dir / "checkpoint.pt";
-  engine::require_input_file(checkpoint, "the training's checkpoint");
+  engine::require_input_file(checkpoint, "the training's checkpoint", engine::kMaxModelBytes);
   const int observations = engine::rl::observation_size(u.env.observation);
   return u.sac ? load_sac_policy(checkpoint, observations, kActionSize, noise_seed)
                : load_ppo_policy(checkpoint, observations, kActionSize, noise_seed);
