@@ -41,15 +41,23 @@ void refuse_foreign_files(const std::filesystem::path& dir, std::initializer_lis
 }
 
 void refuse_other_kind(const std::filesystem::path& dir, FolderKind mine, std::string_view command) {
-  const bool search = mine == FolderKind::search;
-  static constexpr const char* kTraining[] = {"train.json", "checkpoint.pt"};
-  static constexpr const char* kSearch[] = {"search.json", "results.jsonl"};
-  for (const char* marker : search ? kTraining : kSearch) {
-    std::error_code ec;
-    if (std::filesystem::exists(dir / marker, ec))
-      throw ConfigError(std::string(command) + ": " + dir.string() + " holds a " +
-                        (search ? "training" : "search") + " (" + (dir / marker).string() +
-                        "); choose another --out");
+  struct Kind {
+    FolderKind kind;
+    const char* name;
+    const char* markers[2];
+  };
+  static constexpr Kind kKinds[] = {{FolderKind::search, "search", {"search.json", "results.jsonl"}},
+                                    {FolderKind::training, "training", {"train.json", "checkpoint.pt"}},
+                                    {FolderKind::envelope, "envelope", {"envelope.json", "levels.jsonl"}}};
+  for (const Kind& k : kKinds) {
+    if (k.kind == mine) continue;
+    for (const char* marker : k.markers) {
+      std::error_code ec;
+      if (std::filesystem::exists(std::filesystem::symlink_status(dir / marker, ec)))
+        throw ConfigError(std::string(command) + ": " + dir.string() + " holds " +
+                          (k.kind == FolderKind::envelope ? "an " : "a ") + k.name + " (" +
+                          (dir / marker).string() + "); choose another --out");
+    }
   }
 }
 

@@ -15,10 +15,11 @@ namespace gaitsweep::engine {
 /// which would swallow the output; a socket; a folder). Absent names are fine.
 void refuse_foreign_files(const std::filesystem::path& dir, std::initializer_list<std::string_view> names);
 
-/// What a folder holds, by the file that marks it: a search (search.json) or a training (train.json).
-enum class FolderKind { search, training };
-/// Throws ConfigError when `dir` holds the other kind of folder, naming the file that says so; `command`
-/// names who refuses ("search", "train", "merge").
+/// What a folder holds, by the files that mark it: a search (search.json, results.jsonl), a training
+/// (train.json, checkpoint.pt) or an envelope (envelope.json, levels.jsonl).
+enum class FolderKind { search, training, envelope };
+/// Throws ConfigError when `dir` holds another kind of folder, naming the file that says so; `command`
+/// names who refuses ("search", "train", "merge", "envelope").
 void refuse_other_kind(const std::filesystem::path& dir, FolderKind mine, std::string_view command);
 
 class FolderLock {

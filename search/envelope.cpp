@@ -225,10 +225,7 @@ EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model,
   engine::require_output_folder(dir, "--out");
   std::filesystem::create_directories(dir);
   engine::refuse_foreign_files(dir, {".gaitsweep.lock", "envelope.json", "levels.jsonl"});
-  for (const char* other : {"search.json", "train.json"})
-    if (std::filesystem::exists(dir / other))
-      throw engine::ConfigError("--out " + dir.string() + " holds " + other +
-                                ": it is another command's folder; give envelope a folder of its own");
+  engine::refuse_other_kind(dir, engine::FolderKind::envelope, "envelope");
   const engine::FolderLock lock(dir);
   const json settings = to_json(spec);
   const std::filesystem::path settings_file = dir / "envelope.json";

@@ -85,7 +85,20 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
                         " holds another search (its search.json is not this specification); choose another "
                         "--out or remove that folder");
   }
-  if (fs::exists(out / "results.jsonl")) fs::remove(out / "results.jsonl");
+  // What the folder holds beyond the shards (the validation stage run after an earlier merge) is kept: a
+  // merge never drops a run.
+  if (fs::exists(out / "results.jsonl")) {
+    (void)engine::for_each_record(out / "results.jsonl", [&](const engine::RunRecord& r) {
+      if (filter(r) || ids.count(r.run_id)) return;  // not this search's, or a shard's run again
+      if (by_index.count(r.index))
+        throw ConfigError("merge: " + (out / "results.jsonl").string() + ": run " + r.run_id + " has index " +
+                          std::to_string(r.index) +
+                          ", which a shard's run has; remove that folder or choose "
+                          "another --out");
+      ids.insert(r.run_id);
+      by_index.emplace(r.index, r);
+    });
+  }
   {
     nlohmann::json record = {{"spec", spec}, {"shard", "0/1"}, {"total_runs", total}, {"shard_runs", total}};
     nlohmann::json from = nlohmann::json::array();
@@ -93,16 +106,22 @@ std::uint64_t merge_searches(const std::vector<std::filesystem::path>& dirs,
     record["merged_from"] = from;
     engine::write_file(out / "search.json", record.dump(2) + '\n');
   }
-  engine::ResultsLog log(out / "results.jsonl");
-  std::vector<std::string> lines;
-  for (const auto& [index, record] : by_index) {
-    lines.push_back(engine::to_json(record).dump());
-    if (lines.size() == 4096) {
-      log.append(lines);
-      lines.clear();
+  // Written beside the log and renamed over it: a merge killed at any moment leaves the old log or the new.
+  const fs::path temp = engine::temp_path_for(out / "results.jsonl");
+  fs::remove(temp);
+  {
+    engine::ResultsLog log(temp);
+    std::vector<std::string> lines;
+    for (const auto& [index, record] : by_index) {
+      lines.push_back(engine::to_json(record).dump());
+      if (lines.size() == 4096) {
+        log.append(lines);
+        lines.clear();
+      }
     }
+    log.append(lines);
   }
-  log.append(lines);
+  engine::commit_file(temp, out / "results.jsonl");
   return total;
 }
 

@@ -471,6 +471,12 @@ TEST(ValidationStage, AMergedShardedSearchValidatesAsTheUnshardedOne) {
   EXPECT_EQ(m.progress.ran, 8u);  // 2 gaits x (its best point and its incumbent) x 2 fresh replicates
   EXPECT_EQ(testing::slurp(merged.out_dir / "results.jsonl"),
             testing::slurp(whole.out_dir / "results.jsonl"));
+  // The same shards merged again into the merged, validated folder: its validation is kept (it once went,
+  // 16 lines becoming 8), and a resume then has nothing to run.
+  EXPECT_EQ(merge_searches(shards, merged.out_dir), 8u);
+  EXPECT_EQ(testing::slurp(merged.out_dir / "results.jsonl"),
+            testing::slurp(whole.out_dir / "results.jsonl"));
+  EXPECT_EQ(run_sweep(model(), spec, merged).progress.ran, 0u);
 }
 
 }  // namespace
