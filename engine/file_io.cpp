@@ -101,6 +101,29 @@ void require_output_file(const fs::path& p, std::string_view what) {
   if (p == "-") return;
   if (p.empty()) bad(what, p, "an empty path; a file name is expected");
   std::error_code ec;
+  // Never a folder's own file (a training's checkpoint, a search's log), links followed.
+  fs::path link = p;  // a dangling link's target too (weakly_canonical keeps such a link as it is)
+  for (int hop = 0; hop < 40 && fs::is_symlink(link, ec); ++hop) {
+    const fs::path t = fs::read_symlink(link, ec);
+    link = t.is_absolute() ? t : parent_of(link) / t;
+  }
+  const fs::path target = fs::weakly_canonical(link, ec);
+  if (!ec) {
+    static constexpr const char* kOwnFiles[] = {
+        ".gaitsweep.lock", "search.json", "results.jsonl", "results.csv", "candidates.csv", "summary.json",
+        "report.md",       "report.html", "train.json",    "checkpoint.pt", "curves.csv",   "curves.png",
+        "envelope.json",   "levels.jsonl", "envelope.md",  "envelope.csv",  "expansion.json", "expansion.md"};
+    static constexpr const char* kMarkers[] = {".gaitsweep.lock", "search.json", "train.json", "envelope.json"};
+    const std::string name = target.filename().string();
+    const fs::path folder = target.parent_path();
+    bool own = false, marked = false;
+    for (const char* f : kOwnFiles) own = own || name == f;
+    for (const char* m : kMarkers) marked = marked || fs::exists(folder / m, ec);
+    if (own && marked)
+      bad(what, p,
+          "is " + name + " of the results folder " + quoted(folder) +
+              ", which that folder's command writes; choose another path");
+  }
   const fs::file_status st = fs::status(p, ec);
   if (fs::is_directory(st)) bad(what, p, "is a folder; a file is expected");
   if (fs::exists(st) && !fs::is_regular_file(st)) {  // a device or a pipe, written in place

@@ -121,6 +121,24 @@ TEST(FileIo, ReadFileReturnsTheBytes) {
   EXPECT_THROW((void)gaitsweep::engine::read_file(d, "--x"), ConfigError);
 }
 
+// An output option never names a results folder's own file, links followed: `run --json SEARCH/results.jsonl`
+// once emptied a running search's log, `eval --trace TRAINING/checkpoint.pt` destroyed the policy. The same
+// name outside a results folder is an ordinary output.
+TEST(FileIo, AnOutputOptionNeverWritesAFoldersOwnFile) {
+  using gaitsweep::engine::require_output_file;
+  const fs::path d = dir() / "own_files";
+  fs::remove_all(d);
+  fs::create_directories(d / "search");
+  gaitsweep::engine::write_file(d / "search" / "search.json", "{}");
+  const std::string m = message_of([&] { require_output_file(d / "search" / "results.jsonl", "--json"); });
+  EXPECT_NE(m.find("is results.jsonl of the results folder"), std::string::npos) << m;
+  fs::create_symlink(d / "search" / "checkpoint.pt", d / "link.pt");
+  EXPECT_NE(message_of([&] { require_output_file(d / "link.pt", "--trace"); }).find("is checkpoint.pt of"),
+            std::string::npos);
+  EXPECT_EQ(message_of([&] { require_output_file(d / "search" / "my_run.json", "--json"); }), "");
+  EXPECT_EQ(message_of([&] { require_output_file(d / "results.jsonl", "--json"); }), "");  // no folder there
+}
+
 // What cannot be read whole is refused before it is opened: a FIFO (a read would block for good), a device
 // (/dev/zero never ends), a file past the size cap (a 1 GiB sparse file once took 2 GB of memory), each
 // naming the option and what is accepted.
