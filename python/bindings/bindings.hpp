@@ -17,7 +17,8 @@ void add_env_bindings(pybind11::module_& m);     ///< Env, VecEnv (env_bindings.
 /// Refuses a thread count outside 0 (every core) .. 4096, as the CLI's --threads does (ValueError).
 void require_threads(int threads);
 
-/// A Python value as JSON (pybind11_json), with `where` named when it has no JSON form (ValueError).
+/// A Python value as JSON, nested at most 64 levels, NumPy scalars read as numbers; ValueError naming `where`
+/// (and the path inside the value) for what has no JSON form, a NaN or infinity, or a deeper nesting.
 [[nodiscard]] nlohmann::json to_json(const pybind11::handle& value, std::string_view where);
 
 /// The scenario of `gaitsweep.run(gait, params=..., **keywords)`: the keywords are read as the keys of a

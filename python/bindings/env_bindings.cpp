@@ -4,7 +4,9 @@
 
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <pybind11/eigen.h>
@@ -61,6 +63,21 @@ py::dict terms_info(const engine::rl::EnvStep& s) {
   return info;
 }
 
+// One call into an environment at a time. Its calls release the GIL while they simulate, so two Python
+// threads could otherwise step the same environment at once (a crash); the second one raises instead.
+class OneCallAtATime {
+ public:
+  OneCallAtATime(std::mutex& m, const char* what) : lock_(m, std::try_to_lock) {
+    if (!lock_.owns_lock())
+      throw std::runtime_error(std::string(what) +
+                               " is in use by another thread; an environment is not shared between threads "
+                               "(give each thread its own)");
+  }
+
+ private:
+  std::unique_lock<std::mutex> lock_;
+};
+
 // One environment and the model it simulates. Without a seed, reset() starts episode e of environment 0 of
 // a VecEnv with the same seed: derive_seed(derive_seed(seed, 0), e).
 class Env {
@@ -73,6 +90,7 @@ class Env {
         obs_(env_->observation_size()) {}
 
   Eigen::VectorXd reset(const std::optional<std::uint64_t>& seed) {
+    const OneCallAtATime one(busy_, "gaitsweep.Env");
     const std::uint64_t episode =
         seed ? *seed : gaits::derive_seed(gaits::derive_seed(seed_, 0), episodes_++);
     py::gil_scoped_release unlocked;
@@ -81,6 +99,7 @@ class Env {
   }
 
   py::tuple step(const Eigen::VectorXd& action) {
+    const OneCallAtATime one(busy_, "gaitsweep.Env");
     engine::rl::EnvStep s;
     {
       py::gil_scoped_release unlocked;
@@ -92,7 +111,10 @@ class Env {
   }
 
   [[nodiscard]] int observation_size() const { return env_->observation_size(); }
-  [[nodiscard]] py::dict metrics() const { return engine::to_json(env_->metrics()); }
+  [[nodiscard]] py::dict metrics() const {
+    const OneCallAtATime one(busy_, "gaitsweep.Env");
+    return engine::to_json(env_->metrics());
+  }
   [[nodiscard]] std::vector<std::string> observation_names() const {
     return engine::rl::observation_names(env_->config().observation);
   }
@@ -103,6 +125,7 @@ class Env {
   std::uint64_t seed_;
   std::uint64_t episodes_ = 0;
   Eigen::VectorXd obs_;
+  mutable std::mutex busy_;
 };
 
 class VecEnv {
@@ -119,12 +142,14 @@ class VecEnv {
   }
 
   RowMatrix reset() {
+    const OneCallAtATime one(busy_, "gaitsweep.VecEnv");
     py::gil_scoped_release unlocked;
     envs_->reset_all(obs_);
     return obs_;
   }
 
   py::tuple step(const RowMatrix& actions) {
+    const OneCallAtATime one(busy_, "gaitsweep.VecEnv");
     engine::rl::VecStep s;
     {
       py::gil_scoped_release unlocked;
@@ -159,6 +184,7 @@ class VecEnv {
   std::unique_ptr<sim::A1Model> model_;
   std::unique_ptr<engine::rl::VecEnv> envs_;
   RowMatrix obs_;
+  std::mutex busy_;
 };
 
 }  // namespace

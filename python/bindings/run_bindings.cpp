@@ -1,6 +1,8 @@
 // gaitsweep.run, gaitsweep.evaluate and the names of the presets: thin calls into engine/run.hpp and the
 // scheduler (engine/scheduler.hpp), the runs built from keywords read as a scenario file's keys.
 
+#include <cmath>
+#include <cstdint>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -12,6 +14,7 @@
 #include "bindings.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
+#include "engine/json_input.hpp"
 #include "engine/presets.hpp"
 #include "engine/records/replicate_stats.hpp"
 #include "engine/records/run_record.hpp"
@@ -36,13 +39,63 @@ void require_threads(int threads) {
                               " is out of range; expected 0 (every core) <= threads <= 4096");
 }
 
-json to_json(const py::handle& value, std::string_view where) {
-  try {
-    return value.cast<json>();
-  } catch (const std::exception& e) {
-    throw engine::ConfigError(std::string(where) + ": " + std::string(py::str(py::repr(value))) +
-                              " has no JSON form (numbers, strings, booleans, lists and dicts are accepted)");
+namespace {
+
+// A Python value as JSON, nested at most engine::kMaxJsonDepth deep (a 100 000-deep list once overflowed the
+// stack of a recursive conversion): None, bool, int, float (finite), str, dict with str keys, list, tuple,
+// and anything with __index__ or __float__ (NumPy's scalars).
+json json_of(const py::handle& v, const std::string& where, int depth) {
+  auto refuse = [&](const std::string& why) -> json {
+    throw engine::ConfigError(where + ": " + std::string(py::str(py::repr(v))).substr(0, 200) + " " + why);
+  };
+  if (depth > engine::kMaxJsonDepth)
+    throw engine::ConfigError(where.substr(0, where.find('[')) + ": nested deeper than " +
+                              std::to_string(engine::kMaxJsonDepth) + " levels; accepted: at most " +
+                              std::to_string(engine::kMaxJsonDepth));
+  if (v.is_none()) return nullptr;
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>();
+  auto number = [&](double x) -> json {
+    if (!std::isfinite(x)) return refuse("is not a finite number");
+    return x;
+  };
+  if (py::isinstance<py::int_>(v) || (!py::isinstance<py::float_>(v) && py::hasattr(v, "__index__"))) {
+    const py::int_ i(py::reinterpret_borrow<py::object>(v));
+    try {
+      return i.cast<std::int64_t>();
+    } catch (const py::cast_error&) {
+    }
+    try {
+      return i.cast<std::uint64_t>();
+    } catch (const py::cast_error&) {
+      return refuse("is a whole number beyond 64 bits");
+    }
   }
+  if (py::isinstance<py::float_>(v) || py::hasattr(v, "__float__"))
+    return number(py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>());
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (py::isinstance<py::dict>(v)) {
+    json o = json::object();
+    for (const auto& [key, value] : py::reinterpret_borrow<py::dict>(v)) {
+      if (!py::isinstance<py::str>(key)) return refuse("has a key that is not a string");
+      const std::string k = key.cast<std::string>();
+      o[k] = json_of(value, where + "." + k, depth + 1);
+    }
+    return o;
+  }
+  if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
+    json a = json::array();
+    std::size_t k = 0;
+    for (const py::handle item : v)
+      a.push_back(json_of(item, where + "[" + std::to_string(k++) + "]", depth + 1));
+    return a;
+  }
+  return refuse("has no JSON form (numbers, strings, booleans, None, lists and dicts are accepted)");
+}
+
+}  // namespace
+
+json to_json(const py::handle& value, std::string_view where) {
+  return json_of(value, std::string(where), 1);
 }
 
 engine::Scenario scenario_from(const std::string& gait, const py::object& params, const py::kwargs& keywords,

@@ -89,3 +89,28 @@ def test_bad_input_raises_value_error():
     vec.reset()
     with pytest.raises(ValueError, match="actions must be 2 x 12"):
         vec.step(np.zeros((3, 12)))
+
+
+def test_one_environment_from_two_threads_raises_instead_of_crashing():
+    # its calls release the GIL while they simulate; two threads stepping one Env once crashed the
+    # interpreter (a segfault or "double free")
+    import threading
+    for env, action in ((gaitsweep.Env("straight", seed=1), [0.0] * 12),
+                        (gaitsweep.VecEnv(2, "straight", seed=1, threads=1), [[0.0] * 12] * 2)):
+        env.reset()
+        errors = []
+
+        def steps():
+            for _ in range(300):
+                try:
+                    env.step(action)
+                except RuntimeError as e:
+                    errors.append(str(e))
+
+        threads = [threading.Thread(target=steps) for _ in range(2)]
+        for t in threads:
+            t.start()
+        for t in threads:
+            t.join()
+        assert all("is in use by another thread" in e for e in errors), errors[:1]
+        env.step(action)  # and it goes on stepping afterwards

@@ -42,3 +42,25 @@ def test_errors_name_what_is_wrong():
         gaitsweep.run(params={"g_c": object()})
     with pytest.raises(ValueError, match="neither a file nor a shipped preset"):
         gaitsweep.search("no-such-spec", out="/tmp/gaitsweep-never-written")
+
+
+def test_a_value_nested_past_the_limit_is_a_value_error_not_a_crash():
+    # a 100 000-deep list once overflowed the stack of the conversion (a segfault of the interpreter)
+    deep = []
+    inner = deep
+    for _ in range(100_000):
+        inner.append([])
+        inner = inner[0]
+    for call in (lambda: gaitsweep.run("trot", duration=0.1, params={"h": deep}),
+                 lambda: gaitsweep.evaluate([{"h": deep}], gait="trot", duration=0.1)):
+        with pytest.raises(ValueError, match="nested deeper than 64 levels"):
+            call()
+
+
+def test_numpy_scalars_are_numbers_and_nan_is_refused():
+    np = pytest.importorskip("numpy")
+    plain = gaitsweep.run("trot", duration=0.2, params={"h": 0.26}, seed=3)
+    scalars = gaitsweep.run("trot", duration=0.2, params={"h": np.float64(0.26)}, seed=np.int64(3))
+    assert scalars["objective"] == plain["objective"]
+    with pytest.raises(ValueError, match="params.h: nan is not a finite number"):
+        gaitsweep.run("trot", duration=0.2, params={"h": float("nan")})
