@@ -1,5 +1,5 @@
 """A random policy in the learning environment: what an episode of `gaitsweep train` looks like before
-any learning, stepped from Python with the Gymnasium convention.
+any learning, stepped from Python as a Gymnasium user would.
 
     PYTHONPATH=build/python /usr/bin/python3 python/examples/random_policy.py --episodes 2
 """
@@ -21,7 +21,7 @@ def main():
     env = gaitsweep.Env(task=args.task, seed=args.seed)
     rng = np.random.default_rng(args.seed)
     for episode in range(args.episodes):
-        obs = env.reset()
+        obs, info = env.reset()
         total, steps = 0.0, 0
         while True:
             obs, reward, terminated, truncated, info = env.step(rng.uniform(-1, 1, size=env.action_size))

@@ -4,17 +4,21 @@
     r = gaitsweep.run(gait="trot", duration=2)            # one run: a dict of every metric
     s = gaitsweep.evaluate([{"g_c": 0.05}, {"g_c": 0.06}], replicates=4, duration=5)
     summary = gaitsweep.search("smoke", out="out/smoke")  # the CLI's search folder, resumable
-    env = gaitsweep.Env(task="straight", seed=1)          # the learning environment of gaitsweep train
+    env = gaitsweep.Env(task="straight", seed=1)          # the learning environment (Gymnasium's contract)
+    obs, info = env.reset(seed=3)
     policy = gaitsweep.load_policy("out/train")           # a trained policy, callable on observations
 
 The work is done by the C++ engine (gaitsweep._core); bad input raises ValueError with the message the CLI
 prints. See docs/python.md.
 """
 
-from ._core import Env, VecEnv, evaluate, presets, run, scenario_keys, search, search_presets
+from ._core import evaluate, presets, run, scenario_keys, search, search_presets
+from .gymnasium_env import Env, VecEnv
+from .sb3_vec_env import SB3VecEnv
+from .spaces import Box
 
-__all__ = ["Env", "VecEnv", "evaluate", "load_policy", "presets", "run", "scenario_keys", "search",
-           "search_presets"]
+__all__ = ["Box", "Env", "SB3VecEnv", "VecEnv", "evaluate", "load_policy", "presets", "run", "scenario_keys",
+           "search", "search_presets"]
 
 
 def load_policy(folder):

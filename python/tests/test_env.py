@@ -1,4 +1,4 @@
-"""gaitsweep.Env and VecEnv: the C++ environment on NumPy arrays, the Gymnasium step convention."""
+"""gaitsweep.Env and VecEnv: the C++ environment on NumPy arrays, Gymnasium's API contract."""
 
 import re
 
@@ -13,8 +13,9 @@ def test_env_steps_equal_the_vectorised_environment():
     env = gaitsweep.Env(task="straight", seed=7, episode_length=0.3)
     vec = gaitsweep.VecEnv(2, task="straight", seed=7, threads=2, episode_length=0.3)
     rng = np.random.default_rng(1)
-    obs = env.reset()
-    vobs = vec.reset()
+    obs, info = env.reset()
+    vobs, vinfos = vec.reset()
+    assert info == {} and vinfos == {}
     np.testing.assert_array_equal(obs, vobs[0])
     assert obs.shape == (env.observation_size,) == (37,)
     for step in range(40):  # past the end of the first episode (30 steps): both reset the same way
@@ -22,8 +23,9 @@ def test_env_steps_equal_the_vectorised_environment():
         obs, reward, terminated, truncated, info = env.step(a[0])
         vobs, vreward, vterm, vtrunc, vinfo = vec.step(a)
         if terminated or truncated:
-            np.testing.assert_array_equal(obs, vinfo["final_observation"][0])
-            obs = env.reset()
+            assert vinfo["_final_obs"][0]
+            np.testing.assert_array_equal(obs, vinfo["final_obs"][0])
+            obs, _ = env.reset()
         np.testing.assert_array_equal(obs, vobs[0])
         assert reward == vreward[0] and terminated == vterm[0] and truncated == vtrunc[0]
 
@@ -67,7 +69,7 @@ def test_the_energy_term_is_sampled_by_default_or_integrated_by_name():
 def test_rough_task_and_spaces():
     env = gaitsweep.Env(task="rough", seed=2, action="joint")
     assert env.observation_size == 73 == len(env.observation_names)
-    assert env.reset().shape == (73,)
+    assert env.reset()[0].shape == (73,)
 
 
 def test_bad_input_raises_value_error():
@@ -79,15 +81,17 @@ def test_bad_input_raises_value_error():
     with pytest.raises(RuntimeError):
         env.step(np.zeros(12))  # before reset
     env.reset()
-    with pytest.raises(ValueError, match="action has 11 values; expected 12"):
+    with pytest.raises(ValueError, match=re.escape("action has shape (11,); accepted: (12,)")):
         env.step(np.zeros(11))
+    with pytest.raises(ValueError, match=re.escape("action has shape (12, 1); accepted: (12,)")):
+        env.step(np.zeros((12, 1)))
     a = np.zeros(12)
     a[4] = np.nan
     with pytest.raises(ValueError, match=r"action\[4\]"):
         env.step(a)
     vec = gaitsweep.VecEnv(2, seed=1)
     vec.reset()
-    with pytest.raises(ValueError, match="actions must be 2 x 12"):
+    with pytest.raises(ValueError, match=re.escape("action has shape (3, 12); accepted: (2, 12)")):
         vec.step(np.zeros((3, 12)))
 
 

@@ -28,7 +28,7 @@ def test_playing_the_policy_in_env_gives_evals_episodes(cli, trained, tmp_path):
     assert (policy.algorithm, policy.task, policy.observation) == ("ppo", "straight", "base37")
     env = gaitsweep.Env(task="straight", episode_length=0.5)
     for episode in expected:
-        obs = env.reset(episode["episode_seed"])
+        obs, _ = env.reset(seed=episode["episode_seed"])
         total, length = 0.0, 0
         while True:
             obs, reward, terminated, truncated, info = env.step(policy(obs))
@@ -44,7 +44,7 @@ def test_playing_the_policy_in_env_gives_evals_episodes(cli, trained, tmp_path):
 def test_a_batch_of_observations(trained):
     policy = gaitsweep.load_policy(trained)
     env = gaitsweep.Env(seed=3)
-    rows = np.stack([env.reset(s) for s in (1, 2, 3)])
+    rows = np.stack([env.reset(seed=s)[0] for s in (1, 2, 3)])
     batch = policy(rows)
     assert batch.shape == (3, 12)
     for i in range(3):
