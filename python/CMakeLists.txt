@@ -61,6 +61,17 @@ install(FILES ${package_files} DESTINATION ${GAITSWEEP_PYTHON_INSTALL_DIR}/gaits
 
 # The pytest suites and the examples, one ctest test per file (so ctest -j spreads them).
 if(GAITSWEEP_BUILD_TESTS)
+  # `pip install ./python` into a venv, reusing this build tree, then imported from outside the sources.
+  execute_process(COMMAND ${Python_EXECUTABLE} -c "import setuptools, wheel, venv, pip" RESULT_VARIABLE no_pip
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_pip)
+    message(STATUS "gaitsweep: python3-venv, -pip, -setuptools or -wheel not found; pip install is not tested")
+  else()
+    add_test(NAME python.pip_install
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pip_install_test.sh ${CMAKE_SOURCE_DIR}
+                     ${CMAKE_BINARY_DIR} ${Python_EXECUTABLE})
+    set_tests_properties(python.pip_install PROPERTIES TIMEOUT 900)
+  endif()
   execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest OUTPUT_QUIET
                   ERROR_QUIET)
   if(no_pytest)

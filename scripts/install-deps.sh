@@ -31,6 +31,7 @@ packages=(
   python3-pytest         # the module's tests, run by ctest
   python3-optuna         # Optuna's samplers beside ours in bench --suite search, and the Optuna example
   python3-matplotlib     # the plotting example
+  python3-venv python3-pip python3-setuptools python3-wheel  # `pip install ./python` into a venv, and its test
 )
 
 missing=()
