@@ -37,3 +37,15 @@ def test_optuna_study():
     lines = out.strip().splitlines()
     assert lines[0].startswith("best of 4 trials: ")
     assert "fresh replicates" in lines[1] and "trot preset" in lines[2]
+
+
+def test_ars_straight(tmp_path):
+    out = run_example("ars_straight.py", "--iterations", "3", "--directions", "2", "--top", "1",
+                      "--episode-length", "0.5", "--out", str(tmp_path / "ars.csv"))
+    lines = out.strip().splitlines()
+    assert [l.split(":")[0] for l in lines[:3]] == ["iteration 1", "iteration 2", "iteration 3"]
+    assert lines[-1].startswith("final policy: ") and "over 4 episodes" in lines[-1]
+    rows = (tmp_path / "ars.csv").read_text().splitlines()
+    assert rows[0] == "iteration,env_steps,mean_return,max_return,mean_v_base,seconds" and len(rows) == 4
+    steps = [int(r.split(",")[1]) for r in rows[1:]]
+    assert steps == sorted(steps) and 0 < steps[0] <= 4 * 50  # 4 episodes of at most 50 policy steps

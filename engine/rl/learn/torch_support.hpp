@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <deque>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -296,11 +297,17 @@ inline torch::serialize::InputArchive open_checkpoint(const std::filesystem::pat
   return ar;
 }
 
-/// Writes the archive beside `path`, then renames it into place (a kill leaves the old checkpoint whole).
+/// Writes the archive as every output is written (engine::write_file: beside `path`, checked, then renamed
+/// into place, so a kill leaves the old checkpoint whole). A failed write (a full disk) is an IoError naming
+/// the file and the system's reason, and leaves no temporary file.
 inline void commit_archive(torch::serialize::OutputArchive& ar, const std::filesystem::path& path) {
-  const std::filesystem::path tmp = engine::temp_path_for(path);
-  ar.save_to(tmp.string());
-  engine::commit_file(tmp, path);
+  std::ostringstream bytes;
+  try {
+    ar.save_to(bytes);
+  } catch (const c10::Error& e) {
+    throw engine::IoError("cannot write '" + path.string() + "': " + e.what_without_backtrace());
+  }
+  engine::write_file(path, bytes.str());
 }
 
 inline void write_hidden(torch::serialize::OutputArchive& ar, const std::vector<int>& hidden) {

@@ -2,6 +2,7 @@
 // here (a point mass pushed to the origin) that PPO and SAC each solve within a fixed budget (a training is
 // the same every time for its seed: tests/cli/train_test.cpp compares whole trainings byte for byte).
 
+#include <filesystem>
 #include <stdexcept>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 #include "engine/rl/learn/losses.hpp"
 #include "engine/rl/learn/ppo.hpp"
 #include "engine/rl/learn/sac.hpp"
+#include "engine/rl/learn/torch_support.hpp"
 #include "engine/rl/vector_env.hpp"
 #include "gaits/random.hpp"
 #include "test_support.hpp"
@@ -137,6 +139,26 @@ TrainRun run_in(const std::string& name, long steps) {
   run.checkpoint = gaitsweep::testing::scratch_dir("learners") / (name + ".pt");
   std::filesystem::remove(run.checkpoint);
   return run;
+}
+
+// A checkpoint written to a full disk (/dev/full) is an IoError naming the file and the cause, not an
+// uncaught c10::Error (exit 134); one whose folder is gone leaves no temporary file.
+TEST(Checkpoint, AFailedWriteNamesTheFileAndTheCause) {
+  torch::serialize::OutputArchive ar;
+  ar.write("w", torch::ones({256, 256}));
+  try {
+    detail::commit_archive(ar, "/dev/full");
+    ADD_FAILURE() << "a checkpoint written to /dev/full";
+  } catch (const engine::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot write '/dev/full'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("No space left on device"), std::string::npos) << e.what();
+  }
+  const std::filesystem::path d = testing::scratch_dir("checkpoint_write");
+  EXPECT_THROW(detail::commit_archive(ar, d / "gone" / "checkpoint.pt"), engine::IoError);
+  for (const auto& f : std::filesystem::directory_iterator(d))
+    EXPECT_EQ(f.path().filename().string().find(".tmp-"), std::string::npos) << f.path();
+  detail::commit_archive(ar, d / "checkpoint.pt");  // and where it can, it writes
+  EXPECT_GT(std::filesystem::file_size(d / "checkpoint.pt"), 256u * 256u * 4u);
 }
 
 TEST(Learners, PpoPushesThePointMassHome) {
