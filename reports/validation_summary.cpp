@@ -101,7 +101,12 @@ std::vector<nlohmann::json> validation_summaries(const std::filesystem::path& lo
     for (std::size_t i = 0; i < c.size(); ++i) j["contenders"].push_back(contender_json(i));
     // Decided: no contender still racing could be told from the answer. Otherwise the closest one, the
     // estimated difference, and about how many replicates would separate them.
-    j["decided"] = !v.runner_up.has_value();
+    j["decided"] = !v.runner_up.has_value() && spec.finished;
+    j["partial"] = !spec.finished;
+    if (!spec.finished)
+      j["verdict"] = "partial: the validation was interrupted after " + std::to_string(v.replicates) +
+                     " fresh replicates, so no verdict yet (the leader so far is shown); run the search's "
+                     "command again to finish it";
     if (v.runner_up) {
       nlohmann::json u = contender_json(*v.runner_up);
       u["difference"] = interval_json(*v.versus_runner_up);

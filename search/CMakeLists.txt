@@ -32,6 +32,7 @@ add_library(gaitsweep_search
   sweep.cpp
   merge.cpp
   record_filter.cpp
+  search_finished.cpp
   estimate.cpp
   baselines.cpp
   envelope.cpp

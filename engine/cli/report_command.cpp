@@ -17,6 +17,7 @@
 #include "reports/validation_summary.hpp"
 #include "search/baselines.hpp"
 #include "search/record_filter.hpp"
+#include "search/search_finished.hpp"
 #include "search/search_folder.hpp"
 #include "search/search_spec.hpp"
 
@@ -92,7 +93,11 @@ void add_report_command(CLI::App& app, int& exit_code) {
         r.comparison.push_back({e.gait_index, e.label, e.found, e.stats, e.v_base_mean});
       r.comparison_replicates = o->baseline_replicates;
     }
-    r.validation = reports::validation_summaries(log, search::outputs_spec(spec));
+    engine::SearchOutputsSpec outputs = search::outputs_spec(spec);
+    // A search stopped before its end (a validation cut short) gets no verdicts; shards run no validation.
+    outputs.finished =
+        record.value("shard", std::string("0/1")) != "0/1" || search::search_finished(spec, log);
+    r.validation = reports::validation_summaries(log, outputs);
     const std::string title =
         "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);
     reports::write_search_report(r, dir, title);

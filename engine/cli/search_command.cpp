@@ -269,12 +269,20 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
     std::fprintf(stderr, "gaitsweep: ignored %d torn line(s) in the results log\n", outcome.torn_lines);
   for (const std::string& r : outcome.rejected) std::fprintf(stderr, "gaitsweep: ignored %s\n", r.c_str());
   if (outcome.interrupted) {
-    std::fprintf(stderr,
-                 "gaitsweep: interrupted after %llu of %llu runs; every finished run is saved in %s.\n"
-                 "Run the same command again to resume.\n",
-                 static_cast<unsigned long long>(outcome.progress.done),
-                 static_cast<unsigned long long>(outcome.progress.total.value_or(outcome.progress.done)),
-                 o.out.c_str());
+    const std::uint64_t done = outcome.progress.done, total = outcome.progress.total.value_or(done);
+    if (done > total)  // the search's runs are done; the validation's were being run
+      std::fprintf(stderr,
+                   "gaitsweep: interrupted in the validation stage, after the search's %llu runs and %llu on "
+                   "fresh replicates; every finished run is saved in %s.\nRun the same command again to "
+                   "resume.\n",
+                   static_cast<unsigned long long>(total), static_cast<unsigned long long>(done - total),
+                   o.out.c_str());
+    else
+      std::fprintf(stderr,
+                   "gaitsweep: interrupted after %llu of %llu runs; every finished run is saved in %s.\n"
+                   "Run the same command again to resume.\n",
+                   static_cast<unsigned long long>(done), static_cast<unsigned long long>(total),
+                   o.out.c_str());
     return kExitInterrupted;
   }
   int code = write_search_outputs(o.out, spec, o.quiet);

@@ -35,6 +35,9 @@ struct SearchOutputsSpec {
   std::vector<DimensionRange> ranges;
   /// Per gait, the incumbent preset's name ("" for none).
   std::vector<std::string> incumbents;
+  /// False when the search was interrupted before its end (search/search_finished.hpp): the validation is
+  /// partial, and its summaries say so and give no verdict.
+  bool finished = true;
 };
 
 }  // namespace gaitsweep::engine
