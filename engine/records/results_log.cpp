@@ -1,6 +1,8 @@
 #include "engine/records/results_log.hpp"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -11,6 +13,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
 
@@ -164,17 +167,20 @@ std::size_t for_each_record_sorted(const std::filesystem::path& path,
 ResultsLog::ResultsLog(const std::filesystem::path& path) : path_(path) {
   refuse_foreign_files(path.parent_path(), {path.filename().string()});
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
-  if (fd < 0) throw std::runtime_error("cannot open results log '" + path.string() + "' for appending");
+  if (fd < 0)
+    throw IoError("cannot open results log '" + path.string() + "' for appending: " + std::strerror(errno));
   file_ = ::fdopen(fd, "ab");
   if (!file_) {
+    const int e = errno;
     ::close(fd);
-    throw std::runtime_error("cannot open results log '" + path.string() + "' for appending");
+    throw IoError("cannot open results log '" + path.string() + "' for appending: " + std::strerror(e));
   }
   // A torn tail left by a crash is cut off, on the file this log opened (never through a link).
   const std::string text = read_all(path);
   const std::size_t keep = text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1;
   if (keep != text.size() && ::ftruncate(fd, static_cast<off_t>(keep)) != 0)
-    throw std::runtime_error("cannot cut the torn last line of results log '" + path.string() + "'");
+    throw IoError("cannot cut the torn last line of results log '" + path.string() +
+                  "': " + std::strerror(errno));
 }
 
 ResultsLog::~ResultsLog() {
@@ -188,9 +194,11 @@ void ResultsLog::append(const std::vector<std::string>& lines) {
     block += l;
     block += '\n';
   }
+  // A full disk (ENOSPC) is named; the line it tore is cut off when the log is opened again.
   if (std::fwrite(block.data(), 1, block.size(), file_) != block.size() || std::fflush(file_) != 0)
-    throw std::runtime_error("cannot write results log '" + path_.string() + "'");
-  ::fsync(::fileno(file_));
+    throw IoError("cannot write results log '" + path_.string() + "': " + std::strerror(errno));
+  if (::fsync(::fileno(file_)) != 0 && errno != EINVAL)
+    throw IoError("cannot write results log '" + path_.string() + "': " + std::strerror(errno));
 }
 
 }  // namespace gaitsweep::engine
