@@ -4,8 +4,8 @@
 // write it. A table of fields is a FieldTable<Owner, Value>; everything that can be said of any table is
 // here: the field of a key, the accepted keys, the accepted values of a field, and the range check whose
 // message every table prints. The gait parameters, the scenario, the search specification, the learning
-// environment and the learners each declare one table; JSON both ways is the engine's
-// (engine/field_json.hpp).
+// environment and the learners each declare one table; JSON both ways is the engine's (the scenario's in
+// engine/scenario_json.cpp and engine/scenario_fields.cpp, the gait parameters' in engine/params_json.cpp).
 //
 //   {.key = "g_c", .unit = "m", .min = 0, .max = 0.15, .help = "ground clearance in swing",
 //    .get = [](const GaitParams& p) { return p.foot.g_c; },
