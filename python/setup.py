@@ -44,6 +44,8 @@ class CMakeBuild(build_ext):
         for f in built.iterdir():
             if f.suffix in (".so", ".py"):
                 shutil.copy2(f, into / f.name)
+        if not reuse:  # the temporary build tree, hundreds of megabytes, goes
+            shutil.rmtree(build, ignore_errors=True)
 
 
 setup(ext_modules=[CMakeExtension()], cmdclass={"build_ext": CMakeBuild})
