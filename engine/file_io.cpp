@@ -110,10 +110,12 @@ void require_output_file(const fs::path& p, std::string_view what) {
   const fs::path target = fs::weakly_canonical(link, ec);
   if (!ec) {
     static constexpr const char* kOwnFiles[] = {
-        ".gaitsweep.lock", "search.json", "results.jsonl", "results.csv", "candidates.csv", "summary.json",
-        "report.md",       "report.html", "train.json",    "checkpoint.pt", "curves.csv",   "curves.png",
-        "envelope.json",   "levels.jsonl", "envelope.md",  "envelope.csv",  "expansion.json", "expansion.md"};
-    static constexpr const char* kMarkers[] = {".gaitsweep.lock", "search.json", "train.json", "envelope.json"};
+        ".gaitsweep.lock", "search.json",    "results.jsonl", "results.csv",  "candidates.csv",
+        "summary.json",    "report.md",      "report.html",   "train.json",   "checkpoint.pt",
+        "curves.csv",      "curves.png",     "envelope.json", "levels.jsonl", "envelope.md",
+        "envelope.csv",    "expansion.json", "expansion.md"};
+    static constexpr const char* kMarkers[] = {".gaitsweep.lock", "search.json", "train.json",
+                                               "envelope.json"};
     const std::string name = target.filename().string();
     const fs::path folder = target.parent_path();
     bool own = false, marked = false;

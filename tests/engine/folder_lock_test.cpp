@@ -79,24 +79,27 @@ TEST(FolderLock, AFifoADeviceOrAFolderAmongAFoldersFilesIsRefused) {
             "(no ConfigError)");
 }
 
-// Each kind of folder names its kind, and every command refuses the others': an envelope folder was taken as a
-// search's or a training's --out, and the envelope then refused its own folder.
+// Each kind of folder names its kind, and every command refuses the others': an envelope folder was taken as
+// a search's or a training's --out, and the envelope then refused its own folder.
 TEST(FolderLock, EveryKindOfFolderRefusesTheOthers) {
   const fs::path d = testing::scratch_dir("lock_kinds");
   fs::remove_all(d / "envelope");
   fs::create_directories(d / "envelope");
   write(d / "envelope" / "levels.jsonl", "");
-  EXPECT_NE(message_of([&] { refuse_other_kind(d / "envelope", FolderKind::search, "search"); })
-                .find("search: " + (d / "envelope").string() + " holds an envelope ("),
+  EXPECT_NE(message_of([&] {
+              refuse_other_kind(d / "envelope", FolderKind::search, "search");
+            }).find("search: " + (d / "envelope").string() + " holds an envelope ("),
             std::string::npos);
-  EXPECT_NE(message_of([&] { refuse_other_kind(d / "envelope", FolderKind::training, "train"); })
-                .find("holds an envelope"),
+  EXPECT_NE(message_of([&] {
+              refuse_other_kind(d / "envelope", FolderKind::training, "train");
+            }).find("holds an envelope"),
             std::string::npos);
   EXPECT_EQ(message_of([&] { refuse_other_kind(d / "envelope", FolderKind::envelope, "envelope"); }),
             "(no ConfigError)");
   write(d / "envelope" / "train.json", "{}");
-  EXPECT_NE(message_of([&] { refuse_other_kind(d / "envelope", FolderKind::envelope, "envelope"); })
-                .find("envelope: " + (d / "envelope").string() + " holds a training ("),
+  EXPECT_NE(message_of([&] {
+              refuse_other_kind(d / "envelope", FolderKind::envelope, "envelope");
+            }).find("envelope: " + (d / "envelope").string() + " holds a training ("),
             std::string::npos);
 }
 
