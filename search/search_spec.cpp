@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <set>
 
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
@@ -204,6 +205,10 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
              if (!v.is_object()) throw ConfigError("base must be an object of scenario keys");
              if (v.contains("preset"))
                throw ConfigError("base.preset is not allowed; list presets in \"gaits\"");
+             if (v.contains("replicate"))  // it was silently overridden by every run's own
+               throw ConfigError("base.replicate = " + v["replicate"].dump() +
+                                 " is not allowed: the search gives each run its replicate (\"replicates\": "
+                                 "k runs each point k times; \"seed\" in the base moves every CPG start)");
              s.base = v;
            }},
       {.key = "gaits",
@@ -728,6 +733,25 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
     throw ConfigError(where + ": the space has more than " + std::to_string(kMaxSearchRuns) +
                       " runs; narrow a dimension or use the random sampler with fewer trials");
   check_space(s, where);
+  if (s.validate && !s.validate->incumbent.empty() && s.validate->incumbent != "hand") {
+    // A name no gait has as a variant (a misspelling) would silently make each gait its own incumbent.
+    bool any = false;
+    for (const std::string& g : s.gaits)
+      any = any || engine::gait_variant(g, s.validate->incumbent).has_value();
+    if (!any) {
+      std::set<std::string> names;
+      for (const std::string& n : engine::preset_names())
+        for (const std::string& g : s.gaits)
+          if (n.find('/') != std::string::npos && n.substr(0, n.find('/')) == g.substr(0, g.find('/')))
+            names.insert(n.substr(n.find('/') + 1));
+      names.erase("hand");
+      std::string variants;
+      for (const std::string& n : names) variants += (variants.empty() ? "" : ", ") + n;
+      throw ConfigError(where + ": validate.incumbent = \"" + s.validate->incumbent +
+                        "\" is a variant of none of the search's gaits; accepted: hand" +
+                        (variants.empty() ? std::string() : ", " + variants) + ", or false");
+    }
+  }
   for (std::size_t g = 0; s.validate && g < s.gaits.size(); ++g) try {
       if (const std::optional<engine::Scenario> inc = incumbent_scenario(s, g)) engine::validate(*inc);
     } catch (const std::invalid_argument& e) {

@@ -201,6 +201,34 @@ TEST(SearchSpec, EveryHalvingRungIsCheckedBeforeAnyRun) {
   EXPECT_NE(error_of(j).find("dimension duration conflicts with halving"), std::string::npos) << error_of(j);
 }
 
+// base.replicate was silently overridden by each run's own replicate: refused, saying what moves the starts.
+TEST(SearchSpec, ABaseReplicateIsRefused) {
+  const nlohmann::json j = {{"gaits", {"trot"}},
+                            {"base", {{"replicate", 3}}},
+                            {"dimensions", {{{"name", "g_c"}, {"values", {0.04, 0.05}}}}}};
+  EXPECT_NE(error_of(j).find("base.replicate = 3 is not allowed: the search gives each run its replicate"),
+            std::string::npos)
+      << error_of(j);
+}
+
+// A misspelled incumbent ("hnad") silently made each gait its own incumbent: refused, with the names
+// accepted.
+TEST(SearchSpec, AnIncumbentNoGaitHasIsRefused) {
+  nlohmann::json j = {{"gaits", {"trot/grid-best"}},
+                      {"dimensions", {{{"name", "g_c"}, {"values", {0.04, 0.05}}}}},
+                      {"validate", {{"incumbent", "hnad"}}}};
+  const std::string e = error_of(j);
+  EXPECT_NE(
+      e.find("validate.incumbent = \"hnad\" is a variant of none of the search's gaits; accepted: hand"),
+      std::string::npos)
+      << e;
+  EXPECT_NE(e.find("grid-best"), std::string::npos) << e;
+  j["validate"]["incumbent"] = "hand";
+  EXPECT_EQ(error_of(j), "");
+  j["validate"]["incumbent"] = "grid-best";  // a variant the gait has
+  EXPECT_EQ(error_of(j), "");
+}
+
 TEST(SearchSpec, MalformedSpecificationsNameTheField) {
   auto with_dim = [](nlohmann::json d) {
     nlohmann::json j = small();
