@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <variant>
 
@@ -61,6 +62,35 @@ void check_files(const BenchOptions& o) {
   if (!o.regenerate_truth.empty()) engine::require_output_file(o.regenerate_truth, "--regenerate-truth");
   if (o.suite == "all" || o.suite == "search" || !o.regenerate_truth.empty())
     engine::require_output_folder(o.out, "--out");
+}
+
+// The peers' picks scored as ours are (search::truth_at_pick: at least 64 runs of the truth at each pick),
+// their regrets and per-sampler medians recomputed from those; each run keeps the pick's runs.
+void score_peer_picks(nlohmann::json& rows, const sim::A1Model& model, const std::string& space,
+                      const nlohmann::json& truth, double true_best, int threads,
+                      const std::filesystem::path& scratch) {
+  std::map<std::string, std::vector<double>> regrets, scores;
+  for (nlohmann::json& run : rows["runs"]) {
+    if (!run.contains("top5") || run["top5"].empty()) continue;
+    const search::PickTruth t =
+        search::truth_at_pick(model, space, truth, run["top5"][0].get<std::string>(), threads, scratch);
+    run["true_score"] = t.mean;
+    run["regret"] = (true_best - t.mean) / true_best;
+    run["pick_truth_runs"] = t.runs;
+    regrets[run["strategy"].get<std::string>()].push_back(run["regret"].get<double>());
+    scores[run["strategy"].get<std::string>()].push_back(t.mean);
+  }
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const std::size_t n = v.size();
+    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  for (nlohmann::json& s : rows["strategies"]) {
+    const std::string name = s["strategy"].get<std::string>();
+    if (!regrets.count(name)) continue;
+    s["median_regret"] = median(regrets[name]);
+    s["median_true_score"] = median(scores[name]);
+  }
 }
 
 int execute(const BenchOptions& o) {
@@ -143,12 +173,14 @@ int execute(const BenchOptions& o) {
     // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
     // budget before falls cut runs short).
     const bool peers = o.strategies.empty() || o.strategies.find("optuna") != std::string::npos;
-    const auto optuna =
+    auto optuna =
         peers ? run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds,
                                 static_cast<int>(truth["points"].size()), threads,
                                 std::filesystem::path(o.out) / ("optuna-runs-" + o.space))
               : std::variant<nlohmann::json, std::string>(std::string("not selected by --strategies"));
-    if (const auto* rows = std::get_if<nlohmann::json>(&optuna)) {
+    if (auto* rows = std::get_if<nlohmann::json>(&optuna)) {
+      score_peer_picks(*rows, model, o.space, truth, r.true_best, threads,
+                       std::filesystem::path(o.out) / "search-runs");
       for (const nlohmann::json& s : (*rows)["strategies"])
         std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5\n",
                      (s["strategy"].get<std::string>() + " (1 run/trial)").c_str(),

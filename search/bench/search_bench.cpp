@@ -351,7 +351,53 @@ struct TruthPoint {
   }
 };
 
+// A pick whose truth rests on fewer than kPickRuns runs gets that many more (CPG starts of base seed 4000,
+// apart from the truth's and every strategy's), pooled: 16 runs of a chaotic point spread by +-30, and a
+// strategy must not be scored by that noise. The runs are kept under scratch/SPACE/truth-at-picks/, so the
+// next bench (and another strategy with the same pick) reuses them.
+constexpr std::uint64_t kPickRuns = 64;
+
+void extend_to_pick_runs(TruthPoint& t, const std::string& key, const std::string& space,
+                         engine::Executor& executor, const std::filesystem::path& scratch) {
+  if (t.runs >= kPickRuns) return;
+  nlohmann::json j = search_bench_space(space);
+  j["replicates"] = kPickRuns;
+  j["base"]["seed"] = 4000;
+  j["validate"] = false;
+  const nlohmann::json point = nlohmann::json::parse(key);
+  std::string folder = "pick";
+  for (nlohmann::json& d : j["dimensions"]) {
+    const std::string name = d["name"].get<std::string>();
+    d["values"] = {point[name]};
+    folder += "_" + name + "=" + point[name].dump();
+  }
+  SweepOptions o;
+  o.out_dir = scratch / space / "truth-at-picks" / folder;  // resumable; kept for the next bench
+  (void)run_sweep(parse_search_spec(j, "search bench truth at a pick"), executor, o);
+  std::vector<double> x;
+  (void)engine::for_each_record_sorted(o.out_dir / "results.jsonl", [&](const engine::RunRecord& r) {
+    x.push_back(engine::replicate_objective(r));
+  });
+  t.pool(x);
+}
+
 }  // namespace
+
+PickTruth truth_at_pick(const sim::A1Model& model, const std::string& space, const nlohmann::json& truth,
+                        const std::string& point, int threads, const std::filesystem::path& scratch) {
+  const std::string key = nlohmann::json::parse(point).dump();
+  TruthPoint t;
+  for (const nlohmann::json& p : truth.at("points"))
+    if (p["point"].dump() == key)
+      t = {.runs = p.value("runs", truth.value("replicates", 16.0)),
+           .mean = p["mean"].get<double>(),
+           .std_error = p["std_error"].get<double>()};
+  if (t.runs == 0)
+    throw engine::ConfigError("search bench: " + point + " is not a point of the " + space + " space");
+  engine::LocalExecutor executor(model, threads);
+  extend_to_pick_runs(t, key, space, executor, scratch);
+  return {.mean = t.mean, .std_error = t.std_error, .runs = static_cast<std::uint64_t>(t.runs)};
+}
 
 SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
                                    const nlohmann::json& truth, int seeds, int threads,
@@ -361,7 +407,7 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
     throw engine::ConfigError("search bench: the truth file needs a non-empty \"points\" array");
   std::map<std::string, TruthPoint> known;
   for (const nlohmann::json& p : truth["points"])
-    known[p["point"].dump()] = {.runs = p["runs"].get<double>(),
+    known[p["point"].dump()] = {.runs = p.value("runs", truth.value("replicates", 16.0)),
                                 .mean = p["mean"].get<double>(),
                                 .std_error = p["std_error"].get<double>()};
   const std::map<std::string, TruthPoint> shipped = known;
@@ -374,32 +420,8 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
     const auto it = shipped.find(key);
     return it == shipped.end() ? 0.0 : it->second.mean;
   };
-  // A pick whose truth rests on fewer than kPickRuns runs gets that many more (CPG starts of base seed
-  // 4000, apart from the truth's and every strategy's), pooled: 16 runs of a chaotic point spread by +-30,
-  // and a strategy must not be scored by that noise.
-  constexpr std::uint64_t kPickRuns = 64;
   auto extend_truth = [&](const std::string& key) {
-    TruthPoint& t = known[key];
-    if (key.empty() || t.runs >= kPickRuns) return;
-    nlohmann::json j = search_bench_space(space);
-    j["replicates"] = kPickRuns;
-    j["base"]["seed"] = 4000;
-    j["validate"] = false;
-    const nlohmann::json point = nlohmann::json::parse(key);
-    std::string folder = "pick";
-    for (nlohmann::json& d : j["dimensions"]) {
-      const std::string name = d["name"].get<std::string>();
-      d["values"] = {point[name]};
-      folder += "_" + name + "=" + point[name].dump();
-    }
-    SweepOptions o;
-    o.out_dir = scratch / space / "truth-at-picks" / folder;  // resumable; kept for the next bench
-    (void)run_sweep(parse_search_spec(j, "search bench truth at a pick"), executor, o);
-    std::vector<double> x;
-    (void)engine::for_each_record_sorted(o.out_dir / "results.jsonl", [&](const engine::RunRecord& r) {
-      x.push_back(engine::replicate_objective(r));
-    });
-    t.pool(x);
+    if (!key.empty()) extend_to_pick_runs(known[key], key, space, executor, scratch);
   };
   struct Row {
     std::string name;

@@ -14,6 +14,7 @@
 // of the 16-replicate grid's), the true score of the candidate it reports and its regret against the true
 // best, the score it claims against the true one, and whether two seeds' picks are both near the top.
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -87,6 +88,18 @@ struct BenchSelection {
 
 /// The names of the strategies benchmarked on a space.
 [[nodiscard]] std::vector<std::string> search_bench_strategy_names(const std::string& space);
+
+/// A pick's truth as the bench scores every strategy's pick: the shipped truth's runs of `point` (a JSON
+/// object of the space's coordinates), pooled with 64 more (base seed 4000, kept under
+/// scratch/SPACE/truth-at-picks/) when it has fewer than 64. For the peers' picks (Optuna's), so that they
+/// are scored as ours are.
+struct PickTruth {
+  double mean = 0, std_error = 0;
+  std::uint64_t runs = 0;
+};
+[[nodiscard]] PickTruth truth_at_pick(const sim::A1Model& model, const std::string& space,
+                                      const nlohmann::json& truth, const std::string& point, int threads,
+                                      const std::filesystem::path& scratch);
 
 /// Runs every strategy of the space under `seeds` seeds (folders under `scratch`) on `threads` threads. A
 /// validated strategy gives two rows: "X" as its search ends (today's answer) and "X, validated". A pick

@@ -8,7 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/records/replicate_stats.hpp"
+#include "engine/records/results_log.hpp"
 #include "search/bench/search_bench.hpp"
+#include "test_support.hpp"
 
 namespace gaitsweep::search {
 namespace {
@@ -45,6 +48,33 @@ TEST(SearchBench, TheShippedTruthsCoverTheirSpacesAndNameTheirBest) {
   EXPECT_EQ(bound["h"], 0.23);
   EXPECT_EQ(search_bench_strategy_names("bound").front(), "seed-space preset's keys");
   EXPECT_THROW((void)search_bench_space("medium"), std::invalid_argument);
+}
+
+// A peer's pick is scored as ours are: its 16 shipped truth runs pooled with 64 more (base seed 4000), kept
+// on disk, so a second call simulates nothing and gives the same; a point outside the space is named.
+TEST(SearchBench, APicksTruthPoolsSixtyFourMoreRuns) {
+  const nlohmann::json truth = shipped_search_truth("easy");
+  const nlohmann::json& p = truth["points"][0];
+  ASSERT_FALSE(p.contains("runs"));  // every point of the easy truth has its 16 replicates
+  const std::filesystem::path scratch = testing::scratch_dir("pick_truth");
+  std::filesystem::remove_all(scratch);
+  const sim::A1Model model = sim::default_a1_model();
+  const PickTruth t = truth_at_pick(model, "easy", truth, p["point"].dump(), 2, scratch);
+  EXPECT_EQ(t.runs, 80u);
+  std::vector<double> more;
+  for (const auto& f : std::filesystem::directory_iterator(scratch / "easy" / "truth-at-picks"))
+    (void)engine::for_each_record(f.path() / "results.jsonl", [&](const engine::RunRecord& r) {
+      more.push_back(engine::replicate_objective(r));
+    });
+  ASSERT_EQ(more.size(), 64u);
+  double sum = 16 * p["mean"].get<double>();
+  for (double x : more) sum += x;
+  EXPECT_NEAR(t.mean, sum / 80, 1e-9);
+  const PickTruth again = truth_at_pick(model, "easy", truth, p["point"].dump(), 1, scratch);
+  EXPECT_EQ(again.mean, t.mean);
+  EXPECT_EQ(again.runs, 80u);
+  EXPECT_THROW((void)truth_at_pick(model, "easy", truth, R"({"d_step":0.5,"g_c":0.05,"h":0.26})", 1, scratch),
+               std::invalid_argument);
 }
 
 }  // namespace
