@@ -196,7 +196,7 @@ nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string
     std::string folder = prefix;
     for (nlohmann::json& d : t["dimensions"]) {
       const std::string name = d["name"].get<std::string>();
-      d["values"] = {point[name]};
+      d["values"] = nlohmann::json::array({point[name]});  // braces alone: an array or a copy, by compiler
       folder += "_" + name + "=" + point[name].dump();
     }
     SweepOptions top_o;
@@ -368,7 +368,7 @@ void extend_to_pick_runs(TruthPoint& t, const std::string& key, const std::strin
   std::string folder = "pick";
   for (nlohmann::json& d : j["dimensions"]) {
     const std::string name = d["name"].get<std::string>();
-    d["values"] = {point[name]};
+    d["values"] = nlohmann::json::array({point[name]});  // braces alone: an array or a copy, by compiler
     folder += "_" + name + "=" + point[name].dump();
   }
   SweepOptions o;
