@@ -33,6 +33,26 @@ def _no_options(options):
         raise ValueError(f"options = {options!r}: reset takes none; accepted: None or {{}}")
 
 
+def _seed(seed):
+    if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
+        raise ValueError(f"seed = {seed!r} is invalid; accepted: a whole number >= 0, or None")
+    return None if seed is None else int(seed)
+
+
+class _Headless:
+    """What Gymnasium asks of an environment that draws nothing and holds nothing to release."""
+
+    def render(self):
+        return None
+
+    def close(self):
+        pass
+
+    @property
+    def unwrapped(self):
+        return self
+
+
 def _actions(action, shape):
     a = np.asarray(action, dtype=np.float64)
     if a.shape != shape:
@@ -40,7 +60,7 @@ def _actions(action, shape):
     return a
 
 
-class Env(_EnvBase):
+class Env(_Headless, _EnvBase):
     """One A1 learning environment, as `gaitsweep train` steps it (Gymnasium's Env contract).
 
     Env(task="straight" | "rough", *, observation=None, action=None, seed=0, render_mode=None, **fields):
@@ -62,24 +82,12 @@ class Env(_EnvBase):
 
     def reset(self, *, seed=None, options=None):
         _no_options(options)
-        if seed is not None and (not isinstance(seed, (int, np.integer)) or seed < 0):
-            raise ValueError(f"seed = {seed!r} is invalid; accepted: a whole number >= 0, or None")
-        obs = self._core.reset(None if seed is None else int(seed))
-        return obs, {}
+        return self._core.reset(_seed(seed)), {}
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self._core.step(_actions(action, (ACTION_SIZE,)))
         return obs, float(reward), bool(terminated), bool(truncated), info
 
-    def render(self):
-        return None
-
-    def close(self):
-        pass
-
-    @property
-    def unwrapped(self):
-        return self
 
     def metrics(self):
         """The episode so far measured as a run (v_base, cot, ...)."""
@@ -98,7 +106,7 @@ class Env(_EnvBase):
         return ACTION_SIZE
 
 
-class VecEnv:
+class VecEnv(_Headless):
     """n environments stepped together on gaitsweep's threads, with Gymnasium's vector semantics.
 
     VecEnv(n, task="straight", *, observation=None, action=None, seed=0, threads=0, **fields).
@@ -127,10 +135,8 @@ class VecEnv:
 
     def reset(self, *, seed=None, options=None):
         _no_options(options)
-        if seed is not None:
-            if not isinstance(seed, (int, np.integer)) or seed < 0:
-                raise ValueError(f"seed = {seed!r} is invalid; accepted: a whole number >= 0, or None")
-            self._core = _core.VecEnv(self.num_envs, seed=int(seed), **self._args)
+        if _seed(seed) is not None:
+            self._core = _core.VecEnv(self.num_envs, seed=_seed(seed), **self._args)
         return self._core.reset(), {}
 
     def step(self, actions):
@@ -140,15 +146,6 @@ class VecEnv:
         infos = {"final_obs": info["final_observation"], "_final_obs": ended, "episodes": info["episodes"]}
         return obs, rewards, terminations, truncations, infos
 
-    def render(self):
-        return None
-
-    def close(self):
-        pass
-
-    @property
-    def unwrapped(self):
-        return self
 
 
 if _gymnasium is not None:
