@@ -1,5 +1,7 @@
 # engine/: a run joins a scenario, the controller (gaits/) and the simulation (sim/) and measures it; the scheduler
-# fans runs over cores; the results log keeps them.
+# and executors fan runs over cores and machines. Three libraries: the run core (gaitsweep_engine), the records a
+# search or envelope folder holds (gaitsweep_records, records/), below search/ and reports/; and the bench suites that
+# measure the run core (gaitsweep_engine_bench, bench/).
 
 # The seed's gait presets (engine/presets/*.json) and the bench's gait expectations, embedded in the binary.
 file(GLOB preset_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.json)
@@ -26,40 +28,33 @@ add_library(gaitsweep_engine
   run.cpp
   continuation_store.cpp
   run_result_json.cpp
-  records/run_record.cpp
-  records/replicate_stats.cpp
-  records/candidate_table.cpp
-  records/validation.cpp
-  records/envelope_cell.cpp
   scenario_json.cpp
   trace.cpp
   scheduler.cpp
   executor.cpp
-  bench/throughput.cpp
-  bench/gait_checks.cpp
-  bench/bench_suite.cpp
-  records/results_log.cpp
   folder_lock.cpp
   file_io.cpp
   json_input.cpp
-  rl/rewards.cpp
-  rl/observation.cpp
-  rl/action_space.cpp
-  rl/env_config.cpp
-  rl/a1_env.cpp
-  rl/vec_env.cpp
-  rl/learn/advantage.cpp
-  rl/learn/learner_settings.cpp
-  rl/learn/play_episode.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_schedules.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_schedules.cpp)
 target_include_directories(gaitsweep_engine PUBLIC ${GAITSWEEP_SOURCE_DIR})
 # Boost.Math (header-only, Debian's libboost-dev): the Student t quantiles of the validation stage's intervals.
 find_package(Boost 1.74 REQUIRED)
-target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb
-                      PRIVATE Boost::headers)
+target_link_libraries(gaitsweep_engine PUBLIC gaitsweep_gaits gaitsweep_sim nlohmann_json::nlohmann_json TBB::tbb)
 gaitsweep_precompile(gaitsweep_engine <nlohmann/json.hpp>)
+
+# The records: what a search or envelope folder holds (runs, replicate statistics, candidates, the validation),
+# typed, each with its one JSON conversion. search/ writes them, reports/ reads them.
+add_library(gaitsweep_records records/run_record.cpp records/replicate_stats.cpp records/candidate_table.cpp
+                              records/validation.cpp records/envelope_cell.cpp records/results_log.cpp)
+target_link_libraries(gaitsweep_records PUBLIC gaitsweep_engine PRIVATE Boost::headers)
+gaitsweep_precompile(gaitsweep_records <nlohmann/json.hpp>)
+
+# The bench suites of the run core (gaitsweep bench --suite throughput | gaits | backends).
+add_library(gaitsweep_engine_bench bench/throughput.cpp bench/gait_checks.cpp bench/bench_suite.cpp
+                                   ${CMAKE_CURRENT_BINARY_DIR}/embedded_expectations.cpp)
+target_link_libraries(gaitsweep_engine_bench PUBLIC gaitsweep_engine gaitsweep_records)
+gaitsweep_precompile(gaitsweep_engine_bench <nlohmann/json.hpp>)
 
 # The MPI executor (Debian's libopenmpi-dev), built when found: gaitsweep search --mpi under mpirun or srun.
 find_package(MPI QUIET COMPONENTS CXX)
@@ -70,11 +65,3 @@ if(MPI_CXX_FOUND)
   message(STATUS "gaitsweep: MPI ${MPI_CXX_VERSION} found; building the MPI executor (search --mpi)")
 endif()
 
-# The learners (reinforcement learning, the seed's section III) on Debian's LibTorch, built when found:
-# gaitsweep train. Torch stays inside rl/learn/ppo.cpp and rl/learn/sac.cpp (through rl/learn/torch_support.hpp).
-if(Torch_FOUND)
-  add_library(gaitsweep_learn rl/learn/ppo.cpp rl/learn/sac.cpp rl/learn/training_setup.cpp)
-  target_link_libraries(gaitsweep_learn PUBLIC gaitsweep_engine ${TORCH_LIBRARIES})
-  target_compile_definitions(gaitsweep_learn PUBLIC GAITSWEEP_HAVE_TORCH=1)
-  message(STATUS "gaitsweep: LibTorch ${Torch_VERSION} found; building the learners (gaitsweep train)")
-endif()

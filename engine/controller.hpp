@@ -2,7 +2,7 @@
 // What drives the robot in a rollout. The rollout senses, asks its controller for an output, applies the
 // torques, steps the world and measures; it never names a controller. Each controller owns its state, the
 // trace columns only it has and the terms of the metrics only it defines. Two exist: the seed's CPG network
-// (engine/cpg_control.hpp) and a learned policy's tracker (engine/rl/policy_control.hpp).
+// (engine/cpg_control.hpp) and a learned policy's tracker (rl/policy_control.hpp).
 
 #include <memory>
 #include <optional>

@@ -2,7 +2,7 @@
 // The one closed loop of the engine: a scenario's world and a controller stepped dt by dt and measured.
 // run_scenario, the benchmarks, the backend comparison, the learning environment and the tests all drive a
 // Rollout; a pruner reads the metrics so far at any step. The controller is any engine::Controller (the
-// CPG of engine/cpg_control.hpp, a policy's tracker of engine/rl/policy_control.hpp).
+// CPG of engine/cpg_control.hpp, a policy's tracker of rl/policy_control.hpp).
 //
 //   Rollout r(model, scenario, scenario_control(scenario));
 //   r.start();                      // build -> settle 1 s -> t = 0

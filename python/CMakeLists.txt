@@ -31,7 +31,7 @@ pybind11_add_module(gaitsweep_core MODULE NO_EXTRAS
   bindings/env_bindings.cpp)
 set_target_properties(gaitsweep_core PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_include_directories(gaitsweep_core PRIVATE ${GAITSWEEP_PYBIND11_JSON_INCLUDE})
-target_link_libraries(gaitsweep_core PRIVATE gaitsweep_engine gaitsweep_search gaitsweep_reports)
+target_link_libraries(gaitsweep_core PRIVATE gaitsweep_rl gaitsweep_search gaitsweep_reports)
 set(modules gaitsweep_core)
 
 # gaitsweep._learn: trained policies (LibTorch), imported only by gaitsweep.load_policy, so that
@@ -44,7 +44,7 @@ if(TARGET gaitsweep_learn)
   list(APPEND modules gaitsweep_learn_module)
 endif()
 
-# gaitsweep bench --suite search runs Optuna's rows through this package (engine/cli/optuna_peer.cpp).
+# gaitsweep bench --suite search runs Optuna's rows through this package (app/optuna_peer.cpp).
 target_compile_definitions(gaitsweep PRIVATE GAITSWEEP_PYTHON_DIR="${CMAKE_BINARY_DIR}/python"
                                              GAITSWEEP_PYTHON_EXECUTABLE="${Python_EXECUTABLE}")
 add_dependencies(gaitsweep ${modules})

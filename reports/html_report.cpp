@@ -73,17 +73,14 @@ nlohmann::json html_report_data(const std::filesystem::path& log, const HtmlRepo
   }
   nlohmann::json answers = nlohmann::json::array();
   for (std::size_t g = 0; g < spec.validation.size() && g < spec.gaits.size(); ++g) {
-    const nlohmann::json& v = spec.validation[g];
-    if (!v.is_object()) continue;
-    nlohmann::json a = {{"gait", spec.gaits[g]},
-                        {"label", v["recommended"]["label"]},
-                        {"verdict", v["verdict"]},
-                        {"claim", v.contains("claim") ? v["claim"] : v["recommended"]},
-                        {"bounds", nlohmann::json::array()},
-                        {"undecided", nullptr}};
-    if (v.contains("bounds"))
-      for (const nlohmann::json& b : v["bounds"]) a["bounds"].push_back(b["text"]);
-    if (v.contains("runner_up") && v["runner_up"].is_object()) a["undecided"] = v["runner_up"]["label"];
+    if (!spec.validation[g]) continue;
+    const GaitValidation& v = *spec.validation[g];
+    nlohmann::json claim = to_json(v)["claim"];
+    nlohmann::json a = {
+        {"gait", spec.gaits[g]},     {"label", v.recommended.label},      {"verdict", v.verdict},
+        {"claim", std::move(claim)}, {"bounds", nlohmann::json::array()}, {"undecided", nullptr}};
+    for (const BoundFinding& b : v.bounds) a["bounds"].push_back(bound_text(b));
+    if (v.runner_up) a["undecided"] = v.runner_up->contender.label;
     answers.push_back(std::move(a));
   }
   const std::size_t total_rows = rows.size();

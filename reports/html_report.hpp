@@ -4,6 +4,7 @@
 // dimension, parallel coordinates of the best, and the best score over the search.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 
 #include "engine/records/replicate_stats.hpp"
 #include "engine/records/results_log.hpp"
+#include "reports/validation_summary.hpp"
 
 namespace gaitsweep::reports {
 
@@ -24,7 +26,7 @@ struct HtmlReportSpec {
   std::size_t max_rows = 20000;  ///< the best rows kept when a search has more (the page says so)
   /// Per gait, the validation stage's verdict (reports/validation_summary.hpp), null where none ran: the page
   /// lists each answer, its claim, whether it is undecided and the bounds it lies on.
-  std::vector<nlohmann::json> validation = {};
+  std::vector<std::optional<GaitValidation>> validation = {};
 };
 
 /// The page's data: {title, gaits, dimensions, replicated, score, outcomes, rows, total_rows, convergence,

@@ -30,23 +30,23 @@ std::string escaped(const std::string& s) {
 
 }  // namespace
 
-std::string junit_xml(const std::vector<engine::BenchCheck>& checks) {
+std::string junit_xml(const std::vector<JunitCase>& checks) {
   std::ostringstream out;
-  auto failed = [](const engine::BenchCheck* c) { return !c->passed; };
-  std::vector<const engine::BenchCheck*> all;
-  for (const engine::BenchCheck& c : checks) all.push_back(&c);
+  auto failed = [](const JunitCase* c) { return !c->passed; };
+  std::vector<const JunitCase*> all;
+  for (const JunitCase& c : checks) all.push_back(&c);
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<testsuites name=\"gaitsweep bench\" tests=\""
       << checks.size() << "\" failures=\"" << std::count_if(all.begin(), all.end(), failed) << "\">\n";
   std::vector<std::string> suites;
-  for (const engine::BenchCheck& c : checks)
+  for (const JunitCase& c : checks)
     if (std::find(suites.begin(), suites.end(), c.suite) == suites.end()) suites.push_back(c.suite);
   for (const std::string& suite : suites) {
-    std::vector<const engine::BenchCheck*> in;
-    for (const engine::BenchCheck* c : all)
+    std::vector<const JunitCase*> in;
+    for (const JunitCase* c : all)
       if (c->suite == suite) in.push_back(c);
     out << "  <testsuite name=\"" << escaped(suite) << "\" tests=\"" << in.size() << "\" failures=\""
         << std::count_if(in.begin(), in.end(), failed) << "\">\n";
-    for (const engine::BenchCheck* c : in) {
+    for (const JunitCase* c : in) {
       out << "    <testcase classname=\"gaitsweep.bench." << escaped(suite) << "\" name=\""
           << escaped(c->name) << "\"";
       if (c->passed)
@@ -60,7 +60,7 @@ std::string junit_xml(const std::vector<engine::BenchCheck>& checks) {
   return out.str();
 }
 
-void write_junit(const std::filesystem::path& path, const std::vector<engine::BenchCheck>& checks) {
+void write_junit(const std::filesystem::path& path, const std::vector<JunitCase>& checks) {
   engine::write_file(path, junit_xml(checks));
 }
 

@@ -12,28 +12,32 @@
 
 namespace gaitsweep::reports {
 
-nlohmann::json write_search_outputs(const std::filesystem::path& dir, const engine::SearchOutputsSpec& spec) {
+SearchSummary write_search_outputs(const std::filesystem::path& dir, const engine::SearchOutputsSpec& spec) {
   const std::filesystem::path log = dir / "results.jsonl";
   write_results_csv(log, dir / "results.csv", spec.dimensions, spec.filter);
-  nlohmann::json summary = search_summary(log, spec.gaits, spec.filter);
+  SearchSummary summary = search_summary(log, spec.gaits, spec.filter);
+  summary.score = spec.score;
   if (spec.replicated) {
     const std::vector<CandidateRow> rows = engine::candidate_table(log, spec.gaits, spec.score, spec.filter);
     write_candidates_csv(rows, dir / "candidates.csv", spec.dimensions);
     const std::vector<std::optional<CandidateRow>> best = engine::best_candidates(rows, spec.gaits.size());
-    summary["candidates"] = rows.size();
+    summary.replicated = true;
+    summary.candidates = rows.size();
     std::vector<std::set<std::uint64_t>> points(spec.gaits.size());  // a halving point has a row per rung
     for (const CandidateRow& r : rows)
       if (r.gait_index < points.size()) points[r.gait_index].insert(r.candidate);
     for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
-      summary["by_gait"][g]["candidates"] = points[g].size();
-      summary["by_gait"][g]["best_candidate"] =
-          best[g] ? engine::to_json(*best[g], spec.score) : nlohmann::json(nullptr);
+      summary.by_gait[g].candidates = points[g].size();
+      summary.by_gait[g].best_candidate = best[g];
     }
   }
-  const std::vector<nlohmann::json> validation = validation_summaries(log, spec);
-  for (std::size_t g = 0; g < spec.gaits.size() && spec.validation_confidence; ++g)
-    summary["by_gait"][g]["validation"] = validation[g];
-  engine::write_file(dir / "summary.json", summary.dump(2) + '\n');
+  if (spec.validation_confidence) {
+    std::vector<std::optional<GaitValidation>> validation = validation_summaries(log, spec);
+    summary.validated = true;
+    for (std::size_t g = 0; g < spec.gaits.size(); ++g)
+      summary.by_gait[g].validation = std::move(validation[g]);
+  }
+  engine::write_file(dir / "summary.json", to_json(summary).dump(2) + '\n');
   return summary;
 }
 

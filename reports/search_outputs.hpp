@@ -7,13 +7,12 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "engine/records/search_outputs_spec.hpp"
+#include "reports/summary.hpp"
 
 namespace gaitsweep::reports {
 
 /// Writes the files into `dir` (from dir/results.jsonl) and returns the summary.
-nlohmann::json write_search_outputs(const std::filesystem::path& dir, const engine::SearchOutputsSpec& spec);
+SearchSummary write_search_outputs(const std::filesystem::path& dir, const engine::SearchOutputsSpec& spec);
 
 }  // namespace gaitsweep::reports

@@ -104,9 +104,10 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
   return r;
 }
 
-std::string search_report_markdown(const SearchReport& r, const std::string& title) {
-  std::ostringstream md;
-  md << "# " << title << "\n\n";
+namespace {
+
+// Runs by outcome per gait.
+void outcomes_section(std::ostringstream& md, const SearchReport& r) {
   md << "## Outcomes\n\n| gait | runs | finished | fallen | failed |\n|---|---:|---:|---:|---:|\n";
   for (std::size_t g = 0; g < r.gaits.size(); ++g) {
     const auto& o = r.outcomes[g];
@@ -116,6 +117,10 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
   md << "\nFinished: walked the whole duration. Fallen: the framework's rule fired (tilt over 31.8° or trunk "
         "below "
         "0.18 m). Failed: the simulation blew up (see the failure column of results.csv).\n\n";
+}
+
+// The validation stage's verdicts (when it ran).
+void validation_section(std::ostringstream& md, const SearchReport& r) {
   if (const std::string table = validation_markdown(r.gaits, r.validation); !table.empty()) {
     md << "## The answer, validated on fresh replicates\n\nEach gait's best candidates by the search's score "
           "and its hand-tuned preset (the incumbent), re-run from CPG starts no search run used; replicate k "
@@ -126,6 +131,10 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
           "interval.\n\n"
        << table << "\n";
   }
+}
+
+// The answer beside the baseline presets (report --baselines).
+void comparison_section(std::ostringstream& md, const SearchReport& r) {
   if (!r.comparison.empty()) {
     md << "## The search's answer beside the baselines, re-run with " << r.comparison_replicates
        << " fresh replicates\n\nEach gait's best candidate and every baseline preset, under the search's "
@@ -141,6 +150,10 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
          << num(c.v_base_mean, "%.3f") << " |\n";
     md << "\n";
   }
+}
+
+// The best candidates per gait over their replicates (searches with replicates).
+void candidates_section(std::ostringstream& md, const SearchReport& r) {
   if (!r.top_candidates.empty()) {
     md << "## Best candidates per gait, over their replicates\n\nEach point ran several times with "
           "independent "
@@ -170,6 +183,10 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
       md << "\n";
     }
   }
+}
+
+// The best single runs per gait.
+void top_runs_section(std::ostringstream& md, const SearchReport& r) {
   md << "## Top runs per gait\n\n";
   for (std::size_t g = 0; g < r.gaits.size(); ++g) {
     md << "### " << r.gaits[g] << "\n\n| rank | run id |";
@@ -186,6 +203,10 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
     }
     md << "\n";
   }
+}
+
+// The objective by parameter value, with its plot.
+void sensitivity_section(std::ostringstream& md, const SearchReport& r) {
   md << "## Sensitivity: objective (eq. 16) by parameter value\n\nMean and best objective over every run "
         "with that "
         "value (failed runs count as 0).\n\n";
@@ -208,6 +229,19 @@ std::string search_report_markdown(const SearchReport& r, const std::string& tit
     }
     md << "\n";
   }
+}
+
+}  // namespace
+
+std::string search_report_markdown(const SearchReport& r, const std::string& title) {
+  std::ostringstream md;
+  md << "# " << title << "\n\n";
+  outcomes_section(md, r);
+  validation_section(md, r);
+  comparison_section(md, r);
+  candidates_section(md, r);
+  top_runs_section(md, r);
+  sensitivity_section(md, r);
   return md.str();
 }
 

@@ -3,6 +3,7 @@
 // best objective per value (a sensitivity table) with a plot.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "engine/records/results_log.hpp"
 #include "engine/records/run_record.hpp"
 #include "reports/candidates.hpp"
+#include "reports/validation_summary.hpp"
 
 namespace gaitsweep::reports {
 
@@ -48,8 +50,8 @@ struct SearchReport {
   };
   std::vector<Comparison> comparison;
   std::uint64_t comparison_replicates = 0;
-  /// Per gait, the validation stage's verdict (reports/validation_summary.hpp), null where none ran.
-  std::vector<nlohmann::json> validation;
+  /// Per gait, the validation stage's verdict (reports/validation_summary.hpp), empty where none ran.
+  std::vector<std::optional<GaitValidation>> validation;
 };
 
 /// Reads the log in candidate order (memory: the top runs and one accumulator per value). The validation

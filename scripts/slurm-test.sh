@@ -10,7 +10,7 @@
 #   bash scripts/slurm-test.sh [path/to/gaitsweep]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-gs="$(realpath "${1:-build/engine/cli/gaitsweep}")"
+gs="$(realpath "${1:-build/gaitsweep}")"
 tmp="$(mktemp -d /tmp/gaitsweep-slurm.XXXXXX)"
 chmod 755 "$tmp"  # munged insists that the folders above its socket are traversable
 pids=()

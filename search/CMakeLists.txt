@@ -40,6 +40,6 @@ add_library(gaitsweep_search
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)
 target_include_directories(gaitsweep_search PUBLIC ${GAITSWEEP_SOURCE_DIR})
-target_link_libraries(gaitsweep_search PUBLIC gaitsweep_engine)
+target_link_libraries(gaitsweep_search PUBLIC gaitsweep_records)
 gaitsweep_precompile(gaitsweep_search <nlohmann/json.hpp>)
 target_compile_definitions(gaitsweep_search PRIVATE GAITSWEEP_VERSION="${PROJECT_VERSION}")

@@ -618,22 +618,10 @@ std::string accepted_spec_keys() {
   return gaits::field_keys(spec_fields());
 }
 
-SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) {
-  if (!j.is_object()) throw ConfigError(where + ": a search specification must be a JSON object");
-  SearchSpec s;
-  for (const auto& item : j.items()) {
-    const std::string& key = item.key();  // not a structured binding: the lambda below captures it
-    const nlohmann::json& v = item.value();
-    const SpecField* f = gaits::find_field(spec_fields(), key);
-    if (!f) throw ConfigError(where + ": key '" + key + "' is unknown; accepted: " + accepted_spec_keys());
-    try {
-      f->set(s, v);
-    } catch (const std::invalid_argument& e) {
-      throw ConfigError(where + ": " + e.what());
-    }
-  }
-  if (s.gaits.empty())
-    throw ConfigError(where + ": gaits is missing; list at least one preset, e.g. [\"trot\"]");
+namespace {
+
+// The sampler's own requirements: a grid's values, a random or lhs screen's trials, CMA-ES's dimensions.
+void check_sampler(SearchSpec& s, const std::string& where) {
   if (s.sampler == SamplerKind::grid) {
     for (const Dimension& d : s.dimensions)
       if (!d.discrete())
@@ -661,6 +649,11 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
   } else if (s.cmaes) {
     throw ConfigError(where + ": cmaes settings apply to \"sampler\": \"cmaes\" only");
   }
+}
+
+// The strategies that exclude each other, and the dimensions that conflict with what a strategy or the
+// replicates set.
+void check_strategies(const SearchSpec& s, const std::string& where) {
   if ((s.race ? 1 : 0) + (s.halving ? 1 : 0) + (s.sampler == SamplerKind::cmaes ? 1 : 0) > 1)
     throw ConfigError(where + ": race, halving and the cmaes sampler are alternatives; give one of them");
   if (s.race && s.replicates != 1)
@@ -686,6 +679,11 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
     throw ConfigError(where +
                       ": refine follows a screen at the full duration; it cannot follow halving "
                       "(drop one of them)");
+}
+
+// Every count bounded before a sampler allocates: per-point starts, racing and halving replicates, CMA-ES's
+// generations and populations, a fixed screen's runs.
+void check_counts(const SearchSpec& s, const std::string& where) {
   if (s.starts == StartKind::per_point) {
     std::uint64_t most = s.replicates;
     if (s.race) most = std::max(most, s.race->max_replicates);
@@ -732,7 +730,11 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
   if (s.fixed_points() && !s.race && !s.halving && !(screen && capped_product(*screen, s.gaits.size())))
     throw ConfigError(where + ": the space has more than " + std::to_string(kMaxSearchRuns) +
                       " runs; narrow a dimension or use the random sampler with fewer trials");
-  check_space(s, where);
+}
+
+// The validation's incumbent: a variant some gait has (a misspelling would make each gait its own
+// incumbent), and a valid scenario for every gait.
+void check_incumbent(const SearchSpec& s, const std::string& where) {
   if (s.validate && !s.validate->incumbent.empty() && s.validate->incumbent != "hand") {
     // A name no gait has as a variant (a misspelling) would silently make each gait its own incumbent.
     bool any = false;
@@ -757,6 +759,31 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
     } catch (const std::invalid_argument& e) {
       throw ConfigError(where + ": validate.incumbent " + incumbent_name(s, g) + ": " + e.what());
     }
+}
+
+}  // namespace
+
+SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw ConfigError(where + ": a search specification must be a JSON object");
+  SearchSpec s;
+  for (const auto& item : j.items()) {
+    const std::string& key = item.key();  // not a structured binding: the lambda below captures it
+    const nlohmann::json& v = item.value();
+    const SpecField* f = gaits::find_field(spec_fields(), key);
+    if (!f) throw ConfigError(where + ": key '" + key + "' is unknown; accepted: " + accepted_spec_keys());
+    try {
+      f->set(s, v);
+    } catch (const std::invalid_argument& e) {
+      throw ConfigError(where + ": " + e.what());
+    }
+  }
+  if (s.gaits.empty())
+    throw ConfigError(where + ": gaits is missing; list at least one preset, e.g. [\"trot\"]");
+  check_sampler(s, where);
+  check_strategies(s, where);
+  check_counts(s, where);
+  check_space(s, where);
+  check_incumbent(s, where);
   return s;
 }
 

@@ -124,6 +124,77 @@ int A1Model::link_index(std::string_view name) const {
   return -1;
 }
 
+namespace {
+
+// A link's joint from its URDF parent joint: revolute (axis, limits, effort) or fixed.
+void read_joint(const urdf::Link& link, ModelLink& out) {
+  if (const urdf::JointConstSharedPtr j = link.parent_joint) {
+    out.joint_name = j->name;
+    out.X_parent_joint = to_isometry(j->parent_to_joint_origin_transform);
+    if (j->type == urdf::Joint::REVOLUTE) {
+      out.joint_type = JointType::revolute;
+      Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
+      if (axis.norm() < 1e-12) throw ModelError("model: joint '" + j->name + "' has a zero axis");
+      out.axis = axis.normalized();
+      if (!j->limits) throw ModelError("model: revolute joint '" + j->name + "' has no <limit>");
+      out.lower = j->limits->lower;
+      out.upper = j->limits->upper;
+      out.effort = j->limits->effort;
+    } else if (j->type == urdf::Joint::FIXED) {
+      out.joint_type = JointType::fixed;
+    } else {
+      std::string accepted;
+      for (std::string_view t : enum_names(JointType{}))
+        accepted.append(accepted.empty() ? "" : ", ").append(t);
+      throw ModelError("model: joint '" + j->name + "' has an unsupported type; accepted: " + accepted);
+    }
+  }
+}
+
+// A link's mass, centre of mass and inertia about it (link axes); every link needs them.
+void read_inertial(const urdf::Link& link, ModelLink& out) {
+  if (link.inertial) {
+    out.mass = link.inertial->mass;
+    if (!(out.mass > 0) || !std::isfinite(out.mass))
+      throw ModelError("model: link '" + link.name + "' has mass " + std::to_string(out.mass) +
+                       "; expected a positive finite mass [kg]");
+    const Eigen::Isometry3d X_link_inertial = to_isometry(link.inertial->origin);
+    out.p_link_com = X_link_inertial.translation();
+    const auto& in = *link.inertial;
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    out.I_com = X_link_inertial.linear() * I * X_link_inertial.linear().transpose();
+  } else {
+    throw ModelError("model: link '" + link.name + "' has no <inertial>; every link needs a mass");
+  }
+}
+
+// The motors, feet and foot spheres of the four legs, FR, FL, RR, RL.
+void find_legs(A1Model& model) {
+  for (int leg = 0; leg < 4; ++leg) {
+    for (int j = 0; j < 3; ++j) {
+      const std::string joint = std::string(kLegNames[leg]) + kJointSuffix[j];
+      int found = -1;
+      for (std::size_t i = 0; i < model.links.size(); ++i)
+        if (model.links[i].joint_name == joint) found = static_cast<int>(i);
+      if (found < 0)
+        throw ModelError("model: no joint named '" + joint + "'; the A1 needs FR/FL/RR/RL hip, thigh, calf");
+      if (model.links[found].joint_type != JointType::revolute)
+        throw ModelError("model: joint '" + joint + "' must be revolute");
+      model.motor_links[leg * 3 + j] = found;
+    }
+    const std::string foot = std::string(kLegNames[leg]) + "_foot";
+    model.foot_links[leg] = model.link_index(foot);
+    if (model.foot_links[leg] < 0) throw ModelError("model: no link named '" + foot + "'");
+    const ModelLink& f = model.links[model.foot_links[leg]];
+    if (f.shapes.size() != 1 || f.shapes[0].kind != CollisionShape::Kind::sphere)
+      throw ModelError("model: link '" + foot + "' must have exactly one sphere collision");
+    model.foot_shapes[leg] = 0;
+  }
+}
+
+}  // namespace
+
 A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
   check_urdf_values(urdf_xml);  // clear messages for what urdfdom would misreport or let through
   const std::string xml(urdf_xml);
@@ -146,41 +217,8 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
     ModelLink out;
     out.name = link.name;
     out.parent = parent;
-    if (const urdf::JointConstSharedPtr j = link.parent_joint) {
-      out.joint_name = j->name;
-      out.X_parent_joint = to_isometry(j->parent_to_joint_origin_transform);
-      if (j->type == urdf::Joint::REVOLUTE) {
-        out.joint_type = JointType::revolute;
-        Eigen::Vector3d axis(j->axis.x, j->axis.y, j->axis.z);
-        if (axis.norm() < 1e-12) throw ModelError("model: joint '" + j->name + "' has a zero axis");
-        out.axis = axis.normalized();
-        if (!j->limits) throw ModelError("model: revolute joint '" + j->name + "' has no <limit>");
-        out.lower = j->limits->lower;
-        out.upper = j->limits->upper;
-        out.effort = j->limits->effort;
-      } else if (j->type == urdf::Joint::FIXED) {
-        out.joint_type = JointType::fixed;
-      } else {
-        std::string accepted;
-        for (std::string_view t : enum_names(JointType{}))
-          accepted.append(accepted.empty() ? "" : ", ").append(t);
-        throw ModelError("model: joint '" + j->name + "' has an unsupported type; accepted: " + accepted);
-      }
-    }
-    if (link.inertial) {
-      out.mass = link.inertial->mass;
-      if (!(out.mass > 0) || !std::isfinite(out.mass))
-        throw ModelError("model: link '" + link.name + "' has mass " + std::to_string(out.mass) +
-                         "; expected a positive finite mass [kg]");
-      const Eigen::Isometry3d X_link_inertial = to_isometry(link.inertial->origin);
-      out.p_link_com = X_link_inertial.translation();
-      const auto& in = *link.inertial;
-      Eigen::Matrix3d I;
-      I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      out.I_com = X_link_inertial.linear() * I * X_link_inertial.linear().transpose();
-    } else {
-      throw ModelError("model: link '" + link.name + "' has no <inertial>; every link needs a mass");
-    }
+    read_joint(link, out);
+    read_inertial(link, out);
     for (const urdf::CollisionSharedPtr& c : link.collision_array) {
       out.shapes.push_back(to_shape(*c, link.name));
       out.shapes.back().source_link = link.name;
@@ -204,26 +242,7 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
     if ((l.I_com.diagonal().array() < 0).any())
       throw ModelError("model: link '" + l.name + "' has a negative principal inertia");
 
-  for (int leg = 0; leg < 4; ++leg) {
-    for (int j = 0; j < 3; ++j) {
-      const std::string joint = std::string(kLegNames[leg]) + kJointSuffix[j];
-      int found = -1;
-      for (std::size_t i = 0; i < model.links.size(); ++i)
-        if (model.links[i].joint_name == joint) found = static_cast<int>(i);
-      if (found < 0)
-        throw ModelError("model: no joint named '" + joint + "'; the A1 needs FR/FL/RR/RL hip, thigh, calf");
-      if (model.links[found].joint_type != JointType::revolute)
-        throw ModelError("model: joint '" + joint + "' must be revolute");
-      model.motor_links[leg * 3 + j] = found;
-    }
-    const std::string foot = std::string(kLegNames[leg]) + "_foot";
-    model.foot_links[leg] = model.link_index(foot);
-    if (model.foot_links[leg] < 0) throw ModelError("model: no link named '" + foot + "'");
-    const ModelLink& f = model.links[model.foot_links[leg]];
-    if (f.shapes.size() != 1 || f.shapes[0].kind != CollisionShape::Kind::sphere)
-      throw ModelError("model: link '" + foot + "' must have exactly one sphere collision");
-    model.foot_shapes[leg] = 0;
-  }
+  find_legs(model);
   model.trunk_link = model.link_index("trunk");
   if (model.trunk_link < 0) throw ModelError("model: no link named 'trunk'");
   model.self_collision_memo = std::make_shared<SelfCollisionMemo>();

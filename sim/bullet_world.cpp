@@ -23,7 +23,6 @@ namespace {
 using detail::kUrdfMargin;
 using detail::to_bullet;
 using detail::to_eigen;
-constexpr double kExplodedSpeed = 50.0;  // [m/s] a trunk faster than this is a numerical blow-up
 
 btQuaternion bt_quat(const Eigen::Matrix3d& R) {
   const Eigen::Quaterniond q(R);
@@ -394,21 +393,6 @@ struct BulletWorld::Impl {
     }
   }
 
-  std::optional<SimFailure> check() const {
-    const SimState& s = state;
-    auto fail = [&](const char* what) {
-      std::ostringstream o;
-      o << what << " at t = " << s.t << " s";
-      return SimFailure{o.str()};
-    };
-    if (!s.q.allFinite()) return fail("non-finite joint angle");
-    if (!s.qd.allFinite()) return fail("non-finite joint velocity");
-    if (!s.p_world_base.allFinite()) return fail("non-finite base position");
-    if (!s.v_world.allFinite() || !s.omega_world.allFinite()) return fail("non-finite base velocity");
-    if (s.v_world.norm() > kExplodedSpeed) return fail("simulation blew up (trunk speed above 50 m/s)");
-    return std::nullopt;
-  }
-
   std::unique_ptr<BulletSnapshot> take_snapshot() const {
     auto s = std::make_unique<BulletSnapshot>();
     s->state = state;
@@ -456,18 +440,11 @@ struct BulletWorld::Impl {
     base_force.setZero();
   }
 
-  std::optional<SimFailure> step(const JointVector& tau) {
-    const double lim = config.torque_limit;
+  // tau finite and clipped (PhysicsWorld::step).
+  void advance(const JointVector& tau) {
     for (int i = 0; i < 12; ++i) {
-      const double t = std::isfinite(tau[i]) ? std::clamp(tau[i], -lim, lim) : 0.0;
-      if (!std::isfinite(tau[i])) {
-        state.tau[i] = t;
-        std::ostringstream o;
-        o << "non-finite torque command on motor " << i << " at t = " << state.t << " s";
-        return SimFailure{o.str()};
-      }
-      state.tau[i] = t;
-      body->addJointTorque(motor_mb[i], t);
+      state.tau[i] = tau[i];
+      body->addJointTorque(motor_mb[i], tau[i]);
     }
     if (!base_force.isZero()) body->addBaseForce(btVector3(base_force.x(), base_force.y(), base_force.z()));
     world.stepSimulation(config.dt, 0);
@@ -479,7 +456,6 @@ struct BulletWorld::Impl {
     }
     state.t += config.dt;
     read_state();
-    return check();
   }
 };
 
@@ -487,8 +463,8 @@ BulletWorld::BulletWorld(const A1Model& model, const WorldConfig& config)
     : impl_(std::make_unique<Impl>(model, config)) {}
 BulletWorld::~BulletWorld() = default;
 
-std::optional<SimFailure> BulletWorld::step(const JointVector& tau) {
-  return impl_->step(tau);
+void BulletWorld::advance(const JointVector& tau) {
+  impl_->advance(tau);
 }
 void BulletWorld::set_base_force(const Eigen::Vector3d& force_world) {
   impl_->base_force = force_world;

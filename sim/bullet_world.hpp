@@ -19,8 +19,6 @@ class BulletWorld final : public PhysicsWorld {
   BulletWorld(const A1Model& model, const WorldConfig& config);
   ~BulletWorld() override;
 
-  /// Allocation-free.
-  std::optional<SimFailure> step(const JointVector& tau) override;
   void set_base_force(const Eigen::Vector3d& force_world) override;
   [[nodiscard]] const SimState& state() const override;
   [[nodiscard]] const WorldConfig& config() const override;
@@ -39,6 +37,8 @@ class BulletWorld final : public PhysicsWorld {
 
  protected:
   void set_time(double t) override;
+  /// Allocation-free.
+  void advance(const JointVector& tau) override;
 
  private:
   struct Impl;

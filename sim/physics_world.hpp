@@ -42,6 +42,13 @@ struct PhysicsInfo {
 };
 
 /// The full dynamic state of one world at one instant. Opaque: only the world type that took it reads it.
+/// A trunk faster than this is a numerical blow-up [m/s].
+inline constexpr double kExplodedSpeed = 50.0;
+
+/// The failure a state shows after a step: non-finite joint angles or velocities, base position or velocity,
+/// or a trunk faster than kExplodedSpeed ("... at t = 0.123 s"); empty for a sound state.
+[[nodiscard]] std::optional<SimFailure> check_state(const SimState& s);
+
 class WorldSnapshot {
  public:
   virtual ~WorldSnapshot() = default;
@@ -57,8 +64,10 @@ class PhysicsWorld {
   /// Runs the settling phase, then resets simulated time to 0. Returns a failure if the state blew up.
   std::optional<SimFailure> settle(const Settling& settling = {});
 
-  /// Clips tau to ±torque_limit, applies it for one dt step and updates state().
-  virtual std::optional<SimFailure> step(const JointVector& tau) = 0;
+  /// Clips tau to ±torque_limit, applies it for one dt step and updates state(), with the checks every
+  /// backend shares: a non-finite command fails before the step, a non-finite or exploded state after it
+  /// (check_state). Allocation-free unless it fails.
+  std::optional<SimFailure> step(const JointVector& tau);
   /// An external force on the trunk's centre of mass, world frame [N] (a push), acting in every step from
   /// now until it is set again; restore() and reset() set it back to zero.
   virtual void set_base_force(const Eigen::Vector3d& force_world) = 0;
@@ -81,6 +90,9 @@ class PhysicsWorld {
  protected:
   /// Sets the simulated clock (settle() zeroes it).
   virtual void set_time(double t) = 0;
+  /// The backend's own step: tau finite and within ±torque_limit, applied for one dt; updates state(),
+  /// tau included.
+  virtual void advance(const JointVector& tau) = 0;
 };
 
 }  // namespace gaitsweep::sim

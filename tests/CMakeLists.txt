@@ -26,17 +26,19 @@ gaitsweep_test(gaits_tests gaits/gait_test.cpp gaits/hopf_test.cpp gaits/foot_ma
                gaits/gait_schedule_test.cpp)
 gaitsweep_precompile(gaits_tests <gtest/gtest.h>)
 
-set(GAITSWEEP_TEST_LIBS gaitsweep_engine)
+set(GAITSWEEP_TEST_LIBS gaitsweep_engine_bench gaitsweep_rl)
 gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engine/rollout_test.cpp engine/fixture_test.cpp engine/metrics_test.cpp
                engine/params_json_test.cpp engine/scenario_test.cpp engine/scenario_fields_test.cpp
                engine/records/run_record_test.cpp engine/records/results_log_test.cpp engine/folder_lock_test.cpp engine/scheduler_test.cpp
                engine/world_cache_test.cpp engine/continuation_store_test.cpp engine/file_io_test.cpp engine/json_input_test.cpp
-               engine/rl/rewards_test.cpp engine/rl/observation_test.cpp engine/rl/action_space_test.cpp
-               engine/rl/a1_env_test.cpp
                engine/schedule_json_test.cpp engine/segment_metrics_test.cpp engine/records/envelope_cell_test.cpp)
 gaitsweep_precompile(engine_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
-set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports)
+set(GAITSWEEP_TEST_LIBS gaitsweep_rl)
+gaitsweep_test(rl_tests rl/rewards_test.cpp rl/observation_test.cpp rl/action_space_test.cpp rl/a1_env_test.cpp)
+gaitsweep_precompile(rl_tests <gtest/gtest.h> <nlohmann/json.hpp>)
+
+set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports gaitsweep_rl)
 gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/search_finished_test.cpp search/cmaes_test.cpp
                search/envelope_test.cpp search/validation_test.cpp search/refine_sampler_test.cpp search/expansion_test.cpp
                search/lhs_sampler_test.cpp search/candidate_test.cpp search/shrinkage_test.cpp
@@ -44,7 +46,7 @@ gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_te
 gaitsweep_precompile(search_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
-gaitsweep_test(cli_tests cli/cli_test.cpp)
+gaitsweep_test(cli_tests app/cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
 add_dependencies(cli_tests gaitsweep)
 
@@ -66,15 +68,15 @@ target_compile_definitions(browser_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:ga
 add_dependencies(browser_tests gaitsweep)
 
 set(GAITSWEEP_TEST_LIBS nlohmann_json::nlohmann_json)
-gaitsweep_test(mpi_tests cli/mpi_test.cpp)
+gaitsweep_test(mpi_tests app/mpi_test.cpp)
 target_compile_definitions(mpi_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
 add_dependencies(mpi_tests gaitsweep)
 
 if(TARGET gaitsweep-train)
   set(GAITSWEEP_TEST_LIBS gaitsweep_learn)
-  gaitsweep_test(learners_tests engine/rl/learn/learners_test.cpp)
+  gaitsweep_test(learners_tests rl/learn/learners_test.cpp)
   set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
-  gaitsweep_test(train_tests cli/train_test.cpp)
+  gaitsweep_test(train_tests app/train_test.cpp)
   target_compile_definitions(train_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
   add_dependencies(train_tests gaitsweep gaitsweep-train)
 endif()

@@ -1,5 +1,5 @@
-// gaitsweep.Env and gaitsweep.VecEnv: the learning environment of `gaitsweep train` (engine/rl/a1_env.hpp,
-// engine/rl/vec_env.hpp) on NumPy arrays, with the Gymnasium step convention
+// gaitsweep.Env and gaitsweep.VecEnv: the learning environment of `gaitsweep train` (rl/a1_env.hpp,
+// rl/vec_env.hpp) on NumPy arrays, with the Gymnasium step convention
 // (obs, reward, terminated, truncated, info).
 
 #include <map>
@@ -17,10 +17,10 @@
 #include "bindings.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
-#include "engine/rl/a1_env.hpp"
-#include "engine/rl/env_config.hpp"
-#include "engine/rl/observation.hpp"
-#include "engine/rl/vec_env.hpp"
+#include "rl/a1_env.hpp"
+#include "rl/env_config.hpp"
+#include "rl/observation.hpp"
+#include "rl/vec_env.hpp"
 #include "engine/run_result_json.hpp"
 #include "gaits/random.hpp"
 #include "sim/a1_model.hpp"
@@ -28,13 +28,13 @@
 namespace gaitsweep::python {
 
 namespace py = pybind11;
-using engine::rl::RowMatrix;
+using rl::RowMatrix;
 
 namespace {
 
-engine::rl::EnvConfig config_from(const std::string& task, const std::optional<std::string>& observation,
+rl::EnvConfig config_from(const std::string& task, const std::optional<std::string>& observation,
                                   const std::optional<std::string>& action, const py::kwargs& fields) {
-  std::map<std::string, engine::rl::Setting> values;
+  std::map<std::string, rl::Setting> values;
   for (const auto& [key, value] : fields) {
     const std::string k = py::str(key);
     if (py::isinstance<py::str>(value)) {  // a field of named values: reward_energy="integral"
@@ -47,16 +47,16 @@ engine::rl::EnvConfig config_from(const std::string& task, const std::optional<s
       throw engine::ConfigError(k + " = " + std::string(py::str(py::repr(value))) +
                                 " is neither a number nor a name; accepted fields: " + [] {
                                   std::string names;
-                                  for (const std::string& n : engine::rl::env_field_names())
+                                  for (const std::string& n : rl::env_field_names())
                                     names += (names.empty() ? "" : ", ") + n;
                                   return names;
                                 }());
     }
   }
-  return engine::rl::make_env_config(task, observation.value_or(""), action.value_or(""), values);
+  return rl::make_env_config(task, observation.value_or(""), action.value_or(""), values);
 }
 
-py::dict terms_info(const engine::rl::EnvStep& s) {
+py::dict terms_info(const rl::EnvStep& s) {
   py::dict info;
   for (const auto& [name, value] : s.terms) info[py::str(std::string(name))] = value;
   info["failure"] = s.failure ? py::object(py::str(*s.failure)) : py::object(py::none());
@@ -85,7 +85,7 @@ class Env {
   Env(const std::string& task, const std::optional<std::string>& observation,
       const std::optional<std::string>& action, std::uint64_t seed, const py::kwargs& fields)
       : model_(std::make_unique<sim::A1Model>(sim::default_a1_model())),
-        env_(std::make_unique<engine::rl::A1Env>(*model_, config_from(task, observation, action, fields))),
+        env_(std::make_unique<rl::A1Env>(*model_, config_from(task, observation, action, fields))),
         seed_(seed),
         obs_(env_->observation_size()) {}
 
@@ -100,7 +100,7 @@ class Env {
 
   py::tuple step(const Eigen::VectorXd& action) {
     const OneCallAtATime one(busy_, "gaitsweep.Env");
-    engine::rl::EnvStep s;
+    rl::EnvStep s;
     {
       py::gil_scoped_release unlocked;
       s = env_->step(action, obs_);
@@ -116,12 +116,12 @@ class Env {
     return engine::to_json(env_->metrics());
   }
   [[nodiscard]] std::vector<std::string> observation_names() const {
-    return engine::rl::observation_names(env_->config().observation);
+    return rl::observation_names(env_->config().observation);
   }
 
  private:
   std::unique_ptr<sim::A1Model> model_;
-  std::unique_ptr<engine::rl::A1Env> env_;
+  std::unique_ptr<rl::A1Env> env_;
   std::uint64_t seed_;
   std::uint64_t episodes_ = 0;
   Eigen::VectorXd obs_;
@@ -136,9 +136,9 @@ class VecEnv {
     if (n < 1 || n > 4096)
       throw engine::ConfigError("n = " + std::to_string(n) + " is out of range; expected 1 <= n <= 4096");
     require_threads(threads);
-    const engine::rl::EnvConfig config = config_from(task, observation, action, fields);
+    const rl::EnvConfig config = config_from(task, observation, action, fields);
     model_ = std::make_unique<sim::A1Model>(sim::default_a1_model());
-    envs_ = std::make_unique<engine::rl::VecEnv>(*model_, config, n, seed, threads);
+    envs_ = std::make_unique<rl::VecEnv>(*model_, config, n, seed, threads);
   }
 
   RowMatrix reset() {
@@ -150,13 +150,13 @@ class VecEnv {
 
   py::tuple step(const RowMatrix& actions) {
     const OneCallAtATime one(busy_, "gaitsweep.VecEnv");
-    engine::rl::VecStep s;
+    rl::VecStep s;
     {
       py::gil_scoped_release unlocked;
       envs_->step(actions, obs_, s);
     }
     py::list episodes;
-    for (const engine::rl::EpisodeEnd& e : s.ended) {
+    for (const rl::EpisodeEnd& e : s.ended) {
       py::dict d;
       d["env"] = e.env;
       d["reward"] = e.reward;
@@ -182,7 +182,7 @@ class VecEnv {
 
  private:
   std::unique_ptr<sim::A1Model> model_;
-  std::unique_ptr<engine::rl::VecEnv> envs_;
+  std::unique_ptr<rl::VecEnv> envs_;
   RowMatrix obs_;
   std::mutex busy_;
 };
@@ -210,7 +210,7 @@ measured as a run).)")
       .def("metrics", &Env::metrics, "The episode so far measured as a run (v_base, cot, ...).")
       .def_property_readonly("observation_size", &Env::observation_size)
       .def_property_readonly("observation_names", &Env::observation_names)
-      .def_property_readonly("action_size", [](const Env&) { return engine::rl::kActionSize; });
+      .def_property_readonly("action_size", [](const Env&) { return rl::kActionSize; });
 
   py::class_<VecEnv>(m, "VecEnv", R"(n A1 environments stepped together on gaitsweep's threads.
 
@@ -227,7 +227,7 @@ its episode in info["episodes"]).)")
       .def("step", &VecEnv::step, py::arg("actions"))
       .def("__len__", &VecEnv::size)
       .def_property_readonly("observation_size", &VecEnv::observation_size)
-      .def_property_readonly("action_size", [](const VecEnv&) { return engine::rl::kActionSize; });
+      .def_property_readonly("action_size", [](const VecEnv&) { return rl::kActionSize; });
 }
 
 }  // namespace gaitsweep::python

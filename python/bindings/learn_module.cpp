@@ -1,4 +1,4 @@
-// gaitsweep._learn: a trained policy (engine/rl/learn/training_setup.hpp) as a Python callable. A module of
+// gaitsweep._learn: a trained policy (rl/learn/training_setup.hpp) as a Python callable. A module of
 // its own because it links LibTorch, which `import gaitsweep` should not load; gaitsweep.load_policy imports
 // it.
 
@@ -11,10 +11,10 @@
 
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
-#include "engine/rl/learn/training_setup.hpp"
+#include "rl/learn/training_setup.hpp"
 
 namespace py = pybind11;
-using gaitsweep::engine::rl::RowMatrix;
+using gaitsweep::rl::RowMatrix;
 
 namespace {
 
@@ -22,9 +22,9 @@ namespace {
 class LoadedPolicy {
  public:
   explicit LoadedPolicy(const std::filesystem::path& dir)
-      : folder_(gaitsweep::engine::rl::read_training_folder(dir)) {
-    policy_ = gaitsweep::engine::rl::load_folder_policy(folder_.setup, dir);
-    observation_size_ = gaitsweep::engine::rl::observation_size(folder_.setup.env.observation);
+      : folder_(gaitsweep::rl::read_training_folder(dir)) {
+    policy_ = gaitsweep::rl::load_folder_policy(folder_.setup, dir);
+    observation_size_ = gaitsweep::rl::observation_size(folder_.setup.env.observation);
   }
 
   // One observation (d values) -> 12 actions; a batch (n x d) -> n x 12.
@@ -36,7 +36,7 @@ class LoadedPolicy {
           "observation has " + std::to_string(batch.cols()) + " values per row; this policy (" +
           std::string(gaitsweep::engine::name_of(folder_.setup.env.observation)) + ") expects " +
           std::to_string(observation_size_));
-    RowMatrix actions(batch.rows(), gaitsweep::engine::rl::kActionSize);
+    RowMatrix actions(batch.rows(), gaitsweep::rl::kActionSize);
     {
       py::gil_scoped_release unlocked;
       for (Eigen::Index i = 0; i < batch.rows(); ++i)
@@ -59,8 +59,8 @@ class LoadedPolicy {
   [[nodiscard]] std::uint64_t seed() const { return folder_.seed; }
 
  private:
-  gaitsweep::engine::rl::TrainingFolder folder_;
-  gaitsweep::engine::rl::Policy policy_;
+  gaitsweep::rl::TrainingFolder folder_;
+  gaitsweep::rl::Policy policy_;
   int observation_size_ = 0;
 };
 

@@ -68,7 +68,7 @@ py::dict search(const py::object& spec, const fs::path& out, int threads, std::s
     o.stop = &stop;
     outcome = search::run_sweep(model, parsed, o);
   });
-  py::dict summary = reports::write_search_outputs(out, search::outputs_spec(parsed));
+  py::dict summary = reports::to_json(reports::write_search_outputs(out, search::outputs_spec(parsed)));
   py::list rejected;
   for (const std::string& r : outcome.rejected) rejected.append(r);
   summary["ignored_lines"] = rejected;

@@ -1,6 +1,6 @@
 """How fast the module is, as ratios measured in one run (the machine is shared and noisy):
 
-    PYTHONPATH=build/python /usr/bin/python3 -m gaitsweep.bench --cli build/engine/cli/gaitsweep
+    PYTHONPATH=build/python /usr/bin/python3 -m gaitsweep.bench --cli build/gaitsweep
 
 1. gaitsweep.evaluate of 64 points on 1 thread against 2 threads (the speed-up of the scheduler under
    Python, the GIL released);

@@ -99,6 +99,7 @@ std::vector<std::pair<std::string, nlohmann::json>> strategies(const std::string
 std::string truth_stem(const std::string& space) {
   if (space == "hard") return "trot_both_hard_truth";
   if (space == "bound") return "bound_both_truth";
+  if (space == "interior") return "bound_both_interior_truth";
   return "pace_both_truth";
 }
 
@@ -117,7 +118,7 @@ std::vector<std::string> search_bench_strategy_names(const std::string& space) {
 }
 
 std::vector<std::string> search_bench_space_names() {
-  return {"easy", "hard", "bound"};
+  return {"easy", "hard", "bound", "interior"};
 }
 
 nlohmann::json search_bench_space(const std::string& name) {
@@ -151,7 +152,19 @@ nlohmann::json search_bench_space(const std::string& name) {
               {{"name", "d_step"}, {"values", {0.02, 0.03, 0.04}}},
               {{"name", "w"}, {"values", {0.8, 1.0, 1.2}}},
               {{"name", "alpha"}, {"values", {40, 50, 60}}}}}};
-  throw engine::ConfigError("search bench: space " + name + " is unknown; accepted: easy | hard | bound");
+  if (name == "interior")
+    return {{"description",
+             "bound, both trackers, 10 s: 175 points of g_c, h and d_step around the bound's best, past the "
+             "seed's "
+             "ranges to the leg's reach (h 0.17 with g_c 0.08); its best lies inside the ranges"},
+            {"base", {{"controller", "both"}, {"duration", 10.0}, {"stop_on_fall", true}}},
+            {"gaits", {"bound/grid-best"}},
+            {"dimensions",
+             {{{"name", "g_c"}, {"values", {0.04, 0.05, 0.06, 0.07, 0.08}}},
+              {{"name", "h"}, {"values", {0.17, 0.18, 0.19, 0.2, 0.21, 0.23, 0.25}}},
+              {{"name", "d_step"}, {"values", {0.035, 0.04, 0.045, 0.05, 0.055}}}}}};
+  throw engine::ConfigError("search bench: space " + name +
+                            " is unknown; accepted: easy | hard | bound | interior");
 }
 
 nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,

@@ -16,8 +16,6 @@
 namespace gaitsweep::sim {
 namespace {
 
-constexpr double kExplodedSpeed = 50.0;  // [m/s], as the Bullet world
-
 struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
@@ -228,28 +226,15 @@ struct MujocoWorld::Impl {
     }
   }
 
-  std::optional<SimFailure> step(const JointVector& tau) {
+  // tau finite and clipped (PhysicsWorld::step).
+  void advance(const JointVector& tau) {
     for (int i = 0; i < 12; ++i) {
-      if (!std::isfinite(tau[i])) {
-        state.tau[i] = 0.0;
-        return SimFailure{"non-finite torque command on motor " + std::to_string(i) +
-                          " at t = " + std::to_string(state.t) + " s"};
-      }
-      state.tau[i] = std::clamp(tau[i], -config.torque_limit, config.torque_limit);
-      data->ctrl[i] = state.tau[i];
+      state.tau[i] = tau[i];
+      data->ctrl[i] = tau[i];
     }
     mj_step(mj.get(), data.get());
     state.t += config.dt;
     read_state();
-    auto fail = [&](const char* what) {
-      std::ostringstream o;
-      o << what << " at t = " << state.t << " s";
-      return SimFailure{o.str()};
-    };
-    if (!state.q.allFinite() || !state.qd.allFinite()) return fail("non-finite joint state");
-    if (!state.p_world_base.allFinite() || !state.v_world.allFinite()) return fail("non-finite base state");
-    if (state.v_world.norm() > kExplodedSpeed) return fail("simulation blew up (trunk speed above 50 m/s)");
-    return std::nullopt;
   }
 
   std::unique_ptr<MujocoSnapshot> take_snapshot() const {
@@ -285,8 +270,8 @@ MujocoWorld::MujocoWorld(const A1Model& model, const WorldConfig& config)
     : impl_(std::make_unique<Impl>(model, config)) {}
 MujocoWorld::~MujocoWorld() = default;
 
-std::optional<SimFailure> MujocoWorld::step(const JointVector& tau) {
-  return impl_->step(tau);
+void MujocoWorld::advance(const JointVector& tau) {
+  impl_->advance(tau);
 }
 void MujocoWorld::set_base_force(const Eigen::Vector3d& force_world) {
   impl_->set_base_force(force_world);

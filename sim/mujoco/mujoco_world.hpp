@@ -20,7 +20,6 @@ class MujocoWorld final : public PhysicsWorld {
   MujocoWorld(const A1Model& model, const WorldConfig& config);
   ~MujocoWorld() override;
 
-  std::optional<SimFailure> step(const JointVector& tau) override;
   void set_base_force(const Eigen::Vector3d& force_world) override;
   [[nodiscard]] const SimState& state() const override;
   [[nodiscard]] const WorldConfig& config() const override;
@@ -36,6 +35,7 @@ class MujocoWorld final : public PhysicsWorld {
 
  protected:
   void set_time(double t) override;
+  void advance(const JointVector& tau) override;
 
  private:
   struct Impl;

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/records/replicate_stats.hpp"
-#include "engine/rl/env_config.hpp"
+#include "rl/env_config.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "engine/scenario_fields.hpp"

@@ -10,7 +10,7 @@
 #include "engine/cpg_control.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/presets.hpp"
-#include "engine/rl/policy_control.hpp"
+#include "rl/policy_control.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_json.hpp"

@@ -4,7 +4,7 @@
 #                so a fixed defect stays fixed in every build;
 #   NAME_fuzz    with GAITSWEEP_FUZZ (clang, libFuzzer): scripts/sanitize.sh runs each for a bounded time.
 set(fuzz_libs_search_spec gaitsweep_search)
-set(fuzz_libs_results_log gaitsweep_engine)
+set(fuzz_libs_results_log gaitsweep_records)
 set(fuzz_libs_trace_csv gaitsweep_reports)
 set(fuzz_libs_urdf gaitsweep_sim)
 

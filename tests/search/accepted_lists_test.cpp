@@ -6,12 +6,12 @@
 #include <functional>
 #include <string>
 
-#include "engine/rl/env_config.hpp"
-#include "engine/rl/learn/ppo.hpp"
-#include "engine/rl/learn/sac.hpp"
 #include "engine/scenario_fields.hpp"
 #include "engine/scenario_json.hpp"
 #include "gaits/gait_params.hpp"
+#include "rl/env_config.hpp"
+#include "rl/learn/ppo.hpp"
+#include "rl/learn/sac.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::search {
@@ -65,25 +65,24 @@ TEST(AcceptedLists, EveryErrorListsItsTable) {
             accepted_spec_keys());
   EXPECT_EQ(accepted_spec_keys().rfind("description, base, gaits, dimensions, sampler, trials, seed", 0), 0u);
   // The learning environment and the learners.
-  engine::rl::EnvConfig env;
-  EXPECT_EQ(accepted_list([&] { engine::rl::set_env_field(env, "w_q", 1.0); }),
-            joined(engine::rl::env_field_names()));
-  engine::rl::PpoConfig ppo;
-  EXPECT_FALSE(engine::rl::set_ppo_field(ppo, "w_q", 1.0));
-  EXPECT_TRUE(engine::rl::set_ppo_field(ppo, "n_epochs", 3.0));
+  rl::EnvConfig env;
+  EXPECT_EQ(accepted_list([&] { rl::set_env_field(env, "w_q", 1.0); }), joined(rl::env_field_names()));
+  rl::PpoConfig ppo;
+  EXPECT_FALSE(rl::set_ppo_field(ppo, "w_q", 1.0));
+  EXPECT_TRUE(rl::set_ppo_field(ppo, "n_epochs", 3.0));
   EXPECT_EQ(ppo.n_epochs, 3);
   // Fields of named values take one of their names, and list them otherwise.
-  EXPECT_TRUE(engine::rl::set_ppo_field(ppo, "net", std::string("separate")));
-  EXPECT_EQ(ppo.net, engine::rl::NetArch::separate);
-  EXPECT_EQ(accepted_list([&] { (void)engine::rl::set_ppo_field(ppo, "net", std::string("wide")); }),
+  EXPECT_TRUE(rl::set_ppo_field(ppo, "net", std::string("separate")));
+  EXPECT_EQ(ppo.net, rl::NetArch::separate);
+  EXPECT_EQ(accepted_list([&] { (void)rl::set_ppo_field(ppo, "net", std::string("wide")); }),
             "shared | separate");
-  EXPECT_EQ(accepted_list([&] { (void)engine::rl::set_ppo_field(ppo, "net", 1.0); }), "shared | separate");
-  engine::rl::set_env_field(env, "reward_energy", std::string("integral"));
-  EXPECT_EQ(env.straight.energy, engine::rl::EnergyReward::integral);
-  EXPECT_EQ(joined(engine::rl::ppo_field_names()).rfind("gamma, n_steps, batch_size", 0), 0u);
-  engine::rl::SacConfig sac;
-  EXPECT_FALSE(engine::rl::set_sac_field(sac, "n_epochs", 3.0));
-  EXPECT_TRUE(engine::rl::set_sac_field(sac, "hidden_layers", 3.0));
+  EXPECT_EQ(accepted_list([&] { (void)rl::set_ppo_field(ppo, "net", 1.0); }), "shared | separate");
+  rl::set_env_field(env, "reward_energy", std::string("integral"));
+  EXPECT_EQ(env.straight.energy, rl::EnergyReward::integral);
+  EXPECT_EQ(joined(rl::ppo_field_names()).rfind("gamma, n_steps, batch_size", 0), 0u);
+  rl::SacConfig sac;
+  EXPECT_FALSE(rl::set_sac_field(sac, "n_epochs", 3.0));
+  EXPECT_TRUE(rl::set_sac_field(sac, "hidden_layers", 3.0));
   EXPECT_EQ(sac.hidden.size(), 3u);
 }
 

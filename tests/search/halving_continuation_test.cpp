@@ -88,8 +88,8 @@ TEST(HalvingContinuation, SurvivorsContinueWithTheSameResultsAndFewerSimulatedSe
   EXPECT_LT(continued.progress.simulated, 0.8 * again.progress.simulated);
 
   // The summary counts each gait's points once, not once per rung.
-  const nlohmann::json summary =
-      reports::write_search_outputs(fresh_dir("x").parent_path() / "continued", outputs_spec(halving_spec()));
+  const nlohmann::json summary = reports::to_json(reports::write_search_outputs(
+      fresh_dir("x").parent_path() / "continued", outputs_spec(halving_spec())));
   EXPECT_EQ(summary["by_gait"][0]["candidates"], 9);
   EXPECT_EQ(summary["candidates"], 9 + 3 + 1);  // the candidate table's rows: a point per rung
 

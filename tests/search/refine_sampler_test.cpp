@@ -92,14 +92,16 @@ TEST(RefineSampler, ItMovesOntoTheFaceTheOptimumLiesBeyondAndSaysSo) {
   for (const auto& [p, n] : runs_of) most = std::max(most, n);
   EXPECT_EQ(most, 12);
   // The answer lies on g_c's upper bound, and the summary names it.
-  const nlohmann::json v = reports::write_search_outputs(dir, outputs_spec(spec))["by_gait"][0]["validation"];
+  const reports::SearchSummary summary = reports::write_search_outputs(dir, outputs_spec(spec));
+  ASSERT_TRUE(summary.by_gait.at(0).validation.has_value());
+  const nlohmann::json v = reports::to_json(summary)["by_gait"][0]["validation"];
   ASSERT_TRUE(v.is_object());
   EXPECT_EQ(v["recommended"]["point"]["g_c"].get<double>(), 0.05) << v.dump(1);
   bool named = false;
   for (const nlohmann::json& b : v["bounds"])
     named = named || (b["dimension"] == "g_c" && b["side"] == "upper" && b["answer"].get<bool>());
   EXPECT_TRUE(named) << v["bounds"].dump(1);
-  const std::string md = reports::validation_markdown(spec.gaits, {v});
+  const std::string md = reports::validation_markdown(spec.gaits, {summary.by_gait[0].validation});
   EXPECT_NE(md.find("trot: g_c at its upper bound 0.05 (within 5 % of the range) for the answer"),
             std::string::npos)
       << md;

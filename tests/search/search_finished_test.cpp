@@ -40,7 +40,7 @@ TEST(SearchFinished, AValidationCutShortIsPartialAndGivesNoVerdict) {
   EXPECT_FALSE(search_finished(spec, log));
   engine::SearchOutputsSpec partial = outputs_spec(spec);
   partial.finished = false;
-  const nlohmann::json v = reports::validation_summaries(log, partial).at(0);
+  const nlohmann::json v = reports::to_json(reports::validation_summaries(log, partial).at(0).value());
   ASSERT_TRUE(v.is_object());
   EXPECT_TRUE(v["partial"].get<bool>());
   EXPECT_FALSE(v["decided"].get<bool>());
@@ -51,7 +51,8 @@ TEST(SearchFinished, AValidationCutShortIsPartialAndGivesNoVerdict) {
   o.on_progress = nullptr;
   ASSERT_FALSE(run_sweep(model(), spec, o).interrupted);
   EXPECT_TRUE(search_finished(spec, log));
-  const nlohmann::json done = reports::validation_summaries(log, outputs_spec(spec)).at(0);
+  const nlohmann::json done =
+      reports::to_json(reports::validation_summaries(log, outputs_spec(spec)).at(0).value());
   EXPECT_FALSE(done["partial"].get<bool>());
   EXPECT_EQ(done["verdict"].get<std::string>().find("partial"), std::string::npos);
   // A log with nothing in it is not a finished search.

@@ -172,7 +172,7 @@ TEST(Sweep, TheSmokeSearchReproducesVersion01Outputs) {
   reports::write_results_csv(o.out_dir / "results.jsonl", o.out_dir / "results.csv", dims);
   const std::string fixtures = std::string(GAITSWEEP_SOURCE_DIR) + "/tests/fixtures/v0.1/";
   EXPECT_EQ(slurp(o.out_dir / "results.csv"), slurp(fixtures + "smoke_results.csv"));
-  EXPECT_EQ(reports::search_summary(o.out_dir / "results.jsonl", spec.gaits),
+  EXPECT_EQ(reports::to_json(reports::search_summary(o.out_dir / "results.jsonl", spec.gaits)),
             nlohmann::json::parse(slurp(fixtures + "smoke_summary.json")));
 }
 

@@ -227,7 +227,7 @@ std::vector<double> fresh_objectives(const fs::path& dir, std::uint64_t point) {
 }
 
 nlohmann::json outputs(const fs::path& dir, const SearchSpec& spec) {
-  return reports::write_search_outputs(dir, outputs_spec(spec));
+  return reports::to_json(reports::write_search_outputs(dir, outputs_spec(spec)));
 }
 
 // Futility: two contenders 0.1 apart on paired runs that differ by +-3 would need thousands of replicates;

@@ -185,6 +185,37 @@ INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend, ::testing::Values(Backend::bull
                            return std::string(engine::name_of(i.param));
                          });
 
+// The checks every backend shares (PhysicsWorld::step): a non-finite command fails before any step, naming
+// the motor and the time, and leaves the world as it was; a command beyond the limit is clipped.
+TEST_P(EveryBackend, ANonFiniteCommandFailsBeforeTheStepAndALargeOneIsClipped) {
+  const std::unique_ptr<PhysicsWorld> w = world();
+  const SimState before = w->state();
+  JointVector tau = JointVector::Zero();
+  tau[3] = std::nan("");
+  const std::optional<SimFailure> f = w->step(tau);
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->reason, "non-finite torque command on motor 3 at t = 0 s");
+  EXPECT_EQ(w->state().t, before.t);
+  EXPECT_EQ(w->state().q, before.q);
+  tau[3] = 1e6;
+  ASSERT_FALSE(w->step(tau).has_value());
+  EXPECT_DOUBLE_EQ(w->state().tau[3], w->config().torque_limit);
+  EXPECT_DOUBLE_EQ(w->state().tau[0], 0.0);
+}
+
+// A state that is not a number, or a trunk faster than 50 m/s, is a blow-up, named with its time.
+TEST(CheckState, NamesWhatIsNotANumberAndABlowUp) {
+  SimState s;
+  s.t = 0.25;
+  EXPECT_FALSE(check_state(s).has_value());
+  s.v_world = Eigen::Vector3d(60, 0, 0);
+  EXPECT_EQ(check_state(s)->reason, "simulation blew up (trunk speed above 50 m/s) at t = 0.25 s");
+  s.qd[5] = std::nan("");
+  EXPECT_EQ(check_state(s)->reason, "non-finite joint velocity at t = 0.25 s");
+  s.q[0] = INFINITY;
+  EXPECT_EQ(check_state(s)->reason, "non-finite joint angle at t = 0.25 s");
+}
+
 TEST(WorldFactory, ASnapshotOfAnotherBackendIsRefused) {
   if (!backend_available(Backend::mujoco)) GTEST_SKIP() << "mujoco is not built in";
   const std::unique_ptr<PhysicsWorld> b = make_world(Backend::bullet, model(), {});
