@@ -64,35 +64,6 @@ void check_files(const BenchOptions& o) {
     engine::require_output_folder(o.out, "--out");
 }
 
-// The peers' picks scored as ours are (search::truth_at_pick: at least 64 runs of the truth at each pick),
-// their regrets and per-sampler medians recomputed from those; each run keeps the pick's runs.
-void score_peer_picks(nlohmann::json& rows, const sim::A1Model& model, const std::string& space,
-                      const nlohmann::json& truth, double true_best, int threads,
-                      const std::filesystem::path& scratch) {
-  std::map<std::string, std::vector<double>> regrets, scores;
-  for (nlohmann::json& run : rows["runs"]) {
-    if (!run.contains("top5") || run["top5"].empty()) continue;
-    const search::PickTruth t =
-        search::truth_at_pick(model, space, truth, run["top5"][0].get<std::string>(), threads, scratch);
-    run["true_score"] = t.mean;
-    run["regret"] = (true_best - t.mean) / true_best;
-    run["pick_truth_runs"] = t.runs;
-    regrets[run["strategy"].get<std::string>()].push_back(run["regret"].get<double>());
-    scores[run["strategy"].get<std::string>()].push_back(t.mean);
-  }
-  auto median = [](std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    const std::size_t n = v.size();
-    return n == 0 ? 0.0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-  };
-  for (nlohmann::json& s : rows["strategies"]) {
-    const std::string name = s["strategy"].get<std::string>();
-    if (!regrets.count(name)) continue;
-    s["median_regret"] = median(regrets[name]);
-    s["median_true_score"] = median(scores[name]);
-  }
-}
-
 // What the suites of one bench share: the options, the model, the thread count, the baseline to compare with,
 // and what they add up: the JSON report and the pass/fail checks.
 struct BenchRun {
@@ -102,7 +73,7 @@ struct BenchRun {
   int threads = 1;
   double tol = 0;  ///< --tolerance as a fraction
   FILE* text = stdout;
-  nlohmann::json baseline;
+  engine::BenchBaseline baseline;
   nlohmann::json report;
   std::vector<engine::BenchCheck> checks;
 };
@@ -117,34 +88,30 @@ int regenerate_truth(const BenchOptions& o) {
       search::compute_search_truth(model, o.space, 16, hard ? 10 : 0, hard ? 176 : 0, hard ? 0.03 : 0.0,
                                    o.threads, std::filesystem::path(o.out) / ("truth-runs-" + o.space));
   engine::write_file(o.regenerate_truth, truth.dump(1) + '\n');
+  const search::TruthSummary t = search::summarise_truth(truth);
   std::printf("wrote %s: %zu points x 16 replicates%s in %.0f s; true best %.2f at %s\n",
-              o.regenerate_truth.c_str(), truth["points"].size(),
+              o.regenerate_truth.c_str(), t.points,
               hard ? " (the top 10 with 176 more, then 176 more at a time to a 3 % standard error)" : "",
-              truth["wall_seconds"].get<double>(), truth["best"].get<double>(),
-              truth["best_point"].get<std::string>().c_str());
+              t.wall_seconds, t.best, t.best_point.c_str());
   return kExitOk;
 }
 
 // --compare FILE, checked for what the selected suites compare.
-nlohmann::json read_baseline(const BenchOptions& o, BenchSuite suite) {
-  if (o.compare_file.empty()) return nullptr;
-  nlohmann::json baseline =
-      engine::parse_json_input(engine::read_file(o.compare_file, "--compare"), o.compare_file);
-  if (!baseline.is_object()) throw engine::ConfigError(o.compare_file + ": not a gaitsweep bench JSON file");
+engine::BenchBaseline read_baseline(const BenchOptions& o, BenchSuite suite) {
+  if (o.compare_file.empty()) return {};
+  const engine::BenchBaseline b = engine::read_bench_baseline(
+      engine::parse_json_input(engine::read_file(o.compare_file, "--compare"), o.compare_file),
+      o.compare_file);
   const bool gaits_only = suite == BenchSuite::gaits;
-  if (!gaits_only && (!baseline.contains("figures") || !baseline["figures"].is_object()))
+  if (!gaits_only && !b.has_figures)
     throw engine::ConfigError(o.compare_file +
                               ": figures is missing or not an object; expected the file of "
                               "`gaitsweep bench --json FILE`");
-  if (gaits_only && (!baseline.contains("gait_checks") || !baseline["gait_checks"].is_array()))
+  if (gaits_only && !b.has_gait_checks)
     throw engine::ConfigError(o.compare_file +
                               ": gait_checks is missing; --suite gaits compares with the file of a bench "
                               "that ran the gait checks (`gaitsweep bench --suite gaits --json FILE`)");
-  const nlohmann::json figures = baseline.value("figures", nlohmann::json::object());
-  for (const auto& [name, f] : figures.items())
-    if (!f.is_object() || !f.contains("median") || !f["median"].is_number())
-      throw engine::ConfigError(o.compare_file + ": figures." + name + ".median is missing or not a number");
-  return baseline;
+  return b;
 }
 
 // --suite search: the strategies on a space with a shipped truth, Optuna's samplers beside them.
@@ -159,8 +126,7 @@ void search_suite(BenchRun& run) {
       model, o.space, truth, o.seeds, threads, std::filesystem::path(o.out) / "search-runs",
       search::BenchSelection{.strategies = o.strategies});
   std::fprintf(text, "search strategies on the %s space (%s); true best %.2f at %s\n", o.space.c_str(),
-               search::search_bench_space(o.space)["description"].get<std::string>().c_str(), r.true_best,
-               r.true_best_point.c_str());
+               r.description.c_str(), r.true_best, r.true_best_point.c_str());
   std::fprintf(text, "%-36s %9s %9s %11s %8s %13s %11s %8s\n", "strategy", "cost [%]", "regret", "true score",
                "top-5", "claimed/true", "within 2se", "2 seeds");
   for (const search::StrategySummary& s : r.summaries)
@@ -170,19 +136,17 @@ void search_suite(BenchRun& run) {
   // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
   // budget before falls cut runs short).
   const bool peers = o.strategies.empty() || o.strategies.find("optuna") != std::string::npos;
-  auto optuna = peers
-                    ? run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds,
-                                      static_cast<int>(truth["points"].size()), threads,
-                                      std::filesystem::path(o.out) / ("optuna-runs-" + o.space))
-                    : std::variant<nlohmann::json, std::string>(std::string("not selected by --strategies"));
-  if (auto* rows = std::get_if<nlohmann::json>(&optuna)) {
-    score_peer_picks(*rows, model, o.space, truth, r.true_best, threads,
-                     std::filesystem::path(o.out) / "search-runs");
-    for (const nlohmann::json& s : (*rows)["strategies"])
-      std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5\n",
-                   (s["strategy"].get<std::string>() + " (1 run/trial)").c_str(),
-                   s["cost_pct_of_replicated_grid"].get<double>(), 100 * s["median_regret"].get<double>(),
-                   s["median_true_score"].get<double>(), s["top5_overlap_of_two_seeds"].get<int>());
+  auto optuna =
+      peers ? run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds, static_cast<int>(r.points),
+                              threads, std::filesystem::path(o.out) / ("optuna-runs-" + o.space))
+            : std::variant<search::PeerResult, std::string>(std::string("not selected by --strategies"));
+  if (auto* rows = std::get_if<search::PeerResult>(&optuna)) {
+    search::score_peer_picks(*rows, model, o.space, truth, r.true_best, threads,
+                             std::filesystem::path(o.out) / "search-runs");
+    for (const search::PeerSummary& s : rows->strategies)
+      std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6llu/5\n", (s.strategy + " (1 run/trial)").c_str(),
+                   s.cost_pct, 100 * s.median_regret, s.median_true_score,
+                   static_cast<unsigned long long>(s.top5_overlap));
   } else {
     std::fprintf(text, "(no Optuna rows: %s)\n", std::get<std::string>(optuna).c_str());
   }
@@ -198,7 +162,8 @@ void search_suite(BenchRun& run) {
   std::fprintf(text, "wrote %s.png and .svg\n",
                (std::filesystem::path(o.out) / "search_convergence").string().c_str());
   report["search"] = search::to_json(r);
-  if (const auto* rows = std::get_if<nlohmann::json>(&optuna)) report["search"]["optuna"] = *rows;
+  if (const auto* rows = std::get_if<search::PeerResult>(&optuna))
+    report["search"]["optuna"] = search::to_json(*rows);
 }
 
 // The throughput figures (and their comparison with the baseline's), and the self-collision analysis.
@@ -208,7 +173,7 @@ void throughput_suite(BenchRun& run) {
   const int threads = run.threads;
   const sim::A1Model& model = run.model;
   nlohmann::json& report = run.report;
-  const nlohmann::json& baseline = run.baseline;
+  const engine::BenchBaseline& baseline = run.baseline;
   const double tol = run.tol;
   std::vector<engine::BenchCheck>& checks = run.checks;
   std::fprintf(text, "%-40s %12s %12s %12s  %s\n", "throughput (one process, compare as ratios)", "median",
@@ -246,21 +211,16 @@ void gait_suite(BenchRun& run, const nlohmann::json& expectations) {
   const int threads = run.threads;
   const sim::A1Model& model = run.model;
   nlohmann::json& report = run.report;
-  const nlohmann::json& baseline = run.baseline;
+  const engine::BenchBaseline& baseline = run.baseline;
   std::vector<engine::BenchCheck>& checks = run.checks;
   std::fprintf(text, "\n%-28s %10s %20s  %s\n", "gait check", "value", "band", "result");
   nlohmann::json gait_json = nlohmann::json::array();
   int compared = 0;
-  const nlohmann::json baseline_checks = baseline.is_object() && baseline.contains("gait_checks")
-                                             ? baseline["gait_checks"]
-                                             : nlohmann::json::array();
   for (const engine::GaitCheck& g :
        engine::run_gait_checks(model, expectations, threads, o.compare_file.empty() ? 0.0 : tol)) {
     // Against the baseline's value of the same check, when it has one (the runs are deterministic).
-    for (const nlohmann::json& b : baseline_checks) {
-      if (!b.is_object() || b.value("name", "") != g.name || !b.contains("value") || !b["value"].is_number())
-        continue;
-      const double base = b["value"].get<double>();
+    for (const auto& [name, base] : baseline.gait_values) {
+      if (name != g.name) continue;
       const bool same = std::abs(g.value - base) <= tol * std::abs(base) + 1e-12;
       char m[256];
       std::snprintf(m, sizeof m, "%s = %.4g against a baseline of %.4g (tolerance %.0f %%)", g.name.c_str(),
@@ -350,7 +310,7 @@ int execute(const BenchOptions& o) {
   if (!(o.tolerance >= 0 && o.tolerance < 100))
     throw engine::ConfigError("--tolerance " + std::to_string(o.tolerance) +
                               " is out of range; expected 0 <= PCT < 100");
-  nlohmann::json baseline = read_baseline(o, suite);
+  engine::BenchBaseline baseline = read_baseline(o, suite);
   nlohmann::json expectations = engine::default_gait_expectations();
   if (!o.expectations_file.empty())
     expectations = engine::parse_json_input(engine::read_file(o.expectations_file, "--expectations"),

@@ -55,9 +55,10 @@ int run_python(const std::string& path, std::vector<std::string> args, bool quie
 
 }  // namespace
 
-std::variant<nlohmann::json, std::string> run_optuna_peer(const nlohmann::json& space,
-                                                          const nlohmann::json& truth, int seeds, int trials,
-                                                          int threads, const std::filesystem::path& scratch) {
+std::variant<search::PeerResult, std::string> run_optuna_peer(const nlohmann::json& space,
+                                                              const nlohmann::json& truth, int seeds,
+                                                              int trials, int threads,
+                                                              const std::filesystem::path& scratch) {
   const std::string path = package_path();
   if (path.empty()) return std::string("this gaitsweep was built without its Python module (python/)");
   if (run_python(path, {"-c", "import gaitsweep, optuna"}, true) != 0)
@@ -76,7 +77,9 @@ std::variant<nlohmann::json, std::string> run_optuna_peer(const nlohmann::json& 
   const int code = run_python(
       path, {"-m", "gaitsweep.optuna_bench", "--input", input.string(), "--output", output.string()}, false);
   if (code != 0) return "python3 -m gaitsweep.optuna_bench exited with " + std::to_string(code);
-  return engine::parse_json_input(engine::read_file(output, "the Optuna results"), output.string());
+  return search::peer_result_from_json(
+      engine::parse_json_input(engine::read_file(output, "the Optuna results"), output.string()),
+      output.string());
 }
 
 }  // namespace gaitsweep::cli

@@ -10,12 +10,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "search/bench/peer_result.hpp"
+
 namespace gaitsweep::cli {
 
-/// {"strategies": [...summaries...], "runs": [...]} as optuna_bench.py writes it, or why it could not run.
-[[nodiscard]] std::variant<nlohmann::json, std::string> run_optuna_peer(const nlohmann::json& space,
-                                                                        const nlohmann::json& truth,
-                                                                        int seeds, int trials, int threads,
-                                                                        const std::filesystem::path& scratch);
+/// The rows optuna_bench.py writes, read and checked (search/bench/peer_result.hpp), or why it could not run.
+[[nodiscard]] std::variant<search::PeerResult, std::string> run_optuna_peer(
+    const nlohmann::json& space, const nlohmann::json& truth, int seeds, int trials, int threads,
+    const std::filesystem::path& scratch);
 
 }  // namespace gaitsweep::cli

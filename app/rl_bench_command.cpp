@@ -11,10 +11,10 @@
 #include "app/commands.hpp"
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
+#include "gaits/random.hpp"
+#include "rl/a1_vector_env.hpp"
 #include "rl/learn/policy.hpp"
 #include "rl/learn/ppo.hpp"
-#include "rl/vec_env.hpp"
-#include "gaits/random.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -49,7 +49,7 @@ struct Throughput {
 };
 
 Throughput measure(const sim::A1Model& model, int threads, bool quick, const std::filesystem::path& dir) {
-  rl::VecEnv envs(model, rl::task_defaults(rl::Task::straight), 4, 1, threads);
+  rl::A1VectorEnv envs(model, rl::task_defaults(rl::Task::straight), 4, 1, threads);
   rl::PpoConfig c;
   c.n_steps = 4 * (quick ? 256 : 1024);
   rl::TrainRun run;
@@ -93,7 +93,7 @@ int rl_bench(const RlBenchOptions& o) {
     const long learn_steps = check.steps;
     const double min_forward = check.min_forward;
     const rl::EnvConfig straight = rl::task_defaults(rl::Task::straight);
-    rl::VecEnv envs(model, straight, 4, 1, all);
+    rl::A1VectorEnv envs(model, straight, 4, 1, all);
     rl::TrainRun run;
     run.total_steps = learn_steps;
     run.seed = 1;
@@ -109,9 +109,9 @@ int rl_bench(const RlBenchOptions& o) {
     (void)rl::train_ppo(envs, rl::PpoConfig{}, run);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rl::A1Env env(model, straight);
-    const rl::PlayedEpisode e = rl::play_episode(
-        rl::load_ppo_policy(run.checkpoint, env.observation_size(), rl::kActionSize), env,
-        gaits::derive_seed(1, 0xE7A1));
+    const rl::PlayedEpisode e =
+        rl::play_episode(rl::load_ppo_policy(run.checkpoint, env.observation_size(), rl::kActionSize), env,
+                         gaits::derive_seed(1, 0xE7A1));
     const bool pass = !e.end.fell && e.end.metrics.displacement_x >= min_forward;
     std::printf(
         "rl: learning check after %ld steps (%.0f s): %s, %.3f m forward in 10 s (expected >= %.2f m, "

@@ -19,10 +19,10 @@
 #include "engine/folder_lock.hpp"
 #include "engine/json_input.hpp"
 #include "reports/training_curves.hpp"
+#include "rl/a1_vector_env.hpp"
 #include "rl/learn/ppo.hpp"
 #include "rl/learn/sac.hpp"
 #include "rl/learn/training_setup.hpp"
-#include "rl/vec_env.hpp"
 
 namespace gaitsweep::cli {
 namespace {
@@ -206,7 +206,7 @@ int train(const TrainOptions& o) {
     std::fprintf(stderr, "train: resuming from the checkpoint of iteration %ld\n", done);
 
   const sim::A1Model model = sim::default_a1_model();
-  rl::VecEnv envs(model, env, o.envs, o.seed, o.threads);
+  rl::A1VectorEnv envs(model, env, o.envs, o.seed, o.threads);
   bool need_header = !std::filesystem::exists(curves);
   std::ofstream curves_out(curves, std::ios::app | std::ios::binary);
   const long per_iteration =

@@ -58,7 +58,7 @@ std::size_t ContinuationStore::size() const {
 
 RunResult run_continuing(const sim::A1Model& model, const Scenario& s, WorldCache& cache,
                          ContinuationStore& store) {
-  Rollout rollout(model, s, scenario_control(s), nullptr, &cache);
+  Rollout rollout(model, s, make_cpg_control(s), nullptr, &cache);
   std::optional<RolloutState> from;
   if (const std::optional<std::string> key = continued_key(s)) from = store.take(*key);
   const long continued = from ? from->k : 0;

@@ -6,7 +6,7 @@
 #include "gaits/random.hpp"
 
 namespace gaitsweep::engine {
-gaits::CpgController scenario_controller(const Scenario& s) {
+gaits::CpgController start_cpg(const Scenario& s) {
   const gaits::GaitParams& p = s.params;
   const std::uint64_t start = s.replicate == 0
                                   ? gaits::derive_seed(s.seed, 0)
@@ -15,7 +15,7 @@ gaits::CpgController scenario_controller(const Scenario& s) {
 }
 
 CpgControl::CpgControl(const Scenario& scenario)
-    : cpg_(scenario_controller(validated(scenario))), schedule_(scenario.schedule), dt_(scenario.dt) {
+    : cpg_(start_cpg(validated(scenario))), schedule_(scenario.schedule), dt_(scenario.dt) {
   if (!schedule_.empty()) cpg_.set_params(schedule_.segments[0].params);
 }
 
@@ -69,7 +69,7 @@ void CpgControl::append_trace(std::string& row) const {
   }
 }
 
-std::unique_ptr<Controller> scenario_control(const Scenario& scenario) {
+std::unique_ptr<Controller> make_cpg_control(const Scenario& scenario) {
   return std::make_unique<CpgControl>(scenario);
 }
 

@@ -15,11 +15,11 @@ namespace gaitsweep::engine {
 
 /// The scenario's CPG at t = 0: amplitudes drawn from derive_seed(seed, 0) (another stream per replicate)
 /// within [r0_min, r0_max), phases on row 0 of phi. Every loop that drives a scenario starts here.
-[[nodiscard]] gaits::CpgController scenario_controller(const Scenario& scenario);
+[[nodiscard]] gaits::CpgController start_cpg(const Scenario& scenario);
 
 class CpgControl final : public Controller {
  public:
-  /// Validates the scenario (ConfigError), then starts its CPG (scenario_controller).
+  /// Validates the scenario (ConfigError), then starts its CPG (start_cpg).
   explicit CpgControl(const Scenario& scenario);
 
   /// With a schedule, first moves the CPG's parameters to the schedule's at this step's time.
@@ -45,6 +45,6 @@ class CpgControl final : public Controller {
 };
 
 /// The scenario's own controller: its CPG.
-[[nodiscard]] std::unique_ptr<Controller> scenario_control(const Scenario& scenario);
+[[nodiscard]] std::unique_ptr<Controller> make_cpg_control(const Scenario& scenario);
 
 }  // namespace gaitsweep::engine

@@ -4,7 +4,7 @@
 // Rollout; a pruner reads the metrics so far at any step. The controller is any engine::Controller (the
 // CPG of engine/cpg_control.hpp, a policy's tracker of rl/policy_control.hpp).
 //
-//   Rollout r(model, scenario, scenario_control(scenario));
+//   Rollout r(model, scenario, make_cpg_control(scenario));
 //   r.start();                      // build -> settle 1 s -> t = 0
 //   while (!r.finished()) r.step();  // sense -> controller -> clip -> step -> measure
 //   RunResult result = r.metrics();

@@ -1,9 +1,12 @@
 #pragma once
 // The job scheduler: fans runs over a fixed number of threads (a oneTBB task_arena, so the cap holds for this
-// sweep only, with no global state). Each run gets its world inside its task; nothing mutable is shared
-// between threads. Each thread keeps its settled worlds (WorldCache) for the scheduler's lifetime, so batch
-// after batch (and chunk after chunk on an MPI worker) starts from a snapshot instead of settling again; a
-// reused world runs bit for bit like a fresh one.
+// sweep only, with no global state). Each run gets its world inside its task. What the threads share is named
+// and owned here: the continuation store (the end states a run leaves for its survivor on the next rung,
+// engine/continuation_store.hpp: locked, each entry taken once), and through the model the self-collision
+// verdicts its worlds judge (sim/self_collision.hpp: atomics, one proof at a time under its lock, verdicts
+// that do not depend on the order). Each thread keeps its settled worlds (WorldCache) for the scheduler's
+// lifetime, so batch after batch (and chunk after chunk on an MPI worker) starts from a snapshot instead of
+// settling again; a reused world runs bit for bit like a fresh one.
 
 #include <atomic>
 #include <functional>

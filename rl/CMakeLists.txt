@@ -8,7 +8,7 @@ add_library(gaitsweep_rl
   action_space.cpp
   env_config.cpp
   a1_env.cpp
-  vec_env.cpp
+  a1_vector_env.cpp
   learn/advantage.cpp
   learn/learner_settings.cpp
   learn/play_episode.cpp)

@@ -1,8 +1,8 @@
 #pragma once
 // What a learner steps: N environments at once, row i of every matrix being environment i. The A1's is
-// VecEnv (rl/vec_env.hpp); a test can write a tiny one (a point mass) to check that a learner learns.
-// An environment whose episode ended is reset at once; its episode counters let a checkpoint restore where
-// the episodes' seeds stand.
+// A1VectorEnv (rl/a1_vector_env.hpp); a test can write a tiny one (a point mass) to check that a learner
+// learns. An environment whose episode ended is reset at once; its episode counters let a checkpoint restore
+// where the episodes' seeds stand.
 
 #include <cstdint>
 #include <optional>

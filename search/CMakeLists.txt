@@ -7,7 +7,8 @@ gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp ga
 gaitsweep_embed_files(${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp gaitsweep::search
                       embedded_search_bench_files ${CMAKE_CURRENT_SOURCE_DIR}/bench/pace_both_truth.json
                       ${CMAKE_CURRENT_SOURCE_DIR}/bench/trot_both_hard_truth.json
-                      ${CMAKE_CURRENT_SOURCE_DIR}/bench/bound_both_truth.json)
+                      ${CMAKE_CURRENT_SOURCE_DIR}/bench/bound_both_truth.json
+                      ${CMAKE_CURRENT_SOURCE_DIR}/bench/bound_both_interior_truth.json)
 
 add_library(gaitsweep_search
   dimension.cpp
@@ -37,6 +38,7 @@ add_library(gaitsweep_search
   baselines.cpp
   envelope.cpp
   bench/search_bench.cpp
+  bench/peer_result.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)
 target_include_directories(gaitsweep_search PUBLIC ${GAITSWEEP_SOURCE_DIR})

@@ -98,16 +98,41 @@ nlohmann::json figures_json(const std::vector<BenchFigure>& figures) {
   return j;
 }
 
+BenchBaseline read_bench_baseline(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw ConfigError(where + ": not a gaitsweep bench JSON file");
+  BenchBaseline b;
+  if (j.contains("figures")) {
+    const nlohmann::json& figures = j.at("figures");
+    if (!figures.is_object())
+      throw ConfigError(where +
+                        ": figures is missing or not an object; expected the file of "
+                        "`gaitsweep bench --json FILE`");
+    b.has_figures = true;
+    for (const auto& [name, f] : figures.items()) {
+      if (!f.is_object() || !f.contains("median") || !f.at("median").is_number())
+        throw ConfigError(where + ": figures." + name + ".median is missing or not a number");
+      b.figure_medians[name] = f.at("median").get<double>();
+    }
+  }
+  if (j.contains("gait_checks")) {
+    const nlohmann::json& checks = j.at("gait_checks");
+    if (!checks.is_array()) throw ConfigError(where + ": gait_checks is not an array");
+    b.has_gait_checks = true;
+    for (const nlohmann::json& c : checks)
+      if (c.is_object() && c.contains("name") && c.at("name").is_string() && c.contains("value") &&
+          c.at("value").is_number())
+        b.gait_values.emplace_back(c.at("name").get<std::string>(), c.at("value").get<double>());
+  }
+  return b;
+}
+
 std::vector<BenchCheck> compare_with_baseline(const std::vector<BenchFigure>& figures,
-                                              const nlohmann::json& baseline, double tolerance) {
+                                              const BenchBaseline& baseline, double tolerance) {
   std::vector<BenchCheck> checks;
-  if (!baseline.is_object() || !baseline.contains("figures")) return checks;
   for (const BenchFigure& f : figures) {
-    if (!baseline["figures"].contains(f.name)) continue;
-    const nlohmann::json& b = baseline["figures"][f.name];
-    if (!b.is_object() || !b.contains("median") || !b["median"].is_number())
-      throw ConfigError("--compare: figures." + f.name + ".median is missing or not a number");
-    const double base = b["median"].get<double>();
+    const auto it = baseline.figure_medians.find(f.name);
+    if (it == baseline.figure_medians.end()) continue;
+    const double base = it->second;
     BenchCheck c{"throughput", f.name, "", true};
     c.passed =
         f.higher_is_better ? f.median() >= base * (1 - tolerance) : f.median() <= base * (1 + tolerance);

@@ -2,7 +2,9 @@
 // `gaitsweep bench` as functions: the throughput figures, their comparison with a baseline, and the
 // side-by-side comparison of two physics backends. The command only parses and prints.
 
+#include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -36,10 +38,20 @@ struct BenchCheck {
 /// samples}}).
 [[nodiscard]] nlohmann::json figures_json(const std::vector<BenchFigure>& figures);
 
-/// One check per figure that the baseline (a previous `bench --json`) also has: a drop beyond `tolerance`
-/// (a fraction) fails.
+/// A previous `bench --json` file, read for comparison: each figure's median and each gait check's value.
+struct BenchBaseline {
+  bool has_figures = false;      ///< the file has a "figures" object
+  bool has_gait_checks = false;  ///< the file has a "gait_checks" array
+  std::map<std::string, double> figure_medians;
+  std::vector<std::pair<std::string, double>> gait_values;  ///< (name, value), entries without either skipped
+};
+/// Throws ConfigError naming `where` and the field when the file is no bench JSON object, when "figures" is
+/// not an object or a figure's median not a number, or when "gait_checks" is not an array.
+[[nodiscard]] BenchBaseline read_bench_baseline(const nlohmann::json& j, const std::string& where);
+
+/// One check per figure that the baseline also has: a drop beyond `tolerance` (a fraction) fails.
 [[nodiscard]] std::vector<BenchCheck> compare_with_baseline(const std::vector<BenchFigure>& figures,
-                                                            const nlohmann::json& baseline, double tolerance);
+                                                            const BenchBaseline& baseline, double tolerance);
 
 /// The same model and trot scenario on the default backend and on `peer`: each figure the median of
 /// `repetitions` taken in turns (1 with --quick, else 5).

@@ -46,7 +46,7 @@ TrotTiming trot_run_vs_replay(const sim::A1Model& model, const sim::SolverSettin
   std::vector<sim::JointVector> torques;
   TrotTiming t;
   {
-    Rollout r(model, s, wc, scenario_control(s));
+    Rollout r(model, s, wc, make_cpg_control(s));
     torques.reserve(static_cast<std::size_t>(r.steps_total()));
     r.start();
     const auto t0 = Clock::now();

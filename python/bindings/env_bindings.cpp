@@ -1,5 +1,5 @@
 // gaitsweep.Env and gaitsweep.VecEnv: the learning environment of `gaitsweep train` (rl/a1_env.hpp,
-// rl/vec_env.hpp) on NumPy arrays, with the Gymnasium step convention
+// rl/a1_vector_env.hpp) on NumPy arrays, with the Gymnasium step convention
 // (obs, reward, terminated, truncated, info).
 
 #include <map>
@@ -17,12 +17,12 @@
 #include "bindings.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
-#include "rl/a1_env.hpp"
-#include "rl/env_config.hpp"
-#include "rl/observation.hpp"
-#include "rl/vec_env.hpp"
 #include "engine/run_result_json.hpp"
 #include "gaits/random.hpp"
+#include "rl/a1_env.hpp"
+#include "rl/a1_vector_env.hpp"
+#include "rl/env_config.hpp"
+#include "rl/observation.hpp"
 #include "sim/a1_model.hpp"
 
 namespace gaitsweep::python {
@@ -33,7 +33,7 @@ using rl::RowMatrix;
 namespace {
 
 rl::EnvConfig config_from(const std::string& task, const std::optional<std::string>& observation,
-                                  const std::optional<std::string>& action, const py::kwargs& fields) {
+                          const std::optional<std::string>& action, const py::kwargs& fields) {
   std::map<std::string, rl::Setting> values;
   for (const auto& [key, value] : fields) {
     const std::string k = py::str(key);
@@ -138,7 +138,7 @@ class VecEnv {
     require_threads(threads);
     const rl::EnvConfig config = config_from(task, observation, action, fields);
     model_ = std::make_unique<sim::A1Model>(sim::default_a1_model());
-    envs_ = std::make_unique<rl::VecEnv>(*model_, config, n, seed, threads);
+    envs_ = std::make_unique<rl::A1VectorEnv>(*model_, config, n, seed, threads);
   }
 
   RowMatrix reset() {
@@ -182,7 +182,7 @@ class VecEnv {
 
  private:
   std::unique_ptr<sim::A1Model> model_;
-  std::unique_ptr<rl::VecEnv> envs_;
+  std::unique_ptr<rl::A1VectorEnv> envs_;
   RowMatrix obs_;
   std::mutex busy_;
 };

@@ -57,7 +57,7 @@ struct TrainingMemory {
   double buffer = 0;        ///< [bytes] PPO's rollout of n_steps samples, or SAC's replay buffer
   [[nodiscard]] double total() const { return environments + buffer; }
 };
-/// One A1 environment's share, measured: VecEnv(64) of the straight task grew the resident set by 476 MB
+/// One A1 environment's share, measured: A1VectorEnv(64) of the straight task grew the resident set by 476 MB
 /// (python/gaitsweep/bench.py's way of reading VmRSS; 7.4 MB each). The rough task's box field adds little.
 inline constexpr double kEnvironmentBytes = 7.5e6;
 [[nodiscard]] TrainingMemory training_memory(const TrainingSetup& u, int envs, long steps);

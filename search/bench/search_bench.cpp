@@ -167,6 +167,13 @@ nlohmann::json search_bench_space(const std::string& name) {
                             " is unknown; accepted: easy | hard | bound | interior");
 }
 
+TruthSummary summarise_truth(const nlohmann::json& truth) {
+  return {.points = truth.at("points").size(),
+          .best = truth.at("best").get<double>(),
+          .wall_seconds = truth.value("wall_seconds", 0.0),
+          .best_point = truth.at("best_point").get<std::string>()};
+}
+
 nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
                                     std::uint64_t replicates, std::size_t top, std::uint64_t top_replicates,
                                     double top_std_error, int threads, const std::filesystem::path& scratch) {
@@ -426,6 +433,8 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
   const std::map<std::string, TruthPoint> shipped = known;
   SearchBenchResult out;
   out.space = space;
+  out.description = search_bench_space(space)["description"].get<std::string>();
+  out.points = known.size();
   const double duration = search_bench_space(space)["base"]["duration"].get<double>();
   out.replicated_grid_seconds = static_cast<double>(known.size()) * 16 * duration;
   engine::LocalExecutor executor(model, threads);

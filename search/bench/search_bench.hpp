@@ -1,6 +1,6 @@
 #pragma once
 // `gaitsweep bench --suite search`: how well each search strategy finds the best point of a space whose
-// ground truth is known, on two spaces.
+// ground truth is known, on four spaces.
 //  - easy: pace with both trackers (joint + Cartesian PD, the seed grid's controller), 5 s runs, a 3 x 3 x 3
 //    sub-grid of the seed's ranges of g_c, h and d_step; its truth (every point over 16 independent CPG
 //    starts, standard error below 1 % of the score) ships in search/bench/pace_both_truth.json. Even the
@@ -9,7 +9,11 @@
 //    alpha; a point's runs spread by tens of objective units, many points lie near the best. Its truth
 //    (16 CPG starts per point, then 176 more for the top 10 by pooled mean) ships in
 //    search/bench/trot_both_hard_truth.json.
-// `--regenerate-truth FILE [--space hard]` recomputes a truth. Every strategy runs under several seeds; per
+//  - bound: bound with both trackers, 10 s runs, 243 points of the same five ranges; its best lies on faces
+//    (search/bench/bound_both_truth.json).
+//  - interior: bound with both trackers, 10 s runs, 175 points of g_c, h and d_step past the seed's ranges to
+//    the leg's reach; its best lies inside every range (search/bench/bound_both_interior_truth.json).
+// `--regenerate-truth FILE [--space NAME]` recomputes a truth. Every strategy runs under several seeds; per
 // strategy, as the search ends and (for a validated one) after its validation stage: simulated seconds (as %
 // of the 16-replicate grid's), the true score of the candidate it reports and its regret against the true
 // best, the score it claims against the true one, and whether two seeds' picks are both near the top.
@@ -25,7 +29,7 @@
 
 namespace gaitsweep::search {
 
-/// The benchmark spaces' names: "easy", "hard".
+/// The benchmark spaces' names: "easy", "hard", "bound", "interior".
 [[nodiscard]] std::vector<std::string> search_bench_space_names();
 /// A benchmark space as a search specification (without a strategy). Throws ConfigError for an unknown name.
 [[nodiscard]] nlohmann::json search_bench_space(const std::string& name = "easy");
@@ -41,6 +45,14 @@ namespace gaitsweep::search {
                                                   std::uint64_t replicates, std::size_t top,
                                                   std::uint64_t top_replicates, double top_std_error,
                                                   int threads, const std::filesystem::path& scratch);
+
+/// What a truth file says in one line: its points, its best and where, and how long it took to compute.
+struct TruthSummary {
+  std::size_t points = 0;
+  double best = 0, wall_seconds = 0;
+  std::string best_point;  ///< the point's JSON text
+};
+[[nodiscard]] TruthSummary summarise_truth(const nlohmann::json& truth);
 
 /// The shipped truth of a space (search/bench/*_truth.json).
 [[nodiscard]] nlohmann::json shipped_search_truth(const std::string& space = "easy");
@@ -76,6 +88,8 @@ struct SearchBenchResult {
   double true_best = 0;
   std::string true_best_point;
   std::string space;
+  std::string description;             ///< the space's, as search_bench_space gives it
+  std::size_t points = 0;              ///< of the space (its truth's)
   double replicated_grid_seconds = 0;  ///< points x 16 replicates x the duration
   std::vector<StrategyRun> runs;
   std::vector<StrategySummary> summaries;

@@ -10,13 +10,13 @@
 #include "engine/cpg_control.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/presets.hpp"
-#include "rl/policy_control.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_json.hpp"
 #include "engine/trace.hpp"
 #include "engine/world_cache.hpp"
 #include "gaits/leg_kinematics.hpp"
+#include "rl/policy_control.hpp"
 #include "sim/model_error.hpp"
 
 namespace gaitsweep::engine {
@@ -36,7 +36,7 @@ Scenario trot(double duration) {
 
 TEST(Rollout, SteppedByHandGivesRunScenariosResultExactly) {
   const Scenario s = trot(2.0);
-  Rollout r(model(), s, scenario_control(s));
+  Rollout r(model(), s, make_cpg_control(s));
   EXPECT_EQ(r.steps_total(), 2000);
   r.start();
   while (!r.finished()) r.step();
@@ -46,8 +46,8 @@ TEST(Rollout, SteppedByHandGivesRunScenariosResultExactly) {
 TEST(Rollout, APolicyThatReplaysTheControllerGivesTheSameRun) {
   // The "policy" is a second copy of the scenario's controller, fed what the rollout sensed.
   const Scenario s = trot(1.0);
-  Rollout r(model(), s, scenario_control(s));
-  gaits::CpgController policy = scenario_controller(s);
+  Rollout r(model(), s, make_cpg_control(s));
+  gaits::CpgController policy = start_cpg(s);
   r.start();
   gaits::ControllerInput in;
   while (!r.finished()) {
@@ -64,7 +64,7 @@ TEST(Rollout, APolicyThatReplaysTheControllerGivesTheSameRun) {
 }
 
 TEST(Rollout, MetricsSoFarGrowWithTheRun) {
-  Rollout r(model(), trot(3.0), scenario_control(trot(3.0)));
+  Rollout r(model(), trot(3.0), make_cpg_control(trot(3.0)));
   r.start();
   std::vector<double> objective, distance;
   while (!r.finished()) {
@@ -86,7 +86,7 @@ TEST(Rollout, EachControllerOwnsItsTraceColumnsAndMetricTerms) {
   const Scenario s = trot(0.2);
   std::ostringstream cpg_csv, policy_csv;
   TraceWriter cpg_trace(cpg_csv), policy_trace(policy_csv);
-  Rollout cpg(model(), s, scenario_control(s), &cpg_trace);
+  Rollout cpg(model(), s, make_cpg_control(s), &cpg_trace);
   rl::ActionTargets stand;
   for (int leg = 0; leg < 4; ++leg)
     stand.p_desired[leg] = Eigen::Vector3d(0, 0.0838 * gaits::kSideSign[leg], -0.25);
@@ -110,7 +110,7 @@ TEST(Rollout, EachControllerOwnsItsTraceColumnsAndMetricTerms) {
 }
 
 TEST(Rollout, StepOutsideStartIsALogicError) {
-  Rollout r(model(), trot(0.01), scenario_control(trot(0.01)));
+  Rollout r(model(), trot(0.01), make_cpg_control(trot(0.01)));
   EXPECT_THROW(r.step(), std::logic_error);
   r.start();
   while (!r.finished()) r.step();
@@ -118,7 +118,7 @@ TEST(Rollout, StepOutsideStartIsALogicError) {
 }
 
 TEST(Rollout, ASimulationFailureEndsTheRunAsFailedWithItsReason) {
-  Rollout r(model(), trot(1.0), scenario_control(trot(1.0)));
+  Rollout r(model(), trot(1.0), make_cpg_control(trot(1.0)));
   r.start();
   for (int i = 0; i < 10; ++i) r.step();
   gaits::ControllerOutput broken = r.controller().output();
@@ -140,7 +140,7 @@ TEST(Rollout, APushMovesTheTrunkSidewaysOnceAndIsWrittenOnlyWhenGiven) {
   EXPECT_FALSE(to_json(s).contains("push"));  // no push: the scenario (and its run id) as before
   s.push = {6.0, 1.0, 0.05};                  // 6 N s towards +y at t = 1 s
   EXPECT_TRUE(to_json(s).contains("push"));
-  Rollout r(model(), s, scenario_control(s));
+  Rollout r(model(), s, make_cpg_control(s));
   r.start();
   double v_y_before = 0, v_y_after = 0;
   while (!r.finished()) {
@@ -160,7 +160,7 @@ TEST(Rollout, APushMovesTheTrunkSidewaysOnceAndIsWrittenOnlyWhenGiven) {
 TEST(Rollout, AnInvalidScenarioIsRefusedBeforeAnyWorldIsBuilt) {
   Scenario s = trot(1.0);
   s.payload_mass = 21.0;
-  EXPECT_THROW(Rollout(model(), s, scenario_control(s)), std::invalid_argument);
+  EXPECT_THROW(Rollout(model(), s, make_cpg_control(s)), std::invalid_argument);
 }
 
 TEST(Rollout, MujocoGivesACompleteRunWithTerrainAndPayload) {

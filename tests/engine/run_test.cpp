@@ -115,7 +115,7 @@ TEST(Run, AttitudeVmcLevelsATiltedTrunk) {
     p.cartesian_gains = gaits::simplified_cartesian_gains(1000, 40);
     p.k_att = k_att;
     p.r0_min = p.r0_max = 1.0;  // every oscillator on its limit cycle from the start
-    Rollout r(model(), s, wc, scenario_control(s));
+    Rollout r(model(), s, wc, make_cpg_control(s));
     r.start();
     while (!r.finished()) r.step();
     EXPECT_EQ(r.metrics().status, RunStatus::finished);
@@ -128,7 +128,7 @@ TEST(Run, AttitudeVmcLevelsATiltedTrunk) {
 
 // gaits/ FK of the simulated joint angles, placed with the simulated trunk pose, lands on the simulated feet.
 TEST(Run, GaitsKinematicsAgreeWithTheSimulatedFeet) {
-  Rollout r(model(), scenario("trot", 2.0), scenario_control(scenario("trot", 2.0)));
+  Rollout r(model(), scenario("trot", 2.0), make_cpg_control(scenario("trot", 2.0)));
   r.start();
   double worst = 0;
   while (!r.finished()) {

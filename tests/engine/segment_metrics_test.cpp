@@ -95,7 +95,7 @@ TEST(SegmentMetrics, ASegmentShorterThanAStepIsRefused) {
 
 // The largest step of any foot target, over the run, with the switch inside it.
 double largest_target_step(const Scenario& s) {
-  Rollout r(model(), s, scenario_control(s));
+  Rollout r(model(), s, make_cpg_control(s));
   r.start();
   double largest = 0;
   gaits::PerLeg<Eigen::Vector3d> last{};

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/fall_rules.hpp"
-#include "rl/vec_env.hpp"
+#include "rl/a1_vector_env.hpp"
 #include "sim/a1_model.hpp"
 
 namespace gaitsweep::rl {
@@ -175,10 +175,10 @@ TEST(A1Env, NoiseHasItsSigmaAndAnEpisodeRepeatsForItsSeed) {
 }
 
 // N environments on one or two threads: the same numbers, through truncations and resets.
-TEST(VecEnv, TheThreadCountChangesNothing) {
+TEST(A1VectorEnv, TheThreadCountChangesNothing) {
   EnvConfig c = task_defaults(Task::rough);
   c.episode_length = 0.3;
-  VecEnv one(model(), c, 3, 11, 1), two(model(), c, 3, 11, 2);
+  A1VectorEnv one(model(), c, 3, 11, 1), two(model(), c, 3, 11, 2);
   RowMatrix o1, o2;
   one.reset_all(o1);
   two.reset_all(o2);

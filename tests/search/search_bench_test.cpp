@@ -17,11 +17,12 @@ namespace gaitsweep::search {
 namespace {
 
 // The shipped ground truths of `bench --suite search` are their spaces': every point once, its best the
-// maximum; the hard and bound spaces' top 10 each over 192 CPG starts or more, known to a standard error of 3
-// % or better (the bound space's best lies on the faces: d_step at its top, h at its bottom).
+// maximum; the hard, bound and interior spaces' top 10 each over 192 CPG starts or more, known to a standard
+// error of 3 % or better. The bound space's best lies on the faces (d_step at its top, h at its bottom); the
+// interior space's on none: every coordinate of its best is inside its dimension's values.
 TEST(SearchBench, TheShippedTruthsCoverTheirSpacesAndNameTheirBest) {
-  for (const auto& [space, points] :
-       {std::pair{"easy", 27u}, std::pair{"hard", 324u}, std::pair{"bound", 243u}}) {
+  for (const auto& [space, points] : {std::pair{"easy", 27u}, std::pair{"hard", 324u},
+                                      std::pair{"bound", 243u}, std::pair{"interior", 175u}}) {
     const nlohmann::json t = shipped_search_truth(space);
     ASSERT_EQ(t["points"].size(), points) << space;
     EXPECT_EQ(t["replicates"], 16);
@@ -47,6 +48,14 @@ TEST(SearchBench, TheShippedTruthsCoverTheirSpacesAndNameTheirBest) {
   EXPECT_EQ(bound["d_step"], 0.04);
   EXPECT_EQ(bound["h"], 0.23);
   EXPECT_EQ(search_bench_strategy_names("bound").front(), "seed-space preset's keys");
+  const nlohmann::json interior =
+      nlohmann::json::parse(shipped_search_truth("interior")["best_point"].get<std::string>());
+  for (const nlohmann::json& d : search_bench_space("interior")["dimensions"]) {
+    const nlohmann::json& v = d["values"];
+    const double x = interior[d["name"].get<std::string>()].get<double>();
+    EXPECT_GT(x, v.front().get<double>()) << d["name"];
+    EXPECT_LT(x, v.back().get<double>()) << d["name"];
+  }
   EXPECT_THROW((void)search_bench_space("medium"), std::invalid_argument);
 }
 

@@ -1,4 +1,4 @@
-#include "rl/vec_env.hpp"
+#include "rl/a1_vector_env.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -10,33 +10,34 @@
 
 namespace gaitsweep::rl {
 
-VecEnv::VecEnv(const sim::A1Model& model, const EnvConfig& config, int num_envs, std::uint64_t seed,
-               int threads)
+A1VectorEnv::A1VectorEnv(const sim::A1Model& model, const EnvConfig& config, int num_envs, std::uint64_t seed,
+                         int threads)
     : seed_(seed),
       episodes_(static_cast<std::size_t>(num_envs), 0),
       returns_(static_cast<std::size_t>(num_envs), 0.0),
       lengths_(static_cast<std::size_t>(num_envs), 0),
       threads_(threads > 0 ? threads : tbb::this_task_arena::max_concurrency()),
       arena_(threads_) {
-  if (num_envs < 1) throw std::invalid_argument("VecEnv: at least one environment");
+  if (num_envs < 1) throw std::invalid_argument("A1VectorEnv: at least one environment");
   for (int i = 0; i < num_envs; ++i) envs_.push_back(std::make_unique<A1Env>(model, config));
 }
 
-VecEnv::~VecEnv() = default;
+A1VectorEnv::~A1VectorEnv() = default;
 
-void VecEnv::set_episodes_started(const std::vector<std::uint64_t>& e) {
-  if (e.size() != episodes_.size()) throw std::invalid_argument("VecEnv: episode counters for another size");
+void A1VectorEnv::set_episodes_started(const std::vector<std::uint64_t>& e) {
+  if (e.size() != episodes_.size())
+    throw std::invalid_argument("A1VectorEnv: episode counters for another size");
   episodes_ = e;
 }
 
-void VecEnv::reset_one(int i, Eigen::Ref<Eigen::VectorXd> obs) {
+void A1VectorEnv::reset_one(int i, Eigen::Ref<Eigen::VectorXd> obs) {
   const auto k = static_cast<std::size_t>(i);
   envs_[k]->reset(gaits::derive_seed(gaits::derive_seed(seed_, k), episodes_[k]++), obs);
   returns_[k] = 0.0;
   lengths_[k] = 0;
 }
 
-void VecEnv::reset_all(RowMatrix& obs) {
+void A1VectorEnv::reset_all(RowMatrix& obs) {
   obs.resize(size(), observation_size());
   arena_.execute([&] {
     tbb::parallel_for(0, size(), [&](int i) {
@@ -47,16 +48,17 @@ void VecEnv::reset_all(RowMatrix& obs) {
   });
 }
 
-void VecEnv::step(const RowMatrix& actions, RowMatrix& obs, VecStep& out) {
+void A1VectorEnv::step(const RowMatrix& actions, RowMatrix& obs, VecStep& out) {
   const int n = size();
   if (actions.rows() != n || actions.cols() != kActionSize)
-    throw std::invalid_argument("VecEnv::step: actions must be " + std::to_string(n) +
+    throw std::invalid_argument("A1VectorEnv::step: actions must be " + std::to_string(n) +
                                 " x 12 (num_envs x 12); got " + std::to_string(actions.rows()) + " x " +
                                 std::to_string(actions.cols()));
   for (Eigen::Index i = 0; i < actions.rows(); ++i)  // refused before any environment steps
     for (Eigen::Index j = 0; j < actions.cols(); ++j)
       if (!std::isfinite(actions(i, j)))
-        throw std::invalid_argument("VecEnv::step: actions[" + std::to_string(i) + ", " + std::to_string(j) +
+        throw std::invalid_argument("A1VectorEnv::step: actions[" + std::to_string(i) + ", " +
+                                    std::to_string(j) +
                                     "] is not a number; expected finite values in [-1, 1]");
   obs.resize(n, observation_size());
   out.reward.setZero(n);

@@ -17,11 +17,12 @@
 
 namespace gaitsweep::rl {
 
-class VecEnv final : public VectorEnv {
+class A1VectorEnv final : public VectorEnv {
  public:
   /// threads 0: all cores.
-  VecEnv(const sim::A1Model& model, const EnvConfig& config, int num_envs, std::uint64_t seed, int threads);
-  ~VecEnv();
+  A1VectorEnv(const sim::A1Model& model, const EnvConfig& config, int num_envs, std::uint64_t seed,
+              int threads);
+  ~A1VectorEnv();
 
   [[nodiscard]] int size() const override { return static_cast<int>(envs_.size()); }
   [[nodiscard]] int observation_size() const override { return envs_.front()->observation_size(); }
