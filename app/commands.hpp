@@ -2,11 +2,13 @@
 // Each subcommand registers itself on the app; its callback sets the exit code.
 
 #include <filesystem>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "search/search_spec.hpp"
 
@@ -49,8 +51,9 @@ void add_train_forwarder(CLI::App& app, int& exit_code);
 /// ConfigError when this build has none.
 [[noreturn]] void run_learners(const std::vector<std::string>& args);
 
-/// What a replay page shows above its view: gait, controller, terrain, duration, outcome, speed.
-nlohmann::json replay_meta(const engine::Scenario& s, const nlohmann::json& result);
+/// What a replay page shows above its view: gait, controller, terrain, duration and, with the run's result,
+/// its outcome and speed.
+nlohmann::json replay_meta(const engine::Scenario& s, const std::optional<engine::RunResult>& result);
 
 /// results.csv and summary.json of a finished search folder, and the per-gait table on stdout. Returns the
 /// exit code: kExitFailure when some runs failed (their simulation blew up; each is recorded with its reason,

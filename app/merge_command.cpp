@@ -9,6 +9,7 @@
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "search/merge.hpp"
+#include "search/search_folder.hpp"
 #include "search/search_spec.hpp"
 
 namespace gaitsweep::cli {
@@ -31,10 +32,7 @@ void add_merge_command(CLI::App& app, int& exit_code) {
       engine::require_input_file(d / "search.json", "shard folder " + d.string());
     engine::require_output_folder(o->out, "--out");
     (void)search::merge_searches(dirs, o->out);
-    const std::string merged = (std::filesystem::path(o->out) / "search.json").string();
-    const nlohmann::json record = engine::parse_json_input(engine::read_file(merged, "--out"), merged);
-    const search::SearchSpec spec = search::parse_search_spec(record["spec"], o->out + "/search.json");
-    exit_code = write_search_outputs(o->out, spec, o->quiet);
+    exit_code = write_search_outputs(o->out, search::read_search_record(o->out).spec, o->quiet);
   });
 }
 

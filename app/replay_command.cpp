@@ -9,6 +9,7 @@
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
+#include "engine/run_result_json.hpp"
 #include "engine/scenario.hpp"
 #include "engine/scenario_json.hpp"
 #include "reports/replay_page.hpp"
@@ -44,8 +45,10 @@ void add_replay_command(CLI::App& app, int& exit_code) {
       if (!j.is_object() || !j.contains("scenario"))
         throw engine::ConfigError(o->run_json +
                                   ": no \"scenario\"; expected the file of gaitsweep run --json");
-      engine::apply_scenario_json(s, j["scenario"], o->run_json);
-      options.meta = replay_meta(s, j.value("result", nlohmann::json::object()));
+      engine::apply_scenario_json(s, j.at("scenario"), o->run_json);
+      options.meta = replay_meta(s, j.contains("result") ? std::optional(engine::run_result_from_json(
+                                                               j.at("result"), o->run_json + ": result"))
+                                                         : std::nullopt);
       options.title = "gaitsweep replay: " + s.preset;
     }
     const reports::Trace t = reports::read_trace(o->trace);
@@ -55,13 +58,15 @@ void add_replay_command(CLI::App& app, int& exit_code) {
   });
 }
 
-nlohmann::json replay_meta(const engine::Scenario& s, const nlohmann::json& result) {
+nlohmann::json replay_meta(const engine::Scenario& s, const std::optional<engine::RunResult>& result) {
   nlohmann::json m = {{"gait", s.preset},
                       {"controller", std::string(engine::name_of(s.params.controller))},
                       {"terrain", std::string(engine::name_of(s.terrain))},
                       {"duration", s.duration}};
-  if (result.contains("status")) m["outcome"] = result["status"];
-  if (result.contains("v_base") && result["v_base"].is_number()) m["v_base [m/s]"] = result["v_base"];
+  if (result) {
+    m["outcome"] = std::string(engine::name_of(result->status));
+    m["v_base [m/s]"] = result->v_base;
+  }
   return m;
 }
 

@@ -58,12 +58,8 @@ void add_report_command(CLI::App& app, int& exit_code) {
       throw engine::ConfigError("report: " + o->dir + " has no search.json; is it a search folder?");
     engine::require_output_folder(dir, "dir");
     search::refuse_search_folder_foreign_files(dir);  // no FIFO, device or link among the files it writes
-    const nlohmann::json record = engine::parse_json_input(engine::read_file(dir / "search.json", "dir"),
-                                                           (dir / "search.json").string());
-    if (!record.is_object() || !record.contains("spec"))
-      throw engine::ConfigError("report: " + (dir / "search.json").string() +
-                                " is not a valid search record");
-    const search::SearchSpec spec = search::parse_search_spec(record["spec"], (dir / "search.json").string());
+    const search::SearchRecord record = search::read_search_record(dir);
+    const search::SearchSpec& spec = record.spec;
     std::vector<reports::ReportAxis> axes;
     for (const search::Dimension& d : spec.dimensions) axes.push_back({d.name, d.values, d.min, d.max});
     reports::SearchReport r = reports::build_search_report(dir / "results.jsonl", spec.gaits, axes, o->top,
@@ -95,8 +91,7 @@ void add_report_command(CLI::App& app, int& exit_code) {
     }
     engine::SearchOutputsSpec outputs = search::outputs_spec(spec);
     // A search stopped before its end (a validation cut short) gets no verdicts; shards run no validation.
-    outputs.finished =
-        record.value("shard", std::string("0/1")) != "0/1" || search::search_finished(spec, log);
+    outputs.finished = record.shard != "0/1" || search::search_finished(spec, log);
     r.validation = reports::validation_summaries(log, outputs);
     const std::string title =
         "gaitsweep search report: " + (spec.description.empty() ? dir.filename().string() : spec.description);

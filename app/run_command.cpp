@@ -287,7 +287,7 @@ int execute(const RunOptions& o) {
                                                   : reports::read_trace(o.trace_file);
     reports::ReplayOptions options;
     options.title = "gaitsweep replay: " + o.gait;
-    options.meta = replay_meta(s, engine::to_json(r));
+    options.meta = replay_meta(s, r);
     reports::write_replay_page(o.replay_file, t, model, engine::world_config(s).terrain, options);
     std::printf("  wrote %s\n", o.replay_file.c_str());
   }

@@ -113,6 +113,21 @@ void SearchFolder::append(const std::vector<engine::RunRecord>& records) {
   log_->append(lines);
 }
 
+SearchRecord read_search_record(const std::filesystem::path& dir) {
+  const std::filesystem::path file = dir / "search.json";
+  const nlohmann::json j = engine::parse_json_input(engine::read_file(file, "search.json"), file.string());
+  if (!j.is_object() || !j.contains("spec"))
+    throw engine::ConfigError(file.string() + " is not a valid search record (no \"spec\")");
+  SearchRecord r{.spec = parse_search_spec(j.at("spec"), file.string()), .shard = "0/1"};
+  if (j.contains("shard")) {
+    if (!j.at("shard").is_string())
+      throw engine::ConfigError(file.string() + ": shard = " + j.at("shard").dump() +
+                                " is not a text like \"0/1\"");
+    r.shard = j.at("shard").get<std::string>();
+  }
+  return r;
+}
+
 nlohmann::json search_record(const SearchSpec& spec, const Shard& shard, int threads) {
   const std::optional<std::uint64_t> total = spec.total_runs(), mine = shard_runs(spec, shard);
   return {{"spec", to_json(spec)},

@@ -61,6 +61,15 @@ class SearchFolder {
 /// what the runs simulate with (backend, its version, solver settings).
 [[nodiscard]] nlohmann::json search_record(const SearchSpec& spec, const Shard& shard, int threads);
 
+/// What a search folder's search.json says that its readers need: the spec, and the shard ("0/1" for an
+/// unsharded search).
+struct SearchRecord {
+  SearchSpec spec;
+  std::string shard = "0/1";
+};
+/// Reads DIR/search.json. Throws ConfigError naming the file when it is unreadable or no search record.
+[[nodiscard]] SearchRecord read_search_record(const std::filesystem::path& dir);
+
 /// The runs of `spec` that a shard owns (every run for an unsharded search), when the sampler knows.
 [[nodiscard]] std::optional<std::uint64_t> shard_runs(const SearchSpec& spec, const Shard& shard);
 
