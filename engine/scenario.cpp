@@ -10,6 +10,17 @@
 #include "gaits/random.hpp"
 
 namespace gaitsweep::engine {
+namespace {
+
+// A time as a person reads it: 6 significant digits ("7200", "1e+300"), not std::to_string's fixed digits.
+std::string short_number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+}  // namespace
+
 void validate(const Scenario& s) {
   gaits::validate(s.params);
   if (!s.schedule.empty()) {
@@ -30,16 +41,16 @@ void validate(const Scenario& s) {
     const gaits::ScheduleSegment& last = s.schedule.segments.back();
     if (last.t_start >= s.duration)
       throw ConfigError("schedule.segments[" + std::to_string(s.schedule.segments.size() - 1) +
-                        "].t = " + std::to_string(last.t_start) +
-                        " s is not before the run's end (duration = " + std::to_string(s.duration) +
+                        "].t = " + short_number(last.t_start) +
+                        " s is not before the run's end (duration = " + short_number(s.duration) +
                         " s); give the run a longer duration");
   }
   for (std::size_t i = 0; i < s.checkpoints.size(); ++i) {
     const double t = s.checkpoints[i];
     if (!(t > (i == 0 ? 0.0 : s.checkpoints[i - 1])) || t > s.duration + 0.5 * s.dt)
       throw ConfigError(
-          "checkpoints[" + std::to_string(i) + "] = " + std::to_string(t) +
-          " s is invalid; expected increasing times in (0, duration = " + std::to_string(s.duration) + " s]");
+          "checkpoints[" + std::to_string(i) + "] = " + short_number(t) +
+          " s is invalid; expected increasing times in (0, duration = " + short_number(s.duration) + " s]");
   }
   for (const ScenarioField& f : scenario_fields())
     if (f.kind == FieldKind::real || f.kind == FieldKind::whole)

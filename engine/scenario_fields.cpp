@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "engine/config_error.hpp"
@@ -12,6 +13,17 @@
 #include "engine/schedule_json.hpp"
 
 namespace gaitsweep::engine {
+namespace {
+
+// A JSON float that is a whole number (1e3, 1000.0), as a double; empty for anything else.
+std::optional<double> integral_float(const nlohmann::json& v) {
+  if (!v.is_number_float()) return std::nullopt;
+  const double d = v.get<double>();
+  if (!std::isfinite(d) || std::trunc(d) != d) return std::nullopt;
+  return d;
+}
+
+}  // namespace
 
 using nlohmann::json;
 
@@ -239,14 +251,22 @@ json checked_value(const ScenarioField& f, const json& v, std::string_view where
     case FieldKind::flag:
       if (!v.is_boolean()) throw bad("is not true or false");
       return v;
-    case FieldKind::count:
-      if (!v.is_number_unsigned() && !(v.is_number_integer() && v.get<std::int64_t>() >= 0))
-        throw bad("is not a non-negative whole number");
-      return v;
+    case FieldKind::count: {
+      if (v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0)) return v;
+      // 1e3 or 1000.0 is the whole number 1000, exactly, up to 2^53; past that a float is not exact.
+      const std::optional<double> d = integral_float(v);
+      if (d && *d >= 0 && *d <= 0x1p53) return json(static_cast<std::uint64_t>(*d));
+      if (d && *d >= 0x1p64) throw bad("is out of range");
+      if (d && *d >= 0)
+        throw bad("is not exact as a float (above 2^53); write it without a fraction or exponent");
+      throw bad("is not a non-negative whole number");
+    }
     case FieldKind::whole: {
-      if (!v.is_number_integer()) throw bad("is not a whole number");
-      const double d = v.is_number_unsigned() ? static_cast<double>(v.get<std::uint64_t>())
-                                              : static_cast<double>(v.get<std::int64_t>());
+      const std::optional<double> integral = integral_float(v);
+      if (!v.is_number_integer() && !integral) throw bad("is not a whole number");
+      const double d = integral                 ? *integral
+                       : v.is_number_unsigned() ? static_cast<double>(v.get<std::uint64_t>())
+                                                : static_cast<double>(v.get<std::int64_t>());
       if (!(d >= f.min && d <= f.max)) throw bad("is out of range");
       return json(static_cast<std::int64_t>(d));
     }

@@ -61,6 +61,35 @@ TEST(ScenarioFields, NewFieldsAtTheirDefaultStayOutOfTheJsonSoOldRunIdsHold) {
     }
 }
 
+// A whole number written as a float (1e3, 1000.0) is that number; a fraction is not, nor a float too large to
+// be exact, and a seed past 2^64 - 1 is out of range rather than "not a whole number".
+TEST(ScenarioFields, AWholeNumberWrittenAsAFloatIsThatNumber) {
+  Scenario s;
+  apply_scenario_json(s, {{"iterations", 1e3}, {"seed", 1e3}}, "test");
+  EXPECT_EQ(s.solver_iterations, 1000);
+  EXPECT_EQ(s.seed, 1000u);
+  EXPECT_EQ(to_json(s)["iterations"], 1000);  // written back as the integer it is
+  EXPECT_NE(error_of({{"iterations", 1000.5}}).find("iterations = 1000.5 is not a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"iterations", 1e5}}).find("is out of range"), std::string::npos);
+  EXPECT_NE(
+      error_of({{"seed", 18446744073709551616.0}}).find("is out of range; accepted: a whole number from 0"),
+      std::string::npos);
+  EXPECT_NE(error_of({{"seed", 1e17}}).find("is not exact as a float"), std::string::npos);
+  EXPECT_NE(error_of({{"seed", -3.0}}).find("is not a non-negative whole number"), std::string::npos);
+}
+
+// A schedule time past the run's end is named in a person's digits, not 300 of them.
+TEST(ScenarioFields, ATimePastTheRunsEndIsNamedShortly) {
+  const std::string e = error_of(
+      {{"duration", 1.0},
+       {"schedule", {{"segments", {{{"t", 0}, {"preset", "trot"}}, {{"t", 1e300}, {"preset", "walk"}}}}}}});
+  EXPECT_NE(e.find("schedule.segments[1].t = 1e+300 s is not before the run's end (duration = 1 s)"),
+            std::string::npos)
+      << e;
+  EXPECT_LT(e.size(), 200u) << e;
+}
+
 TEST(ScenarioFields, ErrorsNameTheFieldTheValueAndWhatIsAccepted) {
   EXPECT_NE(error_of({{"payload", 21}}).find("payload = 21"), std::string::npos);
   EXPECT_NE(error_of({{"payload", 21}}).find("20"), std::string::npos);
