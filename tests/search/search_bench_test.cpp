@@ -50,7 +50,8 @@ TEST(SearchBench, TheShippedTruthsCoverTheirSpacesAndNameTheirBest) {
   EXPECT_EQ(search_bench_strategy_names("bound").front(), "seed-space preset's keys");
   const nlohmann::json interior =
       nlohmann::json::parse(shipped_search_truth("interior")["best_point"].get<std::string>());
-  for (const nlohmann::json& d : search_bench_space("interior")["dimensions"]) {
+  const nlohmann::json interior_space = search_bench_space("interior");  // kept: the loop reads into it
+  for (const nlohmann::json& d : interior_space["dimensions"]) {
     const nlohmann::json& v = d["values"];
     const double x = interior[d["name"].get<std::string>()].get<double>();
     EXPECT_GT(x, v.front().get<double>()) << d["name"];
