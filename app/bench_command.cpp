@@ -354,7 +354,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
          "--space", o->space,
          "search suite: easy (pace, 27 points, 5 s: every strategy finds its best), hard (trot, both "
          "trackers, 324 points, 10 s: where a winner's curse shows; under an hour for 3 seeds here) or bound "
-         "(bound, both trackers, 243 points, 10 s: the best on the faces of the ranges)")
+         "(bound, both trackers, 243 points, 10 s: the best on the faces of the ranges) or interior (bound, "
+         "both "
+         "trackers, 175 points, 10 s: the best inside every range)")
       ->check(CLI::IsMember(search::search_bench_space_names()))
       ->capture_default_str();
   cmd->add_option("--strategies", o->strategies,
@@ -366,7 +368,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "--regenerate-truth", o->regenerate_truth,
       "recompute the --space's ground truth into FILE, then stop (easy: 27 points x 16 replicates; hard: 324 "
       "points x 16, the top 10 with 176 more, then the top 10 to a 3 % standard error, about 35 min; bound "
-      "the same over its 243 points; "
+      "and interior the same over their 243 and 175 points; "
       "resumable in --out)");
   cmd->add_option("--json", o->json_file, "write the figures and checks as JSON (- for one line on stdout)");
   cmd->add_option("--compare", o->compare_file,

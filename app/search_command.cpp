@@ -200,6 +200,11 @@ void print_estimate(const SearchOptions& o, const search::SearchSpec& spec, cons
         u(spec.gaits.size() * (spec.validate->top + 1) * spec.validate->replicates), u(most),
         u(spec.validate->top), u(spec.validate->replicates), u(spec.validate->max_replicates),
         duration_text(seconds).c_str());
+    if (spec.validate->budget > 0)
+      std::printf(
+          "  within a budget: each gait's simulated time in all at most %g whole runs per point it searched "
+          "(the race stops doubling before it would pass that)\n",
+          spec.validate->budget);
   }
 }
 

@@ -22,6 +22,7 @@ add_library(gaitsweep_search
   expansion.cpp
   point_scores.cpp
   shrinkage.cpp
+  neighbourhood_shrinkage.cpp
   race_sampler.cpp
   halving_sampler.cpp
   validation_sampler.cpp

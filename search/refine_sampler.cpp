@@ -3,17 +3,27 @@
 #include <algorithm>
 #include <cmath>
 
+#include "search/neighbourhood_shrinkage.hpp"
 #include "search/shrinkage.hpp"
 
 namespace gaitsweep::search {
 
+std::uint64_t refine_keep(const RefineSpec& r, std::size_t round, std::uint64_t screened) {
+  if (r.keep_share.empty()) return r.keep[round];
+  // A share that is a whole count of these points (0.0375 x 800) stays that count despite its rounding.
+  const double x = r.keep_share[round] * static_cast<double>(screened);
+  const double n = std::abs(x - std::round(x)) < 1e-9 * std::max(1.0, x) ? std::round(x) : std::ceil(x);
+  return std::max<std::uint64_t>(1, static_cast<std::uint64_t>(n));
+}
+
 std::uint64_t refine_runs_at_most(const SearchSpec& spec) {
   if (!spec.refine) return 0;
   const RefineSpec& r = *spec.refine;
+  const std::uint64_t screened = spec.points_per_gait().value_or(0);
   std::uint64_t n = 0;
-  for (std::size_t k = 0; k < r.keep.size(); ++k) n += r.keep[k] * r.replicates[k];
+  for (std::size_t k = 0; k < r.replicates.size(); ++k) n += refine_keep(r, k, screened) * r.replicates[k];
   const std::uint64_t per_poll = r.poll * (2 * spec.dimensions.size() + 1) * r.replicates[0];
-  return n + (r.keep.size() - 1) * per_poll;
+  return n + (r.replicates.size() - 1) * per_poll;
 }
 
 RefineSampler::RefineSampler(const SearchSpec& spec, std::unique_ptr<Sampler> screen)
@@ -46,8 +56,7 @@ std::optional<Candidate> RefineSampler::ask() {
       return c;
     }
     if (!screen_->exhausted() || screen_outstanding_ > 0) return std::nullopt;
-    refining_ = true;  // a screen that gave nothing at all
-    advance();
+    begin_refining();  // a screen that gave nothing at all
   }
   if (queue_.empty()) return std::nullopt;
   Candidate c = std::move(queue_.front());
@@ -62,14 +71,19 @@ void RefineSampler::tell(const Candidate& c, const engine::RunRecord& r) {
   if (!refining_) {
     screen_->tell(c, r);
     --screen_outstanding_;
-    if (screen_outstanding_ == 0 && screen_->exhausted()) {
-      refining_ = true;
-      advance();
-    }
+    if (screen_outstanding_ == 0 && screen_->exhausted()) begin_refining();
     return;
   }
   --outstanding_;
   if (outstanding_ == 0 && queue_.empty() && !done_) advance();
+}
+
+void RefineSampler::begin_refining() {
+  refining_ = true;
+  screened_.assign(spec_.gaits.size(), 0);
+  for (const auto& [key, p] : points_)
+    if (!p.runs.empty()) ++screened_[key.first];
+  advance();
 }
 
 void RefineSampler::top_up(Point& p, std::uint64_t replicates) {
@@ -78,6 +92,28 @@ void RefineSampler::top_up(Point& p, std::uint64_t replicates) {
     c.replicate = p.asked;
     queue_.push_back(std::move(c));
   }
+}
+
+std::vector<double> scaled_coordinates(const std::vector<Dimension>& dims, const std::vector<double>& v) {
+  std::vector<double> x;
+  for (std::size_t d = 0; d < dims.size() && d < v.size(); ++d) {
+    const Dimension& dim = dims[d];
+    if (!dim.labels.empty()) {
+      x.push_back(1e3 * v[d]);  // names have no distance: they never pool
+      continue;
+    }
+    double lo = dim.min, hi = dim.max, at = v[d];
+    if (dim.discrete()) {
+      lo = *std::min_element(dim.values.begin(), dim.values.end());
+      hi = *std::max_element(dim.values.begin(), dim.values.end());
+    } else if (dim.log) {
+      lo = std::log(lo);
+      hi = std::log(hi);
+      at = std::log(at);
+    }
+    x.push_back(hi > lo ? (at - lo) / (hi - lo) : 0.0);
+  }
+  return x;
 }
 
 std::vector<RefineSampler::Point*> RefineSampler::ranked(std::size_t gait, std::size_t min_runs) {
@@ -89,7 +125,16 @@ std::vector<RefineSampler::Point*> RefineSampler::ranked(std::size_t gait, std::
       PointRuns& x = runs.emplace_back();
       for (const auto& [k, v] : p.runs) x.objectives.push_back(v);
     }
-  const std::vector<double> m = shrunk_means(runs);
+  std::vector<double> m;
+  if (spec_.refine->pool) {
+    std::vector<PlacedPoint> placed;
+    for (std::size_t i = 0; i < all.size(); ++i)
+      placed.push_back(
+          {.x = scaled_coordinates(spec_.dimensions, all[i]->candidate.values), .runs = summary_of(runs[i])});
+    m = neighbourhood_means(placed).means;
+  } else {
+    m = shrunk_means(runs);
+  }
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < all.size(); ++i)
     if (all[i]->runs.size() >= min_runs) order.push_back(i);
@@ -187,8 +232,8 @@ void RefineSampler::queue_keep() {
   const RefineSpec& r = *spec_.refine;
   for (std::size_t g = 0; g < spec_.gaits.size(); ++g) {
     const std::vector<Point*> best = ranked(g, 1);
-    for (std::size_t k = 0; k < r.keep[round_] && k < best.size(); ++k)
-      top_up(*best[k], r.replicates[round_]);
+    const std::uint64_t keep = refine_keep(r, round_, screened_[g]);
+    for (std::size_t k = 0; k < keep && k < best.size(); ++k) top_up(*best[k], r.replicates[round_]);
   }
 }
 
@@ -205,13 +250,13 @@ void RefineSampler::advance() {
         phase_ = Phase::keep;
         break;
       case Phase::keep:
-        if (round_ >= r.keep.size()) {
+        if (round_ >= r.replicates.size()) {
           done_ = true;
           break;
         }
         queue_keep();
         ++round_;
-        phase_ = round_ < r.keep.size() && r.poll > 0 ? Phase::poll : Phase::keep;
+        phase_ = round_ < r.replicates.size() && r.poll > 0 ? Phase::poll : Phase::keep;
         break;
     }
   }

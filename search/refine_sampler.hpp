@@ -27,8 +27,16 @@ namespace gaitsweep::search {
 /// Point ids of the points the refinement adds (the screen's stay below it; the incumbents' above).
 inline constexpr std::uint64_t kRefinePoints = 1ull << 61;
 
+/// The candidate's coordinates scaled to [0, 1] per dimension (log for a log range; a name dimension's index
+/// x 1e3, so that names never neighbour), as search/neighbourhood_shrinkage.hpp places points.
+[[nodiscard]] std::vector<double> scaled_coordinates(const std::vector<Dimension>& dims,
+                                                     const std::vector<double>& values);
+
+/// The points round r keeps per gait: keep[r], or ceil(keep_share[r] x screened), at least 1.
+[[nodiscard]] std::uint64_t refine_keep(const RefineSpec& r, std::size_t round, std::uint64_t screened);
+
 /// The most runs the refinement adds per gait: every round's kept points topped up from nothing, and every
-/// poll's points and pattern points new.
+/// poll's points and pattern points new (shares of the screen's points per gait, as the spec gives them).
 [[nodiscard]] std::uint64_t refine_runs_at_most(const SearchSpec& spec);
 
 class RefineSampler final : public Sampler {
@@ -49,6 +57,8 @@ class RefineSampler final : public Sampler {
   enum class Phase { poll, pattern, keep };
   using Key = std::pair<std::size_t, std::vector<double>>;  ///< gait, coordinates
 
+  /// The screen is told whole: count its points per gait, then start the first round.
+  void begin_refining();
   Point& point_of(const Candidate& c);
   /// The point at the candidate's coordinates, added with a new id when the search has not seen it.
   Point& new_or_known(const Candidate& c);
@@ -70,6 +80,7 @@ class RefineSampler final : public Sampler {
   std::uint64_t screen_outstanding_ = 0;
   bool refining_ = false, done_ = false;
   std::size_t round_ = 0;
+  std::vector<std::uint64_t> screened_;  ///< per gait: the screen's points, counted when it is told whole
   Phase phase_ = Phase::keep;
   /// Per centre of the current poll: its key and its neighbours' keys (dimension, sign -1 / +1).
   struct Poll {

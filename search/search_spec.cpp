@@ -179,6 +179,30 @@ void read_block(const nlohmann::json& v, const std::string& name,
   }
 }
 
+// refine.keep: whole counts (1 ..) or shares of the gait's screened points (0 < share < 1), one kind.
+void read_keep(const nlohmann::json& x, RefineSpec& r) {
+  if (!x.is_array() || x.empty() || x.size() > 16)
+    throw ConfigError(
+        "refine.keep = " + x.dump() +
+        " is invalid; expected an array of 1 to 16 entries, one per round: counts of points, or "
+        "shares (0 < share < 1) of the gait's screened points");
+  const bool shares = x[0].is_number() && x[0].get<double>() > 0 && x[0].get<double>() < 1;
+  r.keep.clear();
+  r.keep_share.clear();
+  for (std::size_t k = 0; k < x.size(); ++k) {
+    const std::string field = "refine.keep[" + std::to_string(k) + "]";
+    if (!shares) {
+      r.keep.push_back(count_in(x[k], field, 1, 100000, " (or every entry a share, 0 < share < 1)"));
+      continue;
+    }
+    if (!x[k].is_number() || !(x[k].get<double>() > 0) || !(x[k].get<double>() < 1))
+      throw ConfigError(field + " = " + x[k].dump() +
+                        " is invalid; expected a share 0 < share < 1 of the gait's screened points, as "
+                        "refine.keep[0] is one");
+    r.keep_share.push_back(x[k].get<double>());
+  }
+}
+
 using gaits::FieldKind;
 /// One top-level key of a specification (gaits/field.hpp): its help, how it is read (set) and written back
 /// (get), and when it is written at all (nothing at its default, so that specs of earlier versions keep their
@@ -454,14 +478,18 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
            }},
       {.key = "refine",
        .kind = FieldKind::object,
-       .help = "the refinement stage after the screen: {keep, replicates, poll, step}",
+       .help = "the refinement stage after the screen: {keep, replicates, poll, step, pool}",
        .written = [](const SearchSpec& s) { return s.refine.has_value(); },
        .get =
            [](const SearchSpec& s) {
-             return nlohmann::json{{"keep", s.refine->keep},
-                                   {"replicates", s.refine->replicates},
-                                   {"poll", s.refine->poll},
-                                   {"step", s.refine->step}};
+             nlohmann::json j{{"keep", s.refine->keep_share.empty() ? nlohmann::json(s.refine->keep)
+                                                                    : nlohmann::json(s.refine->keep_share)},
+                              {"replicates", s.refine->replicates},
+                              {"poll", s.refine->poll},
+                              {"step", s.refine->step}};
+             if (s.refine->pool)
+               j["pool"] = true;  // written only when set: earlier search.json keep their form
+             return j;
            },
        .set =
            [](SearchSpec& s, const nlohmann::json& v) {
@@ -481,25 +509,32 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
              }
              read_block(
                  v, "refine",
-                 {{"keep", [&](const nlohmann::json& x) { r.keep = counts(x, "refine.keep", 100000); }},
+                 {{"keep", [&](const nlohmann::json& x) { read_keep(x, r); }},
                   {"replicates",
                    [&](const nlohmann::json& x) { r.replicates = counts(x, "refine.replicates", 10000); }},
                   {"poll",
                    [&](const nlohmann::json& x) { r.poll = count_in(x, "refine.poll", 0, 1000, ""); }},
+                  {"pool",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_boolean())
+                       throw ConfigError("refine.pool = " + x.dump() + " is invalid; expected true or false");
+                     r.pool = x.get<bool>();
+                   }},
                   {"step", [&](const nlohmann::json& x) {
                      if (!x.is_number() || !(x.get<double>() > 0) || !(x.get<double>() <= 1))
                        throw ConfigError("refine.step = " + x.dump() +
                                          " is invalid; expected 0 < step <= 1 (a fraction of each range)");
                      r.step = x.get<double>();
                    }}});
-             if (r.keep.size() != r.replicates.size())
-               throw ConfigError("refine.keep has " + std::to_string(r.keep.size()) +
+             const std::size_t rounds = r.keep_share.empty() ? r.keep.size() : r.keep_share.size();
+             if (rounds != r.replicates.size())
+               throw ConfigError("refine.keep has " + std::to_string(rounds) +
                                  " rounds and refine.replicates " + std::to_string(r.replicates.size()) +
                                  "; expected one of each per round");
-             for (std::size_t k = 1; k < r.keep.size(); ++k) {
-               if (r.keep[k] > r.keep[k - 1])
-                 throw ConfigError("refine.keep = " + nlohmann::json(r.keep).dump() +
-                                   " is invalid; expected a non-increasing count per round");
+             for (std::size_t k = 1; k < rounds; ++k) {
+               if (r.keep_share.empty() ? r.keep[k] > r.keep[k - 1] : r.keep_share[k] > r.keep_share[k - 1])
+                 throw ConfigError("refine.keep = " + v["keep"].dump() +
+                                   " is invalid; expected a non-increasing count or share per round");
                if (r.replicates[k] < r.replicates[k - 1])
                  throw ConfigError("refine.replicates = " + nlohmann::json(r.replicates).dump() +
                                    " is invalid; expected a non-decreasing count per round");
@@ -521,7 +556,7 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
        .kind = FieldKind::object,
        .help =
            "the closing stage on fresh replicates: false, or {top, replicates, max_replicates, confidence, "
-           "incumbent, tolerance, holdout, choose, futility}",
+           "incumbent, tolerance, holdout, choose, futility, budget}",
        .written = [](const SearchSpec& s) { return s.validate != ValidateSpec{}; },
        .get =
            [](const SearchSpec& s) {
@@ -539,6 +574,7 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
              if (s.validate->choose != ChooseKind::elitist)
                j["choose"] = std::string(engine::name_of(s.validate->choose));
              if (s.validate->futility) j["futility"] = true;
+             if (s.validate->budget != 0) j["budget"] = s.validate->budget;
              return j;
            },
        .set =
@@ -577,6 +613,14 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                   {"holdout",
                    [&](const nlohmann::json& x) {
                      c.holdout = count_in(x, "validate.holdout", 0, 100000, "");
+                   }},
+                  {"budget",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_number() || !(x.get<double>() >= 0) || !(x.get<double>() <= 1e6))
+                       throw ConfigError("validate.budget = " + x.dump() +
+                                         " is invalid; expected 0 (no bound) or the gait's runs in all per "
+                                         "point the search ran, up to 1e6 (1.6: 1.6 runs per point)");
+                     c.budget = x.get<double>();
                    }},
                   {"futility",
                    [&](const nlohmann::json& x) {

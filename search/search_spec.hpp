@@ -92,11 +92,17 @@ struct CmaesSpec {
 /// keeping the keep[r] best and topping each up to replicates[r] runs; before every round after the first, a
 /// compass poll around the `poll` best points: each dimension moved by +-step x its range (halved each round;
 /// one level for a dimension of values), clamped onto the bounds, each new point run replicates[0] times.
+/// The kept points are counts, or (keep_share, when not empty) shares of the gait's screened points, so that
+/// one spec fits a space of any size.
 struct RefineSpec {
   std::vector<std::uint64_t> keep = {20, 6, 2};
+  std::vector<double> keep_share;  ///< per round, in (0, 1): ceil(share x screened points), at least 1
   std::vector<std::uint64_t> replicates = {4, 12, 32};
   std::uint64_t poll = 2;
   double step = 0.25;
+  /// Rank by means shrunk towards each point's neighbourhood (search/neighbourhood_shrinkage.hpp) rather
+  /// than towards the mean of all points.
+  bool pool = false;
   bool operator==(const RefineSpec&) const = default;
 };
 
@@ -121,6 +127,10 @@ struct ValidateSpec {
   /// Stop a gait's race once even twice the budget could not decide it (engine::undecidable_within): the
   /// verdict is then undecided at fewer replicates, with the estimate of how many would decide.
   bool futility = false;
+  /// The gait's runs in all (the search's, the race's and the hold-out's) at most budget x the points the
+  /// search ran for it: the race stops doubling (undecided) before it would pass that; 0: no bound. Its
+  /// first round always runs.
+  double budget = 0;
   bool operator==(const ValidateSpec&) const = default;
 };
 

@@ -42,18 +42,20 @@ std::vector<double> shrunk_means(const std::vector<PointSummary>& points) {
   return out;
 }
 
+PointSummary summary_of(const PointRuns& p) {
+  PointSummary x;
+  x.runs = p.objectives.size();
+  if (x.runs > 0)
+    x.mean = std::accumulate(p.objectives.begin(), p.objectives.end(), 0.0) / static_cast<double>(x.runs);
+  double ss = 0;
+  for (double v : p.objectives) ss += (v - x.mean) * (v - x.mean);
+  x.std_dev = x.runs > 1 ? std::sqrt(ss / static_cast<double>(x.runs - 1)) : 0.0;
+  return x;
+}
+
 std::vector<double> shrunk_means(const std::vector<PointRuns>& points) {
   std::vector<PointSummary> s;
-  for (const PointRuns& p : points) {
-    PointSummary x;
-    x.runs = p.objectives.size();
-    if (x.runs > 0)
-      x.mean = std::accumulate(p.objectives.begin(), p.objectives.end(), 0.0) / static_cast<double>(x.runs);
-    double ss = 0;
-    for (double v : p.objectives) ss += (v - x.mean) * (v - x.mean);
-    x.std_dev = x.runs > 1 ? std::sqrt(ss / static_cast<double>(x.runs - 1)) : 0.0;
-    s.push_back(x);
-  }
+  for (const PointRuns& p : points) s.push_back(summary_of(p));
   return shrunk_means(s);
 }
 

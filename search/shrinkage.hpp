@@ -21,6 +21,9 @@ struct PointSummary {
   double mean = 0, std_dev = 0;
 };
 
+/// The runs' count, mean and standard deviation.
+[[nodiscard]] PointSummary summary_of(const PointRuns& p);
+
 /// Each point's shrunk mean, in the input's order. With no point of two runs or more, sigma^2 is unknown and
 /// the sample means are returned (they rank alike when every point has the same runs). Points without runs
 /// get the mean of all points.

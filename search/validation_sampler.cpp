@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "search/neighbourhood_shrinkage.hpp"
+#include "search/refine_sampler.hpp"
 #include "search/shrinkage.hpp"
 
 namespace gaitsweep::search {
@@ -12,7 +14,14 @@ ValidationSampler::ValidationSampler(const SearchSpec& spec, std::unique_ptr<Sam
       search_(std::move(search)),
       told_(spec.gaits),
       contenders_(spec.gaits.size()),
-      settled_(spec.gaits.size(), false) {}
+      settled_(spec.gaits.size(), false),
+      spent_runs_(spec.gaits.size(), 0.0) {
+  if (spec.validate->budget > 0)
+    for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
+      const engine::Scenario base = base_scenario(spec, g);
+      step_in_runs_.push_back(base.dt / base.duration);
+    }
+}
 
 std::optional<Candidate> ValidationSampler::ask() {
   if (!validating_) {
@@ -33,6 +42,8 @@ std::optional<Candidate> ValidationSampler::ask() {
 }
 
 void ValidationSampler::tell(const Candidate& c, const engine::RunRecord& r) {
+  if (!step_in_runs_.empty())
+    spent_runs_[c.gait_index] += static_cast<double>(r.result.steps) * step_in_runs_[c.gait_index];
   if (!validating_) {
     search_->tell(c, r);
     told_.add(r);
@@ -56,10 +67,20 @@ std::vector<engine::CandidateRow> ValidationSampler::contender_order(
   if (!spec_.refine) return ranked;
   // After a refinement the points ran from 1 to its last round's replicates: ranked by their shrunk means
   // (search/shrinkage.hpp), a refined finalist whose mean fell is not taken before a better-measured point.
+  // With refine.pool, by the means shrunk towards their neighbourhood, as the refinement ranked them.
   std::vector<PointSummary> s;
   for (const engine::CandidateRow& r : ranked)
     s.push_back({.runs = r.stats.runs, .mean = r.stats.mean, .std_dev = r.stats.std_dev});
-  const std::vector<double> m = shrunk_means(s);
+  std::vector<double> m;
+  if (spec_.refine->pool) {
+    std::vector<PlacedPoint> placed;
+    for (std::size_t i = 0; i < ranked.size(); ++i)
+      placed.push_back({.x = scaled_coordinates(spec_.dimensions, candidate_of_row(spec_, ranked[i]).values),
+                        .runs = s[i]});
+    m = neighbourhood_means(placed).means;
+  } else {
+    m = shrunk_means(s);
+  }
   std::vector<std::size_t> order(ranked.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
@@ -75,6 +96,10 @@ void ValidationSampler::start() {
   validating_ = true;
   const ValidateSpec& v = *spec_.validate;
   const std::vector<engine::CandidateRow> rows = told_.rows(spec_.score);
+  search_points_.assign(spec_.gaits.size(), 0);
+  std::set<std::pair<std::size_t, std::uint64_t>> points;
+  for (const engine::CandidateRow& row : rows)
+    if (points.insert({row.gait_index, row.candidate}).second) ++search_points_[row.gait_index];
   bool any = false;
   for (std::size_t g = 0; g < spec_.gaits.size(); ++g) {
     std::set<std::uint64_t> taken;
@@ -121,6 +146,15 @@ engine::ValidationRules ValidationSampler::rules() const {
   return {.confidence = v.confidence,
           .tolerance = v.tolerance,
           .best_estimate = v.choose == ChooseKind::best_estimate};
+}
+
+bool ValidationSampler::over_budget(std::size_t g, std::uint64_t added) const {
+  const ValidateSpec& v = *spec_.validate;
+  if (v.budget <= 0) return false;
+  bool incumbent = false;
+  for (const Entry& e : contenders_[g]) incumbent = incumbent || e.candidate.incumbent;
+  const double runs = spent_runs_[g] + static_cast<double>(added + v.holdout * (incumbent ? 2 : 1));
+  return runs > v.budget * static_cast<double>(search_points_[g]);
 }
 
 void ValidationSampler::queue_holdout() {
@@ -172,6 +206,11 @@ void ValidationSampler::round_told() {
         settled_[g] = true;
         continue;
       }
+    }
+    const std::uint64_t next = std::min(2 * replicates_, v.max_replicates);
+    if (next > replicates_ && over_budget(g, (racing.size() - dropped.size()) * (next - replicates_))) {
+      settled_[g] = true;
+      continue;
     }
     contested = true;
   }

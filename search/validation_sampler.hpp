@@ -8,8 +8,9 @@
 // tolerance, those shown equal to it); with a hold-out, the answer and the incumbent then run replicates the
 // choice never saw, and the claim is their mean. With validate.futility, a gait whose race the budget could
 // not decide (engine::undecidable_within) stops doubling there; its verdict says undecided, and by how much.
-// The verdict
-// (engine/records/validation.hpp) is read back from the log by the reports, so it survives any interruption.
+// With validate.budget, so does a gait whose next round and hold-out would take its simulated time in all
+// past budget x the points its search ran x the base's duration. The verdict (engine/records/validation.hpp)
+// is read back from the log by the reports, so it survives any interruption.
 
 #include <deque>
 #include <memory>
@@ -47,6 +48,9 @@ class ValidationSampler final : public Sampler {
   /// choice did not see, from kHoldoutReplicates on; their mean is the claim.
   void queue_holdout();
   [[nodiscard]] engine::ValidationRules rules() const;
+  /// Whether gait g's next round, `added` more runs, and the hold-out after it would pass validate.budget
+  /// (counted as whole runs).
+  [[nodiscard]] bool over_budget(std::size_t g, std::uint64_t added) const;
 
   const SearchSpec& spec_;
   std::unique_ptr<Sampler> search_;
@@ -55,7 +59,12 @@ class ValidationSampler final : public Sampler {
   std::uint64_t search_outstanding_ = 0;
   bool validating_ = false, done_ = false, holdout_ = false;
   std::vector<std::vector<Entry>> contenders_;  ///< per gait
-  std::vector<bool> settled_;                   ///< per gait: its race stopped by futility
+  std::vector<bool> settled_;                   ///< per gait: its race stopped by futility or the budget
+  /// Per gait: the points its search ran (counted once the search is told whole) and the simulated time of
+  /// every run told so far, in whole runs of the base's duration (validate.budget's measure).
+  std::vector<std::uint64_t> search_points_;
+  std::vector<double> spent_runs_;
+  std::vector<double> step_in_runs_;  ///< per gait: one step as a share of a whole run (empty: no budget)
   std::deque<Candidate> queue_;
   std::size_t outstanding_ = 0;
   std::uint64_t replicates_ = 0;  ///< every racing contender's count once the round is told

@@ -2,6 +2,7 @@
 // hypercube) and the shrunk means it ranks by; on a synthetic objective whose best lies past a bound, so the
 // stage must end on the face, and the summary must say the range cut the optimum off.
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <filesystem>
@@ -16,6 +17,7 @@
 #include "reports/validation_summary.hpp"
 #include "search/candidate.hpp"
 #include "search/lhs_sampler.hpp"
+#include "search/neighbourhood_shrinkage.hpp"
 #include "search/record_filter.hpp"
 #include "search/refine_sampler.hpp"
 #include "search/shrinkage.hpp"
@@ -149,6 +151,171 @@ TEST(RefineSampler, ItSpendsOnTheLeadersNotOnEveryPoint) {
   EXPECT_GT(runs_of.size(), 12u);  // the polls added points to the screen's 12
 }
 
+// Runs a spec on the executor into a fresh folder; the runs per point (candidate id) it logged.
+std::map<std::uint64_t, int> runs_per_point(const SearchSpec& spec, engine::Executor& executor,
+                                            const std::string& name) {
+  const fs::path dir = testing::scratch_dir("refine") / name;
+  fs::remove_all(dir);
+  SweepOptions o;
+  o.out_dir = dir;
+  (void)run_sweep(spec, executor, o);
+  std::map<std::uint64_t, int> runs_of;
+  (void)engine::for_each_record(dir / "results.jsonl",
+                                [&](const engine::RunRecord& r) { ++runs_of[r.candidate]; });
+  return runs_of;
+}
+
+TEST(RefineSampler, SharesOfTheScreenKeepAsManyPointsOnAScreenOfAnySize) {
+  RefineSpec shipped;  // 30, 8 and 2 of 800 points, though 0.0375 x 800 rounds to 30.000000000000004
+  shipped.keep_share = {0.0375, 0.01, 0.0025};
+  EXPECT_EQ(refine_keep(shipped, 0, 800), 30u);
+  EXPECT_EQ(refine_keep(shipped, 1, 800), 8u);
+  EXPECT_EQ(refine_keep(shipped, 2, 800), 2u);
+  EXPECT_EQ(refine_keep(shipped, 0, 175), 7u);  // 6.6, rounded up
+  EXPECT_EQ(refine_keep(shipped, 2, 175), 1u);  // at least one
+  for (const auto& [trials, kept] :
+       std::vector<std::pair<int, std::array<int, 3>>>{{12, {6, 3, 2}}, {40, {20, 10, 4}}}) {
+    nlohmann::json j = slope_spec();
+    j["validate"] = false;
+    j["trials"] = trials;
+    j["refine"] = {{"keep", {0.5, 0.25, 0.1}}, {"replicates", {3, 6, 12}}, {"poll", 0}};
+    const SearchSpec spec = spec_of(j);
+    SlopeExecutor executor;
+    const std::map<std::uint64_t, int> runs_of =
+        runs_per_point(spec, executor, "share" + std::to_string(trials));
+    std::array<int, 3> with{};
+    for (const auto& [p, n] : runs_of)
+      for (std::size_t r = 0; r < 3; ++r) with[r] += n >= std::array{3, 6, 12}[r] ? 1 : 0;
+    EXPECT_EQ(runs_of.size(), static_cast<std::size_t>(trials));
+    EXPECT_EQ(with, kept) << trials << " screened points";  // ceil(share x points) per round
+  }
+}
+
+// Every point alike, each run's noise its own (point and start): a race that no replicate count decides.
+class TiedExecutor final : public engine::Executor {
+ public:
+  std::vector<std::optional<engine::RunResult>> run(const std::vector<engine::Scenario>& batch,
+                                                    const std::atomic<bool>*) override {
+    std::vector<std::optional<engine::RunResult>> out;
+    for (const engine::Scenario& s : batch) {
+      engine::RunResult r;
+      const double x = 12.9898 * static_cast<double>(s.replicate % 100003) + 7919 * s.params.foot.g_c +
+                       311 * s.params.foot.h;
+      const double h = std::sin(x) * 43758.5453;  // a hash of the run, uniform in [0, 1) below
+      r.objective = 100 + 20 * (h - std::floor(h));
+      r.v_base = 0.5;
+      r.steps = steps;  // 50: the whole 0.05 s, each run counts one against a budget
+      out.emplace_back(r);
+    }
+    return out;
+  }
+  [[nodiscard]] int workers() const override { return 1; }
+  std::uint64_t steps = 50;
+};
+
+TEST(ValidationSampler, ABudgetStopsTheRaceBeforeTheGaitsRunsPassIt) {
+  nlohmann::json j = slope_spec();
+  j["refine"] = {{"keep", {4}}, {"replicates", {2}}, {"poll", 0}};
+  j["validate"] = {
+      {"top", 3}, {"replicates", 4}, {"max_replicates", 64}, {"holdout", 6}, {"incumbent", false}};
+  auto total = [](const std::map<std::uint64_t, int>& runs_of) {
+    int n = 0;
+    for (const auto& [p, k] : runs_of) n += k;
+    return n;
+  };
+  TiedExecutor executor;
+  // Unbounded, the tied race doubles towards 64 replicates: past 100 runs in all.
+  const int unbounded = total(runs_per_point(spec_of(j), executor, "unbounded"));
+  EXPECT_GT(unbounded, 100);
+  // 5 runs per point: 60 in all. Screen and refinement 16, the first round 12, the hold-out 6: 34; the
+  // round to 8 replicates (12 more) fits, the one to 16 (24 more) would pass: 16 + 24 + 24 + 6 = 70 > 60.
+  j["validate"]["budget"] = 5;
+  const SearchSpec bounded = spec_of(j);
+  EXPECT_EQ(to_json(bounded)["validate"]["budget"], 5);
+  const int spent = total(runs_per_point(bounded, executor, "bounded"));
+  EXPECT_LE(spent, 5 * 12);
+  EXPECT_GE(spent, 16 + 12 + 6);  // the first round and the hold-out always run
+  // 3 runs per point, 36: the first round and the hold-out (34) only. Runs that stop at half their duration
+  // count half (14 after the first round): the same budget buys the next round of them.
+  j["validate"]["budget"] = 3;
+  const int whole = total(runs_per_point(spec_of(j), executor, "whole"));
+  EXPECT_EQ(whole, 16 + 12 + 6);
+  executor.steps = 25;
+  const int halves = total(runs_per_point(spec_of(j), executor, "halves"));
+  EXPECT_GT(halves, whole);
+  EXPECT_LE(halves, 2 * 3 * 12);
+}
+
+// A smooth bump in (g_c, h), its top 100 at g_c 0.045, h 0.25, under a run's noise of +-150: one run of a
+// point says little, its neighbours' runs say much.
+class NoisyBumpExecutor final : public engine::Executor {
+ public:
+  static double truth(double g_c, double h) {
+    const double x = (g_c - 0.045) / 0.02, y = (h - 0.25) / 0.04;
+    return 100 * std::exp(-(x * x + y * y) / (2 * 0.25 * 0.25));
+  }
+  std::vector<std::optional<engine::RunResult>> run(const std::vector<engine::Scenario>& batch,
+                                                    const std::atomic<bool>*) override {
+    std::vector<std::optional<engine::RunResult>> out;
+    for (const engine::Scenario& s : batch) {
+      engine::RunResult r;
+      const double x = 12.9898 * static_cast<double>(s.replicate % 1000003) + 7919 * s.params.foot.g_c +
+                       311 * s.params.foot.h;
+      const double u = std::sin(x) * 43758.5453;
+      r.objective = truth(s.params.foot.g_c, s.params.foot.h) + 300 * (u - std::floor(u) - 0.5);
+      r.v_base = 0.5;
+      r.steps = 50;
+      out.emplace_back(r);
+    }
+    return out;
+  }
+  [[nodiscard]] int workers() const override { return 1; }
+};
+
+TEST(RefineSampler, WithPoolTheLeadersAreTheBestByTheirNeighbourhoodsMeans) {
+  nlohmann::json j = slope_spec();
+  j["dimensions"] = {{{"name", "g_c"}, {"min", 0.03}, {"max", 0.05}, {"step", 0.002}},
+                     {{"name", "h"}, {"min", 0.23}, {"max", 0.28}, {"step", 0.005}}};
+  j["sampler"] = "grid";
+  j.erase("trials");
+  j["validate"] = false;
+  std::set<std::uint64_t> kept[2];
+  for (int pool = 0; pool < 2; ++pool) {
+    j["refine"] = {{"keep", {0.05}}, {"replicates", {2}}, {"poll", 0}, {"pool", pool == 1}};
+    const SearchSpec spec = spec_of(j);
+    NoisyBumpExecutor executor;
+    const fs::path dir = testing::scratch_dir("refine") / ("bump" + std::to_string(pool));
+    fs::remove_all(dir);
+    SweepOptions o;
+    o.out_dir = dir;
+    (void)run_sweep(spec, executor, o);
+    // The screen's runs (one per point), placed as the refinement places them, ranked independently.
+    std::map<std::uint64_t, int> runs_of;
+    std::vector<PlacedPoint> placed;
+    std::vector<std::uint64_t> ids;
+    (void)engine::for_each_record(dir / "results.jsonl", [&](const engine::RunRecord& r) {
+      if (runs_of[r.candidate]++ > 0) return;
+      const std::vector<double> v = {r.point_value("g_c").value_or(0), r.point_value("h").value_or(0)};
+      placed.push_back({.x = scaled_coordinates(spec.dimensions, v),
+                        .runs = {.runs = 1, .mean = r.result.objective, .std_dev = 0}});
+      ids.push_back(r.candidate);
+    });
+    ASSERT_EQ(placed.size(), 121u);
+    std::vector<double> m;
+    for (const PlacedPoint& p : placed) m.push_back(p.runs.mean);
+    if (pool == 1) m = neighbourhood_means(placed).means;
+    std::vector<std::size_t> order(m.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m[a] > m[b]; });
+    std::set<std::uint64_t> expected;
+    for (std::size_t k = 0; k < 7; ++k) expected.insert(ids[order[k]]);  // ceil(0.05 x 121)
+    for (const auto& [p, n] : runs_of)
+      if (n >= 2) kept[pool].insert(p);
+    EXPECT_EQ(kept[pool], expected) << (pool ? "pooled" : "own means");
+  }
+  EXPECT_NE(kept[0], kept[1]);  // the neighbours changed whom the round keeps
+}
+
 TEST(RefineSpec, BadKeysAreNamedWithWhatIsAccepted) {
   auto error_of = [](const nlohmann::json& extra) {
     nlohmann::json j = slope_spec();
@@ -167,6 +334,18 @@ TEST(RefineSpec, BadKeysAreNamedWithWhatIsAccepted) {
   EXPECT_NE(error_of({{"refine", {{"step", 2}}}}).find("refine.step = 2 is invalid"), std::string::npos);
   EXPECT_NE(error_of({{"refine", {{"kep", 2}}}}).find("refine.kep is unknown; accepted: keep"),
             std::string::npos);
+  EXPECT_NE(error_of({{"refine", {{"keep", {0.5, 2}}, {"replicates", {2, 4}}}}})
+                .find("refine.keep[1] = 2 is invalid; expected a share 0 < share < 1"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"refine", {{"keep", {2, 0.5}}, {"replicates", {2, 4}}}}})
+                .find("refine.keep[1] = 0.5 is invalid; expected a whole number from 1"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"refine", {{"keep", {0.1, 0.2}}, {"replicates", {2, 4}}}}}).find("non-increasing"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"refine", {{"pool", 1}}}}).find("refine.pool = 1 is invalid; expected true or false"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"validate", {{"budget", -1}}}}).find("validate.budget = -1 is invalid; expected 0"),
+            std::string::npos);
   EXPECT_NE(error_of({{"starts", "each"}}).find("shared, per_point"), std::string::npos);
   EXPECT_NE(error_of({{"validate", {{"holdout", -1}}}}).find("validate.holdout"), std::string::npos);
   EXPECT_NE(error_of({{"validate", {{"choose", "best"}}}}).find("elitist, best_estimate"), std::string::npos);
@@ -174,6 +353,14 @@ TEST(RefineSpec, BadKeysAreNamedWithWhatIsAccepted) {
   // The resolved spec writes what it read, and an earlier spec's search.json keeps its form.
   const SearchSpec s = spec_of(slope_spec());
   EXPECT_EQ(to_json(s)["refine"]["keep"], nlohmann::json({6, 3, 2}));
+  nlohmann::json shares = slope_spec();
+  shares["refine"]["keep"] = {0.5, 0.25, 0.125};
+  EXPECT_EQ(to_json(spec_of(shares))["refine"]["keep"], nlohmann::json({0.5, 0.25, 0.125}));
+  EXPECT_EQ(spec_of(to_json(spec_of(shares))).refine, spec_of(shares).refine);
+  EXPECT_FALSE(to_json(s)["refine"].contains("pool"));  // written only when set
+  shares["refine"]["pool"] = true;
+  EXPECT_EQ(to_json(spec_of(shares))["refine"]["pool"], true);
+  EXPECT_TRUE(spec_of(to_json(spec_of(shares))).refine->pool);
   EXPECT_EQ(to_json(s)["validate"]["holdout"], 6);
   nlohmann::json old = slope_spec();
   old.erase("refine");
