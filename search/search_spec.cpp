@@ -10,6 +10,7 @@
 #include "engine/presets.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_json.hpp"
+#include "engine/whole_number.hpp"
 #include "gaits/field.hpp"
 #include "gaits/gait_params.hpp"
 #include "search/candidate.hpp"
@@ -135,21 +136,23 @@ namespace {
 
 // A whole number >= 0 (JSON text gives unsigned numbers, C++ literals signed ones).
 bool is_count(const nlohmann::json& v) {
-  return v.is_number_unsigned() || (v.is_number_integer() && v.get<std::int64_t>() >= 0);
+  return engine::exact_count(v).has_value();
 }
 
 std::uint64_t positive_count(const nlohmann::json& v, const std::string& field) {
-  if (!is_count(v) || v.get<std::uint64_t>() == 0)
+  const std::optional<std::uint64_t> n = engine::exact_count(v);
+  if (!n || *n == 0)
     throw ConfigError(field + " = " + v.dump() + " is invalid; expected a positive whole number");
-  return v.get<std::uint64_t>();
+  return *n;
 }
 
 std::uint64_t count_in(const nlohmann::json& v, const std::string& field, std::uint64_t lo, std::uint64_t hi,
                        const char* meaning = "") {
-  if (!is_count(v) || v.get<std::uint64_t>() < lo || v.get<std::uint64_t>() > hi)
+  const std::optional<std::uint64_t> n = engine::exact_count(v);
+  if (!n || *n < lo || *n > hi)
     throw ConfigError(field + " = " + v.dump() + " is invalid; expected a whole number from " +
                       std::to_string(lo) + " to " + std::to_string(hi) + meaning);
-  return v.get<std::uint64_t>();
+  return *n;
 }
 
 std::pair<double, double> range_of(const nlohmann::json& v, const std::string& field, double lo, double hi,
@@ -301,7 +304,7 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
        .set =
            [](SearchSpec& s, const nlohmann::json& v) {
              if (!is_count(v)) throw ConfigError("seed must be a non-negative integer; got " + v.dump());
-             s.seed = v.get<std::uint64_t>();
+             s.seed = *engine::exact_count(v);
            }},
       {.key = "replicates",
        .kind = FieldKind::count,
@@ -456,9 +459,9 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                      c.sigma0 = x.get<double>();
                    }},
                   {"restarts", [&](const nlohmann::json& x) {
-                     if (!is_count(x) || x.get<std::uint64_t>() > 10)
+                     if (!is_count(x) || *engine::exact_count(x) > 10)
                        throw ConfigError("cmaes.restarts = " + x.dump() + " is invalid; expected 0 to 10");
-                     c.restarts = x.get<std::uint64_t>();
+                     c.restarts = *engine::exact_count(x);
                    }}});
              s.cmaes = c;
            }},

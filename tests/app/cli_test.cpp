@@ -709,6 +709,18 @@ TEST(CliReliability, FilesAreCheckedBeforeAnyRunAndEveryWriteIsChecked) {
     EXPECT_EQ(o.code, 1) << option;
     EXPECT_TRUE(mentions(o.err, "cannot write '/dev/full': No space left on device")) << option << o.err;
   }
+  // Standard output on a full device: what the command printed is lost, so it fails (exit 1) and says so.
+  {
+    const fs::path err = dir / "stdout_full_err.txt";
+    const int status = std::system(
+        (std::string(GAITSWEEP_BIN) + " run --duration 0.1 >/dev/full 2>" + err.string()).c_str());
+    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 1);
+    EXPECT_TRUE(mentions(slurp(err), "cannot write to standard output: No space left on device"))
+        << slurp(err);
+    const int fine =
+        std::system((std::string(GAITSWEEP_BIN) + " run --duration 0.1 >/dev/null 2>&1").c_str());
+    EXPECT_EQ(WIFEXITED(fine) ? WEXITSTATUS(fine) : -1, 0);
+  }
   // A completed write leaves the file and no temporary beside it.
   o = gaitsweep("run --duration 0.1 --json " + (dir / "r.json").string() + " --trace " +
                 (dir / "t.csv").string());

@@ -114,6 +114,28 @@ TEST(RandomSampler, SameSeedSamePointsOtherSeedOthers) {
 // Issue 14, class 3: sizes are computed with checked arithmetic and refused at a documented cap before
 // anything is allocated: a grid whose point count passes 2^64, a step that would build 2e11 values, a random
 // search of 10^13 trials, a cap-sized grid times replicates.
+TEST(SearchSpec, AWholeNumberWrittenAsAFloatIsThatCount) {
+  const nlohmann::json spec = {{"gaits", {"trot"}},
+                               {"dimensions", {{{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}}}},
+                               {"sampler", "random"},
+                               {"trials", 1e3},
+                               {"replicates", 2.0},
+                               {"seed", 7.0},
+                               {"validate", {{"top", 3.0}, {"max_replicates", 64.0}}}};
+  const SearchSpec s = parse_search_spec(spec, "test");
+  EXPECT_EQ(s.trials, 1000u);
+  EXPECT_EQ(s.replicates, 2u);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.validate->top, 3u);
+  EXPECT_EQ(s.validate->max_replicates, 64u);
+  nlohmann::json fraction = spec;
+  fraction["trials"] = 1.5;
+  EXPECT_NE(error_of(fraction).find("trials = 1.5 is invalid"), std::string::npos) << error_of(fraction);
+  nlohmann::json inexact = spec;
+  inexact["trials"] = 1e300;  // far past 2^53: not a count it can hold exactly
+  EXPECT_NE(error_of(inexact).find("trials = 1e+300 is invalid"), std::string::npos) << error_of(inexact);
+}
+
 TEST(SearchSpec, CountsBeyondTheCapsAreRefusedBeforeAnythingIsBuilt) {
   nlohmann::json huge = {{"gaits", {"trot"}}, {"dimensions", nlohmann::json::array()}};
   for (const char* name :
