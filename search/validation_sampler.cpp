@@ -15,7 +15,7 @@ ValidationSampler::ValidationSampler(const SearchSpec& spec, std::unique_ptr<Sam
       told_(spec.gaits),
       contenders_(spec.gaits.size()),
       settled_(spec.gaits.size(), false),
-      spent_runs_(spec.gaits.size(), 0.0) {
+      spent_steps_(spec.gaits.size(), 0) {
   if (spec.validate->budget > 0)
     for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
       const engine::Scenario base = base_scenario(spec, g);
@@ -42,8 +42,11 @@ std::optional<Candidate> ValidationSampler::ask() {
 }
 
 void ValidationSampler::tell(const Candidate& c, const engine::RunRecord& r) {
+  // Whole steps, summed exactly: the budget's verdict does not depend on the order runs are told in.
+  // A run continued from an earlier rung's end state counts only the steps it simulated.
   if (!step_in_runs_.empty())
-    spent_runs_[c.gait_index] += static_cast<double>(r.result.steps) * step_in_runs_[c.gait_index];
+    spent_steps_[c.gait_index] +=
+        static_cast<std::uint64_t>(std::max(0L, r.result.steps - r.result.continued_steps));
   if (!validating_) {
     search_->tell(c, r);
     told_.add(r);
@@ -153,7 +156,8 @@ bool ValidationSampler::over_budget(std::size_t g, std::uint64_t added) const {
   if (v.budget <= 0) return false;
   bool incumbent = false;
   for (const Entry& e : contenders_[g]) incumbent = incumbent || e.candidate.incumbent;
-  const double runs = spent_runs_[g] + static_cast<double>(added + v.holdout * (incumbent ? 2 : 1));
+  const double runs = static_cast<double>(spent_steps_[g]) * step_in_runs_[g] +
+                      static_cast<double>(added + v.holdout * (incumbent ? 2 : 1));
   return runs > v.budget * static_cast<double>(search_points_[g]);
 }
 

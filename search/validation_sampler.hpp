@@ -60,10 +60,10 @@ class ValidationSampler final : public Sampler {
   bool validating_ = false, done_ = false, holdout_ = false;
   std::vector<std::vector<Entry>> contenders_;  ///< per gait
   std::vector<bool> settled_;                   ///< per gait: its race stopped by futility or the budget
-  /// Per gait: the points its search ran (counted once the search is told whole) and the simulated time of
-  /// every run told so far, in whole runs of the base's duration (validate.budget's measure).
+  /// Per gait: the points its search ran (counted once the search is told whole) and the steps of every run
+  /// told so far (validate.budget's measure, in whole runs of the base's duration once scaled).
   std::vector<std::uint64_t> search_points_;
-  std::vector<double> spent_runs_;
+  std::vector<std::uint64_t> spent_steps_;
   std::vector<double> step_in_runs_;  ///< per gait: one step as a share of a whole run (empty: no budget)
   std::deque<Candidate> queue_;
   std::size_t outstanding_ = 0;
