@@ -25,9 +25,11 @@ int eval(const EvalOptions& o) {
   if (!o.trace_file.empty()) engine::require_output_file(o.trace_file, "--trace");
   const nlohmann::json e =
       rl::evaluate_policy(folder.setup, dir, folder.seed, o.episodes, o.trace_file, o.trace_every);
-  rl::print_evaluation(e);
+  // With --json -, standard output is the JSON alone; the summary goes to standard error.
+  std::FILE* const text = o.json_file == "-" ? stderr : stdout;
+  rl::print_evaluation(e, text);
   if (!o.json_file.empty()) engine::write_file(o.json_file, e.dump(2) + "\n");
-  if (!o.trace_file.empty()) std::printf("wrote %s (the first episode)\n", o.trace_file.c_str());
+  if (!o.trace_file.empty()) std::fprintf(text, "wrote %s (the first episode)\n", o.trace_file.c_str());
   return kExitOk;
 }
 
@@ -42,7 +44,9 @@ void add_eval_command(CLI::App& app, int& exit_code) {
   ev->add_option("--episodes", e->episodes, "episodes, each from its own seed")
       ->capture_default_str()
       ->check(count_range(100000));
-  ev->add_option("--json", e->json_file, "write the means and every episode as JSON");
+  ev->add_option("--json", e->json_file,
+                 "write the means and every episode as JSON (- for standard output; the summary then goes to "
+                 "standard error)");
   ev->add_option("--trace", e->trace_file,
                  "the first episode's per-step trace (as gaitsweep run --trace; gaitsweep plot reads it)");
   ev->add_option("--trace-every", e->trace_every, "write every k-th simulation step")

@@ -137,13 +137,19 @@ engine::ReplicateStats spread_of(const std::vector<double>& v) {
   return engine::replicate_stats(v, std::vector<bool>(v.size(), false), engine::ScoreKind::mean);
 }
 
+// Where the summary a person reads goes: standard output, or standard error when --json - takes standard
+// output, so that what a pipe reads is the JSON alone.
+std::FILE* text_stream(const RunOptions& o) {
+  return o.json_file == "-" ? stderr : stdout;
+}
+
 // The schedule's segments over the runs: speed and CoT of the runs that stood through the segment, falls in
 // it (and in its switch), and the gait the phases settled into.
-void print_segments(const std::vector<engine::RunResult>& runs) {
+void print_segments(std::FILE* out, const std::vector<engine::RunResult>& runs) {
   std::size_t n_segments = 0;
   for (const engine::RunResult& r : runs) n_segments = std::max(n_segments, r.segments.size());
-  std::printf("  %-3s %-10s %6s %6s %7s  %-15s %-13s %8s %5s %6s  %s\n", "seg", "label", "t [s]", "to",
-              "v_cmd", "v_forward [m/s]", "CoT", "standing", "falls", "switch", "phases settled into");
+  std::fprintf(out, "  %-3s %-10s %6s %6s %7s  %-15s %-13s %8s %5s %6s  %s\n", "seg", "label", "t [s]", "to",
+               "v_cmd", "v_forward [m/s]", "CoT", "standing", "falls", "switch", "phases settled into");
   std::vector<bool> fallen(runs.size(), false);
   for (std::size_t k = 0; k < n_segments; ++k) {
     std::vector<double> v, cot;
@@ -177,13 +183,14 @@ void print_segments(const std::vector<engine::RunResult>& runs) {
                   : runs.size() > 1 ? "%.2f ± %.2f"
                                     : "%.2f",
                   cs.mean, cs.std_dev);
-    std::printf("  %-3zu %-10s %6.2f %6.2f %7s  %-15s %-13s %8zu %5d %6d  %s\n", k, first->label.c_str(),
-                first->t_start, first->t_end, fmt(first->v_command).c_str(), vbuf, cbuf, v.size(), falls,
-                in_switch, settled.empty() ? "-" : settled.c_str());
+    std::fprintf(out, "  %-3zu %-10s %6.2f %6.2f %7s  %-15s %-13s %8zu %5d %6d  %s\n", k,
+                 first->label.c_str(), first->t_start, first->t_end, fmt(first->v_command).c_str(), vbuf,
+                 cbuf, v.size(), falls, in_switch, settled.empty() ? "-" : settled.c_str());
   }
 }
 
 int execute_replicates(const RunOptions& o, const engine::Scenario& base, const sim::A1Model& model) {
+  std::FILE* const out = text_stream(o);
   std::vector<engine::Scenario> scenarios;
   for (int k = 0; k < o.replicates; ++k) {
     engine::Scenario s = base;
@@ -201,7 +208,8 @@ int execute_replicates(const RunOptions& o, const engine::Scenario& base, const 
     v.push_back(r.v_base);
     if (r.cot) cot.push_back(*r.cot);
   }
-  std::printf(
+  std::fprintf(
+      out,
       "%s, %s PD, %s, %.1f s, %d replicates (from %llu): %d finished, %d fallen, %d failed: no fall in "
       "%.0f %%\n",
       o.schedule.empty() ? o.gait.c_str() : ("schedule " + o.schedule).c_str(),
@@ -210,11 +218,12 @@ int execute_replicates(const RunOptions& o, const engine::Scenario& base, const 
       static_cast<unsigned long long>(base.replicate), finished, fallen, failed,
       100.0 * finished / o.replicates);
   const engine::ReplicateStats vs = spread_of(v), cs = spread_of(cot);
-  std::printf("  v_base %.3f ± %.3f m/s  CoT %.3f ± %.3f (mean ± sd over replicates)\n", vs.mean, vs.std_dev,
-              cs.mean, cs.std_dev);
+  std::fprintf(out, "  v_base %.3f ± %.3f m/s  CoT %.3f ± %.3f (mean ± sd over replicates)\n", vs.mean,
+               vs.std_dev, cs.mean, cs.std_dev);
   for (const engine::RunResult& r : runs)
-    if (r.status == engine::RunStatus::failed) std::printf("  replicate failed: %s\n", r.failure.c_str());
-  if (!base.schedule.empty()) print_segments(runs);
+    if (r.status == engine::RunStatus::failed)
+      std::fprintf(out, "  replicate failed: %s\n", r.failure.c_str());
+  if (!base.schedule.empty()) print_segments(out, runs);
   if (!o.json_file.empty()) {
     nlohmann::json results = nlohmann::json::array();
     for (const engine::RunResult& r : runs) results.push_back(engine::to_json(r));
@@ -261,21 +270,22 @@ int execute(const RunOptions& o) {
   if (o.replicates > 1) return execute_replicates(o, s, model);
   const engine::RunResult r = engine::run_scenario(model, s, trace.get());
   if (trace_out) trace_out->commit();
+  std::FILE* const out = text_stream(o);
 
-  std::printf("%s, %s PD%s, %s, %s, %.1f s: %s\n",
-              o.schedule.empty() ? o.gait.c_str() : ("schedule " + o.schedule).c_str(),
-              std::string(engine::name_of(s.params.controller)).c_str(),
-              s.params.k_att > 0 || s.params.d_att > 0 || s.params.heading_control ? " + VMC" : "",
-              std::string(engine::name_of(s.params.foot.direction)).c_str(),
-              std::string(engine::name_of(s.backend)).c_str(), r.t_end,
-              std::string(engine::name_of(r.status)).c_str());
-  if (r.status == engine::RunStatus::failed) std::printf("  failure: %s\n", r.failure.c_str());
-  std::printf("  v_base %.3f m/s  forward %.3f m  drift %.3f m  yaw %.3f rad\n", r.v_base, r.displacement_x,
-              r.displacement_y, r.final_yaw);
-  std::printf("  CoT %s  duty cycle T %s s  duty ratio D %s  objective %.2f\n", fmt(r.cot).c_str(),
-              fmt(r.period_T).c_str(), fmt(r.duty_ratio).c_str(), r.objective);
-  if (r.fallen) std::printf("  fell at t = %.3f s (framework rule)\n", *r.fall_time);
-  if (!r.segments.empty()) print_segments(std::vector<engine::RunResult>{r});
+  std::fprintf(out, "%s, %s PD%s, %s, %s, %.1f s: %s\n",
+               o.schedule.empty() ? o.gait.c_str() : ("schedule " + o.schedule).c_str(),
+               std::string(engine::name_of(s.params.controller)).c_str(),
+               s.params.k_att > 0 || s.params.d_att > 0 || s.params.heading_control ? " + VMC" : "",
+               std::string(engine::name_of(s.params.foot.direction)).c_str(),
+               std::string(engine::name_of(s.backend)).c_str(), r.t_end,
+               std::string(engine::name_of(r.status)).c_str());
+  if (r.status == engine::RunStatus::failed) std::fprintf(out, "  failure: %s\n", r.failure.c_str());
+  std::fprintf(out, "  v_base %.3f m/s  forward %.3f m  drift %.3f m  yaw %.3f rad\n", r.v_base,
+               r.displacement_x, r.displacement_y, r.final_yaw);
+  std::fprintf(out, "  CoT %s  duty cycle T %s s  duty ratio D %s  objective %.2f\n", fmt(r.cot).c_str(),
+               fmt(r.period_T).c_str(), fmt(r.duty_ratio).c_str(), r.objective);
+  if (r.fallen) std::fprintf(out, "  fell at t = %.3f s (framework rule)\n", *r.fall_time);
+  if (!r.segments.empty()) print_segments(out, std::vector<engine::RunResult>{r});
 
   if (!o.json_file.empty()) {
     nlohmann::json j = {{"scenario", engine::to_json(s)}, {"result", engine::to_json(r)}};
@@ -289,7 +299,7 @@ int execute(const RunOptions& o) {
     options.title = "gaitsweep replay: " + o.gait;
     options.meta = replay_meta(s, r);
     reports::write_replay_page(o.replay_file, t, model, engine::world_config(s).terrain, options);
-    std::printf("  wrote %s\n", o.replay_file.c_str());
+    std::fprintf(out, "  wrote %s\n", o.replay_file.c_str());
   }
   return r.status == engine::RunStatus::failed ? kExitFailure : kExitOk;
 }
@@ -352,7 +362,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--trace-every", o->trace_every, "write every k-th step to the trace")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  cmd->add_option("--json", o->json_file, "write the scenario and every metric as JSON");
+  cmd->add_option(
+      "--json", o->json_file,
+      "write the scenario and every metric as JSON (- for standard output; the summary then goes to "
+      "standard error)");
   cmd->add_option("--replay", o->replay_file, "write a 3D replay page of the run (see gaitsweep replay)");
   cmd->add_option("--model", o->model_file, "URDF of the robot (default: the shipped sim/models/a1.urdf)");
   cmd->add_option(

@@ -226,13 +226,14 @@ nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::pa
   return out;
 }
 
-void print_evaluation(const nlohmann::json& e) {
-  auto line = [](const char* mode, const nlohmann::json& x) {
+void print_evaluation(const nlohmann::json& e, std::FILE* out) {
+  auto line = [out](const char* mode, const nlohmann::json& x) {
     const nlohmann::json& m = x["mean"];
     auto num = [](const nlohmann::json& v) {
       return v.is_null() ? std::string("-") : std::to_string(v.get<double>());
     };
-    std::printf(
+    std::fprintf(
+        out,
         "%s, %d episode(s): mean reward %.3f over %.1f steps, %d fell, v_base %.3f m/s, CoT %s (sampled per "
         "policy step: %s)\n",
         mode, x["episodes"].get<int>(), m["reward"].get<double>(), m["length"].get<double>(),

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -88,7 +89,7 @@ inline constexpr std::uint64_t kActionNoiseStream = 103;
                                              std::uint64_t seed, int episodes, const std::string& trace_path,
                                              int trace_every);
 
-/// "N episode(s): mean reward ... over ... steps, k fell, v_base ... m/s, CoT ..." on stdout.
-void print_evaluation(const nlohmann::json& evaluation);
+/// "N episode(s): mean reward ... over ... steps, k fell, v_base ... m/s, CoT ..." on `out`.
+void print_evaluation(const nlohmann::json& evaluation, std::FILE* out = stdout);
 
 }  // namespace gaitsweep::rl

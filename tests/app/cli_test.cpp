@@ -223,6 +223,16 @@ const char* kKillSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true},
   "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.26, 0.27, 0.28]}],
   "validate": {"top": 1, "replicates": 2, "max_replicates": 2}})";
 
+TEST(Cli, JsonOnStandardOutputIsTheJsonAloneAndTheSummaryGoesToStandardError) {
+  for (const char* replicates : {"1", "2"}) {
+    const Outcome o = gaitsweep(std::string("run --duration 0.1 --json - --replicates ") + replicates);
+    ASSERT_EQ(o.code, 0) << o.err;
+    const nlohmann::json j = nlohmann::json::parse(o.out);  // throws (fails) on a summary line mixed in
+    EXPECT_TRUE(j.contains("scenario")) << replicates;
+    EXPECT_NE(o.err.find("v_base"), std::string::npos) << o.err;
+  }
+}
+
 TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
   const fs::path spec = work_dir() / "bad_spec.json", out = work_dir() / "bad_out";
   fs::remove_all(out);

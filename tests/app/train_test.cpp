@@ -436,6 +436,12 @@ TEST(Train, ACheckpointBelongsToItsTrainingAndSaysSo) {
   fs::remove_all(b);
   ASSERT_EQ(gaitsweep(small_args(a) + " --no-eval").code, 0);
   ASSERT_EQ(gaitsweep("eval " + a.string() + " --episodes 1").code, 0);
+  {  // --json -: standard output is the JSON alone, the summary on standard error
+    const Outcome piped = gaitsweep("eval " + a.string() + " --episodes 1 --json -");
+    ASSERT_EQ(piped.code, 0) << piped.err;
+    EXPECT_TRUE(nlohmann::json::parse(piped.out).contains("mean")) << piped.out;
+    EXPECT_NE(piped.err.find("episode(s): mean reward"), std::string::npos) << piped.err;
+  }
   std::string id = slurp(a / "train.json");
   const std::size_t at = id.find("\"cartesian\"");
   ASSERT_NE(at, std::string::npos) << id;
