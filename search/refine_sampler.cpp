@@ -116,6 +116,15 @@ std::vector<double> scaled_coordinates(const std::vector<Dimension>& dims, const
   return x;
 }
 
+std::vector<double> ranking_means(const SearchSpec& spec, const std::vector<std::vector<double>>& values,
+                                  const std::vector<PointSummary>& runs) {
+  if (!spec.refine || !spec.refine->pool) return shrunk_means(runs);
+  std::vector<PlacedPoint> placed;
+  for (std::size_t i = 0; i < runs.size() && i < values.size(); ++i)
+    placed.push_back({.x = scaled_coordinates(spec.dimensions, values[i]), .runs = runs[i]});
+  return neighbourhood_means(placed).means;
+}
+
 std::vector<RefineSampler::Point*> RefineSampler::ranked(std::size_t gait, std::size_t min_runs) {
   std::vector<Point*> all;
   std::vector<PointRuns> runs;
@@ -125,16 +134,13 @@ std::vector<RefineSampler::Point*> RefineSampler::ranked(std::size_t gait, std::
       PointRuns& x = runs.emplace_back();
       for (const auto& [k, v] : p.runs) x.objectives.push_back(v);
     }
-  std::vector<double> m;
-  if (spec_.refine->pool) {
-    std::vector<PlacedPoint> placed;
-    for (std::size_t i = 0; i < all.size(); ++i)
-      placed.push_back(
-          {.x = scaled_coordinates(spec_.dimensions, all[i]->candidate.values), .runs = summary_of(runs[i])});
-    m = neighbourhood_means(placed).means;
-  } else {
-    m = shrunk_means(runs);
+  std::vector<std::vector<double>> values;
+  std::vector<PointSummary> summaries;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    values.push_back(all[i]->candidate.values);
+    summaries.push_back(summary_of(runs[i]));
   }
+  const std::vector<double> m = ranking_means(spec_, values, summaries);
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < all.size(); ++i)
     if (all[i]->runs.size() >= min_runs) order.push_back(i);

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "search/sampler.hpp"
+#include "search/shrinkage.hpp"
 
 namespace gaitsweep::search {
 
@@ -31,6 +32,12 @@ inline constexpr std::uint64_t kRefinePoints = 1ull << 61;
 /// x 1e3, so that names never neighbour), as search/neighbourhood_shrinkage.hpp places points.
 [[nodiscard]] std::vector<double> scaled_coordinates(const std::vector<Dimension>& dims,
                                                      const std::vector<double>& values);
+
+/// The means a refinement ranks points by, in the input's order: shrunk towards their neighbourhood with
+/// refine.pool, towards the mean of all points without. `values` are the points' coordinates.
+[[nodiscard]] std::vector<double> ranking_means(const SearchSpec& spec,
+                                                const std::vector<std::vector<double>>& values,
+                                                const std::vector<PointSummary>& runs);
 
 /// The points round r keeps per gait: keep[r], or ceil(keep_share[r] x screened), at least 1.
 [[nodiscard]] std::uint64_t refine_keep(const RefineSpec& r, std::size_t round, std::uint64_t screened);

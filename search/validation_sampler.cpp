@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <set>
 
-#include "search/neighbourhood_shrinkage.hpp"
 #include "search/refine_sampler.hpp"
 #include "search/shrinkage.hpp"
 
@@ -72,18 +71,12 @@ std::vector<engine::CandidateRow> ValidationSampler::contender_order(
   // (search/shrinkage.hpp), a refined finalist whose mean fell is not taken before a better-measured point.
   // With refine.pool, by the means shrunk towards their neighbourhood, as the refinement ranked them.
   std::vector<PointSummary> s;
-  for (const engine::CandidateRow& r : ranked)
+  std::vector<std::vector<double>> values;
+  for (const engine::CandidateRow& r : ranked) {
     s.push_back({.runs = r.stats.runs, .mean = r.stats.mean, .std_dev = r.stats.std_dev});
-  std::vector<double> m;
-  if (spec_.refine->pool) {
-    std::vector<PlacedPoint> placed;
-    for (std::size_t i = 0; i < ranked.size(); ++i)
-      placed.push_back({.x = scaled_coordinates(spec_.dimensions, candidate_of_row(spec_, ranked[i]).values),
-                        .runs = s[i]});
-    m = neighbourhood_means(placed).means;
-  } else {
-    m = shrunk_means(s);
+    values.push_back(spec_.refine->pool ? candidate_of_row(spec_, r).values : std::vector<double>{});
   }
+  const std::vector<double> m = ranking_means(spec_, values, s);
   std::vector<std::size_t> order(ranked.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -32,26 +33,54 @@ SearchSpec spec_of(const nlohmann::json& j) {
   return parse_search_spec(j, "test");
 }
 
-// A slope that rises with g_c past the range's top (0.05) and a bowl in h at 0.255, plus noise from the
-// CPG start (the scenario's replicate): the best of the box is g_c = 0.05 exactly, h near 0.255.
-class SlopeExecutor final : public engine::Executor {
+// Runs nothing: each run's objective is a function of its scenario, every run `steps` long (50: the whole
+// 0.05 s of these specs).
+class ObjectiveExecutor final : public engine::Executor {
  public:
+  explicit ObjectiveExecutor(std::function<double(const engine::Scenario&)> objective)
+      : objective_(std::move(objective)) {}
   std::vector<std::optional<engine::RunResult>> run(const std::vector<engine::Scenario>& batch,
                                                     const std::atomic<bool>*) override {
     std::vector<std::optional<engine::RunResult>> out;
     for (const engine::Scenario& s : batch) {
       engine::RunResult r;
-      const double noise = 3 * std::sin(12.9898 * static_cast<double>(s.replicate % 100003));
-      r.objective = 100 + 4000 * s.params.foot.g_c - 2e5 * std::pow(s.params.foot.h - 0.255, 2) + noise;
+      r.objective = objective_(s);
       r.v_base = 0.5;
-      r.steps = 50;
+      r.steps = steps;
       out.emplace_back(r);
-      replicates.insert(s.replicate);
     }
     return out;
   }
   [[nodiscard]] int workers() const override { return 1; }
-  std::set<std::uint64_t> replicates;
+  long steps = 50;
+
+ private:
+  std::function<double(const engine::Scenario&)> objective_;
+};
+
+// A deterministic draw in [0, 1) of a run: its start and its point.
+double run_hash(const engine::Scenario& s) {
+  const double x =
+      12.9898 * static_cast<double>(s.replicate % 1000003) + 7919 * s.params.foot.g_c + 311 * s.params.foot.h;
+  const double h = std::sin(x) * 43758.5453;
+  return h - std::floor(h);
+}
+
+// A slope that rises with g_c past the range's top (0.05) and a bowl in h at 0.255, plus noise from the
+// CPG start (the scenario's replicate): the best of the box is g_c = 0.05 exactly, h near 0.255.
+class SlopeExecutor final : public engine::Executor {
+ public:
+  std::vector<std::optional<engine::RunResult>> run(const std::vector<engine::Scenario>& batch,
+                                                    const std::atomic<bool>* stop) override {
+    return inner_.run(batch, stop);
+  }
+  [[nodiscard]] int workers() const override { return 1; }
+
+ private:
+  ObjectiveExecutor inner_{[](const engine::Scenario& s) {
+    const double noise = 3 * std::sin(12.9898 * static_cast<double>(s.replicate % 100003));
+    return 100 + 4000 * s.params.foot.g_c - 2e5 * std::pow(s.params.foot.h - 0.255, 2) + noise;
+  }};
 };
 
 nlohmann::json slope_spec() {
@@ -192,26 +221,10 @@ TEST(RefineSampler, SharesOfTheScreenKeepAsManyPointsOnAScreenOfAnySize) {
 }
 
 // Every point alike, each run's noise its own (point and start): a race that no replicate count decides.
-class TiedExecutor final : public engine::Executor {
- public:
-  std::vector<std::optional<engine::RunResult>> run(const std::vector<engine::Scenario>& batch,
-                                                    const std::atomic<bool>*) override {
-    std::vector<std::optional<engine::RunResult>> out;
-    for (const engine::Scenario& s : batch) {
-      engine::RunResult r;
-      const double x = 12.9898 * static_cast<double>(s.replicate % 100003) + 7919 * s.params.foot.g_c +
-                       311 * s.params.foot.h;
-      const double h = std::sin(x) * 43758.5453;  // a hash of the run, uniform in [0, 1) below
-      r.objective = 100 + 20 * (h - std::floor(h));
-      r.v_base = 0.5;
-      r.steps = steps;  // 50: the whole 0.05 s, each run counts one against a budget
-      out.emplace_back(r);
-    }
-    return out;
-  }
-  [[nodiscard]] int workers() const override { return 1; }
-  std::uint64_t steps = 50;
-};
+// Every point alike, each run's noise its own (point and start): a race that no replicate count decides.
+ObjectiveExecutor tied_executor() {
+  return ObjectiveExecutor([](const engine::Scenario& s) { return 100 + 20 * run_hash(s); });
+}
 
 TEST(ValidationSampler, ABudgetStopsTheRaceBeforeTheGaitsRunsPassIt) {
   nlohmann::json j = slope_spec();
@@ -223,7 +236,7 @@ TEST(ValidationSampler, ABudgetStopsTheRaceBeforeTheGaitsRunsPassIt) {
     for (const auto& [p, k] : runs_of) n += k;
     return n;
   };
-  TiedExecutor executor;
+  ObjectiveExecutor executor = tied_executor();
   // Unbounded, the tied race doubles towards 64 replicates: past 100 runs in all.
   const int unbounded = total(runs_per_point(spec_of(j), executor, "unbounded"));
   EXPECT_GT(unbounded, 100);
@@ -248,29 +261,10 @@ TEST(ValidationSampler, ABudgetStopsTheRaceBeforeTheGaitsRunsPassIt) {
 
 // A smooth bump in (g_c, h), its top 100 at g_c 0.045, h 0.25, under a run's noise of +-150: one run of a
 // point says little, its neighbours' runs say much.
-class NoisyBumpExecutor final : public engine::Executor {
- public:
-  static double truth(double g_c, double h) {
-    const double x = (g_c - 0.045) / 0.02, y = (h - 0.25) / 0.04;
-    return 100 * std::exp(-(x * x + y * y) / (2 * 0.25 * 0.25));
-  }
-  std::vector<std::optional<engine::RunResult>> run(const std::vector<engine::Scenario>& batch,
-                                                    const std::atomic<bool>*) override {
-    std::vector<std::optional<engine::RunResult>> out;
-    for (const engine::Scenario& s : batch) {
-      engine::RunResult r;
-      const double x = 12.9898 * static_cast<double>(s.replicate % 1000003) + 7919 * s.params.foot.g_c +
-                       311 * s.params.foot.h;
-      const double u = std::sin(x) * 43758.5453;
-      r.objective = truth(s.params.foot.g_c, s.params.foot.h) + 300 * (u - std::floor(u) - 0.5);
-      r.v_base = 0.5;
-      r.steps = 50;
-      out.emplace_back(r);
-    }
-    return out;
-  }
-  [[nodiscard]] int workers() const override { return 1; }
-};
+double noisy_bump_truth(double g_c, double h) {
+  const double x = (g_c - 0.045) / 0.02, y = (h - 0.25) / 0.04;
+  return 100 * std::exp(-(x * x + y * y) / (2 * 0.25 * 0.25));
+}
 
 TEST(RefineSampler, WithPoolTheLeadersAreTheBestByTheirNeighbourhoodsMeans) {
   nlohmann::json j = slope_spec();
@@ -283,7 +277,9 @@ TEST(RefineSampler, WithPoolTheLeadersAreTheBestByTheirNeighbourhoodsMeans) {
   for (int pool = 0; pool < 2; ++pool) {
     j["refine"] = {{"keep", {0.05}}, {"replicates", {2}}, {"poll", 0}, {"pool", pool == 1}};
     const SearchSpec spec = spec_of(j);
-    NoisyBumpExecutor executor;
+    ObjectiveExecutor executor([](const engine::Scenario& s) {
+      return noisy_bump_truth(s.params.foot.g_c, s.params.foot.h) + 300 * (run_hash(s) - 0.5);
+    });
     const fs::path dir = testing::scratch_dir("refine") / ("bump" + std::to_string(pool));
     fs::remove_all(dir);
     SweepOptions o;
