@@ -245,7 +245,6 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
   find_legs(model);
   model.trunk_link = model.link_index("trunk");
   if (model.trunk_link < 0) throw ModelError("model: no link named 'trunk'");
-  model.self_collision_memo = std::make_shared<SelfCollisionMemo>();
   return model;
 }
 
@@ -255,14 +254,14 @@ A1Model load_a1_model(const std::filesystem::path& urdf_path, InertiaMode mode) 
   std::stringstream text;
   text << in.rdbuf();
   try {
-    return parse_a1_model(text.str(), mode);
+    return with_self_collision_analyses(parse_a1_model(text.str(), mode));
   } catch (const ModelError& e) {
     throw ModelError(urdf_path.string() + ": " + e.what());
   }
 }
 
 A1Model default_a1_model(InertiaMode mode) {
-  return parse_a1_model(embedded_a1_urdf(), mode);
+  return with_self_collision_analyses(parse_a1_model(embedded_a1_urdf(), mode));
 }
 
 A1Model with_payload(const A1Model& model, const Payload& payload) {
@@ -298,8 +297,7 @@ A1Model merge_fixed_links(const A1Model& model) {
   };
   A1Model out;
   out.inertia_mode = model.inertia_mode;
-  out.self_collision_memo =
-      model.self_collision_memo;  // keyed by geometry: the merged model has its own entry
+  out.self_collision = model.self_collision;  // it holds the merged layout's analysis too
   std::vector<int> new_index(model.links.size());
   std::vector<Eigen::Isometry3d> X_new_old(model.links.size());
   std::vector<std::vector<Member>> members;

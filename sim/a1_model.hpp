@@ -14,7 +14,7 @@
 
 namespace gaitsweep::sim {
 
-class SelfCollisionMemo;  // sim/self_collision.hpp
+class SelfCollisionAnalyses;  // sim/self_collision.hpp
 
 /// Which inertia tensors the simulation uses.
 enum class InertiaMode {
@@ -72,29 +72,34 @@ struct A1Model {
   std::array<int, 4> foot_shapes{};   ///< index of the foot sphere in that link's shapes
   int trunk_link = 0;
   InertiaMode inertia_mode = InertiaMode::pybullet;
-  /// Which link pairs can ever touch (sim/self_collision.hpp), worked out by the first world built from this
-  /// model and shared by its copies. Set by the parser; a model without one works it out per world.
-  std::shared_ptr<SelfCollisionMemo> self_collision_memo;
+  /// Which link pairs can ever touch (sim/self_collision.hpp), analysed once when the model is loaded for
+  /// simulation (default_a1_model, load_a1_model; ~0.15 s), immutable, shared by its copies. A world of a
+  /// model without one (parse_a1_model's), or of a copy whose geometry was edited since, tests every pair
+  /// but parent and child, as PyBullet does: the same physics, ~8 % slower.
+  std::shared_ptr<const SelfCollisionAnalyses> self_collision;
 
   [[nodiscard]] double total_mass() const;
   [[nodiscard]] int link_index(std::string_view name) const;  ///< -1 when absent
 };
 
 /// Parses URDF text. Throws ModelError naming the problem (malformed XML, missing joint, negative mass, ...).
+/// The model has no self-collision analyses (sim::with_self_collision_analyses adds them).
 [[nodiscard]] A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode = InertiaMode::pybullet);
 
-/// Reads and parses a URDF file. Throws ModelError when the file is missing or invalid.
+/// Reads and parses a URDF file, with its self-collision analyses. Throws ModelError when the file is missing
+/// or invalid.
 [[nodiscard]] A1Model load_a1_model(const std::filesystem::path& urdf_path,
                                     InertiaMode mode = InertiaMode::pybullet);
 
-/// The model shipped in sim/models/a1.urdf (embedded in the library at build time). Parse it once per sweep.
+/// The model shipped in sim/models/a1.urdf (embedded in the library at build time), with its self-collision
+/// analyses. Load it once per sweep.
 [[nodiscard]] A1Model default_a1_model(InertiaMode mode = InertiaMode::pybullet);
 
 /// The text of sim/models/a1.urdf.
 [[nodiscard]] std::string_view embedded_a1_urdf();
 
 /// The same robot: every link, joint, mass property and collision shape, the motor and foot indices and the
-/// inertia mode, exactly (the self-collision memo, a cache of what follows from them, aside).
+/// inertia mode, exactly (the self-collision analyses, which follow from them, aside).
 [[nodiscard]] bool operator==(const CollisionShape& a, const CollisionShape& b);
 [[nodiscard]] bool operator==(const ModelLink& a, const ModelLink& b);
 [[nodiscard]] bool operator==(const A1Model& a, const A1Model& b);

@@ -57,28 +57,22 @@ ComFrame principal_com_frame(const ModelLink& link) {
 // skipped pair stays in the broadphase exactly as a parent-child pair does.
 class PrunedLinkCollider final : public btMultiBodyLinkCollider {
  public:
-  PrunedLinkCollider(btMultiBody* body, int link, const SelfCollisionFilter* pairs)
-      : btMultiBodyLinkCollider(body, link),
-        pairs_(pairs),
-        answers_(static_cast<std::size_t>(body->getNumLinks() + 1), -1) {}
+  /// pairs: the model's analysis (A1Model::self_collision), or null to test every pair Bullet would.
+  PrunedLinkCollider(btMultiBody* body, int link, const SelfCollisionPairs* pairs)
+      : btMultiBodyLinkCollider(body, link), skip_(static_cast<std::size_t>(body->getNumLinks() + 1), false) {
+    if (pairs)  // model link = multibody link + 1
+      for (int other = 0; other <= body->getNumLinks(); ++other)
+        skip_[static_cast<std::size_t>(other)] = !pairs->tests(link + 1, other);
+  }
 
   bool checkCollideWithOverride(const btCollisionObject* other) const override {
     const btMultiBodyLinkCollider* o = btMultiBodyLinkCollider::upcast(other);
-    if (!pairs_ || !o || o->m_multiBody != m_multiBody)
-      return btMultiBodyLinkCollider::checkCollideWithOverride(other);
-    // Bullet asks about the same pairs at every step: once the filter has judged a pair, the answer (its
-    // verdict and Bullet's own parent-child rule, neither of which changes) is kept here.
-    signed char& known = answers_[static_cast<std::size_t>(o->m_link + 1)];
-    if (known >= 0) return known == 1;
-    const SelfCollisionFilter::Answer a = pairs_->ask(m_link + 1, o->m_link + 1);  // model link = mb link + 1
-    const bool collide = a.test && btMultiBodyLinkCollider::checkCollideWithOverride(other);
-    if (a.final) known = collide ? 1 : 0;
-    return collide;
+    if (o && o->m_multiBody == m_multiBody && skip_[static_cast<std::size_t>(o->m_link + 1)]) return false;
+    return btMultiBodyLinkCollider::checkCollideWithOverride(other);
   }
 
  private:
-  const SelfCollisionFilter* pairs_;
-  mutable std::vector<signed char> answers_;  // per other link of this multibody: -1 not yet final, 0 or 1
+  std::vector<bool> skip_;  // per link of this multibody (model index): a pair proven never to touch
 };
 
 // Bullet's multibody world without the "interpolation" transforms it predicts before collision detection.
@@ -152,7 +146,6 @@ struct BulletWorld::Impl {
 
   std::unique_ptr<btMultiBody> body;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
-  std::shared_ptr<const SelfCollisionFilter> self_pairs;  // null: every pair but parent-child is tested
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::unique_ptr<JointLimits> joint_limits;  // `limits` as one constraint (WorldConfig::group_joint_limits)
@@ -290,7 +283,11 @@ struct BulletWorld::Impl {
 
     world.addMultiBody(body.get());
 
-    if (config.self_collision && config.prune_self_collision) self_pairs = self_collision_filter(model);
+    // The model's analysis of this layout; none: every pair but parent and child is tested.
+    const SelfCollisionPairs* self_pairs =
+        config.self_collision && config.prune_self_collision && model.self_collision
+            ? model.self_collision->find(model)
+            : nullptr;
     for (int k = 0; k < n; ++k) {
       const ModelLink& l = model.links[k];
       if (l.shapes.empty()) continue;
@@ -302,7 +299,7 @@ struct BulletWorld::Impl {
                                 child);
       }
       btCollisionShape* shape = own(std::move(compound));
-      auto col = std::make_unique<PrunedLinkCollider>(body.get(), k - 1, self_pairs.get());
+      auto col = std::make_unique<PrunedLinkCollider>(body.get(), k - 1, self_pairs);
       col->setCollisionShape(shape);
       col->setFriction(config.robot_friction);
       col->setRestitution(0);

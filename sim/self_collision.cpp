@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -280,117 +279,42 @@ int SelfCollisionPairs::count(PairVerdict v) const {
       std::count_if(pairs.begin(), pairs.end(), [v](const auto& p) { return p.verdict == v; }));
 }
 
-struct SelfCollisionFilter::Impl {
-  A1Model model;  // a copy, without its memo (the memo holds this filter)
-  SelfCollisionSettings settings;
-  double contact = 0.0;
+bool SelfCollisionPairs::tests(int a, int b) const {
+  const int lo = std::min(a, b), hi = std::max(a, b);
+  // The pairs come in the order the analysis makes them (a ascending, then b), so a binary search finds one.
+  const auto it = std::lower_bound(pairs.begin(), pairs.end(), std::pair{lo, hi},
+                                   [](const LinkPairVerdict& v, const std::pair<int, int>& k) {
+                                     return std::pair{v.a, v.b} < k;
+                                   });
+  return it == pairs.end() || it->a != lo || it->b != hi || it->verdict != PairVerdict::cannot_touch;
+}
+
+SelfCollisionPairs analyse_self_collision(const A1Model& model, const SelfCollisionSettings& settings) {
+  SelfCollisionPairs out;
+  out.links = static_cast<int>(model.links.size());
   std::vector<LinkShapes> shapes;
-  std::unique_ptr<std::atomic<signed char>[]> state;  // per pair (cell): -1 not judged, 0 skip, 1 test
-  std::unique_ptr<std::atomic<int>[]> asked;          // per pair (cell): times asked before judgement
-  std::mutex mutex;                                   // one judgement at a time
-  std::vector<LinkPairVerdict> verdicts;              // in the order they were judged
-  int n = 0;
-
-  // One cell per unordered pair, whichever way round Bullet asks.
-  [[nodiscard]] std::size_t cell(int a, int b) const {
-    return static_cast<std::size_t>(std::min(a, b)) * static_cast<std::size_t>(n) +
-           static_cast<std::size_t>(std::max(a, b));
-  }
-
-  // a < b.
-  LinkPairVerdict judge(int a, int b) const {
-    LinkPairVerdict v{a, b, PairVerdict::parent_child, 0.0, 0};
-    if (model.links[static_cast<std::size_t>(a)].parent == b ||
-        model.links[static_cast<std::size_t>(b)].parent == a)
-      return v;
-    return PairSearch(model, shapes, a, b, settings, contact).run(a, b);
-  }
-};
-
-SelfCollisionFilter::SelfCollisionFilter(const A1Model& model, const SelfCollisionSettings& settings)
-    : impl_(std::make_unique<Impl>()) {
-  Impl& m = *impl_;
-  m.model = model;
-  m.model.self_collision_memo.reset();
-  m.settings = settings;
-  m.n = static_cast<int>(model.links.size());
-  for (const ModelLink& l : model.links) m.shapes.push_back(link_shapes(l, true));
+  for (const ModelLink& l : model.links) shapes.push_back(link_shapes(l, true));
   // Bullet keeps contact points up to gContactBreakingThreshold apart, or (btCollisionDispatcher's relative
   // threshold, its default) that times the smaller of the two compounds' angular motion discs (the bounding
   // sphere of their AABB about the COM, |centre| + radius). A disc is at most sqrt(6) times the compound's
   // reach from its COM, taken as twice the shapes' reach from the link origin (the COM lies within their
   // reach).
   double reach = 0.0;
-  for (const LinkShapes& l : m.shapes)
+  for (const LinkShapes& l : shapes)
     for (std::size_t sh = 0; sh < l.hull.size(); ++sh)
       for (const Eigen::Vector3d& p : l.hull[sh]) reach = std::max(reach, p.norm() + l.hull_radius[sh]);
   const double disc = std::sqrt(6.0) * 2.0 * reach;
-  m.contact = gContactBreakingThreshold * std::max(1.0, disc) + settings.distance_margin;
-  const std::size_t cells = static_cast<std::size_t>(m.n) * static_cast<std::size_t>(m.n);
-  m.state = std::make_unique<std::atomic<signed char>[]>(cells);
-  m.asked = std::make_unique<std::atomic<int>[]>(cells);
-  for (std::size_t i = 0; i < cells; ++i) {
-    m.state[i].store(-1, std::memory_order_relaxed);
-    m.asked[i].store(0, std::memory_order_relaxed);
-  }
-}
-
-SelfCollisionFilter::~SelfCollisionFilter() = default;
-
-int SelfCollisionFilter::links() const {
-  return impl_->n;
-}
-
-double SelfCollisionFilter::contact_distance() const {
-  return impl_->contact;
-}
-
-SelfCollisionFilter::Answer SelfCollisionFilter::ask(int a, int b) const {
-  Impl& m = *impl_;
-  const std::size_t cell = m.cell(a, b);
-  const signed char known = m.state[cell].load(std::memory_order_acquire);
-  if (known >= 0) return {known == 1, true};
-  if (m.asked[cell].fetch_add(1, std::memory_order_relaxed) < m.settings.asks_before_judging)
-    return {true, false};
-  return {verdict(a, b).tested(), true};
-}
-
-LinkPairVerdict SelfCollisionFilter::verdict(int a, int b) const {
-  Impl& m = *impl_;
-  if (a < 0 || b < 0 || a >= m.n || b >= m.n || a == b)
-    throw std::out_of_range("SelfCollisionFilter: no link pair (" + std::to_string(a) + ", " +
-                            std::to_string(b) + ")");
-  std::lock_guard<std::mutex> lock(m.mutex);
-  const int lo = std::min(a, b), hi = std::max(a, b);
-  for (const LinkPairVerdict& v : m.verdicts)
-    if (v.a == lo && v.b == hi) return v;
-  const LinkPairVerdict v = m.judge(lo, hi);
-  m.verdicts.push_back(v);
-  m.state[m.cell(lo, hi)].store(v.tested() ? 1 : 0, std::memory_order_release);
-  return v;
-}
-
-void SelfCollisionFilter::judge_all() const {
-  const A1Model& model = impl_->model;
-  for (int a = 0; a < impl_->n; ++a)
-    for (int b = a + 1; b < impl_->n; ++b)
-      if (!model.links[static_cast<std::size_t>(a)].shapes.empty() &&
-          !model.links[static_cast<std::size_t>(b)].shapes.empty())
-        (void)verdict(a, b);
-}
-
-std::vector<LinkPairVerdict> SelfCollisionFilter::judged() const {
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  return impl_->verdicts;
-}
-
-SelfCollisionPairs analyse_self_collision(const A1Model& model, const SelfCollisionSettings& settings) {
-  const SelfCollisionFilter filter(model, settings);
-  SelfCollisionPairs out;
-  out.links = filter.links();
-  out.contact_distance = filter.contact_distance();
-  filter.judge_all();
-  out.pairs = filter.judged();
+  out.contact_distance = gContactBreakingThreshold * std::max(1.0, disc) + settings.distance_margin;
+  for (int a = 0; a < out.links; ++a)
+    for (int b = a + 1; b < out.links; ++b) {
+      const ModelLink &la = model.links[static_cast<std::size_t>(a)],
+                      &lb = model.links[static_cast<std::size_t>(b)];
+      if (la.shapes.empty() || lb.shapes.empty()) continue;
+      if (la.parent == b || lb.parent == a)
+        out.pairs.push_back({a, b, PairVerdict::parent_child, 0.0, 0});
+      else
+        out.pairs.push_back(PairSearch(model, shapes, a, b, settings, out.contact_distance).run(a, b));
+    }
   return out;
 }
 
@@ -421,18 +345,24 @@ std::string geometry_key(const A1Model& model) {
 
 }  // namespace
 
-std::shared_ptr<const SelfCollisionFilter> SelfCollisionMemo::get(const A1Model& model) {
-  const std::string key = geometry_key(model);
-  std::lock_guard<std::mutex> lock(mutex_);
-  auto it = by_geometry_.find(key);
-  if (it == by_geometry_.end())
-    it = by_geometry_.emplace(key, std::make_shared<const SelfCollisionFilter>(model)).first;
-  return it->second;
+SelfCollisionAnalyses::SelfCollisionAnalyses(const A1Model& model, const SelfCollisionSettings& settings) {
+  by_geometry_.emplace_back(geometry_key(model), analyse_self_collision(model, settings));
+  const A1Model merged = merge_fixed_links(model);
+  std::string key = geometry_key(merged);
+  if (key != by_geometry_.front().first)  // a model without fixed joints merges into itself
+    by_geometry_.emplace_back(std::move(key), analyse_self_collision(merged, settings));
 }
 
-std::shared_ptr<const SelfCollisionFilter> self_collision_filter(const A1Model& model) {
-  if (model.self_collision_memo) return model.self_collision_memo->get(model);
-  return std::make_shared<const SelfCollisionFilter>(model);
+const SelfCollisionPairs* SelfCollisionAnalyses::find(const A1Model& model) const {
+  const std::string key = geometry_key(model);
+  for (const auto& [geometry, pairs] : by_geometry_)
+    if (geometry == key) return &pairs;
+  return nullptr;
+}
+
+A1Model with_self_collision_analyses(A1Model model) {
+  model.self_collision = std::make_shared<const SelfCollisionAnalyses>(model);
+  return model;
 }
 
 double link_distance(const A1Model& model, const std::vector<double>& q, int a, int b) {

@@ -11,13 +11,12 @@
 // from joint j's axis, joints below j included; h_j: the box's half-width in joint j). A box with d - sum_j
 // rho_j h_j above the contact distance holds no contact; a centre closer than the contact distance is a
 // witness that the pair can touch; any other box is halved along its widest term. A pair still undecided
-// after the node budget counts as one that can touch.
+// after the node budget counts as one that can touch. The analysis runs once, when the model is loaded
+// (SelfCollisionAnalyses); a world only looks its pairs up.
 
 #include <array>
-#include <map>
-#include <memory>
-#include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/a1_model.hpp"
@@ -33,10 +32,6 @@ struct SelfCollisionSettings {
   /// past [rad].
   double joint_margin = 0.1;
   int node_budget = 1000;  ///< boxes evaluated per pair before it is declared undecided (then tested)
-  /// A world's filter tests a pair this many times before it judges it: a proof can take a few ms, worth it
-  /// only for pairs that stay near each other. Bullet asks both links of a pair at every step their bounding
-  /// boxes overlap, so 2000 asks are 1000 such steps. The physics is the same either way.
-  int asks_before_judging = 2000;
 };
 
 enum class PairVerdict {
@@ -69,60 +64,33 @@ struct SelfCollisionPairs {
   double contact_distance = 0.0;  ///< the distance the analysis proved against [m]
   std::vector<LinkPairVerdict> pairs;
   [[nodiscard]] int count(PairVerdict v) const;
+  /// Whether a world must test links a and b (either order) for contact: false only for a pair proven
+  /// apart (parent and child are Bullet's own rule, left to it). A pair the analysis did not judge (a link
+  /// without shapes, an index past the model's links) is tested.
+  [[nodiscard]] bool tests(int a, int b) const;
 };
 
-/// The analysis above for every pair of any model (PyBullet's layout or merged links): ~0.07 s for the A1.
+/// The analysis above for every pair of any model (PyBullet's layout or merged links): ~0.09 s for the A1's
+/// 19 links, ~0.06 s for its 13 merged ones.
 [[nodiscard]] SelfCollisionPairs analyse_self_collision(const A1Model& model,
                                                         const SelfCollisionSettings& settings = {});
 
-/// The same analysis, one pair at a time, for a world: Bullet asks about a pair only while the pair's
-/// bounding boxes overlap, and the filter judges it once it has been asked asks_before_judging times (by any
-/// world of the model), so only pairs that stay near each other cost a proof. Thread-safe; the verdicts do
-/// not depend on the order pairs are asked in, and skipping a pair or testing it gives the same physics.
-class SelfCollisionFilter {
+/// A model's analyses, made once when it is loaded for simulation and never changed: its own layout's and
+/// merge_fixed_links's (a world may simulate either), each kept with the geometry it was made from
+/// (everything the analysis reads), so that a copy edited afterwards finds none and is tested pair by pair.
+class SelfCollisionAnalyses {
  public:
-  explicit SelfCollisionFilter(const A1Model& model, const SelfCollisionSettings& settings = {});
-  ~SelfCollisionFilter();
-  SelfCollisionFilter(const SelfCollisionFilter&) = delete;
-  SelfCollisionFilter& operator=(const SelfCollisionFilter&) = delete;
-
-  /// Whether Bullet must test model links a and b (either order) for contact, and whether that answer is
-  /// final (the pair is judged) or holds only until the pair has been asked enough to be judged.
-  struct Answer {
-    bool test = true;
-    bool final = false;
-  };
-  [[nodiscard]] Answer ask(int a, int b) const;
-  /// The pair's verdict, judging it now if nobody asked before. Throws std::out_of_range for a bad pair.
-  [[nodiscard]] LinkPairVerdict verdict(int a, int b) const;
-  /// Judges every pair of links with shapes now, instead of when worlds come to ask (a benchmark does, so
-  /// that no timed run pays for proofs).
-  void judge_all() const;
-  /// The pairs judged so far, in the order they were asked about.
-  [[nodiscard]] std::vector<LinkPairVerdict> judged() const;
-  [[nodiscard]] int links() const;
-  [[nodiscard]] double contact_distance() const;
+  explicit SelfCollisionAnalyses(const A1Model& model, const SelfCollisionSettings& settings = {});
+  /// The analysis of `model`'s geometry (a payload moves no shape), or null when it is none of them.
+  [[nodiscard]] const SelfCollisionPairs* find(const A1Model& model) const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> impl_;
+  std::vector<std::pair<std::string, SelfCollisionPairs>> by_geometry_;
 };
 
-/// The filters of one parsed model and of the models derived from it (with a payload, with merged links),
-/// each keyed by the geometry it was made from, so a copy that was changed afterwards gets its own. Shared by
-/// the copies of an A1Model; thread-safe.
-class SelfCollisionMemo {
- public:
-  [[nodiscard]] std::shared_ptr<const SelfCollisionFilter> get(const A1Model& model);
-
- private:
-  std::mutex mutex_;
-  std::map<std::string, std::shared_ptr<const SelfCollisionFilter>> by_geometry_;
-};
-
-/// The model's filter, from its memo when it has one (a parsed model does), so that the worlds of one model
-/// share their verdicts.
-[[nodiscard]] std::shared_ptr<const SelfCollisionFilter> self_collision_filter(const A1Model& model);
+/// The model with its analyses attached (A1Model::self_collision), as default_a1_model and load_a1_model
+/// return it.
+[[nodiscard]] A1Model with_self_collision_analyses(A1Model model);
 
 /// The distance between two links' collision shapes with the given joint angles (one per model link, 0 for
 /// fixed joints and the root) [m], Bullet's GJK with margins; negative when they overlap. For tests.

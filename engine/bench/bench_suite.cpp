@@ -7,7 +7,6 @@
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/records/replicate_stats.hpp"
-#include "sim/self_collision.hpp"
 
 namespace gaitsweep::engine {
 
@@ -23,11 +22,8 @@ double BenchFigure::max() const {
 
 namespace {
 
-// Before any timed run: the self-collision filter of each layout judges every pair now (a process's first
-// runs would judge theirs lazily, sim/self_collision.hpp), and one untimed trot per layout.
+// Before any timed run: one untimed trot per layout.
 void warm_up(const sim::A1Model& model, const sim::SolverSettings& solver, double trot_seconds) {
-  sim::self_collision_filter(model)->judge_all();
-  sim::self_collision_filter(sim::merge_fixed_links(model))->judge_all();
   (void)trot_run_vs_replay(model, solver, trot_seconds);
   (void)trot_run_vs_replay(model, solver, trot_seconds, true);
 }

@@ -47,15 +47,18 @@ TEST(SelfCollision, EveryPairButParentAndChildIsJudged) {
   EXPECT_EQ(p.pairs.size(), 153u);
   EXPECT_EQ(p.count(PairVerdict::parent_child), 17);
   EXPECT_DOUBLE_EQ(p.contact_distance, 0.03);
-  SelfCollisionSettings now;
-  now.asks_before_judging = 0;
-  const SelfCollisionFilter lazy(model(), now);  // judging pairs one by one, in any order, agrees
-  for (auto it = p.pairs.rbegin(); it != p.pairs.rend(); ++it) {
-    EXPECT_EQ(lazy.ask(it->b, it->a).test, it->tested());
-    EXPECT_EQ(lazy.ask(it->a, it->b).test, it->tested());
-    EXPECT_EQ(lazy.verdict(it->a, it->b).verdict, it->verdict);
-  }
   EXPECT_GE(p.count(PairVerdict::cannot_touch), 40);
+  // A world skips exactly the pairs proven apart, whichever way round Bullet asks; parent and child are
+  // Bullet's own rule, and the base (no shapes) is never judged.
+  int skipped = 0;
+  for (const LinkPairVerdict& v : p.pairs) {
+    EXPECT_EQ(p.tests(v.a, v.b), v.verdict != PairVerdict::cannot_touch);
+    EXPECT_EQ(p.tests(v.b, v.a), p.tests(v.a, v.b));
+    skipped += p.tests(v.a, v.b) ? 0 : 1;
+  }
+  EXPECT_EQ(skipped, p.count(PairVerdict::cannot_touch));
+  EXPECT_TRUE(p.tests(0, model().link_index("FR_foot")));
+  EXPECT_TRUE(p.tests(5, 99));
 }
 
 // The knee folds the foot towards the thigh: at the calf's lower limit (widened by the analysis's 0.1 rad)
@@ -146,61 +149,40 @@ TEST(SelfCollision, AMadeUpModelGetsItsOwnVerdicts) {
   EXPECT_EQ(verdict(m, p, "FR_hip", "FL_hip").verdict, PairVerdict::cannot_touch);
 }
 
-TEST(SelfCollision, AParsedModelSharesOneFilterPerGeometry) {
-  const A1Model m = default_a1_model();
-  const auto first = self_collision_filter(m);
-  const A1Model copy = with_payload(m, Payload{3.0, Eigen::Vector3d(0.05, 0, 0)});
-  EXPECT_EQ(self_collision_filter(copy).get(), first.get());  // a payload moves no shape
-  const A1Model merged = merge_fixed_links(m);
-  const auto merged_filter = self_collision_filter(merged);
-  EXPECT_NE(merged_filter.get(), first.get());
-  EXPECT_EQ(merged_filter->links(), 13);
-  EXPECT_EQ(self_collision_filter(merge_fixed_links(m)).get(), merged_filter.get());
-  A1Model changed = m;  // a copy whose geometry was edited afterwards gets its own filter
+// A model loaded for simulation carries one analysis per layout, made when it was loaded; its copies share
+// them, and a copy whose shapes or joint ranges were edited finds none (its worlds test every pair).
+TEST(SelfCollision, ALoadedModelCarriesAnAnalysisOfEachLayout) {
+  const A1Model& m = model();
+  ASSERT_TRUE(m.self_collision);
+  const SelfCollisionPairs* own = m.self_collision->find(m);
+  ASSERT_NE(own, nullptr);
+  EXPECT_EQ(own->links, 19);
+  EXPECT_EQ(own->pairs.size(), pairs().pairs.size());
+  for (std::size_t i = 0; i < own->pairs.size(); ++i)
+    EXPECT_EQ(own->pairs[i].verdict, pairs().pairs[i].verdict);
+  const A1Model loaded = with_payload(m, Payload{3.0, Eigen::Vector3d(0.05, 0, 0)});
+  EXPECT_EQ(loaded.self_collision->find(loaded), own);  // a payload moves no shape
+  const A1Model merged = merge_fixed_links(loaded);
+  const SelfCollisionPairs* merged_pairs = merged.self_collision->find(merged);
+  ASSERT_NE(merged_pairs, nullptr);
+  EXPECT_NE(merged_pairs, own);
+  EXPECT_EQ(merged_pairs->links, 13);
+  EXPECT_EQ(merged_pairs->count(PairVerdict::cannot_touch),
+            analyse_self_collision(merge_fixed_links(m)).count(PairVerdict::cannot_touch));
+  A1Model changed = m;
   changed.links[static_cast<std::size_t>(m.link_index("FR_calf"))].lower = -3.1;
-  EXPECT_NE(self_collision_filter(changed).get(), first.get());
-  EXPECT_THROW((void)first->verdict(3, 3), std::out_of_range);
-}
-
-// A world asks only about the pairs whose bounding boxes overlap, and judges those whose boxes overlapped for
-// 1000 steps (2000 asks, one per link): standing judges a fraction of the 136.
-TEST(SelfCollision, AWorldJudgesOnlyThePairsThatComeNear) {
-  const A1Model m = parse_a1_model(embedded_a1_urdf());  // its own memo: nothing judged yet
-  BulletWorld w(m, WorldConfig{});
-  JointVector q0;
-  for (int leg = 0; leg < 4; ++leg)
-    q0.segment<3>(3 * leg) = Eigen::Vector3d(0.0, std::numbers::pi / 4, -std::numbers::pi / 2);
-  const auto filter = self_collision_filter(m);
-  for (int i = 0; i < 900; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
-  EXPECT_TRUE(filter->judged().empty());  // fewer than 1000 steps of overlap: all tested
-  for (int i = 0; i < 300; ++i) (void)w.step(55.0 * (q0 - w.state().q) - 0.8 * w.state().qd);
-  const std::vector<LinkPairVerdict> judged = filter->judged();
-  EXPECT_GT(judged.size(), 5u);
-  EXPECT_LT(judged.size(), 60u);
-  // The legs' own hip-calf, hip-foot and thigh-foot pairs overlap in their boxes at every step: judged,
-  // skipped.
-  const auto skipped = [&](const char* a, const char* b) {
-    for (const LinkPairVerdict& v : judged)
-      if (std::min(v.a, v.b) == std::min(m.link_index(a), m.link_index(b)) &&
-          std::max(v.a, v.b) == std::max(m.link_index(a), m.link_index(b)))
-        return v.verdict == PairVerdict::cannot_touch;
-    return false;
-  };
-  EXPECT_TRUE(skipped("FR_hip", "FR_calf"));
-  EXPECT_TRUE(skipped("RL_thigh", "RL_foot"));
+  EXPECT_EQ(changed.self_collision->find(changed), nullptr);
+  EXPECT_FALSE(parse_a1_model(embedded_a1_urdf()).self_collision);  // a bare parse analyses nothing
 }
 
 // The point of it all: the same physics, bit for bit. Flail every joint with large torques, so that the
 // robot throws its legs about, falls and rolls, with every pair tested and with the pruned pairs skipped.
+// Pruned: the loaded model, whose analyses skip every pair proven apart from the first step; not: a bare
+// parse, without analyses, every pair tested.
 std::vector<Eigen::Vector3d> flail(bool prune, bool merge) {
-  const A1Model m = parse_a1_model(embedded_a1_urdf());  // a memo of its own
+  const A1Model m = prune ? model() : parse_a1_model(embedded_a1_urdf());
   WorldConfig c;
-  c.prune_self_collision = prune;
   c.merge_fixed_links = merge;
-  if (prune) {  // judge every pair before the first step, so that every skip is in force from the start
-    const A1Model& layout = merge ? merge_fixed_links(m) : m;
-    self_collision_filter(layout)->judge_all();
-  }
   BulletWorld w(m, c);
   std::vector<Eigen::Vector3d> path;
   for (int i = 0; i < 3000; ++i) {
@@ -217,6 +199,10 @@ TEST(SelfCollision, SkippingThePrunedPairsChangesNoBit) {
   for (bool merge : {false, true}) {
     const std::vector<Eigen::Vector3d> all = flail(false, merge);
     const std::vector<Eigen::Vector3d> pruned = flail(true, merge);
+    // and the pruned world had pairs to skip: its layout's analysis proves some apart
+    const A1Model layout = merge ? merge_fixed_links(model()) : model();
+    ASSERT_NE(layout.self_collision->find(layout), nullptr);
+    EXPECT_GE(layout.self_collision->find(layout)->count(PairVerdict::cannot_touch), 20) << merge;
     ASSERT_EQ(all.size(), pruned.size());
     ASSERT_EQ(all.size(), 6000u);
     EXPECT_EQ(std::memcmp(all.data(), pruned.data(), all.size() * sizeof(Eigen::Vector3d)), 0) << merge;
