@@ -90,7 +90,13 @@ NeighbourhoodMeans neighbourhood_means(const std::vector<PlacedPoint>& points) {
   double noise = 0;
   for (const PlacedPoint& p : points)
     if (p.runs.runs > 0) noise += sigma2 / static_cast<double>(p.runs.runs);
-  const double tau2 = std::max(best_error / n - noise / n, 1e-9 * sigma2 + 1e-300);
+  // tau^2 as estimated, but at least sigma^2 / (the most runs of a point): where the estimate is near 0 (the
+  // neighbourhood predicts the sample means as well as their noise allows), the best-measured points' own
+  // runs still weigh as much as their neighbourhood, so a refined point is ranked by what it did, not only by
+  // where it lies.
+  std::size_t most = 1;
+  for (const PlacedPoint& p : points) most = std::max(most, p.runs.runs);
+  const double tau2 = std::max(best_error / n - noise / n, sigma2 / static_cast<double>(most));
   for (std::size_t i = 0; i < points.size(); ++i) {
     const auto runs = static_cast<double>(points[i].runs.runs);
     out.means.push_back(runs == 0 ? mu[i]

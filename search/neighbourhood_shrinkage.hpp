@@ -6,10 +6,11 @@
 // (Nadaraya-Watson, a Gaussian kernel of bandwidth b in the box scaled to [0, 1] per dimension, each point
 // weighted by its runs), and
 //   m_p = mu_p + (x_p - mu_p) tau^2 / (tau^2 + sigma^2 / n_p),
-// with sigma^2 the pooled variance of a point's runs and tau^2 the spread of x_p - mu_p less its noise. The
-// bandwidth is the one of kBandwidths whose mu_p predict the sample means best (leave-one-out); the last,
-// infinite, makes mu_p the mean of all other points, which is search/shrinkage.hpp's estimate: the data
-// choose between pooling and not.
+// with sigma^2 the pooled variance of a point's runs and tau^2 the spread of x_p - mu_p less its noise, but
+// at least sigma^2 / max_p n_p (the best-measured points' own runs weigh at least as much as their
+// neighbours). The bandwidth is the one of kBandwidths whose mu_p predict the sample means best
+// (leave-one-out); the last, infinite, makes mu_p the mean of all other points, which is
+// search/shrinkage.hpp's estimate: the data choose between pooling and not.
 
 #include <array>
 #include <limits>

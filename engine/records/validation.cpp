@@ -38,6 +38,26 @@ MeanInterval mean_interval(const std::vector<double>& x, double confidence) {
   return m;
 }
 
+MeanInterval mean_interval_pooled_spread(const std::vector<double>& claim, const std::vector<double>& also,
+                                         double confidence) {
+  if (also.empty()) return mean_interval(claim, confidence);
+  MeanInterval m;
+  m.n = claim.size();
+  m.mean = mean_of(claim, m.n);
+  m.low = m.high = m.mean;
+  const std::size_t dof = claim.size() + also.size() - 2;
+  if (m.n == 0 || dof == 0) return m;
+  const double mean_also = mean_of(also, also.size());
+  double sq = 0;
+  for (double v : claim) sq += (v - m.mean) * (v - m.mean);
+  for (double v : also) sq += (v - mean_also) * (v - mean_also);
+  m.std_error = std::sqrt(sq / static_cast<double>(dof) / static_cast<double>(m.n));
+  const double half = t_quantile(confidence, dof + 1) * m.std_error;
+  m.low = m.mean - half;
+  m.high = m.mean + half;
+  return m;
+}
+
 MeanInterval paired_difference(const std::vector<double>& a, const std::vector<double>& b,
                                double confidence) {
   const std::size_t n = std::min(a.size(), b.size());
@@ -190,7 +210,7 @@ ValidationVerdict validation_verdict(const std::vector<Contender>& c, const Vali
         replicates_to_decide(r, c[*v.runner_up], ValidationRules{.confidence = confidence});
   }
   if (!r.holdout.empty()) {
-    v.holdout = mean_interval(r.holdout, confidence);
+    v.holdout = mean_interval_pooled_spread(r.holdout, r.objectives, confidence);
     if (v.incumbent && *v.incumbent != v.recommended && !c[*v.incumbent].holdout.empty())
       v.holdout_versus_incumbent = paired_difference(r.holdout, c[*v.incumbent].holdout, confidence);
   }

@@ -37,6 +37,13 @@ struct MeanInterval {
 };
 /// The mean of `x` and its interval (n < 2: the interval is the mean itself, std_error 0).
 [[nodiscard]] MeanInterval mean_interval(const std::vector<double>& x, double confidence);
+/// The mean of `claim` with a standard error from the spread of `claim` and `also` together: the variance
+/// pooled about each one's own mean, sum (n_i - 1) s_i^2 / (n_1 + n_2 - 2), over n = |claim|, and a Student-t
+/// interval on n_1 + n_2 - 2 degrees of freedom. For a claim measured on a few runs of a point whose earlier
+/// runs, of the same distribution, show a spread the few did not (a hold-out of 24 runs of a point that falls
+/// in 5 % of them may hold no fall). With `also` empty, mean_interval(claim).
+[[nodiscard]] MeanInterval mean_interval_pooled_spread(const std::vector<double>& claim,
+                                                       const std::vector<double>& also, double confidence);
 /// The paired mean difference a[k] - b[k] over the replicates both have (the first min(|a|, |b|)).
 [[nodiscard]] MeanInterval paired_difference(const std::vector<double>& a, const std::vector<double>& b,
                                              double confidence);
@@ -111,8 +118,9 @@ struct ValidationVerdict {
   std::optional<std::size_t> runner_up;
   std::optional<MeanInterval> versus_runner_up;
   std::optional<std::size_t> replicates_to_decide;
-  /// The claimed value: the recommended contender's hold-out replicates (empty without a hold-out), and its
-  /// paired difference to the incumbent on them.
+  /// The claimed value: the mean of the recommended contender's hold-out replicates (empty without a
+  /// hold-out), its standard error from the spread of all its fresh runs, race and hold-out
+  /// (mean_interval_pooled_spread), and its paired difference to the incumbent on the hold-out.
   std::optional<MeanInterval> holdout;
   std::optional<MeanInterval> holdout_versus_incumbent;
 };

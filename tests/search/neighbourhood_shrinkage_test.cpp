@@ -84,6 +84,31 @@ TEST(NeighbourhoodShrinkage, WhereRunsAreExactAPointsOwnMeanRanks) {
   for (std::size_t i = 0; i < l.points.size(); ++i) EXPECT_NEAR(pooled.means[i], l.points[i].runs.mean, 1e-3);
 }
 
+// A flat landscape (every point 100, one run each spread by +-60) but for one point, 160, that a refinement
+// ran 12 times. Its neighbours say 100, and the spread of the sample means is about their noise, so tau^2's
+// estimate is near 0; its own 12 runs must still weigh at least as much as its neighbourhood, so it ranks
+// first, and not among the lucky single runs.
+TEST(NeighbourhoodShrinkage, TheBestMeasuredPointsOwnRunsWeighAtLeastAsMuchAsItsNeighbours) {
+  std::vector<PlacedPoint> points;
+  std::uint64_t draw = 1000;
+  std::size_t special = 0;
+  for (int i = 0; i < 15; ++i)
+    for (int j = 0; j < 15; ++j) {
+      const bool refined = i == 3 && j == 11;
+      const int runs = refined ? 12 : (i + j) % 7 == 0 ? 4 : 1;
+      std::vector<double> r;
+      for (int k = 0; k < runs; ++k) r.push_back((refined ? 160.0 : 100.0) + 60 * noise(++draw));
+      if (refined) special = points.size();
+      points.push_back({.x = {i / 14.0, j / 14.0}, .runs = summary_of(PointRuns{.objectives = r})});
+    }
+  const NeighbourhoodMeans m = neighbourhood_means(points);
+  const double own = points[special].runs.mean;
+  ASSERT_GT(own, 140.0);
+  EXPECT_GE(m.means[special], 0.5 * (100.0 + own) - 5.0) << "own mean " << own;
+  for (std::size_t i = 0; i < points.size(); ++i)
+    if (i != special) EXPECT_LT(m.means[i], m.means[special]) << i;
+}
+
 TEST(NeighbourhoodShrinkage, CoordinatesAreScaledToTheBoxAndNamesNeverNeighbour) {
   Dimension h, w, alpha, terrain;
   h.values = {0.17, 0.19, 0.25};

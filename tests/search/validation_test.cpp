@@ -58,6 +58,25 @@ TEST(ValidationStats, APairedDifferenceUsesTheReplicatesBothHave) {
   EXPECT_DOUBLE_EQ(d.mean, 2.0);
 }
 
+// A hold-out of four runs that all walked (216 +- 1) claims its mean, but its spread is the point's: the
+// race's four runs of the same point, one of them a fall (0), widen it.
+TEST(ValidationStats, AClaimsSpreadIsPooledWithTheRunsBeforeIt) {
+  const std::vector<double> holdout = {215, 217, 215, 217}, race = {216, 0, 216, 216};
+  const engine::MeanInterval alone = engine::mean_interval(holdout, 0.95);
+  const engine::MeanInterval m = engine::mean_interval_pooled_spread(holdout, race, 0.95);
+  EXPECT_EQ(m.n, 4u);
+  EXPECT_DOUBLE_EQ(m.mean, 216.0);  // the hold-out's mean alone: the race's runs chose the point
+  // Squares about each sample's own mean: 4 x 1 (hold-out) + 3 x 54^2 + 162^2 (race, mean 162).
+  const double pooled = (4.0 + 3 * 54.0 * 54.0 + 162.0 * 162.0) / 6.0;
+  EXPECT_NEAR(m.std_error, std::sqrt(pooled / 4.0), 1e-9);
+  EXPECT_GT(m.std_error, 20 * alone.std_error);
+  // t(6 degrees of freedom, 97.5 %) = 2.446912...
+  EXPECT_NEAR(m.high - m.mean, 2.4469119 * m.std_error, 1e-5);
+  // Without earlier runs it is the hold-out's own interval.
+  const engine::MeanInterval same = engine::mean_interval_pooled_spread(holdout, {}, 0.95);
+  EXPECT_DOUBLE_EQ(same.std_error, alone.std_error);
+}
+
 // Replicate k of every contender shares its CPG start, so a contender 3 above the incumbent on every start
 // is better although both spread by +-10: pairing sees it, their separate intervals overlap.
 TEST(ValidationVerdict, PairedReplicatesSeparateWhatTheSpreadHides) {
