@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <functional>
 #include <memory>
 #include <sstream>
@@ -246,22 +245,6 @@ A1Model parse_a1_model(std::string_view urdf_xml, InertiaMode mode) {
   model.trunk_link = model.link_index("trunk");
   if (model.trunk_link < 0) throw ModelError("model: no link named 'trunk'");
   return model;
-}
-
-A1Model load_a1_model(const std::filesystem::path& urdf_path, InertiaMode mode) {
-  std::ifstream in(urdf_path);
-  if (!in) throw ModelError("model: cannot open '" + urdf_path.string() + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  try {
-    return with_self_collision_analyses(parse_a1_model(text.str(), mode));
-  } catch (const ModelError& e) {
-    throw ModelError(urdf_path.string() + ": " + e.what());
-  }
-}
-
-A1Model default_a1_model(InertiaMode mode) {
-  return with_self_collision_analyses(parse_a1_model(embedded_a1_urdf(), mode));
 }
 
 A1Model with_payload(const A1Model& model, const Payload& payload) {

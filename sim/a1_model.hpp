@@ -72,9 +72,10 @@ struct A1Model {
   std::array<int, 4> foot_shapes{};   ///< index of the foot sphere in that link's shapes
   int trunk_link = 0;
   InertiaMode inertia_mode = InertiaMode::pybullet;
-  /// Which link pairs can ever touch (sim/self_collision.hpp), analysed once when the model is loaded for
-  /// simulation (default_a1_model, load_a1_model; ~0.15 s), immutable, shared by its copies. A world of a
-  /// model without one (parse_a1_model's), or of a copy whose geometry was edited since, tests every pair
+  /// Which link pairs can ever touch (sim/self_collision.hpp), attached when the model is loaded for
+  /// simulation (default_a1_model, load_a1_model: the shipped geometry's analyses were made when gaitsweep
+  /// was built, another file's are made as it loads, ~0.15 s), immutable, shared by its copies. A world of a
+  /// model without them (parse_a1_model's), or of a copy whose geometry was edited since, tests every pair
   /// but parent and child, as PyBullet does: the same physics, ~8 % slower.
   std::shared_ptr<const SelfCollisionAnalyses> self_collision;
 

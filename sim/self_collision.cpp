@@ -318,9 +318,6 @@ SelfCollisionPairs analyse_self_collision(const A1Model& model, const SelfCollis
   return out;
 }
 
-namespace {
-
-// Everything the analysis reads, exactly (hexadecimal floats).
 std::string geometry_key(const A1Model& model) {
   std::ostringstream o;
   o << std::hexfloat;
@@ -342,8 +339,6 @@ std::string geometry_key(const A1Model& model) {
   }
   return o.str();
 }
-
-}  // namespace
 
 SelfCollisionAnalyses::SelfCollisionAnalyses(const A1Model& model, const SelfCollisionSettings& settings) {
   by_geometry_.emplace_back(geometry_key(model), analyse_self_collision(model, settings));

@@ -80,16 +80,26 @@ struct SelfCollisionPairs {
 /// (everything the analysis reads), so that a copy edited afterwards finds none and is tested pair by pair.
 class SelfCollisionAnalyses {
  public:
+  /// Each analysis with the geometry_key of the model it was made from.
+  using ByGeometry = std::vector<std::pair<std::string, SelfCollisionPairs>>;
+  /// Analyses `model`'s layout and its merged one (~0.15 s for the A1).
   explicit SelfCollisionAnalyses(const A1Model& model, const SelfCollisionSettings& settings = {});
+  /// Analyses made before (the shipped model's, made when gaitsweep was built: sim/load_model.cpp).
+  explicit SelfCollisionAnalyses(ByGeometry by_geometry) : by_geometry_(std::move(by_geometry)) {}
   /// The analysis of `model`'s geometry (a payload moves no shape), or null when it is none of them.
   [[nodiscard]] const SelfCollisionPairs* find(const A1Model& model) const;
+  [[nodiscard]] const ByGeometry& by_geometry() const { return by_geometry_; }
 
  private:
-  std::vector<std::pair<std::string, SelfCollisionPairs>> by_geometry_;
+  ByGeometry by_geometry_;
 };
 
-/// The model with its analyses attached (A1Model::self_collision), as default_a1_model and load_a1_model
-/// return it.
+/// Everything the analysis reads of a model, exactly (links' parents, joint types, ranges, axes and frames;
+/// shapes' kinds, sizes and frames, in hexadecimal floats): two models with the same key have the same
+/// analysis.
+[[nodiscard]] std::string geometry_key(const A1Model& model);
+
+/// The model with its analyses attached (A1Model::self_collision), made now.
 [[nodiscard]] A1Model with_self_collision_analyses(A1Model model);
 
 /// The distance between two links' collision shapes with the given joint angles (one per model link, 0 for

@@ -20,8 +20,8 @@ namespace gaitsweep::sim {
 }
 
 struct FootState {
-  bool contact = false;                               ///< any contact point with the ground or a terrain box
-  double normal_force = 0.0;                          ///< summed normal force of those points [N]
+  bool contact = false;       ///< any contact point with the ground or a terrain box
+  double normal_force = 0.0;  ///< summed normal force of those points [N]
   /// The ground's whole force on the foot (normal and friction) summed over those points, world frame [N].
   Eigen::Vector3d force_world = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_world = Eigen::Vector3d::Zero();  ///< foot-sphere centre in the world frame [m]

@@ -105,8 +105,11 @@ TEST(NeighbourhoodShrinkage, TheBestMeasuredPointsOwnRunsWeighAtLeastAsMuchAsIts
   const double own = points[special].runs.mean;
   ASSERT_GT(own, 140.0);
   EXPECT_GE(m.means[special], 0.5 * (100.0 + own) - 5.0) << "own mean " << own;
-  for (std::size_t i = 0; i < points.size(); ++i)
-    if (i != special) EXPECT_LT(m.means[i], m.means[special]) << i;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i != special) {
+      EXPECT_LT(m.means[i], m.means[special]) << i;
+    }
+  }
 }
 
 TEST(NeighbourhoodShrinkage, CoordinatesAreScaledToTheBoxAndNamesNeverNeighbour) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
 #include <regex>
@@ -157,9 +159,21 @@ TEST(SelfCollision, ALoadedModelCarriesAnAnalysisOfEachLayout) {
   const SelfCollisionPairs* own = m.self_collision->find(m);
   ASSERT_NE(own, nullptr);
   EXPECT_EQ(own->links, 19);
-  EXPECT_EQ(own->pairs.size(), pairs().pairs.size());
-  for (std::size_t i = 0; i < own->pairs.size(); ++i)
-    EXPECT_EQ(own->pairs[i].verdict, pairs().pairs[i].verdict);
+  // The shipped model's analyses were made when gaitsweep was built (sim/embedded_self_collision.hpp): they
+  // are exactly what the analysis finds now, verdicts, bounds and node counts, in both layouts.
+  const auto same = [](const SelfCollisionPairs& x, const SelfCollisionPairs& y) {
+    EXPECT_EQ(x.links, y.links);
+    EXPECT_EQ(x.contact_distance, y.contact_distance);
+    ASSERT_EQ(x.pairs.size(), y.pairs.size());
+    for (std::size_t i = 0; i < x.pairs.size(); ++i) {
+      EXPECT_EQ(x.pairs[i].a, y.pairs[i].a);
+      EXPECT_EQ(x.pairs[i].b, y.pairs[i].b);
+      EXPECT_EQ(x.pairs[i].verdict, y.pairs[i].verdict) << i;
+      EXPECT_EQ(x.pairs[i].distance, y.pairs[i].distance) << i;
+      EXPECT_EQ(x.pairs[i].nodes, y.pairs[i].nodes) << i;
+    }
+  };
+  same(*own, pairs());
   const A1Model loaded = with_payload(m, Payload{3.0, Eigen::Vector3d(0.05, 0, 0)});
   EXPECT_EQ(loaded.self_collision->find(loaded), own);  // a payload moves no shape
   const A1Model merged = merge_fixed_links(loaded);
@@ -167,12 +181,38 @@ TEST(SelfCollision, ALoadedModelCarriesAnAnalysisOfEachLayout) {
   ASSERT_NE(merged_pairs, nullptr);
   EXPECT_NE(merged_pairs, own);
   EXPECT_EQ(merged_pairs->links, 13);
-  EXPECT_EQ(merged_pairs->count(PairVerdict::cannot_touch),
-            analyse_self_collision(merge_fixed_links(m)).count(PairVerdict::cannot_touch));
+  same(*merged_pairs, analyse_self_collision(merge_fixed_links(m)));
   A1Model changed = m;
   changed.links[static_cast<std::size_t>(m.link_index("FR_calf"))].lower = -3.1;
   EXPECT_EQ(changed.self_collision->find(changed), nullptr);
   EXPECT_FALSE(parse_a1_model(embedded_a1_urdf()).self_collision);  // a bare parse analyses nothing
+}
+
+// A file with the shipped geometry gets the analyses made at build time; a file with another joint range gets
+// its own, made when it is loaded.
+TEST(SelfCollision, AModelFileGetsTheAnalysesOfItsOwnGeometry) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gaitsweep_self_collision_test";
+  std::filesystem::create_directories(dir);
+  std::string urdf(embedded_a1_urdf());
+  { std::ofstream(dir / "same.urdf") << urdf; }
+  const A1Model same = load_a1_model(dir / "same.urdf");
+  ASSERT_TRUE(same.self_collision);
+  EXPECT_EQ(same.self_collision->by_geometry().size(), model().self_collision->by_geometry().size());
+  EXPECT_EQ(same.self_collision->find(same)->count(PairVerdict::cannot_touch),
+            pairs().count(PairVerdict::cannot_touch));
+  const std::string calf = "<limit lower=\"-2.69653369433\" upper=\"-0.916297857297\"";
+  const std::size_t at = urdf.find(calf);
+  ASSERT_NE(at, std::string::npos);
+  urdf.replace(at, calf.size(), "<limit lower=\"-3.1\" upper=\"-0.916297857297\"");
+  { std::ofstream(dir / "folded.urdf") << urdf; }
+  const A1Model folded = load_a1_model(dir / "folded.urdf");
+  ASSERT_TRUE(folded.self_collision);
+  const SelfCollisionPairs* p = folded.self_collision->find(folded);
+  ASSERT_NE(p, nullptr);
+  EXPECT_EQ(verdict(folded, *p, "FR_thigh", "FR_foot").verdict, PairVerdict::can_touch);
+  EXPECT_EQ(verdict(folded, *p, "FL_thigh", "FL_foot").verdict, PairVerdict::cannot_touch);
+  EXPECT_EQ(model().self_collision->find(folded), nullptr);
+  std::filesystem::remove_all(dir);
 }
 
 // The point of it all: the same physics, bit for bit. Flail every joint with large torques, so that the
