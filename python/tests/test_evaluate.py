@@ -41,23 +41,30 @@ def test_score_kinds():
 
 
 def test_the_gil_is_released_while_runs_go():
+    # A ticker thread ticks every 5 ms: with the GIL released it ticks all through the call, with the GIL
+    # held it could not tick at all until the call returned. Judged by the ticks inside the call's own
+    # span, so a faster machine (a shorter call) asks for fewer ticks, not for luck.
     ticks = []
     done = threading.Event()
 
     def ticker():
         while not done.is_set():
-            ticks.append(1)
+            ticks.append(time.monotonic())
             time.sleep(0.005)
 
     t = threading.Thread(target=ticker)
     t.start()
     try:
+        time.sleep(0.02)
+        began = time.monotonic()
         gaitsweep.evaluate([{}] * 4, replicates=1, threads=2, duration=2)
+        ended = time.monotonic()
     finally:
         done.set()
         t.join()
-    # 8 s of simulation take well over 0.5 s; a held GIL would leave the ticker at one tick
-    assert len(ticks) > 20
+    inside = [x for x in ticks if began < x < ended]
+    # at most one 5 ms period in six is lost to scheduling; a held GIL leaves none (or one at the edge)
+    assert len(inside) >= max(3, int(0.25 * (ended - began) / 0.005)), (len(inside), ended - began)
 
 
 def test_ctrl_c_interrupts_a_long_evaluation():
