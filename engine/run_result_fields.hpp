@@ -3,6 +3,11 @@
 // both the JSON writer and the reader (engine/run_result_json.cpp) are visitors. Adding a metric: a member in
 // run_result.hpp, a line here, its computation in metrics.cpp.
 
+#include <cmath>
+#include <optional>
+#include <string_view>
+#include <type_traits>
+
 #include "engine/run_result.hpp"
 
 namespace gaitsweep::engine {
@@ -61,6 +66,23 @@ void for_each_metric(R& r, V&& v) {
   v("tau_peak", r.tau_peak);
   v("saturation_time", r.saturation_time);
   v("ik_clamped_steps", r.ik_clamped_steps);
+}
+
+/// The number a result's metric `key` holds (for_each_metric's keys; a bool as 0 or 1), or nothing when it is
+/// unset, not a number (an array) or no metric of that name.
+[[nodiscard]] inline std::optional<double> metric_value(const RunResult& r, std::string_view key) {
+  std::optional<double> out;
+  for_each_metric(r, [&](const auto& name, const auto& member) {
+    using M = std::decay_t<decltype(member)>;
+    if (name != key) return;
+    if constexpr (std::is_arithmetic_v<M>) {
+      out = static_cast<double>(member);
+    } else if constexpr (std::is_same_v<M, std::optional<double>>) {
+      out = member;
+    }
+  });
+  if (out && !std::isfinite(*out)) out.reset();
+  return out;
 }
 
 /// Calls v(key, member) for every number of a schedule segment's metrics (label and nearest_gait are

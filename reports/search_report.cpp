@@ -36,8 +36,8 @@ std::string num(double v, const char* f = "%.4g") {
   return buf;
 }
 
-std::string opt_num(const nlohmann::json& v) {
-  return v.is_number() ? num(v.get<double>()) : "—";
+std::string opt_num(const std::optional<double>& v) {
+  return v ? num(*v) : "—";
 }
 
 }  // namespace
@@ -59,7 +59,6 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
   r.gaits = gaits;
   r.axes = axes;
   r.outcomes.resize(gaits.size());
-  r.top.resize(gaits.size());
   r.sensitivity.resize(axes.size());
   for (std::size_t a = 0; a < axes.size(); ++a) {
     const std::size_t n = axes[a].values.empty() ? kBins : axes[a].values.size();
@@ -93,14 +92,7 @@ SearchReport build_search_report(const std::filesystem::path& log, const std::ve
         if (t.size() > top_n) t.pop_back();
       },
       &r.scan, filter);
-  for (std::size_t g = 0; g < gaits.size(); ++g)
-    for (const engine::RunRecord& rec : top[g]) {
-      nlohmann::json slim = engine::to_json(rec);
-      slim.erase("legs");
-      slim.erase("tau_mean_abs");
-      slim.erase("tau_peak");
-      r.top[g].push_back(std::move(slim));
-    }
+  r.top = std::move(top);
   return r;
 }
 
@@ -195,11 +187,11 @@ void top_runs_section(std::ostringstream& md, const SearchReport& r) {
     for (std::size_t a = 0; a < r.axes.size(); ++a) md << "---:|";
     md << "---:|---:|---:|---:|---|\n";
     for (std::size_t k = 0; k < r.top[g].size(); ++k) {
-      const nlohmann::json& l = r.top[g][k];
-      md << "| " << k + 1 << " | `" << l.value("run_id", "") << "` |";
-      for (const ReportAxis& a : r.axes) md << " " << opt_num(l["point"][a.name]) << " |";
-      md << " " << opt_num(l["objective"]) << " | " << opt_num(l["v_base"]) << " | " << opt_num(l["cot"])
-         << " | " << opt_num(l["duty_ratio"]) << " | " << l.value("status", "") << " |\n";
+      const engine::RunRecord& l = r.top[g][k];
+      md << "| " << k + 1 << " | `" << l.run_id << "` |";
+      for (const ReportAxis& a : r.axes) md << " " << opt_num(l.point_value(a.name)) << " |";
+      md << " " << num(l.result.objective) << " | " << num(l.result.v_base) << " | " << opt_num(l.result.cot)
+         << " | " << opt_num(l.result.duty_ratio) << " | " << engine::name_of(l.result.status) << " |\n";
     }
     md << "\n";
   }

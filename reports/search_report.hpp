@@ -34,7 +34,7 @@ struct SearchReport {
   std::vector<std::string> gaits;
   std::vector<ReportAxis> axes;
   std::vector<engine::OutcomeCounts> outcomes;                         ///< per gait
-  std::vector<std::vector<nlohmann::json>> top;                        ///< per gait, best first
+  std::vector<std::vector<engine::RunRecord>> top;                     ///< per gait, best first
   std::vector<std::vector<std::vector<SensitivityCell>>> sensitivity;  ///< [axis][gait][value]
   engine::LogScan scan;  ///< what the log held besides the search's runs (torn lines, rejected records)
   /// With replicates: per gait the best candidates (best first, as best_candidates ranks them) and the score.

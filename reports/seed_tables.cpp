@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "engine/presets.hpp"
+#include "engine/run_result_fields.hpp"
 #include "reports/flatten.hpp"
 
 namespace gaitsweep::reports {
@@ -191,23 +192,19 @@ engine::Scenario scenario_of(const TableColumn& c, double duration) {
   return s;
 }
 
-std::optional<double> table_value(const TableRow& row, const nlohmann::json& r, const engine::Scenario& s) {
+std::optional<double> table_value(const TableRow& row, const engine::RunResult& r,
+                                  const engine::Scenario& s) {
   if (row.key == "omega_swing_pi") return s.params.hopf.omega_swing / std::numbers::pi;
   if (row.key == "omega_stance_pi") return s.params.hopf.omega_stance / std::numbers::pi;
-  if (row.key == "fell") return r.value("fallen", false) ? 1.0 : 0.0;
-  if (row.key == "froude") {
-    if (!r["v_base"].is_number()) return nullopt;
-    const double v = r["v_base"].get<double>();
-    return v * v / (9.81 * s.params.foot.h);
-  }
-  if (!r.contains(row.key) || !r[row.key].is_number()) return nullopt;
-  return r[row.key].get<double>();
+  if (row.key == "fell") return r.fallen ? 1.0 : 0.0;
+  if (row.key == "froude") return r.v_base * r.v_base / (9.81 * s.params.foot.h);
+  return engine::metric_value(r, row.key);
 }
 
-CellStats cell_stats(const TableRow& row, const std::vector<nlohmann::json>& replicates,
+CellStats cell_stats(const TableRow& row, const std::vector<engine::RunResult>& replicates,
                      const engine::Scenario& scenario) {
   std::vector<double> v;
-  for (const nlohmann::json& r : replicates)
+  for (const engine::RunResult& r : replicates)
     if (const Opt x = table_value(row, r, scenario)) v.push_back(*x);
   CellStats c;
   c.n = v.size();

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "gaits/gait_params.hpp"
 
@@ -45,11 +46,11 @@ struct SeedTable {
 [[nodiscard]] engine::Scenario scenario_of(const TableColumn& c, double duration);
 
 /// Our value of a row for a column's run.
-[[nodiscard]] std::optional<double> table_value(const TableRow& row, const nlohmann::json& result,
+[[nodiscard]] std::optional<double> table_value(const TableRow& row, const engine::RunResult& result,
                                                 const engine::Scenario& scenario);
 
-/// results[t][c][k]: the result JSON of replicate k of column c of table t.
-using TableResults = std::vector<std::vector<std::vector<nlohmann::json>>>;
+/// results[t][c][k]: the result of replicate k of column c of table t.
+using TableResults = std::vector<std::vector<std::vector<engine::RunResult>>>;
 
 /// A cell over its replicates: the mean, the standard deviation of single runs and the interval
 /// mean ± 2 sd in which a single run of ours falls (about 95 % of them).
@@ -61,7 +62,7 @@ struct CellStats {
   /// Whether a value lies outside mean ± 2 sd (a single run of the seed's that ours would rarely give).
   [[nodiscard]] bool outside(double v) const { return n > 0 && (v < lo() - 1e-12 || v > hi() + 1e-12); }
 };
-[[nodiscard]] CellStats cell_stats(const TableRow& row, const std::vector<nlohmann::json>& replicates,
+[[nodiscard]] CellStats cell_stats(const TableRow& row, const std::vector<engine::RunResult>& replicates,
                                    const engine::Scenario& scenario);
 
 /// The scenario of replicate k of a column: an independent CPG start; on the box field also its own field.

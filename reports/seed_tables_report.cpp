@@ -53,8 +53,7 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
     table_results.emplace_back();
     for (std::size_t c = 0; c < t.columns.size(); ++c) {
       table_results.back().emplace_back();
-      for (std::size_t r = 0; r < replicates; ++r)
-        table_results.back().back().push_back(engine::to_json(results[k++]));
+      for (std::size_t r = 0; r < replicates; ++r) table_results.back().back().push_back(results[k++]);
     }
   }
 

@@ -20,7 +20,7 @@ TEST(SearchReport, SensitivityMeansAndBestsPerValue) {
   EXPECT_DOUBLE_EQ(r.sensitivity[0][0][0].mean, 120.5);
   EXPECT_DOUBLE_EQ(r.sensitivity[0][0][1].best, 130.25);
   EXPECT_EQ(r.sensitivity[0][1][0].runs, 1u);  // the failed walk run counts, as 0
-  EXPECT_EQ(r.top[0][0]["run_id"], id("a1"));
+  EXPECT_EQ(r.top[0][0].run_id, id("a1"));
   const std::string md = search_report_markdown(r, "T");
   EXPECT_NE(md.find("| trot | 2 | 2 | 0 | 0 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 1 | `00000000000000a1` | 0.05 | 130.2 | 0.85 | 1.4 | 1.4 | finished |"),

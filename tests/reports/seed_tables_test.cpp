@@ -14,13 +14,20 @@ namespace gaitsweep::reports {
 namespace {
 using namespace test_fixtures;
 
+engine::RunResult result(double v_base, double cot) {
+  engine::RunResult r;
+  r.v_base = v_base;
+  r.cot = cot;
+  return r;
+}
+
 TEST(SeedTables, MarkdownLaysOursBesideTheSeeds) {
   SeedTable t{"X",
               "A table",
               {{"Cartesian PD", "trot", std::nullopt}},
               {{"v_base [m/s]", "v_base", {0.5}}, {"CoT [-]", "cot", {2.0}}}};
   const engine::Scenario s = scenario_of(t.columns[0], 1.0);
-  const TableResults results = {{{nlohmann::json{{"v_base", 0.55}, {"cot", 1.0}}}}};
+  const TableResults results = {{{result(0.55, 1.0)}}};
   const std::string md = tables_markdown({t}, results, {{s}});
   EXPECT_EQ(md,
             "### A table\n\n|  | Cartesian PD (ours) | seed | Δ |\n|---|---:|---:|---:|\n"
@@ -30,9 +37,7 @@ TEST(SeedTables, MarkdownLaysOursBesideTheSeeds) {
             "X,Cartesian PD,v_base [m/s],0.55,0.5,0.10000000000000009,0.0,0.55,0.55,1,true\n"
             "X,Cartesian PD,CoT [-],1.0,2.0,-0.5,0.0,1.0,1.0,1,true\n");
   // Over replicates: mean ± sd, and ✗ only where the seed lies outside mean ± 2 sd.
-  const TableResults spread = {
-      {{nlohmann::json{{"v_base", 0.45}, {"cot", 1.0}}, nlohmann::json{{"v_base", 0.55}, {"cot", 1.2}},
-        nlohmann::json{{"v_base", 0.65}, {"cot", 1.1}}}}};
+  const TableResults spread = {{{result(0.45, 1.0), result(0.55, 1.2), result(0.65, 1.1)}}};
   const std::string md3 = tables_markdown({t}, spread, {{s}});
   EXPECT_NE(md3.find("| v_base [m/s] | 0.55 ± 0.1 | 0.5 | +10 % |"), std::string::npos) << md3;
   EXPECT_NE(md3.find("| CoT [-] | 1.1 ± 0.1 | 2 | -45 % ✗ |"), std::string::npos) << md3;
