@@ -9,6 +9,9 @@ add_executable(gaitsweep
   search_command.cpp
   merge_command.cpp
   bench_command.cpp
+  bench_search_suite.cpp
+  bench_throughput_suite.cpp
+  bench_gait_suite.cpp
   optuna_peer.cpp
   plot_command.cpp
   report_command.cpp

@@ -1,0 +1,91 @@
+// `gaitsweep bench --suite search`: the strategies on a space with a shipped truth, Optuna's samplers beside
+// them, and --regenerate-truth.
+
+#include <variant>
+
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "app/bench_suites.hpp"
+#include "app/commands.hpp"
+#include "app/optuna_peer.hpp"
+#include "engine/config_error.hpp"
+#include "engine/file_io.hpp"
+#include "reports/convergence_plot.hpp"
+#include "search/bench/search_bench.hpp"
+
+namespace gaitsweep::cli {
+
+// --regenerate-truth: a space's truth, recomputed (resumable).
+int regenerate_truth(const BenchOptions& o) {
+  const sim::A1Model model = sim::default_a1_model();
+  // The hard space's top 10 (by pooled mean, until they stay the top 10) get 176 more replicates (192 in
+  // all), then 176 more at a time until each has a standard error of at most 3 % of its mean.
+  const bool hard = o.space != "easy";  // every space but the easy one: truths with a replicated top
+  const nlohmann::json truth =
+      search::compute_search_truth(model, o.space, 16, hard ? 10 : 0, hard ? 176 : 0, hard ? 0.03 : 0.0,
+                                   o.threads, std::filesystem::path(o.out) / ("truth-runs-" + o.space));
+  engine::write_file(o.regenerate_truth, truth.dump(1) + '\n');
+  const search::TruthSummary t = search::summarise_truth(truth);
+  std::printf("wrote %s: %zu points x 16 replicates%s in %.0f s; true best %.2f at %s\n",
+              o.regenerate_truth.c_str(), t.points,
+              hard ? " (the top 10 with 176 more, then 176 more at a time to a 3 % standard error)" : "",
+              t.wall_seconds, t.best, t.best_point.c_str());
+  return kExitOk;
+}
+
+// --suite search: the strategies on a space with a shipped truth, Optuna's samplers beside them.
+void search_suite(BenchRun& run) {
+  const BenchOptions& o = run.o;
+  FILE* text = run.text;
+  const int threads = run.threads;
+  const sim::A1Model& model = run.model;
+  nlohmann::json& report = run.report;
+  const nlohmann::json truth = search::shipped_search_truth(o.space);
+  const search::SearchBenchResult r = search::run_search_bench(
+      model, o.space, truth, o.seeds, threads, std::filesystem::path(o.out) / "search-runs",
+      search::BenchSelection{.strategies = o.strategies});
+  std::fprintf(text, "search strategies on the %s space (%s); true best %.2f at %s\n", o.space.c_str(),
+               r.description.c_str(), r.true_best, r.true_best_point.c_str());
+  std::fprintf(text, "%-36s %9s %9s %11s %8s %13s %11s %8s\n", "strategy", "cost [%]", "regret", "true score",
+               "top-5", "claimed/true", "within 2se", "2 seeds");
+  for (const search::StrategySummary& s : r.summaries)
+    std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5 %13.3f %9d/%d %8s\n", s.strategy.c_str(), s.cost_pct,
+                 100 * s.median_regret, s.true_score, s.top5_overlap, s.claim_ratio, s.claims_within_2se,
+                 s.seeds, s.two_seeds_near_top ? "near" : "no");
+  // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
+  // budget before falls cut runs short).
+  const bool peers = o.strategies.empty() || o.strategies.find("optuna") != std::string::npos;
+  auto optuna =
+      peers ? run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds, static_cast<int>(r.points),
+                              threads, std::filesystem::path(o.out) / ("optuna-runs-" + o.space))
+            : std::variant<search::PeerResult, std::string>(std::string("not selected by --strategies"));
+  if (auto* rows = std::get_if<search::PeerResult>(&optuna)) {
+    search::score_peer_picks(*rows, model, o.space, truth, r.true_best, threads,
+                             std::filesystem::path(o.out) / "search-runs");
+    for (const search::PeerSummary& s : rows->strategies)
+      std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6llu/5\n", (s.strategy + " (1 run/trial)").c_str(),
+                   s.cost_pct, 100 * s.median_regret, s.median_true_score,
+                   static_cast<unsigned long long>(s.top5_overlap));
+  } else {
+    std::fprintf(text, "(no Optuna rows: %s)\n", std::get<std::string>(optuna).c_str());
+  }
+  std::fprintf(text,
+               "(cost: simulated seconds, %% of the 16-replicate grid's %.0f s; medians over %d seeds)\n",
+               r.replicated_grid_seconds, o.seeds);
+  std::vector<std::pair<std::string, reports::Curve>> curves;
+  for (const search::StrategyRun& x : r.runs)
+    if (x.seed == 0) curves.emplace_back(x.strategy, x.convergence);
+  std::filesystem::create_directories(o.out);
+  reports::render(reports::convergence_figure(curves, r.true_best),
+                  std::filesystem::path(o.out) / "search_convergence");
+  std::fprintf(text, "wrote %s.png and .svg\n",
+               (std::filesystem::path(o.out) / "search_convergence").string().c_str());
+  report["search"] = search::to_json(r);
+  if (const auto* rows = std::get_if<search::PeerResult>(&optuna))
+    report["search"]["optuna"] = search::to_json(*rows);
+}
+
+}  // namespace gaitsweep::cli
