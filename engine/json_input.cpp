@@ -33,12 +33,44 @@ bool nests_deeper_than(std::string_view text, int limit) {
   return false;
 }
 
+// A SAX reader that looks only at floating-point literals: the first one whose digits are not all zero but
+// whose value is 0.
+struct UnderflowFinder {
+  std::optional<std::string> found;
+  bool null() { return true; }
+  bool boolean(bool) { return true; }
+  bool number_integer(nlohmann::json::number_integer_t) { return true; }
+  bool number_unsigned(nlohmann::json::number_unsigned_t) { return true; }
+  bool number_float(nlohmann::json::number_float_t value, const std::string& literal) {
+    if (value != 0.0) return true;
+    const std::size_t exponent = literal.find_first_of("eE");
+    const std::string mantissa = literal.substr(0, exponent);
+    if (mantissa.find_first_of("123456789") == std::string::npos) return true;  // 0, 0.0, 0e5
+    found = literal;
+    return false;  // stop here
+  }
+  bool string(std::string&) { return true; }
+  bool binary(nlohmann::json::binary_t&) { return true; }
+  bool start_object(std::size_t) { return true; }
+  bool key(std::string&) { return true; }
+  bool end_object() { return true; }
+  bool start_array(std::size_t) { return true; }
+  bool end_array() { return true; }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+};
+
 }  // namespace
+
+std::optional<std::string> underflowing_number(std::string_view text) {
+  UnderflowFinder finder;
+  (void)nlohmann::json::sax_parse(text, &finder);
+  return finder.found;
+}
 
 std::optional<nlohmann::json> try_parse_json(std::string_view text) {
   if (nests_deeper_than(text, kMaxJsonDepth)) return std::nullopt;
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded()) return std::nullopt;
+  if (j.is_discarded() || underflowing_number(text)) return std::nullopt;
   return j;
 }
 
@@ -60,7 +92,16 @@ nlohmann::json parse_json_input(std::string_view text, std::string_view where) {
     throw ConfigError(message);
   }
   try {
-    return nlohmann::json::parse(text);
+    nlohmann::json j = nlohmann::json::parse(text);
+    if (const std::optional<std::string> tiny = underflowing_number(text)) {
+      message.append(": the number ")
+          .append(*tiny)
+          .append(
+              " is too small for a double and would be read as 0; accepted: 0, or a magnitude of at "
+              "least 4.9e-324");
+      throw ConfigError(message);
+    }
+    return j;
   } catch (const nlohmann::json::exception& e) {
     // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..." or, for a number
     // beyond a double (1e400), "[json.exception.out_of_range.406] number overflow parsing '1e400'"; keep

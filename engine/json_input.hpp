@@ -13,10 +13,17 @@ namespace gaitsweep::engine {
 /// No file gaitsweep reads nests deeper than a few levels; 64 leaves room and is far from any stack limit.
 inline constexpr int kMaxJsonDepth = 64;
 
-/// The parsed document, or nullopt when the text is not JSON or nests deeper than kMaxJsonDepth.
+/// The first number literal of JSON `text` too small for a double (1e-400: non-zero digits that a parser
+/// reads as 0), or nothing. A document holding one is refused: a value silently read as 0 is not the one
+/// written.
+[[nodiscard]] std::optional<std::string> underflowing_number(std::string_view text);
+
+/// The parsed document, or nullopt when the text is not JSON, nests deeper than kMaxJsonDepth or holds a
+/// number too small for a double (underflowing_number).
 [[nodiscard]] std::optional<nlohmann::json> try_parse_json(std::string_view text);
 
-/// The parsed document; otherwise ConfigError "WHERE: not valid JSON (...)" or "WHERE: nested deeper ...".
+/// The parsed document; otherwise ConfigError "WHERE: not valid JSON (...)", "WHERE: nested deeper ..." or
+/// "WHERE: the number 1e-400 is too small ...".
 [[nodiscard]] nlohmann::json parse_json_input(std::string_view text, std::string_view where);
 
 /// The top-level keys whose values differ between two objects, as "key A (B)" joined by ", " (a key missing

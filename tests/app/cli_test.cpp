@@ -233,6 +233,24 @@ TEST(Cli, JsonOnStandardOutputIsTheJsonAloneAndTheSummaryGoesToStandardError) {
   }
 }
 
+// 1e-400 is read as 0 by a JSON parser: refused, on the command line as in a file, never run as 0.
+TEST(Cli, ANumberTooSmallForADoubleIsRefusedNotReadAsZero) {
+  const Outcome set = gaitsweep("run --duration 0.1 --set g_c=1e-400");
+  EXPECT_EQ(set.code, 2);
+  EXPECT_NE(set.err.find("--set g_c=1e-400: the number 1e-400 is too small for a double"), std::string::npos)
+      << set.err;
+  const fs::path spec = work_dir() / "tiny_spec.json";
+  write(
+      spec,
+      R"({"base": {"duration": 1e-400}, "gaits": ["trot"], "dimensions": [{"name": "g_c", "values": [0.05]}]})");
+  const Outcome search =
+      gaitsweep("search --dry-run --spec " + spec.string() + " --out " + (work_dir() / "tiny").string());
+  EXPECT_EQ(search.code, 2);
+  EXPECT_NE(search.err.find("the number 1e-400 is too small for a double and would be read as 0"),
+            std::string::npos)
+      << search.err;
+}
+
 TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
   const fs::path spec = work_dir() / "bad_spec.json", out = work_dir() / "bad_out";
   fs::remove_all(out);

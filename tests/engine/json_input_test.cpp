@@ -13,6 +13,7 @@ namespace {
 using gaitsweep::engine::kMaxJsonDepth;
 using gaitsweep::engine::parse_json_input;
 using gaitsweep::engine::try_parse_json;
+using gaitsweep::engine::underflowing_number;
 
 std::string nested(int depth) {
   return std::string(static_cast<std::size_t>(depth), '[') +
@@ -71,6 +72,26 @@ TEST(JsonInput, ANumberBeyondADoubleIsBadInput) {
   } catch (const gaitsweep::engine::ConfigError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("p.json: not valid JSON (number overflow parsing '1e400')"), std::string::npos) << m;
+  }
+}
+
+// 1e-400 is below the smallest double: a parser reads it as 0, which is not what was written. Zero written
+// any way, and the smallest subnormal, stay numbers.
+TEST(JsonInput, ANumberTooSmallForADoubleIsBadInputNotZero) {
+  EXPECT_EQ(underflowing_number(R"({"a": [1, {"g_c": 1e-400}]})"), "1e-400");
+  EXPECT_EQ(underflowing_number("-2.5E-999"), "-2.5E-999");
+  for (const char* fine : {"0", "0.0", "-0e7", "0.000e-400", "4.9e-324", "1e-300", "[]", "not json"})
+    EXPECT_FALSE(underflowing_number(fine).has_value()) << fine;
+  EXPECT_FALSE(try_parse_json("1e-400").has_value());
+  EXPECT_EQ(try_parse_json("4.9e-324")->get<double>(), 4.9e-324);
+  try {
+    (void)parse_json_input(R"({"base": {"duration": 1e-400}})", "spec.json");
+    FAIL() << "accepted";
+  } catch (const gaitsweep::engine::ConfigError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("spec.json: the number 1e-400 is too small for a double and would be read as 0"),
+              std::string::npos)
+        << m;
   }
 }
 
