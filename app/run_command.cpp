@@ -68,33 +68,25 @@ std::string flag_name(std::string_view field) {
   return s;
 }
 
-engine::Scenario build_scenario(const RunOptions& o) {
-  engine::Scenario s;
-  s.preset = o.gait;
-  s.params = engine::preset_params(o.gait);
-  if (!o.params_file.empty()) {
-    const nlohmann::json j =
-        engine::parse_json_input(engine::read_file(o.params_file, "--params"), o.params_file);
-    engine::apply_params_json(s.params, j, o.params_file);
-  }
+// The gait parameters the command line sets (--controller, --direction and its angles, the VMC and heading
+// flags, --set), on top of `p`: the run's parameters, and each segment's of a schedule.
+void apply_command_line_params(gaits::GaitParams& p, const RunOptions& o) {
   if (!o.controller.empty())
-    s.params.controller = engine::parse_enum<gaits::ControllerKind>("controller", o.controller);
-  if (!o.direction.empty())
-    s.params.foot.direction = engine::parse_enum<gaits::Direction>("direction", o.direction);
+    p.controller = engine::parse_enum<gaits::ControllerKind>("controller", o.controller);
+  if (!o.direction.empty()) p.foot.direction = engine::parse_enum<gaits::Direction>("direction", o.direction);
   if (o.alpha || o.beta) {
-    if (s.params.foot.direction != gaits::Direction::diagonal && !o.direction.empty() &&
-        o.direction != "diagonal")
+    if (p.foot.direction != gaits::Direction::diagonal && !o.direction.empty() && o.direction != "diagonal")
       throw engine::ConfigError(
           "--dir-alpha/--dir-beta apply to --direction diagonal only; got --direction " + o.direction);
-    s.params.foot.direction = gaits::Direction::diagonal;
-    if (o.alpha) gaits::set_param(s.params, "dir_alpha", *o.alpha);
-    if (o.beta) gaits::set_param(s.params, "dir_beta", *o.beta);
+    p.foot.direction = gaits::Direction::diagonal;
+    if (o.alpha) gaits::set_param(p, "dir_alpha", *o.alpha);
+    if (o.beta) gaits::set_param(p, "dir_beta", *o.beta);
   }
-  if (o.vmc_attitude) gaits::set_param(s.params, "k_att", *o.vmc_attitude);
-  if (o.vmc_damping) gaits::set_param(s.params, "d_att", *o.vmc_damping);
+  if (o.vmc_attitude) gaits::set_param(p, "k_att", *o.vmc_attitude);
+  if (o.vmc_damping) gaits::set_param(p, "d_att", *o.vmc_damping);
   if (o.heading) {
-    s.params.heading_control = true;
-    gaits::set_param(s.params, "psi_target", *o.heading);
+    p.heading_control = true;
+    gaits::set_param(p, "psi_target", *o.heading);
   }
   for (const std::string& kv : o.sets) {
     const std::size_t eq = kv.find('=');
@@ -107,11 +99,23 @@ engine::Scenario build_scenario(const RunOptions& o) {
     const nlohmann::json value =
         engine::try_parse_json(kv.substr(eq + 1)).value_or(kv.substr(eq + 1));  // "16pi" and friends
     try {
-      engine::apply_params_json(s.params, nlohmann::json{{name, value}}, "--set");
+      engine::apply_params_json(p, nlohmann::json{{name, value}}, "--set");
     } catch (const std::invalid_argument& e) {
       throw engine::ConfigError(e.what());
     }
   }
+}
+
+engine::Scenario build_scenario(const RunOptions& o) {
+  engine::Scenario s;
+  s.preset = o.gait;
+  s.params = engine::preset_params(o.gait);
+  if (!o.params_file.empty()) {
+    const nlohmann::json j =
+        engine::parse_json_input(engine::read_file(o.params_file, "--params"), o.params_file);
+    engine::apply_params_json(s.params, j, o.params_file);
+  }
+  apply_command_line_params(s.params, o);
   for (const RunOptions::FieldFlag& f : o.fields) {
     if (f.option->count() == 0) continue;
     const nlohmann::json v = f.field->kind == engine::FieldKind::flag
@@ -121,6 +125,8 @@ engine::Scenario build_scenario(const RunOptions& o) {
   }
   if (!o.schedule.empty()) {
     s.schedule = engine::schedule_from_json(engine::schedule_argument(o.schedule), s.params, "--schedule");
+    // A segment's preset replaces the parameters wholesale; what the command line sets holds in every one.
+    for (gaits::ScheduleSegment& seg : s.schedule.segments) apply_command_line_params(seg.params, o);
     gaits::validate(s.schedule);
     s.params = s.schedule.segments[0].params;
   }

@@ -251,6 +251,24 @@ TEST(Cli, ANumberTooSmallForADoubleIsRefusedNotReadAsZero) {
       << search.err;
 }
 
+// A shipped schedule's segments each start from their preset; what the command line sets holds in all of
+// them.
+TEST(Cli, AScheduleKeepsTheCommandLinesControllerAndSetsInEverySegment) {
+  const fs::path json = work_dir() / "schedule_overrides.json";
+  const Outcome o = gaitsweep(
+      "run --schedule walk-trot-bound --duration 12 --controller joint --set g_c=0.07 "
+      "--json " +
+      json.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json));
+  const nlohmann::json& segments = j["scenario"]["schedule"]["segments"];
+  ASSERT_EQ(segments.size(), 3u) << segments.dump();
+  for (const nlohmann::json& seg : segments) {
+    EXPECT_EQ(seg["params"]["controller"], "joint") << seg.dump();
+    EXPECT_DOUBLE_EQ(seg["params"]["g_c"].get<double>(), 0.07) << seg.dump();
+  }
+}
+
 TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
   const fs::path spec = work_dir() / "bad_spec.json", out = work_dir() / "bad_out";
   fs::remove_all(out);
