@@ -82,8 +82,27 @@ TEST(Shard, Parsing) {
   ::setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
   ::setenv("SLURM_ARRAY_TASK_MIN", "0", 1);
   EXPECT_EQ(parse_shard("auto").to_string(), "3/4");
+  // Out of range, or below the array's first index: the message shows what the environment held.
+  auto message = [](const char* text) {
+    try {
+      (void)parse_shard(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  ::setenv("SLURM_ARRAY_TASK_ID", "5", 1);
+  EXPECT_EQ(
+      message("auto"),
+      "--shard auto (SLURM_ARRAY_TASK_ID \"5\", SLURM_ARRAY_TASK_COUNT \"4\", SLURM_ARRAY_TASK_MIN \"0\") is "
+      "out of range: shard 5 of 4; expected 0 <= i < N");
+  ::setenv("SLURM_ARRAY_TASK_MIN", "6", 1);
+  EXPECT_NE(message("auto").find("expected SLURM_ARRAY_TASK_MIN <= SLURM_ARRAY_TASK_ID"), std::string::npos);
+  ::unsetenv("SLURM_ARRAY_TASK_MIN");
+  EXPECT_EQ(message("5/5"), "--shard 5/5 is out of range: shard 5 of 5; expected 0 <= i < N");
   ::unsetenv("SLURM_ARRAY_TASK_ID");
-  EXPECT_THROW((void)parse_shard("auto"), std::invalid_argument);
+  EXPECT_NE(message("auto").find("SLURM_ARRAY_TASK_ID unset"), std::string::npos) << message("auto");
+  ::unsetenv("SLURM_ARRAY_TASK_COUNT");
 }
 
 TEST(RandomSampler, SameSeedSamePointsOtherSeedOthers) {
