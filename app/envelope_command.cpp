@@ -1,8 +1,12 @@
 // gaitsweep envelope: each gait's robustness envelope, the disturbance level at which half its runs fall.
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <regex>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -42,14 +46,19 @@ void apply_range(search::EnvelopeSpec& spec, const std::string& text) {
     throw engine::ConfigError("--range " + text + ": " + text.substr(0, eq) + " is not among --vary");
   search::DisturbanceRange& r = spec.ranges[static_cast<std::size_t>(it - spec.vary.begin())];
   const std::string easy = text.substr(eq + 1, colon - eq - 1), hard = text.substr(colon + 1);
-  try {
-    std::size_t used_easy = 0, used_hard = 0;
-    r.easy = std::stod(easy, &used_easy);
-    r.hard = std::stod(hard, &used_hard);
-    if (used_easy != easy.size() || used_hard != hard.size()) throw std::invalid_argument("trailing text");
-  } catch (const std::exception&) {
-    throw engine::ConfigError("--range " + text + ": EASY and HARD must be numbers");
-  }
+  // Decimal numbers as a user writes them (0.5, 12, 1e1): not hexadecimal, inf or nan, which strtod takes.
+  static const std::regex decimal(R"(^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?$)");
+  const auto number = [&](const std::string& t) {
+    const double v = std::regex_match(t, decimal) ? std::strtod(t.c_str(), nullptr) : std::nan("");
+    if (!std::isfinite(v))
+      throw engine::ConfigError(
+          "--range " + text + ": " + (t.empty() ? std::string("an empty bound") : t) +
+          " is not a decimal number; expected NAME=EASY:HARD with decimal numbers, e.g. "
+          "payload=0:6");
+    return v;
+  };
+  r.easy = number(easy);
+  r.hard = number(hard);
 }
 
 std::string percent_text(double p) {
@@ -60,7 +69,11 @@ std::string percent_text(double p) {
 
 int execute(const EnvelopeOptions& o) {
   search::EnvelopeSpec spec;
-  spec.gaits = o.gaits;
+  for (const std::string& g : o.gaits) {
+    if (std::find(spec.gaits.begin(), spec.gaits.end(), g) != spec.gaits.end())
+      throw engine::ConfigError("--gait " + g + " is given twice; each gait is one row of the envelope");
+    spec.gaits.push_back(g);
+  }
   for (const std::string& v : o.vary) {
     const search::Disturbance d = engine::parse_enum<search::Disturbance>("--vary", v);
     if (std::find(spec.vary.begin(), spec.vary.end(), d) != spec.vary.end())

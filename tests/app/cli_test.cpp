@@ -145,7 +145,15 @@ TEST(Cli, EnvelopeWritesItsTableCsvAndFigureAndRefusesBadInput) {
   EXPECT_NE(o.err.find("accepted: payload, friction, box-height, push"), std::string::npos) << o.err;
   o = gaitsweep("envelope --vary push --range push=0:x --out " + dir.string());
   EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.err.find("EASY and HARD must be numbers"), std::string::npos) << o.err;
+  EXPECT_NE(o.err.find("--range push=0:x: x is not a decimal number"), std::string::npos) << o.err;
+  for (const char* bound : {"0x1e", "inf", "nan", "1e400"}) {  // strtod would take each of these
+    o = gaitsweep(std::string("envelope --vary push --range push=0:") + bound + " --out " + dir.string());
+    EXPECT_EQ(o.code, 2) << bound;
+    EXPECT_NE(o.err.find(std::string(bound) + " is not a decimal number"), std::string::npos) << o.err;
+  }
+  o = gaitsweep("envelope --gait trot --gait walk --gait trot --vary push --out " + dir.string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.err.find("--gait trot is given twice"), std::string::npos) << o.err;
   o = gaitsweep("envelope --gait trot --vary payload --range payload=0:30 --out " + (dir / "x").string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.err.find("payload = 30 is out of range"), std::string::npos) << o.err;
