@@ -30,6 +30,7 @@ TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
     p[static_cast<std::size_t>(i)].folder = std::string("f") + std::to_string(i);
     p[static_cast<std::size_t>(i)].canonical = std::string("/f") + std::to_string(i);
     p[static_cast<std::size_t>(i)].env_steps = 1000;
+    p[static_cast<std::size_t>(i)].seed = static_cast<std::uint64_t>(i);  // each training its own seed
   }
   const std::string md = energy_table_markdown(p);
   EXPECT_NE(md.find("| | w_e = 0.000 | w_e = 0.008 | w_e = 0.032 | w_e = 0.100 |"), std::string::npos) << md;
@@ -51,7 +52,7 @@ TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
       << md;
   const std::string csv = energy_table_csv(p);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
-  EXPECT_NE(csv.find("f3,ppo,0.1,0,1000,stochastic,10,0,,,10\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("f3,ppo,0.1,3,1000,stochastic,10,0,,,10\n"), std::string::npos) << csv;
   // The curves figure: per weight with policies, the mean reward and length, and the range when several.
   for (TrainedPolicy& q : p)
     q.curves = {CurvesRow{1, 500, 1, -1.0, 10.0, {}},
@@ -82,6 +83,16 @@ TEST(EnergyTable, GroupsPoliciesByWeightBesideTheSeed) {
   std::vector<TrainedPolicy> mixed = {p[0], p[1]};
   mixed[1].env_steps = 2000;
   EXPECT_THROW(check_energy_cells(mixed), std::invalid_argument);
+  // A copied folder (another path, the same seed) is the same training, not a second seed of its cell.
+  std::vector<TrainedPolicy> copied = {p[0], p[0]};
+  copied[1].folder = "copy_of_f0";
+  copied[1].canonical = "/copy_of_f0";
+  try {
+    check_energy_cells(copied);
+    FAIL() << "a copy counted as a replicate";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("with the same seed"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
