@@ -129,12 +129,6 @@ void check_energy_cells(const std::vector<TrainedPolicy>& policies) {
                                     ": " + a.folder + " has " + x + ", " + b->folder + " has " + y +
                                     "; a cell compares trainings that differ only in their seed");
       };
-      for (const TrainedPolicy* c : list)
-        if (c != b && c->seed == b->seed && c->canonical < b->canonical)
-          throw engine::ConfigError("--rl: " + c->folder + " and " + b->folder + " are trainings of w_e = " +
-                                    shortest(w) + " with the same seed " + std::to_string(b->seed) +
-                                    ": a copy of one training, not a second replicate; each training of a "
-                                    "cell needs its own seed");
       differ("algo", a.algo, b->algo);
       differ("observation", a.observation, b->observation);
       differ("episode_length", shortest(a.episode_length), shortest(b->episode_length));
@@ -142,6 +136,15 @@ void check_energy_cells(const std::vector<TrainedPolicy>& policies) {
       differ("evaluation episodes", std::to_string(a.deterministic.episodes),
              std::to_string(b->deterministic.episodes));
     }
+    // Alike in all but the folder (checked above), and the same seed: a copy of one training.
+    for (std::size_t i = 0; i < list.size(); ++i)
+      for (std::size_t j = 0; j < i; ++j)
+        if (list[i]->seed == list[j]->seed)
+          throw engine::ConfigError("--rl: " + list[j]->folder + " and " + list[i]->folder +
+                                    " are trainings of w_e = " + shortest(w) + " with the same seed " +
+                                    std::to_string(list[i]->seed) +
+                                    ": a copy of one training, not a second replicate; each training of a "
+                                    "cell needs its own seed");
   }
 }
 

@@ -2,8 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
+#include <string>
+#include <system_error>
+
+#include <unistd.h>
 #include <optional>
 
 #include "engine/config_error.hpp"
@@ -145,24 +151,61 @@ TrainingFolder read_training_folder(const std::filesystem::path& dir) {
   }
 }
 
-Policy load_folder_policy(const TrainingSetup& u, const std::filesystem::path& dir,
-                          std::optional<std::uint64_t> noise_seed) {
-  const std::filesystem::path checkpoint = dir / "checkpoint.pt";
+namespace {
+
+// The policy of a checkpoint file of a training of this make-up.
+Policy load_checkpoint_policy(const TrainingSetup& u, const std::filesystem::path& checkpoint,
+                              std::optional<std::uint64_t> noise_seed) {
   engine::require_input_file(checkpoint, "the training's checkpoint", engine::kMaxModelBytes);
   const int observations = rl::observation_size(u.env.observation);
   return u.sac ? load_sac_policy(checkpoint, observations, kActionSize, noise_seed)
                : load_ppo_policy(checkpoint, observations, kActionSize, noise_seed);
 }
 
+// A private copy of a checkpoint, read by every episode of an evaluation and removed after it: a training
+// running beside may replace checkpoint.pt (by a rename) between two loads, and an evaluation plays one
+// policy.
+class CheckpointSnapshot {
+ public:
+  explicit CheckpointSnapshot(const std::filesystem::path& checkpoint) {
+    engine::require_input_file(checkpoint, "the training's checkpoint", engine::kMaxModelBytes);
+    path_ = std::filesystem::temp_directory_path() /
+            ("gaitsweep-eval-" + std::to_string(::getpid()) + "-" +
+             std::to_string(reinterpret_cast<std::uintptr_t>(this)) + ".pt");
+    std::error_code ec;
+    std::filesystem::copy_file(checkpoint, path_, std::filesystem::copy_options::overwrite_existing, ec);
+    if (ec)
+      throw engine::ConfigError("cannot copy " + checkpoint.string() + " to " + path_.string() + ": " +
+                                ec.message());
+  }
+  ~CheckpointSnapshot() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  CheckpointSnapshot(const CheckpointSnapshot&) = delete;
+  CheckpointSnapshot& operator=(const CheckpointSnapshot&) = delete;
+  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace
+
+Policy load_folder_policy(const TrainingSetup& u, const std::filesystem::path& dir,
+                          std::optional<std::uint64_t> noise_seed) {
+  return load_checkpoint_policy(u, dir / "checkpoint.pt", noise_seed);
+}
+
 namespace {
 
 // Episodes of one mode (deterministic or stochastic actions), from the same episode seeds: the means, the
 // falls and every episode.
-nlohmann::json play_mode(const TrainingSetup& u, const std::filesystem::path& dir, std::uint64_t seed,
+nlohmann::json play_mode(const TrainingSetup& u, const std::filesystem::path& checkpoint, std::uint64_t seed,
                          int episodes, bool stochastic, const std::string& trace_path, int trace_every) {
   const sim::A1Model model = sim::default_a1_model();
   rl::A1Env env(model, u.env);
-  const rl::Policy deterministic = stochastic ? rl::Policy() : load_folder_policy(u, dir);
+  const rl::Policy deterministic = stochastic ? rl::Policy() : load_checkpoint_policy(u, checkpoint, {});
   nlohmann::json out, each = nlohmann::json::array();
   std::vector<double> reward, length, v_base, cot, cot_sampled;
   std::map<std::string, std::vector<double>> terms;
@@ -176,8 +219,9 @@ nlohmann::json play_mode(const TrainingSetup& u, const std::filesystem::path& di
       trace = std::make_unique<engine::TraceWriter>(trace_out->stream(), trace_every);
     }
     const rl::Policy policy =
-        stochastic ? load_folder_policy(u, dir, gaits::derive_seed(episode_seed, kActionNoiseStream))
-                   : deterministic;
+        stochastic
+            ? load_checkpoint_policy(u, checkpoint, gaits::derive_seed(episode_seed, kActionNoiseStream))
+            : deterministic;
     const rl::PlayedEpisode e = rl::play_episode(policy, env, episode_seed, trace.get());
     if (trace_out) trace_out->commit();
     nlohmann::json j;
@@ -221,8 +265,10 @@ nlohmann::json play_mode(const TrainingSetup& u, const std::filesystem::path& di
 
 nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::path& dir, std::uint64_t seed,
                                int episodes, const std::string& trace_path, int trace_every) {
-  nlohmann::json out = play_mode(u, dir, seed, episodes, false, trace_path, trace_every);
-  out["stochastic"] = play_mode(u, dir, seed, episodes, true, "", 1);
+  const CheckpointSnapshot checkpoint(dir / "checkpoint.pt");
+  nlohmann::json out = play_mode(u, checkpoint.path(), seed, episodes, false, trace_path, trace_every);
+  out["stochastic"] = play_mode(u, checkpoint.path(), seed, episodes, true, "", 1);
+  out["checkpoint_iteration"] = checkpoint_iteration(checkpoint.path());
   return out;
 }
 
@@ -240,6 +286,9 @@ void print_evaluation(const nlohmann::json& e, std::FILE* out) {
         x["falls"].get<int>(), m["v_base"].get<double>(), num(m["cot"]).c_str(),
         num(m.value("cot_sampled", nlohmann::json())).c_str());
   };
+  if (e.contains("checkpoint_iteration"))
+    std::fprintf(out, "the policy of iteration %ld (checkpoint.pt when the evaluation began)\n",
+                 e["checkpoint_iteration"].get<long>());
   line("deterministic", e);
   if (e.contains("stochastic")) line("stochastic", e["stochastic"]);
 }

@@ -84,12 +84,15 @@ inline constexpr std::uint64_t kActionNoiseStream = 103;
 /// cot_sampled with the energy sampled once per policy step, as the seed's authors logged it), falls, and
 /// every episode with its run's metrics; the same episodes with stochastic actions under "stochastic" (the
 /// seed's authors played theirs so). With trace_path, the first deterministic episode's simulation steps go
-/// there (as gaitsweep run --trace).
+/// there (as gaitsweep run --trace). Every episode of both modes plays the checkpoint as it was when the
+/// evaluation began (a private copy: a training running beside may replace it), whose iteration is
+/// "checkpoint_iteration".
 [[nodiscard]] nlohmann::json evaluate_policy(const TrainingSetup& u, const std::filesystem::path& dir,
                                              std::uint64_t seed, int episodes, const std::string& trace_path,
                                              int trace_every);
 
-/// "N episode(s): mean reward ... over ... steps, k fell, v_base ... m/s, CoT ..." on `out`.
+/// "the policy of iteration N", then "N episode(s): mean reward ... over ... steps, k fell, v_base ... m/s,
+/// CoT ..." on `out`.
 void print_evaluation(const nlohmann::json& evaluation, std::FILE* out = stdout);
 
 }  // namespace gaitsweep::rl

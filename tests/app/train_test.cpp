@@ -118,6 +118,8 @@ TEST(Train, TheFolderHoldsCurvesFiguresAndTheEvaluatedPolicy) {
   // Ten held-out episodes with the deterministic action, the same ten with actions drawn as in training.
   ASSERT_EQ(eval["episodes"], 10);
   ASSERT_EQ(eval["stochastic"]["episodes"], 10);
+  EXPECT_EQ(eval["checkpoint_iteration"], 16);  // the final policy, the one both modes played
+  EXPECT_NE(o.out.find("the policy of iteration 16"), std::string::npos) << o.out;
   for (const nlohmann::json* mode : {&eval, &eval["stochastic"]}) {
     int falls = 0;
     for (const auto& ep : (*mode)["per_episode"]) falls += ep["fell"].get<bool>() ? 1 : 0;
