@@ -32,10 +32,10 @@ void throughput_suite(BenchRun& run) {
     std::fprintf(text, row, f.name.c_str(), f.median(), f.min(), f.max(), f.unit.c_str());
   }
   report["figures"] = engine::figures_json(figures);
-  // The analysis the worlds skipped pairs by, made when the model was loaded.
-  const sim::SelfCollisionPairs pairs = model.self_collision && model.self_collision->find(model)
-                                            ? *model.self_collision->find(model)
-                                            : sim::analyse_self_collision(model);
+  // The analysis the worlds skipped pairs by, attached when the model was loaded.
+  const sim::SelfCollisionPairs* attached =
+      model.self_collision ? model.self_collision->find(model) : nullptr;
+  const sim::SelfCollisionPairs pairs = attached ? *attached : sim::analyse_self_collision(model);
   const int parent_child = pairs.count(sim::PairVerdict::parent_child);
   const int can_touch = pairs.count(sim::PairVerdict::can_touch);
   const int apart = pairs.count(sim::PairVerdict::cannot_touch);

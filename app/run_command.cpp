@@ -93,9 +93,7 @@ void apply_command_line_params(gaits::GaitParams& p, const RunOptions& o) {
     if (eq == std::string::npos) throw engine::ConfigError("--set " + kv + ": expected name=value");
     const std::string name = kv.substr(0, eq);
     if (const std::optional<std::string> tiny = engine::underflowing_number(kv.substr(eq + 1)))
-      throw engine::ConfigError("--set " + kv + ": the number " + *tiny +
-                                " is too small for a double and would be read as 0; accepted: 0, or a "
-                                "magnitude of at least 4.9e-324");
+      throw engine::ConfigError(engine::underflow_message("--set " + kv, *tiny));
     const nlohmann::json value =
         engine::try_parse_json(kv.substr(eq + 1)).value_or(kv.substr(eq + 1));  // "16pi" and friends
     try {

@@ -33,8 +33,27 @@ bool nests_deeper_than(std::string_view text, int limit) {
   return false;
 }
 
-// A SAX reader that looks only at floating-point literals: the first one whose digits are not all zero but
-// whose value is 0.
+// Whether a float literal's digits are not all zero while its value is 0 (1e-400, but not 0.0 or 0e5).
+bool underflows(double value, const std::string& literal) {
+  if (value != 0.0) return false;
+  const std::string_view mantissa = std::string_view(literal).substr(0, literal.find_first_of("eE"));
+  return mantissa.find_first_of("123456789") != std::string_view::npos;
+}
+
+// nlohmann's own document builder, which also stops at the first float literal too small for a double: one
+// pass over the text builds the document and checks it.
+class CheckedDomParser : public nlohmann::detail::json_sax_dom_parser<nlohmann::json> {
+ public:
+  CheckedDomParser(nlohmann::json& out, bool allow_exceptions) : json_sax_dom_parser(out, allow_exceptions) {}
+  bool number_float(nlohmann::json::number_float_t value, const std::string& literal) {
+    if (!underflows(value, literal)) return json_sax_dom_parser::number_float(value, literal);
+    underflow = literal;
+    return false;
+  }
+  std::optional<std::string> underflow;
+};
+
+// The SAX reader of underflowing_number: floats only, no document.
 struct UnderflowFinder {
   std::optional<std::string> found;
   bool null() { return true; }
@@ -42,12 +61,8 @@ struct UnderflowFinder {
   bool number_integer(nlohmann::json::number_integer_t) { return true; }
   bool number_unsigned(nlohmann::json::number_unsigned_t) { return true; }
   bool number_float(nlohmann::json::number_float_t value, const std::string& literal) {
-    if (value != 0.0) return true;
-    const std::size_t exponent = literal.find_first_of("eE");
-    const std::string mantissa = literal.substr(0, exponent);
-    if (mantissa.find_first_of("123456789") == std::string::npos) return true;  // 0, 0.0, 0e5
-    found = literal;
-    return false;  // stop here
+    if (underflows(value, literal)) found = literal;
+    return !found;
   }
   bool string(std::string&) { return true; }
   bool binary(nlohmann::json::binary_t&) { return true; }
@@ -67,10 +82,21 @@ std::optional<std::string> underflowing_number(std::string_view text) {
   return finder.found;
 }
 
+std::string underflow_message(std::string_view where, std::string_view literal) {
+  std::string m(where);
+  m.append(": the number ")
+      .append(literal)
+      .append(
+          " is too small for a double and would be read as 0; accepted: 0, or a magnitude of at least "
+          "4.9e-324");
+  return m;
+}
+
 std::optional<nlohmann::json> try_parse_json(std::string_view text) {
   if (nests_deeper_than(text, kMaxJsonDepth)) return std::nullopt;
-  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || underflowing_number(text)) return std::nullopt;
+  nlohmann::json j;
+  CheckedDomParser sax(j, false);
+  if (!nlohmann::json::sax_parse(text, &sax) || sax.is_errored()) return std::nullopt;
   return j;
 }
 
@@ -92,15 +118,10 @@ nlohmann::json parse_json_input(std::string_view text, std::string_view where) {
     throw ConfigError(message);
   }
   try {
-    nlohmann::json j = nlohmann::json::parse(text);
-    if (const std::optional<std::string> tiny = underflowing_number(text)) {
-      message.append(": the number ")
-          .append(*tiny)
-          .append(
-              " is too small for a double and would be read as 0; accepted: 0, or a magnitude of at "
-              "least 4.9e-324");
-      throw ConfigError(message);
-    }
+    nlohmann::json j;
+    CheckedDomParser sax(j, true);  // a syntax error throws as nlohmann::json::parse would
+    (void)nlohmann::json::sax_parse(text, &sax);
+    if (sax.underflow) throw ConfigError(underflow_message(where, *sax.underflow));
     return j;
   } catch (const nlohmann::json::exception& e) {
     // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 5: ..." or, for a number

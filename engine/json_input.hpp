@@ -17,6 +17,8 @@ inline constexpr int kMaxJsonDepth = 64;
 /// reads as 0), or nothing. A document holding one is refused: a value silently read as 0 is not the one
 /// written.
 [[nodiscard]] std::optional<std::string> underflowing_number(std::string_view text);
+/// "WHERE: the number LITERAL is too small for a double and would be read as 0; accepted: ..."
+[[nodiscard]] std::string underflow_message(std::string_view where, std::string_view literal);
 
 /// The parsed document, or nullopt when the text is not JSON, nests deeper than kMaxJsonDepth or holds a
 /// number too small for a double (underflowing_number).
