@@ -213,8 +213,9 @@ std::string validation_markdown(const std::vector<std::string>& gaits,
        << labels(s.indistinguishable) << " |\n";
   }
   if (!holdout_rows.str().empty())
-    md << "\nThe claims, on hold-out replicates that the choice did not see:\n\n"
-          "| gait | hold-out mean ± s.e. [CI] on N | paired difference to the incumbent [CI] |\n"
+    md << "\nThe claims, on hold-out replicates that the choice did not see (the runs a fall ended weighed at "
+          "(k + 1) / (n + 2) for k of n: a hold-out without a fall does not claim a point never falls):\n\n"
+          "| gait | claim ± s.e. [CI] on N hold-out runs | paired difference to the incumbent [CI] |\n"
           "|---|---:|---:|\n"
        << holdout_rows.str();
   if (!notes.str().empty()) md << "\n" << notes.str();

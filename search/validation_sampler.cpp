@@ -58,6 +58,7 @@ void ValidationSampler::tell(const Candidate& c, const engine::RunRecord& r) {
       const bool holdout = c.replicate >= engine::kHoldoutReplicates;
       (holdout ? e.runs.holdout : e.runs.objectives).push_back(engine::replicate_objective(r));
       (holdout ? e.runs.holdout_falls : e.runs.falls) += engine::replicate_fell(r) ? 1 : 0;
+      (holdout ? e.runs.holdout_ended : e.runs.ended).push_back(engine::replicate_ended_by_fall(r));
     }
   --outstanding_;
   if (outstanding_ == 0 && queue_.empty() && !done_) round_told();

@@ -88,6 +88,10 @@ bool replicate_fell(const RunRecord& r) {
   return r.result.status != RunStatus::finished || r.result.fallen_eq18;
 }
 
+bool replicate_ended_by_fall(const RunRecord& r) {
+  return r.result.status == RunStatus::failed || r.result.fallen_eq18;
+}
+
 void BestPerGait::offer(const RunRecord& r) {
   if (r.gait_index >= best_.size() || !ranking_objective(r) || is_validation_run(r)) return;
   std::optional<RunRecord>& b = best_[r.gait_index];

@@ -51,6 +51,9 @@ struct RunRecord {
 /// failed.
 [[nodiscard]] double replicate_objective(const RunRecord& r);
 [[nodiscard]] bool replicate_fell(const RunRecord& r);
+/// Whether eq. 18's fall rule or a blow-up ended the run (eq. 16-18 score such a run 0): the rare, heavy
+/// outcome that a claim on a few runs may not have drawn.
+[[nodiscard]] bool replicate_ended_by_fall(const RunRecord& r);
 
 /// Runs by outcome.
 struct OutcomeCounts {

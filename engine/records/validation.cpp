@@ -38,32 +38,42 @@ MeanInterval mean_interval(const std::vector<double>& x, double confidence) {
   return m;
 }
 
-MeanInterval mean_interval_pooled_spread(const std::vector<double>& claim, const std::vector<double>& also,
-                                         double confidence) {
-  if (also.empty()) return mean_interval(claim, confidence);
-  MeanInterval m;
-  m.n = claim.size();
-  m.mean = mean_of(claim, m.n);
-  m.low = m.high = m.mean;
-  const std::size_t dof = claim.size() + also.size() - 2;
-  if (m.n == 0 || dof == 0) return m;
-  const double mean_also = mean_of(also, also.size());
-  double sq = 0;
-  for (double v : claim) sq += (v - m.mean) * (v - m.mean);
-  for (double v : also) sq += (v - mean_also) * (v - mean_also);
-  m.std_error = std::sqrt(sq / static_cast<double>(dof) / static_cast<double>(m.n));
-  const double half = t_quantile(confidence, dof + 1) * m.std_error;
-  m.low = m.mean - half;
-  m.high = m.mean + half;
-  return m;
-}
-
 MeanInterval paired_difference(const std::vector<double>& a, const std::vector<double>& b,
                                double confidence) {
   const std::size_t n = std::min(a.size(), b.size());
   std::vector<double> d(n);
   for (std::size_t i = 0; i < n; ++i) d[i] = a[i] - b[i];
   return mean_interval(d, confidence);
+}
+
+MeanInterval holdout_claim(const Contender& a, const std::vector<Contender>& all, double confidence) {
+  // The runs a fall ended, over every contender's fresh runs: their mean and spread.
+  std::vector<double> ended;
+  for (const Contender& c : all)
+    for (const auto& [x, e] : {std::pair{&c.objectives, &c.ended}, std::pair{&c.holdout, &c.holdout_ended}})
+      for (std::size_t i = 0; i < x->size() && i < e->size(); ++i)
+        if ((*e)[i]) ended.push_back((*x)[i]);
+  const std::size_t n = a.holdout.size();
+  if (ended.empty() || n == 0 || a.holdout_ended.size() != n) return mean_interval(a.holdout, confidence);
+  std::vector<double> stood;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!a.holdout_ended[i]) stood.push_back(a.holdout[i]);
+  const MeanInterval f = mean_interval(ended, confidence);
+  const MeanInterval s = stood.empty() ? f : mean_interval(stood, confidence);
+  const double k = static_cast<double>(n - stood.size()), nn = static_cast<double>(n);
+  const double p = (k + 1) / (nn + 2);  // Laplace's rule of succession
+  MeanInterval m;
+  m.n = n;
+  m.mean = (1 - p) * s.mean + p * f.mean;
+  const double gap = s.mean - f.mean;
+  m.std_error = std::sqrt((1 - p) * (1 - p) * s.std_error * s.std_error + p * p * f.std_error * f.std_error +
+                          gap * gap * p * (1 - p) / (nn + 3));
+  m.low = m.high = m.mean;
+  if (n < 2) return m;
+  const double half = t_quantile(confidence, n) * m.std_error;
+  m.low = m.mean - half;
+  m.high = m.mean + half;
+  return m;
 }
 
 namespace {
@@ -210,7 +220,7 @@ ValidationVerdict validation_verdict(const std::vector<Contender>& c, const Vali
         replicates_to_decide(r, c[*v.runner_up], ValidationRules{.confidence = confidence});
   }
   if (!r.holdout.empty()) {
-    v.holdout = mean_interval_pooled_spread(r.holdout, r.objectives, confidence);
+    v.holdout = holdout_claim(r, c, confidence);
     if (v.incumbent && *v.incumbent != v.recommended && !c[*v.incumbent].holdout.empty())
       v.holdout_versus_incumbent = paired_difference(r.holdout, c[*v.incumbent].holdout, confidence);
   }
@@ -221,6 +231,7 @@ std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunR
                                                           std::size_t gaits) {
   struct Runs {
     std::map<std::uint64_t, double> by_replicate, holdout;
+    std::map<std::uint64_t, bool> ended, holdout_ended;
     std::size_t falls = 0, holdout_falls = 0;
   };
   std::vector<std::map<std::uint64_t, Runs>> per_gait(gaits);
@@ -228,12 +239,15 @@ std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunR
     if (!is_validation_run(r) || r.gait_index >= gaits) continue;
     Runs& runs = per_gait[r.gait_index][r.candidate];
     if (r.replicate >= kHoldoutReplicates) {
-      if (runs.holdout.emplace(r.replicate - kHoldoutReplicates, replicate_objective(r)).second &&
-          replicate_fell(r))
-        ++runs.holdout_falls;
-    } else if (runs.by_replicate.emplace(r.replicate - kFreshReplicates, replicate_objective(r)).second &&
-               replicate_fell(r)) {
-      ++runs.falls;
+      const std::uint64_t k = r.replicate - kHoldoutReplicates;
+      if (runs.holdout.emplace(k, replicate_objective(r)).second) {
+        runs.holdout_ended[k] = replicate_ended_by_fall(r);
+        if (replicate_fell(r)) ++runs.holdout_falls;
+      }
+    } else if (const std::uint64_t k = r.replicate - kFreshReplicates;
+               runs.by_replicate.emplace(k, replicate_objective(r)).second) {
+      runs.ended[k] = replicate_ended_by_fall(r);
+      if (replicate_fell(r)) ++runs.falls;
     }
   }
   std::vector<std::vector<Contender>> out(gaits);
@@ -247,11 +261,13 @@ std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunR
       for (const auto& [k, objective] : runs.by_replicate) {
         if (k != c.objectives.size()) break;
         c.objectives.push_back(objective);
+        c.ended.push_back(runs.ended.at(k));
       }
       c.holdout_falls = runs.holdout_falls;
       for (const auto& [k, objective] : runs.holdout) {
         if (k != c.holdout.size()) break;
         c.holdout.push_back(objective);
+        c.holdout_ended.push_back(runs.holdout_ended.at(k));
       }
       out[g].push_back(std::move(c));
     }

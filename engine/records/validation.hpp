@@ -37,13 +37,6 @@ struct MeanInterval {
 };
 /// The mean of `x` and its interval (n < 2: the interval is the mean itself, std_error 0).
 [[nodiscard]] MeanInterval mean_interval(const std::vector<double>& x, double confidence);
-/// The mean of `claim` with a standard error from the spread of `claim` and `also` together: the variance
-/// pooled about each one's own mean, sum (n_i - 1) s_i^2 / (n_1 + n_2 - 2), over n = |claim|, and a Student-t
-/// interval on n_1 + n_2 - 2 degrees of freedom. For a claim measured on a few runs of a point whose earlier
-/// runs, of the same distribution, show a spread the few did not (a hold-out of 24 runs of a point that falls
-/// in 5 % of them may hold no fall). With `also` empty, mean_interval(claim).
-[[nodiscard]] MeanInterval mean_interval_pooled_spread(const std::vector<double>& claim,
-                                                       const std::vector<double>& also, double confidence);
 /// The paired mean difference a[k] - b[k] over the replicates both have (the first min(|a|, |b|)).
 [[nodiscard]] MeanInterval paired_difference(const std::vector<double>& a, const std::vector<double>& b,
                                              double confidence);
@@ -58,7 +51,18 @@ struct Contender {
   /// The hold-out replicates k = 0, 1, ... (kHoldoutReplicates + k), run once the choice is made.
   std::vector<double> holdout;
   std::size_t holdout_falls = 0;
+  /// Per run of `objectives` and of `holdout`: whether a fall ended it (replicate_ended_by_fall).
+  std::vector<bool> ended, holdout_ended;
 };
+
+/// The claimed value of contender `a`, from its hold-out alone (its race runs chose it): the mean of the runs
+/// no fall ended and the mean of those a fall ended (replicate_ended_by_fall; the latter pooled over every
+/// contender's fresh runs in `all`), weighted by the hold-out's fall rate by Laplace's rule of succession,
+/// (k + 1) / (n + 2), so that 24 runs without a fall do not claim a point that never falls; its standard
+/// error by the delta method, the rate's from its Beta(k + 1, n - k + 1) posterior; a Student-t interval on n
+/// - 1 degrees of freedom. Where no contender's run was ended by a fall, the hold-out's plain mean_interval.
+[[nodiscard]] MeanInterval holdout_claim(const Contender& a, const std::vector<Contender>& all,
+                                         double confidence);
 
 /// How the stage decides: the confidence of its paired tests; the tolerance within which two contenders count
 /// as equal (a fraction of the leader's mean; 0: never); whether the answer is the best estimate rather than
@@ -118,9 +122,8 @@ struct ValidationVerdict {
   std::optional<std::size_t> runner_up;
   std::optional<MeanInterval> versus_runner_up;
   std::optional<std::size_t> replicates_to_decide;
-  /// The claimed value: the mean of the recommended contender's hold-out replicates (empty without a
-  /// hold-out), its standard error from the spread of all its fresh runs, race and hold-out
-  /// (mean_interval_pooled_spread), and its paired difference to the incumbent on the hold-out.
+  /// The claimed value: the recommended contender's hold-out replicates (empty without a hold-out) as
+  /// holdout_claim weighs them, and its paired difference to the incumbent on the hold-out.
   std::optional<MeanInterval> holdout;
   std::optional<MeanInterval> holdout_versus_incumbent;
 };

@@ -58,23 +58,51 @@ TEST(ValidationStats, APairedDifferenceUsesTheReplicatesBothHave) {
   EXPECT_DOUBLE_EQ(d.mean, 2.0);
 }
 
-// A hold-out of four runs that all walked (216 +- 1) claims its mean, but its spread is the point's: the
-// race's four runs of the same point, one of them a fall (0), widen it.
-TEST(ValidationStats, AClaimsSpreadIsPooledWithTheRunsBeforeIt) {
-  const std::vector<double> holdout = {215, 217, 215, 217}, race = {216, 0, 216, 216};
-  const engine::MeanInterval alone = engine::mean_interval(holdout, 0.95);
-  const engine::MeanInterval m = engine::mean_interval_pooled_spread(holdout, race, 0.95);
-  EXPECT_EQ(m.n, 4u);
-  EXPECT_DOUBLE_EQ(m.mean, 216.0);  // the hold-out's mean alone: the race's runs chose the point
-  // Squares about each sample's own mean: 4 x 1 (hold-out) + 3 x 54^2 + 162^2 (race, mean 162).
-  const double pooled = (4.0 + 3 * 54.0 * 54.0 + 162.0 * 162.0) / 6.0;
-  EXPECT_NEAR(m.std_error, std::sqrt(pooled / 4.0), 1e-9);
-  EXPECT_GT(m.std_error, 20 * alone.std_error);
-  // t(6 degrees of freedom, 97.5 %) = 2.446912...
-  EXPECT_NEAR(m.high - m.mean, 2.4469119 * m.std_error, 1e-5);
-  // Without earlier runs it is the hold-out's own interval.
-  const engine::MeanInterval same = engine::mean_interval_pooled_spread(holdout, {}, 0.95);
-  EXPECT_DOUBLE_EQ(same.std_error, alone.std_error);
+// A hold-out of 24 runs that all walked (216 +- 1) while other contenders' runs fell to 0 now and then: 24
+// runs cannot rule a few per cent of falls out, so the claim weighs the falls' mean at Laplace's (0 + 1) /
+// (24 + 2), and its interval is the rate's as well as the spread's.
+TEST(ValidationStats, AClaimWeighsTheFallsItsHoldOutMayNotHaveDrawn) {
+  Contender answer{.point = 1,
+                   .incumbent = false,
+                   .objectives = {216, 217, 215, 216},
+                   .falls = 0,
+                   .holdout = {},
+                   .holdout_falls = 0,
+                   .ended = std::vector<bool>(4, false),
+                   .holdout_ended = std::vector<bool>(24, false)};
+  for (int i = 0; i < 24; ++i) answer.holdout.push_back(i % 2 ? 215 : 217);
+  const Contender other{.point = 2,
+                        .incumbent = false,
+                        .objectives = {210, 0, 212, 0},
+                        .falls = 2,
+                        .holdout = {},
+                        .holdout_falls = 0,
+                        .ended = {false, true, false, true},
+                        .holdout_ended = {}};
+  const std::vector<Contender> all = {answer, other};
+  const engine::MeanInterval plain = engine::mean_interval(answer.holdout, 0.95);
+  const engine::MeanInterval m = engine::holdout_claim(answer, all, 0.95);
+  EXPECT_EQ(m.n, 24u);
+  const double p = 1.0 / 26;
+  EXPECT_NEAR(m.mean, (1 - p) * 216.0, 1e-9);
+  // The delta method: the walks' spread (sd 1.0215 over 24) and the rate's Beta(1, 25) variance p(1-p)/27.
+  const double se_walk = plain.std_error;
+  EXPECT_NEAR(m.std_error,
+              std::sqrt((1 - p) * (1 - p) * se_walk * se_walk + 216.0 * 216.0 * p * (1 - p) / 27), 1e-9);
+  EXPECT_GT(m.std_error, 20 * plain.std_error);
+  // t(23 degrees of freedom, 97.5 %) = 2.068658...
+  EXPECT_NEAR(m.high - m.mean, 2.0686576 * m.std_error, 1e-5);
+  // Its own falls count: 6 of 24 ended at 0 give (6 + 1) / 26.
+  Contender falling = answer;
+  for (int i = 0; i < 6; ++i) {
+    falling.holdout[static_cast<std::size_t>(i)] = 0;
+    falling.holdout_ended[static_cast<std::size_t>(i)] = true;
+  }
+  EXPECT_NEAR(engine::holdout_claim(falling, {falling, other}, 0.95).mean, (1 - 7.0 / 26) * 216.0, 1e-9);
+  // Where no contender's run was ended by a fall, the hold-out's own mean and interval.
+  const engine::MeanInterval same = engine::holdout_claim(answer, {answer}, 0.95);
+  EXPECT_DOUBLE_EQ(same.mean, plain.mean);
+  EXPECT_DOUBLE_EQ(same.std_error, plain.std_error);
 }
 
 // Replicate k of every contender shares its CPG start, so a contender 3 above the incumbent on every start
@@ -86,11 +114,25 @@ TEST(ValidationVerdict, PairedReplicatesSeparateWhatTheSpreadHides) {
                 .objectives = preset,
                 .falls = 0,
                 .holdout = {},
-                .holdout_falls = 0};
-  Contender better{
-      .point = 3, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
-  Contender same{
-      .point = 5, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+                .holdout_falls = 0,
+                .ended = {},
+                .holdout_ended = {}};
+  Contender better{.point = 3,
+                   .incumbent = false,
+                   .objectives = {},
+                   .falls = 0,
+                   .holdout = {},
+                   .holdout_falls = 0,
+                   .ended = {},
+                   .holdout_ended = {}};
+  Contender same{.point = 5,
+                 .incumbent = false,
+                 .objectives = {},
+                 .falls = 0,
+                 .holdout = {},
+                 .holdout_falls = 0,
+                 .ended = {},
+                 .holdout_ended = {}};
   const double wiggle[] = {0.4, -0.3, 0.2, -0.5, 0.1, 0.3, -0.2, 0.0};
   const double shuffle[] = {2, -2, 1, -1, 3, -3, 0.5, -0.4};
   for (std::size_t k = 0; k < preset.size(); ++k) {
@@ -129,8 +171,14 @@ TEST(ValidationVerdict, TheAnswerIsNeverBelowThePresetOnTheSameReplicates) {
     std::vector<Contender> c;
     const std::size_t n = 2 + static_cast<std::size_t>(rng.uniform(0, 14));
     for (std::size_t i = 0; i < 4; ++i) {
-      Contender x{
-          .point = i, .incumbent = i == 3, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+      Contender x{.point = i,
+                  .incumbent = i == 3,
+                  .objectives = {},
+                  .falls = 0,
+                  .holdout = {},
+                  .holdout_falls = 0,
+                  .ended = {},
+                  .holdout_ended = {}};
       const double level = rng.uniform(100, 200), spread = rng.uniform(0, 60);
       for (std::size_t k = 0; k < n; ++k) x.objectives.push_back(level + rng.uniform(-spread, spread));
       c.push_back(x);
@@ -151,14 +199,22 @@ TEST(ValidationVerdict, TheAnswerIsNeverBelowThePresetOnTheSameReplicates) {
 
 TEST(ValidationVerdict, AnEliminatedContenderIsNeverTheAnswer) {
   // Point 1 was eliminated after 2 replicates (its mean since would be the highest); point 2 raced on.
-  Contender out{
-      .point = 1, .incumbent = false, .objectives = {300, 10}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+  Contender out{.point = 1,
+                .incumbent = false,
+                .objectives = {300, 10},
+                .falls = 0,
+                .holdout = {},
+                .holdout_falls = 0,
+                .ended = {},
+                .holdout_ended = {}};
   Contender on{.point = 2,
                .incumbent = false,
                .objectives = {150, 140, 160, 150},
                .falls = 0,
                .holdout = {},
-               .holdout_falls = 0};
+               .holdout_falls = 0,
+               .ended = {},
+               .holdout_ended = {}};
   const engine::ValidationVerdict v = engine::validation_verdict({out, on}, 0.95);
   EXPECT_EQ(v.leader, 1u);
   EXPECT_EQ(v.recommended, 1u);
@@ -177,9 +233,17 @@ TEST(ValidationVerdict, UndecidedSaysByHowMuchAndHowManyReplicatesWouldDecide) {
                 .objectives = preset,
                 .falls = 0,
                 .holdout = {},
-                .holdout_falls = 0};
-  Contender other{
-      .point = 4, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+                .holdout_falls = 0,
+                .ended = {},
+                .holdout_ended = {}};
+  Contender other{.point = 4,
+                  .incumbent = false,
+                  .objectives = {},
+                  .falls = 0,
+                  .holdout = {},
+                  .holdout_falls = 0,
+                  .ended = {},
+                  .holdout_ended = {}};
   for (std::size_t k = 0; k < preset.size(); ++k) other.objectives.push_back(preset[k] + 1 + noise[k]);
   const engine::ValidationVerdict v = engine::validation_verdict({inc, other}, 0.95);
   EXPECT_TRUE(v.preset_stands);
@@ -206,9 +270,17 @@ TEST(ValidationVerdict, EqualWithinTheToleranceStopsTheContenderNotThePreset) {
                 .objectives = preset,
                 .falls = 0,
                 .holdout = {},
-                .holdout_falls = 0};
-  Contender tied{
-      .point = 2, .incumbent = false, .objectives = {}, .falls = 0, .holdout = {}, .holdout_falls = 0};
+                .holdout_falls = 0,
+                .ended = {},
+                .holdout_ended = {}};
+  Contender tied{.point = 2,
+                 .incumbent = false,
+                 .objectives = {},
+                 .falls = 0,
+                 .holdout = {},
+                 .holdout_falls = 0,
+                 .ended = {},
+                 .holdout_ended = {}};
   for (std::size_t k = 0; k < preset.size(); ++k) tied.objectives.push_back(preset[k] + 0.1 + wiggle[k]);
   // Without a tolerance the 0.1 on every start is a difference: the preset is beaten. Within 1 % of the
   // leader's mean the two are equal: the contender (the leader here) stops and the preset stands; choosing
