@@ -147,6 +147,26 @@ std::optional<std::pair<std::string, LevelResult>> level_from_json(const json& l
 
 }  // namespace
 
+ResumedLevels resumed_levels(std::string_view text, const EnvelopeSpec& spec, const std::string& file) {
+  ResumedLevels out;
+  std::size_t start = 0;
+  for (int number = 1; start < text.size(); ++number) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a torn last line: its level runs again
+    const std::optional<json> line = engine::try_parse_json(text.substr(start, end - start));
+    start = end + 1;
+    std::string why;
+    if (!line) {
+      why = "not valid JSON";
+    } else if (std::optional<std::pair<std::string, LevelResult>> level = level_from_json(*line, spec, why)) {
+      out.done.insert_or_assign(level->first, level->second);
+      continue;
+    }
+    out.rejected.push_back(file + ":" + std::to_string(number) + ": " + why);
+  }
+  return out;
+}
+
 void validate(const EnvelopeSpec& spec) {
   if (spec.gaits.empty()) throw engine::ConfigError("--gait: no gaits given; accepted: the presets");
   for (const std::string& g : spec.gaits) {
@@ -242,27 +262,13 @@ EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model,
 
   // What an earlier invocation finished: every line checked, a bad one named and its level run again.
   EnvelopeResult result;
-  std::map<std::string, LevelResult> done;
   const std::filesystem::path levels_file = dir / "levels.jsonl";
+  std::map<std::string, LevelResult> done;
   if (std::filesystem::exists(levels_file)) {
-    const std::string text = engine::read_file(levels_file, "levels.jsonl");
-    std::size_t start = 0;
-    for (int number = 1; start < text.size(); ++number) {
-      const std::size_t end = text.find('\n', start);
-      if (end == std::string::npos) break;  // a torn last line: its level runs again
-      const std::optional<json> line =
-          engine::try_parse_json(std::string_view(text).substr(start, end - start));
-      start = end + 1;
-      std::string why;
-      if (!line) {
-        why = "not valid JSON";
-      } else if (std::optional<std::pair<std::string, LevelResult>> level =
-                     level_from_json(*line, spec, why)) {
-        done.insert_or_assign(level->first, level->second);
-        continue;
-      }
-      result.rejected.push_back(levels_file.string() + ":" + std::to_string(number) + ": " + why);
-    }
+    ResumedLevels resumed =
+        resumed_levels(engine::read_file(levels_file, "levels.jsonl"), spec, levels_file.string());
+    done = std::move(resumed.done);
+    result.rejected = std::move(resumed.rejected);
   }
   engine::ResultsLog log(dir / "levels.jsonl");
 

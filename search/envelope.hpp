@@ -6,8 +6,10 @@
 // DIR/levels.jsonl, and a killed envelope re-runs at most the levels it was running.
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -59,6 +61,17 @@ struct EnvelopeResult {
   /// type); their levels run again.
   std::vector<std::string> rejected;
 };
+
+/// The levels an earlier invocation finished, from the text of its levels.jsonl (`file` names it): each line
+/// checked against `spec` field by field (gait, vary, level within the range, runs, falls, failed, v_mean),
+/// keyed by gait, disturbance and level; a line that is not one of spec's levels is named in `rejected` as
+/// "FILE:LINE: why" (its level runs again); a torn last line is dropped.
+struct ResumedLevels {
+  std::map<std::string, LevelResult> done;
+  std::vector<std::string> rejected;
+};
+[[nodiscard]] ResumedLevels resumed_levels(std::string_view text, const EnvelopeSpec& spec,
+                                           const std::string& file);
 
 /// Runs (or resumes) the envelope in `dir` (created; locked while it runs). Throws ConfigError for a
 /// folder of other settings, naming what differs.
