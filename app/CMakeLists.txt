@@ -5,6 +5,7 @@ add_executable(gaitsweep
   main.cpp
   run_app.cpp
   commands.hpp
+  interrupt.cpp
   run_command.cpp
   search_command.cpp
   merge_command.cpp
@@ -33,7 +34,7 @@ endif()
 # gaitsweep-train: the learners (LibTorch) in an executable of their own, so that loading Torch (~0.5 s) is
 # paid by a training only; gaitsweep train runs it from beside itself.
 if(TARGET gaitsweep_learn)
-  add_executable(gaitsweep-train train_main.cpp run_app.cpp train_command.cpp eval_command.cpp
+  add_executable(gaitsweep-train train_main.cpp run_app.cpp interrupt.cpp train_command.cpp eval_command.cpp
                                  rl_bench_command.cpp)
   target_link_libraries(gaitsweep-train PRIVATE gaitsweep_learn gaitsweep_reports)
   set_target_properties(gaitsweep-train PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
@@ -28,15 +29,6 @@
 
 namespace gaitsweep::cli {
 namespace {
-
-// The one piece of process-wide state: a signal handler can only reach a static flag.
-std::atomic<bool>& stop_requested() {
-  static std::atomic<bool> flag{false};
-  return flag;
-}
-extern "C" void on_signal(int) {
-  stop_requested().store(true);
-}
 
 struct SearchOptions {
   std::string spec_file;
@@ -297,8 +289,7 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
     return kExitOk;
   }
 
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  install_interrupt_handlers("stopping once the runs in flight are saved");
   ProgressLine progress(o, spec);
   search::SweepOptions opt;
   opt.out_dir = o.out;

@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
@@ -159,6 +160,18 @@ nlohmann::json claim_identity(const TrainOptions& o, const rl::EnvConfig& env,
   return id;
 }
 
+// What an interrupted training keeps: the checkpoint's iteration, and which iterations a resume runs again.
+std::string interrupted_checkpoint_text(const rl::TrainingInterrupted& e) {
+  if (e.checkpointed == 0) return "no checkpoint yet, so a resume starts from the beginning";
+  std::string text = "checkpoint.pt holds iteration " + std::to_string(e.checkpointed);
+  if (e.iteration == e.checkpointed + 1)
+    text += ", so iteration " + std::to_string(e.iteration) + " runs again";
+  else if (e.iteration > e.checkpointed)
+    text += ", so iterations " + std::to_string(e.checkpointed + 1) + "-" + std::to_string(e.iteration) +
+            " run again";
+  return text;
+}
+
 // After the training: the curves' figure and, unless --no-eval, the trained policy's evaluation (eval.json).
 void finish_training(const TrainOptions& o, const rl::TrainingSetup& u, const std::filesystem::path& dir) {
   const std::filesystem::path curves = dir / "curves.csv";
@@ -220,6 +233,8 @@ int train(const TrainOptions& o) {
   run.checkpoint_every = o.checkpoint_every;
   run.checkpoint = checkpoint;
   run.identity = id.dump();
+  run.stop = &stop_requested();
+  install_interrupt_handlers("stopping after the iteration running");
   run.on_iteration = [&](const rl::IterationStats& s) {
     if (need_header) {
       need_header = false;
@@ -241,11 +256,19 @@ int train(const TrainOptions& o) {
                  s.length_mean ? std::to_string(*s.length_mean).c_str() : "-",
                  static_cast<double>(std::max(0L, iterations * per_iteration - s.env_steps)) / rate);
   };
-  if (done < iterations) {
-    if (sac)
-      (void)rl::train_sac(envs, sac_config, run);
-    else
-      (void)rl::train_ppo(envs, ppo, run);
+  try {
+    if (done < iterations) {
+      if (sac)
+        (void)rl::train_sac(envs, sac_config, run);
+      else
+        (void)rl::train_ppo(envs, ppo, run);
+    }
+  } catch (const rl::TrainingInterrupted& e) {
+    curves_out.close();
+    std::fprintf(stderr, "train: interrupted after iteration %ld of %ld; %s. %s\n", e.iteration, iterations,
+                 interrupted_checkpoint_text(e).c_str(),
+                 "Run the same command again to resume (it continues as the uninterrupted training would)");
+    return kExitInterrupted;
   }
   curves_out.close();
 

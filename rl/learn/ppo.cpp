@@ -67,9 +67,7 @@ void save_checkpoint(const std::filesystem::path& path, const PpoConfig& c, Acto
                      const rl::VectorEnv& envs) {
   torch::serialize::OutputArchive ar;
   ac->save(ar);
-  torch::serialize::OutputArchive opt_ar;
-  opt.save(opt_ar);
-  ar.write("optimizer", opt_ar);
+  write_optimizer(ar, "optimizer", opt);
   write_hidden(ar, c.hidden);
   ar.write("net", torch::tensor({static_cast<std::int64_t>(c.net)}, torch::kInt64));
   norm.save(ar);
@@ -262,9 +260,7 @@ IterationStats train_ppo(rl::VectorEnv& envs, const PpoConfig& c, const TrainRun
   RunningNorm norm(envs.observation_size());
   auto load = [&](torch::serialize::InputArchive& ar) {
     load_networks(run.checkpoint, ar, ac, norm);
-    torch::serialize::InputArchive opt_ar;
-    ar.read("optimizer", opt_ar);
-    opt.load(opt_ar);
+    read_optimizer(ar, "optimizer", opt);
   };
   auto iterate = [&](RowMatrix& obs, rl::VecStep& vs, Progress& p, gaits::SplitMix64& rng) {
     const auto t_collect = std::chrono::steady_clock::now();

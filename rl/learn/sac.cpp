@@ -161,11 +161,7 @@ struct Nets {
       ar.write(name, sub);
     }
     ar.write("log_alpha", log_alpha.detach());
-    for (auto& [name, o] : optimizers()) {
-      torch::serialize::OutputArchive sub;
-      o->save(sub);
-      ar.write(name, sub);
-    }
+    for (auto& [name, o] : optimizers()) write_optimizer(ar, name, *o);
   }
   void load(torch::serialize::InputArchive& ar) {
     for (auto& [name, m] : modules()) {
@@ -177,11 +173,7 @@ struct Nets {
     ar.read("log_alpha", a);
     torch::NoGradGuard no_grad;
     log_alpha.copy_(a);
-    for (auto& [name, o] : optimizers()) {
-      torch::serialize::InputArchive sub;
-      ar.read(name, sub);
-      o->load(sub);
-    }
+    for (auto& [name, o] : optimizers()) read_optimizer(ar, name, *o);
   }
   std::vector<std::pair<std::string, torch::nn::Module*>> modules() {
     return {{"actor", actor.get()},
@@ -190,7 +182,7 @@ struct Nets {
             {"q1_target", q1_target.get()},
             {"q2_target", q2_target.get()}};
   }
-  std::vector<std::pair<std::string, torch::optim::Optimizer*>> optimizers() {
+  std::vector<std::pair<std::string, torch::optim::Adam*>> optimizers() {
     return {{"actor_opt", &actor_opt}, {"critic_opt", &critic_opt}, {"alpha_opt", &alpha_opt}};
   }
   Actor actor;

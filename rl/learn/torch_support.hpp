@@ -310,6 +310,70 @@ inline void commit_archive(torch::serialize::OutputArchive& ar, const std::files
   engine::write_file(path, bytes.str());
 }
 
+// The prefix of parameter i of group g in save_adam's archive.
+inline std::string adam_key(std::size_t g, std::size_t i) {
+  std::string key("g");
+  key += std::to_string(g);
+  key += "_p";
+  key += std::to_string(i);
+  key += '_';
+  return key;
+}
+
+/// Adam's state by parameter index (group g, parameter i: "g0_p3_step", "g0_p3_exp_avg", ...): LibTorch's own
+/// Optimizer::save keys it by tensor address, so two identical trainings wrote different checkpoints. The
+/// options are the config's and are not written. A parameter Adam has not stepped yet has no entries.
+inline void save_adam(const torch::optim::Adam& opt, torch::serialize::OutputArchive& ar) {
+  const auto& groups = opt.param_groups();
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t i = 0; i < groups[g].params().size(); ++i) {
+      const auto it = opt.state().find(c10::guts::to_string(groups[g].params()[i].unsafeGetTensorImpl()));
+      if (it == opt.state().end()) continue;
+      const auto& st = static_cast<const torch::optim::AdamParamState&>(*it->second);
+      const std::string key = adam_key(g, i);
+      ar.write(key + "step", torch::tensor({st.step()}, torch::kInt64), true);
+      ar.write(key + "exp_avg", st.exp_avg(), true);
+      ar.write(key + "exp_avg_sq", st.exp_avg_sq(), true);
+      if (st.max_exp_avg_sq().defined()) ar.write(key + "max_exp_avg_sq", st.max_exp_avg_sq(), true);
+    }
+}
+/// Reads what save_adam wrote into `opt`, built over the same parameters.
+inline void load_adam(torch::optim::Adam& opt, torch::serialize::InputArchive& ar) {
+  auto& groups = opt.param_groups();
+  for (std::size_t g = 0; g < groups.size(); ++g)
+    for (std::size_t i = 0; i < groups[g].params().size(); ++i) {
+      const std::string key = adam_key(g, i);
+      torch::Tensor step, exp_avg, exp_avg_sq, max_exp_avg_sq;
+      if (!ar.try_read(key + "step", step, true)) continue;
+      ar.read(key + "exp_avg", exp_avg, true);
+      ar.read(key + "exp_avg_sq", exp_avg_sq, true);
+      auto st = std::make_unique<torch::optim::AdamParamState>();
+      st->step(step.item<std::int64_t>());
+      st->exp_avg(exp_avg);
+      st->exp_avg_sq(exp_avg_sq);
+      if (ar.try_read(key + "max_exp_avg_sq", max_exp_avg_sq, true)) st->max_exp_avg_sq(max_exp_avg_sq);
+      opt.state()[c10::guts::to_string(groups[g].params()[i].unsafeGetTensorImpl())] = std::move(st);
+    }
+}
+/// An optimizer's state into `ar` under `name` (save_adam's form), and back: a checkpoint written before
+/// that form holds LibTorch's under the same name, read as such.
+inline void write_optimizer(torch::serialize::OutputArchive& ar, const std::string& name,
+                            const torch::optim::Adam& opt) {
+  torch::serialize::OutputArchive sub;
+  save_adam(opt, sub);
+  ar.write(name + "_by_index", sub);
+}
+inline void read_optimizer(torch::serialize::InputArchive& ar, const std::string& name,
+                           torch::optim::Adam& opt) {
+  torch::serialize::InputArchive sub;
+  if (ar.try_read(name + "_by_index", sub)) {
+    load_adam(opt, sub);
+    return;
+  }
+  ar.read(name, sub);
+  opt.load(sub);
+}
+
 inline void write_hidden(torch::serialize::OutputArchive& ar, const std::vector<int>& hidden) {
   ar.write("hidden", torch::tensor(std::vector<std::int64_t>(hidden.begin(), hidden.end()), torch::kInt64));
 }

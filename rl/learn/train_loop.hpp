@@ -42,7 +42,9 @@ IterationStats train_loop(VectorEnv& envs, const TrainRun& run, Load&& load, Ite
   envs.reset_all(obs);
   VecStep vs;
   IterationStats stats;
+  long checkpointed = p.iteration;
   while (p.env_steps < run.total_steps) {
+    if (run.stop && run.stop->load()) throw TrainingInterrupted(p.iteration, checkpointed);
     IterationFigures f = iterate(obs, vs, p, rng);
     ++p.iteration;
     p.rng_state = rng.state();
@@ -54,6 +56,7 @@ IterationStats train_loop(VectorEnv& envs, const TrainRun& run, Load&& load, Ite
     if (run.on_iteration) run.on_iteration(stats);
     if (p.iteration % run.checkpoint_every == 0 || p.env_steps >= run.total_steps) {
       save(p);
+      checkpointed = p.iteration;
       envs.reset_all(obs);  // episodes restart at a checkpoint, as they do when resumed from it
     }
   }

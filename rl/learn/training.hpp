@@ -4,6 +4,7 @@
 // and restarts the environments' episodes there, so a training resumed from a checkpoint continues exactly
 // as the uninterrupted one did.
 
+#include <atomic>
 #include <cstdint>
 #include <filesystem>
 #include <functional>
@@ -37,6 +38,17 @@ struct TrainRun {
   std::string identity;              ///< written into the checkpoint; a resumed one must carry the same
   std::function<void(const IterationStats&)> on_iteration;
   std::function<void(const rl::EpisodeEnd&)> on_episode;
+  /// When set (by a signal handler), the training stops after the iteration running (TrainingInterrupted);
+  /// the last checkpoint is kept as it was, so the resumed training is still the uninterrupted one.
+  const std::atomic<bool>* stop = nullptr;
+};
+
+/// A training stopped by TrainRun::stop after `iteration`, with the checkpoint holding `checkpointed` (0:
+/// none yet): resuming runs the iterations between again.
+struct TrainingInterrupted : std::runtime_error {
+  TrainingInterrupted(long iteration_, long checkpointed_)
+      : std::runtime_error("training interrupted"), iteration(iteration_), checkpointed(checkpointed_) {}
+  long iteration = 0, checkpointed = 0;
 };
 
 /// A training whose update stopped being numbers (a loss, a gradient norm, a weight or the policy's action

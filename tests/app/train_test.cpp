@@ -191,6 +191,84 @@ TEST(Train, KilledAtRandomMomentsItResumesToTheSameCurvesAndPolicy) {
   EXPECT_EQ(cut_short, 3) << "a kill landed after the training had finished";
 }
 
+// Starts `gaitsweep train ARGS` with its standard error in `err`; returns the child.
+pid_t start_training(std::vector<std::string> args, const fs::path& err) {
+  args.insert(args.begin(), {GAITSWEEP_BIN, "train"});
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (!std::freopen(err.c_str(), "w", stderr)) ::_exit(126);
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(GAITSWEEP_BIN, argv.data());
+    ::_exit(127);
+  }
+  return pid;
+}
+
+// SIGINT (or SIGTERM) stops a training after the iteration running, with exit 130 and a message naming the
+// iteration it stopped after and the one its checkpoint holds; the checkpoint is left as it was, so the same
+// command resumes to the uninterrupted training's curves and policy.
+TEST(Train, SigintStopsAfterTheIterationAndTheResumeIsTheUninterruptedTraining) {
+  const fs::path whole = work_dir() / "reference_sigint";
+  fs::remove_all(whole);
+  ASSERT_EQ(gaitsweep(small_args(whole)).code, 0);
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const fs::path dir = work_dir() / ("signalled" + std::to_string(sig)),
+                   err = work_dir() / "signal_err.txt";
+    fs::remove_all(dir);
+    std::vector<std::string> args = {"--out", dir.string()};
+    args.insert(args.end(), kSmall.begin(), kSmall.end());
+    const pid_t pid = start_training(args, err);
+    ASSERT_TRUE(wait_for_rows(pid, dir, 3)) << "no third iteration in a minute";
+    ::kill(pid, sig);  // pending while frozen, delivered as it resumes
+    ::kill(pid, SIGCONT);
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status)) << slurp(err);
+    EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(err);
+    const long done = rows(dir / "curves.csv");
+    const std::string text = slurp(err);
+    EXPECT_NE(text.find("stopping after the iteration running (again to stop at once)"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("interrupted after iteration " + std::to_string(done) + " of 16"), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("checkpoint.pt holds iteration " + std::to_string(done / 2 * 2)), std::string::npos)
+        << text;
+    EXPECT_NE(text.find("Run the same command again to resume"), std::string::npos) << text;
+    EXPECT_LT(done, 16);
+    const Outcome resumed = gaitsweep(small_args(dir));
+    ASSERT_EQ(resumed.code, 0) << resumed.err;
+    EXPECT_EQ(slurp(dir / "curves.csv"), slurp(whole / "curves.csv"));
+    EXPECT_EQ(slurp(dir / "eval.json"), slurp(whole / "eval.json"));
+  }
+}
+
+// A second SIGINT does not wait for the iteration: it ends the process as the signal's default does.
+TEST(Train, ASecondSigintStopsAtOnce) {
+  const fs::path dir = work_dir() / "twice", err = work_dir() / "twice_err.txt";
+  fs::remove_all(dir);
+  // Iterations of 4 096 steps (half a second or more each), so the second signal lands inside the first's.
+  const pid_t pid = start_training({"--out", dir.string(), "--steps", "32768", "--envs", "2", "--set",
+                                    "n_steps=4096", "--set", "episode_length=0.5", "--quiet"},
+                                   err);
+  ASSERT_TRUE(wait_for_rows(pid, dir, 1)) << "no first iteration in a minute";
+  ::kill(pid, SIGINT);
+  ::kill(pid, SIGCONT);
+  bool told = false;
+  for (int i = 0; i < 5000 && !told; ++i) {
+    told = slurp(err).find("again to stop at once") != std::string::npos;
+    if (!told) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  EXPECT_TRUE(told) << slurp(err);
+  ::kill(pid, SIGINT);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGINT)
+      << (WIFEXITED(status) ? "exited " + std::to_string(WEXITSTATUS(status)) : "") << slurp(err);
+  EXPECT_EQ(rows(dir / "curves.csv"), 1);  // the second iteration never finished
+}
+
 TEST(Train, TheThreadCountChangesNothing) {
   const fs::path one = work_dir() / "one", two = work_dir() / "two";
   fs::remove_all(one);
@@ -199,6 +277,8 @@ TEST(Train, TheThreadCountChangesNothing) {
   ASSERT_EQ(gaitsweep(small_args(two) + " --threads 2 --task rough").code, 0);
   EXPECT_EQ(slurp(one / "curves.csv"), slurp(two / "curves.csv"));
   EXPECT_EQ(slurp(one / "eval.json"), slurp(two / "eval.json"));
+  // The checkpoints too, byte for byte: Adam's state is written by parameter index, not tensor address.
+  EXPECT_EQ(slurp(one / "checkpoint.pt"), slurp(two / "checkpoint.pt"));
   EXPECT_EQ(nlohmann::json::parse(slurp(one / "train.json"))["observation"], "full73");
 }
 
@@ -239,6 +319,7 @@ TEST(Train, SacResumesExactlyWhateverTheThreadCount) {
   ASSERT_EQ(resumed.code, 0) << resumed.err;
   EXPECT_EQ(slurp(dir / "curves.csv"), curves);
   EXPECT_EQ(slurp(dir / "eval.json"), slurp(whole / "eval.json"));
+  EXPECT_EQ(slurp(dir / "checkpoint.pt"), slurp(whole / "checkpoint.pt"));  // replay buffer, moments and all
 }
 
 // gaitsweep eval plays a trained policy over several episodes, writes their means and a trace that
