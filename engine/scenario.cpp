@@ -32,18 +32,23 @@ void validate(const Scenario& s) {
       const double end = k < seg.size() ? seg[k].t_start : s.duration;
       if (end - seg[k - 1].t_start < s.dt && (k < seg.size() || seg[k - 1].t_start < s.duration)) {
         std::ostringstream o;
-        o << "schedule.segments[" << k - 1 << "] (t = " << seg[k - 1].t_start << " s) lasts "
-          << end - seg[k - 1].t_start << " s, less than one step (dt = " << s.dt
+        o << gaits::segment_name(s.schedule, k - 1);
+        if (!gaits::from_speed_command(s.schedule)) o << " (t = " << seg[k - 1].t_start << " s)";
+        o << " lasts " << end - seg[k - 1].t_start << " s, less than one step (dt = " << s.dt
           << " s); accepted: segments at least one step long";
         throw ConfigError(o.str());
       }
     }
     const gaits::ScheduleSegment& last = s.schedule.segments.back();
     if (last.t_start >= s.duration)
-      throw ConfigError("schedule.segments[" + std::to_string(s.schedule.segments.size() - 1) +
-                        "].t = " + short_number(last.t_start) +
-                        " s is not before the run's end (duration = " + short_number(s.duration) +
-                        " s); give the run a longer duration");
+      throw ConfigError(gaits::from_speed_command(s.schedule)
+                            ? gaits::segment_name(s.schedule, s.schedule.segments.size() - 1) +
+                                  " is not before the run's end (duration = " + short_number(s.duration) +
+                                  " s); give the run a longer duration or end the speed command's ramp sooner"
+                            : "schedule.segments[" + std::to_string(s.schedule.segments.size() - 1) +
+                                  "].t = " + short_number(last.t_start) +
+                                  " s is not before the run's end (duration = " + short_number(s.duration) +
+                                  " s); give the run a longer duration");
   }
   for (std::size_t i = 0; i < s.checkpoints.size(); ++i) {
     const double t = s.checkpoints[i];

@@ -17,11 +17,25 @@ Eigen::Vector3d lerp(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double 
   return a + (b - a) * s;
 }
 
-std::string segment_name(std::size_t k) {
-  return "schedule.segments[" + std::to_string(k) + "]";
+}  // namespace
+
+bool from_speed_command(const GaitSchedule& schedule) {
+  return !schedule.segments.empty() && schedule.segments.front().v_command.has_value();
 }
 
-}  // namespace
+std::string segment_name(const GaitSchedule& schedule, std::size_t k) {
+  if (!from_speed_command(schedule) || k >= schedule.segments.size())
+    return "schedule.segments[" + std::to_string(k) + "]";
+  const ScheduleSegment& seg = schedule.segments[k];
+  std::ostringstream o;
+  o.precision(6);
+  if (k == 0)
+    o << "the speed command's first gait, " << seg.label << " (v = " << *seg.v_command << " m/s)";
+  else
+    o << "the speed command's switch to " << seg.label << " at t = " << seg.t_start
+      << " s (v = " << seg.v_command.value_or(0.0) << " m/s)";
+  return o.str();
+}
 
 double smoothstep(double u) {
   const double x = std::clamp(u, 0.0, 1.0);
@@ -85,12 +99,22 @@ GaitParams params_at(const GaitSchedule& schedule, double t) {
                       smoothstep((t - to.t_start) / schedule.blend));
 }
 
+namespace {
+
+// Segment k's name with its label, which the speed command's names hold already.
+std::string labelled(const GaitSchedule& schedule, std::size_t k) {
+  return from_speed_command(schedule) ? segment_name(schedule, k)
+                                      : segment_name(schedule, k) + " (" + schedule.segments[k].label + ")";
+}
+
+}  // namespace
+
 void validate(const GaitSchedule& schedule) {
   require_in_range("schedule.blend", schedule.blend, 0.0, 60.0, "s");
   if (schedule.segments.empty())
     throw ConfigError("schedule.segments is empty; a schedule needs at least one segment (t = 0)");
   if (schedule.segments[0].t_start != 0.0)
-    throw ConfigError(segment_name(0) + ".t = " + std::to_string(schedule.segments[0].t_start) +
+    throw ConfigError(segment_name(schedule, 0) + ".t = " + std::to_string(schedule.segments[0].t_start) +
                       " must be 0: the first segment is what the run starts with");
   const GaitParams& first = schedule.segments[0].params;
   for (std::size_t k = 0; k < schedule.segments.size(); ++k) {
@@ -99,18 +123,24 @@ void validate(const GaitSchedule& schedule) {
       const double gap = seg.t_start - schedule.segments[k - 1].t_start;
       if (!(gap >= schedule.blend) || gap <= 0) {
         std::ostringstream o;
-        o << segment_name(k) << ".t = " << seg.t_start << " s is " << gap << " s after the segment before; "
-          << "expected at least the blend, " << schedule.blend << " s, and more than 0";
+        if (from_speed_command(schedule))
+          o << segment_name(schedule, k) << " comes " << gap << " s after the switch before; expected at "
+            << "least the blend, " << schedule.blend << " s: the command crosses a gait's band faster than "
+            << "a switch takes (a slower speed ramp, a wider band or a shorter blend)";
+        else
+          o << segment_name(schedule, k) << ".t = " << seg.t_start << " s is " << gap
+            << " s after the segment before; expected at least the blend, " << schedule.blend
+            << " s, and more than 0";
         throw ConfigError(o.str());
       }
     }
     try {
       validate(seg.params);
     } catch (const ConfigError& e) {
-      throw ConfigError(segment_name(k) + " (" + seg.label + "): " + e.what());
+      throw ConfigError(labelled(schedule, k) + ": " + e.what());
     }
     if (seg.params.controller != first.controller)
-      throw ConfigError(segment_name(k) + " (" + seg.label + ") uses another tracker than segment 0; " +
+      throw ConfigError(labelled(schedule, k) + " uses another tracker than segment 0; " +
                         "a schedule keeps one tracker (controller) throughout");
   }
 }

@@ -47,6 +47,13 @@ struct GaitSchedule {
 /// The parameters in effect at time t: segment k's, reached from segment k-1's over [t_k, t_k + blend].
 [[nodiscard]] GaitParams params_at(const GaitSchedule& schedule, double t);
 
+/// Whether a speed command made the segments (engine/schedule_json.hpp's speed form): each has a v_command.
+[[nodiscard]] bool from_speed_command(const GaitSchedule& schedule);
+/// Segment k as errors name it: "schedule.segments[k]" where the user wrote the segments; where a speed
+/// command made them, the switch a user can find in what they wrote: "the speed command's switch to trot at
+/// t = 4.28571 s (v = 0.6 m/s)", for k = 0 "the speed command's first gait, walk (v = 0.3 m/s)".
+[[nodiscard]] std::string segment_name(const GaitSchedule& schedule, std::size_t k);
+
 /// Throws ConfigError naming the first bad field: no segments, a first segment not at t = 0, segments not
 /// at least `blend` apart, a negative blend, a segment whose parameters are invalid, or a tracker that is
 /// not the first segment's.

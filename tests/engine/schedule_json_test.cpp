@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/presets.hpp"
+#include "engine/scenario.hpp"
 #include "engine/scenario_json.hpp"
 
 namespace gaitsweep::engine {
@@ -99,6 +100,51 @@ TEST(ScheduleJson, BadSchedulesNameTheKeyAndWhatIsAccepted) {
   EXPECT_NE(error_of(json::parse(R"({"segments": [{"t": 0, "preset": "walk", "params": {"w": -3}}]})"))
                 .find("w = -3"),
             std::string::npos);
+}
+
+// A speed command's segments are the schedule's, not the user's: its errors name the switch the user can find
+// in what they wrote (the gait, the time and the speed), never a "schedule.segments[1]" they never wrote.
+TEST(ScheduleJson, ASpeedCommandsErrorsNameItsSwitchesNotSegmentsNeverWritten) {
+  auto error_after_parse = [](const char* text, double duration) {
+    Scenario s;
+    s.params = preset_params("trot");
+    s.duration = duration;
+    try {
+      s.schedule = schedule_from_json(json::parse(text), s.params, "schedule");
+      s.params = s.schedule.segments[0].params;
+      validate(s);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  // Walk to 0.6 m/s, reached 3/7 s into a ramp of 1 s: sooner than the 3 s blend.
+  const std::string fast =
+      error_after_parse(R"({"blend": 3.0, "speed": [{"t": 0, "v": 0.3}, {"t": 1, "v": 1.0}],
+      "gaits": [{"preset": "walk", "up_to": 0.6}, {"preset": "trot"}]})",
+                        10.0);
+  EXPECT_NE(fast.find("the speed command's switch to trot at t = 0.428571 s (v = 0.6 m/s) comes 0.428571 s "
+                      "after the switch before; expected at least the blend, 3 s"),
+            std::string::npos)
+      << fast;
+  // The ramp's bound switch comes after a 2 s run's end.
+  const std::string late =
+      error_after_parse(R"({"blend": 1.0, "speed": [{"t": 0, "v": 0.3}, {"t": 15, "v": 1.0}],
+      "gaits": [{"preset": "walk", "up_to": 0.6}, {"preset": "trot", "up_to": 0.85}, {"preset": "bound/fast"}]})",
+                        2.0);
+  EXPECT_NE(
+      late.find("the speed command's switch to bound/fast at t = 11.7857 s (v = 0.85 m/s) is not before "
+                "the run's end (duration = 2 s)"),
+      std::string::npos)
+      << late;
+  // Walk's band left within a step.
+  const std::string brief =
+      error_after_parse(R"({"blend": 0.0, "speed": [{"t": 0, "v": 0.3}, {"t": 0.0001, "v": 1.0}],
+      "gaits": [{"preset": "walk", "up_to": 0.6}, {"preset": "trot"}]})",
+                        10.0);
+  EXPECT_NE(brief.find("the speed command's first gait, walk (v = 0.3 m/s) lasts"), std::string::npos)
+      << brief;
+  for (const std::string& e : {fast, late, brief}) EXPECT_EQ(e.find("segments["), std::string::npos) << e;
 }
 
 TEST(ScheduleJson, ShippedSchedulesAreFoundByNameAndOthersAreNamed) {
