@@ -179,6 +179,42 @@ Extent extent(const Panel& p) {
   return e;
 }
 
+bool complete_figure(std::string_view bytes, std::string_view ext) {
+  if (ext == ".png") {
+    static constexpr unsigned char iend[] = {'I', 'E', 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    return bytes.size() >= 8 + sizeof iend &&
+           std::equal(std::begin(iend), std::end(iend), bytes.end() - sizeof iend,
+                      [](unsigned char a, char b) { return a == static_cast<unsigned char>(b); });
+  }
+  const std::size_t end = bytes.find_last_not_of(" \t\r\n");
+  return end != std::string_view::npos && bytes.substr(0, end + 1).ends_with("</svg>");
+}
+
+namespace {
+
+// Why a figure could not be written into `dir`: the system's reason for a probe of a figure's size written
+// there, else (the probe written) PLplot itself.
+std::string figure_failure(const std::filesystem::path& file, const char* device) {
+  const std::filesystem::path probe = engine::temp_path_for(file.string() + ".probe");
+  try {
+    engine::write_file(probe, std::string(1 << 20, '\0'));
+  } catch (const engine::IoError& e) {
+    std::error_code ec;
+    std::filesystem::remove(probe, ec);
+    const std::string what = e.what();
+    const std::size_t reason = what.rfind("': ");  // "cannot write 'PROBE': REASON"
+    return "plot: cannot write " + file.string() + ": " +
+           (reason == std::string::npos ? what : what.substr(reason + 3)) +
+           " (PLplot reports no write error; a probe written beside it failed so)";
+  }
+  std::error_code ec;
+  std::filesystem::remove(probe, ec);
+  return "plot: PLplot did not write a whole " + file.string() + " (is the PLplot " + device +
+         " driver installed? see scripts/install-deps.sh)";
+}
+
+}  // namespace
+
 void render(const Figure& f, const std::filesystem::path& stem) {
   std::filesystem::create_directories(stem.parent_path().empty() ? "." : stem.parent_path());
   for (const auto& [device, ext] : {std::pair{"pngcairo", ".png"}, std::pair{"svg", ".svg"}}) {
@@ -189,10 +225,11 @@ void render(const Figure& f, const std::filesystem::path& stem) {
       draw(pls, f, device, temp.string());
     }  // the stream writes its file when it ends
     std::error_code ec;
-    if (!std::filesystem::exists(temp, ec) || std::filesystem::file_size(temp, ec) == 0) {
+    const bool whole = std::filesystem::is_regular_file(temp, ec) &&
+                       complete_figure(engine::read_file(temp, "the figure"), ext);
+    if (!whole) {
       std::filesystem::remove(temp, ec);
-      throw engine::IoError("plot: PLplot did not write " + file.string() + " (is the PLplot " + device +
-                            " driver installed? see scripts/install-deps.sh)");
+      throw engine::IoError(figure_failure(file, device));
     }
     engine::commit_file(temp, file);
   }

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace gaitsweep::reports {
@@ -62,5 +63,8 @@ enum class LegendCorner { top_right, bottom_right };
 
 /// Writes <stem>.png and <stem>.svg. Throws std::runtime_error when the PLplot drivers are missing.
 void render(const Figure& f, const std::filesystem::path& stem);
+/// Whether `bytes` are a whole figure of that kind (".png": ends with the IEND chunk; ".svg": with the
+/// closing tag): PLplot reports no write error, so a full disk leaves a truncated file that only this tells.
+[[nodiscard]] bool complete_figure(std::string_view bytes, std::string_view ext);
 
 }  // namespace gaitsweep::reports

@@ -30,4 +30,29 @@ TEST(Figure, TheLegendTakesTheFreerRightCorner) {
 }
 
 }  // namespace
+// PLplot reports no write error, so a figure cut short by a full disk is told by its end: render's own PNG
+// and SVG are whole, and the same bytes cut anywhere before their last chunk or tag are not.
+TEST(Figure, ATruncatedFigureIsToldFromAWholeOne) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "gaitsweep_figure_test";
+  std::filesystem::create_directories(dir);
+  Panel p{"t", "x", "y", {Series{"a", {0, 1, 2}, {0, 1, 4}}}, {}, {}, {}, {}};
+  Figure f;
+  f.title = "whole";
+  f.panels = {p};
+  render(f, dir / "whole");
+  for (const char* ext : {".png", ".svg"}) {
+    std::ifstream in(dir / (std::string("whole") + ext), std::ios::binary);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string bytes = ss.str();
+    ASSERT_GT(bytes.size(), 100u) << ext;
+    EXPECT_TRUE(complete_figure(bytes, ext)) << ext;
+    for (const std::size_t cut : {std::size_t{0}, bytes.size() / 2, bytes.size() - 9})
+      EXPECT_FALSE(complete_figure(std::string_view(bytes).substr(0, cut), ext)) << ext << " cut at " << cut;
+  }
+  EXPECT_FALSE(complete_figure("<svg></svg", ".svg"));
+  EXPECT_TRUE(complete_figure("<svg>\n</svg>\n", ".svg"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace gaitsweep::reports
