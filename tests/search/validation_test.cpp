@@ -39,6 +39,16 @@ const sim::A1Model& model() {
   return m;
 }
 
+// A contender with its fresh replicates' objectives and no hold-out (no run flagged as ended by a fall).
+Contender contender(std::uint64_t point, bool incumbent, std::vector<double> objectives, std::size_t falls) {
+  Contender c;
+  c.point = point;
+  c.incumbent = incumbent;
+  c.objectives = std::move(objectives);
+  c.falls = falls;
+  return c;
+}
+
 TEST(ValidationStats, TheMeanIntervalIsStudentT) {
   const engine::MeanInterval m = engine::mean_interval({1, 2, 3, 4}, 0.95);
   EXPECT_EQ(m.n, 4u);
@@ -109,30 +119,9 @@ TEST(ValidationStats, AClaimWeighsTheFallsItsHoldOutMayNotHaveDrawn) {
 // is better although both spread by +-10: pairing sees it, their separate intervals overlap.
 TEST(ValidationVerdict, PairedReplicatesSeparateWhatTheSpreadHides) {
   const std::vector<double> preset = {100, 110, 90, 105, 95, 100, 112, 88};
-  Contender inc{.point = engine::incumbent_point(0),
-                .incumbent = true,
-                .objectives = preset,
-                .falls = 0,
-                .holdout = {},
-                .holdout_falls = 0,
-                .ended = {},
-                .holdout_ended = {}};
-  Contender better{.point = 3,
-                   .incumbent = false,
-                   .objectives = {},
-                   .falls = 0,
-                   .holdout = {},
-                   .holdout_falls = 0,
-                   .ended = {},
-                   .holdout_ended = {}};
-  Contender same{.point = 5,
-                 .incumbent = false,
-                 .objectives = {},
-                 .falls = 0,
-                 .holdout = {},
-                 .holdout_falls = 0,
-                 .ended = {},
-                 .holdout_ended = {}};
+  Contender inc = contender(engine::incumbent_point(0), true, preset, 0);
+  Contender better = contender(3, false, std::vector<double>{}, 0);
+  Contender same = contender(5, false, std::vector<double>{}, 0);
   const double wiggle[] = {0.4, -0.3, 0.2, -0.5, 0.1, 0.3, -0.2, 0.0};
   const double shuffle[] = {2, -2, 1, -1, 3, -3, 0.5, -0.4};
   for (std::size_t k = 0; k < preset.size(); ++k) {
@@ -171,14 +160,7 @@ TEST(ValidationVerdict, TheAnswerIsNeverBelowThePresetOnTheSameReplicates) {
     std::vector<Contender> c;
     const std::size_t n = 2 + static_cast<std::size_t>(rng.uniform(0, 14));
     for (std::size_t i = 0; i < 4; ++i) {
-      Contender x{.point = i,
-                  .incumbent = i == 3,
-                  .objectives = {},
-                  .falls = 0,
-                  .holdout = {},
-                  .holdout_falls = 0,
-                  .ended = {},
-                  .holdout_ended = {}};
+      Contender x = contender(i, i == 3, std::vector<double>{}, 0);
       const double level = rng.uniform(100, 200), spread = rng.uniform(0, 60);
       for (std::size_t k = 0; k < n; ++k) x.objectives.push_back(level + rng.uniform(-spread, spread));
       c.push_back(x);
@@ -199,22 +181,8 @@ TEST(ValidationVerdict, TheAnswerIsNeverBelowThePresetOnTheSameReplicates) {
 
 TEST(ValidationVerdict, AnEliminatedContenderIsNeverTheAnswer) {
   // Point 1 was eliminated after 2 replicates (its mean since would be the highest); point 2 raced on.
-  Contender out{.point = 1,
-                .incumbent = false,
-                .objectives = {300, 10},
-                .falls = 0,
-                .holdout = {},
-                .holdout_falls = 0,
-                .ended = {},
-                .holdout_ended = {}};
-  Contender on{.point = 2,
-               .incumbent = false,
-               .objectives = {150, 140, 160, 150},
-               .falls = 0,
-               .holdout = {},
-               .holdout_falls = 0,
-               .ended = {},
-               .holdout_ended = {}};
+  Contender out = contender(1, false, std::vector<double>{300, 10}, 0);
+  Contender on = contender(2, false, std::vector<double>{150, 140, 160, 150}, 0);
   const engine::ValidationVerdict v = engine::validation_verdict({out, on}, 0.95);
   EXPECT_EQ(v.leader, 1u);
   EXPECT_EQ(v.recommended, 1u);
@@ -228,22 +196,8 @@ TEST(ValidationVerdict, AnEliminatedContenderIsNeverTheAnswer) {
 TEST(ValidationVerdict, UndecidedSaysByHowMuchAndHowManyReplicatesWouldDecide) {
   const std::vector<double> preset = {100, 110, 90, 105, 95, 100, 112, 88};
   const double noise[] = {3, -3, 2, -2, 3, -3, 1, -1};
-  Contender inc{.point = engine::incumbent_point(0),
-                .incumbent = true,
-                .objectives = preset,
-                .falls = 0,
-                .holdout = {},
-                .holdout_falls = 0,
-                .ended = {},
-                .holdout_ended = {}};
-  Contender other{.point = 4,
-                  .incumbent = false,
-                  .objectives = {},
-                  .falls = 0,
-                  .holdout = {},
-                  .holdout_falls = 0,
-                  .ended = {},
-                  .holdout_ended = {}};
+  Contender inc = contender(engine::incumbent_point(0), true, preset, 0);
+  Contender other = contender(4, false, std::vector<double>{}, 0);
   for (std::size_t k = 0; k < preset.size(); ++k) other.objectives.push_back(preset[k] + 1 + noise[k]);
   const engine::ValidationVerdict v = engine::validation_verdict({inc, other}, 0.95);
   EXPECT_TRUE(v.preset_stands);
@@ -265,22 +219,8 @@ TEST(ValidationVerdict, UndecidedSaysByHowMuchAndHowManyReplicatesWouldDecide) {
 TEST(ValidationVerdict, EqualWithinTheToleranceStopsTheContenderNotThePreset) {
   const std::vector<double> preset = {100, 110, 90, 105, 95, 100, 112, 88};
   const double wiggle[] = {0.02, -0.01, 0.01, -0.02, 0.01, 0.0, 0.01, -0.01};
-  Contender inc{.point = engine::incumbent_point(0),
-                .incumbent = true,
-                .objectives = preset,
-                .falls = 0,
-                .holdout = {},
-                .holdout_falls = 0,
-                .ended = {},
-                .holdout_ended = {}};
-  Contender tied{.point = 2,
-                 .incumbent = false,
-                 .objectives = {},
-                 .falls = 0,
-                 .holdout = {},
-                 .holdout_falls = 0,
-                 .ended = {},
-                 .holdout_ended = {}};
+  Contender inc = contender(engine::incumbent_point(0), true, preset, 0);
+  Contender tied = contender(2, false, std::vector<double>{}, 0);
   for (std::size_t k = 0; k < preset.size(); ++k) tied.objectives.push_back(preset[k] + 0.1 + wiggle[k]);
   // Without a tolerance the 0.1 on every start is a difference: the preset is beaten. Within 1 % of the
   // leader's mean the two are equal: the contender (the leader here) stops and the preset stands; choosing
