@@ -98,8 +98,10 @@ const gaits::FieldTable<Scenario, json>& scenario_fields() {
        .set = [](Scenario& s, const json& v) { s.box_height = v.get<double>(); }},
       {.key = "push.impulse",
        .unit = "N s",
-       .min = -1000,
-       .max = 1000,
+       // 500 N s sends the 12 kg trunk off at about 40 m/s: it falls and the run ends as fallen; past
+       // about 600 the trunk passes the 50 m/s blow-up check, which is a failed run, not a measurement.
+       .min = -500,
+       .max = 500,
        .help = "a lateral push on the trunk along world y (0: none)",
        .cli = true,
        .written = [](const Scenario& s) { return s.push.impulse != 0; },

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/presets.hpp"
+#include "engine/run.hpp"
 #include "engine/terrain_field.hpp"
 #include "gaits/random.hpp"
 
@@ -84,6 +85,31 @@ TEST(Scenario, APushAfterTheRunsEndIsRefused) {
   s.push.impulse = 0;  // no push: its time does not matter
   s.push.time = 5;
   require_push_within_run(s);
+}
+
+// The accepted push's ends are measurements: a 500 N s push, however short, leaves the robot fallen, not a
+// blow-up (1 000 N s, accepted before, sent the trunk past 50 m/s and the run failed); past them is refused.
+TEST(Scenario, EveryAcceptedPushSimulatesAndOneBeyondIsRefused) {
+  static const sim::A1Model model = sim::default_a1_model();
+  for (const double impulse : {500.0, -500.0}) {
+    Scenario s;
+    s.params = preset_params("trot");
+    s.duration = 2.5;
+    s.push = {.impulse = impulse, .time = 1.0, .duration = 0.001};
+    validate(s);
+    const RunResult r = run_scenario(model, s);
+    EXPECT_EQ(r.status, RunStatus::fallen) << impulse << ": " << r.failure;
+  }
+  Scenario s;
+  s.params = preset_params("trot");
+  s.push.impulse = 501;
+  try {
+    validate(s);
+    ADD_FAILURE() << "accepted a 501 N s push";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("push.impulse = 501"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-500 <= push.impulse <= 500"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
