@@ -11,6 +11,14 @@
 namespace gaitsweep::reports {
 namespace {
 
+// "1 of 24 ended by a fall, a fall weighed at 7.7 %": how a claim weighed the falls (ClaimFalls).
+std::string falls_text(const engine::ClaimFalls& f) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%zu of %zu ended by a fall, a fall weighed at %.1f %%", f.ended, f.runs,
+                100 * f.weight);
+  return buf;
+}
+
 nlohmann::json interval_json(const engine::MeanInterval& m) {
   return {{"runs", m.n}, {"mean", m.mean}, {"std_error", m.std_error}, {"ci", {m.low, m.high}}};
 }
@@ -135,6 +143,7 @@ std::vector<std::optional<GaitValidation>> validation_summaries(const std::files
     // The claim: the hold-out's mean when the stage ran one (replicates the choice never saw).
     s.holdout = v.holdout;
     s.holdout_difference = v.holdout_versus_incumbent;
+    s.claim_falls = v.holdout_falls;
     s.claim_from_holdout = v.holdout.has_value();
     std::vector<nlohmann::json> best = {point_json(points[{g, c[v.recommended].point}])};
     for (std::size_t i : v.indistinguishable) best.push_back(point_json(points[{g, c[i].point}]));
@@ -174,6 +183,11 @@ nlohmann::json to_json(const GaitValidation& v) {
                                                  : nlohmann::json(nullptr);
   }
   j["claim"]["from"] = v.claim_from_holdout ? "holdout" : "race";
+  j["claim"]["falls"] = v.claim_falls ? nlohmann::json{{"ended", v.claim_falls->ended},
+                                                       {"runs", v.claim_falls->runs},
+                                                       {"weight", v.claim_falls->weight},
+                                                       {"fall_mean", v.claim_falls->fall_mean}}
+                                      : nlohmann::json(nullptr);
   for (const BoundFinding& f : v.bounds) j["bounds"].push_back(to_json(f));
   return j;
 }
@@ -193,7 +207,8 @@ std::string validation_markdown(const std::vector<std::string>& gaits,
             "|---|---|---:|---:|---:|---:|---|---|\n";
     if (s.holdout)
       holdout_rows << "| " << gaits[g] << " | " << interval_text(*s.holdout) << " on " << s.holdout->n
-                   << " | " << (s.holdout_difference ? interval_text(*s.holdout_difference) : "—") << " |\n";
+                   << (s.claim_falls ? " (" + falls_text(*s.claim_falls) + ")" : std::string()) << " | "
+                   << (s.holdout_difference ? interval_text(*s.holdout_difference) : "—") << " |\n";
     if (s.runner_up) {
       notes << "- " << gaits[g] << ": undecided against " << s.runner_up->contender.label << " after "
             << s.fresh_replicates << " replicates; estimated difference "
@@ -213,7 +228,8 @@ std::string validation_markdown(const std::vector<std::string>& gaits,
        << labels(s.indistinguishable) << " |\n";
   }
   if (!holdout_rows.str().empty())
-    md << "\nThe claims, on hold-out replicates that the choice did not see (the runs a fall ended weighed at "
+    md << "\nThe claims, on hold-out replicates that the choice did not see (the runs a fall ended weighed "
+          "at "
           "(k + 1) / (n + 2) for k of n: a hold-out without a fall does not claim a point never falls):\n\n"
           "| gait | claim ± s.e. [CI] on N hold-out runs | paired difference to the incumbent [CI] |\n"
           "|---|---:|---:|\n"
@@ -260,6 +276,7 @@ std::string validation_text(const std::vector<std::string>& gaits,
            static_cast<unsigned long long>(v.holdout->n), interval_text(*v.holdout, "+-").c_str());
       if (v.holdout_difference)
         line("; paired difference to the incumbent %s", interval_text(*v.holdout_difference, "+-").c_str());
+      if (v.claim_falls) line("; %s", falls_text(*v.claim_falls).c_str());
       text += "\n";
     }
     if (v.runner_up) {

@@ -59,6 +59,8 @@ struct GaitValidation {
   bool partial = false;  ///< the stage was interrupted
   std::optional<RunnerUp> runner_up;
   std::optional<engine::MeanInterval> holdout, holdout_difference;
+  /// How the claim weighed the falls its hold-out may not have drawn (empty: the plain hold-out mean).
+  std::optional<engine::ClaimFalls> claim_falls;
   bool claim_from_holdout = false;  ///< the claim is the hold-out's mean (else the race's)
   std::vector<BoundFinding> bounds;
   /// The claimed value: the hold-out's interval when there was one, else the recommended one's.

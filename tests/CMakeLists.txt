@@ -60,6 +60,7 @@ set(GAITSWEEP_TEST_LIBS gaitsweep_reports)
 gaitsweep_test(reports_tests reports/range_bounds_test.cpp reports/envelope_report_test.cpp
   reports/flatten_test.cpp reports/results_csv_test.cpp reports/summary_test.cpp reports/search_report_test.cpp
   reports/seed_tables_test.cpp reports/trace_plots_test.cpp reports/figure_test.cpp reports/candidates_test.cpp
+  reports/validation_summary_test.cpp
   reports/training_curves_test.cpp reports/energy_table_test.cpp)
 
 

@@ -46,7 +46,7 @@ MeanInterval paired_difference(const std::vector<double>& a, const std::vector<d
   return mean_interval(d, confidence);
 }
 
-MeanInterval holdout_claim(const Contender& a, const std::vector<Contender>& all, double confidence) {
+std::optional<ClaimFalls> claim_falls(const Contender& a, const std::vector<Contender>& all) {
   // The runs a fall ended, over every contender's fresh runs: their mean and spread.
   std::vector<double> ended;
   for (const Contender& c : all)
@@ -54,23 +54,40 @@ MeanInterval holdout_claim(const Contender& a, const std::vector<Contender>& all
       for (std::size_t i = 0; i < x->size() && i < e->size(); ++i)
         if ((*e)[i]) ended.push_back((*x)[i]);
   const std::size_t n = a.holdout.size();
-  if (ended.empty() || n == 0 || a.holdout_ended.size() != n) return mean_interval(a.holdout, confidence);
+  if (ended.empty() || n == 0 || a.holdout_ended.size() != n) return std::nullopt;
+  ClaimFalls f;
+  f.runs = n;
+  f.ended = static_cast<std::size_t>(std::count(a.holdout_ended.begin(), a.holdout_ended.end(), true));
+  f.weight =
+      (static_cast<double>(f.ended) + 1) / (static_cast<double>(n) + 2);  // Laplace's rule of succession
+  const MeanInterval m = mean_interval(ended, 0.95);
+  f.fall_mean = m.mean;
+  f.fall_std_error = m.std_error;
+  return f;
+}
+
+MeanInterval holdout_claim(const Contender& a, const std::vector<Contender>& all, double confidence) {
+  const std::optional<ClaimFalls> f = claim_falls(a, all);
+  if (!f) return mean_interval(a.holdout, confidence);
   std::vector<double> stood;
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < a.holdout.size(); ++i)
     if (!a.holdout_ended[i]) stood.push_back(a.holdout[i]);
-  const MeanInterval f = mean_interval(ended, confidence);
-  const MeanInterval s = stood.empty() ? f : mean_interval(stood, confidence);
-  const double k = static_cast<double>(n - stood.size()), nn = static_cast<double>(n);
-  const double p = (k + 1) / (nn + 2);  // Laplace's rule of succession
+  const MeanInterval s = stood.empty() ? MeanInterval{.n = 0,
+                                                      .mean = f->fall_mean,
+                                                      .std_error = f->fall_std_error,
+                                                      .low = f->fall_mean,
+                                                      .high = f->fall_mean}
+                                       : mean_interval(stood, confidence);
+  const double p = f->weight, n = static_cast<double>(f->runs);
   MeanInterval m;
-  m.n = n;
-  m.mean = (1 - p) * s.mean + p * f.mean;
-  const double gap = s.mean - f.mean;
-  m.std_error = std::sqrt((1 - p) * (1 - p) * s.std_error * s.std_error + p * p * f.std_error * f.std_error +
-                          gap * gap * p * (1 - p) / (nn + 3));
+  m.n = f->runs;
+  m.mean = (1 - p) * s.mean + p * f->fall_mean;
+  const double gap = s.mean - f->fall_mean;
+  m.std_error = std::sqrt((1 - p) * (1 - p) * s.std_error * s.std_error +
+                          p * p * f->fall_std_error * f->fall_std_error + gap * gap * p * (1 - p) / (n + 3));
   m.low = m.high = m.mean;
-  if (n < 2) return m;
-  const double half = t_quantile(confidence, n) * m.std_error;
+  if (m.n < 2) return m;
+  const double half = t_quantile(confidence, m.n) * m.std_error;
   m.low = m.mean - half;
   m.high = m.mean + half;
   return m;
@@ -221,6 +238,7 @@ ValidationVerdict validation_verdict(const std::vector<Contender>& c, const Vali
   }
   if (!r.holdout.empty()) {
     v.holdout = holdout_claim(r, c, confidence);
+    v.holdout_falls = claim_falls(r, c);
     if (v.incumbent && *v.incumbent != v.recommended && !c[*v.incumbent].holdout.empty())
       v.holdout_versus_incumbent = paired_difference(r.holdout, c[*v.incumbent].holdout, confidence);
   }

@@ -55,6 +55,16 @@ struct Contender {
   std::vector<bool> ended, holdout_ended;
 };
 
+/// How a claim weighs the falls: `ended` of the hold-out's `runs` were ended by a fall
+/// (replicate_ended_by_fall), a fall weighs (ended + 1) / (runs + 2), Laplace's rule of succession, and the
+/// falls' mean and its standard error are those of every contender's fresh runs that a fall ended.
+struct ClaimFalls {
+  std::size_t ended = 0, runs = 0;
+  double weight = 0, fall_mean = 0, fall_std_error = 0;
+};
+/// For contender `a` among `all`: empty without a hold-out, or where no contender's run was ended by a fall.
+[[nodiscard]] std::optional<ClaimFalls> claim_falls(const Contender& a, const std::vector<Contender>& all);
+
 /// The claimed value of contender `a`, from its hold-out alone (its race runs chose it): the mean of the runs
 /// no fall ended and the mean of those a fall ended (replicate_ended_by_fall; the latter pooled over every
 /// contender's fresh runs in `all`), weighted by the hold-out's fall rate by Laplace's rule of succession,
@@ -126,6 +136,8 @@ struct ValidationVerdict {
   /// holdout_claim weighs them, and its paired difference to the incumbent on the hold-out.
   std::optional<MeanInterval> holdout;
   std::optional<MeanInterval> holdout_versus_incumbent;
+  /// How the claim weighed the falls (claim_falls; empty where it is the plain hold-out mean).
+  std::optional<ClaimFalls> holdout_falls;
 };
 /// The recommendation: among the contenders still racing that beat the incumbent (paired, at `confidence`),
 /// the highest mean; when none does (and the incumbent was not eliminated), the incumbent. Without an

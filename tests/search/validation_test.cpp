@@ -102,6 +102,14 @@ TEST(ValidationStats, AClaimWeighsTheFallsItsHoldOutMayNotHaveDrawn) {
   EXPECT_GT(m.std_error, 20 * plain.std_error);
   // t(23 degrees of freedom, 97.5 %) = 2.068658...
   EXPECT_NEAR(m.high - m.mean, 2.0686576 * m.std_error, 1e-5);
+  // What the claim says of its weighing (summary.json's claim.falls, the report's claims table).
+  const std::optional<engine::ClaimFalls> f = engine::claim_falls(answer, all);
+  ASSERT_TRUE(f);
+  EXPECT_EQ(f->ended, 0u);
+  EXPECT_EQ(f->runs, 24u);
+  EXPECT_DOUBLE_EQ(f->weight, p);
+  EXPECT_DOUBLE_EQ(f->fall_mean, 0.0);
+  EXPECT_FALSE(engine::claim_falls(answer, {answer}));  // nobody fell: the plain mean, nothing weighed
   // Its own falls count: 6 of 24 ended at 0 give (6 + 1) / 26.
   Contender falling = answer;
   for (int i = 0; i < 6; ++i) {
