@@ -66,8 +66,7 @@ std::optional<ClaimFalls> claim_falls(const Contender& a, const std::vector<Cont
   return f;
 }
 
-MeanInterval holdout_claim(const Contender& a, const std::vector<Contender>& all, double confidence) {
-  const std::optional<ClaimFalls> f = claim_falls(a, all);
+MeanInterval holdout_claim(const Contender& a, const std::optional<ClaimFalls>& f, double confidence) {
   if (!f) return mean_interval(a.holdout, confidence);
   std::vector<double> stood;
   for (std::size_t i = 0; i < a.holdout.size(); ++i)
@@ -237,8 +236,8 @@ ValidationVerdict validation_verdict(const std::vector<Contender>& c, const Vali
         replicates_to_decide(r, c[*v.runner_up], ValidationRules{.confidence = confidence});
   }
   if (!r.holdout.empty()) {
-    v.holdout = holdout_claim(r, c, confidence);
     v.holdout_falls = claim_falls(r, c);
+    v.holdout = holdout_claim(r, v.holdout_falls, confidence);
     if (v.incumbent && *v.incumbent != v.recommended && !c[*v.incumbent].holdout.empty())
       v.holdout_versus_incumbent = paired_difference(r.holdout, c[*v.incumbent].holdout, confidence);
   }
@@ -248,8 +247,7 @@ ValidationVerdict validation_verdict(const std::vector<Contender>& c, const Vali
 std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunRecord>& records,
                                                           std::size_t gaits) {
   struct Runs {
-    std::map<std::uint64_t, double> by_replicate, holdout;
-    std::map<std::uint64_t, bool> ended, holdout_ended;
+    std::map<std::uint64_t, std::pair<double, bool>> by_replicate, holdout;  // objective, ended by a fall
     std::size_t falls = 0, holdout_falls = 0;
   };
   std::vector<std::map<std::uint64_t, Runs>> per_gait(gaits);
@@ -257,15 +255,18 @@ std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunR
     if (!is_validation_run(r) || r.gait_index >= gaits) continue;
     Runs& runs = per_gait[r.gait_index][r.candidate];
     if (r.replicate >= kHoldoutReplicates) {
-      const std::uint64_t k = r.replicate - kHoldoutReplicates;
-      if (runs.holdout.emplace(k, replicate_objective(r)).second) {
-        runs.holdout_ended[k] = replicate_ended_by_fall(r);
-        if (replicate_fell(r)) ++runs.holdout_falls;
-      }
-    } else if (const std::uint64_t k = r.replicate - kFreshReplicates;
-               runs.by_replicate.emplace(k, replicate_objective(r)).second) {
-      runs.ended[k] = replicate_ended_by_fall(r);
-      if (replicate_fell(r)) ++runs.falls;
+      if (runs.holdout
+              .emplace(r.replicate - kHoldoutReplicates,
+                       std::pair{replicate_objective(r), replicate_ended_by_fall(r)})
+              .second &&
+          replicate_fell(r))
+        ++runs.holdout_falls;
+    } else if (runs.by_replicate
+                   .emplace(r.replicate - kFreshReplicates,
+                            std::pair{replicate_objective(r), replicate_ended_by_fall(r)})
+                   .second &&
+               replicate_fell(r)) {
+      ++runs.falls;
     }
   }
   std::vector<std::vector<Contender>> out(gaits);
@@ -276,16 +277,16 @@ std::vector<std::vector<Contender>> validation_contenders(const std::vector<RunR
       c.incumbent = point == incumbent_point(g);
       c.falls = runs.falls;
       // Replicates 0, 1, ... in order; a gap (a log cut by hand) ends the contender's series.
-      for (const auto& [k, objective] : runs.by_replicate) {
+      for (const auto& [k, run] : runs.by_replicate) {
         if (k != c.objectives.size()) break;
-        c.objectives.push_back(objective);
-        c.ended.push_back(runs.ended.at(k));
+        c.objectives.push_back(run.first);
+        c.ended.push_back(run.second);
       }
       c.holdout_falls = runs.holdout_falls;
-      for (const auto& [k, objective] : runs.holdout) {
+      for (const auto& [k, run] : runs.holdout) {
         if (k != c.holdout.size()) break;
-        c.holdout.push_back(objective);
-        c.holdout_ended.push_back(runs.holdout_ended.at(k));
+        c.holdout.push_back(run.first);
+        c.holdout_ended.push_back(run.second);
       }
       out[g].push_back(std::move(c));
     }

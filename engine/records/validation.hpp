@@ -66,12 +66,13 @@ struct ClaimFalls {
 [[nodiscard]] std::optional<ClaimFalls> claim_falls(const Contender& a, const std::vector<Contender>& all);
 
 /// The claimed value of contender `a`, from its hold-out alone (its race runs chose it): the mean of the runs
-/// no fall ended and the mean of those a fall ended (replicate_ended_by_fall; the latter pooled over every
-/// contender's fresh runs in `all`), weighted by the hold-out's fall rate by Laplace's rule of succession,
+/// no fall ended and the mean of those a fall ended (`falls`, from claim_falls: pooled over every contender's
+/// fresh runs), weighted by the hold-out's fall rate by Laplace's rule of succession,
 /// (k + 1) / (n + 2), so that 24 runs without a fall do not claim a point that never falls; its standard
 /// error by the delta method, the rate's from its Beta(k + 1, n - k + 1) posterior; a Student-t interval on n
-/// - 1 degrees of freedom. Where no contender's run was ended by a fall, the hold-out's plain mean_interval.
-[[nodiscard]] MeanInterval holdout_claim(const Contender& a, const std::vector<Contender>& all,
+/// - 1 degrees of freedom. Without `falls` (no contender's run was ended by one), the hold-out's plain
+/// mean_interval.
+[[nodiscard]] MeanInterval holdout_claim(const Contender& a, const std::optional<ClaimFalls>& falls,
                                          double confidence);
 
 /// How the stage decides: the confidence of its paired tests; the tolerance within which two contenders count

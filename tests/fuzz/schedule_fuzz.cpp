@@ -26,7 +26,6 @@ void use_accepted(const engine::Scenario& s) {
     for (double dt : {-s.dt, 0.0, s.dt, 0.5 * s.schedule.blend, s.schedule.blend})
       times.push_back(seg.t_start + dt);
   for (int k = 0; k <= 64; ++k) times.push_back(s.duration * k / 64.0);
-  int last = -1;
   for (double t : times) {
     const int segment = gaits::segment_at(s.schedule, t);
     if (segment < 0 || segment >= static_cast<int>(s.schedule.segments.size()))
@@ -35,9 +34,7 @@ void use_accepted(const engine::Scenario& s) {
     for (const gaits::ParamInfo& f : gaits::param_table())
       if (!std::isfinite(f.get(p))) fuzz::fail("params_at gave a non-finite " + std::string(f.key));
     (void)gaits::blending_at(s.schedule, t);
-    last = segment;
   }
-  (void)last;
 }
 
 }  // namespace

@@ -91,7 +91,7 @@ TEST(ValidationStats, AClaimWeighsTheFallsItsHoldOutMayNotHaveDrawn) {
                         .holdout_ended = {}};
   const std::vector<Contender> all = {answer, other};
   const engine::MeanInterval plain = engine::mean_interval(answer.holdout, 0.95);
-  const engine::MeanInterval m = engine::holdout_claim(answer, all, 0.95);
+  const engine::MeanInterval m = engine::holdout_claim(answer, engine::claim_falls(answer, all), 0.95);
   EXPECT_EQ(m.n, 24u);
   const double p = 1.0 / 26;
   EXPECT_NEAR(m.mean, (1 - p) * 216.0, 1e-9);
@@ -116,9 +116,11 @@ TEST(ValidationStats, AClaimWeighsTheFallsItsHoldOutMayNotHaveDrawn) {
     falling.holdout[static_cast<std::size_t>(i)] = 0;
     falling.holdout_ended[static_cast<std::size_t>(i)] = true;
   }
-  EXPECT_NEAR(engine::holdout_claim(falling, {falling, other}, 0.95).mean, (1 - 7.0 / 26) * 216.0, 1e-9);
+  EXPECT_NEAR(engine::holdout_claim(falling, engine::claim_falls(falling, {falling, other}), 0.95).mean,
+              (1 - 7.0 / 26) * 216.0, 1e-9);
   // Where no contender's run was ended by a fall, the hold-out's own mean and interval.
-  const engine::MeanInterval same = engine::holdout_claim(answer, {answer}, 0.95);
+  const engine::MeanInterval same =
+      engine::holdout_claim(answer, engine::claim_falls(answer, {answer}), 0.95);
   EXPECT_DOUBLE_EQ(same.mean, plain.mean);
   EXPECT_DOUBLE_EQ(same.std_error, plain.std_error);
 }
