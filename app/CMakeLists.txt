@@ -19,6 +19,7 @@ add_executable(gaitsweep
   tables_command.cpp
   replay_command.cpp
   envelope_command.cpp
+  atlas_command.cpp
   train_forwarder.cpp)
 target_link_libraries(gaitsweep PRIVATE gaitsweep_engine_bench gaitsweep_search gaitsweep_reports)
 set_target_properties(gaitsweep PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

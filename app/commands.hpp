@@ -41,6 +41,7 @@ void add_report_command(CLI::App& app, int& exit_code);
 void add_tables_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, int& exit_code);
 void add_envelope_command(CLI::App& app, int& exit_code);
+void add_atlas_command(CLI::App& app, int& exit_code);
 /// The learners' subcommand (gaitsweep-train, which links LibTorch) ...
 void add_train_command(CLI::App& app, int& exit_code);
 void add_eval_command(CLI::App& app, int& exit_code);

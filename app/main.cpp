@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   add_tables_command(app, exit_code);
   add_replay_command(app, exit_code);
   add_envelope_command(app, exit_code);
+  add_atlas_command(app, exit_code);
   add_train_forwarder(app, exit_code);
   return run_app(app, argc, argv, exit_code);
 }

@@ -48,15 +48,16 @@ void refuse_other_kind(const std::filesystem::path& dir, FolderKind mine, std::s
   };
   static constexpr Kind kKinds[] = {{FolderKind::search, "search", {"search.json", "results.jsonl"}},
                                     {FolderKind::training, "training", {"train.json", "checkpoint.pt"}},
-                                    {FolderKind::envelope, "envelope", {"envelope.json", "levels.jsonl"}}};
+                                    {FolderKind::envelope, "envelope", {"envelope.json", "levels.jsonl"}},
+                                    {FolderKind::atlas, "atlas", {"atlas-spec.json", "cells.jsonl"}}};
   for (const Kind& k : kKinds) {
     if (k.kind == mine) continue;
     for (const char* marker : k.markers) {
       std::error_code ec;
       if (std::filesystem::exists(std::filesystem::symlink_status(dir / marker, ec)))
         throw ConfigError(std::string(command) + ": " + dir.string() + " holds " +
-                          (k.kind == FolderKind::envelope ? "an " : "a ") + k.name + " (" +
-                          (dir / marker).string() + "); choose another --out");
+                          (k.kind == FolderKind::envelope || k.kind == FolderKind::atlas ? "an " : "a ") +
+                          k.name + " (" + (dir / marker).string() + "); choose another --out");
     }
   }
 }

@@ -16,10 +16,11 @@ namespace gaitsweep::engine {
 void refuse_foreign_files(const std::filesystem::path& dir, std::initializer_list<std::string_view> names);
 
 /// What a folder holds, by the files that mark it: a search (search.json, results.jsonl), a training
-/// (train.json, checkpoint.pt) or an envelope (envelope.json, levels.jsonl).
-enum class FolderKind { search, training, envelope };
+/// (train.json, checkpoint.pt), an envelope (envelope.json, levels.jsonl) or an atlas (atlas-spec.json,
+/// cells.jsonl).
+enum class FolderKind { search, training, envelope, atlas };
 /// Throws ConfigError when `dir` holds another kind of folder, naming the file that says so; `command`
-/// names who refuses ("search", "train", "merge", "envelope").
+/// names who refuses ("search", "train", "merge", "envelope", "atlas").
 void refuse_other_kind(const std::filesystem::path& dir, FolderKind mine, std::string_view command);
 
 class FolderLock {

@@ -23,6 +23,7 @@ add_library(gaitsweep_reports
   results_csv.cpp
   summary.cpp
   envelope_report.cpp
+  atlas_report.cpp
   figure.cpp
   trace_csv.cpp
   trace_plots.cpp

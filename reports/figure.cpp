@@ -96,8 +96,9 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
       pls.lsty(s.dashed ? 2 : 1);
       pls.width(1.5);
       pls.line(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
-      if (s.points) pls.string(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data(), "#(728)");
+      if (s.points) pls.string(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data(), s.marker.c_str());
       pls.lsty(1);
+      if (s.label.empty()) continue;
       texts.push_back(s.label.c_str());
       opts.push_back(PL_LEGEND_LINE);
       colors.push_back(index_of(s.color));

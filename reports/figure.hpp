@@ -17,7 +17,8 @@ struct Series {
   std::vector<double> x, y;
   Color color = Color::blue;
   bool dashed = false;
-  bool points = false;  ///< mark the points as well as joining them
+  bool points = false;            ///< mark the points as well as joining them
+  std::string marker = "#(728)";  ///< what marks them: PLplot text ("#(728)" a star, "o" a ring)
 };
 
 /// Horizontal bars [x0, x1) on row `row` (a footfall diagram's stance phases).
@@ -34,6 +35,7 @@ struct Band {
   Color color = Color::blue;
 };
 
+/// A series without a label is drawn but left out of the legend.
 struct Panel {
   std::string title, xlabel, ylabel;
   std::vector<Series> series;

@@ -38,6 +38,7 @@ add_library(gaitsweep_search
   estimate.cpp
   baselines.cpp
   envelope.cpp
+  atlas.cpp
   bench/search_bench.cpp
   bench/peer_result.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp

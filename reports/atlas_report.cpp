@@ -1,0 +1,296 @@
+#include "reports/atlas_report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+
+#include "engine/file_io.hpp"
+
+namespace gaitsweep::reports {
+namespace {
+
+using engine::Atlas;
+using engine::AtlasCell;
+using engine::AtlasEstimate;
+
+std::string num(double v, const char* f = "%.3g") {
+  char buf[48];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::string speed_range(double lo, double hi) {
+  return num(lo, "%.2f") + "–" + num(hi, "%.2f") + " m/s";
+}
+
+const AtlasCell* cell_of(const Atlas& a, const std::string& gait, int band) {
+  for (const AtlasCell& c : a.cells)
+    if (c.gait == gait && c.band == band) return &c;
+  return nullptr;
+}
+
+std::vector<std::string> gaits_of(const Atlas& a) {
+  std::vector<std::string> out;
+  for (const AtlasCell& c : a.cells)
+    if (std::find(out.begin(), out.end(), c.gait) == out.end()) out.push_back(c.gait);
+  for (const engine::AtlasPreset& p : a.presets)
+    if (std::find(out.begin(), out.end(), p.gait) == out.end()) out.push_back(p.gait);
+  return out;
+}
+
+std::string html_escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+// A Markdown table as an HTML table (the report's tables are ours: "| a | b |" rows, the second the rule).
+std::string html_table(const std::string& markdown) {
+  std::istringstream in(markdown);
+  std::string line, out = "<table>\n";
+  for (int row = 0; std::getline(in, line); ++row) {
+    if (row == 1 || line.size() < 2) continue;
+    const std::string cell = row == 0 ? "th" : "td";
+    out += "<tr>";
+    std::size_t at = 1;
+    for (std::size_t bar; (bar = line.find(" |", at)) != std::string::npos; at = bar + 2)
+      out += "<" + cell + ">" + html_escaped(line.substr(at + 1, bar - at - 1)) + "</" + cell + ">";
+    out += "</tr>\n";
+  }
+  return out + "</table>\n";
+}
+
+}  // namespace
+
+std::string cot_text(const AtlasEstimate& e, double confidence) {
+  const double half = engine::normal_quantile(confidence) * e.cot_std_error;
+  return num(e.cot_mean, "%.3f") + " ± " + num(e.cot_std_error, "%.3f") + " [" +
+         num(e.cot_mean - half, "%.3f") + ", " + num(e.cot_mean + half, "%.3f") + "]";
+}
+
+std::string atlas_bands_table(const Atlas& a) {
+  const double conf = a.settings.confidence;
+  const bool checked = !a.settings.check_backend.empty();
+  std::ostringstream o;
+  o << "| speed band | cheapest gait | CoT ± s.e. [" << num(100 * conf, "%.0f")
+    << " %] | its speed | runner-up | CoT ± s.e. | difference [" << num(100 * conf, "%.0f")
+    << " %] | separated | other gaits (CoT) |"
+    << (checked ? " " + a.settings.check_backend + " agrees |" : "") << "\n";
+  o << "| --- | --- | ---: | ---: | --- | ---: | ---: | --- | --- |" << (checked ? " --- |" : "") << "\n";
+  for (const engine::AtlasBand& b : a.bands) {
+    const AtlasCell* first = cell_of(a, b.gaits.front(), b.band);
+    o << "| " << speed_range(b.v_lo, b.v_hi) << " | " << b.gaits.front() << " | "
+      << cot_text(*first->claim, conf) << " | " << num(first->claim->v_mean, "%.3f") << " m/s | ";
+    if (b.gaits.size() >= 2) {
+      const AtlasCell* second = cell_of(a, b.gaits[1], b.band);
+      const double half = engine::normal_quantile(conf) * *b.difference_std_error;
+      o << b.gaits[1] << " | " << num(second->claim->cot_mean, "%.3f") << " ± "
+        << num(second->claim->cot_std_error, "%.3f") << " | " << num(*b.difference, "%.3f") << " ["
+        << num(*b.difference - half, "%.3f") << ", " << num(*b.difference + half, "%.3f") << "] | "
+        << (b.separated ? "**yes**" : "no") << " | ";
+      for (std::size_t k = 2; k < b.gaits.size(); ++k)
+        o << (k > 2 ? ", " : "") << b.gaits[k] << " ("
+          << num(cell_of(a, b.gaits[k], b.band)->claim->cot_mean, "%.3f") << ")";
+      o << " |";
+    } else {
+      o << "— | — | — | only gait | — |";
+    }
+    if (checked)
+      o << ' '
+        << (b.engines_agree.value_or(false)
+                ? "yes"
+                : "**no**: " + b.check_cheapest.value_or(std::string("none")) + " is its cheapest")
+        << " |";
+    o << '\n';
+  }
+  return o.str();
+}
+
+std::string atlas_switches_text(const Atlas& a) {
+  std::ostringstream o;
+  for (const engine::AtlasSwitch& s : a.switches) {
+    o << "- " << s.from_gait << " → " << s.to_gait << " between " << num(s.v_below, "%.2f") << " and "
+      << num(s.v_above, "%.2f") << " m/s";
+    if (s.v_cross) o << " (their claims cross at " << num(*s.v_cross, "%.2f") << " m/s)";
+    o << (s.decided ? "; decided: both bands' cheapest are separated from their runner-up"
+                    : "; undecided: a band's cheapest is not separated from its runner-up")
+      << '\n';
+  }
+  if (a.switches.empty()) o << "- none: the cheapest gait does not change between neighbouring bands\n";
+  return o.str();
+}
+
+std::string atlas_check_table(const Atlas& a) {
+  if (a.settings.check_backend.empty()) return "";
+  const double conf = a.settings.confidence;
+  std::ostringstream o;
+  o << "| gait | speed band | speed: claim, " << a.settings.check_backend
+    << " [m/s] | CoT: claim | CoT: " << a.settings.check_backend << " | falls in " << a.settings.check_backend
+    << " | agree |\n"
+    << "| --- | --- | ---: | ---: | ---: | ---: | --- |\n";
+  for (const AtlasCell& c : a.cells) {
+    if (!c.check) continue;
+    o << "| " << c.gait << " | " << speed_range(c.v_lo, c.v_hi) << " | " << num(c.claim->v_mean, "%.3f")
+      << ", " << num(c.check->v_mean, "%.3f") << " | " << cot_text(*c.claim, conf) << " | "
+      << (c.check->measured ? cot_text(*c.check, conf) : std::string("—")) << " | " << c.check->falls << "/"
+      << c.check->runs << " | " << (c.engines_agree.value_or(false) ? "yes" : "**no**") << " |\n";
+  }
+  return o.str();
+}
+
+std::string atlas_csv(const Atlas& a) {
+  std::ostringstream o;
+  o << "gait,band,v_lo,v_hi,verdict,cheapest,candidate,point,runs,falls,v_mean,v_std_error,cot_mean,"
+       "cot_std_error,cot_low,cot_high,check_falls,check_v_mean,check_cot_mean,check_cot_std_error,"
+       "engines_agree\n";
+  const double z = engine::normal_quantile(a.settings.confidence);
+  for (const AtlasCell& c : a.cells) {
+    bool cheapest = false;
+    for (const engine::AtlasBand& b : a.bands)
+      if (b.band == c.band && b.gaits.front() == c.gait) cheapest = true;
+    o << c.gait << ',' << c.band << ',' << num(c.v_lo, "%.6g") << ',' << num(c.v_hi, "%.6g") << ',' << '"'
+      << engine::verdict_name(c.verdict) << '"' << ',' << (cheapest ? "yes" : "no") << ',';
+    if (!c.chosen || !c.claim) {
+      o << ",,,,,,,,,,,,,,\n";
+      continue;
+    }
+    const engine::AtlasPoint& p = c.contenders[*c.chosen];
+    o << p.candidate << ",\"";
+    for (std::size_t k = 0; k < p.point.size(); ++k)
+      o << (k ? " " : "") << p.point[k].first << '=' << num(p.point[k].second, "%.6g");
+    const AtlasEstimate& e = *c.claim;
+    o << "\"," << e.runs << ',' << e.falls << ',' << num(e.v_mean, "%.6g") << ','
+      << num(e.v_std_error, "%.6g") << ',' << num(e.cot_mean, "%.6g") << ',' << num(e.cot_std_error, "%.6g")
+      << ',' << num(e.cot_mean - z * e.cot_std_error, "%.6g") << ','
+      << num(e.cot_mean + z * e.cot_std_error, "%.6g") << ',';
+    if (c.check)
+      o << c.check->falls << ',' << num(c.check->v_mean, "%.6g") << ',' << num(c.check->cot_mean, "%.6g")
+        << ',' << num(c.check->cot_std_error, "%.6g") << ','
+        << (c.engines_agree.value_or(false) ? "yes" : "no");
+    else
+      o << ",,,,";
+    o << '\n';
+  }
+  return o.str();
+}
+
+Figure atlas_figure(const Atlas& a) {
+  const Color colors[] = {Color::blue,   Color::orange, Color::green, Color::red,
+                          Color::purple, Color::brown,  Color::grey,  Color::black};
+  const double z = engine::normal_quantile(a.settings.confidence);
+  Figure f;
+  f.title = "Cost of transport against forward speed: the cheapest validated point per band (band: " +
+            num(100 * a.settings.confidence, "%.0f") + " % interval; o: the gait's preset)";
+  f.width = 1200;
+  f.height = 800;
+  Panel p;
+  p.title = "gait atlas";
+  p.xlabel = "mean forward speed [m/s]";
+  p.ylabel = "cost of transport (eq. 27) [-]";
+  const std::vector<std::string> gaits = gaits_of(a);
+  for (std::size_t g = 0; g < gaits.size(); ++g) {
+    // One curve per run of neighbouring bands: a band without a cell that holds breaks it.
+    std::vector<std::pair<Series, Band>> runs;
+    int last_band = -2;
+    for (const AtlasCell& c : a.cells) {
+      if (c.gait != gaits[g] || c.verdict != AtlasCell::Verdict::holds) continue;
+      if (c.band != last_band + 1)
+        runs.emplace_back(Series{runs.empty() ? gaits[g] : "", {}, {}, colors[g % 8], false, true},
+                          Band{{}, {}, {}, colors[g % 8]});
+      last_band = c.band;
+      auto& [curve, band] = runs.back();
+      curve.x.push_back(c.claim->v_mean);
+      curve.y.push_back(c.claim->cot_mean);
+      band.x.push_back(c.claim->v_mean);
+      band.lo.push_back(c.claim->cot_mean - z * c.claim->cot_std_error);
+      band.hi.push_back(c.claim->cot_mean + z * c.claim->cot_std_error);
+    }
+    for (auto& [curve, band] : runs) {
+      p.series.push_back(std::move(curve));
+      if (band.x.size() >= 2) p.bands.push_back(std::move(band));
+    }
+    for (const engine::AtlasPreset& pr : a.presets)
+      if (pr.gait == gaits[g] && pr.estimate.measured > 0) {
+        Series preset{"", {pr.estimate.v_mean}, {pr.estimate.cot_mean}, colors[g % 8], false, true};
+        preset.marker = "o";
+        p.series.push_back(std::move(preset));
+      }
+  }
+  f.panels.push_back(std::move(p));
+  return f;
+}
+
+void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const std::string& settings_line) {
+  const double conf = a.settings.confidence;
+  std::ostringstream presets;
+  presets << "| preset | runs | falls | speed [m/s] | CoT ± s.e. [" << num(100 * conf, "%.0f") << " %] |\n"
+          << "| --- | ---: | ---: | ---: | ---: |\n";
+  for (const engine::AtlasPreset& p : a.presets)
+    presets << "| " << p.gait << " | " << p.estimate.runs << " | " << p.estimate.falls << " | "
+            << num(p.estimate.v_mean, "%.3f") << " | "
+            << (p.estimate.measured ? cot_text(p.estimate, conf) : std::string("—")) << " |\n";
+  std::ostringstream cells;
+  cells << "| gait | speed band | verdict | claim: speed [m/s] | CoT ± s.e. | falls | point |\n"
+        << "| --- | --- | --- | ---: | ---: | ---: | --- |\n";
+  for (const AtlasCell& c : a.cells) {
+    cells << "| " << c.gait << " | " << speed_range(c.v_lo, c.v_hi) << " | "
+          << engine::verdict_name(c.verdict) << " | ";
+    if (c.claim) {
+      const engine::AtlasPoint& p = c.contenders[*c.chosen];
+      cells << num(c.claim->v_mean, "%.3f") << " | " << cot_text(*c.claim, conf) << " | " << c.claim->falls
+            << "/" << c.claim->runs << " | candidate " << p.candidate << ":";
+      for (const auto& [name, value] : p.point) cells << ' ' << name << '=' << num(value, "%.4g");
+    } else {
+      cells << "— | — | — | " << c.contenders.size() << " contenders";
+    }
+    cells << " |\n";
+  }
+  const std::string bands = atlas_bands_table(a), switches = atlas_switches_text(a);
+  std::ostringstream md;
+  md << "# Gait atlas: the cheapest gait at each speed\n\n"
+     << settings_line << "\n\n## The cheapest gait per speed band\n\n"
+     << bands << "\n![CoT against speed](atlas.png)\n\n## Where the cheapest gait changes\n\n"
+     << switches << "\n## The presets on the same hold-out replicates\n\n"
+     << presets.str();
+  const std::string check = atlas_check_table(a);
+  if (!check.empty())
+    md << "\n## Every cell that holds, re-scored in " << a.settings.check_backend
+       << " on the same hold-out replicates\n\n"
+       << check;
+  md << "\n## Every cell\n\n" << cells.str();
+  engine::write_file(dir / "atlas.md", md.str());
+  engine::write_file(dir / "atlas.csv", atlas_csv(a));
+  engine::write_file(dir / "atlas.json", engine::to_json(a).dump(2) + '\n');
+  render(atlas_figure(a), dir / "atlas");
+  std::string svg = engine::read_file(dir / "atlas.svg", "atlas.svg");
+  if (const std::size_t at = svg.find("<svg"); at != std::string::npos) svg = svg.substr(at);
+  std::ostringstream html;
+  html
+      << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>gaitsweep atlas</title>\n"
+      << "<style>body{font-family:sans-serif;max-width:1250px;margin:1em auto}table{border-collapse:collapse}"
+      << "td,th{border:1px solid #bbb;padding:2px 6px;text-align:left}svg{max-width:100%;height:auto}</style>"
+      << "</head><body>\n<h1>Gait atlas: the cheapest gait at each speed</h1>\n<p>"
+      << html_escaped(settings_line) << "</p>\n<h2>The cheapest gait per speed band</h2>\n"
+      << html_table(bands) << "<figure>" << svg
+      << "</figure>\n<h2>Where the cheapest gait changes</h2>\n<ul>\n";
+  std::istringstream lines(switches);
+  for (std::string line; std::getline(lines, line);)
+    html << "<li>" << html_escaped(line.substr(std::min<std::size_t>(2, line.size()))) << "</li>\n";
+  html << "</ul>\n<h2>The presets on the same hold-out replicates</h2>\n" << html_table(presets.str());
+  if (!check.empty())
+    html << "<h2>Every cell that holds, re-scored in " << html_escaped(a.settings.check_backend) << "</h2>\n"
+         << html_table(check);
+  html << "<h2>Every cell</h2>\n" << html_table(cells.str()) << "</body></html>\n";
+  engine::write_file(dir / "report.html", html.str());
+}
+
+}  // namespace gaitsweep::reports

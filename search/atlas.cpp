@@ -1,0 +1,578 @@
+#include "search/atlas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "engine/config_error.hpp"
+#include "engine/enum_names.hpp"
+#include "engine/file_io.hpp"
+#include "engine/folder_lock.hpp"
+#include "engine/json_input.hpp"
+#include "engine/records/results_log.hpp"
+#include "engine/records/validation.hpp"
+#include "engine/scheduler.hpp"
+#include "engine/whole_number.hpp"
+#include "search/candidate.hpp"
+#include "search/record_filter.hpp"
+#include "search/sweep.hpp"
+#include "sim/world_factory.hpp"
+
+namespace gaitsweep::search {
+
+using engine::AtlasCell;
+using engine::AtlasEstimate;
+using engine::AtlasPoint;
+using engine::AtlasSample;
+using engine::AtlasSettings;
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kStages[] = {"fresh", "holdout", "preset", "check"};
+
+std::string number_text(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+bool in_band(double v, const AtlasCell& c) {
+  return v >= c.v_lo && v < c.v_hi;
+}
+
+bool keeps_falls(const AtlasEstimate& e, const AtlasSettings& s) {
+  return e.measured > 0 && e.fall_rate() <= s.max_fall_rate + 1e-12;
+}
+
+}  // namespace
+
+void validate(const AtlasSpec& spec) {
+  const SearchSpec& s = spec.screen;
+  if (!s.fixed_points() || s.adaptive())
+    throw engine::ConfigError(
+        "atlas screen: the sampler must be a fixed design (grid, random or lhs) without race, halving or "
+        "refine; the atlas's own stages re-run the contenders");
+  if (s.validate)
+    throw engine::ConfigError(
+        "atlas screen: \"validate\" must be false; the atlas validates its cells on fresh replicates itself");
+  for (const Dimension& d : s.dimensions)
+    if (!d.labels.empty())
+      throw engine::ConfigError("atlas screen: dimension " + d.name +
+                                " takes names; accepted: numeric dimensions (gait parameters, numeric "
+                                "scenario fields)");
+  const AtlasSettings& a = spec.settings;
+  if (!(a.band_width > 0.0 && a.band_width <= 10.0))
+    throw engine::ConfigError("--band = " + number_text(a.band_width) +
+                              " is out of range; accepted: 0 < band <= 10 [m/s]");
+  if (a.contenders < 1 || a.contenders > 1000)
+    throw engine::ConfigError("--contenders = " + std::to_string(a.contenders) +
+                              " is out of range; accepted: 1 to 1000");
+  if (a.fresh < 2 || a.fresh > 100000)
+    throw engine::ConfigError("--fresh = " + std::to_string(a.fresh) +
+                              " is out of range; accepted: 2 to 100000 (a standard error needs two runs)");
+  if (a.holdout < 2 || a.holdout > 100000)
+    throw engine::ConfigError("--holdout = " + std::to_string(a.holdout) +
+                              " is out of range; accepted: 2 to 100000 (a standard error needs two runs)");
+  if (!(a.max_fall_rate >= 0.0 && a.max_fall_rate < 1.0))
+    throw engine::ConfigError("--max-fall-rate = " + number_text(a.max_fall_rate) +
+                              " is out of range; accepted: 0 <= max-fall-rate < 1");
+  if (!(a.confidence > 0.0 && a.confidence < 1.0))
+    throw engine::ConfigError("--confidence = " + number_text(a.confidence) +
+                              " is out of range; accepted: 0 < confidence < 1");
+  if (!a.check_backend.empty()) {
+    const sim::Backend b = engine::parse_enum<sim::Backend>("--check-backend", a.check_backend);
+    if (b == base_scenario(s, 0).backend)
+      throw engine::ConfigError(
+          "--check-backend " + a.check_backend +
+          " is the screen's own backend; accepted: another one, to re-score the atlas in");
+    if (!sim::backend_available(b))
+      throw engine::ConfigError("--check-backend " + a.check_backend +
+                                ": this build has no such backend (MuJoCo needs Debian's libmujoco-dev at "
+                                "build time)");
+  }
+}
+
+json to_json(const AtlasSpec& spec) {
+  return {{"screen", to_json(spec.screen)}, {"settings", engine::to_json(spec.settings)}};
+}
+
+int band_of(double v, double width) {
+  if (!(v >= 0.0) || !std::isfinite(v)) return -1;
+  return static_cast<int>(std::floor(v / width));
+}
+
+std::vector<AtlasCell> screen_cells(const std::string& gait, const std::vector<AtlasPoint>& points,
+                                    const AtlasSettings& settings) {
+  std::map<int, std::vector<AtlasPoint>> by_band;
+  for (const AtlasPoint& p : points) {
+    if (!keeps_falls(p.screen, settings)) continue;
+    const int band = band_of(p.screen.v_mean, settings.band_width);
+    if (band >= 0) by_band[band].push_back(p);
+  }
+  std::vector<AtlasCell> cells;
+  for (auto& [band, in] : by_band) {
+    std::sort(in.begin(), in.end(), [](const AtlasPoint& a, const AtlasPoint& b) {
+      if (a.screen.cot_mean != b.screen.cot_mean) return a.screen.cot_mean < b.screen.cot_mean;
+      return a.candidate < b.candidate;
+    });
+    if (in.size() > static_cast<std::size_t>(settings.contenders))
+      in.resize(static_cast<std::size_t>(settings.contenders));
+    AtlasCell c;
+    c.gait = gait;
+    c.band = band;
+    c.v_lo = band * settings.band_width;
+    c.v_hi = (band + 1) * settings.band_width;
+    c.contenders = std::move(in);
+    cells.push_back(std::move(c));
+  }
+  return cells;
+}
+
+void choose(AtlasCell& cell, const AtlasSettings& settings) {
+  cell.chosen.reset();
+  for (std::size_t i = 0; i < cell.contenders.size(); ++i) {
+    const std::optional<AtlasEstimate>& f = cell.contenders[i].fresh;
+    if (!f || !keeps_falls(*f, settings) || !in_band(f->v_mean, cell)) continue;
+    if (!cell.chosen || f->cot_mean < cell.contenders[*cell.chosen].fresh->cot_mean) cell.chosen = i;
+  }
+  cell.verdict = AtlasCell::Verdict::none_held;
+}
+
+void judge_claim(AtlasCell& cell, const AtlasEstimate& holdout, const AtlasSettings& settings) {
+  cell.claim = holdout;
+  if (!keeps_falls(holdout, settings))
+    cell.verdict = AtlasCell::Verdict::claim_fell;
+  else if (!in_band(holdout.v_mean, cell))
+    cell.verdict = AtlasCell::Verdict::claim_off_band;
+  else
+    cell.verdict = AtlasCell::Verdict::holds;
+}
+
+void judge_check(AtlasCell& cell, const AtlasEstimate& check, const AtlasSettings& settings) {
+  cell.check = check;
+  const double z = engine::normal_quantile(settings.confidence);
+  cell.engines_agree = cell.claim && keeps_falls(check, settings) && in_band(check.v_mean, cell) &&
+                       std::abs(check.cot_mean - cell.claim->cot_mean) <=
+                           z * std::hypot(check.cot_std_error, cell.claim->cot_std_error);
+}
+
+std::vector<engine::AtlasBand> compare_bands(const std::vector<AtlasCell>& cells,
+                                             const AtlasSettings& settings) {
+  std::map<int, std::vector<const AtlasCell*>> by_band;
+  for (const AtlasCell& c : cells)
+    if (c.verdict == AtlasCell::Verdict::holds && c.claim) by_band[c.band].push_back(&c);
+  const double z = engine::normal_quantile(settings.confidence);
+  std::vector<engine::AtlasBand> bands;
+  for (auto& [band, in] : by_band) {
+    std::stable_sort(in.begin(), in.end(), [](const AtlasCell* a, const AtlasCell* b) {
+      return a->claim->cot_mean < b->claim->cot_mean;
+    });
+    engine::AtlasBand b;
+    b.band = band;
+    b.v_lo = in.front()->v_lo;
+    b.v_hi = in.front()->v_hi;
+    for (const AtlasCell* c : in) b.gaits.push_back(c->gait);
+    if (in.size() >= 2) {
+      const AtlasEstimate &first = *in[0]->claim, &second = *in[1]->claim;
+      b.difference = second.cot_mean - first.cot_mean;
+      b.difference_std_error = std::hypot(first.cot_std_error, second.cot_std_error);
+      b.separated = *b.difference - z * *b.difference_std_error > 0.0;
+    }
+    if (!settings.check_backend.empty()) {
+      // The check backend's own ranking of the gaits whose check kept the constraint and the band.
+      const AtlasCell* cheapest = nullptr;
+      for (const AtlasCell* c : in) {
+        const bool held = c->check && keeps_falls(*c->check, settings) && in_band(c->check->v_mean, *c);
+        if (held && (!cheapest || c->check->cot_mean < cheapest->check->cot_mean)) cheapest = c;
+      }
+      if (cheapest) b.check_cheapest = cheapest->gait;
+      b.engines_agree = cheapest == in.front();
+    }
+    bands.push_back(std::move(b));
+  }
+  return bands;
+}
+
+std::vector<engine::AtlasSwitch> gait_switches(const std::vector<engine::AtlasBand>& bands,
+                                               const std::vector<AtlasCell>& cells,
+                                               const AtlasSettings& settings) {
+  const auto claim_of = [&](const std::string& gait, int band) -> const AtlasEstimate* {
+    for (const AtlasCell& c : cells)
+      if (c.gait == gait && c.band == band && c.verdict == AtlasCell::Verdict::holds) return &*c.claim;
+    return nullptr;
+  };
+  std::vector<engine::AtlasSwitch> out;
+  for (std::size_t i = 1; i < bands.size(); ++i) {
+    const engine::AtlasBand &lo = bands[i - 1], &hi = bands[i];
+    if (hi.band != lo.band + 1 || lo.gaits.front() == hi.gaits.front()) continue;
+    engine::AtlasSwitch s;
+    s.from_gait = lo.gaits.front();
+    s.to_gait = hi.gaits.front();
+    s.v_below = (lo.band + 0.5) * settings.band_width;
+    s.v_above = (hi.band + 0.5) * settings.band_width;
+    // Both gaits in both bands: where the difference of their claims crosses 0, linear in speed.
+    const AtlasEstimate *a_lo = claim_of(s.from_gait, lo.band), *b_lo = claim_of(s.to_gait, lo.band);
+    const AtlasEstimate *a_hi = claim_of(s.from_gait, hi.band), *b_hi = claim_of(s.to_gait, hi.band);
+    if (a_lo && b_lo && a_hi && b_hi) {
+      const double d_lo = b_lo->cot_mean - a_lo->cot_mean, d_hi = b_hi->cot_mean - a_hi->cot_mean;
+      const double v_lo = 0.5 * (a_lo->v_mean + b_lo->v_mean), v_hi = 0.5 * (a_hi->v_mean + b_hi->v_mean);
+      if (d_lo > 0 && d_hi < 0) s.v_cross = v_lo + (v_hi - v_lo) * d_lo / (d_lo - d_hi);
+    }
+    s.decided =
+        lo.separated && hi.separated && lo.engines_agree.value_or(true) && hi.engines_agree.value_or(true);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::string line_key(const std::string& stage, const std::string& gait, std::uint64_t candidate) {
+  return stage + "|" + gait + "|" + std::to_string(candidate);
+}
+
+json to_json(const AtlasLine& line) {
+  json samples = json::array();
+  for (const AtlasSample& s : line.samples)
+    samples.push_back(json::array({s.fell, s.v_forward, s.cot ? json(*s.cot) : json()}));
+  return {{"stage", line.stage}, {"gait", line.gait}, {"candidate", line.candidate}, {"samples", samples}};
+}
+
+namespace {
+
+// A cells.jsonl line as this atlas's line, every field checked; otherwise empty, with `why` naming the field,
+// its value and what is accepted.
+std::optional<AtlasLine> line_from_json(const json& j, const AtlasSpec& spec, std::string& why) {
+  auto bad = [&](const std::string& field, const std::string& accepted) {
+    why = field + " = " + (j.is_object() && j.contains(field) ? j[field].dump() : "(missing)") +
+          "; accepted: " + accepted;
+    return std::nullopt;
+  };
+  if (!j.is_object()) {
+    why = "not an atlas line (a JSON object)";
+    return std::nullopt;
+  }
+  AtlasLine line;
+  const json stage = j.value("stage", json());
+  if (!stage.is_string() || std::none_of(std::begin(kStages), std::end(kStages),
+                                         [&](const char* s) { return stage.get<std::string>() == s; }))
+    return bad("stage", "fresh, holdout, preset, check");
+  line.stage = stage.get<std::string>();
+  const json gait = j.value("gait", json());
+  if (!gait.is_string() || std::find(spec.screen.gaits.begin(), spec.screen.gaits.end(),
+                                     gait.get<std::string>()) == spec.screen.gaits.end())
+    return bad("gait", "one of this atlas's gaits");
+  line.gait = gait.get<std::string>();
+  const std::optional<std::uint64_t> candidate = engine::exact_count(j.value("candidate", json()));
+  if (!candidate) return bad("candidate", "a whole number >= 0");
+  line.candidate = *candidate;
+  const json samples = j.value("samples", json());
+  const int expected = line.stage == "fresh" ? spec.settings.fresh : spec.settings.holdout;
+  if (!samples.is_array() || samples.size() != static_cast<std::size_t>(expected))
+    return bad("samples", "an array of this stage's " + std::to_string(expected) + " runs");
+  for (const json& s : samples) {
+    const bool ok = s.is_array() && s.size() == 3 && s[0].is_boolean() && s[1].is_number() &&
+                    std::isfinite(s[1].get<double>()) && std::abs(s[1].get<double>()) <= 100 &&
+                    (s[2].is_null() ||
+                     (s[2].is_number() && std::isfinite(s[2].get<double>()) && s[2].get<double>() >= 0));
+    if (!ok)
+      return bad("samples", "[fell, v_forward (|v| <= 100 m/s), cot (null or a finite CoT >= 0)] per run");
+    line.samples.push_back({s[0].get<bool>(), s[1].get<double>(),
+                            s[2].is_null() ? std::nullopt : std::optional(s[2].get<double>())});
+  }
+  return line;
+}
+
+}  // namespace
+
+ResumedAtlasLines resumed_atlas_lines(std::string_view text, const AtlasSpec& spec, const std::string& file) {
+  ResumedAtlasLines out;
+  std::size_t start = 0;
+  for (int number = 1; start < text.size(); ++number) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a torn last line: its runs run again
+    const std::optional<json> j = engine::try_parse_json(text.substr(start, end - start));
+    start = end + 1;
+    std::string why;
+    if (!j) {
+      why = "not valid JSON";
+    } else if (std::optional<AtlasLine> line = line_from_json(*j, spec, why)) {
+      const std::string key = line_key(line->stage, line->gait, line->candidate);
+      out.done.insert_or_assign(key, std::move(*line));
+      continue;
+    }
+    out.rejected.push_back(file + ":" + std::to_string(number) + ": " + why);
+  }
+  return out;
+}
+
+namespace {
+
+AtlasSample sample_of(const engine::RunResult& r) {
+  return {r.status != engine::RunStatus::finished || r.fallen_eq18, r.v_forward, r.cot};
+}
+
+// One line's worth of runs: a contender's fresh replicates, the chosen point's hold-out, a preset's runs.
+struct Job {
+  std::string stage;
+  std::size_t gait = 0;
+  std::uint64_t candidate = 0;
+  std::vector<engine::Scenario> scenarios;
+};
+
+// The screen's points per gait, from its log (every record the screen's filter accepts, in index order).
+std::vector<std::vector<AtlasPoint>> screened_points(const SearchSpec& spec,
+                                                     const std::filesystem::path& log) {
+  std::vector<std::map<std::uint64_t, std::pair<AtlasPoint, std::vector<AtlasSample>>>> by_gait(
+      spec.gaits.size());
+  for_each_record_sorted(
+      log,
+      [&](const engine::RunRecord& r) {
+        auto& [point, samples] = by_gait.at(r.gait_index)[r.candidate];
+        if (samples.empty()) {
+          point.candidate = r.candidate;
+          for (const Dimension& d : spec.dimensions)
+            point.point.emplace_back(d.name, r.point_value(d.name).value_or(0.0));
+        }
+        samples.push_back({replicate_fell(r), r.result.v_forward, r.result.cot});
+      },
+      nullptr, record_filter(spec));
+  std::vector<std::vector<AtlasPoint>> out(spec.gaits.size());
+  for (std::size_t g = 0; g < by_gait.size(); ++g)
+    for (auto& [id, entry] : by_gait[g]) {
+      entry.first.screen = engine::estimate_of(entry.second);
+      out[g].push_back(std::move(entry.first));
+    }
+  return out;
+}
+
+// The scenarios of `runs` replicates of a screened point from replicate `first` on (paired across points).
+std::vector<engine::Scenario> point_scenarios(const SearchSpec& spec, std::size_t gait, const AtlasPoint& p,
+                                              std::uint64_t first, int runs) {
+  Candidate c;
+  c.gait_index = gait;
+  c.point_id = p.candidate;
+  for (const auto& [name, value] : p.point) c.values.push_back(value);
+  const engine::Scenario base = base_scenario(spec, gait);
+  std::vector<engine::Scenario> out;
+  for (int k = 0; k < runs; ++k) {
+    c.replicate = first + static_cast<std::uint64_t>(k);
+    out.push_back(scenario_for(spec, base, c));
+  }
+  return out;
+}
+
+// Runs the jobs not in `done` in batches, each logged as it finishes; returns every job's samples (resumed
+// or run), or empty when *stop was set before all ran.
+class JobRunner {
+ public:
+  JobRunner(const AtlasSpec& spec, const sim::A1Model& model, engine::Scheduler& scheduler,
+            engine::ResultsLog& log, std::map<std::string, AtlasLine>& done, AtlasOutcome& outcome,
+            const std::atomic<bool>* stop)
+      : spec_(spec),
+        model_(model),
+        scheduler_(scheduler),
+        log_(log),
+        done_(done),
+        outcome_(outcome),
+        stop_(stop) {}
+
+  std::optional<std::vector<std::vector<AtlasSample>>> run(const std::vector<Job>& jobs) {
+    std::vector<std::optional<std::vector<AtlasSample>>> got(jobs.size());
+    std::vector<std::size_t> to_run;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      const auto it = done_.find(key(jobs[i]));
+      if (it != done_.end()) {
+        got[i] = it->second.samples;
+        ++outcome_.lines_resumed;
+      } else {
+        to_run.push_back(i);
+      }
+    }
+    const std::size_t batch_runs = static_cast<std::size_t>(std::max(1, 16 * scheduler_.threads()));
+    for (std::size_t from = 0; from < to_run.size();) {
+      if (stop_ && stop_->load()) return std::nullopt;
+      std::vector<engine::Scenario> scenarios;
+      std::size_t to = from;
+      while (to < to_run.size() && (to == from || scenarios.size() < batch_runs)) {
+        const std::vector<engine::Scenario>& s = jobs[to_run[to]].scenarios;
+        scenarios.insert(scenarios.end(), s.begin(), s.end());
+        ++to;
+      }
+      const std::vector<engine::RunResult> runs = scheduler_.run_batch(model_, scenarios);
+      outcome_.runs_simulated += static_cast<long>(runs.size());
+      std::vector<std::string> lines;
+      std::size_t r = 0;
+      for (std::size_t k = from; k < to; ++k) {
+        const Job& job = jobs[to_run[k]];
+        AtlasLine line{job.stage, spec_.screen.gaits[job.gait], job.candidate, {}};
+        for (std::size_t n = 0; n < job.scenarios.size(); ++n) line.samples.push_back(sample_of(runs[r++]));
+        lines.push_back(to_json(line).dump());
+        got[to_run[k]] = line.samples;
+        done_.insert_or_assign(key(job), std::move(line));
+      }
+      log_.append(lines);
+      from = to;
+    }
+    std::vector<std::vector<AtlasSample>> out;
+    for (auto& g : got) out.push_back(std::move(*g));
+    return out;
+  }
+
+ private:
+  std::string key(const Job& j) const { return line_key(j.stage, spec_.screen.gaits[j.gait], j.candidate); }
+
+  const AtlasSpec& spec_;
+  const sim::A1Model& model_;
+  engine::Scheduler& scheduler_;
+  engine::ResultsLog& log_;
+  std::map<std::string, AtlasLine>& done_;
+  AtlasOutcome& outcome_;
+  const std::atomic<bool>* stop_;
+};
+
+std::size_t gait_index(const SearchSpec& spec, const std::string& gait) {
+  return static_cast<std::size_t>(std::find(spec.gaits.begin(), spec.gaits.end(), gait) - spec.gaits.begin());
+}
+
+// Takes the folder: its settings written, or compared with an earlier invocation's.
+void claim_folder(const AtlasSpec& spec, const std::filesystem::path& dir) {
+  const json settings = to_json(spec);
+  const std::filesystem::path file = dir / "atlas-spec.json";
+  if (std::filesystem::exists(file)) {
+    const json old = engine::parse_json_input(engine::read_file(file, "atlas-spec.json"), file.string());
+    if (old != settings)
+      throw engine::ConfigError(file.string() + " holds another atlas (" +
+                                engine::json_difference(old, settings) +
+                                "); resume with the same settings or give a new --out");
+  } else {
+    engine::write_file(file, settings.dump(2) + '\n');
+  }
+}
+
+}  // namespace
+
+AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int threads,
+                       const std::filesystem::path& dir, const std::atomic<bool>* stop) {
+  validate(spec);
+  engine::require_output_folder(dir, "--out");
+  std::filesystem::create_directories(dir);
+  engine::refuse_foreign_files(dir, {".gaitsweep.lock", "atlas-spec.json", "cells.jsonl"});
+  engine::refuse_other_kind(dir, engine::FolderKind::atlas, "atlas");
+  const engine::FolderLock lock(dir);
+  claim_folder(spec, dir);
+
+  AtlasOutcome outcome;
+  outcome.atlas.settings = spec.settings;
+  // 1. The screen: a search folder of its own, resumable as every search is.
+  SweepOptions sweep;
+  sweep.out_dir = dir / "screen";
+  sweep.threads = threads;
+  sweep.stop = stop;
+  const SweepOutcome screen = run_sweep(model, spec.screen, sweep);
+  outcome.runs_simulated += static_cast<long>(screen.progress.ran);
+  outcome.screen_resumed = screen.progress.resumed;
+  outcome.rejected = screen.rejected;
+  if (screen.interrupted) {
+    outcome.interrupted = true;
+    return outcome;
+  }
+  // (Lines of the log the screen did not count were named by the sweep; they are not counted here either.)
+  const std::vector<std::vector<AtlasPoint>> points =
+      screened_points(spec.screen, sweep.out_dir / "results.jsonl");
+
+  // 2. What an earlier invocation finished of the cells' stages.
+  const std::filesystem::path cells_file = dir / "cells.jsonl";
+  std::map<std::string, AtlasLine> done;
+  if (std::filesystem::exists(cells_file)) {
+    ResumedAtlasLines resumed =
+        resumed_atlas_lines(engine::read_file(cells_file, "cells.jsonl"), spec, cells_file.string());
+    done = std::move(resumed.done);
+    outcome.rejected.insert(outcome.rejected.end(), resumed.rejected.begin(), resumed.rejected.end());
+  }
+  engine::ResultsLog log(cells_file);
+  engine::Scheduler scheduler(threads);
+  JobRunner runner(spec, model, scheduler, log, done, outcome, stop);
+  const AtlasSettings& settings = spec.settings;
+
+  std::vector<AtlasCell>& cells = outcome.atlas.cells;
+  for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
+    std::vector<AtlasCell> gait_cells = screen_cells(spec.screen.gaits[g], points[g], settings);
+    cells.insert(cells.end(), gait_cells.begin(), gait_cells.end());
+  }
+  // 3. Every contender on fresh paired replicates; each cell chooses.
+  std::vector<Job> jobs;
+  for (const AtlasCell& c : cells)
+    for (const AtlasPoint& p : c.contenders) {
+      const std::size_t g = gait_index(spec.screen, c.gait);
+      jobs.push_back({"fresh", g, p.candidate,
+                      point_scenarios(spec.screen, g, p, engine::kFreshReplicates, settings.fresh)});
+    }
+  const auto fresh = runner.run(jobs);
+  if (!fresh) {
+    outcome.interrupted = true;
+    return outcome;
+  }
+  std::size_t j = 0;
+  for (AtlasCell& c : cells) {
+    for (AtlasPoint& p : c.contenders) p.fresh = engine::estimate_of((*fresh)[j++]);
+    choose(c, settings);
+  }
+  // 4. The chosen points' hold-out, and the presets on the same replicates.
+  jobs.clear();
+  for (const AtlasCell& c : cells)
+    if (c.chosen) {
+      const std::size_t g = gait_index(spec.screen, c.gait);
+      jobs.push_back({"holdout", g, c.contenders[*c.chosen].candidate,
+                      point_scenarios(spec.screen, g, c.contenders[*c.chosen], engine::kHoldoutReplicates,
+                                      settings.holdout)});
+    }
+  for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
+    Job preset{"preset", g, 0, {}};
+    for (int k = 0; k < settings.holdout; ++k) {
+      engine::Scenario s = base_scenario(spec.screen, g);
+      s.replicate = engine::kHoldoutReplicates + static_cast<std::uint64_t>(k);
+      preset.scenarios.push_back(s);
+    }
+    jobs.push_back(std::move(preset));
+  }
+  const auto held = runner.run(jobs);
+  if (!held) {
+    outcome.interrupted = true;
+    return outcome;
+  }
+  j = 0;
+  for (AtlasCell& c : cells)
+    if (c.chosen) judge_claim(c, engine::estimate_of((*held)[j++]), settings);
+  for (const std::string& gait : spec.screen.gaits)
+    outcome.atlas.presets.push_back({gait, engine::estimate_of((*held)[j++])});
+  // 5. Every cell that holds re-scored in the other engine, on the same hold-out replicates.
+  if (!settings.check_backend.empty()) {
+    const sim::Backend other = engine::parse_enum<sim::Backend>("--check-backend", settings.check_backend);
+    jobs.clear();
+    for (const AtlasCell& c : cells)
+      if (c.verdict == AtlasCell::Verdict::holds) {
+        const std::size_t g = gait_index(spec.screen, c.gait);
+        Job check{"check", g, c.contenders[*c.chosen].candidate,
+                  point_scenarios(spec.screen, g, c.contenders[*c.chosen], engine::kHoldoutReplicates,
+                                  settings.holdout)};
+        for (engine::Scenario& s : check.scenarios) s.backend = other;
+        jobs.push_back(std::move(check));
+      }
+    const auto checked = runner.run(jobs);
+    if (!checked) {
+      outcome.interrupted = true;
+      return outcome;
+    }
+    j = 0;
+    for (AtlasCell& c : cells)
+      if (c.verdict == AtlasCell::Verdict::holds)
+        judge_check(c, engine::estimate_of((*checked)[j++]), settings);
+  }
+  // 6. Across gaits.
+  outcome.atlas.bands = compare_bands(cells, settings);
+  outcome.atlas.switches = gait_switches(outcome.atlas.bands, cells, settings);
+  return outcome;
+}
+
+}  // namespace gaitsweep::search
