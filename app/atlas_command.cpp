@@ -60,8 +60,9 @@ std::string command_line(const AtlasOptions& o) {
   if (o.replicates > 0) c << " --replicates " << o.replicates;
   const engine::AtlasSettings& s = o.settings;
   c << " --band " << s.band_width << " --contenders " << s.contenders << " --fresh " << s.fresh
-    << " --holdout " << s.holdout << " --max-fall-rate " << s.max_fall_rate << " --confidence "
-    << s.confidence;
+    << " --holdout " << s.holdout << " --transfer " << s.transfer << " --ramp-replicates "
+    << s.ramp_replicates << " --ramp-seconds " << s.ramp_seconds_per_band << " --max-fall-rate "
+    << s.max_fall_rate << " --confidence " << s.confidence;
   if (!s.check_backend.empty()) c << " --check-backend " << s.check_backend;
   return c.str();
 }
@@ -76,6 +77,9 @@ int execute(const AtlasOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   for (const std::string& why : outcome.rejected)
     std::fprintf(stderr, "gaitsweep: %s: not counted; its runs ran again\n", why.c_str());
+  for (const std::string& why : outcome.skipped_ramps)
+    std::fprintf(stderr, "gaitsweep: the speed ramp of %s cannot run: %s\n",
+                 why.substr(0, why.find(':')).c_str(), why.substr(why.find(':') + 2).c_str());
   if (outcome.interrupted) {
     std::fprintf(stderr,
                  "gaitsweep: interrupted after %ld runs; every finished run is saved in %s. Resume with the "
@@ -90,8 +94,12 @@ int execute(const AtlasOptions& o) {
            << " dimensions";
   for (const search::Dimension& d : s.dimensions)
     settings << (&d == &s.dimensions.front() ? ": " : ", ") << d.name;
-  settings << ") on " << s.replicates << " replicates each; speed bands of " << a.band_width
-           << " m/s; per band the " << a.contenders << " cheapest points that kept the fall rate at most "
+  settings << ") on " << s.replicates << " replicates each; speed bands of " << a.band_width << " m/s; "
+           << (a.transfer > 0 ? "each band's cheapest point also moved to the bands up to " +
+                                    std::to_string(a.transfer) +
+                                    " away by scaling both frequencies to their speed (the speed transfer); "
+                              : std::string())
+           << "per band the " << a.contenders << " cheapest points that kept the fall rate at most "
            << a.max_fall_rate << " re-run on " << a.fresh
            << " fresh paired replicates, the cheapest that still kept it and the band measured on "
            << a.holdout << " hold-out replicates the choice never saw (the claim); intervals at "
@@ -103,6 +111,9 @@ int execute(const AtlasOptions& o) {
   reports::write_atlas_outputs(o.out, outcome.atlas, settings.str());
   std::printf("%s\n%s", reports::atlas_bands_table(outcome.atlas).c_str(),
               reports::atlas_switches_text(outcome.atlas).c_str());
+  if (!outcome.atlas.ramps.empty())
+    std::printf("\nthe speed ramp, the atlas's schedule beside each gait's own:\n%s",
+                reports::atlas_ramp_table(outcome.atlas).c_str());
   std::printf(
       "%ld runs simulated in %.0f s, %llu screen runs and %ld cell lines resumed; wrote %s/atlas.md, "
       "report.html, atlas.csv, atlas.json, atlas.png, atlas.svg\n",
@@ -139,6 +150,16 @@ void add_atlas_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-fall-rate", o->settings.max_fall_rate, "the fall-rate constraint of every stage")
       ->capture_default_str();
   cmd->add_option("--confidence", o->settings.confidence, "of the intervals and of \"separated\"")
+      ->capture_default_str();
+  cmd->add_option("--transfer", o->settings.transfer,
+                  "each band's cheapest point also tried in the bands this near, its frequencies scaled to "
+                  "their speed (0: off)")
+      ->capture_default_str();
+  cmd->add_option("--ramp-replicates", o->settings.ramp_replicates,
+                  "replicates of the speed ramp: the atlas's schedule beside each gait's own (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--ramp-seconds", o->settings.ramp_seconds_per_band,
+                  "how long the ramp commands each band [s]")
       ->capture_default_str();
   cmd->add_option("--check-backend", o->settings.check_backend,
                   "re-score every cell that holds in another physics engine (mujoco) on the hold-out's "

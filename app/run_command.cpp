@@ -27,6 +27,7 @@
 #include "engine/scheduler.hpp"
 #include "reports/html_page.hpp"
 #include "reports/replay_page.hpp"
+#include "search/atlas.hpp"
 #include "sim/a1_model.hpp"
 
 namespace gaitsweep::cli {
@@ -122,7 +123,12 @@ engine::Scenario build_scenario(const RunOptions& o) {
     f.field->set(s, engine::checked_value(*f.field, v, flag_name(f.field->key)));
   }
   if (!o.schedule.empty()) {
-    s.schedule = engine::schedule_from_json(engine::schedule_argument(o.schedule), s.params, "--schedule");
+    // atlas:DIR[:GAIT]: a speed command over the atlas's bands, each band's chosen point.
+    const bool atlas = o.schedule.rfind("atlas:", 0) == 0;
+    s.schedule =
+        engine::schedule_from_json(atlas ? search::atlas_schedule_argument(o.schedule.substr(6), s.duration)
+                                         : engine::schedule_argument(o.schedule),
+                                   s.params, "--schedule");
     // A segment's preset replaces the parameters wholesale; what the command line sets holds in every one.
     for (gaits::ScheduleSegment& seg : s.schedule.segments) apply_command_line_params(seg.params, o);
     gaits::validate(s.schedule);
@@ -353,12 +359,15 @@ void add_run_command(CLI::App& app, int& exit_code) {
                   "override a parameter, name=value (repeatable; e.g. g_c=0.05, omega_swing=16pi)");
   cmd->add_option("--params", o->params_file, "JSON file of parameters applied on top of the preset");
   cmd->add_option(
-      "--schedule",
-      o->schedule, "gait transitions on command: a schedule JSON file, or a shipped one (" + [] {
-        std::string n;
-        for (const std::string& s : engine::schedule_names()) n += (n.empty() ? "" : ", ") + s;
-        return n;
-      }() + ")");
+      "--schedule", o->schedule,
+      "gait transitions on command: a schedule JSON file, or a shipped one (" +
+          [] {
+            std::string n;
+            for (const std::string& s : engine::schedule_names()) n += (n.empty() ? "" : ", ") + s;
+            return n;
+          }() +
+          "), or atlas:DIR (a speed ramp over an atlas's bands, each its cheapest gait's point) or "
+          "atlas:DIR:GAIT (the same ramp, that gait's points)");
   cmd->add_option("--replicates", o->replicates,
                   "run N replicates (independent CPG starts, from --replicate on) and print their spread")
       ->check(CLI::Range(1, 100000))

@@ -53,17 +53,21 @@ std::string html_escaped(const std::string& s) {
   return out;
 }
 
-// A Markdown table as an HTML table (the report's tables are ours: "| a | b |" rows, the second the rule).
+// A Markdown table as an HTML table (the report's tables are ours: "| a | b |" rows, the second the rule;
+// no cell holds a bar).
 std::string html_table(const std::string& markdown) {
   std::istringstream in(markdown);
   std::string line, out = "<table>\n";
   for (int row = 0; std::getline(in, line); ++row) {
-    if (row == 1 || line.size() < 2) continue;
+    if (row == 1 || line.size() < 2 || line.front() != '|') continue;
     const std::string cell = row == 0 ? "th" : "td";
     out += "<tr>";
-    std::size_t at = 1;
-    for (std::size_t bar; (bar = line.find(" |", at)) != std::string::npos; at = bar + 2)
-      out += "<" + cell + ">" + html_escaped(line.substr(at + 1, bar - at - 1)) + "</" + cell + ">";
+    for (std::size_t at = 1, bar; (bar = line.find('|', at)) != std::string::npos; at = bar + 1) {
+      std::string text = line.substr(at, bar - at);
+      const std::size_t first = text.find_first_not_of(' '), last = text.find_last_not_of(' ');
+      text = first == std::string::npos ? "" : text.substr(first, last - first + 1);
+      out += "<" + cell + ">" + html_escaped(text) + "</" + cell + ">";
+    }
     out += "</tr>\n";
   }
   return out + "</table>\n";
@@ -121,9 +125,14 @@ std::string atlas_switches_text(const Atlas& a) {
     o << "- " << s.from_gait << " → " << s.to_gait << " between " << num(s.v_below, "%.2f") << " and "
       << num(s.v_above, "%.2f") << " m/s";
     if (s.v_cross) o << " (their claims cross at " << num(*s.v_cross, "%.2f") << " m/s)";
-    o << (s.decided ? "; decided: both bands' cheapest are separated from their runner-up"
-                    : "; undecided: a band's cheapest is not separated from its runner-up")
-      << '\n';
+    if (s.decided)
+      o << "; decided: both bands' cheapest are separated from their runner-up"
+        << (s.engines_agree ? " and both engines rank them cheapest" : "");
+    else if (!s.separated)
+      o << "; undecided: a band's cheapest is not separated from its runner-up";
+    else
+      o << "; undecided: the engines disagree on a band's cheapest";
+    o << '\n';
   }
   if (a.switches.empty()) o << "- none: the cheapest gait does not change between neighbouring bands\n";
   return o.str();
@@ -141,10 +150,55 @@ std::string atlas_check_table(const Atlas& a) {
     if (!c.check) continue;
     o << "| " << c.gait << " | " << speed_range(c.v_lo, c.v_hi) << " | " << num(c.claim->v_mean, "%.3f")
       << ", " << num(c.check->v_mean, "%.3f") << " | " << cot_text(*c.claim, conf) << " | "
-      << (c.check->measured ? cot_text(*c.check, conf) : std::string("—")) << " | " << c.check->falls << "/"
-      << c.check->runs << " | " << (c.engines_agree.value_or(false) ? "yes" : "**no**") << " |\n";
+      << (c.check->measured ? cot_text(*c.check, conf) : std::string("—")) << " | "
+      << (c.check->measured ? num(c.check->cot_mean / c.claim->cot_mean, "%.2f") : std::string("—")) << " | "
+      << c.check->falls << "/" << c.check->runs << " | "
+      << (c.engines_agree.value_or(false) ? "yes" : "**no**") << " |\n";
   }
   return o.str();
+}
+
+std::string atlas_ramp_table(const Atlas& a) {
+  if (a.ramps.empty()) return "";
+  std::ostringstream o;
+  o << "| speed band | commanded [m/s] |";
+  for (const engine::AtlasRamp& r : a.ramps) o << ' ' << r.schedule << ": CoT, falls |";
+  o << "\n| --- | ---: |";
+  for (std::size_t k = 0; k < a.ramps.size(); ++k) o << " ---: |";
+  o << '\n';
+  const auto cell_text = [](const engine::AtlasRampSegment& g) {
+    std::string t = g.estimate.measured
+                        ? num(g.estimate.cot_mean, "%.3f") + " ± " + num(g.estimate.cot_std_error, "%.3f")
+                        : std::string("—");
+    t += ", " + std::to_string(g.estimate.falls) + "/" + std::to_string(g.estimate.runs);
+    if (g.switch_falls) t += " (" + std::to_string(g.switch_falls) + " in the switch)";
+    return t;
+  };
+  std::vector<const engine::AtlasRampSegment*> last(a.ramps.size(), nullptr);
+  for (const engine::AtlasBand& b : a.bands) {
+    const double centre = 0.5 * (b.v_lo + b.v_hi);
+    o << "| " << speed_range(b.v_lo, b.v_hi) << " | " << num(centre, "%.2f") << " |";
+    for (std::size_t k = 0; k < a.ramps.size(); ++k) {
+      // The segment that runs while the command is at the band's centre.
+      const engine::AtlasRampSegment* seg = &a.ramps[k].segments.front();
+      for (const engine::AtlasRampSegment& g : a.ramps[k].segments)
+        if (g.v_command <= centre) seg = &g;
+      const bool same = seg == last[k];
+      last[k] = seg;
+      o << ' ' << (k == 0 ? seg->label + ": " : "") << (same ? "↑ " : "") << cell_text(*seg) << " |";
+    }
+    o << '\n';
+  }
+  o << "| whole ramp | |";
+  for (const engine::AtlasRamp& r : a.ramps) {
+    int switch_falls = 0;
+    for (const engine::AtlasRampSegment& g : r.segments) switch_falls += g.switch_falls;
+    o << " **"
+      << (r.whole.measured ? num(r.whole.cot_mean, "%.3f") + " ± " + num(r.whole.cot_std_error, "%.3f")
+                           : std::string("—"))
+      << "**, " << r.whole.falls << "/" << r.whole.runs << " fell, " << switch_falls << " in a switch |";
+  }
+  return o.str() + '\n';
 }
 
 std::string atlas_csv(const Atlas& a) {
@@ -266,6 +320,16 @@ void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const
     md << "\n## Every cell that holds, re-scored in " << a.settings.check_backend
        << " on the same hold-out replicates\n\n"
        << check;
+  const std::string ramp = atlas_ramp_table(a);
+  if (!ramp.empty())
+    md << "\n## The speed ramp: the atlas's schedule beside each gait's own\n\n"
+       << "A speed command from " << num(a.bands.front().v_lo, "%.2f") << " to "
+       << num(a.bands.back().v_hi, "%.2f") << " m/s, " << num(a.settings.ramp_seconds_per_band, "%.3g")
+       << " s per band (`gaitsweep run --schedule atlas:DIR` runs it; `atlas:DIR:GAIT` a gait's own); per "
+          "band "
+          "the segment the command is in (↑: the segment above goes on), its CoT over the runs that stood "
+          "through it (± s.e.) and the falls in it.\n\n"
+       << ramp;
   md << "\n## Every cell\n\n" << cells.str();
   engine::write_file(dir / "atlas.md", md.str());
   engine::write_file(dir / "atlas.csv", atlas_csv(a));
@@ -289,6 +353,8 @@ void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const
   if (!check.empty())
     html << "<h2>Every cell that holds, re-scored in " << html_escaped(a.settings.check_backend) << "</h2>\n"
          << html_table(check);
+  if (!ramp.empty())
+    html << "<h2>The speed ramp: the atlas's schedule beside each gait's own</h2>\n" << html_table(ramp);
   html << "<h2>Every cell</h2>\n" << html_table(cells.str()) << "</body></html>\n";
   engine::write_file(dir / "report.html", html.str());
 }

@@ -23,6 +23,10 @@ namespace gaitsweep::reports {
 /// With a check backend, every cell that holds: its claim beside the check's speed, CoT and falls, and
 /// whether the engines agree (Markdown); empty without one.
 [[nodiscard]] std::string atlas_check_table(const engine::Atlas& atlas);
+/// The speed ramp (Markdown): per band the segment each schedule (the atlas's, then each gait's own) runs
+/// while the command is at the band's centre, its CoT and falls; the whole ramp's CoT and falls last. Empty
+/// without a ramp.
+[[nodiscard]] std::string atlas_ramp_table(const engine::Atlas& atlas);
 /// Every cell: gait, band, verdict, the chosen point and its coordinates, the claim's runs, falls, speed and
 /// CoT with their standard errors and the CoT's interval, whether it is its band's cheapest, and the check
 /// backend's falls, speed and CoT with whether the engines agree (empty without one).

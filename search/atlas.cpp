@@ -12,8 +12,10 @@
 #include "engine/json_input.hpp"
 #include "engine/records/results_log.hpp"
 #include "engine/records/validation.hpp"
+#include "engine/schedule_json.hpp"
 #include "engine/scheduler.hpp"
 #include "engine/whole_number.hpp"
+#include "gaits/gait_params.hpp"
 #include "search/candidate.hpp"
 #include "search/record_filter.hpp"
 #include "search/sweep.hpp"
@@ -30,7 +32,10 @@ using nlohmann::json;
 
 namespace {
 
-constexpr const char* kStages[] = {"fresh", "holdout", "preset", "check"};
+// The speed ramp's replicates: starts of their own, apart from the fresh and hold-out ones.
+constexpr std::uint64_t kRampReplicates = engine::kFreshReplicates + 250'000;
+
+constexpr const char* kStages[] = {"transfer", "fresh", "holdout", "preset", "check", "ramp"};
 
 std::string number_text(double v) {
   std::ostringstream o;
@@ -78,6 +83,15 @@ void validate(const AtlasSpec& spec) {
   if (!(a.max_fall_rate >= 0.0 && a.max_fall_rate < 1.0))
     throw engine::ConfigError("--max-fall-rate = " + number_text(a.max_fall_rate) +
                               " is out of range; accepted: 0 <= max-fall-rate < 1");
+  if (a.ramp_replicates < 0 || a.ramp_replicates > 100000)
+    throw engine::ConfigError("--ramp-replicates = " + std::to_string(a.ramp_replicates) +
+                              " is out of range; accepted: 0 (none) to 100000");
+  if (!(a.ramp_seconds_per_band >= 0.1 && a.ramp_seconds_per_band <= 600))
+    throw engine::ConfigError("--ramp-seconds = " + number_text(a.ramp_seconds_per_band) +
+                              " is out of range; accepted: 0.1 to 600 [s]");
+  if (a.transfer < 0 || a.transfer > 100)
+    throw engine::ConfigError("--transfer = " + std::to_string(a.transfer) +
+                              " is out of range; accepted: 0 (off) to 100 bands");
   if (!(a.confidence > 0.0 && a.confidence < 1.0))
     throw engine::ConfigError("--confidence = " + number_text(a.confidence) +
                               " is out of range; accepted: 0 < confidence < 1");
@@ -128,6 +142,39 @@ std::vector<AtlasCell> screen_cells(const std::string& gait, const std::vector<A
     cells.push_back(std::move(c));
   }
   return cells;
+}
+
+std::vector<AtlasPoint> transferred_points(const SearchSpec& space, const std::vector<AtlasPoint>& screened,
+                                           const AtlasSettings& settings) {
+  std::optional<std::size_t> swing, stance;
+  for (std::size_t i = 0; i < space.dimensions.size(); ++i) {
+    const Dimension& d = space.dimensions[i];
+    if (d.discrete() || d.scenario_field) continue;
+    if (d.name == "omega_swing") swing = i;
+    if (d.name == "omega_stance") stance = i;
+  }
+  if (settings.transfer == 0 || !swing || !stance) return {};
+  AtlasSettings one = settings;
+  one.contenders = 1;
+  const std::vector<AtlasCell> donors = screen_cells("", screened, one);
+  std::vector<AtlasPoint> out;
+  for (const AtlasCell& d : donors) {
+    const AtlasPoint& donor = d.contenders.front();
+    for (int t = std::max(0, d.band - settings.transfer); t <= d.band + settings.transfer; ++t) {
+      if (t == d.band) continue;
+      const double ratio = (t + 0.5) * settings.band_width / std::max(donor.screen.v_mean, 1e-3);
+      AtlasPoint p;
+      p.candidate = kTransferIds + (static_cast<std::uint64_t>(t) << 20) + donor.candidate;
+      p.from = donor.candidate;
+      p.point = donor.point;
+      for (const std::size_t i : {*swing, *stance}) {
+        const Dimension& dim = space.dimensions[i];
+        p.point[i].second = std::clamp(donor.point[i].second * ratio, dim.min, dim.max);
+      }
+      out.push_back(std::move(p));
+    }
+  }
+  return out;
 }
 
 void choose(AtlasCell& cell, const AtlasSettings& settings) {
@@ -181,10 +228,12 @@ std::vector<engine::AtlasBand> compare_bands(const std::vector<AtlasCell>& cells
       b.separated = *b.difference - z * *b.difference_std_error > 0.0;
     }
     if (!settings.check_backend.empty()) {
-      // The check backend's own ranking of the gaits whose check kept the constraint and the band.
+      // The check backend's own ranking of the same points, among those whose check kept the fall-rate
+      // constraint: two engines differ in the speed a point reaches as in its CoT, so the band is the
+      // first engine's; what must agree is which gait's point is cheapest.
       const AtlasCell* cheapest = nullptr;
       for (const AtlasCell* c : in) {
-        const bool held = c->check && keeps_falls(*c->check, settings) && in_band(c->check->v_mean, *c);
+        const bool held = c->check && keeps_falls(*c->check, settings);
         if (held && (!cheapest || c->check->cot_mean < cheapest->check->cot_mean)) cheapest = c;
       }
       if (cheapest) b.check_cheapest = cheapest->gait;
@@ -233,8 +282,11 @@ std::string line_key(const std::string& stage, const std::string& gait, std::uin
 
 json to_json(const AtlasLine& line) {
   json samples = json::array();
-  for (const AtlasSample& s : line.samples)
-    samples.push_back(json::array({s.fell, s.v_forward, s.cot ? json(*s.cot) : json()}));
+  for (const AtlasSample& s : line.samples) {
+    json sample = json::array({s.fell, s.v_forward, s.cot ? json(*s.cot) : json()});
+    if (line.stage == "ramp") sample.push_back(s.fell_in_switch);
+    samples.push_back(std::move(sample));
+  }
   return {{"stage", line.stage}, {"gait", line.gait}, {"candidate", line.candidate}, {"samples", samples}};
 }
 
@@ -256,29 +308,40 @@ std::optional<AtlasLine> line_from_json(const json& j, const AtlasSpec& spec, st
   const json stage = j.value("stage", json());
   if (!stage.is_string() || std::none_of(std::begin(kStages), std::end(kStages),
                                          [&](const char* s) { return stage.get<std::string>() == s; }))
-    return bad("stage", "fresh, holdout, preset, check");
+    return bad("stage", "transfer, fresh, holdout, preset, check, ramp");
   line.stage = stage.get<std::string>();
   const json gait = j.value("gait", json());
-  if (!gait.is_string() || std::find(spec.screen.gaits.begin(), spec.screen.gaits.end(),
-                                     gait.get<std::string>()) == spec.screen.gaits.end())
-    return bad("gait", "one of this atlas's gaits");
+  const bool ramp = line.stage == "ramp";
+  if (!gait.is_string() || ((!ramp || gait.get<std::string>() != "atlas") &&
+                            std::find(spec.screen.gaits.begin(), spec.screen.gaits.end(),
+                                      gait.get<std::string>()) == spec.screen.gaits.end()))
+    return bad("gait", ramp ? "atlas or one of this atlas's gaits" : "one of this atlas's gaits");
   line.gait = gait.get<std::string>();
   const std::optional<std::uint64_t> candidate = engine::exact_count(j.value("candidate", json()));
   if (!candidate) return bad("candidate", "a whole number >= 0");
   line.candidate = *candidate;
   const json samples = j.value("samples", json());
-  const int expected = line.stage == "fresh" ? spec.settings.fresh : spec.settings.holdout;
-  if (!samples.is_array() || samples.size() != static_cast<std::size_t>(expected))
-    return bad("samples", "an array of this stage's " + std::to_string(expected) + " runs");
+  const int expected = line.stage == "fresh"      ? spec.settings.fresh
+                       : line.stage == "transfer" ? static_cast<int>(spec.screen.replicates)
+                                                  : spec.settings.holdout;
+  if (!samples.is_array() || (ramp ? samples.empty() : samples.size() != static_cast<std::size_t>(expected)))
+    return bad("samples", ramp ? std::string("an array of the schedule's segments")
+                               : "an array of this stage's " + std::to_string(expected) + " runs");
   for (const json& s : samples) {
-    const bool ok = s.is_array() && s.size() == 3 && s[0].is_boolean() && s[1].is_number() &&
-                    std::isfinite(s[1].get<double>()) && std::abs(s[1].get<double>()) <= 100 &&
+    const std::size_t fields = ramp ? 4 : 3;
+    const bool ok = s.is_array() && s.size() == fields && (!ramp || s[3].is_boolean()) && s[0].is_boolean() &&
+                    s[1].is_number() && std::isfinite(s[1].get<double>()) &&
+                    std::abs(s[1].get<double>()) <= 100 &&
                     (s[2].is_null() ||
                      (s[2].is_number() && std::isfinite(s[2].get<double>()) && s[2].get<double>() >= 0));
     if (!ok)
-      return bad("samples", "[fell, v_forward (|v| <= 100 m/s), cot (null or a finite CoT >= 0)] per run");
+      return bad("samples",
+                 ramp ? "[fell, v_forward (|v| <= 100 m/s), cot (null or a finite CoT >= 0), "
+                        "fell_in_switch] per segment"
+                      : "[fell, v_forward (|v| <= 100 m/s), cot (null or a finite CoT >= 0)] per run");
     line.samples.push_back({s[0].get<bool>(), s[1].get<double>(),
-                            s[2].is_null() ? std::nullopt : std::optional(s[2].get<double>())});
+                            s[2].is_null() ? std::nullopt : std::optional(s[2].get<double>()),
+                            ramp && s[3].get<bool>()});
   }
   return line;
 }
@@ -306,6 +369,61 @@ ResumedAtlasLines resumed_atlas_lines(std::string_view text, const AtlasSpec& sp
   return out;
 }
 
+json atlas_schedule(const engine::Atlas& atlas, const std::string& gait, double duration) {
+  if (atlas.bands.empty()) throw engine::ConfigError("the atlas has no band that holds: nothing to schedule");
+  std::vector<const AtlasCell*> steps;
+  for (const engine::AtlasBand& b : atlas.bands) {
+    const std::string& wanted = gait.empty() ? b.gaits.front() : gait;
+    for (const AtlasCell& c : atlas.cells)
+      if (c.gait == wanted && c.band == b.band && c.verdict == AtlasCell::Verdict::holds) steps.push_back(&c);
+  }
+  if (steps.empty()) {
+    std::string known;
+    for (const AtlasCell& c : atlas.cells)
+      if (c.verdict == AtlasCell::Verdict::holds && known.find(c.gait) == std::string::npos)
+        known += (known.empty() ? "" : ", ") + c.gait;
+    throw engine::ConfigError("atlas schedule: " + gait + " has no cell that holds; accepted: " + known);
+  }
+  const double w = atlas.settings.band_width;
+  json gaits = json::array();
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    const AtlasCell& c = *steps[k];
+    json params = json::object();
+    for (const auto& [name, value] : c.contenders[*c.chosen].point)
+      if (gaits::find_field(gaits::param_table(), name)) params[name] = value;
+    std::ostringstream label;
+    label << c.gait << " " << c.v_lo << "-" << c.v_hi << " m/s";
+    json step = {{"preset", c.gait}, {"params", params}, {"label", label.str()}};
+    if (k + 1 < steps.size()) step["up_to"] = steps[k + 1]->v_lo;
+    gaits.push_back(step);
+  }
+  // From the slowest band's lower edge to the fastest's upper one: each band is commanded for the same time,
+  // and a switch blends over at most 0.5 s and at most 40 % of it.
+  const double v_first = atlas.bands.front().v_lo, v_last = atlas.bands.back().v_hi;
+  const double per_band = duration * w / (v_last - v_first);
+  return {{"blend", std::min(0.5, 0.4 * per_band)},
+          {"speed", json::array({{{"t", 0.0}, {"v", v_first}}, {{"t", duration}, {"v", v_last}}})},
+          {"gaits", gaits}};
+}
+
+json atlas_schedule_argument(const std::string& argument, double duration) {
+  // DIR, or DIR:GAIT where GAIT is one of the atlas's gaits.
+  std::filesystem::path dir = argument;
+  std::string gait;
+  const auto read = [](const std::filesystem::path& d) {
+    const std::filesystem::path file = d / "atlas.json";
+    engine::require_input_file(file.string(), "--schedule atlas:");
+    return engine::atlas_from_json(
+        engine::parse_json_input(engine::read_file(file, "atlas.json"), file.string()), file.string());
+  };
+  const std::size_t colon = argument.rfind(':');
+  if (!std::filesystem::exists(dir / "atlas.json") && colon != std::string::npos) {
+    dir = argument.substr(0, colon);
+    gait = argument.substr(colon + 1);
+  }
+  return atlas_schedule(read(dir), gait, duration);
+}
+
 namespace {
 
 AtlasSample sample_of(const engine::RunResult& r) {
@@ -315,10 +433,31 @@ AtlasSample sample_of(const engine::RunResult& r) {
 // One line's worth of runs: a contender's fresh replicates, the chosen point's hold-out, a preset's runs.
 struct Job {
   std::string stage;
-  std::size_t gait = 0;
+  std::string gait;  ///< a gait of the atlas; a ramp's schedule ("atlas" or a gait)
   std::uint64_t candidate = 0;
   std::vector<engine::Scenario> scenarios;
+  /// A ramp's one run: a sample per segment of its schedule and one of the whole run (this many) instead of
+  /// one per run.
+  std::size_t segments = 0;
 };
+
+// A schedule's run, segment by segment: whether the fall came in it, its speed and CoT, and whether in a
+// switch (a segment the run never reached, as it fell before, counts as fallen); then the whole run.
+std::vector<AtlasSample> segment_samples(const engine::RunResult& r, std::size_t segments) {
+  std::vector<AtlasSample> out;
+  bool fallen = false;
+  for (std::size_t k = 0; k < segments; ++k) {
+    if (k < r.segments.size() && !fallen) {
+      const engine::SegmentResult& g = r.segments[k];
+      fallen = g.fell;
+      out.push_back({g.fell, g.v_forward, g.cot, g.fell_in_switch});
+    } else {
+      out.push_back({true, 0.0, std::nullopt, false});
+    }
+  }
+  out.push_back(sample_of(r));  // and the whole run
+  return out;
+}
 
 // The screen's points per gait, from its log (every record the screen's filter accepts, in index order).
 std::vector<std::vector<AtlasPoint>> screened_points(const SearchSpec& spec,
@@ -382,7 +521,8 @@ class JobRunner {
     std::vector<std::size_t> to_run;
     for (std::size_t i = 0; i < jobs.size(); ++i) {
       const auto it = done_.find(key(jobs[i]));
-      if (it != done_.end()) {
+      const std::size_t expected = jobs[i].segments ? jobs[i].segments : jobs[i].scenarios.size();
+      if (it != done_.end() && it->second.samples.size() == expected) {
         got[i] = it->second.samples;
         ++outcome_.lines_resumed;
       } else {
@@ -405,8 +545,11 @@ class JobRunner {
       std::size_t r = 0;
       for (std::size_t k = from; k < to; ++k) {
         const Job& job = jobs[to_run[k]];
-        AtlasLine line{job.stage, spec_.screen.gaits[job.gait], job.candidate, {}};
-        for (std::size_t n = 0; n < job.scenarios.size(); ++n) line.samples.push_back(sample_of(runs[r++]));
+        AtlasLine line{job.stage, job.gait, job.candidate, {}};
+        if (job.segments)
+          line.samples = segment_samples(runs[r++], job.segments - 1);
+        else
+          for (std::size_t n = 0; n < job.scenarios.size(); ++n) line.samples.push_back(sample_of(runs[r++]));
         lines.push_back(to_json(line).dump());
         got[to_run[k]] = line.samples;
         done_.insert_or_assign(key(job), std::move(line));
@@ -420,7 +563,7 @@ class JobRunner {
   }
 
  private:
-  std::string key(const Job& j) const { return line_key(j.stage, spec_.screen.gaits[j.gait], j.candidate); }
+  static std::string key(const Job& j) { return line_key(j.stage, j.gait, j.candidate); }
 
   const AtlasSpec& spec_;
   const sim::A1Model& model_;
@@ -430,6 +573,68 @@ class JobRunner {
   AtlasOutcome& outcome_;
   const std::atomic<bool>* stop_;
 };
+
+// A schedule of the speed ramp: its name ("atlas" or a gait) and the scenario that runs it.
+struct AtlasRampSchedule {
+  std::string name;
+  engine::Scenario scenario;
+};
+
+// The atlas's schedule and each gait's own that can run (a gait without a cell that holds has none; a
+// schedule that mixes trackers cannot run, and is named in `skipped` with why).
+std::vector<AtlasRampSchedule> ramp_schedules(const AtlasSpec& spec, const engine::Atlas& atlas,
+                                              std::vector<std::string>& skipped) {
+  const AtlasSettings& a = spec.settings;
+  const double duration =
+      a.ramp_seconds_per_band * (atlas.bands.back().v_hi - atlas.bands.front().v_lo) / a.band_width;
+  std::vector<AtlasRampSchedule> out;
+  std::vector<std::string> names = {"atlas"};
+  for (const std::string& g : spec.screen.gaits)
+    if (std::any_of(atlas.cells.begin(), atlas.cells.end(), [&](const AtlasCell& c) {
+          return c.gait == g && c.verdict == AtlasCell::Verdict::holds;
+        }))
+      names.push_back(g);
+  for (const std::string& name : names) {
+    engine::Scenario s = base_scenario(spec.screen, 0);
+    s.duration = duration;
+    try {
+      s.schedule = engine::schedule_from_json(atlas_schedule(atlas, name == "atlas" ? "" : name, duration),
+                                              s.params, "the ramp's schedule");
+      gaits::validate(s.schedule);
+    } catch (const std::invalid_argument& e) {
+      skipped.push_back(name + ": " + e.what());
+      continue;
+    }
+    s.params = s.schedule.segments[0].params;
+    out.push_back({name, s});
+  }
+  return out;
+}
+
+// A ramp's segments over its runs.
+engine::AtlasRamp ramp_of(const AtlasRampSchedule& r, const std::vector<std::vector<AtlasSample>>& runs) {
+  engine::AtlasRamp ramp;
+  ramp.schedule = r.name;
+  const std::vector<gaits::ScheduleSegment>& segs = r.scenario.schedule.segments;
+  std::vector<AtlasSample> whole;
+  for (std::size_t k = 0; k < segs.size(); ++k) {
+    engine::AtlasRampSegment g;
+    g.label = segs[k].label;
+    g.t_start = segs[k].t_start;
+    g.t_end = k + 1 < segs.size() ? segs[k + 1].t_start : r.scenario.duration;
+    g.v_command = segs[k].v_command.value_or(0.0);
+    std::vector<AtlasSample> in;
+    for (const std::vector<AtlasSample>& run : runs) {
+      in.push_back(run[k]);
+      g.switch_falls += run[k].fell_in_switch ? 1 : 0;
+    }
+    g.estimate = engine::estimate_of(in);
+    ramp.segments.push_back(std::move(g));
+  }
+  for (const std::vector<AtlasSample>& run : runs) whole.push_back(run.back());
+  ramp.whole = engine::estimate_of(whole);
+  return ramp;
+}
 
 std::size_t gait_index(const SearchSpec& spec, const std::string& gait) {
   return static_cast<std::size_t>(std::find(spec.gaits.begin(), spec.gaits.end(), gait) - spec.gaits.begin());
@@ -478,8 +683,7 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
     return outcome;
   }
   // (Lines of the log the screen did not count were named by the sweep; they are not counted here either.)
-  const std::vector<std::vector<AtlasPoint>> points =
-      screened_points(spec.screen, sweep.out_dir / "results.jsonl");
+  std::vector<std::vector<AtlasPoint>> points = screened_points(spec.screen, sweep.out_dir / "results.jsonl");
 
   // 2. What an earlier invocation finished of the cells' stages.
   const std::filesystem::path cells_file = dir / "cells.jsonl";
@@ -495,17 +699,39 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
   JobRunner runner(spec, model, scheduler, log, done, outcome, stop);
   const AtlasSettings& settings = spec.settings;
 
+  // 2b. The speed transfer: each band's cheapest point moved to its neighbouring bands by its frequencies,
+  // on the screen's replicates; what it finds joins the screened points.
+  std::vector<Job> jobs;
+  std::vector<std::vector<AtlasPoint>> moved(spec.screen.gaits.size());
+  for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
+    moved[g] = transferred_points(spec.screen, points[g], settings);
+    for (const AtlasPoint& p : moved[g])
+      jobs.push_back({"transfer", spec.screen.gaits[g], p.candidate,
+                      point_scenarios(spec.screen, g, p, 0, static_cast<int>(spec.screen.replicates))});
+  }
+  const auto transfer = runner.run(jobs);
+  if (!transfer) {
+    outcome.interrupted = true;
+    return outcome;
+  }
+  std::size_t j = 0;
+  for (std::size_t g = 0; g < moved.size(); ++g)
+    for (AtlasPoint& p : moved[g]) {
+      p.screen = engine::estimate_of((*transfer)[j++]);
+      points[g].push_back(std::move(p));
+    }
+
   std::vector<AtlasCell>& cells = outcome.atlas.cells;
   for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
     std::vector<AtlasCell> gait_cells = screen_cells(spec.screen.gaits[g], points[g], settings);
     cells.insert(cells.end(), gait_cells.begin(), gait_cells.end());
   }
   // 3. Every contender on fresh paired replicates; each cell chooses.
-  std::vector<Job> jobs;
+  jobs.clear();
   for (const AtlasCell& c : cells)
     for (const AtlasPoint& p : c.contenders) {
       const std::size_t g = gait_index(spec.screen, c.gait);
-      jobs.push_back({"fresh", g, p.candidate,
+      jobs.push_back({"fresh", c.gait, p.candidate,
                       point_scenarios(spec.screen, g, p, engine::kFreshReplicates, settings.fresh)});
     }
   const auto fresh = runner.run(jobs);
@@ -513,7 +739,7 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
     outcome.interrupted = true;
     return outcome;
   }
-  std::size_t j = 0;
+  j = 0;
   for (AtlasCell& c : cells) {
     for (AtlasPoint& p : c.contenders) p.fresh = engine::estimate_of((*fresh)[j++]);
     choose(c, settings);
@@ -523,12 +749,12 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
   for (const AtlasCell& c : cells)
     if (c.chosen) {
       const std::size_t g = gait_index(spec.screen, c.gait);
-      jobs.push_back({"holdout", g, c.contenders[*c.chosen].candidate,
+      jobs.push_back({"holdout", c.gait, c.contenders[*c.chosen].candidate,
                       point_scenarios(spec.screen, g, c.contenders[*c.chosen], engine::kHoldoutReplicates,
                                       settings.holdout)});
     }
   for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
-    Job preset{"preset", g, 0, {}};
+    Job preset{"preset", spec.screen.gaits[g], 0, {}};
     for (int k = 0; k < settings.holdout; ++k) {
       engine::Scenario s = base_scenario(spec.screen, g);
       s.replicate = engine::kHoldoutReplicates + static_cast<std::uint64_t>(k);
@@ -553,7 +779,7 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
     for (const AtlasCell& c : cells)
       if (c.verdict == AtlasCell::Verdict::holds) {
         const std::size_t g = gait_index(spec.screen, c.gait);
-        Job check{"check", g, c.contenders[*c.chosen].candidate,
+        Job check{"check", c.gait, c.contenders[*c.chosen].candidate,
                   point_scenarios(spec.screen, g, c.contenders[*c.chosen], engine::kHoldoutReplicates,
                                   settings.holdout)};
         for (engine::Scenario& s : check.scenarios) s.backend = other;
@@ -572,6 +798,29 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
   // 6. Across gaits.
   outcome.atlas.bands = compare_bands(cells, settings);
   outcome.atlas.switches = gait_switches(outcome.atlas.bands, cells, settings);
+  // 7. The speed ramp: the atlas's schedule and each gait's own, on the same replicates.
+  if (settings.ramp_replicates > 0 && !outcome.atlas.bands.empty()) {
+    const std::vector<AtlasRampSchedule> schedules =
+        ramp_schedules(spec, outcome.atlas, outcome.skipped_ramps);
+    jobs.clear();
+    for (const AtlasRampSchedule& r : schedules)
+      for (int k = 0; k < settings.ramp_replicates; ++k) {
+        engine::Scenario s = r.scenario;
+        s.replicate = kRampReplicates + static_cast<std::uint64_t>(k);
+        jobs.push_back({"ramp", r.name, static_cast<std::uint64_t>(k), {s}, s.schedule.segments.size() + 1});
+      }
+    const auto ramps = runner.run(jobs);
+    if (!ramps) {
+      outcome.interrupted = true;
+      return outcome;
+    }
+    j = 0;
+    for (const AtlasRampSchedule& r : schedules) {
+      std::vector<std::vector<AtlasSample>> runs;
+      for (int k = 0; k < settings.ramp_replicates; ++k) runs.push_back((*ramps)[j++]);
+      outcome.atlas.ramps.push_back(ramp_of(r, runs));
+    }
+  }
   return outcome;
 }
 

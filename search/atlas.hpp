@@ -43,6 +43,15 @@ void validate(const AtlasSpec& spec);
 [[nodiscard]] std::vector<engine::AtlasCell> screen_cells(const std::string& gait,
                                                           const std::vector<engine::AtlasPoint>& points,
                                                           const engine::AtlasSettings& settings);
+/// The speed transfer (AtlasSettings::transfer): per donor (each band's cheapest screened point of the
+/// gait, as screen_cells ranks them) and target band within `transfer` bands of the donor's, the donor with
+/// omega_swing and omega_stance scaled by the target's centre over the donor's mean speed, clamped to their
+/// ranges. Its candidate id is kTransferIds + (target band) x 2^20 + the donor's id. Empty when the space
+/// lacks either frequency as a continuous dimension, or transfer is 0.
+inline constexpr std::uint64_t kTransferIds = 1ull << 50;
+[[nodiscard]] std::vector<engine::AtlasPoint> transferred_points(
+    const SearchSpec& space, const std::vector<engine::AtlasPoint>& screened,
+    const engine::AtlasSettings& settings);
 /// Sets the cell's choice once every contender has its fresh estimate: the least fresh CoT among those whose
 /// fresh fall rate keeps the constraint and whose fresh mean speed lies in the band (none: none_held).
 void choose(engine::AtlasCell& cell, const engine::AtlasSettings& settings);
@@ -55,7 +64,8 @@ void judge_check(engine::AtlasCell& cell, const engine::AtlasEstimate& check,
                  const engine::AtlasSettings& settings);
 /// Per band, the gaits whose cell holds, cheapest claim first, and whether the cheapest is separated from
 /// the runner-up at settings.confidence (normal interval of the unpaired difference); with a check backend,
-/// whether it ranks the same gait cheapest.
+/// whether it ranks the same gait's point cheapest among the band's points whose check kept the fall-rate
+/// constraint (wherever the other engine's speed took them).
 [[nodiscard]] std::vector<engine::AtlasBand> compare_bands(const std::vector<engine::AtlasCell>& cells,
                                                            const engine::AtlasSettings& settings);
 /// Where the cheapest gait changes between neighbouring bands (bands with no cell between them break the
@@ -64,8 +74,8 @@ void judge_check(engine::AtlasCell& cell, const engine::AtlasEstimate& check,
                                                              const std::vector<engine::AtlasCell>& cells,
                                                              const engine::AtlasSettings& settings);
 
-/// A cells.jsonl line: which stage ran (fresh, holdout, preset, check), for which gait and point, and every
-/// run's sample. Checked against the spec field by field on resume.
+/// A cells.jsonl line: which stage ran (transfer, fresh, holdout, preset, check), for which gait and point,
+/// and every run's sample. Checked against the spec field by field on resume.
 struct AtlasLine {
   std::string stage;
   std::string gait;
@@ -84,13 +94,26 @@ struct ResumedAtlasLines {
 [[nodiscard]] std::string line_key(const std::string& stage, const std::string& gait,
                                    std::uint64_t candidate);
 
+/// A gait schedule from an atlas (engine/schedule_json.hpp's speed form): a speed command ramping from the
+/// atlas's slowest band's lower edge to its fastest's upper edge over `duration` (blends of at most 0.5 s and
+/// 40 % of a band's time), and per band the point its cell chose; of
+/// the band's cheapest gait, or with `gait` of that gait's own cells (the same ramp, the gait alone).
+/// Only the points' gait parameters are set (a dimension of a scenario field is not a schedule's). Throws
+/// ConfigError naming the gait when it has no cell that holds, or the atlas when no band holds.
+[[nodiscard]] nlohmann::json atlas_schedule(const engine::Atlas& atlas, const std::string& gait,
+                                            double duration);
+/// `--schedule atlas:DIR` (the cheapest gait per band) or `atlas:DIR:GAIT` (one gait's cells): DIR/atlas.json
+/// read and turned into atlas_schedule's JSON.
+[[nodiscard]] nlohmann::json atlas_schedule_argument(const std::string& argument, double duration);
+
 struct AtlasOutcome {
   engine::Atlas atlas;
   bool interrupted = false;
   long runs_simulated = 0;  ///< this invocation, screen included
   long lines_resumed = 0;   ///< of cells.jsonl
   std::uint64_t screen_resumed = 0;
-  std::vector<std::string> rejected;  ///< lines of either log not counted, "FILE:LINE: why"
+  std::vector<std::string> rejected;       ///< lines of either log not counted, "FILE:LINE: why"
+  std::vector<std::string> skipped_ramps;  ///< "SCHEDULE: why" for ramp schedules that cannot run
 };
 
 /// Runs (or resumes) the atlas in `dir` (created; locked while it runs), on `threads` threads (0: every

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,7 @@ struct AtlasSample {
   bool fell = false;
   double v_forward = 0.0;
   std::optional<double> cot;
+  bool fell_in_switch = false;  ///< a schedule's segment: the fall came within its blend or the second after
 };
 
 /// Runs of one point, summarised. Speed and CoT are over the runs that did not fall and have a CoT.
@@ -42,6 +44,15 @@ struct AtlasSettings {
   int holdout = 24;             ///< replicates the chosen point's claim is measured on, unseen by the choice
   double max_fall_rate = 0.05;  ///< the constraint on every stage's fall rate
   double confidence = 0.95;     ///< of the intervals and of "separated"
+  /// The speed transfer: each band's cheapest screened point also donates, to each band within `transfer`
+  /// bands of its own, the point with both frequencies scaled by that band's centre over its speed
+  /// (frequency is the speed knob), run on the screen's replicates; 0 turns it off.
+  int transfer = 2;
+  /// The speed ramp: the schedule built from the atlas (each band's cheapest gait's point) and each gait's
+  /// own (its points, the same ramp) run on this many replicates, each band commanded for
+  /// `ramp_seconds_per_band`; 0 turns it off.
+  int ramp_replicates = 8;
+  double ramp_seconds_per_band = 1.0;
   /// Another physics backend ("mujoco") that re-scores every cell that holds on the hold-out's replicates;
   /// empty for none.
   std::string check_backend;
@@ -53,6 +64,7 @@ struct AtlasPoint {
   std::vector<std::pair<std::string, double>> point;  ///< coordinates by dimension, in the space's order
   AtlasEstimate screen;
   std::optional<AtlasEstimate> fresh;  ///< once re-run on fresh replicates
+  std::optional<std::uint64_t> from;   ///< a transferred point's donor (a screened point's candidate id)
 };
 
 /// A gait's cell: one speed band [v_lo, v_hi).
@@ -87,8 +99,9 @@ struct AtlasBand {
   std::optional<double> difference;  ///< runner-up's CoT minus the cheapest's
   std::optional<double> difference_std_error;
   bool separated = false;  ///< the difference's interval at the atlas's confidence excludes 0
-  /// With a check backend: whether it ranks the same gait cheapest among this band's gaits whose check
-  /// kept the constraint and the band (false too when the cheapest's own check did not).
+  /// With a check backend: whether it ranks the same gait's point cheapest among this band's points whose
+  /// check kept the fall-rate constraint, wherever its speed took them (false too when the cheapest's own
+  /// check did not keep it).
   std::optional<bool> engines_agree;
   std::optional<std::string> check_cheapest;  ///< the check backend's cheapest gait of the band
 };
@@ -100,8 +113,9 @@ struct AtlasSwitch {
   /// Where the two gaits' claims cross, interpolated linearly between the bands, when both gaits hold in
   /// both [m/s].
   std::optional<double> v_cross;
-  bool decided = false;  ///< both bands' cheapest are separated from their runner-up (and, with a check
-                         ///< backend, both engines agree on both)
+  bool separated = false;             ///< both bands' cheapest are separated from their runner-up
+  std::optional<bool> engines_agree;  ///< with a check backend: both agree on both bands' cheapest
+  bool decided = false;               ///< separated, and the engines agree where checked
 };
 
 /// A gait's preset as the atlas measured it (the hand-tuned point, for comparison).
@@ -110,17 +124,36 @@ struct AtlasPreset {
   AtlasEstimate estimate;
 };
 
+/// One schedule on the speed ramp, per segment over the replicates: the segments' labels and commanded
+/// speeds, and what the runs that reached each segment measured there.
+struct AtlasRampSegment {
+  std::string label;
+  double t_start = 0.0, t_end = 0.0;  ///< [s]
+  double v_command = 0.0;             ///< [m/s]
+  AtlasEstimate estimate;             ///< speed and CoT of the runs standing through it; its falls
+  int switch_falls = 0;               ///< of the falls, those within the switch into it
+};
+struct AtlasRamp {
+  std::string schedule;  ///< "atlas" (the cheapest gait per band) or the gait whose own points it runs
+  std::vector<AtlasRampSegment> segments;
+  AtlasEstimate whole;  ///< over the whole ramp
+};
+
 struct Atlas {
   AtlasSettings settings;
   std::vector<AtlasCell> cells;  ///< gait-major, bands ascending
   std::vector<AtlasPreset> presets;
   std::vector<AtlasBand> bands;  ///< ascending, every band with a cell that holds
   std::vector<AtlasSwitch> switches;
+  std::vector<AtlasRamp> ramps;  ///< "atlas" first, then the gaits'
 };
 
 [[nodiscard]] nlohmann::json to_json(const AtlasEstimate& e);
 [[nodiscard]] nlohmann::json to_json(const AtlasSettings& s);
 [[nodiscard]] nlohmann::json to_json(const Atlas& a);
+
+/// atlas.json read back (to_json's inverse). Throws ConfigError naming `where`, the field and its value.
+[[nodiscard]] Atlas atlas_from_json(const nlohmann::json& j, std::string_view where);
 
 /// The two-sided normal quantile of a confidence (1.96 at 0.95).
 [[nodiscard]] double normal_quantile(double confidence);

@@ -41,7 +41,7 @@ engine::Atlas two_bands() {
   engine::AtlasBand b3{3, 0.3, 0.4, {"walk", "trot"}, 0.1, 0.02 * std::sqrt(2.0), true, {}, {}};
   engine::AtlasBand b4{4, 0.4, 0.5, {"trot", "walk"}, 0.05, 0.05 * std::sqrt(2.0), false, {}, {}};
   a.bands = {b3, b4};
-  a.switches = {{"walk", "trot", 0.35, 0.45, 0.41, false}};
+  a.switches = {{"walk", "trot", 0.35, 0.45, 0.41, false, {}, false}};
   engine::AtlasEstimate preset;
   preset.runs = 24;
   preset.measured = 24;
@@ -93,7 +93,7 @@ TEST(AtlasReport, TheCheckTableSetsEachClaimBesideTheOtherEnginesAndTheBandsSayW
   a.bands[1].engines_agree = true;
   const std::string t = atlas_check_table(a);
   EXPECT_NE(t.find("| walk | 0.30–0.40 m/s | 0.350, 0.350 | 1.000 ± 0.020 [0.961, 1.039] | 1.300 ± 0.020 "
-                   "[1.261, 1.339] | 0/24 | **no** |"),
+                   "[1.261, 1.339] | 1.30 | 0/24 | **no** |"),
             std::string::npos)
       << t;
   const std::string bands = atlas_bands_table(a);

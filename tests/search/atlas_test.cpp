@@ -212,9 +212,23 @@ TEST(Atlas, ASmallAtlasKeepsItsConstraintsAndResumesToTheSameFiles) {
     }
   }
 
+  // The speed ramp: the atlas's schedule first, then each gait's own; the atlas's runs each band's cheapest.
+  ASSERT_GE(a.ramps.size(), 2u);
+  EXPECT_EQ(a.ramps[0].schedule, "atlas");
+  ASSERT_EQ(a.ramps[0].segments.size(), a.bands.size());
+  for (std::size_t k = 0; k < a.bands.size(); ++k) {
+    EXPECT_EQ(a.ramps[0].segments[k].label.rfind(a.bands[k].gaits.front() + " ", 0), 0u)
+        << a.ramps[0].segments[k].label;
+    EXPECT_EQ(a.ramps[0].segments[k].estimate.runs, 8);  // the default ramp replicates
+  }
+  EXPECT_EQ(a.ramps[0].whole.runs, 8);
+  // atlas.json reads back to the same atlas.
+  EXPECT_EQ(engine::to_json(engine::atlas_from_json(engine::to_json(a), "atlas.json")), engine::to_json(a));
+
   // Run again: nothing runs, the same atlas.
   const AtlasOutcome again = run_atlas(spec, model(), 2, whole);
   EXPECT_EQ(again.runs_simulated, 0);
+  EXPECT_TRUE(again.rejected.empty()) << again.rejected.front();
   EXPECT_EQ(engine::to_json(again.atlas), engine::to_json(a));
 
   // Logs cut short, each with a torn last line, as a kill -9 leaves them: the rest runs, the files are the
@@ -276,6 +290,15 @@ TEST(AtlasCells, EnginesAgreeWhereTheCheckKeepsTheConstraintTheBandAndTheCotWith
   judge_check(cells[0], estimate(24, 0, 0.35, 1.01, 0.02), s);
   bands = compare_bands(cells, s);
   EXPECT_TRUE(*bands[0].engines_agree);
+  // The other engine's speed may leave the band: the same points are ranked wherever it took them ...
+  judge_check(cells[0], estimate(24, 0, 0.45, 1.01, 0.02), s);
+  EXPECT_FALSE(*cells[0].engines_agree);  // the cell's own values differ
+  EXPECT_TRUE(*compare_bands(cells, s)[0].engines_agree);
+  // ... but a point that falls there too often is out of the ranking.
+  judge_check(cells[0], estimate(24, 3, 0.35, 1.01, 0.02), s);
+  bands = compare_bands(cells, s);
+  EXPECT_FALSE(*bands[0].engines_agree);
+  EXPECT_EQ(*bands[0].check_cheapest, "trot");
 }
 
 TEST(Atlas, TheCheckBackendReScoresEveryCellThatHolds) {
@@ -304,6 +327,33 @@ TEST(Atlas, TheCheckBackendReScoresEveryCellThatHolds) {
   EXPECT_EQ(lines, checked);
 }
 
+TEST(AtlasSchedule, ASpeedRampOverTheBandsEachItsCheapestGaitsPoint) {
+  engine::Atlas a;
+  a.settings.band_width = 0.1;
+  a.cells = {held("walk/hand", 2, 0.25, 1.0, 0.02), held("trot/hand", 2, 0.25, 1.2, 0.02),
+             held("trot/hand", 3, 0.35, 0.9, 0.02), held("trot/hand", 5, 0.55, 0.8, 0.02)};
+  a.bands = compare_bands(a.cells, AtlasSettings{});
+  const nlohmann::json j = atlas_schedule(a, "", 12.0);
+  EXPECT_DOUBLE_EQ(j["speed"][0]["v"].get<double>(), 0.2);
+  EXPECT_DOUBLE_EQ(j["speed"][1]["v"].get<double>(), 0.6);
+  EXPECT_DOUBLE_EQ(j["speed"][1]["t"].get<double>(), 12.0);
+  EXPECT_DOUBLE_EQ(j["blend"].get<double>(), 0.5);  // 3 s per band
+  const nlohmann::json& g = j["gaits"];
+  ASSERT_EQ(g.size(), 3u);
+  EXPECT_EQ(g[0]["preset"], "walk/hand");
+  EXPECT_DOUBLE_EQ(g[0]["up_to"].get<double>(), 0.30000000000000004);
+  EXPECT_EQ(g[1]["preset"], "trot/hand");
+  EXPECT_DOUBLE_EQ(g[1]["params"]["omega_swing"].get<double>(), 53.0);  // the chosen point's coordinates
+  EXPECT_DOUBLE_EQ(g[1]["up_to"].get<double>(), 0.5);  // band 4 holds no cell: band 3's point runs on
+  EXPECT_FALSE(g[2].contains("up_to"));
+  // One gait's own: its cells on the same ramp.
+  const nlohmann::json trot = atlas_schedule(a, "trot/hand", 12.0);
+  EXPECT_EQ(trot["gaits"].size(), 3u);
+  EXPECT_EQ(trot["gaits"][0]["preset"], "trot/hand");
+  EXPECT_EQ(trot["speed"], j["speed"]);
+  EXPECT_THROW((void)atlas_schedule(a, "gallop/hand", 12.0), std::invalid_argument);
+}
+
 TEST(Atlas, EditedLinesAreNamedAndRunAgain) {
   const AtlasSpec spec = small_spec();
   const std::string good =
@@ -320,7 +370,8 @@ TEST(Atlas, EditedLinesAreNamedAndRunAgain) {
   ASSERT_EQ(line.samples.size(), 2u);
   EXPECT_FALSE(line.samples[1].cot);
   ASSERT_EQ(r.rejected.size(), 4u);
-  EXPECT_NE(r.rejected[0].find("cells.jsonl:2: stage = \"warmup\"; accepted: fresh, holdout, preset, check"),
+  EXPECT_NE(r.rejected[0].find(
+                "cells.jsonl:2: stage = \"warmup\"; accepted: transfer, fresh, holdout, preset, check, ramp"),
             std::string::npos)
       << r.rejected[0];
   EXPECT_NE(r.rejected[1].find("cells.jsonl:3: gait = \"canter\""), std::string::npos) << r.rejected[1];
