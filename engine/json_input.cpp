@@ -149,4 +149,21 @@ std::string json_difference(const nlohmann::json& a, const nlohmann::json& b) {
   return out;
 }
 
+std::vector<std::string> for_each_json_line(
+    std::string_view text, const std::string& file,
+    const std::function<std::optional<std::string>(const nlohmann::json&)>& accept) {
+  std::vector<std::string> rejected;
+  std::size_t start = 0;
+  for (int number = 1; start < text.size(); ++number) {
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) break;  // a torn last line: what it held runs again
+    const std::optional<nlohmann::json> line = try_parse_json(text.substr(start, end - start));
+    start = end + 1;
+    const std::optional<std::string> why =
+        line ? accept(*line) : std::optional<std::string>("not valid JSON");
+    if (why) rejected.push_back(file + ":" + std::to_string(number) + ": " + *why);
+  }
+  return rejected;
+}
+
 }  // namespace gaitsweep::engine

@@ -2,9 +2,11 @@
 // JSON that comes from outside (specs, parameter files, baselines, search records, log lines): parsed only
 // when its nesting is within a limit, so a hostile file cannot exhaust the stack of any code that walks it.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +29,13 @@ inline constexpr int kMaxJsonDepth = 64;
 /// The parsed document; otherwise ConfigError "WHERE: not valid JSON (...)", "WHERE: nested deeper ..." or
 /// "WHERE: the number 1e-400 is too small ...".
 [[nodiscard]] nlohmann::json parse_json_input(std::string_view text, std::string_view where);
+
+/// Reads a JSON-lines text as a resumed folder's log: each complete line parsed and handed to `accept`,
+/// which returns why it refuses the line, or nothing; a torn last line (no newline) is dropped unread.
+/// Returns "FILE:LINE: why" for every line refused or not JSON ("not valid JSON").
+[[nodiscard]] std::vector<std::string> for_each_json_line(
+    std::string_view text, const std::string& file,
+    const std::function<std::optional<std::string>(const nlohmann::json&)>& accept);
 
 /// The top-level keys whose values differ between two objects, as "key A (B)" joined by ", " (a key missing
 /// on one side shows as null); empty when they are equal. For messages that name what changed.

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/file_io.hpp"
+#include "reports/html_page.hpp"
 
 namespace gaitsweep::reports {
 namespace {
@@ -38,21 +39,6 @@ std::vector<std::string> gaits_of(const Atlas& a) {
   return out;
 }
 
-std::string html_escaped(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 // A Markdown table as an HTML table (the report's tables are ours: "| a | b |" rows, the second the rule;
 // no cell holds a bar).
 std::string html_table(const std::string& markdown) {
@@ -66,7 +52,7 @@ std::string html_table(const std::string& markdown) {
       std::string text = line.substr(at, bar - at);
       const std::size_t first = text.find_first_not_of(' '), last = text.find_last_not_of(' ');
       text = first == std::string::npos ? "" : text.substr(first, last - first + 1);
-      out += "<" + cell + ">" + html_escaped(text) + "</" + cell + ">";
+      out += "<" + cell + ">" + markup_escaped(text) + "</" + cell + ">";
     }
     out += "</tr>\n";
   }
@@ -343,15 +329,16 @@ void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const
       << "<style>body{font-family:sans-serif;max-width:1250px;margin:1em auto}table{border-collapse:collapse}"
       << "td,th{border:1px solid #bbb;padding:2px 6px;text-align:left}svg{max-width:100%;height:auto}</style>"
       << "</head><body>\n<h1>Gait atlas: the cheapest gait at each speed</h1>\n<p>"
-      << html_escaped(settings_line) << "</p>\n<h2>The cheapest gait per speed band</h2>\n"
+      << markup_escaped(settings_line) << "</p>\n<h2>The cheapest gait per speed band</h2>\n"
       << html_table(bands) << "<figure>" << svg
       << "</figure>\n<h2>Where the cheapest gait changes</h2>\n<ul>\n";
   std::istringstream lines(switches);
   for (std::string line; std::getline(lines, line);)
-    html << "<li>" << html_escaped(line.substr(std::min<std::size_t>(2, line.size()))) << "</li>\n";
+    html << "<li>" << markup_escaped(line.substr(std::min<std::size_t>(2, line.size()))) << "</li>\n";
   html << "</ul>\n<h2>The presets on the same hold-out replicates</h2>\n" << html_table(presets.str());
   if (!check.empty())
-    html << "<h2>Every cell that holds, re-scored in " << html_escaped(a.settings.check_backend) << "</h2>\n"
+    html << "<h2>Every cell that holds, re-scored in " << markup_escaped(a.settings.check_backend)
+         << "</h2>\n"
          << html_table(check);
   if (!ramp.empty())
     html << "<h2>The speed ramp: the atlas's schedule beside each gait's own</h2>\n" << html_table(ramp);

@@ -26,7 +26,9 @@ std::string script_safe_json(const nlohmann::json& data) {
   return out;
 }
 
-std::string html_escaped(std::string_view s) {
+}  // namespace
+
+std::string markup_escaped(std::string_view s) {
   std::string out;
   for (const char c : s) {
     switch (c) {
@@ -49,8 +51,6 @@ std::string html_escaped(std::string_view s) {
   return out;
 }
 
-}  // namespace
-
 bool replay_pages_available() {
 #ifdef GAITSWEEP_HAVE_THREE_JS
   return true;
@@ -62,13 +62,13 @@ bool replay_pages_available() {
 std::string html_page(PageKind kind, std::string_view title, const nlohmann::json& data) {
   std::string page;
   page += "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>";
-  page += html_escaped(title);
+  page += markup_escaped(title);
   page += "</title>\n<style>\n";
   page += embedded_page_css();
   page += "</style>\n</head>\n<body class=\"";
   page += kind == PageKind::report ? "report" : "replay";
   page += "\" data-ready=\"false\" data-errors=\"0\">\n<h1>";
-  page += html_escaped(title);
+  page += markup_escaped(title);
   page += "</h1>\n<main id=\"app\"></main>\n<pre id=\"errors\" hidden></pre>\n";
   // The page marks its own errors (Chromium logs console messages at one level): see page.css's #errors.
   page +=

@@ -12,6 +12,9 @@ namespace gaitsweep::reports {
 
 enum class PageKind { report, replay };
 
+/// Text made safe inside HTML or XML, in an element or a quoted attribute: & < > " as entities.
+[[nodiscard]] std::string markup_escaped(std::string_view s);
+
 /// Whether this build embeds three.js (the replay's 3D view needs it).
 [[nodiscard]] bool replay_pages_available();
 

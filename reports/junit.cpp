@@ -7,28 +7,9 @@
 #include <stdexcept>
 
 #include "engine/file_io.hpp"
+#include "reports/html_page.hpp"
 
 namespace gaitsweep::reports {
-namespace {
-
-std::string escaped(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&')
-      o += "&amp;";
-    else if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
-
-}  // namespace
 
 std::string junit_xml(const std::vector<JunitCase>& checks) {
   std::ostringstream out;
@@ -44,15 +25,15 @@ std::string junit_xml(const std::vector<JunitCase>& checks) {
     std::vector<const JunitCase*> in;
     for (const JunitCase* c : all)
       if (c->suite == suite) in.push_back(c);
-    out << "  <testsuite name=\"" << escaped(suite) << "\" tests=\"" << in.size() << "\" failures=\""
+    out << "  <testsuite name=\"" << markup_escaped(suite) << "\" tests=\"" << in.size() << "\" failures=\""
         << std::count_if(in.begin(), in.end(), failed) << "\">\n";
     for (const JunitCase* c : in) {
-      out << "    <testcase classname=\"gaitsweep.bench." << escaped(suite) << "\" name=\""
-          << escaped(c->name) << "\"";
+      out << "    <testcase classname=\"gaitsweep.bench." << markup_escaped(suite) << "\" name=\""
+          << markup_escaped(c->name) << "\"";
       if (c->passed)
         out << "/>\n";
       else
-        out << ">\n      <failure message=\"" << escaped(c->message) << "\"/>\n    </testcase>\n";
+        out << ">\n      <failure message=\"" << markup_escaped(c->message) << "\"/>\n    </testcase>\n";
     }
     out << "  </testsuite>\n";
   }

@@ -45,7 +45,7 @@ mkdir -p "$build/findings"
 # where the time bound stops it), and each new commit walks a new path. Outside a git checkout: seed 1.
 seed=$((16#$(git rev-parse --short=7 HEAD 2>/dev/null || echo 1)))
 echo "fuzzing seed $seed"
-for target in search_spec results_log trace_csv urdf schedule envelope_levels; do
+for target in search_spec results_log trace_csv urdf schedule envelope_levels atlas_lines; do
   corpus="$build/corpus/$target"  # new inputs land here, not in the repository
   mkdir -p "$corpus"
   echo "fuzzing $target for ${seconds}s"

@@ -350,22 +350,14 @@ std::optional<AtlasLine> line_from_json(const json& j, const AtlasSpec& spec, st
 
 ResumedAtlasLines resumed_atlas_lines(std::string_view text, const AtlasSpec& spec, const std::string& file) {
   ResumedAtlasLines out;
-  std::size_t start = 0;
-  for (int number = 1; start < text.size(); ++number) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // a torn last line: its runs run again
-    const std::optional<json> j = engine::try_parse_json(text.substr(start, end - start));
-    start = end + 1;
+  out.rejected = engine::for_each_json_line(text, file, [&](const json& j) -> std::optional<std::string> {
     std::string why;
-    if (!j) {
-      why = "not valid JSON";
-    } else if (std::optional<AtlasLine> line = line_from_json(*j, spec, why)) {
-      const std::string key = line_key(line->stage, line->gait, line->candidate);
-      out.done.insert_or_assign(key, std::move(*line));
-      continue;
-    }
-    out.rejected.push_back(file + ":" + std::to_string(number) + ": " + why);
-  }
+    std::optional<AtlasLine> line = line_from_json(j, spec, why);
+    if (!line) return why;
+    const std::string key = line_key(line->stage, line->gait, line->candidate);
+    out.done.insert_or_assign(key, std::move(*line));
+    return std::nullopt;
+  });
   return out;
 }
 
@@ -499,6 +491,18 @@ std::vector<engine::Scenario> point_scenarios(const SearchSpec& spec, std::size_
     out.push_back(scenario_for(spec, base, c));
   }
   return out;
+}
+
+// Replicate `replicate` of a scenario that is no point of the space (a preset, a ramp): its CPG start and,
+// with the space's "vary", the world the points' replicate of that index draws.
+engine::Scenario replicate_of(const SearchSpec& spec, const engine::Scenario& s, std::size_t gait,
+                              std::uint64_t replicate) {
+  Candidate c;
+  c.gait_index = gait;
+  c.incumbent = true;  // no dimension set
+  c.replicate = replicate;
+  c.values.assign(spec.dimensions.size(), 0.0);
+  return scenario_for(spec, s, c);
 }
 
 // Runs the jobs not in `done` in batches, each logged as it finishes; returns every job's samples (resumed
@@ -755,11 +759,10 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
     }
   for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
     Job preset{"preset", spec.screen.gaits[g], 0, {}};
-    for (int k = 0; k < settings.holdout; ++k) {
-      engine::Scenario s = base_scenario(spec.screen, g);
-      s.replicate = engine::kHoldoutReplicates + static_cast<std::uint64_t>(k);
-      preset.scenarios.push_back(s);
-    }
+    const engine::Scenario base = base_scenario(spec.screen, g);
+    for (int k = 0; k < settings.holdout; ++k)
+      preset.scenarios.push_back(
+          replicate_of(spec.screen, base, g, engine::kHoldoutReplicates + static_cast<std::uint64_t>(k)));
     jobs.push_back(std::move(preset));
   }
   const auto held = runner.run(jobs);
@@ -805,8 +808,8 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
     jobs.clear();
     for (const AtlasRampSchedule& r : schedules)
       for (int k = 0; k < settings.ramp_replicates; ++k) {
-        engine::Scenario s = r.scenario;
-        s.replicate = kRampReplicates + static_cast<std::uint64_t>(k);
+        const engine::Scenario s =
+            replicate_of(spec.screen, r.scenario, 0, kRampReplicates + static_cast<std::uint64_t>(k));
         jobs.push_back({"ramp", r.name, static_cast<std::uint64_t>(k), {s}, s.schedule.segments.size() + 1});
       }
     const auto ramps = runner.run(jobs);

@@ -149,21 +149,13 @@ std::optional<std::pair<std::string, LevelResult>> level_from_json(const json& l
 
 ResumedLevels resumed_levels(std::string_view text, const EnvelopeSpec& spec, const std::string& file) {
   ResumedLevels out;
-  std::size_t start = 0;
-  for (int number = 1; start < text.size(); ++number) {
-    const std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) break;  // a torn last line: its level runs again
-    const std::optional<json> line = engine::try_parse_json(text.substr(start, end - start));
-    start = end + 1;
+  out.rejected = engine::for_each_json_line(text, file, [&](const json& line) -> std::optional<std::string> {
     std::string why;
-    if (!line) {
-      why = "not valid JSON";
-    } else if (std::optional<std::pair<std::string, LevelResult>> level = level_from_json(*line, spec, why)) {
-      out.done.insert_or_assign(level->first, level->second);
-      continue;
-    }
-    out.rejected.push_back(file + ":" + std::to_string(number) + ": " + why);
-  }
+    std::optional<std::pair<std::string, LevelResult>> level = level_from_json(line, spec, why);
+    if (!level) return why;
+    out.done.insert_or_assign(level->first, level->second);
+    return std::nullopt;
+  });
   return out;
 }
 

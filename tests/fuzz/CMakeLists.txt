@@ -1,5 +1,5 @@
 # Fuzz targets for everything that reads outside input: the search spec, the results log, the trace CSV, the
-# URDF, a gait schedule and an envelope's levels.jsonl. Each target is built twice:
+# URDF, a gait schedule, an envelope's levels.jsonl and an atlas's cells.jsonl. Each target is built twice:
 #   NAME_replay  always: ctest runs it over corpus/NAME (the seed inputs and every crash input ever found),
 #                so a fixed defect stays fixed in every build;
 #   NAME_fuzz    with GAITSWEEP_FUZZ (clang, libFuzzer): scripts/sanitize.sh runs each for a bounded time.
@@ -9,8 +9,9 @@ set(fuzz_libs_trace_csv gaitsweep_reports)
 set(fuzz_libs_urdf gaitsweep_sim)
 set(fuzz_libs_schedule gaitsweep_engine)
 set(fuzz_libs_envelope_levels gaitsweep_search)
+set(fuzz_libs_atlas_lines gaitsweep_search gaitsweep_reports)
 
-foreach(target search_spec results_log trace_csv urdf schedule envelope_levels)
+foreach(target search_spec results_log trace_csv urdf schedule envelope_levels atlas_lines)
   add_executable(${target}_replay ${target}_fuzz.cpp replay_main.cpp)
   target_link_libraries(${target}_replay PRIVATE ${fuzz_libs_${target}})
   add_test(NAME Fuzz.${target}_corpus COMMAND ${target}_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
