@@ -509,16 +509,9 @@ engine::Scenario replicate_of(const SearchSpec& spec, const engine::Scenario& s,
 // or run), or empty when *stop was set before all ran.
 class JobRunner {
  public:
-  JobRunner(const AtlasSpec& spec, const sim::A1Model& model, engine::Scheduler& scheduler,
-            engine::ResultsLog& log, std::map<std::string, AtlasLine>& done, AtlasOutcome& outcome,
-            const std::atomic<bool>* stop)
-      : spec_(spec),
-        model_(model),
-        scheduler_(scheduler),
-        log_(log),
-        done_(done),
-        outcome_(outcome),
-        stop_(stop) {}
+  JobRunner(const sim::A1Model& model, engine::Scheduler& scheduler, engine::ResultsLog& log,
+            std::map<std::string, AtlasLine>& done, AtlasOutcome& outcome, const std::atomic<bool>* stop)
+      : model_(model), scheduler_(scheduler), log_(log), done_(done), outcome_(outcome), stop_(stop) {}
 
   std::optional<std::vector<std::vector<AtlasSample>>> run(const std::vector<Job>& jobs) {
     std::vector<std::optional<std::vector<AtlasSample>>> got(jobs.size());
@@ -569,7 +562,6 @@ class JobRunner {
  private:
   static std::string key(const Job& j) { return line_key(j.stage, j.gait, j.candidate); }
 
-  const AtlasSpec& spec_;
   const sim::A1Model& model_;
   engine::Scheduler& scheduler_;
   engine::ResultsLog& log_;
@@ -700,7 +692,7 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
   }
   engine::ResultsLog log(cells_file);
   engine::Scheduler scheduler(threads);
-  JobRunner runner(spec, model, scheduler, log, done, outcome, stop);
+  JobRunner runner(model, scheduler, log, done, outcome, stop);
   const AtlasSettings& settings = spec.settings;
 
   // 2b. The speed transfer: each band's cheapest point moved to its neighbouring bands by its frequencies,
