@@ -134,7 +134,10 @@ void add_atlas_command(CLI::App& app, int& exit_code) {
       cmd->add_option("--spec", o->spec_file,
                       "the screen: a search specification (JSON) of a fixed design without validation");
   auto* preset =
-      cmd->add_option("--preset", o->preset, "a shipped screen: atlas-flat (flat ground) or atlas-boxes (the box field, a 3 kg payload)")->capture_default_str();
+      cmd->add_option(
+             "--preset", o->preset,
+             "a shipped screen: atlas-flat (flat ground) or atlas-boxes (the box field, a 3 kg payload)")
+          ->capture_default_str();
   spec->excludes(preset);
   cmd->add_option("--gait", o->gaits, "presets (repeatable; default the screen's)");
   cmd->add_option("--points", o->points, "points per gait of the screen (default the screen's trials)")

@@ -182,7 +182,8 @@ std::string atlas_ramp_table(const Atlas& a) {
     o << " **"
       << (r.whole.measured ? num(r.whole.cot_mean, "%.3f") + " ± " + num(r.whole.cot_std_error, "%.3f")
                            : std::string("—"))
-      << "**, " << r.whole.falls << "/" << r.whole.runs << " fell, " << switch_falls << " in a switch |";
+      << "** at " << num(r.whole.v_mean, "%.2f") << " m/s, " << r.whole.falls << "/" << r.whole.runs
+      << " fell, " << switch_falls << " in a switch |";
   }
   return o.str() + '\n';
 }
@@ -314,7 +315,9 @@ void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const
        << " s per band (`gaitsweep run --schedule atlas:DIR` runs it; `atlas:DIR:GAIT` a gait's own); per "
           "band "
           "the segment the command is in (↑: the segment above goes on), its CoT over the runs that stood "
-          "through it (± s.e.) and the falls in it.\n\n"
+          "through it (± s.e.) and the falls in it; last, the whole ramp's CoT and mean forward speed: a "
+          "schedule whose gait has no point in a band runs on its slower point, so compare at the speed "
+          "reached.\n\n"
        << ramp;
   md << "\n## Every cell\n\n" << cells.str();
   engine::write_file(dir / "atlas.md", md.str());

@@ -80,9 +80,10 @@ TEST(AtlasCommand, KilledAtRandomMomentsAndResumedItsFilesAreTheUninterruptedOne
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    // A moment anywhere in the screen or the cells' stages: after some logged lines (polled), frozen at once,
-    // then up to 2 ms more of whatever it does next, a write included.
-    const std::size_t at = 1 + static_cast<std::size_t>(rng.uniform(0, static_cast<double>(total - 2)));
+    // A moment anywhere in the screen or the cells' stages (short of the last tenth, so that the 2 ms after
+    // it cannot finish the atlas): after some logged lines (polled), frozen at once, then up to 2 ms more of
+    // whatever it does next, a write included.
+    const std::size_t at = 1 + static_cast<std::size_t>(rng.uniform(0, 0.9 * static_cast<double>(total - 1)));
     for (int i = 0; i < 200000 && logged(dir) < at; ++i)
       std::this_thread::sleep_for(std::chrono::microseconds(200));
     ::kill(pid, SIGSTOP);

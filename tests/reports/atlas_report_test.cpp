@@ -102,6 +102,52 @@ TEST(AtlasReport, TheCheckTableSetsEachClaimBesideTheOtherEnginesAndTheBandsSayW
   EXPECT_NE(atlas_csv(a).find(",0,0.35,1.3,0.02,no\n"), std::string::npos) << atlas_csv(a);
 }
 
+TEST(AtlasReport, TheRampTableSetsEachScheduleBesideTheOthersBandByBandAndWhole) {
+  engine::Atlas a = two_bands();
+  EXPECT_EQ(atlas_ramp_table(a), "");  // no ramp
+  const auto segment = [](const std::string& label, double v_command, double cot, int falls, int in_switch) {
+    engine::AtlasRampSegment g;
+    g.label = label;
+    g.v_command = v_command;
+    g.estimate.runs = 8;
+    g.estimate.falls = falls;
+    g.estimate.measured = 8 - falls;
+    g.estimate.cot_mean = cot;
+    g.switch_falls = in_switch;
+    return g;
+  };
+  engine::AtlasRamp atlas{
+      "atlas",
+      {segment("walk 0.3-0.4 m/s", 0.3, 1.0, 0, 0), segment("trot 0.4-0.5 m/s", 0.4, 1.1, 0, 0)},
+      {}};
+  atlas.whole.runs = 8;
+  atlas.whole.measured = 8;
+  atlas.whole.cot_mean = 1.05;
+  atlas.whole.v_mean = 0.4;
+  engine::AtlasRamp walk{
+      "walk", {segment("walk 0.3-0.4 m/s", 0.3, 1.0, 1, 1)}, {}};  // walk has no 0.4-0.5 point
+  walk.whole.runs = 8;
+  walk.whole.falls = 1;
+  walk.whole.measured = 7;
+  walk.whole.cot_mean = 1.2;
+  walk.whole.v_mean = 0.33;
+  a.ramps = {atlas, walk};
+  const std::string t = atlas_ramp_table(a);
+  EXPECT_NE(t.find("| 0.30–0.40 m/s | 0.35 | walk 0.3-0.4 m/s: 1.000 ± 0.000, 0/8 | 1.000 ± 0.000, 1/8 (1 in "
+                   "the switch) |"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| 0.40–0.50 m/s | 0.45 | trot 0.4-0.5 m/s: 1.100 ± 0.000, 0/8 | ↑ 1.000 ± 0.000, 1/8 (1 "
+                   "in the switch) |"),
+            std::string::npos)
+      << t;
+  EXPECT_NE(t.find("| whole ramp | | **1.050 ± 0.000** at 0.40 m/s, 0/8 fell, 0 in a switch | **1.200 ± "
+                   "0.000** at 0.33 "
+                   "m/s, 1/8 fell, 1 in a switch |"),
+            std::string::npos)
+      << t;
+}
+
 TEST(AtlasReport, TheFigureHasACurvePerGaitOfTheCellsThatHoldAndThePresetsAsPoints) {
   engine::Atlas gap = two_bands();
   gap.cells.push_back(
