@@ -13,7 +13,9 @@
 #      ScheduleJson and CLI tests); and three more that judge physical outcomes of long runs whose code the
 #      sanitizers see in shorter tests: the gait suite's checks (CI's bench --quick runs them), the grid
 #      around the preset beating it (the other Sweep tests), and the seed grid's dry run (the dry run of
-#      huge counts calibrates the same way);
+#      huge counts calibrates the same way); and the atlas killed at three moments (a minute under the
+#      sanitizers; the same resume code runs under them in Atlas.ASmallAtlasKeepsItsConstraintsAndResumesToTheSameFiles,
+#      which cuts both logs with torn lines);
 #   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
 # Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
 # build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
@@ -37,7 +39,7 @@ CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_
 cmake --build "$build" -j2
 echo "sanitize: build done at ${SECONDS} s"
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*|SegmentMetrics\.(TheWalkTrotBoundRampRunsItsGaitsWithoutFalling|ASpeedRampAloneKeepsAWalkAWalkWithTegotae)|CliBench\.GaitSuitePassesTheShippedExpectationsAndWritesJunit|Sweep\.BestOfAGridAroundThePresetIsAtLeastThePreset|Cli\.DryRunCountsTheSeedGrid)$'
+  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*|SegmentMetrics\.(TheWalkTrotBoundRampRunsItsGaitsWithoutFalling|ASpeedRampAloneKeepsAWalkAWalkWithTegotae)|CliBench\.GaitSuitePassesTheShippedExpectationsAndWritesJunit|Sweep\.BestOfAGridAroundThePresetIsAtLeastThePreset|Cli\.DryRunCountsTheSeedGrid|AtlasCommand\.KilledAtRandomMomentsAndResumedItsFilesAreTheUninterruptedOnes)$'
 
 [ "$seconds" -gt 0 ] || exit 0
 mkdir -p "$build/findings"
