@@ -17,6 +17,7 @@
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "reports/junit.hpp"
+#include "search/bench/front_bench.hpp"
 #include "search/bench/search_bench.hpp"
 
 namespace gaitsweep::cli {
@@ -136,8 +137,14 @@ void add_bench_command(CLI::App& app, int& exit_code) {
          "trackers, 324 points, 10 s: where a winner's curse shows; under an hour for 3 seeds here) or bound "
          "(bound, both trackers, 243 points, 10 s: the best on the faces of the ranges) or interior (bound, "
          "both "
-         "trackers, 175 points, 10 s: the best inside every range)")
-      ->check(CLI::IsMember(search::search_bench_space_names()))
+         "trackers, 175 points, 10 s: the best inside every range); front-trot, front-bound or front-gallop "
+         "(the "
+         "multi-objective search: NSGA-II against random and lhs screens at its budget, by hypervolume)")
+      ->check(CLI::IsMember([] {
+        std::vector<std::string> names = search::search_bench_space_names();
+        for (const std::string& n : search::front_bench_space_names()) names.push_back(n);
+        return names;
+      }()))
       ->capture_default_str();
   cmd->add_option("--strategies", o->strategies,
                   "search suite: only the strategies whose name contains TEXT (\"optuna\" for the peers)");

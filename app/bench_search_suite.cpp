@@ -14,12 +14,17 @@
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
 #include "reports/convergence_plot.hpp"
+#include "search/bench/front_bench.hpp"
 #include "search/bench/search_bench.hpp"
 
 namespace gaitsweep::cli {
 
 // --regenerate-truth: a space's truth, recomputed (resumable).
 int regenerate_truth(const BenchOptions& o) {
+  if (search::is_front_bench_space(o.space))
+    throw engine::ConfigError(
+        "--regenerate-truth: the " + o.space +
+        " space has no truth; its fronts are scored by their hypervolume on fresh replicates");
   const sim::A1Model model = sim::default_a1_model();
   // The hard space's top 10 (by pooled mean, until they stay the top 10) get 176 more replicates (192 in
   // all), then 176 more at a time until each has a standard error of at most 3 % of its mean.
@@ -36,9 +41,59 @@ int regenerate_truth(const BenchOptions& o) {
   return kExitOk;
 }
 
+namespace {
+
+// --suite search --space front-*: the multi-objective search against random and lhs screens at its budget.
+void front_suite(BenchRun& run) {
+  const BenchOptions& o = run.o;
+  const search::FrontBenchResult r = search::run_front_bench(
+      run.model, o.space, o.seeds, run.threads, std::filesystem::path(o.out) / "front-runs", o.strategies);
+  std::fprintf(run.text, "multi-objective search on the %s space (%s)\n", o.space.c_str(),
+               r.description.c_str());
+  std::fprintf(run.text, "%-34s %10s  %-26s %-26s %10s %8s\n", "strategy", "median HV", "HV per seed (fresh)",
+               "HV per seed (screen)", "on front", "runs");
+  const auto list = [](const auto& v, const char* f) {
+    std::string s;
+    for (const auto& x : v) {
+      char b[32];
+      std::snprintf(b, sizeof b, f, static_cast<double>(x));
+      if (!s.empty()) s.push_back(' ');
+      s.append(b);
+    }
+    return s;
+  };
+  for (const search::FrontBenchRow& row : r.rows)
+    std::fprintf(run.text, "%-34s %10.4f  %-26s %-26s %10s %8s\n", row.strategy.c_str(), row.median,
+                 list(row.hypervolume, "%.3f").c_str(), list(row.screen_hypervolume, "%.3f").c_str(),
+                 list(row.front_points, "%.0f").c_str(), list(row.runs, "%.0f").c_str());
+  if (r.rows.size() >= 2 && r.rows[0].strategy.rfind("nsga2", 0) == 0)
+    for (std::size_t k = 1; k < r.rows.size(); ++k) {
+      int wins = 0;
+      for (std::size_t s = 0; s < r.rows[0].hypervolume.size(); ++s)
+        wins += r.rows[0].hypervolume[s] > r.rows[k].hypervolume[s];
+      std::fprintf(
+          run.text,
+          "nsga2 against %s: median hypervolume %.4f against %.4f (x%.3f), higher in %d of %zu seeds\n",
+          r.rows[k].strategy.c_str(), r.rows[0].median, r.rows[k].median,
+          r.rows[k].median > 0 ? r.rows[0].median / r.rows[k].median : 0.0, wins,
+          r.rows[0].hypervolume.size());
+    }
+  std::fprintf(
+      run.text,
+      "(HV: the area the validated points' fresh means dominate up to the reference v_forward 0 m/s, "
+      "CoT 3; screen: the same points' screen means)\n");
+  run.report["front"] = search::to_json(r);
+}
+
+}  // namespace
+
 // --suite search: the strategies on a space with a shipped truth, Optuna's samplers beside them.
 void search_suite(BenchRun& run) {
   const BenchOptions& o = run.o;
+  if (search::is_front_bench_space(o.space)) {
+    front_suite(run);
+    return;
+  }
   FILE* text = run.text;
   const int threads = run.threads;
   const sim::A1Model& model = run.model;

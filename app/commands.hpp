@@ -56,6 +56,10 @@ void add_train_forwarder(CLI::App& app, int& exit_code);
 /// its outcome and speed.
 nlohmann::json replay_meta(const engine::Scenario& s, const std::optional<engine::RunResult>& result);
 
+/// front.md, front.csv, front.json and the figure of a finished multi-objective search folder, and its
+/// fronts on stdout. Returns the exit code.
+[[nodiscard]] int write_front_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec,
+                                      bool quiet);
 /// results.csv and summary.json of a finished search folder, and the per-gait table on stdout. Returns the
 /// exit code: kExitFailure when some runs failed (their simulation blew up; each is recorded with its reason,
 /// and the search is complete), as `run` does for its one run; else kExitOk.

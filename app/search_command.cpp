@@ -20,9 +20,12 @@
 #include "engine/json_input.hpp"
 #include "engine/records/results_log.hpp"
 #include "reports/expansion_report.hpp"
+#include "reports/front_report.hpp"
+#include "reports/results_csv.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/estimate.hpp"
 #include "search/expansion.hpp"
+#include "search/front.hpp"
 #include "search/record_filter.hpp"
 #include "search/refine_sampler.hpp"
 #include "search/sweep.hpp"
@@ -169,8 +172,24 @@ void print_estimate(const SearchOptions& o, const search::SearchSpec& spec, cons
         "%llu runs of the screen (%llu per gait x %zu gaits), then the refinement: at most %llu more\n",
         u(*spec.screen_runs_per_gait() * spec.gaits.size()), u(*spec.screen_runs_per_gait()),
         spec.gaits.size(), u(search::refine_runs_at_most(spec) * spec.gaits.size()));
-  else
+  else if (spec.multi_objective() && (spec.nsga2 || spec.screen_runs_per_gait())) {
+    const std::uint64_t screen = spec.nsga2
+                                     ? (spec.nsga2->generations + 1) * spec.nsga2->popsize * spec.replicates
+                                     : *spec.screen_runs_per_gait();
+    const std::uint64_t front = spec.front.max_points * spec.front.holdout;
+    const double steps = search::base_scenario(spec, 0).duration / base_dt(spec);
+    const double seconds = static_cast<double>((screen + front) * spec.gaits.size()) * steps /
+                           std::max(1.0, e.steps_per_second) / std::max(1, e.threads);
+    std::printf(
+        "at most %llu runs: the screen's %llu per gait (fewer where a point repeats one already run), then "
+        "the "
+        "front's validation, at most %llu points x %llu fresh replicates per gait; at most %s on %d threads "
+        "(every run its full %.1f s)\n",
+        u((screen + front) * spec.gaits.size()), u(screen), u(spec.front.max_points), u(spec.front.holdout),
+        duration_text(seconds).c_str(), e.threads, search::base_scenario(spec, 0).duration);
+  } else {
     std::printf("an adaptive search: how many runs it makes depends on their results\n");
+  }
   if (e.done > 0)
     std::printf("%llu already finished in %s; %llu to go (a run of this command resumes)\n", u(e.done),
                 o.out.c_str(), u(e.remaining));
@@ -230,8 +249,9 @@ class ProgressLine {
     }
     const std::uint64_t total = p.total.value_or(p.done);
     const double eta = rate > 0 && total > p.done ? (total - p.done) / rate : 0;
+    // A multi-objective search has no single best: its progress line gives none (its fronts follow).
     std::string best;
-    for (std::size_t g = 0; g < spec.gaits.size(); ++g) {
+    for (std::size_t g = 0; g < spec.gaits.size() && !spec.multi_objective(); ++g) {
       char buf[96];
       if (p.best[g])
         std::snprintf(buf, sizeof buf, " %s %.1f", spec.gaits[g].c_str(), *p.best[g]);
@@ -242,10 +262,10 @@ class ProgressLine {
     const int width = 24;
     const int filled = total ? static_cast<int>(width * std::min(p.done, total) / total) : width;
     char line[512];
-    std::snprintf(line, sizeof line, "[%s%s] %llu/%llu runs  %.1f runs/s  ETA %s  best:%s",
+    std::snprintf(line, sizeof line, "[%s%s] %llu/%llu runs  %.1f runs/s  ETA %s%s%s",
                   std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(),
                   static_cast<unsigned long long>(p.done), static_cast<unsigned long long>(total), rate,
-                  duration_text(eta).c_str(), best.c_str());
+                  duration_text(eta).c_str(), best.empty() ? "" : "  best:", best.c_str());
     if (tty)
       std::fprintf(stderr, "\r%s\033[K", line);
     else
@@ -309,6 +329,7 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
     print_interrupted(o, outcome);
     return kExitInterrupted;
   }
+  if (spec.multi_objective()) return write_front_outputs(o.out, spec, o.quiet);
   int code = write_search_outputs(o.out, spec, o.quiet);
   if (spec.expand && shard.count == 1 && spec.validate) {
     const int grown = run_expansion(o, spec, opt, executor, model);
@@ -325,6 +346,21 @@ int execute(const SearchOptions& o, engine::Executor* executor) {
 }
 
 }  // namespace
+
+int write_front_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet) {
+  std::vector<std::string> rejected;
+  const engine::Front front = search::read_front(spec, dir, &rejected);
+  for (const std::string& why : rejected) std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.c_str());
+  reports::write_front_outputs(dir, front);
+  std::vector<std::string> dimensions;
+  for (const search::Dimension& d : spec.dimensions) dimensions.push_back(d.name);
+  (void)reports::write_results_csv(dir / "results.jsonl", dir / "results.csv", dimensions,
+                                   search::record_filter(spec));
+  if (!quiet)
+    std::printf("%s\nwrote %s (front.csv, front.json, front.png and .svg, and results.csv beside it)\n",
+                reports::front_table(front).c_str(), (dir / "front.md").string().c_str());
+  return kExitOk;
+}
 
 int write_search_outputs(const std::filesystem::path& dir, const search::SearchSpec& spec, bool quiet) {
   const engine::SearchOutputsSpec out = search::outputs_spec(spec);

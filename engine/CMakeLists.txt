@@ -46,7 +46,7 @@ gaitsweep_precompile(gaitsweep_engine <nlohmann/json.hpp>)
 # The records: what a search or envelope folder holds (runs, replicate statistics, candidates, the validation),
 # typed, each with its one JSON conversion. search/ writes them, reports/ reads them.
 add_library(gaitsweep_records records/run_record.cpp records/replicate_stats.cpp records/candidate_table.cpp
-                              records/validation.cpp records/envelope_cell.cpp records/atlas_cell.cpp
+                              records/validation.cpp records/envelope_cell.cpp records/atlas_cell.cpp records/front.cpp
                               records/results_log.cpp)
 target_link_libraries(gaitsweep_records PUBLIC gaitsweep_engine PRIVATE Boost::headers)
 gaitsweep_precompile(gaitsweep_records <nlohmann/json.hpp>)

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "engine/run_result.hpp"
 
@@ -83,6 +85,18 @@ void for_each_metric(R& r, V&& v) {
   });
   if (out && !std::isfinite(*out)) out.reset();
   return out;
+}
+
+/// The keys metric_value() answers for: every metric that is a number (or may be one).
+[[nodiscard]] inline std::vector<std::string> metric_names() {
+  std::vector<std::string> names;
+  const RunResult r;
+  for_each_metric(r, [&](const auto& name, const auto& member) {
+    using M = std::decay_t<decltype(member)>;
+    if constexpr (std::is_arithmetic_v<M> || std::is_same_v<M, std::optional<double>>)
+      names.emplace_back(name);
+  });
+  return names;
 }
 
 /// Calls v(key, member) for every number of a schedule segment's metrics (label and nearest_gait are

@@ -24,6 +24,7 @@ add_library(gaitsweep_reports
   summary.cpp
   envelope_report.cpp
   atlas_report.cpp
+  front_report.cpp
   figure.cpp
   trace_csv.cpp
   trace_plots.cpp

@@ -95,7 +95,7 @@ void draw(plstream& pls, const Figure& f, const std::string& device, const std::
       pls.col0(index_of(s.color));
       pls.lsty(s.dashed ? 2 : 1);
       pls.width(1.5);
-      pls.line(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
+      if (s.line) pls.line(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data());
       if (s.points) pls.string(static_cast<PLINT>(s.x.size()), s.x.data(), s.y.data(), s.marker.c_str());
       pls.lsty(1);
       if (s.label.empty()) continue;

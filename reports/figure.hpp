@@ -19,6 +19,7 @@ struct Series {
   bool dashed = false;
   bool points = false;            ///< mark the points as well as joining them
   std::string marker = "#(728)";  ///< what marks them: PLplot text ("#(728)" a star, "o" a ring)
+  bool line = true;               ///< join the points (false: a cloud of marks, with points set)
 };
 
 /// Horizontal bars [x0, x1) on row `row` (a footfall diagram's stance phases).

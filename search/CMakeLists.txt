@@ -28,6 +28,10 @@ add_library(gaitsweep_search
   validation_sampler.cpp
   cmaes.cpp
   cmaes_sampler.cpp
+  pareto.cpp
+  front.cpp
+  front_sampler.cpp
+  nsga2_sampler.cpp
   shard.cpp
   search_folder.cpp
   batch_builder.cpp
@@ -40,6 +44,7 @@ add_library(gaitsweep_search
   envelope.cpp
   atlas.cpp
   bench/search_bench.cpp
+  bench/front_bench.cpp
   bench/peer_result.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_bench.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_search_presets.cpp)

@@ -11,18 +11,8 @@ CmaesSampler::CmaesSampler(const SearchSpec& spec) : spec_(spec) {
 
 std::vector<double> CmaesSampler::decode(const Eigen::VectorXd& x) const {
   std::vector<double> v;
-  for (std::size_t i = 0; i < spec_.dimensions.size(); ++i) {
-    const Dimension& d = spec_.dimensions[i];
-    const double c = std::clamp(x[static_cast<Eigen::Index>(i)], 0.0, 1.0);
-    if (d.discrete()) {
-      v.push_back(
-          d.values[static_cast<std::size_t>(std::lround(c * static_cast<double>(d.values.size() - 1)))]);
-    } else if (d.log) {
-      v.push_back(std::exp(std::log(d.min) + c * (std::log(d.max) - std::log(d.min))));
-    } else {
-      v.push_back(d.min + c * (d.max - d.min));
-    }
-  }
+  for (std::size_t i = 0; i < spec_.dimensions.size(); ++i)
+    v.push_back(spec_.dimensions[i].at_unit(x[static_cast<Eigen::Index>(i)]));
   return v;
 }
 

@@ -106,6 +106,14 @@ Dimension parse_field_dimension(const nlohmann::json& j, const engine::ScenarioF
 
 }  // namespace
 
+double Dimension::at_unit(double u) const {
+  const double c = std::clamp(u, 0.0, 1.0);
+  if (discrete())
+    return values[static_cast<std::size_t>(std::lround(c * static_cast<double>(values.size() - 1)))];
+  if (log) return std::exp(std::log(min) + c * (std::log(max) - std::log(min)));
+  return min + c * (max - min);
+}
+
 nlohmann::json Dimension::value_json(double v) const {
   if (!labels.empty()) return labels.at(static_cast<std::size_t>(v));
   return v;

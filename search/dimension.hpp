@@ -20,6 +20,9 @@ struct Dimension {
   bool scenario_field = false;  ///< names a scenario field rather than a gait parameter
 
   [[nodiscard]] bool discrete() const { return !values.empty(); }
+  /// The value at u of the unit interval (clamped to it): the nearest of a discrete dimension's values, else
+  /// min..max, log-scaled for a log dimension. The samplers that search the unit cube (CMA-ES, NSGA-II).
+  [[nodiscard]] double at_unit(double u) const;
   /// A coordinate as JSON: the label it indexes, or the number.
   [[nodiscard]] nlohmann::json value_json(double v) const;
 };

@@ -45,7 +45,11 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
       return d.name + " = " + it->second.dump() + " is not a number";
     }
   }
-  if (validation) {
+  if (validation && spec.multi_objective()) {
+    if (r.replicate - engine::kFreshReplicates >= spec.front.holdout)
+      return "fresh replicate " + std::to_string(r.replicate - engine::kFreshReplicates) +
+             " is past the front's holdout (" + std::to_string(spec.front.holdout) + ")";
+  } else if (validation) {
     if (!spec.validate)
       return "replicate " + std::to_string(r.replicate) + " of a validation in a search without one";
     const std::uint64_t k = r.replicate - engine::kFreshReplicates;

@@ -8,6 +8,7 @@
 #include "engine/config_error.hpp"
 #include "engine/enum_names.hpp"
 #include "engine/presets.hpp"
+#include "engine/run_result_fields.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_json.hpp"
 #include "engine/whole_number.hpp"
@@ -86,7 +87,7 @@ std::optional<std::uint64_t> capped_product(std::uint64_t a, std::uint64_t b) {
 }  // namespace
 
 std::optional<std::uint64_t> SearchSpec::points_per_gait() const {
-  if (sampler == SamplerKind::cmaes) return std::nullopt;
+  if (sampler == SamplerKind::cmaes || sampler == SamplerKind::nsga2) return std::nullopt;
   if (sampler == SamplerKind::random || sampler == SamplerKind::lhs) return capped_product(trials, 1);
   std::optional<std::uint64_t> n = 1;
   for (const Dimension& d : dimensions)
@@ -163,6 +164,23 @@ std::pair<double, double> range_of(const nlohmann::json& v, const std::string& f
     throw ConfigError(field + " = " + v.dump() + " is invalid; expected [min, max] with " +
                       std::to_string(lo) + " <= min <= max <= " + std::to_string(hi) + " " + unit);
   return {v[0].get<double>(), v[1].get<double>()};
+}
+
+// A finite JSON number.
+double finite_number(const nlohmann::json& v, const std::string& field) {
+  if (!v.is_number() || !std::isfinite(v.get<double>()))
+    throw ConfigError(field + " = " + v.dump() + " is invalid; expected a finite number");
+  return v.get<double>();
+}
+
+// The name of a run metric (engine::metric_names()).
+std::string run_metric(const nlohmann::json& v, const std::string& field) {
+  const std::vector<std::string> names = engine::metric_names();
+  if (v.is_string() && std::find(names.begin(), names.end(), v.get<std::string>()) != names.end())
+    return v.get<std::string>();
+  std::string accepted;
+  for (const std::string& n : names) accepted += (accepted.empty() ? "" : ", ") + n;
+  throw ConfigError(field + " = " + v.dump() + " is not a run metric; accepted: " + accepted);
 }
 
 // Reads the keys of an object block with a parser per key; unknown keys are named with the accepted ones.
@@ -655,6 +673,161 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                                  " is below validate.replicates = " + std::to_string(c.replicates));
              s.validate = c;
            }},
+      {.key = "objectives",
+       .kind = FieldKind::object,
+       .help = "two or more make the search multi-objective (a Pareto front per gait): [{metric, goal: max | "
+               "min, reference}], metric any run metric",
+       .written = [](const SearchSpec& s) { return !s.objectives.empty(); },
+       .get =
+           [](const SearchSpec& s) {
+             nlohmann::json a = nlohmann::json::array();
+             for (const ObjectiveSpec& o : s.objectives) {
+               nlohmann::json j{{"metric", o.metric}, {"goal", std::string(engine::name_of(o.goal))}};
+               if (o.reference) j["reference"] = *o.reference;
+               a.push_back(std::move(j));
+             }
+             return a;
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_array() || v.size() < 2 || v.size() > 4)
+               throw ConfigError("objectives = " + v.dump() +
+                                 " is invalid; expected 2 to 4 objectives [{\"metric\": \"v_forward\", "
+                                 "\"goal\": \"max\"}, {\"metric\": \"cot\", \"goal\": \"min\"}]");
+             s.objectives.clear();
+             for (std::size_t k = 0; k < v.size(); ++k) {
+               const std::string name = "objectives[" + std::to_string(k) + "]";
+               ObjectiveSpec o;
+               bool goal = false;
+               read_block(
+                   v[k], name,
+                   {{"metric", [&](const nlohmann::json& x) { o.metric = run_metric(x, name + ".metric"); }},
+                    {"goal",
+                     [&](const nlohmann::json& x) {
+                       if (!x.is_string())
+                         throw ConfigError(name + ".goal = " + x.dump() +
+                                           " is invalid; accepted: " + engine::accepted_names<Goal>());
+                       o.goal = engine::parse_enum<Goal>(name + ".goal", x.get<std::string>());
+                       goal = true;
+                     }},
+                    {"reference",
+                     [&](const nlohmann::json& x) { o.reference = finite_number(x, name + ".reference"); }}});
+               if (o.metric.empty() || !goal)
+                 throw ConfigError(name + " needs \"metric\" and \"goal\" (max or min)");
+               for (const ObjectiveSpec& other : s.objectives)
+                 if (other.metric == o.metric)
+                   throw ConfigError(name + ".metric = \"" + o.metric + "\" is an objective already");
+               s.objectives.push_back(std::move(o));
+             }
+           }},
+      {.key = "constraints",
+       .kind = FieldKind::object,
+       .help = "a multi-objective search's constraints on a point: [{metric, min, max}], metric fall_rate or "
+               "any run metric (its mean)",
+       .written = [](const SearchSpec& s) { return !s.constraints.empty(); },
+       .get =
+           [](const SearchSpec& s) {
+             nlohmann::json a = nlohmann::json::array();
+             for (const ConstraintSpec& c : s.constraints) {
+               nlohmann::json j{{"metric", c.metric}};
+               if (c.min) j["min"] = *c.min;
+               if (c.max) j["max"] = *c.max;
+               a.push_back(std::move(j));
+             }
+             return a;
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             if (!v.is_array() || v.size() > 16)
+               throw ConfigError("constraints = " + v.dump() +
+                                 " is invalid; expected up to 16 constraints such as "
+                                 "[{\"metric\": \"fall_rate\", \"max\": 0.05}]");
+             s.constraints.clear();
+             for (std::size_t k = 0; k < v.size(); ++k) {
+               const std::string name = "constraints[" + std::to_string(k) + "]";
+               ConstraintSpec c;
+               read_block(
+                   v[k], name,
+                   {{"metric",
+                     [&](const nlohmann::json& x) {
+                       c.metric =
+                           x == "fall_rate" ? std::string("fall_rate") : run_metric(x, name + ".metric");
+                     }},
+                    {"min", [&](const nlohmann::json& x) { c.min = finite_number(x, name + ".min"); }},
+                    {"max", [&](const nlohmann::json& x) { c.max = finite_number(x, name + ".max"); }}});
+               if (c.metric.empty() || (!c.min && !c.max))
+                 throw ConfigError(name + " needs \"metric\" and \"min\", \"max\" or both");
+               if (c.min && c.max && !(*c.min <= *c.max))
+                 throw ConfigError(name + ": min = " + nlohmann::json(*c.min).dump() +
+                                   " is above max = " + nlohmann::json(*c.max).dump());
+               s.constraints.push_back(std::move(c));
+             }
+           }},
+      {.key = "nsga2",
+       .kind = FieldKind::object,
+       .help = "NSGA-II settings: {generations, popsize, crossover_eta, mutation_eta}",
+       .written = [](const SearchSpec& s) { return s.nsga2 && s.sampler == SamplerKind::nsga2; },
+       .get =
+           [](const SearchSpec& s) {
+             return nlohmann::json{{"generations", s.nsga2->generations},
+                                   {"popsize", s.nsga2->popsize},
+                                   {"crossover_eta", s.nsga2->crossover_eta},
+                                   {"mutation_eta", s.nsga2->mutation_eta}};
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             Nsga2Spec n;
+             const auto eta = [](const nlohmann::json& x, const std::string& field) {
+               const double e = finite_number(x, field);
+               if (!(e >= 0 && e <= 100))
+                 throw ConfigError(field + " = " + x.dump() + " is invalid; expected 0 <= eta <= 100");
+               return e;
+             };
+             read_block(v, "nsga2",
+                        {{"generations",
+                          [&](const nlohmann::json& x) {
+                            n.generations = count_in(x, "nsga2.generations", 0, 100000);
+                          }},
+                         {"popsize",
+                          [&](const nlohmann::json& x) {
+                            n.popsize = count_in(x, "nsga2.popsize", 4, 100000, " (even)");
+                            if (n.popsize % 2)
+                              throw ConfigError("nsga2.popsize = " + x.dump() +
+                                                " is invalid; expected an even number");
+                          }},
+                         {"crossover_eta",
+                          [&](const nlohmann::json& x) { n.crossover_eta = eta(x, "nsga2.crossover_eta"); }},
+                         {"mutation_eta",
+                          [&](const nlohmann::json& x) { n.mutation_eta = eta(x, "nsga2.mutation_eta"); }}});
+             s.nsga2 = n;
+           }},
+      {.key = "front",
+       .kind = FieldKind::object,
+       .help = "a multi-objective search's front validation: {holdout, max_points, confidence}",
+       .written = [](const SearchSpec& s) { return s.multi_objective() && s.front != FrontSpec{}; },
+       .get =
+           [](const SearchSpec& s) {
+             return nlohmann::json{{"holdout", s.front.holdout},
+                                   {"max_points", s.front.max_points},
+                                   {"confidence", s.front.confidence}};
+           },
+       .set =
+           [](SearchSpec& s, const nlohmann::json& v) {
+             FrontSpec f;
+             read_block(
+                 v, "front",
+                 {{"holdout",
+                   [&](const nlohmann::json& x) { f.holdout = count_in(x, "front.holdout", 2, 4096); }},
+                  {"max_points",
+                   [&](const nlohmann::json& x) { f.max_points = count_in(x, "front.max_points", 2, 1000); }},
+                  {"confidence", [&](const nlohmann::json& x) {
+                     f.confidence = finite_number(x, "front.confidence");
+                     if (!(f.confidence >= 0.5 && f.confidence < 1))
+                       throw ConfigError("front.confidence = " + x.dump() +
+                                         " is invalid; expected 0.5 <= confidence < 1");
+                   }}});
+             s.front = f;
+           }},
   };
   return table;
 }
@@ -696,6 +869,44 @@ void check_sampler(SearchSpec& s, const std::string& where) {
   } else if (s.cmaes) {
     throw ConfigError(where + ": cmaes settings apply to \"sampler\": \"cmaes\" only");
   }
+  if (s.sampler == SamplerKind::nsga2) {
+    if (!s.nsga2) s.nsga2 = Nsga2Spec{};
+    if (!s.multi_objective())
+      throw ConfigError(where + ": the nsga2 sampler needs \"objectives\" (two or more)");
+    if (s.dimensions.empty()) throw ConfigError(where + ": the nsga2 sampler needs at least one dimension");
+    for (const Dimension& d : s.dimensions)
+      if (d.scenario_field && !d.labels.empty())
+        throw ConfigError(where + ": dimension " + d.name + " takes names; NSGA-II needs numeric dimensions");
+  } else if (s.nsga2) {
+    throw ConfigError(where + ": nsga2 settings apply to \"sampler\": \"nsga2\" only");
+  }
+}
+
+// A multi-objective search: its screen (grid, random, lhs or nsga2) and its front's validation; the
+// single-score stages rank by eq. 16-18 and do not apply.
+void check_objectives(SearchSpec& s, const nlohmann::json& j, const std::string& where) {
+  if (!s.multi_objective()) {
+    if (!s.constraints.empty() || j.contains("front"))
+      throw ConfigError(where +
+                        ": constraints and front apply to a multi-objective search; give "
+                        "\"objectives\" (two or more)");
+    return;
+  }
+  const char* single = s.race                            ? "race"
+                       : s.halving                       ? "halving"
+                       : s.refine                        ? "refine"
+                       : s.expand                        ? "expand"
+                       : s.sampler == SamplerKind::cmaes ? "the cmaes sampler"
+                                                         : nullptr;
+  if (single)
+    throw ConfigError(where + ": " + single +
+                      " ranks by one score; a multi-objective search takes the grid, random, lhs or nsga2 "
+                      "sampler, and validates its front (\"front\")");
+  if (j.contains("validate") && !(j["validate"].is_boolean() && !j["validate"].get<bool>()))
+    throw ConfigError(where +
+                      ": validate is the single-score validation; a multi-objective search validates "
+                      "its front on fresh replicates (\"front\": {holdout, max_points, confidence})");
+  s.validate.reset();
 }
 
 // The strategies that exclude each other, and the dimensions that conflict with what a strategy or the
@@ -755,6 +966,16 @@ void check_counts(const SearchSpec& s, const std::string& where) {
                         std::to_string(*points) + " points per gait x " + std::to_string(s.gaits.size()) +
                         " gaits may make more than " + std::to_string(kMaxSearchRuns) +
                         " runs; accepted: at most that many in all");
+  }
+  if (s.sampler == SamplerKind::nsga2) {  // the first population and its generations, x replicates
+    const Nsga2Spec n = s.nsga2.value_or(Nsga2Spec{});
+    const std::optional<std::uint64_t> points = capped_product(n.generations + 1, n.popsize);
+    const std::optional<std::uint64_t> runs = points ? capped_product(*points, s.replicates) : std::nullopt;
+    if (!runs || !capped_product(*runs, s.gaits.size()))
+      throw ConfigError(where + ": the nsga2 sampler with replicates = " + std::to_string(s.replicates) +
+                        ", nsga2.generations = " + std::to_string(n.generations) +
+                        " and nsga2.popsize = " + std::to_string(n.popsize) + " may make more than " +
+                        std::to_string(kMaxSearchRuns) + " runs; accepted: at most that many in all");
   }
   if (s.sampler == SamplerKind::cmaes) {  // generations x population (doubled per restart) x replicates
     const CmaesSpec c = s.cmaes.value_or(CmaesSpec{});
@@ -827,6 +1048,7 @@ SearchSpec parse_search_spec(const nlohmann::json& j, const std::string& where) 
   if (s.gaits.empty())
     throw ConfigError(where + ": gaits is missing; list at least one preset, e.g. [\"trot\"]");
   check_sampler(s, where);
+  check_objectives(s, j, where);
   check_strategies(s, where);
   check_counts(s, where);
   check_space(s, where);

@@ -32,10 +32,10 @@
 
 namespace gaitsweep::search {
 
-enum class SamplerKind { grid, random, cmaes, lhs };
+enum class SamplerKind { grid, random, cmaes, lhs, nsga2 };
 /// The samplers' names, in enumerator order (engine/enum_names.hpp).
-constexpr std::array<std::string_view, 4> enum_names(SamplerKind) {
-  return {"grid", "random", "cmaes", "lhs"};
+constexpr std::array<std::string_view, 5> enum_names(SamplerKind) {
+  return {"grid", "random", "cmaes", "lhs", "nsga2"};
 }
 
 /// Where a search run's CPG start comes from. shared: replicate k of every point starts alike (start k of
@@ -134,6 +134,53 @@ struct ValidateSpec {
   bool operator==(const ValidateSpec&) const = default;
 };
 
+/// Which way an objective of a multi-objective search is better.
+enum class Goal { max, min };
+constexpr std::array<std::string_view, 2> enum_names(Goal) {
+  return {"max", "min"};
+}
+
+/// One objective of a multi-objective search (search/front.hpp): a run metric's mean over a point's runs
+/// that did not fall (either rule) and measured it, maximised or minimised. `reference` is the hypervolume's
+/// reference value: the worst value that still counts (v_forward max: 0; cot min: e.g. 3).
+struct ObjectiveSpec {
+  std::string metric;
+  Goal goal = Goal::max;
+  std::optional<double> reference;
+  bool operator==(const ObjectiveSpec&) const = default;
+};
+
+/// A constraint on a point of a multi-objective search: its fall rate (metric "fall_rate": the share of its
+/// runs that fell or failed) or a run metric's mean (as an objective's) within [min, max].
+struct ConstraintSpec {
+  std::string metric;
+  std::optional<double> min, max;
+  bool operator==(const ConstraintSpec&) const = default;
+};
+
+/// NSGA-II (Deb et al. 2002) as a sampler ("sampler": "nsga2"): per gait, a population of `popsize` points
+/// in the [0, 1] cube of the dimensions, then `generations` generations of as many offspring (binary
+/// tournaments on constrained domination and crowding, simulated binary crossover, polynomial mutation),
+/// each point run with the spec's replicates.
+struct Nsga2Spec {
+  std::uint64_t generations = 10;  ///< after the first population
+  std::uint64_t popsize = 24;      ///< even
+  double crossover_eta = 15;       ///< SBX distribution index
+  double mutation_eta = 20;        ///< polynomial mutation's distribution index
+  bool operator==(const Nsga2Spec&) const = default;
+};
+
+/// The front's validation, which ends every multi-objective search: per gait, the screen's feasible
+/// non-dominated points (at most max_points, the most crowded dropped first, the extremes kept) re-run on
+/// `holdout` fresh replicates (the same starts for each, none the screen used); their means with intervals
+/// at `confidence` are the front.
+struct FrontSpec {
+  std::uint64_t holdout = 16;
+  std::uint64_t max_points = 12;
+  double confidence = 0.95;
+  bool operator==(const FrontSpec&) const = default;
+};
+
 /// The most runs a specification may describe (10^9: about 300 core-years of 10 s runs and a results log of
 /// over a terabyte); counted with checked arithmetic before anything is allocated.
 inline constexpr std::uint64_t kMaxSearchRuns = 1'000'000'000ull;
@@ -162,11 +209,24 @@ struct SearchSpec {
   /// and compare the two answers on paired fresh replicates.
   bool expand = false;
   std::optional<ValidateSpec> validate = ValidateSpec{};  ///< "validate": false turns it off
+  /// Two or more objectives make the search multi-objective: its answer is a Pareto front per gait
+  /// (search/front.hpp), validated by `front`, not the single-score validation (which is then off).
+  std::vector<ObjectiveSpec> objectives;
+  std::vector<ConstraintSpec> constraints;
+  std::optional<Nsga2Spec> nsga2;
+  FrontSpec front;
+
+  [[nodiscard]] bool multi_objective() const { return objectives.size() >= 2; }
 
   /// Whether the sampler adapts to results (racing, halving, CMA-ES, a refinement stage).
-  [[nodiscard]] bool adaptive() const { return race || halving || refine || sampler == SamplerKind::cmaes; }
+  [[nodiscard]] bool adaptive() const {
+    return race || halving || refine || sampler == SamplerKind::cmaes || sampler == SamplerKind::nsga2 ||
+           multi_objective();
+  }
   /// Whether the screen's points are a fixed set (grid, random, Latin hypercube).
-  [[nodiscard]] bool fixed_points() const { return sampler != SamplerKind::cmaes; }
+  [[nodiscard]] bool fixed_points() const {
+    return sampler != SamplerKind::cmaes && sampler != SamplerKind::nsga2;
+  }
   /// Points of the space per gait (grid size or trials; CMA-ES: none fixed).
   [[nodiscard]] std::optional<std::uint64_t> points_per_gait() const;
 

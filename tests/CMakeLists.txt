@@ -42,7 +42,8 @@ set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports gaitsweep_rl)
 gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/search_finished_test.cpp search/cmaes_test.cpp
                search/envelope_test.cpp search/validation_test.cpp search/refine_sampler_test.cpp search/expansion_test.cpp
                search/lhs_sampler_test.cpp search/candidate_test.cpp search/shrinkage_test.cpp search/neighbourhood_shrinkage_test.cpp
-               search/search_bench_test.cpp search/peer_result_test.cpp search/atlas_test.cpp)
+               search/search_bench_test.cpp search/peer_result_test.cpp search/atlas_test.cpp
+               search/pareto_test.cpp search/front_test.cpp)
 gaitsweep_precompile(search_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
@@ -61,7 +62,8 @@ gaitsweep_test(reports_tests reports/range_bounds_test.cpp reports/envelope_repo
   reports/flatten_test.cpp reports/results_csv_test.cpp reports/summary_test.cpp reports/search_report_test.cpp
   reports/seed_tables_test.cpp reports/trace_plots_test.cpp reports/figure_test.cpp reports/candidates_test.cpp
   reports/validation_summary_test.cpp
-  reports/training_curves_test.cpp reports/energy_table_test.cpp reports/atlas_report_test.cpp)
+  reports/training_curves_test.cpp reports/energy_table_test.cpp reports/atlas_report_test.cpp
+  reports/front_report_test.cpp)
 
 
 add_subdirectory(fuzz)

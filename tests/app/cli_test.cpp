@@ -291,8 +291,10 @@ TEST(Cli, MalformedSpecIsRefusedBeforeAnyRun) {
 // Runs the search of `spec_text` whole, then three times killed with SIGKILL at a random moment (after 1 to
 // `latest` logged lines of its `lines`, plus up to 2 ms) and resumed: each resumed folder has the whole
 // search's results.
+// `also`: another file of the folder that must come out the same (a multi-objective search's front.csv).
 void expect_kills_resume_to_the_same_results(const std::string& name, const char* spec_text,
-                                             std::size_t lines, std::size_t latest, std::uint64_t seed) {
+                                             std::size_t lines, std::size_t latest, std::uint64_t seed,
+                                             const char* also = nullptr) {
   const fs::path spec = work_dir() / (name + ".json");
   write(spec, spec_text);
   const fs::path whole = work_dir() / (name + "_whole");
@@ -326,6 +328,9 @@ void expect_kills_resume_to_the_same_results(const std::string& name, const char
         gaitsweep("search --spec " + spec.string() + " --out " + dir.string() + " --quiet");
     ASSERT_EQ(resumed.code, 0) << resumed.err;
     EXPECT_EQ(slurp(dir / "results.csv"), expected) << name << ", attempt " << attempt;
+    if (also) {
+      EXPECT_EQ(slurp(dir / also), slurp(whole / also)) << name << ", attempt " << attempt;
+    }
   }
   EXPECT_EQ(cut_short, 3) << name << ": a kill landed after the search had finished";
 }
@@ -344,6 +349,82 @@ TEST(Cli, HalvingKilledAtARandomMomentResumesToTheSameResults) {
     "dimensions": [{"name": "g_c", "values": [0.04, 0.05, 0.06]}, {"name": "h", "values": [0.25, 0.26, 0.27]}],
     "replicates": 2, "halving": {"durations": [0.5, 1.0, 2.0], "eta": 3}, "validate": false})",
                                           26, 24, 27);
+}
+
+const char* kFrontSpec = R"({"base": {"duration": 1.0, "stop_on_fall": true}, "gaits": ["trot/hand"],
+  "dimensions": [{"name": "omega_swing", "min": 12.566, "max": 188.5, "log": true},
+                 {"name": "omega_stance", "min": 6.283, "max": 75.4, "log": true}, {"name": "d_step", "min": 0.02, "max": 0.04}],
+  "sampler": "nsga2", "nsga2": {"generations": 2, "popsize": 4}, "replicates": 2, "starts": "per_point",
+  "objectives": [{"metric": "v_forward", "goal": "max", "reference": 0}, {"metric": "cot", "goal": "min", "reference": 3}],
+  "constraints": [{"metric": "fall_rate", "max": 0.05}], "front": {"holdout": 3, "max_points": 3}})";
+
+TEST(Cli, AMultiObjectiveSearchWritesItsValidatedFrontAndRefusesBadObjectives) {
+  const fs::path spec = work_dir() / "front.json", dir = work_dir() / "front";
+  write(spec, kFrontSpec);
+  fs::remove_all(dir);
+  const Outcome o = gaitsweep("search --spec " + spec.string() + " --out " + dir.string());
+  ASSERT_EQ(o.code, 0) << o.err;
+  EXPECT_NE(o.out.find("validated points on the front"), std::string::npos) << o.out;
+  // Every validated point's row: its status, and its fresh speed and cost as numbers, over 3 fresh runs.
+  const std::string csv = slurp(dir / "front.csv");
+  EXPECT_EQ(
+      csv.rfind("gait,candidate,status,dominated_by,v_forward,v_forward_half_width,v_forward_screen,cot,", 0),
+      0u)
+      << csv;
+  std::istringstream rows(csv);
+  std::string row;
+  std::getline(rows, row);
+  int points = 0;
+  while (std::getline(rows, row)) {
+    ++points;
+    EXPECT_EQ(row.rfind("trot/hand,", 0), 0u) << row;
+    EXPECT_TRUE(row.find(",front,") != std::string::npos || row.find(",tied,") != std::string::npos ||
+                row.find(",dominated,") != std::string::npos || row.find(",infeasible,") != std::string::npos)
+        << row;
+    const auto cells = [&] {
+      std::vector<std::string> c;
+      std::istringstream in(row);
+      for (std::string cell; std::getline(in, cell, ',');) c.push_back(cell);
+      return c;
+    }();
+    ASSERT_GE(cells.size(), 12u) << row;
+    EXPECT_EQ(cells[10], "3") << row;  // runs
+    if (cells[2] != "infeasible") {
+      EXPECT_GT(std::stod(cells[4]), 0.0) << row;  // v_forward
+      EXPECT_GT(std::stod(cells[7]), 0.0) << row;  // cot
+    }
+  }
+  EXPECT_GE(points, 1);
+  EXPECT_LE(points, 3);  // front.max_points
+  EXPECT_NE(slurp(dir / "front.md").find("| point | status | v_forward (max) ± 95 % | cot (min) ± 95 % |"),
+            std::string::npos);
+  EXPECT_NE(slurp(dir / "front.json").find("\"hypervolume\""), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "front.png") && fs::exists(dir / "results.csv"));
+
+  // The same search on one thread: the same bytes.
+  const fs::path one = work_dir() / "front_one_thread";
+  fs::remove_all(one);
+  ASSERT_EQ(
+      gaitsweep("search --spec " + spec.string() + " --out " + one.string() + " --threads 1 --quiet").code,
+      0);
+  for (const char* f : {"results.jsonl", "front.csv", "front.json", "front.md"})
+    EXPECT_EQ(slurp(one / f), slurp(dir / f)) << f;
+
+  std::string misspelt = kFrontSpec;
+  misspelt.replace(misspelt.find("\"cot\""), 5, "\"coat\"");
+  write(spec, misspelt);
+  const Outcome bad =
+      gaitsweep("search --spec " + spec.string() + " --out " + (work_dir() / "front_bad").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("objectives[1].metric = \"coat\" is not a run metric; accepted: "),
+            std::string::npos)
+      << bad.err;
+}
+
+TEST(Cli, AMultiObjectiveSearchKilledAtARandomMomentResumesToTheSameFront) {
+  // NSGA-II's 24 runs (22 logged: two children repeat a point already run), then its front's 9 fresh runs:
+  // the kills span both, and the resumed front.csv is the uninterrupted one.
+  expect_kills_resume_to_the_same_results("kill_front", kFrontSpec, 31, 29, 28, "front.csv");
 }
 
 TEST(Cli, SigintStopsWithExit130AndSaysHowToResume) {

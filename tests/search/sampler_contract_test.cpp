@@ -107,6 +107,10 @@ class SyntheticExecutor final : public engine::Executor {
                      4 * std::sin(1.7 * static_cast<double>(batch[i].replicate) + 300 * p.foot.g_c)) *
                     batch[i].duration / 0.05;
       r.v_base = r.objective / 500;
+      // A trade-off for the multi-objective samplers: faster at higher g_c, dearer at higher g_c and h.
+      r.v_forward = 10 * p.foot.g_c + 0.01 * std::sin(2.3 * static_cast<double>(batch[i].replicate));
+      r.cot = 0.5 + 20 * p.foot.g_c * p.foot.g_c / p.foot.h +
+              0.02 * std::cos(1.1 * static_cast<double>(batch[i].replicate));
       out[i] = r;
       if (++ran_ == stop_after_ && stop_) stop_->store(true);
     }
@@ -158,6 +162,20 @@ SearchSpec spec_for(const std::string& sampler) {
   } else if (sampler == "halving") {
     j["halving"] = {{"durations", {0.02, 0.05}}, {"eta", 3}};
     j["replicates"] = 2;
+  } else if (sampler == "nsga2" || sampler == "front_grid") {
+    // A multi-objective search: its screen (NSGA-II over a continuous h, or the grid), then its front on
+    // fresh replicates.
+    j.erase("validate");
+    j["objectives"] = {{{"metric", "v_forward"}, {"goal", "max"}, {"reference", 0}},
+                       {{"metric", "cot"}, {"goal", "min"}, {"reference", 3}}};
+    j["front"] = {{"holdout", 3}, {"max_points", 3}};
+    if (sampler == "nsga2") {
+      j["sampler"] = "nsga2";
+      j["dimensions"][1] = {{"name", "h"}, {"min", 0.24}, {"max", 0.28}};
+      j["nsga2"] = {{"generations", 3}, {"popsize", 4}};
+      j["replicates"] = 2;
+      j["seed"] = 3;
+    }
   } else if (sampler == "cmaes") {
     j["sampler"] = "cmaes";
     j["dimensions"][1] = {{"name", "h"}, {"min", 0.24}, {"max", 0.28}};
@@ -180,6 +198,8 @@ std::vector<Case> registry() {
           {"race", [](const SearchSpec& s) { return make_sampler(s); }},
           {"halving", [](const SearchSpec& s) { return make_sampler(s); }},
           {"cmaes", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"nsga2", [](const SearchSpec& s) { return make_sampler(s); }},
+          {"front_grid", [](const SearchSpec& s) { return make_sampler(s); }},
           {"validated", [](const SearchSpec& s) { return make_sampler(s); }},
           {"refine", [](const SearchSpec& s) { return make_sampler(s); }},
           {"refine_lhs", [](const SearchSpec& s) { return make_sampler(s); }},
