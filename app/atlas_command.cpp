@@ -62,7 +62,8 @@ std::string command_line(const AtlasOptions& o) {
   c << " --band " << s.band_width << " --contenders " << s.contenders << " --fresh " << s.fresh
     << " --holdout " << s.holdout << " --transfer " << s.transfer << " --ramp-replicates "
     << s.ramp_replicates << " --ramp-seconds " << s.ramp_seconds_per_band << " --max-fall-rate "
-    << s.max_fall_rate << " --confidence " << s.confidence;
+    << s.max_fall_rate << " --confidence " << s.confidence << " --front-popsize " << s.front_popsize
+    << " --front-generations " << s.front_generations << " --front-replicates " << s.front_replicates;
   if (!s.check_backend.empty()) c << " --check-backend " << s.check_backend;
   return c.str();
 }
@@ -94,7 +95,14 @@ int execute(const AtlasOptions& o) {
            << " dimensions";
   for (const search::Dimension& d : s.dimensions)
     settings << (&d == &s.dimensions.front() ? ": " : ", ") << d.name;
-  settings << ") on " << s.replicates << " replicates each; speed bands of " << a.band_width << " m/s; "
+  settings << ") on " << s.replicates << " replicates each"
+           << (a.front_popsize > 0
+                   ? ", and the front stage's " +
+                         std::to_string(a.front_popsize * (a.front_generations + 1)) +
+                         " (NSGA-II on speed against cost, " + std::to_string(a.front_popsize) +
+                         " a generation) on " + std::to_string(a.front_replicates)
+                   : std::string())
+           << "; speed bands of " << a.band_width << " m/s; "
            << (a.transfer > 0 ? "each band's cheapest point also moved to the bands up to " +
                                     std::to_string(a.transfer) +
                                     " away by scaling both frequencies to their speed (the speed transfer); "
@@ -115,7 +123,9 @@ int execute(const AtlasOptions& o) {
     std::printf("\nthe speed ramp, the atlas's schedule beside each gait's own:\n%s",
                 reports::atlas_ramp_table(outcome.atlas).c_str());
   std::printf(
-      "%ld runs simulated in %.0f s, %llu screen runs and %ld cell lines resumed; wrote %s/atlas.md, "
+      "%ld runs simulated in %.0f s; %llu runs of the screen and the front stage taken from their logs "
+      "(resumed, "
+      "or a point asked again) and %ld cell lines resumed; wrote %s/atlas.md, "
       "report.html, atlas.csv, atlas.json, atlas.png, atlas.svg\n",
       outcome.runs_simulated, seconds, static_cast<unsigned long long>(outcome.screen_resumed),
       outcome.lines_resumed, o.out.c_str());
@@ -163,6 +173,14 @@ void add_atlas_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--ramp-seconds", o->settings.ramp_seconds_per_band,
                   "how long the ramp commands each band [s]")
+      ->capture_default_str();
+  cmd->add_option("--front-popsize", o->settings.front_popsize,
+                  "the front stage: NSGA-II points a generation per gait, on speed against cost (0: none)")
+      ->capture_default_str();
+  cmd->add_option("--front-generations", o->settings.front_generations,
+                  "the front stage's generations after the first")
+      ->capture_default_str();
+  cmd->add_option("--front-replicates", o->settings.front_replicates, "runs per point of the front stage")
       ->capture_default_str();
   cmd->add_option("--check-backend", o->settings.check_backend,
                   "re-score every cell that holds in another physics engine (mujoco) on the hold-out's "

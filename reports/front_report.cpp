@@ -90,8 +90,12 @@ std::string front_table(const Front& f) {
     }
     out << "\n";
   }
-  out << "Fresh means over " << f.holdout << " replicates no screen run used, with their "
-      << num(100 * f.confidence, "%.0f")
+  if (f.validated)
+    out << "Fresh means over " << f.holdout << " replicates no screen run used, with their ";
+  else
+    out << "Not validated (\"front\": false): the screen's own means, with the luck of picking the best of "
+           "many, and their ";
+  out << num(100 * f.confidence, "%.0f")
       << " % intervals; objectives over the runs that did not fall. front: no validated point dominates it; "
          "tied: one dominates it on the means, within the intervals; dominated: beyond them in one objective "
          "at "

@@ -89,6 +89,16 @@ void validate(const AtlasSpec& spec) {
   if (!(a.ramp_seconds_per_band >= 0.1 && a.ramp_seconds_per_band <= 600))
     throw engine::ConfigError("--ramp-seconds = " + number_text(a.ramp_seconds_per_band) +
                               " is out of range; accepted: 0.1 to 600 [s]");
+  if (a.front_popsize != 0 && (a.front_popsize < 4 || a.front_popsize > 10000 || a.front_popsize % 2))
+    throw engine::ConfigError(
+        "--front-popsize = " + std::to_string(a.front_popsize) +
+        " is out of range; accepted: 0 (no front stage) or an even number from 4 to 10000");
+  if (a.front_generations < 0 || a.front_generations > 10000)
+    throw engine::ConfigError("--front-generations = " + std::to_string(a.front_generations) +
+                              " is out of range; accepted: 0 to 10000");
+  if (a.front_replicates < 1 || a.front_replicates > 1000)
+    throw engine::ConfigError("--front-replicates = " + std::to_string(a.front_replicates) +
+                              " is out of range; accepted: 1 to 1000");
   if (a.transfer < 0 || a.transfer > 100)
     throw engine::ConfigError("--transfer = " + std::to_string(a.transfer) +
                               " is out of range; accepted: 0 (off) to 100 bands");
@@ -653,6 +663,22 @@ void claim_folder(const AtlasSpec& spec, const std::filesystem::path& dir) {
 
 }  // namespace
 
+SearchSpec front_stage_spec(const AtlasSpec& spec) {
+  const engine::AtlasSettings& a = spec.settings;
+  json j = to_json(spec.screen);
+  j["description"] =
+      "the gait atlas's front stage: NSGA-II on forward speed against cost of transport over the "
+      "screen's space";
+  j["sampler"] = "nsga2";
+  j.erase("trials");
+  j["nsga2"] = {{"generations", a.front_generations}, {"popsize", a.front_popsize}};
+  j["replicates"] = a.front_replicates;
+  j["objectives"] = {{{"metric", "v_forward"}, {"goal", "max"}}, {{"metric", "cot"}, {"goal", "min"}}};
+  j["constraints"] = {{{"metric", "fall_rate"}, {"max", a.max_fall_rate}}};
+  j["front"] = false;
+  return parse_search_spec(j, "atlas front stage");
+}
+
 AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int threads,
                        const std::filesystem::path& dir, const std::atomic<bool>* stop) {
   validate(spec);
@@ -680,6 +706,28 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
   }
   // (Lines of the log the screen did not count were named by the sweep; they are not counted here either.)
   std::vector<std::vector<AtlasPoint>> points = screened_points(spec.screen, sweep.out_dir / "results.jsonl");
+
+  // 1b. The front stage: NSGA-II on speed against cost, a search folder of its own; a fixed design rarely
+  // reaches the corner of high frequencies where the fast cheap points lie.
+  if (spec.settings.front_popsize > 0) {
+    const SearchSpec front = front_stage_spec(spec);
+    SweepOptions f = sweep;
+    f.out_dir = dir / "front";
+    const SweepOutcome fo = run_sweep(model, front, f);
+    outcome.runs_simulated += static_cast<long>(fo.progress.ran);
+    outcome.screen_resumed += fo.progress.resumed;
+    outcome.rejected.insert(outcome.rejected.end(), fo.rejected.begin(), fo.rejected.end());
+    if (fo.interrupted) {
+      outcome.interrupted = true;
+      return outcome;
+    }
+    std::vector<std::vector<AtlasPoint>> found = screened_points(front, f.out_dir / "results.jsonl");
+    for (std::size_t g = 0; g < found.size(); ++g)
+      for (AtlasPoint& p : found[g]) {
+        p.candidate += kFrontIds;
+        points[g].push_back(std::move(p));
+      }
+  }
 
   // 2. What an earlier invocation finished of the cells' stages.
   const std::filesystem::path cells_file = dir / "cells.jsonl";

@@ -1,7 +1,8 @@
 #pragma once
 // The gait atlas: which gait is cheapest at each speed. Per gait, a screen of the space (a fixed design of
-// points, each run on a few replicates; a search folder of its own, DIR/screen/) gives each point's mean
-// forward speed, cost of transport (eq. 27) and fall rate. The speed axis is cut into bands; in each band the
+// points, each run on a few replicates; a search folder of its own, DIR/screen/) and a front stage (NSGA-II
+// on speed against cost, DIR/front/) give each point's mean forward speed, cost of transport (eq. 27) and
+// fall rate. The speed axis is cut into bands; in each band the
 // screen's cheapest points that kept the fall-rate constraint are the cell's contenders, re-run on fresh
 // paired replicates; the cheapest that still keeps the constraint and the band is the cell's choice, and its
 // claim is measured on hold-out replicates the choice never saw. Per band the gaits are then ranked by their
@@ -49,6 +50,12 @@ void validate(const AtlasSpec& spec);
 /// ranges. Its candidate id is kTransferIds + (target band) x 2^20 + the donor's id. Empty when the space
 /// lacks either frequency as a continuous dimension, or transfer is 0.
 inline constexpr std::uint64_t kTransferIds = 1ull << 50;
+/// The front stage's points (AtlasSettings::front_popsize) join the screen's under their front search's point
+/// id plus this.
+inline constexpr std::uint64_t kFrontIds = 1ull << 51;
+/// The front stage's search: the screen's space and base with NSGA-II on (v_forward max, cot min), the
+/// fall-rate constraint, no validation of its own (the atlas's cells validate).
+[[nodiscard]] SearchSpec front_stage_spec(const AtlasSpec& spec);
 [[nodiscard]] std::vector<engine::AtlasPoint> transferred_points(
     const SearchSpec& space, const std::vector<engine::AtlasPoint>& screened,
     const engine::AtlasSettings& settings);

@@ -131,7 +131,8 @@ engine::Front front_of(const SearchSpec& spec, const std::vector<engine::RunReco
     }
     out.constraints.push_back(text);
   }
-  out.holdout = spec.front.holdout;
+  out.validated = spec.front.validate;
+  out.holdout = spec.front.validate ? spec.front.holdout : 0;
   out.confidence = spec.front.confidence;
   const double z = engine::normal_quantile(spec.front.confidence);
 
@@ -170,9 +171,10 @@ engine::Front front_of(const SearchSpec& spec, const std::vector<engine::RunReco
       for (const Dimension& d : spec.dimensions)
         if (const std::optional<double> v = p.first->point_value(d.name)) fp.point.emplace_back(d.name, *v);
       fp.screen = screen[i];
-      fp.fresh = estimate_of(spec, p.fresh);
-      fp.status = fp.fresh.feasible() && !p.fresh.empty() ? engine::FrontStatus::front
-                                                          : engine::FrontStatus::infeasible;
+      // Without a validation the front is the screen's own means (and their luck).
+      fp.fresh = spec.front.validate ? estimate_of(spec, p.fresh) : screen[i];
+      fp.status = fp.fresh.feasible() && fp.fresh.runs > 0 ? engine::FrontStatus::front
+                                                           : engine::FrontStatus::infeasible;
       gf.points.push_back(std::move(fp));
     }
     // Statuses on the fresh means: dominated when a point that dominates it is better beyond the interval of

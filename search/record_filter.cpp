@@ -46,6 +46,8 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
     }
   }
   if (validation && spec.multi_objective()) {
+    if (!spec.front.validate)
+      return "replicate " + std::to_string(r.replicate) + " of a validation in a front search without one";
     if (r.replicate - engine::kFreshReplicates >= spec.front.holdout)
       return "fresh replicate " + std::to_string(r.replicate - engine::kFreshReplicates) +
              " is past the front's holdout (" + std::to_string(spec.front.holdout) + ")";

@@ -22,7 +22,8 @@ std::unique_ptr<IndexedSampler> make_point_set(const SearchSpec& spec) {
 
 std::unique_ptr<Sampler> make_sampler(const SearchSpec& spec) {
   std::unique_ptr<Sampler> search = make_search_stage(spec);
-  if (spec.multi_objective()) return std::make_unique<FrontSampler>(spec, std::move(search));
+  if (spec.multi_objective())
+    return spec.front.validate ? std::make_unique<FrontSampler>(spec, std::move(search)) : std::move(search);
   if (!spec.validate) return search;
   return std::make_unique<ValidationSampler>(spec, std::move(search));
 }

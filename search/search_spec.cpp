@@ -803,10 +803,11 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
            }},
       {.key = "front",
        .kind = FieldKind::object,
-       .help = "a multi-objective search's front validation: {holdout, max_points, confidence}",
+       .help = "a multi-objective search's front validation: {holdout, max_points, confidence}, or false",
        .written = [](const SearchSpec& s) { return s.multi_objective() && s.front != FrontSpec{}; },
        .get =
            [](const SearchSpec& s) {
+             if (!s.front.validate) return nlohmann::json(false);
              return nlohmann::json{{"holdout", s.front.holdout},
                                    {"max_points", s.front.max_points},
                                    {"confidence", s.front.confidence}};
@@ -814,6 +815,11 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
        .set =
            [](SearchSpec& s, const nlohmann::json& v) {
              FrontSpec f;
+             if (v.is_boolean() && !v.get<bool>()) {
+               f.validate = false;
+               s.front = f;
+               return;
+             }
              read_block(
                  v, "front",
                  {{"holdout",

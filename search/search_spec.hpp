@@ -175,6 +175,9 @@ struct Nsga2Spec {
 /// `holdout` fresh replicates (the same starts for each, none the screen used); their means with intervals
 /// at `confidence` are the front.
 struct FrontSpec {
+  /// false ("front": false): no validation; the front is the screen's own means (what the gait atlas's
+  /// front stage takes, since it validates its cells itself).
+  bool validate = true;
   std::uint64_t holdout = 16;
   std::uint64_t max_points = 12;
   double confidence = 0.95;

@@ -78,7 +78,10 @@ json to_json(const AtlasSettings& s) {
           {"check_backend", s.check_backend.empty() ? json() : json(s.check_backend)},
           {"transfer", s.transfer},
           {"ramp_replicates", s.ramp_replicates},
-          {"ramp_seconds_per_band", s.ramp_seconds_per_band}};
+          {"ramp_seconds_per_band", s.ramp_seconds_per_band},
+          {"front_popsize", s.front_popsize},
+          {"front_generations", s.front_generations},
+          {"front_replicates", s.front_replicates}};
 }
 
 namespace {
@@ -291,6 +294,9 @@ Atlas atlas_from_json(const json& j, std::string_view where) {
   a.settings.transfer = s.count("transfer");
   a.settings.ramp_replicates = s.count("ramp_replicates");
   a.settings.ramp_seconds_per_band = s.number("ramp_seconds_per_band");
+  a.settings.front_popsize = s.count("front_popsize");
+  a.settings.front_generations = s.count("front_generations");
+  a.settings.front_replicates = s.count("front_replicates");
   if (!s.need("check_backend").is_null()) a.settings.check_backend = s.text("check_backend");
   for (std::size_t i = 0; i < r.array("cells").size(); ++i)
     a.cells.push_back(cell_from(r.at_index("cells", i)));

@@ -56,6 +56,12 @@ struct AtlasSettings {
   /// Another physics backend ("mujoco") that re-scores every cell that holds on the hold-out's replicates;
   /// empty for none.
   std::string check_backend;
+  /// The front stage: per gait, NSGA-II on (forward speed max, CoT min) under the fall-rate constraint over
+  /// the screen's space, front_popsize points a generation for front_generations generations after the first,
+  /// each on front_replicates replicates; its points join the screen's. front_popsize 0 turns it off.
+  int front_popsize = 24;
+  int front_generations = 10;
+  int front_replicates = 2;
 };
 
 /// One point of the screen (its id, coordinates and estimates).

@@ -47,11 +47,8 @@ nlohmann::json to_json(const Front& f) {
                      {"points", points},
                      {"cloud", g.cloud}});
   }
-  return {{"objectives", objectives},
-          {"constraints", f.constraints},
-          {"holdout", f.holdout},
-          {"confidence", f.confidence},
-          {"gaits", gaits}};
+  return {{"objectives", objectives}, {"constraints", f.constraints}, {"validated", f.validated},
+          {"holdout", f.holdout},     {"confidence", f.confidence},   {"gaits", gaits}};
 }
 
 }  // namespace gaitsweep::engine

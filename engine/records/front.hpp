@@ -71,6 +71,7 @@ struct FrontObjective {
 struct Front {
   std::vector<FrontObjective> objectives;
   std::vector<std::string> constraints;  ///< "fall_rate <= 0.05", ...
+  bool validated = true;                 ///< false: "fresh" holds the screen's own estimates
   std::uint64_t holdout = 0;             ///< fresh replicates per front point
   double confidence = 0.95;
   std::vector<GaitFront> gaits;

@@ -37,12 +37,15 @@ Outcome atlas(const std::string& args) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
-// Two gaits, 8 points on 2 replicates (32 screen runs), then the cells' fresh, hold-out and preset lines.
+// Two gaits, 8 points on 2 replicates (32 screen runs), a front stage of 4 + 4 points on one run per gait
+// (16 runs, fewer where a child repeats a point), then the cells' fresh, hold-out and preset lines.
 const char* kSpec = R"({"base": {"duration": 0.8, "stop_on_fall": true}, "gaits": ["trot/hand", "walk/hand"],
   "dimensions": [{"name": "omega_swing", "min": 25, "max": 120, "log": true},
                  {"name": "omega_stance", "min": 12, "max": 50}],
   "sampler": "lhs", "trials": 8, "replicates": 2, "starts": "per_point", "validate": false})";
-const char* kSettings = "--band 0.2 --contenders 2 --fresh 2 --holdout 3";
+const char* kSettings =
+    "--band 0.2 --contenders 2 --fresh 2 --holdout 3 --front-popsize 4 --front-generations 1 "
+    "--front-replicates 1";
 
 std::size_t lines_in(const fs::path& p) {
   if (!fs::exists(p)) return 0;
@@ -50,11 +53,13 @@ std::size_t lines_in(const fs::path& p) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 std::size_t logged(const fs::path& dir) {
-  return lines_in(dir / "screen" / "results.jsonl") + lines_in(dir / "cells.jsonl");
+  return lines_in(dir / "screen" / "results.jsonl") + lines_in(dir / "front" / "results.jsonl") +
+         lines_in(dir / "cells.jsonl");
 }
 
-const char* kFiles[] = {"atlas-spec.json", "cells.jsonl",          "atlas.json",        "atlas.csv",
-                        "atlas.md",        "screen/results.jsonl", "screen/search.json"};
+const char* kFiles[] = {
+    "atlas-spec.json",      "cells.jsonl",        "atlas.json",          "atlas.csv",        "atlas.md",
+    "screen/results.jsonl", "screen/search.json", "front/results.jsonl", "front/search.json"};
 
 TEST(AtlasCommand, KilledAtRandomMomentsAndResumedItsFilesAreTheUninterruptedOnes) {
   const fs::path spec = scratch() / "spec.json";
@@ -66,7 +71,7 @@ TEST(AtlasCommand, KilledAtRandomMomentsAndResumedItsFilesAreTheUninterruptedOne
   ASSERT_EQ(full.code, 0) << full.err;
   EXPECT_NE(full.out.find("| speed band | cheapest gait |"), std::string::npos) << full.out;
   const std::size_t total = logged(whole);
-  ASSERT_GT(total, 34u);  // 32 screen runs and the cells' lines
+  ASSERT_GT(total, 46u);  // 32 screen runs, 12 or more of the front stage, and the cells' lines
 
   gaitsweep::gaits::SplitMix64 rng(40);  // fixed: a failing moment replays
   for (int attempt = 0; attempt < 3; ++attempt) {
@@ -76,8 +81,8 @@ TEST(AtlasCommand, KilledAtRandomMomentsAndResumedItsFilesAreTheUninterruptedOne
     if (pid == 0) {
       const std::string out = dir.string();
       ::execl(GAITSWEEP_BIN, GAITSWEEP_BIN, "atlas", "--spec", spec.c_str(), "--band", "0.2", "--contenders",
-              "2", "--fresh", "2", "--holdout", "3", "--threads", "2", "--out", out.c_str(),
-              static_cast<char*>(nullptr));
+              "2", "--fresh", "2", "--holdout", "3", "--front-popsize", "4", "--front-generations", "1",
+              "--front-replicates", "1", "--threads", "2", "--out", out.c_str(), static_cast<char*>(nullptr));
       ::_exit(127);
     }
     // A moment anywhere in the screen or the cells' stages (short of the last tenth, so that the 2 ms after

@@ -163,6 +163,9 @@ AtlasSpec small_spec() {
   spec.settings.contenders = 2;
   spec.settings.fresh = 2;
   spec.settings.holdout = 3;
+  spec.settings.front_popsize = 4;  // the front stage: 4 + 4 NSGA-II points per gait, one run each
+  spec.settings.front_generations = 1;
+  spec.settings.front_replicates = 1;
   return spec;
 }
 
@@ -236,11 +239,17 @@ TEST(Atlas, ASmallAtlasKeepsItsConstraintsAndResumesToTheSameFiles) {
   const std::filesystem::path cut = testing::scratch_dir("atlas") / "cut";
   std::filesystem::remove_all(cut);
   std::filesystem::create_directories(cut / "screen");
+  std::filesystem::create_directories(cut / "front");
   std::filesystem::copy_file(whole / "atlas-spec.json", cut / "atlas-spec.json");
   std::filesystem::copy_file(whole / "screen" / "search.json", cut / "screen" / "search.json");
+  std::filesystem::copy_file(whole / "front" / "search.json", cut / "front" / "search.json");
   const std::string screen_log = testing::slurp(whole / "screen" / "results.jsonl");
+  const std::string front_log = testing::slurp(whole / "front" / "results.jsonl");
   const std::string cells_log = testing::slurp(whole / "cells.jsonl");
   ASSERT_EQ(count_lines(screen_log), 24u);
+  // The front stage's 16 runs, fewer where a child repeats a point already run.
+  ASSERT_GE(count_lines(front_log), 12u);
+  ASSERT_LE(count_lines(front_log), 16u);
   ASSERT_GE(count_lines(cells_log), 4u);
   const auto cut_after = [](const std::string& log, int lines) {
     std::size_t at = 0;
@@ -249,12 +258,16 @@ TEST(Atlas, ASmallAtlasKeepsItsConstraintsAndResumesToTheSameFiles) {
   };
   {
     std::ofstream(cut / "screen" / "results.jsonl", std::ios::binary) << cut_after(screen_log, 10);
+    std::ofstream(cut / "front" / "results.jsonl", std::ios::binary) << cut_after(front_log, 5);
     std::ofstream(cut / "cells.jsonl", std::ios::binary) << cut_after(cells_log, 2);
   }
   const AtlasOutcome resumed = run_atlas(spec, model(), 2, cut);
   EXPECT_EQ(resumed.lines_resumed, 2);
-  EXPECT_EQ(resumed.screen_resumed, 10u);
+  // The screen's 10 lines and the front stage's 5, and any point of the front stage that repeats one of them.
+  EXPECT_GE(resumed.screen_resumed, 10u + 5u);
+  EXPECT_LE(resumed.screen_resumed, 10u + 5u + (16u - count_lines(front_log)));
   EXPECT_EQ(testing::slurp(cut / "screen" / "results.jsonl"), screen_log);
+  EXPECT_EQ(testing::slurp(cut / "front" / "results.jsonl"), front_log);
   EXPECT_EQ(testing::slurp(cut / "cells.jsonl"), cells_log);
   EXPECT_EQ(engine::to_json(resumed.atlas), engine::to_json(a));
 

@@ -160,6 +160,30 @@ TEST(FrontOf, APointDominatedWithinTheIntervalsIsTiedNotDominated) {
   EXPECT_EQ(g.points[1].status, FrontStatus::front);
 }
 
+TEST(FrontOf, WithoutAValidationTheFrontIsTheScreensOwnMeansAndNoFreshRunIsAsked) {
+  const SearchSpec spec = front_spec({{"front", false}});
+  EXPECT_FALSE(spec.front.validate);
+  EXPECT_EQ(to_json(spec)["front"], nlohmann::json(false));
+  std::vector<engine::RunRecord> log = {record(0, 0, 0.5, 1.0), record(0, 1, 0.7, 1.2),
+                                        record(1, 0, 0.2, 0.4)};
+  const engine::Front f = front_of(spec, log);
+  EXPECT_FALSE(f.validated);
+  ASSERT_EQ(f.gaits.at(0).points.size(), 2u);
+  EXPECT_DOUBLE_EQ(*f.gaits[0].points[0].fresh.mean[0], 0.6);  // the screen's mean
+  EXPECT_EQ(f.gaits[0].points[0].status, FrontStatus::front);
+  // The sampler is the screen alone: 10 random points, one run each, then nothing.
+  std::unique_ptr<Sampler> sampler = make_sampler(spec);
+  int asked = 0;
+  while (std::optional<Candidate> c = sampler->ask()) {
+    EXPECT_LT(c->replicate, engine::kFreshReplicates);
+    engine::RunRecord r = record(c->point_id, c->replicate, 0.5, 1.0);
+    sampler->tell(*c, r);
+    ++asked;
+  }
+  EXPECT_EQ(asked, 10);
+  EXPECT_TRUE(sampler->exhausted());
+}
+
 // ZDT1 (Zitzler, Deb and Thiele 2000) on the unit cube of five dimensions, as speed (1 - f1, max) and cost
 // (f2, min): NSGA-II's points reach a front whose hypervolume random sampling at the same budget does not.
 const nlohmann::json kFiveDimensions = {{{"name", "g_c"}, {"min", 0.03}, {"max", 0.07}},
