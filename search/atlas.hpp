@@ -39,8 +39,9 @@ void validate(const AtlasSpec& spec);
 [[nodiscard]] int band_of(double v, double width);
 
 /// A gait's cells from its screened points: per band, the points whose screen fall rate keeps the constraint
-/// and that measured a speed, cheapest screen CoT first, at most settings.contenders of them (ties by
-/// candidate id). Bands ascending.
+/// and that measured a speed, cheapest screen CoT first (ties by candidate id): at most settings.contenders
+/// of the screen's and its moved points, and as many again of the front stage's (is_front_point). Bands
+/// ascending.
 [[nodiscard]] std::vector<engine::AtlasCell> screen_cells(const std::string& gait,
                                                           const std::vector<engine::AtlasPoint>& points,
                                                           const engine::AtlasSettings& settings);
@@ -50,9 +51,12 @@ void validate(const AtlasSpec& spec);
 /// ranges. Its candidate id is kTransferIds + (target band) x 2^20 + the donor's id. Empty when the space
 /// lacks either frequency as a continuous dimension, or transfer is 0.
 inline constexpr std::uint64_t kTransferIds = 1ull << 50;
-/// The front stage's points (AtlasSettings::front_popsize) join the screen's under their front search's point
-/// id plus this.
+/// The front stage's points (AtlasSettings::front_popsize) join the screen's, after the transfer (whose
+/// donors are the screen's alone), under their front search's point id plus this.
 inline constexpr std::uint64_t kFrontIds = 1ull << 51;
+[[nodiscard]] inline bool is_front_point(std::uint64_t candidate) {
+  return (candidate & kFrontIds) != 0 && (candidate & kTransferIds) == 0;
+}
 /// The front stage's search: the screen's space and base with NSGA-II on (v_forward max, cot min), the
 /// fall-rate constraint, no validation of its own (the atlas's cells validate).
 [[nodiscard]] SearchSpec front_stage_spec(const AtlasSpec& spec);

@@ -13,7 +13,10 @@
 #include "engine/file_io.hpp"
 #include "engine/json_input.hpp"
 #include "interrupt.hpp"
+#include "reports/front_report.hpp"
+#include "reports/results_csv.hpp"
 #include "reports/search_outputs.hpp"
+#include "search/front.hpp"
 #include "search/record_filter.hpp"
 #include "search/search_spec.hpp"
 #include "search/sweep.hpp"
@@ -68,7 +71,18 @@ py::dict search(const py::object& spec, const fs::path& out, int threads, std::s
     o.stop = &stop;
     outcome = search::run_sweep(model, parsed, o);
   });
-  py::dict summary = reports::to_json(reports::write_search_outputs(out, search::outputs_spec(parsed)));
+  py::dict summary;
+  if (parsed.multi_objective()) {  // the CLI's outputs of a multi-objective search; front.json is the answer
+    const engine::Front front = search::read_front(parsed, out);
+    reports::write_front_outputs(out, front);
+    std::vector<std::string> dimensions;
+    for (const search::Dimension& d : parsed.dimensions) dimensions.push_back(d.name);
+    (void)reports::write_results_csv(out / "results.jsonl", out / "results.csv", dimensions,
+                                     search::record_filter(parsed));
+    summary = engine::to_json(front);
+  } else {
+    summary = reports::to_json(reports::write_search_outputs(out, search::outputs_spec(parsed)));
+  }
   py::list rejected;
   for (const std::string& r : outcome.rejected) rejected.append(r);
   summary["ignored_lines"] = rejected;
@@ -87,7 +101,8 @@ void add_search_bindings(py::module_& m) {
 spec: a specification dict (the keys of a spec file), a path to one, or a shipped preset name
 ("smoke", "seed-grid", ...). threads: 0 for every core; the results do not depend on it.
 Returns summary.json as a dict (the best run, and the best candidate with its standard error when points
-are replicated, per gait), plus "folder" and any log lines that were not counted. The folder holds the same
+are replicated, per gait), plus "folder" and any log lines that were not counted. A multi-objective spec
+("objectives") returns front.json instead: per gait its validated Pareto front, each point's status. The folder holds the same
 results.jsonl, results.csv, candidates.csv and summary.json as the CLI's; `gaitsweep report` reads it.
 Ctrl-C stops between runs (every finished run is kept; call again to resume) and raises KeyboardInterrupt.)");
   m.def("search_presets", &search::search_preset_names, "The shipped search specifications.");

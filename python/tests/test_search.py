@@ -53,3 +53,31 @@ def test_search_refuses_another_specification_in_its_folder(tmp_path):
         assert "search.json" in str(e) or "specification" in str(e)
     else:
         raise AssertionError("a different specification was accepted into the folder")
+
+
+FRONT_SPEC = {
+    "gaits": ["trot/hand"],
+    "base": {"duration": 1.0, "stop_on_fall": True},
+    "dimensions": [{"name": "omega_swing", "min": 12.566, "max": 188.5, "log": True},
+                   {"name": "d_step", "min": 0.02, "max": 0.04}],
+    "sampler": "nsga2", "nsga2": {"generations": 1, "popsize": 4}, "replicates": 2, "starts": "per_point",
+    "objectives": [{"metric": "v_forward", "goal": "max", "reference": 0}, {"metric": "cot", "goal": "min", "reference": 3}],
+    "constraints": [{"metric": "fall_rate", "max": 0.05}],
+    "front": {"holdout": 3, "max_points": 3},
+}
+
+
+def test_a_multi_objective_search_returns_its_front_as_the_cli_writes_it(cli, tmp_path):
+    spec_file = tmp_path / "front.json"
+    spec_file.write_text(json.dumps(FRONT_SPEC))
+    cli("search", "--spec", spec_file, "--out", tmp_path / "cli", "--quiet")
+    front = gaitsweep.search(FRONT_SPEC, out=tmp_path / "py", threads=1)
+    for name in ("results.jsonl", "results.csv", "front.csv", "front.json", "front.md"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    assert [o["metric"] for o in front["objectives"]] == ["v_forward", "cot"]
+    points = front["gaits"][0]["points"]
+    assert 1 <= len(points) <= 3
+    for p in points:
+        assert p["status"] in ("front", "tied", "dominated", "infeasible")
+        assert p["fresh"]["runs"] == 3
+    assert front["gaits"][0]["hypervolume"] >= 0

@@ -75,6 +75,31 @@ TEST(AtlasCells, EachBandTakesTheCheapestPointsThatKeptTheFallRate) {
   EXPECT_EQ(cells[1].contenders[0].candidate, 5u);
 }
 
+TEST(AtlasCells, TheFrontStagesPointsAreContendersBesideTheScreensNeverInsteadOfThem) {
+  AtlasSettings s;
+  s.band_width = 0.1;
+  s.contenders = 2;
+  const std::uint64_t f = kFrontIds;
+  // Band 0.2-0.3: three front-stage points cheaper on their screen runs than any screened one.
+  const std::vector<AtlasPoint> points = {
+      point(1, estimate(4, 0, 0.25, 2.0)),
+      point(2, estimate(4, 0, 0.22, 1.5)),
+      point(3, estimate(4, 0, 0.23, 1.8)),
+      point(f + 7, estimate(2, 0, 0.26, 1.0)),
+      point(f + 8, estimate(2, 0, 0.27, 1.1)),
+      point(f + 9, estimate(2, 0, 0.28, 1.2)),
+      point(kTransferIds + f + 3, estimate(4, 0, 0.24, 1.9)),  // an id with both bits: a moved point
+  };
+  EXPECT_TRUE(is_front_point(f + 7));
+  EXPECT_FALSE(is_front_point(kTransferIds + f + 3));
+  const std::vector<AtlasCell> cells = screen_cells("trot", points, s);
+  ASSERT_EQ(cells.size(), 1u);
+  std::vector<std::uint64_t> ids;
+  for (const AtlasPoint& p : cells[0].contenders) ids.push_back(p.candidate);
+  // The two cheapest of each source, cheapest first.
+  EXPECT_EQ(ids, (std::vector<std::uint64_t>{f + 7, f + 8, 2, 3}));
+}
+
 TEST(AtlasCells, TheChoiceIsTheCheapestFreshPointThatKeptTheConstraintAndTheBand) {
   AtlasSettings s;
   AtlasCell c;
@@ -190,7 +215,11 @@ TEST(Atlas, ASmallAtlasKeepsItsConstraintsAndResumesToTheSameFiles) {
   int holding = 0;
   for (const AtlasCell& c : a.cells) {
     ASSERT_FALSE(c.contenders.empty());
-    EXPECT_LE(c.contenders.size(), 2u);
+    // At most 2 of the screen's (and its moved points) and 2 of the front stage's.
+    const auto fronted = std::count_if(c.contenders.begin(), c.contenders.end(),
+                                       [](const AtlasPoint& p) { return is_front_point(p.candidate); });
+    EXPECT_LE(fronted, 2);
+    EXPECT_LE(static_cast<long>(c.contenders.size()) - fronted, 2);
     for (const AtlasPoint& p : c.contenders) {
       EXPECT_EQ(p.screen.falls, 0) << c.gait << " band " << c.band;  // the screen's constraint
       EXPECT_GE(p.screen.v_mean, c.v_lo);
