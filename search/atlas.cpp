@@ -141,8 +141,8 @@ std::vector<AtlasCell> screen_cells(const std::string& gait, const std::vector<A
       if (a.screen.cot_mean != b.screen.cot_mean) return a.screen.cot_mean < b.screen.cot_mean;
       return a.candidate < b.candidate;
     });
-    // The cheapest of the screen (with its moved points) and, apart, the cheapest of the front stage: a
-    // point the front stage ran twice with luck never pushes out a screened one, so its contenders only add.
+    // The cheapest of the screen (with the moved points) and, apart, the cheapest of the front stage: a
+    // point the front stage ran twice with luck never pushes out one run on the screen's replicates.
     std::vector<AtlasPoint> kept;
     int screened = 0, fronted = 0;
     for (AtlasPoint& p : in) {
@@ -719,7 +719,6 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
 
   // 1b. The front stage: NSGA-II on speed against cost, a search folder of its own; a fixed design rarely
   // reaches the corner of high frequencies where the fast cheap points lie.
-  std::vector<std::vector<AtlasPoint>> fronted;
   if (spec.settings.front_popsize > 0) {
     const SearchSpec front = front_stage_spec(spec);
     SweepOptions f = sweep;
@@ -732,9 +731,12 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
       outcome.interrupted = true;
       return outcome;
     }
-    fronted = screened_points(front, f.out_dir / "results.jsonl");
-    for (std::vector<AtlasPoint>& gait : fronted)
-      for (AtlasPoint& p : gait) p.candidate += kFrontIds;
+    std::vector<std::vector<AtlasPoint>> found = screened_points(front, f.out_dir / "results.jsonl");
+    for (std::size_t g = 0; g < found.size(); ++g)
+      for (AtlasPoint& p : found[g]) {
+        p.candidate += kFrontIds;
+        points[g].push_back(std::move(p));
+      }
   }
 
   // 2. What an earlier invocation finished of the cells' stages.
@@ -772,9 +774,6 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
       p.screen = engine::estimate_of((*transfer)[j++]);
       points[g].push_back(std::move(p));
     }
-  // The front stage's points join after the transfer, whose donors are the screen's alone.
-  for (std::size_t g = 0; g < fronted.size(); ++g)
-    for (AtlasPoint& p : fronted[g]) points[g].push_back(std::move(p));
 
   std::vector<AtlasCell>& cells = outcome.atlas.cells;
   for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {

@@ -45,14 +45,15 @@ void validate(const AtlasSpec& spec);
 [[nodiscard]] std::vector<engine::AtlasCell> screen_cells(const std::string& gait,
                                                           const std::vector<engine::AtlasPoint>& points,
                                                           const engine::AtlasSettings& settings);
-/// The speed transfer (AtlasSettings::transfer): per donor (each band's cheapest screened point of the
-/// gait, as screen_cells ranks them) and target band within `transfer` bands of the donor's, the donor with
-/// omega_swing and omega_stance scaled by the target's centre over the donor's mean speed, clamped to their
-/// ranges. Its candidate id is kTransferIds + (target band) x 2^20 + the donor's id. Empty when the space
-/// lacks either frequency as a continuous dimension, or transfer is 0.
+/// The speed transfer (AtlasSettings::transfer): per donor (each band's cheapest point of the gait, of the
+/// screen or of the front stage, as screen_cells ranks them) and target band
+/// within `transfer` bands of the donor's, the donor with omega_swing and omega_stance scaled by the target's
+/// centre over the donor's mean speed, clamped to their ranges. Its candidate id is kTransferIds + (target
+/// band) x 2^20 + the donor's id. Empty when the space lacks either frequency as a continuous dimension, or
+/// transfer is 0.
 inline constexpr std::uint64_t kTransferIds = 1ull << 50;
-/// The front stage's points (AtlasSettings::front_popsize) join the screen's, after the transfer (whose
-/// donors are the screen's alone), under their front search's point id plus this.
+/// The front stage's points (AtlasSettings::front_popsize) join the screen's, before the transfer, under
+/// their front search's point id plus this.
 inline constexpr std::uint64_t kFrontIds = 1ull << 51;
 [[nodiscard]] inline bool is_front_point(std::uint64_t candidate) {
   return (candidate & kFrontIds) != 0 && (candidate & kTransferIds) == 0;
