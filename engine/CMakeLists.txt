@@ -33,6 +33,7 @@ add_library(gaitsweep_engine
   scheduler.cpp
   executor.cpp
   folder_lock.cpp
+  folder_settings.cpp
   file_io.cpp
   json_input.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp

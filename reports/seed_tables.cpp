@@ -72,6 +72,70 @@ bool has_seed(const SeedTable& t) {
   return false;
 }
 
+// Seed Table IX: heading VMC.
+SeedTable heading_table() {
+  SeedTable ix{
+      "IX", "Seed Table IX: trot (Cartesian PD) with and without heading VMC, ψ_target = π/8", {}, {}};
+  ix.columns = {{"With VMC", "trot", ControllerKind::cartesian, true, std::numbers::pi / 8},
+                {"Without VMC", "trot", ControllerKind::cartesian}};
+  ix.rows = {{"T [s]", "duty_cycle", {0.192, 0.186}},
+             {"D [-]", "duty_ratio", {1.672, 0.928}},
+             {"v_base [m/s]", "v_base", {0.561, 0.6561}},
+             {"CoT [-]", "cot", {1.682, 1.7699}},
+             {"final yaw [rad]", "final_yaw", {nullopt, nullopt}},
+             {"heading settled after [s]", "heading_settle_time", {nullopt, nullopt}}};
+  return ix;
+}
+
+// The seed's attitude VMC on the box field (section II.E.2.b), with our damper beside it.
+SeedTable attitude_table() {
+  SeedTable att{"attitude",
+                "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD, 4 s and 10 s (seed "
+                "section II.E.2.b)",
+                {},
+                {}};
+  // 4 s: before the trot's sideways drift reaches the field's side walls (about 5 s); 10 s: the seed's runs,
+  // walls included. Over replicates the fall rate says what one run cannot.
+  for (double seconds : {4.0, 10.0}) {
+    const std::string at = seconds == 4.0 ? ", 4 s" : ", 10 s";
+    att.columns.push_back({"With VMC" + at, "trot", ControllerKind::cartesian, false, 0, 80,
+                           engine::TerrainKind::boxes, 0, seconds});
+    att.columns.push_back({"Without VMC" + at, "trot", ControllerKind::cartesian, false, 0, 0,
+                           engine::TerrainKind::boxes, 0, seconds});
+    att.columns.push_back({"VMC + damper d_att 100 (ours)" + at, "trot", ControllerKind::cartesian, false, 0,
+                           80, engine::TerrainKind::boxes, 100, seconds});
+  }
+  for (const auto& [label, key] :
+       std::vector<std::pair<std::string, std::string>>{{"roll std [rad]", "roll_std"},
+                                                        {"pitch std [rad]", "pitch_std"},
+                                                        {"max abs roll [rad]", "roll_max_abs"},
+                                                        {"max abs pitch [rad]", "pitch_max_abs"},
+                                                        {"v_base [m/s]", "v_base"},
+                                                        {"CoT [-]", "cot"},
+                                                        {"VMC active [fraction]", "vmc_fraction"},
+                                                        {"fell (1) or not (0)", "fell"}})
+    att.rows.push_back({label, key, std::vector<Opt>(att.columns.size(), nullopt)});
+  return att;
+}
+
+// Ours: the six gaits' presets side by side.
+SeedTable six_gaits_table() {
+  SeedTable six{
+      "gaits", "All six gaits side by side (the seed's hand-tuned presets, their own controllers)", {}, {}};
+  for (const char* g : {"trot", "pace", "bound", "walk", "pronk", "gallop"})
+    six.columns.push_back({g, g, nullopt});
+  for (const auto& [label, key] :
+       std::vector<std::pair<std::string, std::string>>{{"v_base [m/s]", "v_base"},
+                                                        {"CoT [-]", "cot"},
+                                                        {"T [s]", "duty_cycle"},
+                                                        {"D [-]", "duty_ratio"},
+                                                        {"Froude number v²/(g h) [-]", "froude"},
+                                                        {"fell (1) or not (0)", "fell"},
+                                                        {"objective (eq. 16)", "objective"}})
+    six.rows.push_back({label, key, std::vector<Opt>(6, nullopt)});
+  return six;
+}
+
 }  // namespace
 
 std::vector<SeedTable> seed_tables() {
@@ -121,60 +185,9 @@ std::vector<SeedTable> seed_tables() {
   t.push_back(speeds_table("VIII", "walk",
                            {{54, 16}, {18, 4}, {0.066, 0.215}, {1.74, 0.564}, {0.79, 0.49}, {9.15, 2.31}}));
 
-  SeedTable ix{
-      "IX", "Seed Table IX: trot (Cartesian PD) with and without heading VMC, ψ_target = π/8", {}, {}};
-  ix.columns = {{"With VMC", "trot", ControllerKind::cartesian, true, std::numbers::pi / 8},
-                {"Without VMC", "trot", ControllerKind::cartesian}};
-  ix.rows = {{"T [s]", "duty_cycle", {0.192, 0.186}},
-             {"D [-]", "duty_ratio", {1.672, 0.928}},
-             {"v_base [m/s]", "v_base", {0.561, 0.6561}},
-             {"CoT [-]", "cot", {1.682, 1.7699}},
-             {"final yaw [rad]", "final_yaw", {nullopt, nullopt}},
-             {"heading settled after [s]", "heading_settle_time", {nullopt, nullopt}}};
-  t.push_back(ix);
-
-  SeedTable att{"attitude",
-                "Attitude VMC (k_att = 80) on the random box field, trot, Cartesian PD, 4 s and 10 s (seed "
-                "section II.E.2.b)",
-                {},
-                {}};
-  // 4 s: before the trot's sideways drift reaches the field's side walls (about 5 s); 10 s: the seed's runs,
-  // walls included. Over replicates the fall rate says what one run cannot.
-  for (double seconds : {4.0, 10.0}) {
-    const std::string at = seconds == 4.0 ? ", 4 s" : ", 10 s";
-    att.columns.push_back({"With VMC" + at, "trot", ControllerKind::cartesian, false, 0, 80,
-                           engine::TerrainKind::boxes, 0, seconds});
-    att.columns.push_back({"Without VMC" + at, "trot", ControllerKind::cartesian, false, 0, 0,
-                           engine::TerrainKind::boxes, 0, seconds});
-    att.columns.push_back({"VMC + damper d_att 100 (ours)" + at, "trot", ControllerKind::cartesian, false, 0,
-                           80, engine::TerrainKind::boxes, 100, seconds});
-  }
-  for (const auto& [label, key] :
-       std::vector<std::pair<std::string, std::string>>{{"roll std [rad]", "roll_std"},
-                                                        {"pitch std [rad]", "pitch_std"},
-                                                        {"max abs roll [rad]", "roll_max_abs"},
-                                                        {"max abs pitch [rad]", "pitch_max_abs"},
-                                                        {"v_base [m/s]", "v_base"},
-                                                        {"CoT [-]", "cot"},
-                                                        {"VMC active [fraction]", "vmc_fraction"},
-                                                        {"fell (1) or not (0)", "fell"}})
-    att.rows.push_back({label, key, std::vector<Opt>(att.columns.size(), nullopt)});
-  t.push_back(att);
-
-  SeedTable six{
-      "gaits", "All six gaits side by side (the seed's hand-tuned presets, their own controllers)", {}, {}};
-  for (const char* g : {"trot", "pace", "bound", "walk", "pronk", "gallop"})
-    six.columns.push_back({g, g, nullopt});
-  for (const auto& [label, key] :
-       std::vector<std::pair<std::string, std::string>>{{"v_base [m/s]", "v_base"},
-                                                        {"CoT [-]", "cot"},
-                                                        {"T [s]", "duty_cycle"},
-                                                        {"D [-]", "duty_ratio"},
-                                                        {"Froude number v²/(g h) [-]", "froude"},
-                                                        {"fell (1) or not (0)", "fell"},
-                                                        {"objective (eq. 16)", "objective"}})
-    six.rows.push_back({label, key, std::vector<Opt>(6, nullopt)});
-  t.push_back(six);
+  t.push_back(heading_table());
+  t.push_back(attitude_table());
+  t.push_back(six_gaits_table());
   return t;
 }
 

@@ -21,45 +21,11 @@ struct Traced {
   TableColumn column;
 };
 
-}  // namespace
-
-TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::filesystem::path& out_dir,
-                                       double duration, int threads, std::size_t replicates) {
-  namespace fs = std::filesystem;
-  if (replicates < 1 || replicates > 1000)
-    throw engine::ConfigError("--replicates " + std::to_string(replicates) +
-                              " is out of range; expected 1 to 1000");
-  using gaits::ControllerKind;
-  const fs::path& out = out_dir;
-  fs::create_directories(out / "plots");
-  fs::create_directories(out / "traces");
-  engine::Scheduler scheduler(threads);
-
-  const std::vector<SeedTable> tables = seed_tables();
-  std::vector<std::vector<engine::Scenario>> scenarios;
-  std::vector<engine::Scenario> flat;
-  for (const SeedTable& t : tables) {
-    scenarios.emplace_back();
-    for (const TableColumn& c : t.columns) {
-      scenarios.back().push_back(scenario_of(c, duration));
-      engine::validate(scenarios.back().back());
-      for (std::size_t k = 0; k < replicates; ++k) flat.push_back(replicate_of(scenarios.back().back(), k));
-    }
-  }
-  const std::vector<engine::RunResult> results = scheduler.run_batch(model, flat);
-  TableResults table_results;
-  std::size_t k = 0;
-  for (const SeedTable& t : tables) {
-    table_results.emplace_back();
-    for (std::size_t c = 0; c < t.columns.size(); ++c) {
-      table_results.back().emplace_back();
-      for (std::size_t r = 0; r < replicates; ++r) table_results.back().back().push_back(results[k++]);
-    }
-  }
-
-  // The runs behind the figures, traced.
+// The runs behind the figures, traced.
+std::vector<Traced> traced_runs() {
   using engine::TerrainKind;
-  const std::vector<Traced> traced = {
+  using gaits::ControllerKind;
+  return {
       {"trot_cartesian", {.label = "", .preset = "trot", .controller = ControllerKind::cartesian}},
       {"trot_joint", {.label = "", .preset = "trot", .controller = ControllerKind::joint}},
       {"trot_both", {.label = "", .preset = "trot", .controller = ControllerKind::both}},
@@ -94,6 +60,44 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
       {"trot_flat_vmc",
        {.label = "", .preset = "trot", .controller = ControllerKind::cartesian, .k_att = 80}},
   };
+}
+
+// Every table's columns, each on `replicates` replicates: the scenarios per table and column, and their runs.
+struct TableRuns {
+  std::vector<std::vector<engine::Scenario>> scenarios;
+  TableResults results;
+  std::size_t runs = 0;
+};
+
+TableRuns run_tables(const sim::A1Model& model, engine::Scheduler& scheduler,
+                     const std::vector<SeedTable>& tables, double duration, std::size_t replicates) {
+  TableRuns out;
+  std::vector<engine::Scenario> flat;
+  for (const SeedTable& t : tables) {
+    out.scenarios.emplace_back();
+    for (const TableColumn& c : t.columns) {
+      out.scenarios.back().push_back(scenario_of(c, duration));
+      engine::validate(out.scenarios.back().back());
+      for (std::size_t k = 0; k < replicates; ++k)
+        flat.push_back(replicate_of(out.scenarios.back().back(), k));
+    }
+  }
+  const std::vector<engine::RunResult> results = scheduler.run_batch(model, flat);
+  out.runs = flat.size();
+  std::size_t k = 0;
+  for (const SeedTable& t : tables) {
+    out.results.emplace_back();
+    for (std::size_t c = 0; c < t.columns.size(); ++c) {
+      out.results.back().emplace_back();
+      for (std::size_t r = 0; r < replicates; ++r) out.results.back().back().push_back(results[k++]);
+    }
+  }
+  return out;
+}
+
+// The traced runs written to OUT/traces/, and the seed's figures drawn from them into OUT/plots/.
+void write_figures(const sim::A1Model& model, engine::Scheduler& scheduler, const std::vector<Traced>& traced,
+                   const std::filesystem::path& out, double duration) {
   scheduler.for_each(traced.size(), [&](std::size_t i) {
     engine::OutputFile csv(out / "traces" / (traced[i].name + ".csv"));
     engine::TraceWriter writer(csv.stream(), 2);
@@ -117,7 +121,11 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
   const Trace flat_vmc = trace("trot_flat_vmc");
   render(attitude_figure(cart, "open loop", &flat_vmc, "attitude VMC"),
          out / "plots" / "fig28_attitude_flat");
+}
 
+// tables.md: how the cells were measured, the tables, and the figures.
+std::string tables_page(const std::vector<SeedTable>& tables, const TableRuns& runs, double duration,
+                        std::size_t replicates) {
   std::ostringstream md;
   md << "# The seed's result tables, reproduced by gaitsweep\n\n"
      << "Each cell: the seed's hand-tuned preset, " << duration
@@ -131,7 +139,7 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
         "mean ± 2 sd, i.e. one a single run of ours would rarely give. A fell row is the fall rate. Tracking "
         "errors are mean absolute errors of leg L0 (FR); CoT is eq. 27 with m = 12 kg, g = 9.81 as in the "
         "seed.\n\n"
-     << tables_markdown(tables, table_results, scenarios)
+     << tables_markdown(tables, runs.results, runs.scenarios)
      << "## Figures\n\nEvery figure shows one run: replicate 0 (seed 0's CPG start and box field).\n\n"
      << "![Fig. 10: CPG states, trot, Cartesian PD](plots/fig10_cpg_states_trot.png)\n\n"
      << "![Fig. 11: foot contacts, trot](plots/fig11_footfall_trot.png)\n\n"
@@ -145,10 +153,27 @@ TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::fil
         "100](plots/fig27b_attitude_boxes_damped.png)\n\n"
      << "![Fig. 28: roll and pitch on flat ground, open loop vs attitude "
         "VMC](plots/fig28_attitude_flat.png)\n";
-  engine::write_file(out / "tables.md", md.str());
-  engine::write_file(out / "tables.csv", tables_csv(tables, table_results, scenarios));
-  engine::write_file(out / "tables.json", tables_json(tables, table_results, scenarios).dump(2) + '\n');
-  return {flat.size(), traced.size(), scheduler.threads(), replicates};
+  return md.str();
+}
+
+}  // namespace
+
+TablesSummary write_seed_tables_report(const sim::A1Model& model, const std::filesystem::path& out,
+                                       double duration, int threads, std::size_t replicates) {
+  if (replicates < 1 || replicates > 1000)
+    throw engine::ConfigError("--replicates " + std::to_string(replicates) +
+                              " is out of range; expected 1 to 1000");
+  std::filesystem::create_directories(out / "plots");
+  std::filesystem::create_directories(out / "traces");
+  engine::Scheduler scheduler(threads);
+  const std::vector<SeedTable> tables = seed_tables();
+  const TableRuns runs = run_tables(model, scheduler, tables, duration, replicates);
+  const std::vector<Traced> traced = traced_runs();
+  write_figures(model, scheduler, traced, out, duration);
+  engine::write_file(out / "tables.md", tables_page(tables, runs, duration, replicates));
+  engine::write_file(out / "tables.csv", tables_csv(tables, runs.results, runs.scenarios));
+  engine::write_file(out / "tables.json", tables_json(tables, runs.results, runs.scenarios).dump(2) + '\n');
+  return {runs.runs, traced.size(), scheduler.threads(), replicates};
 }
 
 }  // namespace gaitsweep::reports

@@ -9,7 +9,9 @@
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
+#include "engine/folder_settings.hpp"
 #include "engine/json_input.hpp"
+#include "engine/records/replicate_stats.hpp"
 #include "engine/records/results_log.hpp"
 #include "engine/records/validation.hpp"
 #include "engine/schedule_json.hpp"
@@ -656,21 +658,6 @@ std::size_t gait_index(const SearchSpec& spec, const std::string& gait) {
   return static_cast<std::size_t>(std::find(spec.gaits.begin(), spec.gaits.end(), gait) - spec.gaits.begin());
 }
 
-// Takes the folder: its settings written, or compared with an earlier invocation's.
-void claim_folder(const AtlasSpec& spec, const std::filesystem::path& dir) {
-  const json settings = to_json(spec);
-  const std::filesystem::path file = dir / "atlas-spec.json";
-  if (std::filesystem::exists(file)) {
-    const json old = engine::parse_json_input(engine::read_file(file, "atlas-spec.json"), file.string());
-    if (old != settings)
-      throw engine::ConfigError(file.string() + " holds another atlas (" +
-                                engine::json_difference(old, settings) +
-                                "); resume with the same settings or give a new --out");
-  } else {
-    engine::write_file(file, settings.dump(2) + '\n');
-  }
-}
-
 }  // namespace
 
 SearchSpec front_stage_spec(const AtlasSpec& spec) {
@@ -689,6 +676,177 @@ SearchSpec front_stage_spec(const AtlasSpec& spec) {
   return parse_search_spec(j, "atlas front stage");
 }
 
+namespace {
+
+// One search folder of the atlas (the screen or the front stage) run, its counts added to the outcome;
+// false when a stop interrupted it.
+bool run_stage_search(const sim::A1Model& model, const SearchSpec& spec, const SweepOptions& sweep,
+                      AtlasOutcome& outcome) {
+  const SweepOutcome o = run_sweep(model, spec, sweep);
+  outcome.runs_simulated += static_cast<long>(o.progress.ran);
+  outcome.screen_resumed += o.progress.resumed;
+  outcome.rejected.insert(outcome.rejected.end(), o.rejected.begin(), o.rejected.end());
+  outcome.interrupted = o.interrupted;
+  return !o.interrupted;
+}
+
+// The stages after the screens: each builds its jobs, runs them through the folder's runner and reads
+// what they measured into the cells; false when a stop interrupted it.
+struct AtlasStages {
+  const AtlasSpec& spec;
+  JobRunner& runner;
+  AtlasOutcome& outcome;
+
+  std::optional<std::vector<std::vector<AtlasSample>>> run(const std::vector<Job>& jobs) {
+    auto got = runner.run(jobs);
+    if (!got) outcome.interrupted = true;
+    return got;
+  }
+
+  // Each band's cheapest point moved to its neighbouring bands by its frequencies, on the screen's
+  // replicates; what it finds joins the screened points.
+  bool transfer(std::vector<std::vector<AtlasPoint>>& points) {
+    const SearchSpec& screen = spec.screen;
+    std::vector<Job> jobs;
+    std::vector<std::vector<AtlasPoint>> moved(screen.gaits.size());
+    for (std::size_t g = 0; g < screen.gaits.size(); ++g) {
+      moved[g] = transferred_points(screen, points[g], spec.settings);
+      for (const AtlasPoint& p : moved[g])
+        jobs.push_back({"transfer", screen.gaits[g], p.candidate,
+                        point_scenarios(screen, g, p, 0, static_cast<int>(screen.replicates))});
+    }
+    const auto got = run(jobs);
+    if (!got) return false;
+    std::size_t j = 0;
+    for (std::size_t g = 0; g < moved.size(); ++g)
+      for (AtlasPoint& p : moved[g]) {
+        p.screen = engine::estimate_of((*got)[j++]);
+        points[g].push_back(std::move(p));
+      }
+    return true;
+  }
+
+  // Every contender on fresh paired replicates; each cell chooses.
+  bool fresh(std::vector<AtlasCell>& cells) {
+    std::vector<Job> jobs;
+    for (const AtlasCell& c : cells)
+      for (const AtlasPoint& p : c.contenders)
+        jobs.push_back({"fresh", c.gait, p.candidate,
+                        point_scenarios(spec.screen, gait_index(spec.screen, c.gait), p,
+                                        engine::kFreshReplicates, spec.settings.fresh)});
+    const auto got = run(jobs);
+    if (!got) return false;
+    std::size_t j = 0;
+    for (AtlasCell& c : cells) {
+      for (AtlasPoint& p : c.contenders) p.fresh = engine::estimate_of((*got)[j++]);
+      choose(c, spec.settings);
+    }
+    return true;
+  }
+
+  // A chosen point's runs on the hold-out replicates (or, with `backend`, the same in another engine).
+  Job chosen_job(const std::string& stage, const AtlasCell& c, std::optional<sim::Backend> backend) const {
+    const AtlasPoint& p = c.contenders[*c.chosen];
+    Job job{stage, c.gait, p.candidate,
+            point_scenarios(spec.screen, gait_index(spec.screen, c.gait), p, engine::kHoldoutReplicates,
+                            spec.settings.holdout)};
+    if (backend)
+      for (engine::Scenario& s : job.scenarios) s.backend = *backend;
+    return job;
+  }
+
+  // The chosen points' hold-out, and the presets on the same replicates.
+  bool holdout(std::vector<AtlasCell>& cells) {
+    std::vector<Job> jobs;
+    for (const AtlasCell& c : cells)
+      if (c.chosen) jobs.push_back(chosen_job("holdout", c, std::nullopt));
+    for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
+      Job preset{"preset", spec.screen.gaits[g], 0, {}};
+      const engine::Scenario base = base_scenario(spec.screen, g);
+      for (int k = 0; k < spec.settings.holdout; ++k)
+        preset.scenarios.push_back(
+            replicate_of(spec.screen, base, g, engine::kHoldoutReplicates + static_cast<std::uint64_t>(k)));
+      jobs.push_back(std::move(preset));
+    }
+    const auto got = run(jobs);
+    if (!got) return false;
+    std::size_t j = 0;
+    for (AtlasCell& c : cells)
+      if (c.chosen) judge_claim(c, engine::estimate_of((*got)[j++]), spec.settings);
+    for (const std::string& gait : spec.screen.gaits)
+      outcome.atlas.presets.push_back({gait, engine::estimate_of((*got)[j++])});
+    return true;
+  }
+
+  // Every cell that holds re-scored in the other engine, on the same hold-out replicates.
+  bool check(std::vector<AtlasCell>& cells) {
+    if (spec.settings.check_backend.empty()) return true;
+    const sim::Backend other =
+        engine::parse_enum<sim::Backend>("--check-backend", spec.settings.check_backend);
+    std::vector<Job> jobs;
+    for (const AtlasCell& c : cells)
+      if (c.verdict == AtlasCell::Verdict::holds) jobs.push_back(chosen_job("check", c, other));
+    const auto got = run(jobs);
+    if (!got) return false;
+    std::size_t j = 0;
+    for (AtlasCell& c : cells)
+      if (c.verdict == AtlasCell::Verdict::holds)
+        judge_check(c, engine::estimate_of((*got)[j++]), spec.settings);
+    return true;
+  }
+
+  // The speed ramp: the atlas's schedule and each gait's own, on the same replicates.
+  bool ramps() {
+    const AtlasSettings& settings = spec.settings;
+    if (settings.ramp_replicates <= 0 || outcome.atlas.bands.empty()) return true;
+    const std::vector<AtlasRampSchedule> schedules =
+        ramp_schedules(spec, outcome.atlas, outcome.skipped_ramps);
+    std::vector<Job> jobs;
+    for (const AtlasRampSchedule& r : schedules)
+      for (int k = 0; k < settings.ramp_replicates; ++k) {
+        const engine::Scenario s =
+            replicate_of(spec.screen, r.scenario, 0, kRampReplicates + static_cast<std::uint64_t>(k));
+        jobs.push_back({"ramp", r.name, static_cast<std::uint64_t>(k), {s}, s.schedule.segments.size() + 1});
+      }
+    const auto got = run(jobs);
+    if (!got) return false;
+    std::size_t j = 0;
+    for (const AtlasRampSchedule& r : schedules) {
+      std::vector<std::vector<AtlasSample>> runs;
+      for (int k = 0; k < settings.ramp_replicates; ++k) runs.push_back((*got)[j++]);
+      outcome.atlas.ramps.push_back(ramp_of(r, runs));
+    }
+    return true;
+  }
+};
+
+// The screen and the front stage, each a search folder of its own and resumable as every search is; their
+// points per gait (the front stage's under kFrontIds), or nothing when a stop interrupted them.
+std::optional<std::vector<std::vector<AtlasPoint>>> screen_points(const AtlasSpec& spec,
+                                                                  const sim::A1Model& model,
+                                                                  const SweepOptions& sweep,
+                                                                  AtlasOutcome& outcome) {
+  if (!run_stage_search(model, spec.screen, sweep, outcome)) return std::nullopt;
+  // (Lines of the log the screen did not count were named by the sweep; they are not counted here either.)
+  std::vector<std::vector<AtlasPoint>> points = screened_points(spec.screen, sweep.out_dir / "results.jsonl");
+  // The front stage: NSGA-II on speed against cost; a fixed design rarely reaches the corner of high
+  // frequencies where the fast cheap points lie.
+  if (spec.settings.front_popsize <= 0) return points;
+  const SearchSpec front = front_stage_spec(spec);
+  SweepOptions f = sweep;
+  f.out_dir = sweep.out_dir.parent_path() / "front";
+  if (!run_stage_search(model, front, f, outcome)) return std::nullopt;
+  std::vector<std::vector<AtlasPoint>> found = screened_points(front, f.out_dir / "results.jsonl");
+  for (std::size_t g = 0; g < found.size(); ++g)
+    for (AtlasPoint& p : found[g]) {
+      p.candidate += kFrontIds;
+      points[g].push_back(std::move(p));
+    }
+  return points;
+}
+
+}  // namespace
+
 AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int threads,
                        const std::filesystem::path& dir, const std::atomic<bool>* stop) {
   validate(spec);
@@ -697,47 +855,17 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
   engine::refuse_foreign_files(dir, {".gaitsweep.lock", "atlas-spec.json", "cells.jsonl"});
   engine::refuse_other_kind(dir, engine::FolderKind::atlas, "atlas");
   const engine::FolderLock lock(dir);
-  claim_folder(spec, dir);
+  engine::claim_settings_file(dir / "atlas-spec.json", to_json(spec), "atlas");
 
   AtlasOutcome outcome;
   outcome.atlas.settings = spec.settings;
-  // 1. The screen: a search folder of its own, resumable as every search is.
+  // 1. The screens.
   SweepOptions sweep;
   sweep.out_dir = dir / "screen";
   sweep.threads = threads;
   sweep.stop = stop;
-  const SweepOutcome screen = run_sweep(model, spec.screen, sweep);
-  outcome.runs_simulated += static_cast<long>(screen.progress.ran);
-  outcome.screen_resumed = screen.progress.resumed;
-  outcome.rejected = screen.rejected;
-  if (screen.interrupted) {
-    outcome.interrupted = true;
-    return outcome;
-  }
-  // (Lines of the log the screen did not count were named by the sweep; they are not counted here either.)
-  std::vector<std::vector<AtlasPoint>> points = screened_points(spec.screen, sweep.out_dir / "results.jsonl");
-
-  // 1b. The front stage: NSGA-II on speed against cost, a search folder of its own; a fixed design rarely
-  // reaches the corner of high frequencies where the fast cheap points lie.
-  if (spec.settings.front_popsize > 0) {
-    const SearchSpec front = front_stage_spec(spec);
-    SweepOptions f = sweep;
-    f.out_dir = dir / "front";
-    const SweepOutcome fo = run_sweep(model, front, f);
-    outcome.runs_simulated += static_cast<long>(fo.progress.ran);
-    outcome.screen_resumed += fo.progress.resumed;
-    outcome.rejected.insert(outcome.rejected.end(), fo.rejected.begin(), fo.rejected.end());
-    if (fo.interrupted) {
-      outcome.interrupted = true;
-      return outcome;
-    }
-    std::vector<std::vector<AtlasPoint>> found = screened_points(front, f.out_dir / "results.jsonl");
-    for (std::size_t g = 0; g < found.size(); ++g)
-      for (AtlasPoint& p : found[g]) {
-        p.candidate += kFrontIds;
-        points[g].push_back(std::move(p));
-      }
-  }
+  std::optional<std::vector<std::vector<AtlasPoint>>> points = screen_points(spec, model, sweep, outcome);
+  if (!points) return outcome;
 
   // 2. What an earlier invocation finished of the cells' stages.
   const std::filesystem::path cells_file = dir / "cells.jsonl";
@@ -751,129 +879,19 @@ AtlasOutcome run_atlas(const AtlasSpec& spec, const sim::A1Model& model, int thr
   engine::ResultsLog log(cells_file);
   engine::Scheduler scheduler(threads);
   JobRunner runner(model, scheduler, log, done, outcome, stop);
-  const AtlasSettings& settings = spec.settings;
+  AtlasStages stages{spec, runner, outcome};
 
-  // 2b. The speed transfer: each band's cheapest point moved to its neighbouring bands by its frequencies,
-  // on the screen's replicates; what it finds joins the screened points.
-  std::vector<Job> jobs;
-  std::vector<std::vector<AtlasPoint>> moved(spec.screen.gaits.size());
-  for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
-    moved[g] = transferred_points(spec.screen, points[g], settings);
-    for (const AtlasPoint& p : moved[g])
-      jobs.push_back({"transfer", spec.screen.gaits[g], p.candidate,
-                      point_scenarios(spec.screen, g, p, 0, static_cast<int>(spec.screen.replicates))});
-  }
-  const auto transfer = runner.run(jobs);
-  if (!transfer) {
-    outcome.interrupted = true;
-    return outcome;
-  }
-  std::size_t j = 0;
-  for (std::size_t g = 0; g < moved.size(); ++g)
-    for (AtlasPoint& p : moved[g]) {
-      p.screen = engine::estimate_of((*transfer)[j++]);
-      points[g].push_back(std::move(p));
-    }
-
+  if (!stages.transfer(*points)) return outcome;
   std::vector<AtlasCell>& cells = outcome.atlas.cells;
   for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
-    std::vector<AtlasCell> gait_cells = screen_cells(spec.screen.gaits[g], points[g], settings);
+    std::vector<AtlasCell> gait_cells = screen_cells(spec.screen.gaits[g], (*points)[g], spec.settings);
     cells.insert(cells.end(), gait_cells.begin(), gait_cells.end());
   }
-  // 3. Every contender on fresh paired replicates; each cell chooses.
-  jobs.clear();
-  for (const AtlasCell& c : cells)
-    for (const AtlasPoint& p : c.contenders) {
-      const std::size_t g = gait_index(spec.screen, c.gait);
-      jobs.push_back({"fresh", c.gait, p.candidate,
-                      point_scenarios(spec.screen, g, p, engine::kFreshReplicates, settings.fresh)});
-    }
-  const auto fresh = runner.run(jobs);
-  if (!fresh) {
-    outcome.interrupted = true;
-    return outcome;
-  }
-  j = 0;
-  for (AtlasCell& c : cells) {
-    for (AtlasPoint& p : c.contenders) p.fresh = engine::estimate_of((*fresh)[j++]);
-    choose(c, settings);
-  }
-  // 4. The chosen points' hold-out, and the presets on the same replicates.
-  jobs.clear();
-  for (const AtlasCell& c : cells)
-    if (c.chosen) {
-      const std::size_t g = gait_index(spec.screen, c.gait);
-      jobs.push_back({"holdout", c.gait, c.contenders[*c.chosen].candidate,
-                      point_scenarios(spec.screen, g, c.contenders[*c.chosen], engine::kHoldoutReplicates,
-                                      settings.holdout)});
-    }
-  for (std::size_t g = 0; g < spec.screen.gaits.size(); ++g) {
-    Job preset{"preset", spec.screen.gaits[g], 0, {}};
-    const engine::Scenario base = base_scenario(spec.screen, g);
-    for (int k = 0; k < settings.holdout; ++k)
-      preset.scenarios.push_back(
-          replicate_of(spec.screen, base, g, engine::kHoldoutReplicates + static_cast<std::uint64_t>(k)));
-    jobs.push_back(std::move(preset));
-  }
-  const auto held = runner.run(jobs);
-  if (!held) {
-    outcome.interrupted = true;
-    return outcome;
-  }
-  j = 0;
-  for (AtlasCell& c : cells)
-    if (c.chosen) judge_claim(c, engine::estimate_of((*held)[j++]), settings);
-  for (const std::string& gait : spec.screen.gaits)
-    outcome.atlas.presets.push_back({gait, engine::estimate_of((*held)[j++])});
-  // 5. Every cell that holds re-scored in the other engine, on the same hold-out replicates.
-  if (!settings.check_backend.empty()) {
-    const sim::Backend other = engine::parse_enum<sim::Backend>("--check-backend", settings.check_backend);
-    jobs.clear();
-    for (const AtlasCell& c : cells)
-      if (c.verdict == AtlasCell::Verdict::holds) {
-        const std::size_t g = gait_index(spec.screen, c.gait);
-        Job check{"check", c.gait, c.contenders[*c.chosen].candidate,
-                  point_scenarios(spec.screen, g, c.contenders[*c.chosen], engine::kHoldoutReplicates,
-                                  settings.holdout)};
-        for (engine::Scenario& s : check.scenarios) s.backend = other;
-        jobs.push_back(std::move(check));
-      }
-    const auto checked = runner.run(jobs);
-    if (!checked) {
-      outcome.interrupted = true;
-      return outcome;
-    }
-    j = 0;
-    for (AtlasCell& c : cells)
-      if (c.verdict == AtlasCell::Verdict::holds)
-        judge_check(c, engine::estimate_of((*checked)[j++]), settings);
-  }
-  // 6. Across gaits.
-  outcome.atlas.bands = compare_bands(cells, settings);
-  outcome.atlas.switches = gait_switches(outcome.atlas.bands, cells, settings);
-  // 7. The speed ramp: the atlas's schedule and each gait's own, on the same replicates.
-  if (settings.ramp_replicates > 0 && !outcome.atlas.bands.empty()) {
-    const std::vector<AtlasRampSchedule> schedules =
-        ramp_schedules(spec, outcome.atlas, outcome.skipped_ramps);
-    jobs.clear();
-    for (const AtlasRampSchedule& r : schedules)
-      for (int k = 0; k < settings.ramp_replicates; ++k) {
-        const engine::Scenario s =
-            replicate_of(spec.screen, r.scenario, 0, kRampReplicates + static_cast<std::uint64_t>(k));
-        jobs.push_back({"ramp", r.name, static_cast<std::uint64_t>(k), {s}, s.schedule.segments.size() + 1});
-      }
-    const auto ramps = runner.run(jobs);
-    if (!ramps) {
-      outcome.interrupted = true;
-      return outcome;
-    }
-    j = 0;
-    for (const AtlasRampSchedule& r : schedules) {
-      std::vector<std::vector<AtlasSample>> runs;
-      for (int k = 0; k < settings.ramp_replicates; ++k) runs.push_back((*ramps)[j++]);
-      outcome.atlas.ramps.push_back(ramp_of(r, runs));
-    }
-  }
+  if (!stages.fresh(cells) || !stages.holdout(cells) || !stages.check(cells)) return outcome;
+  // Across gaits, then the ramp.
+  outcome.atlas.bands = compare_bands(cells, spec.settings);
+  outcome.atlas.switches = gait_switches(outcome.atlas.bands, cells, spec.settings);
+  stages.ramps();
   return outcome;
 }
 

@@ -9,6 +9,7 @@
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/folder_lock.hpp"
+#include "engine/folder_settings.hpp"
 #include "engine/json_input.hpp"
 #include "engine/presets.hpp"
 #include "engine/records/results_log.hpp"
@@ -231,6 +232,100 @@ json to_json(const EnvelopeSpec& spec) {
           {"bisections", spec.bisections}, {"base", base}};
 }
 
+namespace {
+
+// A level a cell asks for next.
+struct Pending {
+  std::size_t cell;
+  double level;
+};
+
+// Every cell's next levels: the rest of its grid, or its next bisection; none when all are done.
+std::vector<Pending> pending_levels(const EnvelopeSpec& spec, const EnvelopeResult& result,
+                                    const std::vector<CellState>& state) {
+  std::vector<Pending> pending;
+  for (std::size_t i = 0; i < result.cells.size(); ++i) {
+    const EnvelopeCell& c = result.cells[i];
+    const CellState& st = state[i];
+    if (st.grid_done < spec.grid) {
+      for (int g = st.grid_done; g < spec.grid; ++g)
+        pending.push_back({i, grid_level(c.range, g, spec.grid)});
+    } else if (c.bracket && st.bisections_done < spec.bisections) {
+      pending.push_back({i, 0.5 * (c.bracket->first + c.bracket->second)});
+    }
+  }
+  return pending;
+}
+
+// A level's replicates counted: runs, falls (a failed run counts as one), failures, the survivors' speed.
+LevelResult level_of(double level, const engine::RunResult* runs, int replicates) {
+  LevelResult r;
+  r.level = level;
+  for (int k = 0; k < replicates; ++k) {
+    const engine::RunResult& run = runs[k];
+    ++r.runs;
+    const bool failed = run.status == engine::RunStatus::failed;
+    r.failed += failed ? 1 : 0;
+    r.falls += failed || run.status == engine::RunStatus::fallen ? 1 : 0;
+    if (run.status == engine::RunStatus::finished) r.v_mean += run.v_base;
+  }
+  if (r.falls < r.runs) r.v_mean /= r.runs - r.falls;
+  return r;
+}
+
+// The levels run in chunks, each chunk logged as it finishes; their results in the order of `to_run`.
+std::vector<LevelResult> run_levels(const EnvelopeSpec& spec, const sim::A1Model& model,
+                                    engine::Scheduler& scheduler, engine::ResultsLog& log,
+                                    const std::vector<Pending>& to_run, EnvelopeResult& result) {
+  const std::size_t chunk_levels = static_cast<std::size_t>(std::max(1, 2 * scheduler.threads()));
+  std::vector<LevelResult> out;
+  for (std::size_t from = 0; from < to_run.size(); from += chunk_levels) {
+    const std::size_t to = std::min(to_run.size(), from + chunk_levels);
+    std::vector<engine::Scenario> scenarios;
+    for (std::size_t p = from; p < to; ++p)
+      for (int k = 0; k < spec.replicates; ++k)
+        scenarios.push_back(envelope_scenario(spec.base, result.cells[to_run[p].cell].gait,
+                                              result.cells[to_run[p].cell].vary, to_run[p].level, k));
+    const std::vector<engine::RunResult> runs = scheduler.run_batch(model, scenarios);
+    result.runs_simulated += static_cast<long>(runs.size());
+    std::vector<std::string> lines;
+    for (std::size_t p = from; p < to; ++p) {
+      const LevelResult r = level_of(
+          to_run[p].level, &runs[(p - from) * static_cast<std::size_t>(spec.replicates)], spec.replicates);
+      const EnvelopeCell& c = result.cells[to_run[p].cell];
+      lines.push_back(json{
+          {"gait", c.gait},
+          {"vary", engine::name_of(c.vary)},
+          {"level", r.level},
+          {"runs", r.runs},
+          {"falls", r.falls},
+          {"failed", r.failed},
+          {"v_mean",
+           r.v_mean}}.dump());
+      out.push_back(r);
+    }
+    log.append(lines);
+  }
+  return out;
+}
+
+// A level's result folded into its cell: a grid level (the verdict once the grid is complete), or a
+// bisection that narrows the bracket.
+void fold_level(const EnvelopeSpec& spec, EnvelopeCell& c, CellState& st, const LevelResult& r) {
+  c.levels.push_back(r);
+  if (st.grid_done < spec.grid) {
+    if (++st.grid_done == spec.grid) judge_grid(c);
+  } else {
+    ++st.bisections_done;
+    if (r.fall_rate() >= 0.5)
+      c.bracket->second = r.level;
+    else
+      c.bracket->first = r.level;
+  }
+}
+
+}  // namespace
+
 EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model, engine::Scheduler& scheduler,
                             const std::filesystem::path& dir) {
   validate(spec);
@@ -239,18 +334,7 @@ EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model,
   engine::refuse_foreign_files(dir, {".gaitsweep.lock", "envelope.json", "levels.jsonl"});
   engine::refuse_other_kind(dir, engine::FolderKind::envelope, "envelope");
   const engine::FolderLock lock(dir);
-  const json settings = to_json(spec);
-  const std::filesystem::path settings_file = dir / "envelope.json";
-  if (std::filesystem::exists(settings_file)) {
-    const json old =
-        engine::parse_json_input(engine::read_file(settings_file, "envelope.json"), settings_file.string());
-    if (old != settings)
-      throw engine::ConfigError(settings_file.string() + " holds another envelope (" +
-                                engine::json_difference(old, settings) +
-                                "); resume with the same settings or give a new --out");
-  } else {
-    engine::write_file(settings_file, settings.dump(2) + '\n');
-  }
+  engine::claim_settings_file(dir / "envelope.json", to_json(spec), "envelope");
 
   // What an earlier invocation finished: every line checked, a bad one named and its level run again.
   EnvelopeResult result;
@@ -275,25 +359,10 @@ EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model,
       state.emplace_back();
     }
 
-  struct Pending {
-    std::size_t cell;
-    double level;
-  };
-  const std::size_t chunk_levels = static_cast<std::size_t>(std::max(1, 2 * scheduler.threads()));
   for (;;) {
-    std::vector<Pending> pending;
-    for (std::size_t i = 0; i < result.cells.size(); ++i) {
-      const EnvelopeCell& c = result.cells[i];
-      const CellState& st = state[i];
-      if (st.grid_done < spec.grid) {
-        for (int g = st.grid_done; g < spec.grid; ++g)
-          pending.push_back({i, grid_level(c.range, g, spec.grid)});
-      } else if (c.bracket && st.bisections_done < spec.bisections) {
-        pending.push_back({i, 0.5 * (c.bracket->first + c.bracket->second)});
-      }
-    }
+    const std::vector<Pending> pending = pending_levels(spec, result, state);
     if (pending.empty()) break;
-    // Resumed levels first, then the rest in chunks that are logged as they finish.
+    // Resumed levels first, then the rest.
     std::vector<std::pair<Pending, LevelResult>> finished;
     std::vector<Pending> to_run;
     for (const Pending& p : pending) {
@@ -305,60 +374,12 @@ EnvelopeResult run_envelope(const EnvelopeSpec& spec, const sim::A1Model& model,
         to_run.push_back(p);
       }
     }
-    for (std::size_t from = 0; from < to_run.size(); from += chunk_levels) {
-      const std::size_t to = std::min(to_run.size(), from + chunk_levels);
-      std::vector<engine::Scenario> scenarios;
-      for (std::size_t p = from; p < to; ++p)
-        for (int k = 0; k < spec.replicates; ++k)
-          scenarios.push_back(envelope_scenario(spec.base, result.cells[to_run[p].cell].gait,
-                                                result.cells[to_run[p].cell].vary, to_run[p].level, k));
-      const std::vector<engine::RunResult> runs = scheduler.run_batch(model, scenarios);
-      result.runs_simulated += static_cast<long>(runs.size());
-      std::vector<std::string> lines;
-      for (std::size_t p = from; p < to; ++p) {
-        LevelResult r;
-        r.level = to_run[p].level;
-        for (int k = 0; k < spec.replicates; ++k) {
-          const engine::RunResult& run =
-              runs[(p - from) * static_cast<std::size_t>(spec.replicates) + static_cast<std::size_t>(k)];
-          ++r.runs;
-          const bool failed = run.status == engine::RunStatus::failed;
-          r.failed += failed ? 1 : 0;
-          r.falls += failed || run.status == engine::RunStatus::fallen ? 1 : 0;
-          if (run.status == engine::RunStatus::finished) r.v_mean += run.v_base;
-        }
-        if (r.falls < r.runs) r.v_mean /= r.runs - r.falls;
-        const EnvelopeCell& c = result.cells[to_run[p].cell];
-        lines.push_back(json{
-            {"gait", c.gait},
-            {"vary", engine::name_of(c.vary)},
-            {"level", r.level},
-            {"runs", r.runs},
-            {"falls", r.falls},
-            {"failed", r.failed},
-            {"v_mean",
-             r.v_mean}}.dump());
-        finished.emplace_back(to_run[p], r);
-      }
-      log.append(lines);
-    }
+    const std::vector<LevelResult> ran = run_levels(spec, model, scheduler, log, to_run, result);
+    for (std::size_t k = 0; k < ran.size(); ++k) finished.emplace_back(to_run[k], ran[k]);
     // Fold the results into the cells, in the order they were asked for.
     std::stable_sort(finished.begin(), finished.end(),
                      [](const auto& a, const auto& b) { return a.first.cell < b.first.cell; });
-    for (const auto& [p, r] : finished) {
-      EnvelopeCell& c = result.cells[p.cell];
-      CellState& st = state[p.cell];
-      c.levels.push_back(r);
-      if (st.grid_done < spec.grid) {
-        if (++st.grid_done == spec.grid) judge_grid(c);
-      } else {
-        ++st.bisections_done;
-        if (r.fall_rate() >= 0.5)
-          c.bracket->second = r.level;
-        else
-          c.bracket->first = r.level;
-      }
-    }
+    for (const auto& [p, r] : finished) fold_level(spec, result.cells[p.cell], state[p.cell], r);
   }
   return result;
 }

@@ -106,7 +106,10 @@ std::optional<std::string> check_adaptive(const SearchSpec& spec, const IndexedS
 
 }  // namespace
 
-engine::RecordFilter record_filter(const SearchSpec& spec) {
+engine::RecordFilter record_filter(const SearchSpec& searched) {
+  // The filter keeps its own copy: it outlives the caller's spec wherever it is stored.
+  auto owned = std::make_shared<const SearchSpec>(searched);
+  const SearchSpec& spec = *owned;
   std::shared_ptr<const Sampler> sampler = make_search_stage(spec);
   std::shared_ptr<const IndexedSampler> points = make_point_set(spec);
   auto bases = std::make_shared<std::vector<engine::Scenario>>();
@@ -115,8 +118,9 @@ engine::RecordFilter record_filter(const SearchSpec& spec) {
     bases->push_back(base_scenario(spec, g));
     incumbents->push_back(incumbent_scenario(spec, g));
   }
-  return [&spec, sampler, points, bases,
+  return [owned, sampler, points, bases,
           incumbents](const engine::RunRecord& r) -> std::optional<std::string> {
+    const SearchSpec& spec = *owned;
     if (r.gait_index >= spec.gaits.size() || spec.gaits[r.gait_index] != r.gait)
       return "gait " + r.gait + " (index " + std::to_string(r.gait_index) + ") is not one of this search's";
     const auto* fixed = dynamic_cast<const IndexedSampler*>(sampler.get());

@@ -10,7 +10,7 @@ namespace gaitsweep::search {
 
 /// For a fixed sampler (grid, random, with replicates): the line's index must be one of the spec's and its
 /// run_id the one the spec gives that index. For an adaptive sampler (racing, halving, CMA-ES), whose runs
-/// depend on results, the gait must be the spec's. `spec` must outlive the filter.
+/// depend on results, the gait must be the spec's. The filter holds its own copy of `spec`.
 [[nodiscard]] engine::RecordFilter record_filter(const SearchSpec& spec);
 
 /// What the search folder's outputs (reports/search_outputs.hpp) are computed from: the spec's gaits,

@@ -282,6 +282,13 @@ struct BulletWorld::Impl {
       for (int j = 0; j < 3; ++j) body->setJointPos(motor_mb[leg * 3 + j], config.init_leg_q[j]);
 
     world.addMultiBody(body.get());
+    add_colliders();
+    add_joint_limits();
+  }
+
+  // Each link's shapes as one compound collider, self-collision pairs pruned by the model's analysis.
+  void add_colliders() {
+    const int n = static_cast<int>(model.links.size());
 
     // The model's analysis of this layout; none: every pair but parent and child is tested.
     const SelfCollisionPairs* self_pairs =
@@ -313,7 +320,11 @@ struct BulletWorld::Impl {
     body->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
     for (auto& c : colliders)
       world.addCollisionObject(c.get(), btBroadphaseProxy::DefaultFilter, btBroadphaseProxy::AllFilter);
+  }
 
+  // The joints' limits, grouped into one constraint where Bullet's row order allows.
+  void add_joint_limits() {
+    const int n = static_cast<int>(model.links.size());
     // Grouping keeps Bullet's row order only while every limit is in the robot's island, i.e. every limited
     // link has a collider (a limit on a link without one has no island, and the world's sort would move it).
     bool every_limited_link_collides = true;

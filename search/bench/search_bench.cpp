@@ -174,6 +174,107 @@ TruthSummary summarise_truth(const nlohmann::json& truth) {
           .best_point = truth.at("best_point").get<std::string>()};
 }
 
+namespace {
+
+// The truth's runs pooled per point: the grid's and the top points' extra replicates.
+struct TruthPool {
+  struct Pooled {
+    nlohmann::json point;
+    std::vector<double> objectives;
+    std::vector<bool> fell;
+  };
+  std::map<std::string, Pooled> points;
+
+  void add(const std::filesystem::path& log) {
+    (void)engine::for_each_record_sorted(log, [&](const engine::RunRecord& r) {
+      Pooled& p = points[key_of(r.point)];
+      p.point = point_of(r.point);
+      p.objectives.push_back(engine::replicate_objective(r));
+      p.fell.push_back(engine::replicate_fell(r));
+    });
+  }
+
+  engine::ReplicateStats stats(const Pooled& p) const {
+    return engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean);
+  }
+
+  // The points' keys by pooled mean, best first (ties by key).
+  std::vector<std::string> by_mean() const {
+    std::vector<std::pair<double, std::string>> ranked;
+    for (const auto& [key, p] : points) ranked.emplace_back(stats(p).mean, key);
+    std::sort(ranked.begin(), ranked.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    std::vector<std::string> keys;
+    for (const auto& r : ranked) keys.push_back(r.second);
+    return keys;
+  }
+};
+
+// The truth's settings: what the top points get beyond the grid's replicates.
+struct TruthTop {
+  std::size_t top = 0;
+  std::uint64_t replicates = 0;
+  double std_error = 0.0;
+};
+
+// One point of the space re-run on `replicates` runs from the CPG starts of `seed`, its runs pooled.
+void extend_truth_point(TruthPool& pool, const std::string& space, const std::string& key,
+                        std::uint64_t replicates, std::uint64_t seed, const std::string& prefix,
+                        engine::LocalExecutor& executor, const std::filesystem::path& scratch) {
+  nlohmann::json t = search_bench_space(space);
+  t["replicates"] = replicates;
+  t["base"]["seed"] = seed;
+  t["validate"] = false;
+  const nlohmann::json point = pool.points[key].point;
+  std::string folder = prefix;
+  for (nlohmann::json& d : t["dimensions"]) {
+    const std::string name = d["name"].get<std::string>();
+    d["values"] = nlohmann::json::array({point[name]});  // braces alone: an array or a copy, by compiler
+    folder += "_" + name + "=" + point[name].dump();
+  }
+  SweepOptions o;
+  o.out_dir = scratch / folder;
+  (void)run_sweep(parse_search_spec(t, "search bench truth, top point"), executor, o);
+  pool.add(o.out_dir / "results.jsonl");
+}
+
+// The top points again, from other CPG starts: selecting the best of hundreds of noisy means is itself a
+// winner's curse, so the truth needs its replicates where the best candidates are. Repeated until the
+// `top` best by pooled mean all have them (a point that regresses lets the next one in); then those of the
+// top whose standard error is above `std_error` of their mean get `replicates` more at a time.
+void extend_top_points(TruthPool& pool, const std::string& space, const TruthTop& top,
+                       engine::LocalExecutor& executor, const std::filesystem::path& scratch) {
+  std::set<std::string> extended;
+  std::map<std::string, std::uint64_t> chunks;  // the extra batches a top point had for its standard error
+  for (int round = 0; round < 100 && top.replicates > 0; ++round) {
+    const std::vector<std::string> ranked = pool.by_mean();
+    std::vector<std::string> todo, noisy;
+    for (std::size_t k = 0; k < top.top && k < ranked.size(); ++k) {
+      const std::string& key = ranked[k];
+      if (!extended.count(key)) {
+        todo.push_back(key);
+        continue;
+      }
+      const engine::ReplicateStats st = pool.stats(pool.points[key]);
+      if (top.std_error > 0 && st.std_error > top.std_error * std::abs(st.mean)) noisy.push_back(key);
+    }
+    for (const std::string& key : todo) {
+      extend_truth_point(pool, space, key, top.replicates, 2000, "top", executor, scratch);
+      extended.insert(key);
+    }
+    if (!todo.empty()) continue;
+    if (noisy.empty()) break;
+    for (const std::string& key : noisy) {
+      const std::uint64_t n = chunks[key]++;
+      extend_truth_point(pool, space, key, top.replicates, 3000 + n, "more" + std::to_string(n), executor,
+                         scratch);
+    }
+  }
+}
+
+}  // namespace
+
 nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
                                     std::uint64_t replicates, std::size_t top, std::uint64_t top_replicates,
                                     double top_std_error, int threads, const std::filesystem::path& scratch) {
@@ -188,80 +289,15 @@ nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string
   SweepOptions o;
   o.out_dir = scratch / "grid";
   (void)run_sweep(spec, executor, o);
-  struct Pooled {
-    nlohmann::json point;
-    std::vector<double> objectives;
-    std::vector<bool> fell;
-  };
-  std::map<std::string, Pooled> pooled;
-  auto pool = [&](const std::filesystem::path& log) {
-    (void)engine::for_each_record_sorted(log, [&](const engine::RunRecord& r) {
-      Pooled& p = pooled[key_of(r.point)];
-      p.point = point_of(r.point);
-      p.objectives.push_back(engine::replicate_objective(r));
-      p.fell.push_back(engine::replicate_fell(r));
-    });
-  };
-  pool(o.out_dir / "results.jsonl");
-  // The top points again, from other CPG starts: selecting the best of hundreds of noisy means is itself a
-  // winner's curse, so the truth needs its replicates where the best candidates are. Repeated until the
-  // `top` best by pooled mean all have them (a point that regresses lets the next one in); then those of
-  // the top whose standard error is above top_std_error of their mean get `top_replicates` more at a time.
-  auto extend = [&](const std::string& key, std::uint64_t seed, const std::string& prefix) {
-    nlohmann::json t = search_bench_space(space);
-    t["replicates"] = top_replicates;
-    t["base"]["seed"] = seed;
-    t["validate"] = false;
-    const nlohmann::json point = pooled[key].point;
-    std::string folder = prefix;
-    for (nlohmann::json& d : t["dimensions"]) {
-      const std::string name = d["name"].get<std::string>();
-      d["values"] = nlohmann::json::array({point[name]});  // braces alone: an array or a copy, by compiler
-      folder += "_" + name + "=" + point[name].dump();
-    }
-    SweepOptions top_o;
-    top_o.out_dir = scratch / folder;
-    (void)run_sweep(parse_search_spec(t, "search bench truth, top point"), executor, top_o);
-    pool(top_o.out_dir / "results.jsonl");
-  };
-  std::set<std::string> extended;
-  std::map<std::string, std::uint64_t> chunks;  // the extra batches a top point had for its standard error
-  for (int round = 0; round < 100 && top_replicates > 0; ++round) {
-    std::vector<std::pair<double, std::string>> by_mean;
-    for (const auto& [key, p] : pooled)
-      by_mean.emplace_back(engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean).mean, key);
-    std::sort(by_mean.begin(), by_mean.end(), [](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
-    std::vector<std::string> todo, noisy;
-    for (std::size_t k = 0; k < top && k < by_mean.size(); ++k) {
-      const std::string& key = by_mean[k].second;
-      if (!extended.count(key)) {
-        todo.push_back(key);
-        continue;
-      }
-      const Pooled& p = pooled[key];
-      const engine::ReplicateStats st =
-          engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean);
-      if (top_std_error > 0 && st.std_error > top_std_error * std::abs(st.mean)) noisy.push_back(key);
-    }
-    for (const std::string& key : todo) {
-      extend(key, 2000, "top");
-      extended.insert(key);
-    }
-    if (!todo.empty()) continue;
-    if (noisy.empty()) break;
-    for (const std::string& key : noisy) {
-      const std::uint64_t n = chunks[key]++;
-      extend(key, 3000 + n, "more" + std::to_string(n));
-    }
-  }
+  TruthPool pool;
+  pool.add(o.out_dir / "results.jsonl");
+  extend_top_points(pool, space, {top, top_replicates, top_std_error}, executor, scratch);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json points = nlohmann::json::array();
   double best = -1e300;
   std::string best_point;
-  for (const auto& [key, p] : pooled) {
-    const engine::ReplicateStats st = engine::replicate_stats(p.objectives, p.fell, engine::ScoreKind::mean);
+  for (const auto& [key, p] : pool.points) {
+    const engine::ReplicateStats st = pool.stats(p);
     points.push_back({{"point", p.point},
                       {"runs", st.runs},
                       {"mean", st.mean},
@@ -419,6 +455,133 @@ PickTruth truth_at_pick(const sim::A1Model& model, const std::string& space, con
   return {.mean = t.mean, .std_error = t.std_error, .runs = static_cast<std::uint64_t>(t.runs)};
 }
 
+namespace {
+
+// A strategy's search on one seed, replayed from its log in order: the simulated seconds spent and, after
+// each run of the search, the shipped truth's score of the point the strategy would report then; its
+// search-time pick, and what its validation runs cost.
+struct ReplayedSearch {
+  StrategyRun run;
+  std::string pick;
+  double validation_seconds = 0;
+  std::size_t validation_runs = 0;
+};
+
+ReplayedSearch replay_search(const SearchSpec& spec, const std::vector<engine::RunRecord>& records,
+                             const std::map<std::string, TruthPoint>& shipped) {
+  ReplayedSearch out;
+  StrategyRun& run = out.run;
+  engine::CandidateAccumulator so_far(spec.gaits);
+  // A halving survivor continues its run of the rung before (engine/continuation_store.hpp): it costs
+  // only the seconds that run did not simulate.
+  std::map<std::tuple<std::uint64_t, std::uint64_t, double>, long> rung_steps;
+  auto continued_steps = [&](const engine::RunRecord& r) -> long {
+    if (!spec.halving || !r.rung) return 0;
+    const std::vector<double>& d = spec.halving->durations;
+    const auto k = std::find(d.begin(), d.end(), *r.rung);
+    if (k == d.begin() || k == d.end()) return 0;
+    const auto before = rung_steps.find({r.candidate, r.replicate, *std::prev(k)});
+    return before == rung_steps.end() ? 0 : before->second;
+  };
+  auto shipped_truth_of = [&](const std::string& key) {
+    const auto it = shipped.find(key);
+    return it == shipped.end() ? 0.0 : it->second.mean;
+  };
+  for (const engine::RunRecord& r : records) {
+    if (engine::is_validation_run(r)) {
+      out.validation_seconds += static_cast<double>(r.result.steps) * 0.001;
+      ++out.validation_runs;
+      continue;
+    }
+    run.simulated_seconds += static_cast<double>(r.result.steps - continued_steps(r)) * 0.001;
+    if (r.rung) rung_steps[{r.candidate, r.replicate, *r.rung}] = r.result.steps;
+    ++run.runs;
+    so_far.add(r);
+    const std::optional<engine::CandidateRow> pick = engine::best_candidates(so_far.rows(spec.score), 1)[0];
+    run.convergence.emplace_back(run.simulated_seconds, pick ? shipped_truth_of(key_of(pick->point)) : 0.0);
+  }
+  const std::vector<engine::CandidateRow> ranked = engine::ranked_candidates(so_far.rows(spec.score), 0);
+  for (std::size_t k = 0; k < ranked.size() && run.top5.size() < 5; ++k) {
+    const std::string key = key_of(ranked[k].point);
+    if (std::find(run.top5.begin(), run.top5.end(), key) == run.top5.end()) run.top5.push_back(key);
+  }
+  // Today's answer: the search-time best and its score.
+  out.pick = ranked.empty() ? "" : key_of(ranked.front().point);
+  run.claimed = ranked.empty() ? 0.0 : ranked.front().stats.score;
+  run.claimed_se = ranked.empty() ? 0.0 : ranked.front().stats.std_error;
+  return out;
+}
+
+// A row of the bench's table: a strategy's runs over the seeds and the point each picked.
+struct Row {
+  std::string name;
+  std::vector<StrategyRun> runs;
+  std::vector<std::string> picks;
+};
+
+// One strategy on every seed: its row as searched, and as validated where its spec validates.
+std::vector<Row> strategy_rows(const std::string& space, const std::string& name, const nlohmann::json& extra,
+                               int seeds, const std::map<std::string, TruthPoint>& shipped,
+                               engine::Executor& executor, const std::filesystem::path& scratch) {
+  Row searched{name, {}, {}}, validated{name + ", validated", {}, {}};
+  for (int seed = 0; seed < seeds; ++seed) {
+    nlohmann::json j = search_bench_space(space);
+    j.update(extra);
+    j["base"]["seed"] = seed;
+    if (j.contains("sampler") || j.contains("starts")) j["seed"] = seed;
+    const SearchSpec spec = parse_search_spec(j, "search bench " + name);
+    std::string folder = name + " seed " + std::to_string(seed);
+    std::replace(folder.begin(), folder.end(), '/', '-');
+    const std::filesystem::path dir = scratch / space / folder;
+    std::filesystem::remove_all(dir);
+    SweepOptions o;
+    o.out_dir = dir;
+    (void)run_sweep(spec, executor, o);
+    std::vector<engine::RunRecord> records;
+    (void)engine::for_each_record_sorted(dir / "results.jsonl",
+                                         [&](const engine::RunRecord& r) { records.push_back(r); });
+    ReplayedSearch replayed = replay_search(spec, records, shipped);
+    replayed.run.strategy = name;
+    replayed.run.seed = static_cast<std::uint64_t>(seed);
+    searched.runs.push_back(replayed.run);
+    searched.picks.push_back(replayed.pick);
+    if (!spec.validate) continue;
+    StrategyRun v = replayed.run;
+    v.strategy = name + ", validated";
+    v.simulated_seconds += replayed.validation_seconds;
+    v.runs += replayed.validation_runs;
+    std::string vpick = replayed.pick;
+    if (const std::optional<Answer> a = validated_answer(records, *spec.validate)) {
+      vpick = a->point;
+      v.claimed = a->claimed;
+      v.claimed_se = a->claimed_se;
+    }
+    validated.runs.push_back(v);
+    validated.picks.push_back(vpick);
+  }
+  std::vector<Row> out{std::move(searched)};
+  if (!validated.runs.empty()) out.push_back(std::move(validated));
+  return out;
+}
+
+// The true best among the points the truth knows well (its top, and the picks extended), else the shipped
+// truth's best.
+void find_true_best(SearchBenchResult& out, const std::map<std::string, TruthPoint>& known,
+                    const nlohmann::json& truth) {
+  out.true_best = -1e300;
+  for (const auto& [key, t] : known)
+    if ((t.runs >= kPickRuns || t.runs > 16) && t.mean > out.true_best) {
+      out.true_best = t.mean;
+      out.true_best_point = key;
+    }
+  if (out.true_best == -1e300) {
+    out.true_best = truth["best"].get<double>();
+    out.true_best_point = truth["best_point"].get<std::string>();
+  }
+}
+
+}  // namespace
+
 SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
                                    const nlohmann::json& truth, int seeds, int threads,
                                    const std::filesystem::path& scratch, const BenchSelection& selection) {
@@ -438,115 +601,17 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
   const double duration = search_bench_space(space)["base"]["duration"].get<double>();
   out.replicated_grid_seconds = static_cast<double>(known.size()) * 16 * duration;
   engine::LocalExecutor executor(model, threads);
-  auto shipped_truth_of = [&](const std::string& key) {
-    const auto it = shipped.find(key);
-    return it == shipped.end() ? 0.0 : it->second.mean;
-  };
-  auto extend_truth = [&](const std::string& key) {
-    if (!key.empty()) extend_to_pick_runs(known[key], key, space, executor, scratch);
-  };
-  struct Row {
-    std::string name;
-    std::vector<StrategyRun> runs;
-    std::vector<std::string> picks;
-  };
   std::vector<Row> rows;
   for (const auto& [name, extra] : strategies(space)) {
     if (!selection.strategies.empty() && name.find(selection.strategies) == std::string::npos) continue;
-    Row searched{name, {}, {}}, validated{name + ", validated", {}, {}};
-    for (int seed = 0; seed < seeds; ++seed) {
-      nlohmann::json j = search_bench_space(space);
-      j.update(extra);
-      j["base"]["seed"] = seed;
-      if (j.contains("sampler") || j.contains("starts")) j["seed"] = seed;
-      const SearchSpec spec = parse_search_spec(j, "search bench " + name);
-      std::string folder = name + " seed " + std::to_string(seed);
-      std::replace(folder.begin(), folder.end(), '/', '-');
-      const std::filesystem::path dir = scratch / space / folder;
-      std::filesystem::remove_all(dir);
-      SweepOptions o;
-      o.out_dir = dir;
-      (void)run_sweep(spec, executor, o);
-      StrategyRun run;
-      run.strategy = name;
-      run.seed = static_cast<std::uint64_t>(seed);
-      // Replay the log in order: the simulated seconds spent and, after each run of the search, the shipped
-      // truth's score of the point the strategy would report then.
-      std::vector<engine::RunRecord> records;
-      (void)engine::for_each_record_sorted(dir / "results.jsonl",
-                                           [&](const engine::RunRecord& r) { records.push_back(r); });
-      engine::CandidateAccumulator so_far(spec.gaits);
-      // A halving survivor continues its run of the rung before (engine/continuation_store.hpp): it costs
-      // only the seconds that run did not simulate.
-      std::map<std::tuple<std::uint64_t, std::uint64_t, double>, long> rung_steps;
-      auto continued_steps = [&](const engine::RunRecord& r) -> long {
-        if (!spec.halving || !r.rung) return 0;
-        const std::vector<double>& d = spec.halving->durations;
-        const auto k = std::find(d.begin(), d.end(), *r.rung);
-        if (k == d.begin() || k == d.end()) return 0;
-        const auto before = rung_steps.find({r.candidate, r.replicate, *std::prev(k)});
-        return before == rung_steps.end() ? 0 : before->second;
-      };
-      double validation_seconds = 0;
-      std::size_t validation_runs = 0;
-      for (const engine::RunRecord& r : records) {
-        if (engine::is_validation_run(r)) {
-          validation_seconds += static_cast<double>(r.result.steps) * 0.001;
-          ++validation_runs;
-          continue;
-        }
-        run.simulated_seconds += static_cast<double>(r.result.steps - continued_steps(r)) * 0.001;
-        if (r.rung) rung_steps[{r.candidate, r.replicate, *r.rung}] = r.result.steps;
-        ++run.runs;
-        so_far.add(r);
-        const std::optional<engine::CandidateRow> pick =
-            engine::best_candidates(so_far.rows(spec.score), 1)[0];
-        run.convergence.emplace_back(run.simulated_seconds,
-                                     pick ? shipped_truth_of(key_of(pick->point)) : 0.0);
-      }
-      const std::vector<engine::CandidateRow> ranked = engine::ranked_candidates(so_far.rows(spec.score), 0);
-      for (std::size_t k = 0; k < ranked.size() && run.top5.size() < 5; ++k) {
-        const std::string key = key_of(ranked[k].point);
-        if (std::find(run.top5.begin(), run.top5.end(), key) == run.top5.end()) run.top5.push_back(key);
-      }
-      // Today's answer: the search-time best and its score.
-      const std::string pick = ranked.empty() ? "" : key_of(ranked.front().point);
-      run.claimed = ranked.empty() ? 0.0 : ranked.front().stats.score;
-      run.claimed_se = ranked.empty() ? 0.0 : ranked.front().stats.std_error;
-      searched.runs.push_back(run);
-      searched.picks.push_back(pick);
-      if (spec.validate) {
-        StrategyRun v = run;
-        v.strategy = name + ", validated";
-        v.simulated_seconds += validation_seconds;
-        v.runs += validation_runs;
-        std::string vpick = pick;
-        if (const std::optional<Answer> a = validated_answer(records, *spec.validate)) {
-          vpick = a->point;
-          v.claimed = a->claimed;
-          v.claimed_se = a->claimed_se;
-        }
-        validated.runs.push_back(v);
-        validated.picks.push_back(vpick);
-      }
-    }
-    rows.push_back(std::move(searched));
-    if (!validated.runs.empty()) rows.push_back(std::move(validated));
+    for (Row& row : strategy_rows(space, name, extra, seeds, shipped, executor, scratch))
+      rows.push_back(std::move(row));
   }
-  // Every pick's truth to kPickRuns runs, then the true best among the points the truth knows well (its
-  // top, and the picks now).
+  // Every pick's truth to kPickRuns runs, then the true best.
   for (const Row& row : rows)
-    for (const std::string& pick : row.picks) extend_truth(pick);
-  out.true_best = -1e300;
-  for (const auto& [key, t] : known)
-    if ((t.runs >= kPickRuns || t.runs > 16) && t.mean > out.true_best) {
-      out.true_best = t.mean;
-      out.true_best_point = key;
-    }
-  if (out.true_best == -1e300) {
-    out.true_best = truth["best"].get<double>();
-    out.true_best_point = truth["best_point"].get<std::string>();
-  }
+    for (const std::string& pick : row.picks)
+      if (!pick.empty()) extend_to_pick_runs(known[pick], pick, space, executor, scratch);
+  find_true_best(out, known, truth);
   std::map<std::string, double> true_se;
   for (const auto& [key, t] : known) true_se[key] = t.std_error;
   for (Row& row : rows) {
