@@ -11,13 +11,8 @@ FrontSampler::FrontSampler(const SearchSpec& spec, std::unique_ptr<Sampler> scre
 
 std::optional<Candidate> FrontSampler::ask() {
   if (!validating_) {
-    std::optional<Candidate> c = screen_->ask();
-    if (c) {
-      next_index_ = std::max(next_index_, c->index + 1);
-      ++screen_outstanding_;
-      return c;
-    }
-    if (!screen_->exhausted() || screen_outstanding_ > 0) return std::nullopt;
+    if (std::optional<Candidate> c = screen_.ask()) return c;
+    if (!screen_.over()) return std::nullopt;
     start();
   }
   if (queue_.empty()) return std::nullopt;
@@ -30,8 +25,7 @@ std::optional<Candidate> FrontSampler::ask() {
 
 void FrontSampler::tell(const Candidate& c, const engine::RunRecord& r) {
   if (!validating_) {
-    screen_->tell(c, r);
-    --screen_outstanding_;
+    (void)screen_.tell(c, r);
     // A point the screen asked for again (the same coordinates and start: the same run) is told the first
     // one's record, which the log holds under the first point alone; the front counts it there.
     if (r.candidate != c.point_id) return;
@@ -48,6 +42,7 @@ void FrontSampler::tell(const Candidate& c, const engine::RunRecord& r) {
 
 void FrontSampler::start() {
   validating_ = true;
+  next_index_ = screen_.next_index();
   for (std::size_t g = 0; g < points_.size(); ++g) {
     std::vector<engine::FrontEstimate> screen;
     std::vector<const Point*> order;

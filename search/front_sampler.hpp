@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "search/earlier_stage.hpp"
 #include "search/front.hpp"
 #include "search/sampler.hpp"
 
@@ -33,10 +34,10 @@ class FrontSampler final : public Sampler {
     std::vector<ObjectiveSample> runs;
   };
   const SearchSpec& spec_;
-  std::unique_ptr<Sampler> screen_;
+  EarlierStage screen_;
   std::vector<std::map<std::uint64_t, Point>> points_;  ///< per gait, by point id
-  std::uint64_t next_index_ = 0;                        ///< after every index the screen gave
-  std::uint64_t screen_outstanding_ = 0, outstanding_ = 0;
+  std::uint64_t next_index_ = 0;  ///< the validation's next index, after every one the screen gave
+  std::uint64_t outstanding_ = 0;
   bool validating_ = false, done_ = false;
   std::deque<Candidate> queue_;
 };

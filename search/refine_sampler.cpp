@@ -48,14 +48,12 @@ RefineSampler::Point& RefineSampler::new_or_known(const Candidate& c) {
 
 std::optional<Candidate> RefineSampler::ask() {
   if (!refining_) {
-    if (std::optional<Candidate> c = screen_->ask()) {
-      next_index_ = std::max(next_index_, c->index + 1);
+    if (std::optional<Candidate> c = screen_.ask()) {
       Point& p = point_of(*c);
       p.asked = std::max(p.asked, c->replicate + 1);
-      ++screen_outstanding_;
       return c;
     }
-    if (!screen_->exhausted() || screen_outstanding_ > 0) return std::nullopt;
+    if (!screen_.over()) return std::nullopt;
     begin_refining();  // a screen that gave nothing at all
   }
   if (queue_.empty()) return std::nullopt;
@@ -69,9 +67,7 @@ std::optional<Candidate> RefineSampler::ask() {
 void RefineSampler::tell(const Candidate& c, const engine::RunRecord& r) {
   point_of(c).runs[c.replicate] = engine::replicate_objective(r);
   if (!refining_) {
-    screen_->tell(c, r);
-    --screen_outstanding_;
-    if (screen_outstanding_ == 0 && screen_->exhausted()) begin_refining();
+    if (screen_.tell(c, r)) begin_refining();
     return;
   }
   --outstanding_;
@@ -80,6 +76,7 @@ void RefineSampler::tell(const Candidate& c, const engine::RunRecord& r) {
 
 void RefineSampler::begin_refining() {
   refining_ = true;
+  next_index_ = screen_.next_index();
   screened_.assign(spec_.gaits.size(), 0);
   for (const auto& [key, p] : points_)
     if (!p.runs.empty()) ++screened_[key.first];

@@ -20,6 +20,7 @@
 #include <optional>
 #include <vector>
 
+#include "search/earlier_stage.hpp"
 #include "search/sampler.hpp"
 #include "search/shrinkage.hpp"
 
@@ -81,10 +82,9 @@ class RefineSampler final : public Sampler {
   void advance();
 
   const SearchSpec& spec_;
-  std::unique_ptr<Sampler> screen_;
+  EarlierStage screen_;
   std::map<Key, Point> points_;
   std::uint64_t next_index_ = 0, next_point_ = kRefinePoints;
-  std::uint64_t screen_outstanding_ = 0;
   bool refining_ = false, done_ = false;
   std::size_t round_ = 0;
   std::vector<std::uint64_t> screened_;  ///< per gait: the screen's points, counted when it is told whole

@@ -24,12 +24,8 @@ ValidationSampler::ValidationSampler(const SearchSpec& spec, std::unique_ptr<Sam
 
 std::optional<Candidate> ValidationSampler::ask() {
   if (!validating_) {
-    if (std::optional<Candidate> c = search_->ask()) {
-      next_index_ = std::max(next_index_, c->index + 1);
-      ++search_outstanding_;
-      return c;
-    }
-    if (!search_->exhausted() || search_outstanding_ > 0) return std::nullopt;
+    if (std::optional<Candidate> c = search_.ask()) return c;
+    if (!search_.over()) return std::nullopt;
     start();  // a search that gave nothing at all
   }
   if (queue_.empty()) return std::nullopt;
@@ -47,10 +43,8 @@ void ValidationSampler::tell(const Candidate& c, const engine::RunRecord& r) {
     spent_steps_[c.gait_index] +=
         static_cast<std::uint64_t>(std::max(0L, r.result.steps - r.result.continued_steps));
   if (!validating_) {
-    search_->tell(c, r);
     told_.add(r);
-    --search_outstanding_;
-    if (search_outstanding_ == 0 && search_->exhausted()) start();
+    if (search_.tell(c, r)) start();
     return;
   }
   for (Entry& e : contenders_[c.gait_index])
@@ -91,6 +85,7 @@ std::vector<engine::CandidateRow> ValidationSampler::contender_order(
 
 void ValidationSampler::start() {
   validating_ = true;
+  next_index_ = search_.next_index();
   const ValidateSpec& v = *spec_.validate;
   const std::vector<engine::CandidateRow> rows = told_.rows(spec_.score);
   search_points_.assign(spec_.gaits.size(), 0);

@@ -18,6 +18,7 @@
 
 #include "engine/records/candidate_table.hpp"
 #include "engine/records/validation.hpp"
+#include "search/earlier_stage.hpp"
 #include "search/sampler.hpp"
 
 namespace gaitsweep::search {
@@ -53,10 +54,9 @@ class ValidationSampler final : public Sampler {
   [[nodiscard]] bool over_budget(std::size_t g, std::uint64_t added) const;
 
   const SearchSpec& spec_;
-  std::unique_ptr<Sampler> search_;
+  EarlierStage search_;
   engine::CandidateAccumulator told_;  ///< the search's runs, ranked when it is done
-  std::uint64_t next_index_ = 0;       ///< after every index the search gave
-  std::uint64_t search_outstanding_ = 0;
+  std::uint64_t next_index_ = 0;       ///< the stage's next index, after every one the search gave
   bool validating_ = false, done_ = false, holdout_ = false;
   std::vector<std::vector<Entry>> contenders_;  ///< per gait
   std::vector<bool> settled_;                   ///< per gait: its race stopped by futility or the budget
