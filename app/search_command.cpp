@@ -351,11 +351,7 @@ int write_front_outputs(const std::filesystem::path& dir, const search::SearchSp
   std::vector<std::string> rejected;
   const engine::Front front = search::read_front(spec, dir, &rejected);
   for (const std::string& why : rejected) std::fprintf(stderr, "gaitsweep: not counted: %s\n", why.c_str());
-  reports::write_front_outputs(dir, front);
-  std::vector<std::string> dimensions;
-  for (const search::Dimension& d : spec.dimensions) dimensions.push_back(d.name);
-  (void)reports::write_results_csv(dir / "results.jsonl", dir / "results.csv", dimensions,
-                                   search::record_filter(spec));
+  reports::write_front_outputs(dir, front, search::outputs_spec(spec));
   if (!quiet)
     std::printf("%s\nwrote %s (front.csv, front.json, front.png and .svg, and results.csv beside it)\n",
                 reports::front_table(front).c_str(), (dir / "front.md").string().c_str());

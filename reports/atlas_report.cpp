@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include "engine/file_io.hpp"
+#include "engine/records/replicate_stats.hpp"
+#include "reports/formatted.hpp"
 #include "reports/html_page.hpp"
 
 namespace gaitsweep::reports {
@@ -14,14 +16,8 @@ using engine::Atlas;
 using engine::AtlasCell;
 using engine::AtlasEstimate;
 
-std::string num(double v, const char* f = "%.3g") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string speed_range(double lo, double hi) {
-  return num(lo, "%.2f") + "–" + num(hi, "%.2f") + " m/s";
+  return number_text(lo, "%.2f") + "–" + number_text(hi, "%.2f") + " m/s";
 }
 
 const AtlasCell* cell_of(const Atlas& a, const std::string& gait, int band) {
@@ -63,33 +59,33 @@ std::string html_table(const std::string& markdown) {
 
 std::string cot_text(const AtlasEstimate& e, double confidence) {
   const double half = engine::normal_quantile(confidence) * e.cot_std_error;
-  return num(e.cot_mean, "%.3f") + " ± " + num(e.cot_std_error, "%.3f") + " [" +
-         num(e.cot_mean - half, "%.3f") + ", " + num(e.cot_mean + half, "%.3f") + "]";
+  return number_text(e.cot_mean, "%.3f") + " ± " + number_text(e.cot_std_error, "%.3f") + " [" +
+         number_text(e.cot_mean - half, "%.3f") + ", " + number_text(e.cot_mean + half, "%.3f") + "]";
 }
 
 std::string atlas_bands_table(const Atlas& a) {
   const double conf = a.settings.confidence;
   const bool checked = !a.settings.check_backend.empty();
   std::ostringstream o;
-  o << "| speed band | cheapest gait | CoT ± s.e. [" << num(100 * conf, "%.0f")
-    << " %] | its speed | runner-up | CoT ± s.e. | difference [" << num(100 * conf, "%.0f")
+  o << "| speed band | cheapest gait | CoT ± s.e. [" << number_text(100 * conf, "%.0f")
+    << " %] | its speed | runner-up | CoT ± s.e. | difference [" << number_text(100 * conf, "%.0f")
     << " %] | separated | other gaits (CoT) |"
     << (checked ? " " + a.settings.check_backend + " agrees |" : "") << "\n";
   o << "| --- | --- | ---: | ---: | --- | ---: | ---: | --- | --- |" << (checked ? " --- |" : "") << "\n";
   for (const engine::AtlasBand& b : a.bands) {
     const AtlasCell* first = cell_of(a, b.gaits.front(), b.band);
     o << "| " << speed_range(b.v_lo, b.v_hi) << " | " << b.gaits.front() << " | "
-      << cot_text(*first->claim, conf) << " | " << num(first->claim->v_mean, "%.3f") << " m/s | ";
+      << cot_text(*first->claim, conf) << " | " << number_text(first->claim->v_mean, "%.3f") << " m/s | ";
     if (b.gaits.size() >= 2) {
       const AtlasCell* second = cell_of(a, b.gaits[1], b.band);
       const double half = engine::normal_quantile(conf) * *b.difference_std_error;
-      o << b.gaits[1] << " | " << num(second->claim->cot_mean, "%.3f") << " ± "
-        << num(second->claim->cot_std_error, "%.3f") << " | " << num(*b.difference, "%.3f") << " ["
-        << num(*b.difference - half, "%.3f") << ", " << num(*b.difference + half, "%.3f") << "] | "
-        << (b.separated ? "**yes**" : "no") << " | ";
+      o << b.gaits[1] << " | " << number_text(second->claim->cot_mean, "%.3f") << " ± "
+        << number_text(second->claim->cot_std_error, "%.3f") << " | " << number_text(*b.difference, "%.3f")
+        << " [" << number_text(*b.difference - half, "%.3f") << ", "
+        << number_text(*b.difference + half, "%.3f") << "] | " << (b.separated ? "**yes**" : "no") << " | ";
       for (std::size_t k = 2; k < b.gaits.size(); ++k)
         o << (k > 2 ? ", " : "") << b.gaits[k] << " ("
-          << num(cell_of(a, b.gaits[k], b.band)->claim->cot_mean, "%.3f") << ")";
+          << number_text(cell_of(a, b.gaits[k], b.band)->claim->cot_mean, "%.3f") << ")";
       o << " |";
     } else {
       o << "— | — | — | only gait | — |";
@@ -108,9 +104,9 @@ std::string atlas_bands_table(const Atlas& a) {
 std::string atlas_switches_text(const Atlas& a) {
   std::ostringstream o;
   for (const engine::AtlasSwitch& s : a.switches) {
-    o << "- " << s.from_gait << " → " << s.to_gait << " between " << num(s.v_below, "%.2f") << " and "
-      << num(s.v_above, "%.2f") << " m/s";
-    if (s.v_cross) o << " (their claims cross at " << num(*s.v_cross, "%.2f") << " m/s)";
+    o << "- " << s.from_gait << " → " << s.to_gait << " between " << number_text(s.v_below, "%.2f") << " and "
+      << number_text(s.v_above, "%.2f") << " m/s";
+    if (s.v_cross) o << " (their claims cross at " << number_text(*s.v_cross, "%.2f") << " m/s)";
     if (s.decided)
       o << "; decided: both bands' cheapest are separated from their runner-up"
         << (s.engines_agree ? " and both engines rank them cheapest" : "");
@@ -134,11 +130,12 @@ std::string atlas_check_table(const Atlas& a) {
     << "| --- | --- | ---: | ---: | ---: | ---: | --- |\n";
   for (const AtlasCell& c : a.cells) {
     if (!c.check) continue;
-    o << "| " << c.gait << " | " << speed_range(c.v_lo, c.v_hi) << " | " << num(c.claim->v_mean, "%.3f")
-      << ", " << num(c.check->v_mean, "%.3f") << " | " << cot_text(*c.claim, conf) << " | "
+    o << "| " << c.gait << " | " << speed_range(c.v_lo, c.v_hi) << " | "
+      << number_text(c.claim->v_mean, "%.3f") << ", " << number_text(c.check->v_mean, "%.3f") << " | "
+      << cot_text(*c.claim, conf) << " | "
       << (c.check->measured ? cot_text(*c.check, conf) : std::string("—")) << " | "
-      << (c.check->measured ? num(c.check->cot_mean / c.claim->cot_mean, "%.2f") : std::string("—")) << " | "
-      << c.check->falls << "/" << c.check->runs << " | "
+      << (c.check->measured ? number_text(c.check->cot_mean / c.claim->cot_mean, "%.2f") : std::string("—"))
+      << " | " << c.check->falls << "/" << c.check->runs << " | "
       << (c.engines_agree.value_or(false) ? "yes" : "**no**") << " |\n";
   }
   return o.str();
@@ -153,9 +150,9 @@ std::string atlas_ramp_table(const Atlas& a) {
   for (std::size_t k = 0; k < a.ramps.size(); ++k) o << " ---: |";
   o << '\n';
   const auto cell_text = [](const engine::AtlasRampSegment& g) {
-    std::string t = g.estimate.measured
-                        ? num(g.estimate.cot_mean, "%.3f") + " ± " + num(g.estimate.cot_std_error, "%.3f")
-                        : std::string("—");
+    std::string t = g.estimate.measured ? number_text(g.estimate.cot_mean, "%.3f") + " ± " +
+                                              number_text(g.estimate.cot_std_error, "%.3f")
+                                        : std::string("—");
     t += ", " + std::to_string(g.estimate.falls) + "/" + std::to_string(g.estimate.runs);
     if (g.switch_falls) t += " (" + std::to_string(g.switch_falls) + " in the switch)";
     return t;
@@ -163,7 +160,7 @@ std::string atlas_ramp_table(const Atlas& a) {
   std::vector<const engine::AtlasRampSegment*> last(a.ramps.size(), nullptr);
   for (const engine::AtlasBand& b : a.bands) {
     const double centre = 0.5 * (b.v_lo + b.v_hi);
-    o << "| " << speed_range(b.v_lo, b.v_hi) << " | " << num(centre, "%.2f") << " |";
+    o << "| " << speed_range(b.v_lo, b.v_hi) << " | " << number_text(centre, "%.2f") << " |";
     for (std::size_t k = 0; k < a.ramps.size(); ++k) {
       // The segment that runs while the command is at the band's centre.
       const engine::AtlasRampSegment* seg = &a.ramps[k].segments.front();
@@ -180,9 +177,10 @@ std::string atlas_ramp_table(const Atlas& a) {
     int switch_falls = 0;
     for (const engine::AtlasRampSegment& g : r.segments) switch_falls += g.switch_falls;
     o << " **"
-      << (r.whole.measured ? num(r.whole.cot_mean, "%.3f") + " ± " + num(r.whole.cot_std_error, "%.3f")
-                           : std::string("—"))
-      << "** at " << num(r.whole.v_mean, "%.2f") << " m/s, " << r.whole.falls << "/" << r.whole.runs
+      << (r.whole.measured
+              ? number_text(r.whole.cot_mean, "%.3f") + " ± " + number_text(r.whole.cot_std_error, "%.3f")
+              : std::string("—"))
+      << "** at " << number_text(r.whole.v_mean, "%.2f") << " m/s, " << r.whole.falls << "/" << r.whole.runs
       << " fell, " << switch_falls << " in a switch |";
   }
   return o.str() + '\n';
@@ -198,8 +196,8 @@ std::string atlas_csv(const Atlas& a) {
     bool cheapest = false;
     for (const engine::AtlasBand& b : a.bands)
       if (b.band == c.band && b.gaits.front() == c.gait) cheapest = true;
-    o << c.gait << ',' << c.band << ',' << num(c.v_lo, "%.6g") << ',' << num(c.v_hi, "%.6g") << ',' << '"'
-      << engine::verdict_name(c.verdict) << '"' << ',' << (cheapest ? "yes" : "no") << ',';
+    o << c.gait << ',' << c.band << ',' << number_text(c.v_lo, "%.6g") << ',' << number_text(c.v_hi, "%.6g")
+      << ',' << '"' << engine::verdict_name(c.verdict) << '"' << ',' << (cheapest ? "yes" : "no") << ',';
     if (!c.chosen || !c.claim) {
       o << ",,,,,,,,,,,,,,\n";
       continue;
@@ -207,15 +205,15 @@ std::string atlas_csv(const Atlas& a) {
     const engine::AtlasPoint& p = c.contenders[*c.chosen];
     o << p.candidate << ",\"";
     for (std::size_t k = 0; k < p.point.size(); ++k)
-      o << (k ? " " : "") << p.point[k].first << '=' << num(p.point[k].second, "%.6g");
+      o << (k ? " " : "") << p.point[k].first << '=' << number_text(p.point[k].second, "%.6g");
     const AtlasEstimate& e = *c.claim;
-    o << "\"," << e.runs << ',' << e.falls << ',' << num(e.v_mean, "%.6g") << ','
-      << num(e.v_std_error, "%.6g") << ',' << num(e.cot_mean, "%.6g") << ',' << num(e.cot_std_error, "%.6g")
-      << ',' << num(e.cot_mean - z * e.cot_std_error, "%.6g") << ','
-      << num(e.cot_mean + z * e.cot_std_error, "%.6g") << ',';
+    o << "\"," << e.runs << ',' << e.falls << ',' << number_text(e.v_mean, "%.6g") << ','
+      << number_text(e.v_std_error, "%.6g") << ',' << number_text(e.cot_mean, "%.6g") << ','
+      << number_text(e.cot_std_error, "%.6g") << ',' << number_text(e.cot_mean - z * e.cot_std_error, "%.6g")
+      << ',' << number_text(e.cot_mean + z * e.cot_std_error, "%.6g") << ',';
     if (c.check)
-      o << c.check->falls << ',' << num(c.check->v_mean, "%.6g") << ',' << num(c.check->cot_mean, "%.6g")
-        << ',' << num(c.check->cot_std_error, "%.6g") << ','
+      o << c.check->falls << ',' << number_text(c.check->v_mean, "%.6g") << ','
+        << number_text(c.check->cot_mean, "%.6g") << ',' << number_text(c.check->cot_std_error, "%.6g") << ','
         << (c.engines_agree.value_or(false) ? "yes" : "no");
     else
       o << ",,,,";
@@ -230,7 +228,7 @@ Figure atlas_figure(const Atlas& a) {
   const double z = engine::normal_quantile(a.settings.confidence);
   Figure f;
   f.title = "Cost of transport against forward speed: the cheapest validated point per band (band: " +
-            num(100 * a.settings.confidence, "%.0f") + " % interval; o: the gait's preset)";
+            number_text(100 * a.settings.confidence, "%.0f") + " % interval; o: the gait's preset)";
   f.width = 1200;
   f.height = 800;
   Panel p;
@@ -273,11 +271,12 @@ Figure atlas_figure(const Atlas& a) {
 void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const std::string& settings_line) {
   const double conf = a.settings.confidence;
   std::ostringstream presets;
-  presets << "| preset | runs | falls | speed [m/s] | CoT ± s.e. [" << num(100 * conf, "%.0f") << " %] |\n"
+  presets << "| preset | runs | falls | speed [m/s] | CoT ± s.e. [" << number_text(100 * conf, "%.0f")
+          << " %] |\n"
           << "| --- | ---: | ---: | ---: | ---: |\n";
   for (const engine::AtlasPreset& p : a.presets)
     presets << "| " << p.gait << " | " << p.estimate.runs << " | " << p.estimate.falls << " | "
-            << num(p.estimate.v_mean, "%.3f") << " | "
+            << number_text(p.estimate.v_mean, "%.3f") << " | "
             << (p.estimate.measured ? cot_text(p.estimate, conf) : std::string("—")) << " |\n";
   std::ostringstream cells;
   cells << "| gait | speed band | verdict | claim: speed [m/s] | CoT ± s.e. | falls | point |\n"
@@ -287,9 +286,9 @@ void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const
           << engine::verdict_name(c.verdict) << " | ";
     if (c.claim) {
       const engine::AtlasPoint& p = c.contenders[*c.chosen];
-      cells << num(c.claim->v_mean, "%.3f") << " | " << cot_text(*c.claim, conf) << " | " << c.claim->falls
-            << "/" << c.claim->runs << " | candidate " << p.candidate << ":";
-      for (const auto& [name, value] : p.point) cells << ' ' << name << '=' << num(value, "%.4g");
+      cells << number_text(c.claim->v_mean, "%.3f") << " | " << cot_text(*c.claim, conf) << " | "
+            << c.claim->falls << "/" << c.claim->runs << " | candidate " << p.candidate << ":";
+      for (const auto& [name, value] : p.point) cells << ' ' << name << '=' << number_text(value, "%.4g");
     } else {
       cells << "— | — | — | " << c.contenders.size() << " contenders";
     }
@@ -310,8 +309,9 @@ void write_atlas_outputs(const std::filesystem::path& dir, const Atlas& a, const
   const std::string ramp = atlas_ramp_table(a);
   if (!ramp.empty())
     md << "\n## The speed ramp: the atlas's schedule beside each gait's own\n\n"
-       << "A speed command from " << num(a.bands.front().v_lo, "%.2f") << " to "
-       << num(a.bands.back().v_hi, "%.2f") << " m/s, " << num(a.settings.ramp_seconds_per_band, "%.3g")
+       << "A speed command from " << number_text(a.bands.front().v_lo, "%.2f") << " to "
+       << number_text(a.bands.back().v_hi, "%.2f") << " m/s, "
+       << number_text(a.settings.ramp_seconds_per_band, "%.3g")
        << " s per band (`gaitsweep run --schedule atlas:DIR` runs it; `atlas:DIR:GAIT` a gait's own); per "
           "band "
           "the segment the command is in (↑: the segment above goes on), its CoT over the runs that stood "

@@ -7,22 +7,17 @@
 
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
+#include "reports/formatted.hpp"
 
 namespace gaitsweep::reports {
 namespace {
 
-std::string num(double v, const char* f = "%.3g") {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string with_unit(double v, const std::string& unit) {
-  return num(v) + (unit.empty() || unit == "-" ? "" : " " + unit);
+  return number_text(v, "%.3g") + (unit.empty() || unit == "-" ? "" : " " + unit);
 }
 
 std::string percent(double rate) {
-  return num(100 * rate, "%.0f") + " %";
+  return number_text(100 * rate, "%.0f") + " %";
 }
 
 std::vector<std::string> disturbances_of(const std::vector<engine::EnvelopeCell>& cells) {
@@ -47,10 +42,12 @@ std::string threshold_text(const engine::EnvelopeCell& c) {
   const std::vector<engine::LevelResult> curve = c.curve();
   switch (c.verdict) {
     case engine::EnvelopeCell::Verdict::crossed: {
-      std::string text = with_unit(*c.threshold(), c.range.unit) + " (" + num(c.bracket->first) + " to " +
-                         num(c.bracket->second);
+      std::string text = with_unit(*c.threshold(), c.range.unit) + " (" +
+                         number_text(c.bracket->first, "%.3g") + " to " +
+                         number_text(c.bracket->second, "%.3g");
       if (const auto band = c.fifty_percent_band(); band && band->first != band->second)
-        text += "; ≈ 50 % from " + num(band->first) + " to " + num(band->second);
+        text +=
+            "; ≈ 50 % from " + number_text(band->first, "%.3g") + " to " + number_text(band->second, "%.3g");
       return text + ")";
     }
     case engine::EnvelopeCell::Verdict::falls_undisturbed:
@@ -87,9 +84,10 @@ std::string envelope_csv(const std::vector<engine::EnvelopeCell>& cells) {
   for (const engine::EnvelopeCell& c : cells)
     for (const engine::LevelResult& l : c.curve()) {
       const auto [lo, hi] = engine::wilson_interval(l.falls, l.runs);
-      o << c.gait << ',' << engine::name_of(c.vary) << ',' << num(l.level, "%.17g") << ',' << l.runs << ','
-        << l.falls << ',' << l.failed << ',' << num(l.fall_rate(), "%.6g") << ',' << num(lo, "%.6g") << ','
-        << num(hi, "%.6g") << ',' << (l.falls < l.runs ? num(l.v_mean, "%.6g") : "") << '\n';
+      o << c.gait << ',' << engine::name_of(c.vary) << ',' << number_text(l.level, "%.17g") << ',' << l.runs
+        << ',' << l.falls << ',' << l.failed << ',' << number_text(l.fall_rate(), "%.6g") << ','
+        << number_text(lo, "%.6g") << ',' << number_text(hi, "%.6g") << ','
+        << (l.falls < l.runs ? number_text(l.v_mean, "%.6g") : "") << '\n';
     }
   return o.str();
 }
@@ -148,8 +146,9 @@ void write_envelope_outputs(const std::filesystem::path& dir, const std::vector<
     md << "**" << c.gait << ", " << engine::name_of(c.vary) << "**: ";
     bool first = true;
     for (const engine::LevelResult& l : c.curve()) {
-      md << (first ? "" : "; ") << num(l.level) << " → " << l.falls << "/" << l.runs << " fell";
-      if (l.falls < l.runs) md << ", " << num(l.v_mean, "%.2f") << " m/s";
+      md << (first ? "" : "; ") << number_text(l.level, "%.3g") << " → " << l.falls << "/" << l.runs
+         << " fell";
+      if (l.falls < l.runs) md << ", " << number_text(l.v_mean, "%.2f") << " m/s";
       first = false;
     }
     md << "\n\n";

@@ -8,6 +8,9 @@
 #include "engine/enum_names.hpp"
 #include "engine/file_io.hpp"
 #include "engine/records/atlas_cell.hpp"
+#include "engine/records/replicate_stats.hpp"
+#include "reports/formatted.hpp"
+#include "reports/results_csv.hpp"
 
 namespace gaitsweep::reports {
 namespace {
@@ -16,12 +19,6 @@ using engine::Front;
 using engine::FrontPoint;
 using engine::GaitFront;
 
-std::string num(double v, const char* f = "%.4g") {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
-
 std::string objective_name(const engine::FrontObjective& o) {
   return o.metric + (o.maximise ? " (max)" : " (min)");
 }
@@ -29,12 +26,13 @@ std::string objective_name(const engine::FrontObjective& o) {
 // "0.812 ± 0.021" (the interval's half width), or "—".
 std::string mean_text(const engine::FrontEstimate& e, std::size_t k, double z) {
   if (!e.mean[k]) return "—";
-  return num(*e.mean[k]) + (e.std_error[k] ? " ± " + num(z * *e.std_error[k], "%.2g") : std::string());
+  return number_text(*e.mean[k]) +
+         (e.std_error[k] ? " ± " + number_text(z * *e.std_error[k], "%.2g") : std::string());
 }
 
 std::string coordinates(const FrontPoint& p) {
   std::string s;
-  for (const auto& [name, v] : p.point) s += (s.empty() ? "" : ", ") + name + " " + num(v);
+  for (const auto& [name, v] : p.point) s += (s.empty() ? "" : ", ") + name + " " + number_text(v);
   return s;
 }
 
@@ -55,7 +53,7 @@ std::string front_table(const Front& f) {
     out << "### " << g.gait << ": " << on_front << " of " << g.points.size()
         << " validated points on the front (" << g.screened << " screened, " << g.feasible
         << " feasible on the screen's runs)";
-    if (g.hypervolume) out << "; hypervolume " << num(*g.hypervolume);
+    if (g.hypervolume) out << "; hypervolume " << number_text(*g.hypervolume);
     out << "\n\n";
     if (g.points.empty()) {
       out << "No screened point kept every constraint: the gait has no front here.\n\n";
@@ -63,7 +61,7 @@ std::string front_table(const Front& f) {
     }
     out << "| point | status |";
     for (const auto& o : f.objectives)
-      out << " " << objective_name(o) << " ± " << num(100 * f.confidence, "%.0f") << " % |";
+      out << " " << objective_name(o) << " ± " << number_text(100 * f.confidence, "%.0f") << " % |";
     out << " falls | screen |";
     out << " coordinates |\n| ---: | --- |";
     for (std::size_t k = 0; k < f.objectives.size(); ++k) out << " ---: |";
@@ -85,7 +83,7 @@ std::string front_table(const Front& f) {
       out << " " << p.fresh.falls << "/" << p.fresh.runs << " |";
       std::string screen;
       for (std::size_t k = 0; k < f.objectives.size(); ++k)
-        screen += (k ? ", " : "") + (p.screen.mean[k] ? num(*p.screen.mean[k]) : std::string("—"));
+        screen += (k ? ", " : "") + (p.screen.mean[k] ? number_text(*p.screen.mean[k]) : std::string("—"));
       out << " " << screen << " (" << p.screen.runs << " runs) | " << coordinates(p) << " |\n";
     }
     out << "\n";
@@ -95,7 +93,7 @@ std::string front_table(const Front& f) {
   else
     out << "Not validated (\"front\": false): the screen's own means, with the luck of picking the best of "
            "many, and their ";
-  out << num(100 * f.confidence, "%.0f")
+  out << number_text(100 * f.confidence, "%.0f")
       << " % intervals; objectives over the runs that did not fall. front: no validated point dominates it; "
          "tied: one dominates it on the means, within the intervals; dominated: beyond them in one objective "
          "at "
@@ -124,7 +122,7 @@ std::string front_csv(const Front& f) {
   for (const std::string& d : dims) out << "," << d;
   out << "\n";
   const auto opt = [](const std::optional<double>& v, double scale = 1.0) {
-    return v ? num(scale * *v, "%.10g") : std::string();
+    return v ? number_text(scale * *v, "%.10g") : std::string();
   };
   for (const GaitFront& g : f.gaits)
     for (const FrontPoint& p : g.points) {
@@ -137,7 +135,7 @@ std::string front_csv(const Front& f) {
       for (const std::string& d : dims) {
         out << ",";
         for (const auto& [name, v] : p.point)
-          if (name == d) out << num(v, "%.10g");
+          if (name == d) out << number_text(v, "%.10g");
       }
       out << "\n";
     }
@@ -149,10 +147,11 @@ Figure front_figure(const Front& f) {
                           Color::purple, Color::brown,  Color::grey,  Color::black};
   const double z = engine::normal_quantile(f.confidence);
   Figure fig;
-  fig.title = "Pareto fronts, validated on fresh replicates (crosses: " + num(100 * f.confidence, "%.0f") +
-              " % intervals; dots: the screen's feasible points)";
+  fig.title =
+      "Pareto fronts, validated on fresh replicates (crosses: " + number_text(100 * f.confidence, "%.0f") +
+      " % intervals; dots: the screen's feasible points)";
   Panel p;
-  p.title = "Pareto fronts on fresh replicates (o; crosses: " + num(100 * f.confidence, "%.0f") +
+  p.title = "Pareto fronts on fresh replicates (o; crosses: " + number_text(100 * f.confidence, "%.0f") +
             " % intervals; dots: the screen's feasible points)";
   p.xlabel = f.objectives.size() > 0 ? objective_name(f.objectives[0]) : "";
   p.ylabel = f.objectives.size() > 1 ? objective_name(f.objectives[1]) : "";
@@ -195,7 +194,8 @@ Figure front_figure(const Front& f) {
   return fig;
 }
 
-void write_front_outputs(const std::filesystem::path& dir, const Front& f) {
+void write_front_outputs(const std::filesystem::path& dir, const Front& f,
+                         const engine::SearchOutputsSpec& outputs) {
   std::ostringstream md;
   md << "# Pareto fronts\n\nObjectives: ";
   for (std::size_t k = 0; k < f.objectives.size(); ++k)
@@ -205,6 +205,7 @@ void write_front_outputs(const std::filesystem::path& dir, const Front& f) {
   engine::write_file(dir / "front.csv", front_csv(f));
   engine::write_file(dir / "front.json", engine::to_json(f).dump(1) + "\n");
   render(front_figure(f), dir / "front");
+  (void)write_results_csv(dir / "results.jsonl", dir / "results.csv", outputs.dimensions, outputs.filter);
 }
 
 }  // namespace gaitsweep::reports

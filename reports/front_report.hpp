@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/records/front.hpp"
+#include "engine/records/search_outputs_spec.hpp"
 #include "reports/figure.hpp"
 
 namespace gaitsweep::reports {
@@ -18,7 +19,9 @@ namespace gaitsweep::reports {
 [[nodiscard]] std::string front_csv(const engine::Front& f);
 /// The first two objectives against each other, one colour per gait.
 [[nodiscard]] Figure front_figure(const engine::Front& f);
-/// DIR/front.md, front.csv, front.json and front.png/.svg.
-void write_front_outputs(const std::filesystem::path& dir, const engine::Front& f);
+/// DIR/front.md, front.csv, front.json and front.png/.svg; and results.csv beside them, of the search's runs
+/// (`outputs`: its dimensions and which lines of the log are its own).
+void write_front_outputs(const std::filesystem::path& dir, const engine::Front& f,
+                         const engine::SearchOutputsSpec& outputs);
 
 }  // namespace gaitsweep::reports

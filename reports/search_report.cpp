@@ -12,6 +12,7 @@
 #include "engine/records/run_record.hpp"
 #include "engine/records/validation.hpp"
 #include "reports/figure.hpp"
+#include "reports/formatted.hpp"
 #include "reports/validation_summary.hpp"
 
 namespace gaitsweep::reports {
@@ -30,14 +31,8 @@ std::size_t slot(const ReportAxis& a, double v) {
   return static_cast<std::size_t>(std::clamp(static_cast<int>(f * kBins), 0, kBins - 1));
 }
 
-std::string num(double v, const char* f = "%.4g") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
-
 std::string opt_num(const std::optional<double>& v) {
-  return v ? num(*v) : "—";
+  return v ? number_text(*v) : "—";
 }
 
 }  // namespace
@@ -137,9 +132,9 @@ void comparison_section(std::ostringstream& md, const SearchReport& r) {
        << " objective | mean ± s.e. | fell | v_base [m/s] |\n|---|---|---:|---:|---:|---:|\n";
     for (const SearchReport::Comparison& c : r.comparison)
       md << "| " << r.gaits[c.gait_index] << " | " << (c.found ? "**" + c.label + "**" : c.label) << " | "
-         << num(c.stats.score, "%.2f") << " | " << num(c.stats.mean, "%.2f") << " ± "
-         << num(c.stats.std_error, "%.2f") << " | " << num(100 * c.stats.fall_rate, "%.0f") << " % | "
-         << num(c.v_base_mean, "%.3f") << " |\n";
+         << number_text(c.stats.score, "%.2f") << " | " << number_text(c.stats.mean, "%.2f") << " ± "
+         << number_text(c.stats.std_error, "%.2f") << " | " << number_text(100 * c.stats.fall_rate, "%.0f")
+         << " % | " << number_text(c.v_base_mean, "%.3f") << " |\n";
     md << "\n";
   }
 }
@@ -161,16 +156,18 @@ void candidates_section(std::ostringstream& md, const SearchReport& r) {
       md << "---:|---:|---:|---:|---:|\n";
       for (std::size_t k = 0; k < r.top_candidates[g].size(); ++k) {
         const CandidateRow& c = r.top_candidates[g][k];
-        md << "| " << k + 1 << " | " << c.candidate << (c.rung ? " (" + num(*c.rung) + " s)" : "") << " |";
+        md << "| " << k + 1 << " | " << c.candidate << (c.rung ? " (" + number_text(*c.rung) + " s)" : "")
+           << " |";
         for (const ReportAxis& a : r.axes) {
           nlohmann::json v;
           for (const auto& [name, x] : c.point)
             if (name == a.name) v = x;
-          md << " " << (v.is_number() ? num(v.get<double>()) : v.is_null() ? "—" : v.dump()) << " |";
+          md << " " << (v.is_number() ? number_text(v.get<double>()) : v.is_null() ? "—" : v.dump()) << " |";
         }
-        md << " " << c.stats.runs << " | " << num(c.stats.mean, "%.2f") << " ± "
-           << num(c.stats.std_error, "%.2f") << " | " << num(c.stats.score, "%.2f") << " | "
-           << num(100 * c.stats.fall_rate, "%.0f") << " % | " << num(c.v_base_mean, "%.3f") << " |\n";
+        md << " " << c.stats.runs << " | " << number_text(c.stats.mean, "%.2f") << " ± "
+           << number_text(c.stats.std_error, "%.2f") << " | " << number_text(c.stats.score, "%.2f") << " | "
+           << number_text(100 * c.stats.fall_rate, "%.0f") << " % | " << number_text(c.v_base_mean, "%.3f")
+           << " |\n";
       }
       md << "\n";
     }
@@ -190,8 +187,9 @@ void top_runs_section(std::ostringstream& md, const SearchReport& r) {
       const engine::RunRecord& l = r.top[g][k];
       md << "| " << k + 1 << " | `" << l.run_id << "` |";
       for (const ReportAxis& a : r.axes) md << " " << opt_num(l.point_value(a.name)) << " |";
-      md << " " << num(l.result.objective) << " | " << num(l.result.v_base) << " | " << opt_num(l.result.cot)
-         << " | " << opt_num(l.result.duty_ratio) << " | " << engine::name_of(l.result.status) << " |\n";
+      md << " " << number_text(l.result.objective) << " | " << number_text(l.result.v_base) << " | "
+         << opt_num(l.result.cot) << " | " << opt_num(l.result.duty_ratio) << " | "
+         << engine::name_of(l.result.status) << " |\n";
     }
     md << "\n";
   }
@@ -211,11 +209,11 @@ void sensitivity_section(std::ostringstream& md, const SearchReport& r) {
     md << "\n";
     const std::size_t n = r.sensitivity[a].empty() ? 0 : r.sensitivity[a][0].size();
     for (std::size_t k = 0; k < n; ++k) {
-      md << "| " << num(r.sensitivity[a][0][k].value) << " |";
+      md << "| " << number_text(r.sensitivity[a][0][k].value) << " |";
       for (std::size_t g = 0; g < r.gaits.size(); ++g) {
         const SensitivityCell& c = r.sensitivity[a][g][k];
-        md << " " << (c.runs ? num(c.mean, "%.2f") : "—") << " | " << (c.runs ? num(c.best, "%.2f") : "—")
-           << " | " << c.runs << " |";
+        md << " " << (c.runs ? number_text(c.mean, "%.2f") : "—") << " | "
+           << (c.runs ? number_text(c.best, "%.2f") : "—") << " | " << c.runs << " |";
       }
       md << "\n";
     }

@@ -7,6 +7,7 @@
 #include <numeric>
 
 #include "engine/records/atlas_cell.hpp"
+#include "engine/records/replicate_stats.hpp"
 #include "engine/records/results_log.hpp"
 #include "engine/records/validation.hpp"
 #include "engine/run_result_fields.hpp"
@@ -116,6 +117,16 @@ std::vector<std::size_t> front_candidates(const SearchSpec& spec,
   return front;
 }
 
+std::optional<std::vector<double>> reference_point(const SearchSpec& spec) {
+  if (spec.objectives.empty()) return std::nullopt;
+  std::vector<double> reference;
+  for (const ObjectiveSpec& o : spec.objectives) {
+    if (!o.reference) return std::nullopt;
+    reference.push_back(o.goal == Goal::max ? -*o.reference : *o.reference);
+  }
+  return reference;
+}
+
 engine::Front front_of(const SearchSpec& spec, const std::vector<engine::RunRecord>& records) {
   engine::Front out;
   for (const ObjectiveSpec& o : spec.objectives)
@@ -199,17 +210,11 @@ engine::Front front_of(const SearchSpec& spec, const std::vector<engine::RunReco
         if (separated) break;
       }
     }
-    bool references = !spec.objectives.empty();
-    std::vector<double> reference;
-    for (const ObjectiveSpec& o : spec.objectives) {
-      references = references && o.reference.has_value();
-      if (o.reference) reference.push_back(o.goal == Goal::max ? -*o.reference : *o.reference);
-    }
-    if (references) {
+    if (const std::optional<std::vector<double>> reference = reference_point(spec)) {
       std::vector<std::vector<double>> feasible;
       for (const engine::FrontPoint& p : gf.points)
         if (p.status != engine::FrontStatus::infeasible) feasible.push_back(evaluation_of(spec, p.fresh).f);
-      gf.hypervolume = hypervolume(feasible, reference);
+      gf.hypervolume = hypervolume(feasible, *reference);
     }
     out.gaits.push_back(std::move(gf));
   }

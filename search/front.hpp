@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,10 @@ struct ObjectiveSample {
 /// The estimate as the front sorts it: every objective minimised (a maximised one negated), and its
 /// violation.
 [[nodiscard]] Evaluation evaluation_of(const SearchSpec& spec, const engine::FrontEstimate& e);
+
+/// The hypervolume's reference point as the front sorts it (minimised: a maximised objective's reference
+/// negated); none unless every objective states its reference.
+[[nodiscard]] std::optional<std::vector<double>> reference_point(const SearchSpec& spec);
 
 /// Of a gait's screened points (their estimates, in point order), the positions of those its front
 /// validation re-runs: the feasible points no feasible point dominates, at most front.max_points of them (the

@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include <boost/math/distributions/normal.hpp>
-
 #include "engine/config_error.hpp"
 
 namespace gaitsweep::engine {
@@ -52,10 +50,6 @@ std::string verdict_name(AtlasCell::Verdict v) {
       return "the hold-out's speed left the band";
   }
   return "";
-}
-
-double normal_quantile(double confidence) {
-  return boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * confidence);
 }
 
 json to_json(const AtlasEstimate& e) {

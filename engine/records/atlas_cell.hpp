@@ -161,7 +161,4 @@ struct Atlas {
 /// atlas.json read back (to_json's inverse). Throws ConfigError naming `where`, the field and its value.
 [[nodiscard]] Atlas atlas_from_json(const nlohmann::json& j, std::string_view where);
 
-/// The two-sided normal quantile of a confidence (1.96 at 0.95).
-[[nodiscard]] double normal_quantile(double confidence);
-
 }  // namespace gaitsweep::engine

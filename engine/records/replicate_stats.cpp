@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <boost/math/distributions/normal.hpp>
+
 #include "engine/config_error.hpp"
 
 namespace gaitsweep::engine {
@@ -54,6 +56,10 @@ ReplicateStats replicate_stats(const std::vector<double>& objectives, const std:
       break;
   }
   return s;
+}
+
+double normal_quantile(double confidence) {
+  return boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * confidence);
 }
 
 }  // namespace gaitsweep::engine

@@ -31,6 +31,9 @@ struct ReplicateStats {
 /// The median of `values` (the mean of the middle two for an even count; 0 for none).
 [[nodiscard]] double median(std::vector<double> values);
 
+/// The two-sided normal quantile of a confidence (1.96 at 0.95).
+[[nodiscard]] double normal_quantile(double confidence);
+
 /// The statistics of `objectives` (a failed run counts as 0, as eq. 18 scores a fall); `fallen[i]` whether
 /// run i fell or failed. Empty input gives runs = 0.
 [[nodiscard]] ReplicateStats replicate_stats(const std::vector<double>& objectives,

@@ -74,11 +74,7 @@ py::dict search(const py::object& spec, const fs::path& out, int threads, std::s
   py::dict summary;
   if (parsed.multi_objective()) {  // the CLI's outputs of a multi-objective search; front.json is the answer
     const engine::Front front = search::read_front(parsed, out);
-    reports::write_front_outputs(out, front);
-    std::vector<std::string> dimensions;
-    for (const search::Dimension& d : parsed.dimensions) dimensions.push_back(d.name);
-    (void)reports::write_results_csv(out / "results.jsonl", out / "results.csv", dimensions,
-                                     search::record_filter(parsed));
+    reports::write_front_outputs(out, front, search::outputs_spec(parsed));
     summary = engine::to_json(front);
   } else {
     summary = reports::to_json(reports::write_search_outputs(out, search::outputs_spec(parsed)));

@@ -88,15 +88,13 @@ FrontBenchResult run_front_bench(const sim::A1Model& model, const std::string& s
       row.hypervolume.push_back(g.hypervolume.value_or(0.0));
       // The same points as the screen saw them: how much of the front was the screen's luck.
       std::vector<std::vector<double>> screen;
-      std::vector<double> reference;
-      for (const engine::FrontObjective& ob : front.objectives)
-        reference.push_back(ob.maximise ? -ob.reference.value_or(0.0) : ob.reference.value_or(0.0));
+      const std::optional<std::vector<double>> reference = reference_point(spec);
       std::size_t on_front = 0;
       for (const engine::FrontPoint& p : g.points) {
         on_front += p.status == engine::FrontStatus::front;
         screen.push_back(evaluation_of(spec, p.screen).f);
       }
-      row.screen_hypervolume.push_back(hypervolume(screen, reference));
+      row.screen_hypervolume.push_back(reference ? hypervolume(screen, *reference) : 0.0);
       row.front_points.push_back(on_front);
       std::uint64_t runs = 0;
       (void)engine::for_each_record(dir / "results.jsonl", [&](const engine::RunRecord&) { ++runs; });
