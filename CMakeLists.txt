@@ -32,7 +32,7 @@ function(gaitsweep_precompile target)
   endif()
 endfunction()
 
-# Checking builds (scripts/sanitize.sh): sanitizers over everything, e.g. -DGAITSWEEP_SANITIZE=address,undefined,
+# Checking builds (.ci/sanitize.sh): sanitizers over everything, e.g. -DGAITSWEEP_SANITIZE=address,undefined,
 # and with clang the libFuzzer targets of tests/fuzz (coverage instrumentation in every library).
 set(GAITSWEEP_SANITIZE "" CACHE STRING "sanitizers for every target (e.g. address,undefined); empty for none")
 option(GAITSWEEP_FUZZ "Build the libFuzzer targets (clang)" OFF)
@@ -118,7 +118,7 @@ if(GAITSWEEP_BUILD_TESTS)
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
 elseif(GAITSWEEP_FUZZ)
-  add_subdirectory(tests/fuzz)  # the fuzz targets alone (scripts/sanitize.sh)
+  add_subdirectory(tests/fuzz)  # the fuzz targets alone (.ci/sanitize.sh)
 endif()
 
 # python/: the gaitsweep Python module (pybind11), its tests (pytest, run by ctest) and examples.

@@ -211,7 +211,7 @@ std::string figure_failure(const std::filesystem::path& file, const char* device
   std::error_code ec;
   std::filesystem::remove(probe, ec);
   return "plot: PLplot did not write a whole " + file.string() + " (is the PLplot " + device +
-         " driver installed? see scripts/install-deps.sh)";
+         " driver installed? see .ci/install-deps.sh)";
 }
 
 }  // namespace

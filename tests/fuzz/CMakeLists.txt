@@ -2,7 +2,7 @@
 # URDF, a gait schedule, an envelope's levels.jsonl and an atlas's cells.jsonl. Each target is built twice:
 #   NAME_replay  always: ctest runs it over corpus/NAME (the seed inputs and every crash input ever found),
 #                so a fixed defect stays fixed in every build;
-#   NAME_fuzz    with GAITSWEEP_FUZZ (clang, libFuzzer): scripts/sanitize.sh runs each for a bounded time.
+#   NAME_fuzz    with GAITSWEEP_FUZZ (clang, libFuzzer): .ci/sanitize.sh runs each for a bounded time.
 set(fuzz_libs_search_spec gaitsweep_search)
 set(fuzz_libs_results_log gaitsweep_records)
 set(fuzz_libs_trace_csv gaitsweep_reports)

@@ -6,8 +6,8 @@
 #   2. submits an MPI search (gaitsweep search --mpi through sbatch), started once by mpirun inside the
 #      allocation and once by srun --mpi=pmix,
 # checks that both give the results.csv of a single-process search of the same spec, and stops everything it
-# started (also on failure). Needs Debian's slurm-wlm, munge, openmpi-bin (all in scripts/install-deps.sh).
-#   bash scripts/slurm-test.sh [path/to/gaitsweep]
+# started (also on failure). Needs Debian's slurm-wlm, munge, openmpi-bin (all in .ci/install-deps.sh).
+#   bash .ci/slurm-test.sh [path/to/gaitsweep]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 gs="$(realpath "${1:-build/gaitsweep}")"

@@ -18,11 +18,11 @@ packages=(
   libplplot-dev          # plots (PLplot C++ API)
   plplot-driver-cairo    # PLplot's PNG driver
   libmujoco-dev          # the optional MuJoCo peer of `gaitsweep bench --peer mujoco`
-  clang libclang-rt-14-dev  # scripts/sanitize.sh: the ASan + UBSan build and the libFuzzer targets
+  clang libclang-rt-14-dev  # .ci/sanitize.sh: the ASan + UBSan build and the libFuzzer targets
   libjs-three            # three.js (MIT), embedded at build time in the 3D replay page
   chromium               # headless browser for the tests of the HTML pages
   libopenmpi-dev openmpi-bin  # the MPI executor (gaitsweep search --mpi) and its tests
-  slurm-wlm munge        # scripts/slurm-test.sh: a single-node Slurm for the array-job and MPI recipes
+  slurm-wlm munge        # .ci/slurm-test.sh: a single-node Slurm for the array-job and MPI recipes
   libtorch-dev           # the learners of gaitsweep train (PPO), in the gaitsweep-train executable
   libopenblas-dev        # the BLAS under LibTorch, chosen explicitly (and pinned to one thread by gaitsweep-train)
   python3-dev pybind11-dev python3-pybind11  # the Python module (python/): `import gaitsweep`

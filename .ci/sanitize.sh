@@ -19,7 +19,7 @@
 #   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
 # Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
 # build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
-#   bash scripts/sanitize.sh [SECONDS_PER_FUZZ_TARGET]   (default 30; 0 skips fuzzing)
+#   bash .ci/sanitize.sh [SECONDS_PER_FUZZ_TARGET]   (default 30; 0 skips fuzzing)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
