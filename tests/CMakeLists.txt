@@ -16,7 +16,7 @@ endfunction()
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_sim TBB::tbb)
 gaitsweep_test(sim_tests sim/a1_model_test.cpp sim/bullet_world_test.cpp sim/physics_world_test.cpp
-               sim/self_collision_test.cpp)
+               sim/self_collision_test.cpp sim/world_factory_test.cpp)
 gaitsweep_precompile(sim_tests <gtest/gtest.h>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits)
@@ -31,7 +31,9 @@ gaitsweep_test(engine_tests engine/enum_names_test.cpp engine/run_test.cpp engin
                engine/params_json_test.cpp engine/scenario_test.cpp engine/scenario_fields_test.cpp
                engine/records/run_record_test.cpp engine/records/results_log_test.cpp engine/folder_lock_test.cpp engine/scheduler_test.cpp
                engine/world_cache_test.cpp engine/continuation_store_test.cpp engine/file_io_test.cpp engine/json_input_test.cpp
-               engine/schedule_json_test.cpp engine/segment_metrics_test.cpp engine/records/envelope_cell_test.cpp)
+               engine/schedule_json_test.cpp engine/segment_metrics_test.cpp engine/records/envelope_cell_test.cpp
+               engine/presets_test.cpp engine/scenario_json_test.cpp engine/terrain_field_test.cpp engine/bench/gait_checks_test.cpp
+               engine/records/validation_test.cpp engine/folder_settings_test.cpp)
 gaitsweep_precompile(engine_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_rl)
@@ -39,17 +41,22 @@ gaitsweep_test(rl_tests rl/rewards_test.cpp rl/observation_test.cpp rl/action_sp
 gaitsweep_precompile(rl_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports gaitsweep_rl)
-gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/search_finished_test.cpp search/cmaes_test.cpp
-               search/envelope_test.cpp search/validation_test.cpp search/refine_sampler_test.cpp search/expansion_test.cpp
+gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/search_finished_test.cpp search/cmaes_sampler_test.cpp
+               search/envelope_test.cpp search/validation_sampler_test.cpp search/refine_sampler_test.cpp search/expansion_test.cpp
                search/lhs_sampler_test.cpp search/candidate_test.cpp search/shrinkage_test.cpp search/neighbourhood_shrinkage_test.cpp
-               search/search_bench_test.cpp search/peer_result_test.cpp search/atlas_test.cpp
-               search/pareto_test.cpp search/front_test.cpp)
+               search/bench/search_bench_test.cpp search/peer_result_test.cpp search/atlas_test.cpp
+               search/pareto_test.cpp search/front_test.cpp search/nsga2_sampler_test.cpp
+               search/grid_sampler_test.cpp search/random_sampler_test.cpp search/shard_test.cpp
+               search/earlier_stage_test.cpp)
 gaitsweep_precompile(search_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_gaits nlohmann_json::nlohmann_json)
-gaitsweep_test(cli_tests app/cli_test.cpp app/atlas_command_test.cpp)
+gaitsweep_test(cli_tests app/cli_test.cpp app/run_command_test.cpp app/search_command_test.cpp app/envelope_command_test.cpp
+               app/report_command_test.cpp app/tables_command_test.cpp app/bench_command_test.cpp
+               app/replay_command_test.cpp app/plot_command_test.cpp app/atlas_command_test.cpp)
 target_compile_definitions(cli_tests PRIVATE GAITSWEEP_BIN="$<TARGET_FILE:gaitsweep>")
 add_dependencies(cli_tests gaitsweep)
+gaitsweep_precompile(cli_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 find_package(benchmark QUIET)
 if(benchmark_FOUND AND GAITSWEEP_BUILD_BENCHMARKS)

@@ -13,28 +13,18 @@
 
 #include <gtest/gtest.h>
 
+#include "app/cli_support.hpp"
 #include "gaits/random.hpp"
-#include "test_support.hpp"
 
 namespace {
-namespace fs = std::filesystem;
-using gaitsweep::testing::slurp;
+using namespace gaitsweep::testing;
 
 fs::path scratch() {
   return gaitsweep::testing::scratch_dir("atlas_cli");
 }
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
 Outcome atlas(const std::string& args) {
-  const fs::path out = scratch() / "stdout.txt", err = scratch() / "stderr.txt";
-  const std::string cmd =
-      std::string(GAITSWEEP_BIN) + " atlas " + args + " >" + out.string() + " 2>" + err.string();
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  return run_gaitsweep("atlas " + args);
 }
 
 // Two gaits, 8 points on 2 replicates (32 screen runs), a front stage of 4 + 4 points on one run per gait

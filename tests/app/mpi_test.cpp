@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -118,15 +119,24 @@ TEST_F(Mpi, ARankKilledWithSigkillLosesNothingAndTheRerunResumes) {
               static_cast<char*>(nullptr));
       ::_exit(127);
     }
-    pid_t pid = 0;
-    for (int i = 0; i < 3000; ++i) {  // the first results are in the log, the rank is running
-      if (fs::exists(out / "results.jsonl") && fs::file_size(out / "results.jsonl") > 0 &&
-          (pid = rank_pid(victim, out)) != 0)
-        break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    // Every rank found first (they exist from the launch on, whatever the machine's speed); then, the moment
+    // the log holds a result, the whole job frozen with SIGSTOP, so that the kill lands mid-search however
+    // fast the runs are; the victim killed, the others let go to see it.
+    std::vector<pid_t> ranks(3, 0);
+    for (int i = 0; i < 100000 && std::count(ranks.begin(), ranks.end(), 0) > 0; ++i) {
+      for (int r = 0; r < 3; ++r)
+        if (!ranks[r]) ranks[r] = rank_pid(r, out);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
     }
-    ASSERT_NE(pid, 0) << "rank " << victim << " not found";
-    ::kill(pid, SIGKILL);
+    ASSERT_EQ(std::count(ranks.begin(), ranks.end(), 0), 0)
+        << "rank " << victim << ": not every rank started";
+    for (int i = 0; i < 1000000; ++i) {
+      if (fs::exists(out / "results.jsonl") && fs::file_size(out / "results.jsonl") > 0) break;
+      std::this_thread::sleep_for(std::chrono::microseconds(50));
+    }
+    for (const pid_t r : ranks) ::kill(r, SIGSTOP);
+    ::kill(ranks[static_cast<std::size_t>(victim)], SIGKILL);
+    for (const pid_t r : ranks) ::kill(r, SIGCONT);
     int status = 0;
     ::waitpid(mpirun, &status, 0);
     const std::string cut = slurp(out / "results.jsonl");

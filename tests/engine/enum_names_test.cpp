@@ -3,11 +3,11 @@
 #include <gtest/gtest.h>
 
 #include "engine/records/replicate_stats.hpp"
-#include "rl/env_config.hpp"
 #include "engine/run_result.hpp"
 #include "engine/scenario.hpp"
 #include "engine/scenario_fields.hpp"
 #include "gaits/gait_params.hpp"
+#include "rl/env_config.hpp"
 #include "sim/self_collision.hpp"
 #include "sim/world_factory.hpp"
 

@@ -52,49 +52,5 @@ TEST(ParamsJson, ErrorsNameTheFileTheKeyAndTheAcceptedValues) {
   EXPECT_NE(error_of(nlohmann::json::array()).find("must be a JSON object"), std::string::npos);
 }
 
-TEST(Presets, EveryPresetIsValidAndTraceableToTheSeed) {
-  const std::vector<std::string> names = preset_names();
-  EXPECT_GE(names.size(), 6u + 6u * 2 + 4u * 2);
-  for (const std::string& n : names) {
-    EXPECT_NO_THROW(gaits::validate(preset_params(n))) << n;
-    EXPECT_FALSE(preset_source(n).empty()) << n;
-  }
-}
-
-TEST(Presets, TrotHandSetIsTheSeedsTableISet) {
-  const gaits::GaitParams p = preset_params("trot");
-  EXPECT_DOUBLE_EQ(p.hopf.omega_swing, 16 * std::numbers::pi);
-  EXPECT_DOUBLE_EQ(p.hopf.omega_stance, 8 * std::numbers::pi);
-  EXPECT_DOUBLE_EQ(p.foot.d_step, 0.04);
-  EXPECT_DOUBLE_EQ(p.hopf.alpha, 70);
-  EXPECT_DOUBLE_EQ(p.hopf.w, 1.2);
-  EXPECT_EQ(p.cartesian_gains.kd, Eigen::Vector3d::Constant(44));
-  EXPECT_EQ(p.joint_gains.kp, Eigen::Vector3d(320, 160, 160));
-  const gaits::GaitParams grid = preset_params("trot/grid-best");
-  EXPECT_DOUBLE_EQ(grid.foot.d_step, 0.03);
-  EXPECT_DOUBLE_EQ(preset_params("trot/fast").hopf.omega_swing, 32 * std::numbers::pi);
-  EXPECT_EQ(preset_params("gallop").controller, gaits::ControllerKind::both);
-  EXPECT_THROW((void)preset_params("trot/turbo"), gaits::ConfigError);
-}
-
-TEST(ScenarioJson, FlatParameterKeysAndUnknownKeys) {
-  Scenario s;
-  apply_scenario_json(s, {{"preset", "pace"}, {"controller", "both"}, {"duration", 3}, {"g_c", 0.05}},
-                      "spec");
-  EXPECT_EQ(s.params.gait, gaits::Gait::pace);
-  EXPECT_EQ(s.params.controller, gaits::ControllerKind::both);
-  EXPECT_DOUBLE_EQ(s.params.foot.g_c, 0.05);
-  EXPECT_DOUBLE_EQ(s.duration, 3);
-  try {
-    apply_scenario_json(s, {{"durration", 3}}, "spec");
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'durration' is unknown"), std::string::npos) << e.what();
-  }
-  Scenario back;
-  apply_scenario_json(back, to_json(s), "x");
-  EXPECT_EQ(to_json(back).dump(), to_json(s).dump());
-}
-
 }  // namespace
 }  // namespace gaitsweep::engine

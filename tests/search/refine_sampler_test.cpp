@@ -226,39 +226,6 @@ ObjectiveExecutor tied_executor() {
   return ObjectiveExecutor([](const engine::Scenario& s) { return 100 + 20 * run_hash(s); });
 }
 
-TEST(ValidationSampler, ABudgetStopsTheRaceBeforeTheGaitsRunsPassIt) {
-  nlohmann::json j = slope_spec();
-  j["refine"] = {{"keep", {4}}, {"replicates", {2}}, {"poll", 0}};
-  j["validate"] = {
-      {"top", 3}, {"replicates", 4}, {"max_replicates", 64}, {"holdout", 6}, {"incumbent", false}};
-  auto total = [](const std::map<std::uint64_t, int>& runs_of) {
-    int n = 0;
-    for (const auto& [p, k] : runs_of) n += k;
-    return n;
-  };
-  ObjectiveExecutor executor = tied_executor();
-  // Unbounded, the tied race doubles towards 64 replicates: past 100 runs in all.
-  const int unbounded = total(runs_per_point(spec_of(j), executor, "unbounded"));
-  EXPECT_GT(unbounded, 100);
-  // 5 runs per point: 60 in all. Screen and refinement 16, the first round 12, the hold-out 6: 34; the
-  // round to 8 replicates (12 more) fits, the one to 16 (24 more) would pass: 16 + 24 + 24 + 6 = 70 > 60.
-  j["validate"]["budget"] = 5;
-  const SearchSpec bounded = spec_of(j);
-  EXPECT_EQ(to_json(bounded)["validate"]["budget"], 5);
-  const int spent = total(runs_per_point(bounded, executor, "bounded"));
-  EXPECT_LE(spent, 5 * 12);
-  EXPECT_GE(spent, 16 + 12 + 6);  // the first round and the hold-out always run
-  // 3 runs per point, 36: the first round and the hold-out (34) only. Runs that stop at half their duration
-  // count half (14 after the first round): the same budget buys the next round of them.
-  j["validate"]["budget"] = 3;
-  const int whole = total(runs_per_point(spec_of(j), executor, "whole"));
-  EXPECT_EQ(whole, 16 + 12 + 6);
-  executor.steps = 25;
-  const int halves = total(runs_per_point(spec_of(j), executor, "halves"));
-  EXPECT_GT(halves, whole);
-  EXPECT_LE(halves, 2 * 3 * 12);
-}
-
 // A smooth bump in (g_c, h), its top 100 at g_c 0.045, h 0.25, under a run's noise of +-150: one run of a
 // point says little, its neighbours' runs say much.
 double noisy_bump_truth(double g_c, double h) {
@@ -364,6 +331,39 @@ TEST(RefineSpec, BadKeysAreNamedWithWhatIsAccepted) {
   old["validate"] = {{"top", 2}};
   EXPECT_FALSE(to_json(spec_of(old)).contains("starts"));
   EXPECT_FALSE(to_json(spec_of(old))["validate"].contains("holdout"));
+}
+
+TEST(ValidationSampler, ABudgetStopsTheRaceBeforeTheGaitsRunsPassIt) {
+  nlohmann::json j = slope_spec();
+  j["refine"] = {{"keep", {4}}, {"replicates", {2}}, {"poll", 0}};
+  j["validate"] = {
+      {"top", 3}, {"replicates", 4}, {"max_replicates", 64}, {"holdout", 6}, {"incumbent", false}};
+  auto total = [](const std::map<std::uint64_t, int>& runs_of) {
+    int n = 0;
+    for (const auto& [p, k] : runs_of) n += k;
+    return n;
+  };
+  ObjectiveExecutor executor = tied_executor();
+  // Unbounded, the tied race doubles towards 64 replicates: past 100 runs in all.
+  const int unbounded = total(runs_per_point(spec_of(j), executor, "unbounded"));
+  EXPECT_GT(unbounded, 100);
+  // 5 runs per point: 60 in all. Screen and refinement 16, the first round 12, the hold-out 6: 34; the
+  // round to 8 replicates (12 more) fits, the one to 16 (24 more) would pass: 16 + 24 + 24 + 6 = 70 > 60.
+  j["validate"]["budget"] = 5;
+  const SearchSpec bounded = spec_of(j);
+  EXPECT_EQ(to_json(bounded)["validate"]["budget"], 5);
+  const int spent = total(runs_per_point(bounded, executor, "bounded"));
+  EXPECT_LE(spent, 5 * 12);
+  EXPECT_GE(spent, 16 + 12 + 6);  // the first round and the hold-out always run
+  // 3 runs per point, 36: the first round and the hold-out (34) only. Runs that stop at half their duration
+  // count half (14 after the first round): the same budget buys the next round of them.
+  j["validate"]["budget"] = 3;
+  const int whole = total(runs_per_point(spec_of(j), executor, "whole"));
+  EXPECT_EQ(whole, 16 + 12 + 6);
+  executor.steps = 25;
+  const int halves = total(runs_per_point(spec_of(j), executor, "halves"));
+  EXPECT_GT(halves, whole);
+  EXPECT_LE(halves, 2 * 3 * 12);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include "search/grid_sampler.hpp"
 #include "search/random_sampler.hpp"
 #include "search/shard.hpp"
+#include "search/spec_fixtures.hpp"
 
 namespace gaitsweep::search {
 namespace {
@@ -20,10 +21,7 @@ std::string error_of(const nlohmann::json& j) {
   return "";
 }
 
-nlohmann::json small() {
-  return nlohmann::json::parse(R"({"base": {"controller": "both", "duration": 10}, "gaits": ["trot", "pace"],
-    "dimensions": [{"name": "g_c", "min": 0.04, "max": 0.06, "step": 0.01}, {"name": "w", "values": [0.8, 1.0, 1.2]}]})");
-}
+using fixtures::small;
 
 TEST(SearchSpec, RangeIncludesItsMax) {
   EXPECT_EQ(range_values(0.04, 0.06, 0.01), (std::vector<double>{0.04, 0.05, 0.06}));
@@ -37,97 +35,6 @@ TEST(SearchSpec, SeedGridIs78732PointsPerGait) {
   EXPECT_EQ(s.runs_per_gait(), 78732u);
   EXPECT_EQ(s.gaits.size(), 6u);
   EXPECT_EQ(s.total_runs(), 6u * 78732u);
-}
-
-TEST(GridSampler, EnumeratesTheCartesianProductOnceInAStableOrder) {
-  const SearchSpec s = parse_search_spec(small(), "x");
-  GridSampler g(s);
-  ASSERT_EQ(g.size(), 18u);
-  std::set<std::pair<std::size_t, std::vector<double>>> seen;
-  std::vector<Candidate> order;
-  while (auto c = g.ask()) {
-    EXPECT_TRUE(seen.insert({c->gait_index, c->values}).second) << "duplicate at " << c->index;
-    order.push_back(*c);
-  }
-  EXPECT_EQ(order.size(), 18u);
-  // The last dimension varies fastest; gaits are the outermost loop.
-  EXPECT_EQ(order[0].values, (std::vector<double>{0.04, 0.8}));
-  EXPECT_EQ(order[1].values, (std::vector<double>{0.04, 1.0}));
-  EXPECT_EQ(order[3].values, (std::vector<double>{0.05, 0.8}));
-  EXPECT_EQ(order[9].gait_index, 1u);
-  GridSampler again(s);
-  for (const Candidate& c : order) EXPECT_EQ(again.ask()->values, c.values);
-}
-
-TEST(Shard, UnionOfShardsIsTheWholeSpaceExactly) {
-  const SearchSpec s = parse_search_spec(small(), "x");
-  for (std::uint64_t n : {1u, 2u, 3u, 5u, 18u, 40u}) {
-    std::multiset<std::uint64_t> all;
-    for (std::uint64_t i = 0; i < n; ++i) {
-      const Shard sh{i, n};
-      GridSampler g(s);
-      while (auto c = g.ask())
-        if (sh.owns(c->index)) all.insert(c->index);
-    }
-    ASSERT_EQ(all.size(), 18u) << n;
-    for (std::uint64_t k = 0; k < 18; ++k) EXPECT_EQ(all.count(k), 1u);
-  }
-}
-
-TEST(Shard, Parsing) {
-  EXPECT_EQ(parse_shard("2/5").index, 2u);
-  EXPECT_THROW((void)parse_shard("5/5"), std::invalid_argument);
-  EXPECT_THROW((void)parse_shard("a/b"), std::invalid_argument);
-  ::setenv("SLURM_ARRAY_TASK_ID", "3", 1);
-  ::setenv("SLURM_ARRAY_TASK_COUNT", "4", 1);
-  ::setenv("SLURM_ARRAY_TASK_MIN", "0", 1);
-  EXPECT_EQ(parse_shard("auto").to_string(), "3/4");
-  // Out of range, or below the array's first index: the message shows what the environment held.
-  auto message = [](const char* text) {
-    try {
-      (void)parse_shard(text);
-    } catch (const std::invalid_argument& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
-  ::setenv("SLURM_ARRAY_TASK_ID", "5", 1);
-  EXPECT_EQ(
-      message("auto"),
-      "--shard auto (SLURM_ARRAY_TASK_ID \"5\", SLURM_ARRAY_TASK_COUNT \"4\", SLURM_ARRAY_TASK_MIN \"0\") is "
-      "out of range: shard 5 of 4; expected 0 <= i < N");
-  ::setenv("SLURM_ARRAY_TASK_MIN", "6", 1);
-  EXPECT_NE(message("auto").find("expected SLURM_ARRAY_TASK_MIN <= SLURM_ARRAY_TASK_ID"), std::string::npos);
-  ::unsetenv("SLURM_ARRAY_TASK_MIN");
-  EXPECT_EQ(message("5/5"), "--shard 5/5 is out of range: shard 5 of 5; expected 0 <= i < N");
-  ::unsetenv("SLURM_ARRAY_TASK_ID");
-  EXPECT_NE(message("auto").find("SLURM_ARRAY_TASK_ID unset"), std::string::npos) << message("auto");
-  ::unsetenv("SLURM_ARRAY_TASK_COUNT");
-}
-
-TEST(RandomSampler, SameSeedSamePointsOtherSeedOthers) {
-  nlohmann::json j = small();
-  j["sampler"] = "random";
-  j["trials"] = 20;
-  j["dimensions"][0] = {{"name", "g_c"}, {"min", 0.04}, {"max", 0.06}};
-  j["dimensions"].push_back({{"name", "G_p_cart"}, {"min", 1000}, {"max", 5000}, {"log", true}});
-  const SearchSpec a = parse_search_spec(j, "x");
-  j["seed"] = 1;
-  const SearchSpec b = parse_search_spec(j, "x");
-  RandomSampler ra(a), ra2(a), rb(b);
-  EXPECT_EQ(ra.size(), 40u);
-  int differ = 0;
-  while (auto c = ra.ask()) {
-    EXPECT_EQ(ra2.ask()->values, c->values);
-    differ += rb.ask()->values != c->values;
-    EXPECT_GE(c->values[0], 0.04);
-    EXPECT_LT(c->values[0], 0.06);
-    EXPECT_TRUE(c->values[1] == 0.8 || c->values[1] == 1.0 || c->values[1] == 1.2);
-    EXPECT_GE(c->values[2], 1000);
-    EXPECT_LE(c->values[2], 5000);
-  }
-  EXPECT_EQ(differ, 40);
-  EXPECT_EQ(RandomSampler(a).at(17).values, ra2.at(17).values);
 }
 
 // Issue 14, class 3: sizes are computed with checked arithmetic and refused at a documented cap before
