@@ -41,7 +41,7 @@ gaitsweep_test(rl_tests rl/rewards_test.cpp rl/observation_test.cpp rl/action_sp
 gaitsweep_precompile(rl_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports gaitsweep_rl)
-gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/search_finished_test.cpp search/cmaes_sampler_test.cpp
+gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/search_finished_test.cpp search/cmaes_test.cpp
                search/envelope_test.cpp search/validation_sampler_test.cpp search/refine_sampler_test.cpp search/expansion_test.cpp
                search/lhs_sampler_test.cpp search/candidate_test.cpp search/shrinkage_test.cpp search/neighbourhood_shrinkage_test.cpp
                search/bench/search_bench_test.cpp search/peer_result_test.cpp search/atlas_test.cpp
