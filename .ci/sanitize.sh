@@ -15,7 +15,9 @@
 #      around the preset beating it (the other Sweep tests), and the seed grid's dry run (the dry run of
 #      huge counts calibrates the same way); and the atlas killed at three moments (a minute under the
 #      sanitizers; the same resume code runs under them in Atlas.ASmallAtlasKeepsItsConstraintsAndResumesToTheSameFiles,
-#      which cuts both logs with torn lines);
+#      which cuts both logs with torn lines); and the race of 2 s runs that futility stops at 32 replicates
+#      (the futility rule runs under them in ValidationFutility, the validation stage's race in the other
+#      ValidationStage tests);
 #   2. each fuzz target of tests/fuzz for a bounded time, from the kept corpus in tests/fuzz/corpus.
 # Any sanitizer report, test failure or fuzzer finding fails the script. A finding is left in
 # build-sanitize/findings/: fix it, then add the input to tests/fuzz/corpus/TARGET/, which ctest replays for ever.
@@ -39,7 +41,7 @@ CXX=clang++ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_
 cmake --build "$build" -j2
 echo "sanitize: build done at ${SECONDS} s"
 ctest --test-dir "$build" --output-on-failure -j2 \
-  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*|SegmentMetrics\.(TheWalkTrotBoundRampRunsItsGaitsWithoutFalling|ASpeedRampAloneKeepsAWalkAWalkWithTegotae)|CliBench\.GaitSuitePassesTheShippedExpectationsAndWritesJunit|Sweep\.BestOfAGridAroundThePresetIsAtLeastThePreset|Cli\.DryRunCountsTheSeedGrid|AtlasCommand\.KilledAtRandomMomentsAndResumedItsFilesAreTheUninterruptedOnes)$'
+  -E '^(Version01Fixtures\.APaceOnTheBoxFieldWithAPayloadIsUnchanged|CliBench\.(ThroughputBelowTheBaselineFails|ABaselineThatCannotFailIsRefused)|Pages\..*|SegmentMetrics\.(TheWalkTrotBoundRampRunsItsGaitsWithoutFalling|ASpeedRampAloneKeepsAWalkAWalkWithTegotae)|CliBench\.GaitSuitePassesTheShippedExpectationsAndWritesJunit|Sweep\.BestOfAGridAroundThePresetIsAtLeastThePreset|Cli\.DryRunCountsTheSeedGrid|AtlasCommand\.KilledAtRandomMomentsAndResumedItsFilesAreTheUninterruptedOnes|ValidationStage\.FutilityStopsARaceTheBudgetCannotDecide)$'
 
 [ "$seconds" -gt 0 ] || exit 0
 mkdir -p "$build/findings"

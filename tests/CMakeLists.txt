@@ -12,6 +12,13 @@ function(gaitsweep_test name)
   target_compile_definitions(${name} PRIVATE GAITSWEEP_SHARED_DIR="${GAITSWEEP_SHARED_DIR}"
                                              GAITSWEEP_SOURCE_DIR="${GAITSWEEP_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  # In the checking build the libraries carry libFuzzer's coverage for the fuzz targets; the tests' own code
+  # needs none (it only slows their build).
+  if(GAITSWEEP_FUZZ)
+    target_compile_options(${name} PRIVATE -fno-sanitize=fuzzer-no-link)
+  endif()
+  # A suite's files compiled together: most of a test file's build is the headers every test file shares.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 endfunction()
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_sim TBB::tbb)

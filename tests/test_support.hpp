@@ -55,6 +55,13 @@ inline std::filesystem::path scratch_dir(const std::string& suite) {
   return d;
 }
 
+/// An empty folder NAME in this process's scratch folder (removed first if an earlier test left it).
+inline std::filesystem::path fresh_dir(const std::string& name) {
+  const std::filesystem::path d = scratch_dir("fresh") / name;
+  std::filesystem::remove_all(d);
+  return d;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::stringstream s;

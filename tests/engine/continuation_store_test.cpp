@@ -12,14 +12,12 @@
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
 #include "engine/scenario_json.hpp"
+#include "model_support.hpp"
 
 namespace gaitsweep::engine {
 namespace {
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 Scenario scenario(const std::string& preset, double duration, std::vector<double> checkpoints) {
   Scenario s;

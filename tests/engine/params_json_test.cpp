@@ -12,7 +12,7 @@
 namespace gaitsweep::engine {
 namespace {
 
-std::string error_of(const nlohmann::json& j) {
+std::string params_error_of(const nlohmann::json& j) {
   gaits::GaitParams p;
   try {
     apply_params_json(p, j, "params.json");
@@ -43,13 +43,14 @@ TEST(ParamsJson, RoundTrip) {
 }
 
 TEST(ParamsJson, ErrorsNameTheFileTheKeyAndTheAcceptedValues) {
-  EXPECT_NE(error_of({{"g_cc", 0.05}}).find("params.json: parameter 'g_cc' is unknown; accepted:"),
+  EXPECT_NE(params_error_of({{"g_cc", 0.05}}).find("params.json: parameter 'g_cc' is unknown; accepted:"),
             std::string::npos);
-  EXPECT_NE(error_of({{"g_c", -1}}).find("g_c = -1 is out of range"), std::string::npos);
-  EXPECT_NE(error_of({{"gait", "canter"}}).find("'canter'"), std::string::npos);
-  EXPECT_NE(error_of({{"kp_joint", {1, 2}}}).find("kp_joint must be an array of 3"), std::string::npos);
-  EXPECT_NE(error_of({{"controller", 3}}).find("controller must be a string"), std::string::npos);
-  EXPECT_NE(error_of(nlohmann::json::array()).find("must be a JSON object"), std::string::npos);
+  EXPECT_NE(params_error_of({{"g_c", -1}}).find("g_c = -1 is out of range"), std::string::npos);
+  EXPECT_NE(params_error_of({{"gait", "canter"}}).find("'canter'"), std::string::npos);
+  EXPECT_NE(params_error_of({{"kp_joint", {1, 2}}}).find("kp_joint must be an array of 3"),
+            std::string::npos);
+  EXPECT_NE(params_error_of({{"controller", 3}}).find("controller must be a string"), std::string::npos);
+  EXPECT_NE(params_error_of(nlohmann::json::array()).find("must be a JSON object"), std::string::npos);
 }
 
 }  // namespace

@@ -16,16 +16,14 @@
 #include "engine/trace.hpp"
 #include "engine/world_cache.hpp"
 #include "gaits/leg_kinematics.hpp"
+#include "model_support.hpp"
 #include "rl/policy_control.hpp"
 #include "sim/model_error.hpp"
 
 namespace gaitsweep::engine {
 namespace {
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 Scenario trot(double duration) {
   Scenario s;

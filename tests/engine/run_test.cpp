@@ -14,15 +14,13 @@
 #include "engine/scheduler.hpp"
 #include "gaits/cpg_controller.hpp"
 #include "gaits/leg_kinematics.hpp"
+#include "model_support.hpp"
 #include "sim/world_factory.hpp"
 
 namespace gaitsweep::engine {
 namespace {
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 Scenario scenario(const std::string& preset, double duration = 10.0) {
   Scenario s;

@@ -10,7 +10,7 @@
 namespace gaitsweep::engine {
 namespace {
 
-std::string error_of(const nlohmann::json& j) {
+std::string scenario_error_of(const nlohmann::json& j) {
   try {
     Scenario s;
     apply_scenario_json(s, j, "test");
@@ -69,19 +69,20 @@ TEST(ScenarioFields, AWholeNumberWrittenAsAFloatIsThatNumber) {
   EXPECT_EQ(s.solver_iterations, 1000);
   EXPECT_EQ(s.seed, 1000u);
   EXPECT_EQ(to_json(s)["iterations"], 1000);  // written back as the integer it is
-  EXPECT_NE(error_of({{"iterations", 1000.5}}).find("iterations = 1000.5 is not a whole number"),
+  EXPECT_NE(scenario_error_of({{"iterations", 1000.5}}).find("iterations = 1000.5 is not a whole number"),
             std::string::npos);
-  EXPECT_NE(error_of({{"iterations", 1e5}}).find("is out of range"), std::string::npos);
-  EXPECT_NE(
-      error_of({{"seed", 18446744073709551616.0}}).find("is out of range; accepted: a whole number from 0"),
-      std::string::npos);
-  EXPECT_NE(error_of({{"seed", 1e17}}).find("is not exact as a float"), std::string::npos);
-  EXPECT_NE(error_of({{"seed", -3.0}}).find("is not a non-negative whole number"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"iterations", 1e5}}).find("is out of range"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"seed", 18446744073709551616.0}})
+                .find("is out of range; accepted: a whole number from 0"),
+            std::string::npos);
+  EXPECT_NE(scenario_error_of({{"seed", 1e17}}).find("is not exact as a float"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"seed", -3.0}}).find("is not a non-negative whole number"),
+            std::string::npos);
 }
 
 // A schedule time past the run's end is named in a person's digits, not 300 of them.
 TEST(ScenarioFields, ATimePastTheRunsEndIsNamedShortly) {
-  const std::string e = error_of(
+  const std::string e = scenario_error_of(
       {{"duration", 1.0},
        {"schedule", {{"segments", {{{"t", 0}, {"preset", "trot"}}, {{"t", 1e300}, {"preset", "walk"}}}}}}});
   EXPECT_NE(e.find("schedule.segments[1].t = 1e+300 s is not before the run's end (duration = 1 s)"),
@@ -91,23 +92,23 @@ TEST(ScenarioFields, ATimePastTheRunsEndIsNamedShortly) {
 }
 
 TEST(ScenarioFields, ErrorsNameTheFieldTheValueAndWhatIsAccepted) {
-  EXPECT_NE(error_of({{"payload", 21}}).find("payload = 21"), std::string::npos);
-  EXPECT_NE(error_of({{"payload", 21}}).find("20"), std::string::npos);
-  EXPECT_NE(error_of({{"iterations", 4294967297}}).find("iterations = 4294967297 is out of range"),
+  EXPECT_NE(scenario_error_of({{"payload", 21}}).find("payload = 21"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"payload", 21}}).find("20"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"iterations", 4294967297}}).find("iterations = 4294967297 is out of range"),
             std::string::npos);
-  EXPECT_NE(error_of({{"iterations", 2.5}}).find("not a whole number"), std::string::npos);
-  EXPECT_NE(error_of({{"seed", -1}}).find("seed = -1"), std::string::npos);
-  EXPECT_NE(error_of({{"backend", "ode"}}).find("bullet | mujoco"), std::string::npos);
-  EXPECT_NE(error_of({{"terrain", "mud"}}).find("flat | boxes"), std::string::npos);
-  EXPECT_NE(error_of({{"stop_on_fall", 1}}).find("true | false"), std::string::npos);
-  EXPECT_NE(
-      error_of({{"objective", {{"w_xx", 1}}}}).find("objective.w_xx is unknown; accepted: w_bv, w_fw, w_fb"),
-      std::string::npos);
-  EXPECT_NE(error_of({{"duration", "1e400pi"}}).find("duration"), std::string::npos);
-  const std::string unknown = error_of({{"wobble", 1}});
+  EXPECT_NE(scenario_error_of({{"iterations", 2.5}}).find("not a whole number"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"seed", -1}}).find("seed = -1"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"backend", "ode"}}).find("bullet | mujoco"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"terrain", "mud"}}).find("flat | boxes"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"stop_on_fall", 1}}).find("true | false"), std::string::npos);
+  EXPECT_NE(scenario_error_of({{"objective", {{"w_xx", 1}}}})
+                .find("objective.w_xx is unknown; accepted: w_bv, w_fw, w_fb"),
+            std::string::npos);
+  EXPECT_NE(scenario_error_of({{"duration", "1e400pi"}}).find("duration"), std::string::npos);
+  const std::string unknown = scenario_error_of({{"wobble", 1}});
   EXPECT_NE(unknown.find("wobble"), std::string::npos);
   EXPECT_NE(unknown.find(accepted_scenario_keys()), std::string::npos);
-  EXPECT_EQ(error_of({{"payload", 8}, {"duration", "pi"}}), "");  // within range, a multiple of pi
+  EXPECT_EQ(scenario_error_of({{"payload", 8}, {"duration", "pi"}}), "");  // within range, a multiple of pi
 }
 
 TEST(ScenarioFields, TheAcceptedKeysListEveryTopLevelKeyOnce) {

@@ -13,7 +13,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string error_of(const json& j) {
+std::string schedule_error_of(const json& j) {
   try {
     (void)schedule_from_json(j, preset_params("trot"), "schedule");
   } catch (const std::invalid_argument& e) {
@@ -78,28 +78,31 @@ TEST(ScheduleJson, WhatAScenarioWritesReadsBackToTheSameScenario) {
 }
 
 TEST(ScheduleJson, BadSchedulesNameTheKeyAndWhatIsAccepted) {
-  EXPECT_NE(error_of(json::parse(R"({"segments": [{"t": 0}], "speed": []})")).find("not both"),
+  EXPECT_NE(schedule_error_of(json::parse(R"({"segments": [{"t": 0}], "speed": []})")).find("not both"),
             std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"blend": 1})")).find("needs \"segments\" or \"speed\""),
+  EXPECT_NE(schedule_error_of(json::parse(R"({"blend": 1})")).find("needs \"segments\" or \"speed\""),
             std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"segments": [{"t": 0, "gait": "trot"}]})"))
+  EXPECT_NE(schedule_error_of(json::parse(R"({"segments": [{"t": 0, "gait": "trot"}]})"))
                 .find("schedule.segments[0].gait is unknown; accepted: t, preset, params, label, v_command"),
             std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"segments": [{"t": 0, "preset": "amble"}]})")).find("preset 'amble'"),
-            std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"segments": [{"preset": "walk"}]})"))
+  EXPECT_NE(
+      schedule_error_of(json::parse(R"({"segments": [{"t": 0, "preset": "amble"}]})")).find("preset 'amble'"),
+      std::string::npos);
+  EXPECT_NE(schedule_error_of(json::parse(R"({"segments": [{"preset": "walk"}]})"))
                 .find("schedule.segments[0].t is missing"),
             std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"speed": [{"t": 0, "v": 0.3}], "gaits": [{"preset": "walk"},
+  EXPECT_NE(schedule_error_of(json::parse(R"({"speed": [{"t": 0, "v": 0.3}], "gaits": [{"preset": "walk"},
       {"preset": "trot"}]})"))
                 .find("schedule.gaits[0].up_to is missing"),
             std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"speed": [{"t": 1, "v": 0.3}], "gaits": [{"preset": "walk"}]})"))
-                .find("schedule.speed[0].t must be 0"),
-            std::string::npos);
-  EXPECT_NE(error_of(json::parse(R"({"segments": [{"t": 0, "preset": "walk", "params": {"w": -3}}]})"))
-                .find("w = -3"),
-            std::string::npos);
+  EXPECT_NE(
+      schedule_error_of(json::parse(R"({"speed": [{"t": 1, "v": 0.3}], "gaits": [{"preset": "walk"}]})"))
+          .find("schedule.speed[0].t must be 0"),
+      std::string::npos);
+  EXPECT_NE(
+      schedule_error_of(json::parse(R"({"segments": [{"t": 0, "preset": "walk", "params": {"w": -3}}]})"))
+          .find("w = -3"),
+      std::string::npos);
 }
 
 // A speed command's segments are the schedule's, not the user's: its errors name the switch the user can find

@@ -14,14 +14,12 @@
 #include "engine/scenario_json.hpp"
 #include "engine/schedule_json.hpp"
 #include "engine/scheduler.hpp"
+#include "model_support.hpp"
 
 namespace gaitsweep::engine {
 namespace {
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 Scenario scheduled(const std::string& schedule, double duration) {
   Scenario s;

@@ -8,14 +8,12 @@
 #include "engine/presets.hpp"
 #include "engine/run.hpp"
 #include "engine/run_result_json.hpp"
+#include "model_support.hpp"
 
 namespace gaitsweep::engine {
 namespace {
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 Scenario scenario(const std::string& preset, bool rough) {
   Scenario s;

@@ -11,18 +11,20 @@
 
 namespace gaitsweep::gaits {
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 TEST(Gait, PresetsEqualTheSeedMatricesModulo2Pi) {
   // Eq. 2 (trot) and eq. 7 (gallop), entered as printed in the seed.
   PhaseOffsets trot;
-  trot << 0, kPi, kPi, 0, -kPi, 0, 0, -kPi, -kPi, 0, 0, -kPi, 0, kPi, kPi, 0;
+  trot << 0, std::numbers::pi, std::numbers::pi, 0, -std::numbers::pi, 0, 0, -std::numbers::pi,
+      -std::numbers::pi, 0, 0, -std::numbers::pi, 0, std::numbers::pi, std::numbers::pi, 0;
   PhaseOffsets gallop;
-  gallop << 0, -kPi / 5, -6 * kPi / 5, -kPi, kPi / 5, 0, -kPi, -4 * kPi / 5, 6 * kPi / 5, kPi, 0, kPi / 5,
-      kPi, 4 * kPi / 5, -kPi / 5, 0;
+  gallop << 0, -std::numbers::pi / 5, -6 * std::numbers::pi / 5, -std::numbers::pi, std::numbers::pi / 5, 0,
+      -std::numbers::pi, -4 * std::numbers::pi / 5, 6 * std::numbers::pi / 5, std::numbers::pi, 0,
+      std::numbers::pi / 5, std::numbers::pi, 4 * std::numbers::pi / 5, -std::numbers::pi / 5, 0;
   PhaseOffsets walk;
-  walk << 0, kPi, 3 * kPi / 2, kPi / 2, -kPi, 0, kPi / 2, -kPi / 2, -3 * kPi / 2, -kPi / 2, 0, -kPi, -kPi / 2,
-      kPi / 2, kPi, 0;
+  walk << 0, std::numbers::pi, 3 * std::numbers::pi / 2, std::numbers::pi / 2, -std::numbers::pi, 0,
+      std::numbers::pi / 2, -std::numbers::pi / 2, -3 * std::numbers::pi / 2, -std::numbers::pi / 2, 0,
+      -std::numbers::pi, -std::numbers::pi / 2, std::numbers::pi / 2, std::numbers::pi, 0;
   for (auto [g, m] :
        {std::pair{Gait::trot, trot}, std::pair{Gait::gallop, gallop}, std::pair{Gait::walk, walk}}) {
     const PhaseOffsets p = phase_offsets(g);
@@ -35,7 +37,7 @@ TEST(Gait, PresetsEqualTheSeedMatricesModulo2Pi) {
 
 // All six matrices, entered row by row as the seed prints eq. 2-7, against the presets entry by entry.
 TEST(Gait, AllSixPresetsAreEquations2To7EntryByEntry) {
-  const double p = kPi;
+  const double p = std::numbers::pi;
   const std::pair<Gait, std::array<double, 16>> seed[] = {
       {Gait::trot, {0, p, p, 0, -p, 0, 0, -p, -p, 0, 0, -p, 0, p, p, 0}},  // eq. 2
       {Gait::walk,
@@ -109,9 +111,9 @@ TEST(Gait, SynchronizedPairsFollowTheFootfallPatterns) {
 }
 
 TEST(Gait, WrapKeepsAnglesInRange) {
-  EXPECT_DOUBLE_EQ(wrap_2pi(-0.5), 2 * kPi - 0.5);
-  EXPECT_DOUBLE_EQ(wrap_2pi(2 * kPi), 0.0);
-  EXPECT_NEAR(wrap_pi(3 * kPi / 2), -kPi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(wrap_2pi(-0.5), 2 * std::numbers::pi - 0.5);
+  EXPECT_DOUBLE_EQ(wrap_2pi(2 * std::numbers::pi), 0.0);
+  EXPECT_NEAR(wrap_pi(3 * std::numbers::pi / 2), -std::numbers::pi / 2, 1e-12);
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 
 namespace gaitsweep::gaits {
 namespace {
-constexpr double kPi = std::numbers::pi;
 
 HopfState run(const HopfParams& p, const PhaseOffsets& phi, HopfState s, double seconds, Integrator integ,
               double dt = 0.001) {
@@ -22,7 +21,11 @@ HopfState run(const HopfParams& p, const PhaseOffsets& phi, HopfState s, double 
 // From random amplitudes in [0, 1] and random phases, every seed gait locks to its offsets within 10 s
 // (equal swing and stance frequencies, so the lock is exact) and r converges to sqrt(mu).
 TEST(Hopf, ConvergesToAmplitudeAndPhaseOffsetsOfEveryGait) {
-  HopfParams p{.mu = 2.0, .alpha = 50, .w = 1.0, .omega_swing = 8 * kPi, .omega_stance = 8 * kPi};
+  HopfParams p{.mu = 2.0,
+               .alpha = 50,
+               .w = 1.0,
+               .omega_swing = 8 * std::numbers::pi,
+               .omega_stance = 8 * std::numbers::pi};
   SplitMix64 rng(7);
   for (Gait g : kSeedGaits) {
     const PhaseOffsets phi = phase_offsets(g);
@@ -30,14 +33,14 @@ TEST(Hopf, ConvergesToAmplitudeAndPhaseOffsetsOfEveryGait) {
       HopfState s;
       for (int i = 0; i < 4; ++i) {
         s.r[i] = rng.uniform(0.05, 1.0);
-        s.theta[i] = rng.uniform(0, 2 * kPi);
+        s.theta[i] = rng.uniform(0, 2 * std::numbers::pi);
       }
       for (Integrator integ : {Integrator::euler, Integrator::rk4}) {
         const HopfState end = run(p, phi, s, 10.0, integ);
         for (int i = 0; i < 4; ++i) {
           EXPECT_NEAR(end.r[i], std::sqrt(2.0), 1e-9) << engine::name_of(g);
           EXPECT_GE(end.theta[i], 0.0);
-          EXPECT_LT(end.theta[i], 2 * kPi);
+          EXPECT_LT(end.theta[i], 2 * std::numbers::pi);
           for (int j = 0; j < 4; ++j)
             EXPECT_NEAR(wrap_pi(end.theta[j] - end.theta[i] - phi(i, j)), 0.0, 1e-3)
                 << engine::name_of(g) << i << j;
@@ -49,8 +52,9 @@ TEST(Hopf, ConvergesToAmplitudeAndPhaseOffsetsOfEveryGait) {
 
 // One uncoupled oscillator spends time in stance and swing in the ratio omega_swing / omega_stance.
 TEST(Hopf, StanceOverSwingTimeIsTheFrequencyRatio) {
-  for (auto [sw, st] :
-       {std::pair{16 * kPi, 8 * kPi}, std::pair{16 * kPi, 4 * kPi}, std::pair{18 * kPi, 6 * kPi}}) {
+  for (auto [sw, st] : {std::pair{16 * std::numbers::pi, 8 * std::numbers::pi},
+                        std::pair{16 * std::numbers::pi, 4 * std::numbers::pi},
+                        std::pair{18 * std::numbers::pi, 6 * std::numbers::pi}}) {
     HopfParams p{.mu = 1.0, .alpha = 50, .w = 0.0, .omega_swing = sw, .omega_stance = st};
     HopfState s;
     s.r.setOnes();
@@ -58,24 +62,28 @@ TEST(Hopf, StanceOverSwingTimeIsTheFrequencyRatio) {
     const double dt = 1e-4;
     for (int i = 0; i < 200000; ++i) {
       s = hopf_step(p, PhaseOffsets::Zero(), s, dt, Integrator::rk4);
-      (s.theta[0] < kPi ? swing : stance)++;
+      (s.theta[0] < std::numbers::pi ? swing : stance)++;
     }
     EXPECT_NEAR(static_cast<double>(stance) / swing, sw / st, 0.01 * sw / st);
   }
 }
 
 TEST(Hopf, RatesAreEquationOne) {
-  HopfParams p{.mu = 1.0, .alpha = 60, .w = 1.2, .omega_swing = 16 * kPi, .omega_stance = 8 * kPi};
+  HopfParams p{.mu = 1.0,
+               .alpha = 60,
+               .w = 1.2,
+               .omega_swing = 16 * std::numbers::pi,
+               .omega_stance = 8 * std::numbers::pi};
   const PhaseOffsets phi = phase_offsets(Gait::trot);
   HopfState s;
   s.r << 0.5, 1.0, 0.2, 0.9;
   s.theta << 0.3, 4.0, 1.0, 5.5;
   const HopfRates d = hopf_rates(p, phi, s);
   EXPECT_DOUBLE_EQ(d.r_dot[0], 60 * (1 - 0.25) * 0.5);
-  double expected = 8 * kPi;  // theta_1 = 4.0 is in stance
+  double expected = 8 * std::numbers::pi;  // theta_1 = 4.0 is in stance
   for (int j : {0, 2, 3}) expected += s.r[j] * 1.2 * std::sin(s.theta[j] - s.theta[1] - phi(1, j));
   EXPECT_NEAR(d.theta_dot[1], expected, 1e-12);
-  EXPECT_DOUBLE_EQ(natural_frequency(p, 0.3), 16 * kPi);
+  EXPECT_DOUBLE_EQ(natural_frequency(p, 0.3), 16 * std::numbers::pi);
 }
 
 TEST(Hopf, InitialStateIsSeededAndStartsOnRowZero) {
@@ -86,14 +94,18 @@ TEST(Hopf, InitialStateIsSeededAndStartsOnRowZero) {
   EXPECT_EQ(a.r, b.r);
   EXPECT_NE(a.r, c.r);
   EXPECT_TRUE((a.r.array() >= 0).all() && (a.r.array() < 0.1).all());
-  EXPECT_NEAR(a.theta[2], 3 * kPi / 2, 1e-12);
+  EXPECT_NEAR(a.theta[2], 3 * std::numbers::pi / 2, 1e-12);
 }
 
 // The Tegotae term (Owaki et al.): theta_dot_i gains - sigma N_i cos(theta_i). A loaded leg is held back near
 // lift-off (theta just past 0, cos > 0) and hurried into stance near touch-down (theta just below π, cos <
 // 0); an unloaded leg, and every leg with sigma = 0, keeps eq. 1's rate bit for bit.
 TEST(Hopf, TegotaeHoldsALoadedLegInStanceAndLeavesTheOthersAlone) {
-  HopfParams open{.mu = 1.0, .alpha = 50, .w = 1.0, .omega_swing = 16 * kPi, .omega_stance = 4 * kPi};
+  HopfParams open{.mu = 1.0,
+                  .alpha = 50,
+                  .w = 1.0,
+                  .omega_swing = 16 * std::numbers::pi,
+                  .omega_stance = 4 * std::numbers::pi};
   HopfParams fed = open;
   fed.sigma = 0.1;
   const PhaseOffsets phi = phase_offsets(Gait::trot);

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model_support.hpp"
 #include "reports/atlas_report.hpp"
 #include "sim/world_factory.hpp"
 #include "test_support.hpp"
@@ -194,10 +195,7 @@ AtlasSpec small_spec() {
   return spec;
 }
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 std::size_t count_lines(const std::string& text) {
   return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));

@@ -8,16 +8,14 @@
 #include <gtest/gtest.h>
 
 #include "engine/presets.hpp"
+#include "model_support.hpp"
 #include "reports/envelope_report.hpp"
 #include "test_support.hpp"
 
 namespace gaitsweep::search {
 namespace {
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 // Trot pushed sideways at t = 2 s: 0 N s stands, 30 N s (2.4 m/s of a 12.5 kg trunk) knocks it over.
 EnvelopeSpec push_spec() {

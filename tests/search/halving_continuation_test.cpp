@@ -12,6 +12,7 @@
 #include "engine/config_error.hpp"
 #include "engine/executor.hpp"
 #include "engine/records/results_log.hpp"
+#include "model_support.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/record_filter.hpp"
 #include "search/sweep.hpp"
@@ -21,16 +22,9 @@ namespace gaitsweep::search {
 namespace {
 namespace fs = std::filesystem;
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = testing::scratch_dir("halving_continuation") / name;
-  fs::remove_all(d);
-  return d;
-}
+using testing::fresh_dir;
 
 // The chaotic tracker, three rungs, more replicates in the last (Hyperband's duration x replicates).
 SearchSpec halving_spec() {

@@ -9,24 +9,14 @@
 #include "search/lhs_sampler.hpp"
 #include "search/refine_sampler.hpp"
 #include "search/shrinkage.hpp"
+#include "search/spec_fixtures.hpp"
 
 namespace gaitsweep::search {
 namespace {
 
-SearchSpec spec_of(const nlohmann::json& j) {
-  return parse_search_spec(j, "test");
-}
+using fixtures::spec_of;
 
-nlohmann::json lhs_spec() {
-  return {{"base", {{"duration", 0.05}}},
-          {"gaits", {"trot"}},
-          {"dimensions",
-           {{{"name", "g_c"}, {"min", 0.03}, {"max", 0.05}}, {{"name", "h"}, {"min", 0.24}, {"max", 0.28}}}},
-          {"sampler", "lhs"},
-          {"trials", 12},
-          {"seed", 3},
-          {"starts", "per_point"}};
-}
+using fixtures::lhs_spec;
 
 TEST(LhsSampler, EveryDimensionTakesEachLevelOnceBothBoundsIncluded) {
   const SearchSpec spec = spec_of(lhs_spec());

@@ -22,6 +22,7 @@
 #include "search/record_filter.hpp"
 #include "search/refine_sampler.hpp"
 #include "search/shrinkage.hpp"
+#include "search/spec_fixtures.hpp"
 #include "search/sweep.hpp"
 #include "test_support.hpp"
 
@@ -29,9 +30,7 @@ namespace gaitsweep::search {
 namespace {
 namespace fs = std::filesystem;
 
-SearchSpec spec_of(const nlohmann::json& j) {
-  return parse_search_spec(j, "test");
-}
+using fixtures::spec_of;
 
 // Runs nothing: each run's objective is a function of its scenario, every run `steps` long (50: the whole
 // 0.05 s of these specs).

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "model_support.hpp"
 #include "reports/validation_summary.hpp"
 #include "search/record_filter.hpp"
 #include "search/sweep.hpp"
@@ -16,10 +17,7 @@
 namespace gaitsweep::search {
 namespace {
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 TEST(SearchFinished, AValidationCutShortIsPartialAndGivesNoVerdict) {
   const SearchSpec spec = parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 0.5},

@@ -33,4 +33,21 @@ inline SearchSpec front_spec(nlohmann::json extra = nlohmann::json::object()) {
   return parse_search_spec(j, "test");
 }
 
+/// A specification parsed as a test's.
+inline SearchSpec spec_of(const nlohmann::json& j) {
+  return parse_search_spec(j, "test");
+}
+
+/// A Latin hypercube of 12 points of trot over g_c and h, each point from its own start.
+inline nlohmann::json lhs_spec() {
+  return {{"base", {{"duration", 0.05}}},
+          {"gaits", {"trot"}},
+          {"dimensions",
+           {{{"name", "g_c"}, {"min", 0.03}, {"max", 0.05}}, {{"name", "h"}, {"min", 0.24}, {"max", 0.28}}}},
+          {"sampler", "lhs"},
+          {"trials", 12},
+          {"seed", 3},
+          {"starts", "per_point"}};
+}
+
 }  // namespace gaitsweep::search::fixtures

@@ -8,6 +8,7 @@
 
 #include "engine/records/results_log.hpp"
 #include "engine/run.hpp"
+#include "model_support.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/summary.hpp"
 #include "search/candidate.hpp"
@@ -19,17 +20,10 @@ namespace gaitsweep::search {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = testing::scratch_dir("sweep") / name;
-  fs::remove_all(d);
-  return d;
-}
+using testing::fresh_dir;
 using testing::slurp;
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 SearchSpec trot_grid() {
   return parse_search_spec(nlohmann::json::parse(R"({"base": {"duration": 1.5, "stop_on_fall": true},

@@ -11,6 +11,7 @@
 #include "engine/records/results_log.hpp"
 #include "engine/records/validation.hpp"
 #include "gaits/random.hpp"
+#include "model_support.hpp"
 #include "reports/results_csv.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/candidate.hpp"
@@ -24,16 +25,9 @@ namespace {
 namespace fs = std::filesystem;
 using engine::Contender;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = testing::scratch_dir("validation") / name;
-  fs::remove_all(d);
-  return d;
-}
+using testing::fresh_dir;
 
-const sim::A1Model& model() {
-  static const sim::A1Model m = sim::default_a1_model();
-  return m;
-}
+using testing::model;
 
 SearchSpec spec_of(const std::string& text) {
   return parse_search_spec(nlohmann::json::parse(text), "test");

@@ -11,6 +11,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "model_support.hpp"
 #include "sim/model_error.hpp"
 
 namespace gaitsweep::sim {
@@ -26,10 +27,7 @@ JointVector stand_pd(const SimState& s, double kp = 55, double kd = 0.8) {
   return kp * (start_pose() - s.q) - kd * s.qd;
 }
 
-const A1Model& model() {
-  static const A1Model m = default_a1_model();
-  return m;
-}
+using testing::model;
 
 TEST(BulletWorld, StartPoseFeetAreWhereTheFactSheetSays) {
   BulletWorld w(model(), WorldConfig{});

@@ -10,16 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include "model_support.hpp"
 #include "sim/model_error.hpp"
 #include "sim/world_factory.hpp"
 
 namespace gaitsweep::sim {
 namespace {
 
-const A1Model& model() {
-  static const A1Model m = default_a1_model();
-  return m;
-}
+using testing::model;
 
 class EveryBackend : public ::testing::TestWithParam<Backend> {
  protected:

@@ -11,15 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include "model_support.hpp"
 #include "sim/bullet_world.hpp"
 
 namespace gaitsweep::sim {
 namespace {
 
-const A1Model& model() {
-  static const A1Model m = default_a1_model();
-  return m;
-}
+using testing::model;
 
 const SelfCollisionPairs& pairs() {
   static const SelfCollisionPairs p = analyse_self_collision(model());

@@ -10,16 +10,14 @@
 #include <gtest/gtest.h>
 
 #include "engine/enum_names.hpp"
+#include "model_support.hpp"
 #include "sim/model_error.hpp"
 #include "sim/physics_world.hpp"
 
 namespace gaitsweep::sim {
 namespace {
 
-const A1Model& model() {
-  static const A1Model m = default_a1_model();
-  return m;
-}
+using testing::model;
 
 TEST(WorldFactory, ASnapshotOfAnotherBackendIsRefused) {
   if (!backend_available(Backend::mujoco)) GTEST_SKIP() << "mujoco is not built in";
