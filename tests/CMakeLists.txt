@@ -18,7 +18,10 @@ function(gaitsweep_test name)
     target_compile_options(${name} PRIVATE -fno-sanitize=fuzzer-no-link)
   endif()
   # A suite's files compiled together: most of a test file's build is the headers every test file shares.
-  set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  # Off with the precompiled headers, so that -DGAITSWEEP_PCH=OFF still checks each file includes what it uses.
+  if(GAITSWEEP_PCH)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  endif()
 endfunction()
 
 set(GAITSWEEP_TEST_LIBS gaitsweep_sim TBB::tbb)
