@@ -21,7 +21,6 @@
 #include "engine/records/results_log.hpp"
 #include "reports/expansion_report.hpp"
 #include "reports/front_report.hpp"
-#include "reports/results_csv.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/estimate.hpp"
 #include "search/expansion.hpp"

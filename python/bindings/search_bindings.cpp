@@ -14,7 +14,6 @@
 #include "engine/json_input.hpp"
 #include "interrupt.hpp"
 #include "reports/front_report.hpp"
-#include "reports/results_csv.hpp"
 #include "reports/search_outputs.hpp"
 #include "search/front.hpp"
 #include "search/record_filter.hpp"

@@ -83,17 +83,11 @@ class SlopeExecutor final : public engine::Executor {
 };
 
 nlohmann::json slope_spec() {
-  return {{"base", {{"duration", 0.05}}},
-          {"gaits", {"trot"}},
-          {"dimensions",
-           {{{"name", "g_c"}, {"min", 0.03}, {"max", 0.05}}, {{"name", "h"}, {"min", 0.24}, {"max", 0.28}}}},
-          {"sampler", "lhs"},
-          {"trials", 12},
-          {"seed", 3},
-          {"starts", "per_point"},
-          {"refine", {{"keep", {6, 3, 2}}, {"replicates", {3, 6, 12}}, {"poll", 2}, {"step", 0.25}}},
-          {"validate",
-           {{"top", 2}, {"replicates", 4}, {"max_replicates", 8}, {"holdout", 6}, {"incumbent", false}}}};
+  nlohmann::json j = fixtures::lhs_spec();
+  j["refine"] = {{"keep", {6, 3, 2}}, {"replicates", {3, 6, 12}}, {"poll", 2}, {"step", 0.25}};
+  j["validate"] = {
+      {"top", 2}, {"replicates", 4}, {"max_replicates", 8}, {"holdout", 6}, {"incumbent", false}};
+  return j;
 }
 
 TEST(RefineSampler, ItMovesOntoTheFaceTheOptimumLiesBeyondAndSaysSo) {
