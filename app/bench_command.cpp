@@ -32,6 +32,12 @@ void check_files(const BenchOptions& o) {
   if (!o.regenerate_truth.empty()) engine::require_output_file(o.regenerate_truth, "--regenerate-truth");
   if (o.suite == "all" || o.suite == "search" || !o.regenerate_truth.empty())
     engine::require_output_folder(o.out, "--out");
+  if (!o.keys.empty() && (o.suite != "search" || search::is_front_bench_space(o.space)))
+    throw engine::ConfigError(
+        "--keys runs a strategy of your own on a space with a truth; expected --suite "
+        "search with --space one of easy, hard, bound, interior (got --suite " +
+        o.suite + " --space " + o.space + ")");
+  for (const std::string& f : o.keys) engine::require_input_file(f, "--keys");
 }
 
 // --compare FILE, checked for what the selected suites compare.
@@ -148,6 +154,12 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--strategies", o->strategies,
                   "search suite: only the strategies whose name contains TEXT (\"optuna\" for the peers)");
+  cmd->add_option("--keys", o->keys,
+                  "search suite: also run a strategy of your own, the search spec keys FILE holds (sampler, "
+                  "trials, starts, replicates, refine, validate, ...; not the space's gaits, dimensions or "
+                  "base), its row named after the file; repeatable; with --keys, the built-in strategies and "
+                  "Optuna's run only where --strategies names them")
+      ->type_name("FILE");
   cmd->add_option("--seeds", o->seeds, "search suite: seeds per strategy")
       ->check(CLI::Range(2, 20))
       ->capture_default_str();

@@ -13,6 +13,7 @@
 #include "app/optuna_peer.hpp"
 #include "engine/config_error.hpp"
 #include "engine/file_io.hpp"
+#include "engine/json_input.hpp"
 #include "reports/convergence_plot.hpp"
 #include "search/bench/front_bench.hpp"
 #include "search/bench/search_bench.hpp"
@@ -85,6 +86,17 @@ void front_suite(BenchRun& run) {
   run.report["front"] = search::to_json(r);
 }
 
+// --keys FILE...: strategies of the user's own, each row named after its file.
+std::vector<search::BenchStrategy> own_strategies(const BenchOptions& o) {
+  std::vector<search::BenchStrategy> own;
+  for (const std::string& f : o.keys) {
+    const std::string name = "keys of " + std::filesystem::path(f).filename().string();
+    own.push_back({name, engine::parse_json_input(engine::read_file(f, "--keys"), "--keys " + f)});
+    search::check_bench_strategy(o.space, own.back());
+  }
+  return own;
+}
+
 }  // namespace
 
 // --suite search: the strategies on a space with a shipped truth, Optuna's samplers beside them.
@@ -101,7 +113,7 @@ void search_suite(BenchRun& run) {
   const nlohmann::json truth = search::shipped_search_truth(o.space);
   const search::SearchBenchResult r = search::run_search_bench(
       model, o.space, truth, o.seeds, threads, std::filesystem::path(o.out) / "search-runs",
-      search::BenchSelection{.strategies = o.strategies});
+      search::BenchSelection{.strategies = o.strategies, .own = own_strategies(o)});
   std::fprintf(text, "search strategies on the %s space (%s); true best %.2f at %s\n", o.space.c_str(),
                r.description.c_str(), r.true_best, r.true_best_point.c_str());
   std::fprintf(text, "%-36s %9s %9s %11s %8s %13s %11s %8s\n", "strategy", "cost [%]", "regret", "true score",
@@ -112,7 +124,8 @@ void search_suite(BenchRun& run) {
                  s.seeds, s.two_seeds_near_top ? "near" : "no");
   // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
   // budget before falls cut runs short).
-  const bool peers = o.strategies.empty() || o.strategies.find("optuna") != std::string::npos;
+  const bool peers =
+      (o.strategies.empty() && o.keys.empty()) || o.strategies.find("optuna") != std::string::npos;
   auto optuna =
       peers ? run_optuna_peer(search::search_bench_space(o.space), truth, o.seeds, static_cast<int>(r.points),
                               threads, std::filesystem::path(o.out) / ("optuna-runs-" + o.space))

@@ -36,7 +36,8 @@ struct BenchOptions {
   std::string peer;
   std::string out = "bench";
   int seeds = 3;
-  std::string strategies;  ///< search suite: only the strategies whose name contains this
+  std::string strategies;         ///< search suite: only the strategies whose name contains this
+  std::vector<std::string> keys;  ///< search suite: files of strategy keys of the user's own, one row each
   std::string space = "easy";
   std::string regenerate_truth;
   bool no_learn = false;

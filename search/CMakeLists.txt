@@ -23,6 +23,7 @@ add_library(gaitsweep_search
   point_scores.cpp
   shrinkage.cpp
   neighbourhood_shrinkage.cpp
+  fall_split.cpp
   race_sampler.cpp
   halving_sampler.cpp
   validation_sampler.cpp

@@ -13,14 +13,10 @@ struct KernelSums {
   double weight = 0, weighted_mean = 0;
 };
 KernelSums neighbour_sums(const std::vector<PlacedPoint>& p, std::size_t i, double bandwidth) {
-  const double inv = std::isinf(bandwidth) ? 0.0 : 1.0 / (2 * bandwidth * bandwidth);
   KernelSums s;
   for (std::size_t j = 0; j < p.size(); ++j) {
     if (j == i || p[j].runs.runs == 0) continue;
-    double d2 = 0;
-    for (std::size_t k = 0; k < p[i].x.size() && k < p[j].x.size(); ++k)
-      d2 += (p[i].x[k] - p[j].x[k]) * (p[i].x[k] - p[j].x[k]);
-    const double w = static_cast<double>(p[j].runs.runs) * std::exp(-d2 * inv);
+    const double w = static_cast<double>(p[j].runs.runs) * kernel_weight(p[i].x, p[j].x, bandwidth);
     s.weight += w;
     s.weighted_mean += w * p[j].runs.mean;
   }
@@ -39,6 +35,14 @@ std::vector<double> prior_means(const std::vector<PlacedPoint>& p, double bandwi
 }
 
 }  // namespace
+
+double kernel_weight(const std::vector<double>& a, const std::vector<double>& b, double bandwidth) {
+  if (std::isinf(bandwidth)) return 1.0;
+  const double inv = 1.0 / (2 * bandwidth * bandwidth);
+  double d2 = 0;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) d2 += (a[k] - b[k]) * (a[k] - b[k]);
+  return std::exp(-d2 * inv);
+}
 
 NeighbourhoodMeans neighbourhood_means(const std::vector<PlacedPoint>& points) {
   NeighbourhoodMeans out;

@@ -37,4 +37,8 @@ struct NeighbourhoodMeans {
 
 [[nodiscard]] NeighbourhoodMeans neighbourhood_means(const std::vector<PlacedPoint>& points);
 
+/// The Gaussian kernel between two scaled points, exp(-|a - b|^2 / (2 b^2)); 1 for an infinite bandwidth.
+[[nodiscard]] double kernel_weight(const std::vector<double>& a, const std::vector<double>& b,
+                                   double bandwidth);
+
 }  // namespace gaitsweep::search

@@ -65,7 +65,9 @@ std::optional<Candidate> RefineSampler::ask() {
 }
 
 void RefineSampler::tell(const Candidate& c, const engine::RunRecord& r) {
-  point_of(c).runs[c.replicate] = engine::replicate_objective(r);
+  Point& p = point_of(c);
+  p.runs[c.replicate] = engine::replicate_objective(r);
+  p.ended[c.replicate] = engine::replicate_ended_by_fall(r);
   if (!refining_) {
     if (screen_.tell(c, r)) begin_refining();
     return;
@@ -113,30 +115,56 @@ std::vector<double> scaled_coordinates(const std::vector<Dimension>& dims, const
   return x;
 }
 
+RankingRuns ranking_runs(const std::vector<double>& objectives, const std::vector<bool>& ended) {
+  RankingRuns out;
+  out.all = summary_of(PointRuns{objectives});
+  PointRuns walked;
+  for (std::size_t k = 0; k < objectives.size(); ++k)
+    if (k < ended.size() && ended[k]) {
+      ++out.split.ended;
+      out.split.ended_sum += objectives[k];
+    } else {
+      walked.objectives.push_back(objectives[k]);
+    }
+  out.split.walked = summary_of(walked);
+  return out;
+}
+
 std::vector<double> ranking_means(const SearchSpec& spec, const std::vector<std::vector<double>>& values,
-                                  const std::vector<PointSummary>& runs) {
-  if (!spec.refine || !spec.refine->pool) return shrunk_means(runs);
+                                  const std::vector<RankingRuns>& runs) {
+  if (!spec.refine || !spec.refine->pool) {
+    std::vector<PointSummary> all;
+    for (const RankingRuns& r : runs) all.push_back(r.all);
+    return shrunk_means(all);
+  }
+  if (spec.refine->split_falls) {
+    std::vector<PlacedSplit> placed;
+    for (std::size_t i = 0; i < runs.size() && i < values.size(); ++i)
+      placed.push_back({.x = scaled_coordinates(spec.dimensions, values[i]), .runs = runs[i].split});
+    return fall_split_means(placed).means;
+  }
   std::vector<PlacedPoint> placed;
   for (std::size_t i = 0; i < runs.size() && i < values.size(); ++i)
-    placed.push_back({.x = scaled_coordinates(spec.dimensions, values[i]), .runs = runs[i]});
+    placed.push_back({.x = scaled_coordinates(spec.dimensions, values[i]), .runs = runs[i].all});
   return neighbourhood_means(placed).means;
 }
 
 std::vector<RefineSampler::Point*> RefineSampler::ranked(std::size_t gait, std::size_t min_runs) {
   std::vector<Point*> all;
-  std::vector<PointRuns> runs;
+  std::vector<std::vector<double>> values;
+  std::vector<RankingRuns> summaries;
   for (auto& [key, p] : points_)
     if (key.first == gait && !p.runs.empty()) {
       all.push_back(&p);
-      PointRuns& x = runs.emplace_back();
-      for (const auto& [k, v] : p.runs) x.objectives.push_back(v);
+      values.push_back(p.candidate.values);
+      std::vector<double> objectives;
+      std::vector<bool> ended;
+      for (const auto& [k, v] : p.runs) {
+        objectives.push_back(v);
+        ended.push_back(p.ended.at(k));
+      }
+      summaries.push_back(ranking_runs(objectives, ended));
     }
-  std::vector<std::vector<double>> values;
-  std::vector<PointSummary> summaries;
-  for (std::size_t i = 0; i < all.size(); ++i) {
-    values.push_back(all[i]->candidate.values);
-    summaries.push_back(summary_of(runs[i]));
-  }
   const std::vector<double> m = ranking_means(spec_, values, summaries);
   std::vector<std::size_t> order;
   for (std::size_t i = 0; i < all.size(); ++i)

@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "search/earlier_stage.hpp"
+#include "search/fall_split.hpp"
 #include "search/sampler.hpp"
 #include "search/shrinkage.hpp"
 
@@ -34,11 +35,20 @@ inline constexpr std::uint64_t kRefinePoints = 1ull << 61;
 [[nodiscard]] std::vector<double> scaled_coordinates(const std::vector<Dimension>& dims,
                                                      const std::vector<double>& values);
 
+/// A point's runs as a ranking reads them: all together, and told apart by whether a fall ended them.
+struct RankingRuns {
+  PointSummary all;
+  SplitRuns split;
+};
+/// A point's runs summarised both ways: objectives[k] and whether a fall ended run k.
+[[nodiscard]] RankingRuns ranking_runs(const std::vector<double>& objectives, const std::vector<bool>& ended);
+
 /// The means a refinement ranks points by, in the input's order: shrunk towards their neighbourhood with
-/// refine.pool, towards the mean of all points without. `values` are the points' coordinates.
+/// refine.pool (and with the falls told apart with refine.split_falls), towards the mean of all points
+/// without. `values` are the points' coordinates.
 [[nodiscard]] std::vector<double> ranking_means(const SearchSpec& spec,
                                                 const std::vector<std::vector<double>>& values,
-                                                const std::vector<PointSummary>& runs);
+                                                const std::vector<RankingRuns>& runs);
 
 /// The points round r keeps per gait: keep[r], or ceil(keep_share[r] x screened), at least 1.
 [[nodiscard]] std::uint64_t refine_keep(const RefineSpec& r, std::size_t round, std::uint64_t screened);
@@ -60,6 +70,7 @@ class RefineSampler final : public Sampler {
   struct Point {
     Candidate candidate;                   ///< replicate 0
     std::map<std::uint64_t, double> runs;  ///< objective by replicate, as told
+    std::map<std::uint64_t, bool> ended;   ///< by replicate: whether a fall ended the run
     std::uint64_t asked = 0;               ///< replicates 0 .. asked - 1 asked (told or outstanding)
   };
   enum class Phase { poll, pattern, keep };

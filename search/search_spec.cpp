@@ -499,7 +499,7 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
            }},
       {.key = "refine",
        .kind = FieldKind::object,
-       .help = "the refinement stage after the screen: {keep, replicates, poll, step, pool}",
+       .help = "the refinement stage after the screen: {keep, replicates, poll, step, pool, split_falls}",
        .written = [](const SearchSpec& s) { return s.refine.has_value(); },
        .get =
            [](const SearchSpec& s) {
@@ -510,6 +510,7 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                               {"step", s.refine->step}};
              if (s.refine->pool)
                j["pool"] = true;  // written only when set: earlier search.json keep their form
+             if (s.refine->split_falls) j["split_falls"] = true;
              return j;
            },
        .set =
@@ -541,12 +542,23 @@ const gaits::FieldTable<SearchSpec, nlohmann::json>& spec_fields() {
                        throw ConfigError("refine.pool = " + x.dump() + " is invalid; expected true or false");
                      r.pool = x.get<bool>();
                    }},
+                  {"split_falls",
+                   [&](const nlohmann::json& x) {
+                     if (!x.is_boolean())
+                       throw ConfigError("refine.split_falls = " + x.dump() +
+                                         " is invalid; expected true or false");
+                     r.split_falls = x.get<bool>();
+                   }},
                   {"step", [&](const nlohmann::json& x) {
                      if (!x.is_number() || !(x.get<double>() > 0) || !(x.get<double>() <= 1))
                        throw ConfigError("refine.step = " + x.dump() +
                                          " is invalid; expected 0 < step <= 1 (a fraction of each range)");
                      r.step = x.get<double>();
                    }}});
+             if (r.split_falls && !r.pool)
+               throw ConfigError(
+                   "refine.split_falls = true needs refine.pool = true: the fall rate is pooled over each "
+                   "point's neighbourhood");
              const std::size_t rounds = r.keep_share.empty() ? r.keep.size() : r.keep_share.size();
              if (rounds != r.replicates.size())
                throw ConfigError("refine.keep has " + std::to_string(rounds) +

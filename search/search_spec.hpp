@@ -103,6 +103,9 @@ struct RefineSpec {
   /// Rank by means shrunk towards each point's neighbourhood (search/neighbourhood_shrinkage.hpp) rather
   /// than towards the mean of all points.
   bool pool = false;
+  /// With pool: rank by the runs told apart by falls (search/fall_split.hpp), the fall rate pooled over the
+  /// neighbourhood apart from the score of the runs that walked.
+  bool split_falls = false;
   bool operator==(const RefineSpec&) const = default;
 };
 

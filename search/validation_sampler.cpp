@@ -44,6 +44,9 @@ void ValidationSampler::tell(const Candidate& c, const engine::RunRecord& r) {
         static_cast<std::uint64_t>(std::max(0L, r.result.steps - r.result.continued_steps));
   if (!validating_) {
     told_.add(r);
+    if (spec_.refine && spec_.refine->split_falls && !engine::is_validation_run(r))
+      split_[{r.gait_index, r.candidate, r.rung.value_or(-1.0)}][r.replicate] = {
+          engine::replicate_objective(r), engine::replicate_ended_by_fall(r)};
     if (search_.tell(c, r)) start();
     return;
   }
@@ -65,10 +68,20 @@ std::vector<engine::CandidateRow> ValidationSampler::contender_order(
   // After a refinement the points ran from 1 to its last round's replicates: ranked by their shrunk means
   // (search/shrinkage.hpp), a refined finalist whose mean fell is not taken before a better-measured point.
   // With refine.pool, by the means shrunk towards their neighbourhood, as the refinement ranked them.
-  std::vector<PointSummary> s;
+  std::vector<RankingRuns> s;
   std::vector<std::vector<double>> values;
   for (const engine::CandidateRow& r : ranked) {
-    s.push_back({.runs = r.stats.runs, .mean = r.stats.mean, .std_dev = r.stats.std_dev});
+    RankingRuns& x = s.emplace_back();
+    x.all = {.runs = r.stats.runs, .mean = r.stats.mean, .std_dev = r.stats.std_dev};
+    if (const auto it = split_.find({r.gait_index, r.candidate, r.rung.value_or(-1.0)}); it != split_.end()) {
+      std::vector<double> objectives;
+      std::vector<bool> ended;
+      for (const auto& [k, run] : it->second) {
+        objectives.push_back(run.first);
+        ended.push_back(run.second);
+      }
+      x.split = ranking_runs(objectives, ended).split;
+    }
     values.push_back(spec_.refine->pool ? candidate_of_row(spec_, r).values : std::vector<double>{});
   }
   const std::vector<double> m = ranking_means(spec_, values, s);

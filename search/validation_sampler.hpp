@@ -13,7 +13,9 @@
 // is read back from the log by the reports, so it survives any interruption.
 
 #include <deque>
+#include <map>
 #include <memory>
+#include <tuple>
 #include <vector>
 
 #include "engine/records/candidate_table.hpp"
@@ -56,7 +58,11 @@ class ValidationSampler final : public Sampler {
   const SearchSpec& spec_;
   EarlierStage search_;
   engine::CandidateAccumulator told_;  ///< the search's runs, ranked when it is done
-  std::uint64_t next_index_ = 0;       ///< the stage's next index, after every one the search gave
+  /// With refine.split_falls: the search's runs by (gait, point, rung or -1), by replicate: the objective and
+  /// whether a fall ended the run.
+  std::map<std::tuple<std::size_t, std::uint64_t, double>, std::map<std::uint64_t, std::pair<double, bool>>>
+      split_;
+  std::uint64_t next_index_ = 0;  ///< the stage's next index, after every one the search gave
   bool validating_ = false, done_ = false, holdout_ = false;
   std::vector<std::vector<Entry>> contenders_;  ///< per gait
   std::vector<bool> settled_;                   ///< per gait: its race stopped by futility or the budget

@@ -53,7 +53,7 @@ gaitsweep_precompile(rl_tests <gtest/gtest.h> <nlohmann/json.hpp>)
 set(GAITSWEEP_TEST_LIBS gaitsweep_search gaitsweep_reports gaitsweep_rl)
 gaitsweep_test(search_tests search/accepted_lists_test.cpp search/search_spec_test.cpp search/sweep_test.cpp search/halving_continuation_test.cpp search/sampler_contract_test.cpp search/search_finished_test.cpp search/cmaes_test.cpp
                search/envelope_test.cpp search/validation_sampler_test.cpp search/refine_sampler_test.cpp search/expansion_test.cpp
-               search/lhs_sampler_test.cpp search/candidate_test.cpp search/shrinkage_test.cpp search/neighbourhood_shrinkage_test.cpp
+               search/lhs_sampler_test.cpp search/candidate_test.cpp search/shrinkage_test.cpp search/neighbourhood_shrinkage_test.cpp search/fall_split_test.cpp
                search/bench/search_bench_test.cpp search/peer_result_test.cpp search/atlas_test.cpp
                search/pareto_test.cpp search/front_test.cpp search/nsga2_sampler_test.cpp
                search/grid_sampler_test.cpp search/random_sampler_test.cpp search/shard_test.cpp

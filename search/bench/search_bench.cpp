@@ -582,6 +582,21 @@ void find_true_best(SearchBenchResult& out, const std::map<std::string, TruthPoi
 
 }  // namespace
 
+void check_bench_strategy(const std::string& space, const BenchStrategy& s) {
+  if (!s.keys.is_object())
+    throw engine::ConfigError(s.name + ": a strategy's keys are a JSON object of search spec keys; got " +
+                              std::string(s.keys.type_name()));
+  for (const char* k : {"gaits", "dimensions", "base", "description"})
+    if (s.keys.contains(k))
+      throw engine::ConfigError(
+          s.name + ": \"" + k + "\" belongs to the bench space (" + space +
+          "); a strategy sets the other keys of a search spec (sampler, trials, starts, "
+          "replicates, race, halving, cmaes, refine, validate, score, ...)");
+  nlohmann::json j = search_bench_space(space);
+  j.update(s.keys);
+  (void)parse_search_spec(j, s.name);
+}
+
 SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
                                    const nlohmann::json& truth, int seeds, int threads,
                                    const std::filesystem::path& scratch, const BenchSelection& selection) {
@@ -600,11 +615,23 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
   out.points = known.size();
   const double duration = search_bench_space(space)["base"]["duration"].get<double>();
   out.replicated_grid_seconds = static_cast<double>(known.size()) * 16 * duration;
+  for (const BenchStrategy& s : selection.own) check_bench_strategy(space, s);
   engine::LocalExecutor executor(model, threads);
   std::vector<Row> rows;
+  const bool filter = !selection.strategies.empty() || !selection.own.empty();
   for (const auto& [name, extra] : strategies(space)) {
-    if (!selection.strategies.empty() && name.find(selection.strategies) == std::string::npos) continue;
+    if (filter && (selection.strategies.empty() || name.find(selection.strategies) == std::string::npos))
+      continue;
     for (Row& row : strategy_rows(space, name, extra, seeds, shipped, executor, scratch))
+      rows.push_back(std::move(row));
+  }
+  for (const BenchStrategy& s : selection.own) {
+    nlohmann::json keys = s.keys;
+    // The bench spaces are no preset's neighbourhood: no incumbent, as for the shipped keys (and a spec
+    // validates unless it says not to).
+    if (!keys.contains("validate") || keys["validate"] == true) keys["validate"] = nlohmann::json::object();
+    if (keys["validate"].is_object()) keys["validate"]["incumbent"] = false;
+    for (Row& row : strategy_rows(space, s.name, keys, seeds, shipped, executor, scratch))
       rows.push_back(std::move(row));
   }
   // Every pick's truth to kPickRuns runs, then the true best.

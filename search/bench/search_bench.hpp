@@ -95,10 +95,24 @@ struct SearchBenchResult {
   std::vector<StrategySummary> summaries;
 };
 
-/// Which strategies a bench runs: those whose name contains `strategies` (empty: all).
+/// A strategy of the user's own: spec keys added to the space's spec (sampler, trials, starts, replicates,
+/// race, halving, cmaes, refine, validate, score, ...), as a search spec would hold them.
+struct BenchStrategy {
+  std::string name;
+  nlohmann::json keys;
+};
+
+/// Which strategies a bench runs: the built-in ones whose name contains `strategies` (empty: all; with
+/// `own` strategies, only those `strategies` names), then `own`.
 struct BenchSelection {
   std::string strategies;
+  std::vector<BenchStrategy> own;
 };
+
+/// Checks a strategy of the user's own against a space before anything runs: its keys must be a JSON object
+/// that leaves the space's own keys (gaits, dimensions, base, description) alone and makes a valid search
+/// spec with it. Throws ConfigError naming the key or the spec's error.
+void check_bench_strategy(const std::string& space, const BenchStrategy& s);
 
 /// The names of the strategies benchmarked on a space.
 [[nodiscard]] std::vector<std::string> search_bench_strategy_names(const std::string& space);

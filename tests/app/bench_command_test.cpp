@@ -111,4 +111,53 @@ TEST(CliBench, ThroughputBelowTheBaselineFails) {
   EXPECT_NE(o.out.find("trot_run_steps_per_s_300_all_pairs"), std::string::npos) << o.out;
 }
 
+// A strategy of the user's own is a row of the search bench beside (or instead of) the built-in ones: its
+// spec keys run on every seed and are scored against the space's truth; keys that would change the space, or
+// that make no valid spec, are refused before anything runs.
+TEST(CliBench, AStrategyOfYourOwnIsARowOfTheSearchBench) {
+  const fs::path keys = work_dir() / "grid2.json", json = work_dir() / "own_bench.json",
+                 out = work_dir() / "own_bench";
+  // Validated by 2 contenders on 2 fresh replicates each, and no incumbent: the bench spaces have none.
+  write(keys, R"({"replicates": 2, "validate": {"top": 2, "replicates": 2, "max_replicates": 2}})");
+  const Outcome o = run_gaitsweep("bench --suite search --space easy --seeds 2 --keys " + keys.string() +
+                                  " --out " + out.string() + " --json " + json.string());
+  ASSERT_EQ(o.code, 0) << o.out << o.err;
+  EXPECT_NE(o.out.find("keys of grid2.json"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("(no Optuna rows: not selected by --strategies)"), std::string::npos) << o.out;
+  const nlohmann::json j = nlohmann::json::parse(slurp(json))["search"];
+  ASSERT_EQ(j["strategies"].size(), 2u) << j["strategies"];  // no built-in row without --strategies
+  EXPECT_EQ(j["strategies"][0]["strategy"], "keys of grid2.json");
+  EXPECT_EQ(j["strategies"][1]["strategy"], "keys of grid2.json, validated");
+  ASSERT_EQ(j["runs"].size(), 4u);
+  for (const nlohmann::json& r : j["runs"]) {
+    const bool validated = r["strategy"] == "keys of grid2.json, validated";
+    // The easy space's 27 points twice each, then 2 contenders x 2 replicates (an incumbent would add 2).
+    EXPECT_EQ(r["runs"], validated ? 58u : 54u) << r;
+    EXPECT_GE(r["regret"].get<double>(), 0.0);
+    EXPECT_GT(r["true_score"].get<double>(), 0.0) << r;  // a point of the space, not a preset
+    EXPECT_LE(r["simulated_seconds"].get<double>(), (validated ? 58 : 54) * 5.0 + 1e-9);
+  }
+  // Two replicates of the whole grid: at most 2/16 of the replicated grid's simulated time.
+  EXPECT_LE(j["strategies"][0]["cost_pct_of_replicated_grid"].get<double>(), 12.5 + 1e-9);
+  EXPECT_GT(j["strategies"][0]["cost_pct_of_replicated_grid"].get<double>(), 5.0);
+
+  write(keys, R"({"dimensions": [], "replicates": 2})");
+  Outcome bad =
+      run_gaitsweep("bench --suite search --space easy --keys " + keys.string() + " --out " + out.string());
+  EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find("keys of grid2.json: \"dimensions\" belongs to the bench space (easy)"),
+            std::string::npos)
+      << bad.err;
+  EXPECT_TRUE(bad.out.empty()) << bad.out;
+  write(keys, R"({"replicates": 0})");
+  bad = run_gaitsweep("bench --suite search --space easy --keys " + keys.string() + " --out " + out.string());
+  EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find("replicates"), std::string::npos) << bad.err;
+  EXPECT_TRUE(bad.out.empty()) << bad.out;
+  bad = run_gaitsweep("bench --suite gaits --keys " + keys.string());
+  EXPECT_EQ(bad.code, 2) << bad.out << bad.err;
+  EXPECT_NE(bad.err.find("--keys runs a strategy of your own on a space with a truth"), std::string::npos)
+      << bad.err;
+}
+
 }  // namespace

@@ -9,19 +9,16 @@
 #include <gtest/gtest.h>
 
 #include "search/dimension.hpp"
+#include "search/landscape_support.hpp"
 #include "search/neighbourhood_shrinkage.hpp"
 #include "search/refine_sampler.hpp"
 
 namespace gaitsweep::search {
 namespace {
 
-// A deterministic draw in [-1, 1) from an index (a 64-bit mix).
+// A deterministic draw in [-1, 1) from an index.
 double noise(std::uint64_t i) {
-  std::uint64_t z = i * 0x9E3779B97F4A7C15ull + 0x632BE59BD9B4E019ull;
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  z ^= z >> 31;
-  return static_cast<double>(z >> 11) / 4503599627370496.0 - 1.0;
+  return 2 * testing::unit_draw(i) - 1;
 }
 
 // A 2-D grid of 15 x 15 points, true mean a smooth bump peaking at (0.7, 0.3), one run each spread by +-60
@@ -49,11 +46,7 @@ Landscape bump(double spread) {
   return l;
 }
 
-double rms_error(const std::vector<double>& estimate, const std::vector<double>& truth) {
-  double s = 0;
-  for (std::size_t i = 0; i < truth.size(); ++i) s += (estimate[i] - truth[i]) * (estimate[i] - truth[i]);
-  return std::sqrt(s / static_cast<double>(truth.size()));
-}
+using testing::rms_error;
 
 TEST(NeighbourhoodShrinkage, PoolingNeighboursBeatsAPointsOwnNoisyRuns) {
   const Landscape l = bump(60);

@@ -17,6 +17,7 @@
 #include "reports/search_outputs.hpp"
 #include "reports/validation_summary.hpp"
 #include "search/candidate.hpp"
+#include "search/fall_split.hpp"
 #include "search/lhs_sampler.hpp"
 #include "search/neighbourhood_shrinkage.hpp"
 #include "search/record_filter.hpp"
@@ -45,6 +46,7 @@ class ObjectiveExecutor final : public engine::Executor {
       engine::RunResult r;
       r.objective = objective_(s);
       r.v_base = 0.5;
+      if (zero_is_a_fall && r.objective == 0) r.fallen = r.fallen_eq18 = true;
       r.steps = steps;
       out.emplace_back(r);
     }
@@ -52,6 +54,7 @@ class ObjectiveExecutor final : public engine::Executor {
   }
   [[nodiscard]] int workers() const override { return 1; }
   long steps = 50;
+  bool zero_is_a_fall = false;  ///< an objective of 0 is a run eq. 18 ended
 
  private:
   std::function<double(const engine::Scenario&)> objective_;
@@ -226,13 +229,29 @@ double noisy_bump_truth(double g_c, double h) {
   return 100 * std::exp(-(x * x + y * y) / (2 * 0.25 * 0.25));
 }
 
-TEST(RefineSampler, WithPoolTheLeadersAreTheBestByTheirNeighbourhoodsMeans) {
+// The search run whole into a fresh scratch folder of that name.
+fs::path swept(const SearchSpec& spec, engine::Executor& executor, const std::string& name) {
+  const fs::path dir = testing::scratch_dir("refine") / name;
+  fs::remove_all(dir);
+  SweepOptions o;
+  o.out_dir = dir;
+  (void)run_sweep(spec, executor, o);
+  return dir;
+}
+
+// The slope spec on an 11 x 11 grid of g_c and h, screened whole, no validation.
+nlohmann::json grid_screen_spec() {
   nlohmann::json j = slope_spec();
   j["dimensions"] = {{{"name", "g_c"}, {"min", 0.03}, {"max", 0.05}, {"step", 0.002}},
                      {{"name", "h"}, {"min", 0.23}, {"max", 0.28}, {"step", 0.005}}};
   j["sampler"] = "grid";
   j.erase("trials");
   j["validate"] = false;
+  return j;
+}
+
+TEST(RefineSampler, WithPoolTheLeadersAreTheBestByTheirNeighbourhoodsMeans) {
+  nlohmann::json j = grid_screen_spec();
   std::set<std::uint64_t> kept[2];
   for (int pool = 0; pool < 2; ++pool) {
     j["refine"] = {{"keep", {0.05}}, {"replicates", {2}}, {"poll", 0}, {"pool", pool == 1}};
@@ -240,11 +259,7 @@ TEST(RefineSampler, WithPoolTheLeadersAreTheBestByTheirNeighbourhoodsMeans) {
     ObjectiveExecutor executor([](const engine::Scenario& s) {
       return noisy_bump_truth(s.params.foot.g_c, s.params.foot.h) + 300 * (run_hash(s) - 0.5);
     });
-    const fs::path dir = testing::scratch_dir("refine") / ("bump" + std::to_string(pool));
-    fs::remove_all(dir);
-    SweepOptions o;
-    o.out_dir = dir;
-    (void)run_sweep(spec, executor, o);
+    const fs::path dir = swept(spec, executor, "bump" + std::to_string(pool));
     // The screen's runs (one per point), placed as the refinement places them, ranked independently.
     std::map<std::uint64_t, int> runs_of;
     std::vector<PlacedPoint> placed;
@@ -270,6 +285,100 @@ TEST(RefineSampler, WithPoolTheLeadersAreTheBestByTheirNeighbourhoodsMeans) {
     EXPECT_EQ(kept[pool], expected) << (pool ? "pooled" : "own means");
   }
   EXPECT_NE(kept[0], kept[1]);  // the neighbours changed whom the round keeps
+}
+
+// With split_falls the round keeps the best by the runs told apart by falls (search/fall_split.hpp), computed
+// here independently from the log; on a box whose fall rate grows with g_c they are not pooling's leaders.
+TEST(RefineSampler, WithSplitFallsTheLeadersAreTheBestByTheirSplitMeans) {
+  nlohmann::json j = grid_screen_spec();
+  std::set<std::uint64_t> kept[2];
+  for (int split = 0; split < 2; ++split) {
+    j["refine"] = {
+        {"keep", {0.05}}, {"replicates", {2}}, {"poll", 0}, {"pool", true}, {"split_falls", split == 1}};
+    const SearchSpec spec = spec_of(j);
+    // Falls at 0.1 to 0.6 from the low g_c to the high; a walk scores 200 to 300 the other way (h adds
+    // nothing), spread by +-40.
+    ObjectiveExecutor executor([](const engine::Scenario& s) {
+      const double x = (s.params.foot.g_c - 0.03) / 0.02, u = run_hash(s);
+      if (u < 0.1 + 0.5 * x) return 0.0;
+      return 200 + 100 * x + 80 * (std::fmod(u * 7919, 1.0) - 0.5);
+    });
+    executor.zero_is_a_fall = true;
+    const fs::path dir = swept(spec, executor, "falls" + std::to_string(split));
+    std::map<std::uint64_t, int> runs_of;
+    std::vector<PlacedSplit> placed;
+    std::vector<PlacedPoint> whole;
+    std::vector<std::uint64_t> ids;
+    std::size_t falls = 0;
+    (void)engine::for_each_record(dir / "results.jsonl", [&](const engine::RunRecord& r) {
+      if (runs_of[r.candidate]++ > 0) return;
+      const std::vector<double> v = {r.point_value("g_c").value_or(0), r.point_value("h").value_or(0)};
+      const bool ended = engine::replicate_ended_by_fall(r);
+      falls += ended ? 1 : 0;
+      const RankingRuns runs = ranking_runs({r.result.objective}, {ended});
+      placed.push_back({.x = scaled_coordinates(spec.dimensions, v), .runs = runs.split});
+      whole.push_back({.x = scaled_coordinates(spec.dimensions, v), .runs = runs.all});
+      ids.push_back(r.candidate);
+    });
+    ASSERT_EQ(placed.size(), 121u);
+    EXPECT_GT(falls, 30u);
+    const std::vector<double> m =
+        split == 1 ? fall_split_means(placed).means : neighbourhood_means(whole).means;
+    std::vector<std::size_t> order(m.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m[a] > m[b]; });
+    std::set<std::uint64_t> expected;
+    for (std::size_t k = 0; k < 7; ++k) expected.insert(ids[order[k]]);
+    for (const auto& [p, n] : runs_of)
+      if (n >= 2) kept[split].insert(p);
+    EXPECT_EQ(kept[split], expected) << (split ? "falls apart" : "pooled whole");
+  }
+  EXPECT_NE(kept[0], kept[1]);
+}
+
+// The validation takes its contenders in the split ranking too: the top 3 by fall_split_means over every
+// search run (screen and refinement), computed here from the log.
+TEST(RefineSampler, WithSplitFallsTheContendersAreTheBestByTheSplitRanking) {
+  nlohmann::json j = grid_screen_spec();
+  j["refine"] = {{"keep", {0.1}}, {"replicates", {3}}, {"poll", 0}, {"pool", true}, {"split_falls", true}};
+  j["validate"] = {{"top", 3}, {"replicates", 2}, {"max_replicates", 2}, {"incumbent", false}};
+  const SearchSpec spec = spec_of(j);
+  ObjectiveExecutor executor([](const engine::Scenario& s) {
+    const double x = (s.params.foot.g_c - 0.03) / 0.02, u = run_hash(s);
+    return u < 0.1 + 0.5 * x ? 0.0 : 200 + 100 * x + 80 * (std::fmod(u * 7919, 1.0) - 0.5);
+  });
+  executor.zero_is_a_fall = true;
+  const fs::path dir = swept(spec, executor, "falls-validated");
+  std::map<std::uint64_t, std::map<std::uint64_t, std::pair<double, bool>>> runs;
+  std::map<std::uint64_t, std::vector<double>> values;
+  std::set<std::uint64_t> contenders;
+  (void)engine::for_each_record(dir / "results.jsonl", [&](const engine::RunRecord& r) {
+    if (engine::is_validation_run(r)) {
+      contenders.insert(r.candidate);
+      return;
+    }
+    runs[r.candidate][r.replicate] = {r.result.objective, engine::replicate_ended_by_fall(r)};
+    values[r.candidate] = {r.point_value("g_c").value_or(0), r.point_value("h").value_or(0)};
+  });
+  std::vector<PlacedSplit> placed;
+  std::vector<std::uint64_t> ids;
+  for (const auto& [id, by_replicate] : runs) {
+    std::vector<double> objectives;
+    std::vector<bool> ended;
+    for (const auto& [k, run] : by_replicate) {
+      objectives.push_back(run.first);
+      ended.push_back(run.second);
+    }
+    placed.push_back({.x = scaled_coordinates(spec.dimensions, values[id]),
+                      .runs = ranking_runs(objectives, ended).split});
+    ids.push_back(id);
+  }
+  const std::vector<double> m = fall_split_means(placed).means;
+  std::vector<std::size_t> order(m.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return m[a] > m[b]; });
+  const std::set<std::uint64_t> expected = {ids[order[0]], ids[order[1]], ids[order[2]]};
+  EXPECT_EQ(contenders, expected);
 }
 
 TEST(RefineSpec, BadKeysAreNamedWithWhatIsAccepted) {
@@ -300,6 +409,12 @@ TEST(RefineSpec, BadKeysAreNamedWithWhatIsAccepted) {
             std::string::npos);
   EXPECT_NE(error_of({{"refine", {{"pool", 1}}}}).find("refine.pool = 1 is invalid; expected true or false"),
             std::string::npos);
+  EXPECT_NE(error_of({{"refine", {{"split_falls", "yes"}}}})
+                .find("refine.split_falls = \"yes\" is invalid; expected true or false"),
+            std::string::npos);
+  EXPECT_NE(error_of({{"refine", {{"split_falls", true}}}})
+                .find("refine.split_falls = true needs refine.pool = true"),
+            std::string::npos);
   EXPECT_NE(error_of({{"validate", {{"budget", -1}}}}).find("validate.budget = -1 is invalid; expected 0"),
             std::string::npos);
   EXPECT_NE(error_of({{"starts", "each"}}).find("shared, per_point"), std::string::npos);
@@ -317,6 +432,10 @@ TEST(RefineSpec, BadKeysAreNamedWithWhatIsAccepted) {
   shares["refine"]["pool"] = true;
   EXPECT_EQ(to_json(spec_of(shares))["refine"]["pool"], true);
   EXPECT_TRUE(spec_of(to_json(spec_of(shares))).refine->pool);
+  EXPECT_FALSE(to_json(spec_of(shares))["refine"].contains("split_falls"));  // written only when set
+  shares["refine"]["split_falls"] = true;
+  EXPECT_EQ(to_json(spec_of(shares))["refine"]["split_falls"], true);
+  EXPECT_TRUE(spec_of(to_json(spec_of(shares))).refine->split_falls);
   EXPECT_EQ(to_json(s)["validate"]["holdout"], 6);
   nlohmann::json old = slope_spec();
   old.erase("refine");
