@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -116,12 +117,21 @@ void search_suite(BenchRun& run) {
       search::BenchSelection{.strategies = o.strategies, .own = own_strategies(o)});
   std::fprintf(text, "search strategies on the %s space (%s); true best %.2f at %s\n", o.space.c_str(),
                r.description.c_str(), r.true_best, r.true_best_point.c_str());
-  std::fprintf(text, "%-36s %9s %9s %11s %8s %13s %11s %8s\n", "strategy", "cost [%]", "regret", "true score",
-               "top-5", "claimed/true", "within 2se", "2 seeds");
-  for (const search::StrategySummary& s : r.summaries)
-    std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5 %13.3f %9d/%d %8s\n", s.strategy.c_str(), s.cost_pct,
-                 100 * s.median_regret, s.true_score, s.top5_overlap, s.claim_ratio, s.claims_within_2se,
-                 s.seeds, s.two_seeds_near_top ? "near" : "no");
+  std::fprintf(text, "%-36s %9s %9s %11s %8s %13s %11s %8s  %s\n", "strategy", "cost [%]", "regret",
+               "true score", "top-5", "claimed/true", "within 2se", "2 seeds", "regret per seed [%]");
+  for (const search::StrategySummary& s : r.summaries) {
+    std::string per_seed;
+    for (const search::StrategyRun& run : r.runs)
+      if (run.strategy == s.strategy) {
+        char b[16];
+        std::snprintf(b, sizeof b, "%.1f", 100 * run.regret);
+        if (!per_seed.empty()) per_seed += ' ';
+        per_seed += b;
+      }
+    std::fprintf(text, "%-36s %9.2f %8.2f%% %11.2f %6d/5 %13.3f %9d/%d %8s  %s\n", s.strategy.c_str(),
+                 s.cost_pct, 100 * s.median_regret, s.true_score, s.top5_overlap, s.claim_ratio,
+                 s.claims_within_2se, s.seeds, s.two_seeds_near_top ? "near" : "no", per_seed.c_str());
+  }
   // Optuna's samplers, one run per trial, as many trials as the space has points (the one-run grid's
   // budget before falls cut runs short).
   const bool peers =

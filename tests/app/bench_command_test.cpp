@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -137,6 +138,17 @@ TEST(CliBench, AStrategyOfYourOwnIsARowOfTheSearchBench) {
     EXPECT_GT(r["true_score"].get<double>(), 0.0) << r;  // a point of the space, not a preset
     EXPECT_LE(r["simulated_seconds"].get<double>(), (validated ? 58 : 54) * 5.0 + 1e-9);
   }
+  // Each row ends with its seeds' regrets, those of the JSON.
+  std::string per_seed;
+  for (const nlohmann::json& r : j["runs"])
+    if (r["strategy"] == "keys of grid2.json") {
+      char b[16];
+      std::snprintf(b, sizeof b, "%.1f", 100 * r["regret"].get<double>());
+      if (!per_seed.empty()) per_seed += ' ';
+      per_seed += b;
+    }
+  EXPECT_NE(o.out.find("regret per seed [%]"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("  " + per_seed + "\n"), std::string::npos) << per_seed << "\n" << o.out;
   // Two replicates of the whole grid: at most 2/16 of the replicated grid's simulated time.
   EXPECT_LE(j["strategies"][0]["cost_pct_of_replicated_grid"].get<double>(), 12.5 + 1e-9);
   EXPECT_GT(j["strategies"][0]["cost_pct_of_replicated_grid"].get<double>(), 5.0);
