@@ -67,7 +67,8 @@ std::vector<engine::CandidateRow> ValidationSampler::contender_order(
   if (!spec_.refine) return ranked;
   // After a refinement the points ran from 1 to its last round's replicates: ranked by their shrunk means
   // (search/shrinkage.hpp), a refined finalist whose mean fell is not taken before a better-measured point.
-  // With refine.pool, by the means shrunk towards their neighbourhood, as the refinement ranked them.
+  // With refine.pool, by the means shrunk towards their neighbourhood (with split_falls, the falls told
+  // apart), as the refinement ranked them.
   std::vector<RankingRuns> s;
   std::vector<std::vector<double>> values;
   for (const engine::CandidateRow& r : ranked) {
