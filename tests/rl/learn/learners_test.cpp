@@ -7,13 +7,13 @@
 
 #include <gtest/gtest.h>
 
+#include "gaits/random.hpp"
 #include "rl/learn/advantage.hpp"
 #include "rl/learn/losses.hpp"
 #include "rl/learn/ppo.hpp"
 #include "rl/learn/sac.hpp"
 #include "rl/learn/torch_support.hpp"
 #include "rl/vector_env.hpp"
-#include "gaits/random.hpp"
 #include "test_support.hpp"
 
 namespace gaitsweep::rl {
