@@ -66,8 +66,7 @@ std::optional<Candidate> RefineSampler::ask() {
 
 void RefineSampler::tell(const Candidate& c, const engine::RunRecord& r) {
   Point& p = point_of(c);
-  p.runs[c.replicate] = engine::replicate_objective(r);
-  p.ended[c.replicate] = engine::replicate_ended_by_fall(r);
+  p.runs[c.replicate] = {engine::replicate_objective(r), engine::replicate_ended_by_fall(r)};
   if (!refining_) {
     if (screen_.tell(c, r)) begin_refining();
     return;
@@ -130,6 +129,16 @@ RankingRuns ranking_runs(const std::vector<double>& objectives, const std::vecto
   return out;
 }
 
+RankingRuns ranking_runs(const std::map<std::uint64_t, ToldRun>& runs) {
+  std::vector<double> objectives;
+  std::vector<bool> ended;
+  for (const auto& [k, run] : runs) {
+    objectives.push_back(run.objective);
+    ended.push_back(run.ended);
+  }
+  return ranking_runs(objectives, ended);
+}
+
 std::vector<double> ranking_means(const SearchSpec& spec, const std::vector<std::vector<double>>& values,
                                   const std::vector<RankingRuns>& runs) {
   if (!spec.refine || !spec.refine->pool) {
@@ -157,13 +166,7 @@ std::vector<RefineSampler::Point*> RefineSampler::ranked(std::size_t gait, std::
     if (key.first == gait && !p.runs.empty()) {
       all.push_back(&p);
       values.push_back(p.candidate.values);
-      std::vector<double> objectives;
-      std::vector<bool> ended;
-      for (const auto& [k, v] : p.runs) {
-        objectives.push_back(v);
-        ended.push_back(p.ended.at(k));
-      }
-      summaries.push_back(ranking_runs(objectives, ended));
+      summaries.push_back(ranking_runs(p.runs));
     }
   const std::vector<double> m = ranking_means(spec_, values, summaries);
   std::vector<std::size_t> order;
@@ -235,7 +238,7 @@ void RefineSampler::queue_pattern() {
   auto mean_of = [&](const Key& k) {
     const Point& p = points_.at(k);
     double s = 0;
-    for (const auto& [rep, v] : p.runs) s += v;
+    for (const auto& [rep, v] : p.runs) s += v.objective;
     return p.runs.empty() ? -1e300 : s / static_cast<double>(p.runs.size());
   };
   for (const Poll& poll : polls_) {

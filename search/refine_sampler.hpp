@@ -42,6 +42,13 @@ struct RankingRuns {
 };
 /// A point's runs summarised both ways: objectives[k] and whether a fall ended run k.
 [[nodiscard]] RankingRuns ranking_runs(const std::vector<double>& objectives, const std::vector<bool>& ended);
+/// A run as a ranking keeps it: its objective and whether a fall ended it (engine::replicate_ended_by_fall).
+struct ToldRun {
+  double objective = 0;
+  bool ended = false;
+};
+/// A point's told runs by replicate, summarised both ways in replicate order.
+[[nodiscard]] RankingRuns ranking_runs(const std::map<std::uint64_t, ToldRun>& runs);
 
 /// The means a refinement ranks points by, in the input's order: shrunk towards their neighbourhood with
 /// refine.pool (and with the falls told apart with refine.split_falls), towards the mean of all points
@@ -68,10 +75,9 @@ class RefineSampler final : public Sampler {
 
  private:
   struct Point {
-    Candidate candidate;                   ///< replicate 0
-    std::map<std::uint64_t, double> runs;  ///< objective by replicate, as told
-    std::map<std::uint64_t, bool> ended;   ///< by replicate: whether a fall ended the run
-    std::uint64_t asked = 0;               ///< replicates 0 .. asked - 1 asked (told or outstanding)
+    Candidate candidate;                    ///< replicate 0
+    std::map<std::uint64_t, ToldRun> runs;  ///< by replicate, as told
+    std::uint64_t asked = 0;                ///< replicates 0 .. asked - 1 asked (told or outstanding)
   };
   enum class Phase { poll, pattern, keep };
   using Key = std::pair<std::size_t, std::vector<double>>;  ///< gait, coordinates

@@ -74,15 +74,8 @@ std::vector<engine::CandidateRow> ValidationSampler::contender_order(
   for (const engine::CandidateRow& r : ranked) {
     RankingRuns& x = s.emplace_back();
     x.all = {.runs = r.stats.runs, .mean = r.stats.mean, .std_dev = r.stats.std_dev};
-    if (const auto it = split_.find({r.gait_index, r.candidate, r.rung.value_or(-1.0)}); it != split_.end()) {
-      std::vector<double> objectives;
-      std::vector<bool> ended;
-      for (const auto& [k, run] : it->second) {
-        objectives.push_back(run.first);
-        ended.push_back(run.second);
-      }
-      x.split = ranking_runs(objectives, ended).split;
-    }
+    if (const auto it = split_.find({r.gait_index, r.candidate, r.rung.value_or(-1.0)}); it != split_.end())
+      x.split = ranking_runs(it->second).split;
     values.push_back(spec_.refine->pool ? candidate_of_row(spec_, r).values : std::vector<double>{});
   }
   const std::vector<double> m = ranking_means(spec_, values, s);

@@ -21,6 +21,7 @@
 #include "engine/records/candidate_table.hpp"
 #include "engine/records/validation.hpp"
 #include "search/earlier_stage.hpp"
+#include "search/refine_sampler.hpp"
 #include "search/sampler.hpp"
 
 namespace gaitsweep::search {
@@ -60,8 +61,7 @@ class ValidationSampler final : public Sampler {
   engine::CandidateAccumulator told_;  ///< the search's runs, ranked when it is done
   /// With refine.split_falls: the search's runs by (gait, point, rung or -1), by replicate: the objective and
   /// whether a fall ended the run.
-  std::map<std::tuple<std::size_t, std::uint64_t, double>, std::map<std::uint64_t, std::pair<double, bool>>>
-      split_;
+  std::map<std::tuple<std::size_t, std::uint64_t, double>, std::map<std::uint64_t, ToldRun>> split_;
   std::uint64_t next_index_ = 0;  ///< the stage's next index, after every one the search gave
   bool validating_ = false, done_ = false, holdout_ = false;
   std::vector<std::vector<Entry>> contenders_;  ///< per gait
