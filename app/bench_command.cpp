@@ -166,8 +166,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option(
       "--regenerate-truth", o->regenerate_truth,
       "recompute the --space's ground truth into FILE, then stop (easy: 27 points x 16 replicates; hard: 324 "
-      "points x 16, the top 10 with 176 more, then the top 10 to a 3 % standard error, about 35 min; bound "
-      "and interior the same over their 243 and 175 points; "
+      "points x 16, the top 10 with 176 more, every point within 2 standard errors of their best with 48 "
+      "more (176 if it still is), then the top 10 to a 3 % standard error, about 30 min; bound and interior "
+      "the same over their 243 and 175 "
+      "points; "
       "resumable in --out)");
   cmd->add_option("--json", o->json_file, "write the figures and checks as JSON (- for one line on stdout)");
   cmd->add_option("--compare", o->compare_file,

@@ -28,18 +28,22 @@ int regenerate_truth(const BenchOptions& o) {
         "--regenerate-truth: the " + o.space +
         " space has no truth; its fronts are scored by their hypervolume on fresh replicates");
   const sim::A1Model model = sim::default_a1_model();
-  // The hard space's top 10 (by pooled mean, until they stay the top 10) get 176 more replicates (192 in
-  // all), then 176 more at a time until each has a standard error of at most 3 % of its mean.
+  // The top 10 (by pooled mean, until they stay the top 10) get 176 more replicates (192 in all); every point
+  // within two standard errors of the best of them 48 more, and 176 if it still is; then the top 176 more at
+  // a time until each has a standard error of at most 3 % of its mean.
   const bool hard = o.space != "easy";  // every space but the easy one: truths with a replicated top
   const nlohmann::json truth =
       search::compute_search_truth(model, o.space, 16, hard ? 10 : 0, hard ? 176 : 0, hard ? 0.03 : 0.0,
                                    o.threads, std::filesystem::path(o.out) / ("truth-runs-" + o.space));
   engine::write_file(o.regenerate_truth, truth.dump(1) + '\n');
   const search::TruthSummary t = search::summarise_truth(truth);
-  std::printf("wrote %s: %zu points x 16 replicates%s in %.0f s; true best %.2f at %s\n",
-              o.regenerate_truth.c_str(), t.points,
-              hard ? " (the top 10 with 176 more, then 176 more at a time to a 3 % standard error)" : "",
-              t.wall_seconds, t.best, t.best_point.c_str());
+  std::printf(
+      "wrote %s: %zu points x 16 replicates%s in %.0f s; true best %.2f at %s\n", o.regenerate_truth.c_str(),
+      t.points,
+      hard ? " (the top 10 with 176 more, every point within 2 standard errors of their best with 48 more "
+             "and 176 if it still is, then the top 10 176 more at a time to a 3 % standard error)"
+           : "",
+      t.wall_seconds, t.best, t.best_point.c_str());
   return kExitOk;
 }
 

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <set>
 #include <tuple>
@@ -211,13 +212,6 @@ struct TruthPool {
   }
 };
 
-// The truth's settings: what the top points get beyond the grid's replicates.
-struct TruthTop {
-  std::size_t top = 0;
-  std::uint64_t replicates = 0;
-  double std_error = 0.0;
-};
-
 // One point of the space re-run on `replicates` runs from the CPG starts of `seed`, its runs pooled.
 void extend_truth_point(TruthPool& pool, const std::string& space, const std::string& key,
                         std::uint64_t replicates, std::uint64_t seed, const std::string& prefix,
@@ -240,40 +234,66 @@ void extend_truth_point(TruthPool& pool, const std::string& space, const std::st
 }
 
 // The top points again, from other CPG starts: selecting the best of hundreds of noisy means is itself a
-// winner's curse, so the truth needs its replicates where the best candidates are. Repeated until the
-// `top` best by pooled mean all have them (a point that regresses lets the next one in); then those of the
-// top whose standard error is above `std_error` of their mean get `replicates` more at a time.
+// winner's curse, so the truth needs its replicates where the best candidates are (truth_extensions says
+// which, round by round). The first batch of a point is from base seed 2000, further ones from 3000, 3001,
+// ...; a challenger's first runs from 2500.
 void extend_top_points(TruthPool& pool, const std::string& space, const TruthTop& top,
                        engine::LocalExecutor& executor, const std::filesystem::path& scratch) {
-  std::set<std::string> extended;
+  std::set<std::string> extended, challenged;
   std::map<std::string, std::uint64_t> chunks;  // the extra batches a top point had for its standard error
   for (int round = 0; round < 100 && top.replicates > 0; ++round) {
-    const std::vector<std::string> ranked = pool.by_mean();
-    std::vector<std::string> todo, noisy;
-    for (std::size_t k = 0; k < top.top && k < ranked.size(); ++k) {
-      const std::string& key = ranked[k];
-      if (!extended.count(key)) {
-        todo.push_back(key);
-        continue;
-      }
+    std::vector<TruthStanding> ranked;
+    for (const std::string& key : pool.by_mean()) {
       const engine::ReplicateStats st = pool.stats(pool.points[key]);
-      if (top.std_error > 0 && st.std_error > top.std_error * std::abs(st.mean)) noisy.push_back(key);
+      ranked.push_back({.key = key,
+                        .mean = st.mean,
+                        .std_error = st.std_error,
+                        .extended = extended.count(key) > 0,
+                        .challenged = challenged.count(key) > 0});
     }
-    for (const std::string& key : todo) {
+    const TruthExtensions next = truth_extensions(ranked, top);
+    for (const std::string& key : next.first) {
       extend_truth_point(pool, space, key, top.replicates, 2000, "top", executor, scratch);
       extended.insert(key);
     }
-    if (!todo.empty()) continue;
-    if (noisy.empty()) break;
-    for (const std::string& key : noisy) {
+    for (const std::string& key : next.challenge) {
+      extend_truth_point(pool, space, key, top.challenge, 2500, "challenge", executor, scratch);
+      challenged.insert(key);
+    }
+    for (const std::string& key : next.more) {
       const std::uint64_t n = chunks[key]++;
       extend_truth_point(pool, space, key, top.replicates, 3000 + n, "more" + std::to_string(n), executor,
                          scratch);
     }
+    if (next.first.empty() && next.challenge.empty() && next.more.empty()) break;
   }
 }
 
 }  // namespace
+
+TruthExtensions truth_extensions(const std::vector<TruthStanding>& ranked, const TruthTop& top) {
+  TruthExtensions out;
+  // 1. The top by pooled mean, until every one of them has had its first batch.
+  for (std::size_t k = 0; k < top.top && k < ranked.size(); ++k)
+    if (!ranked[k].extended) out.first.push_back(ranked[k].key);
+  if (!out.first.empty()) return out;
+  // 2. The challengers: a point whose mean lies within two standard errors of the best extended point's
+  //    could be the best (16 runs of a chaotic point spread by +-30). Its challenge runs first; a batch as
+  //    the top had when it still challenges after them.
+  double best = -std::numeric_limits<double>::infinity();
+  for (const TruthStanding& p : ranked)
+    if (p.extended) best = std::max(best, p.mean);
+  if (std::isinf(best)) return out;  // no top, no best to challenge
+  for (const TruthStanding& p : ranked)
+    if (!p.extended && p.mean + kChallengerStdErrors * p.std_error >= best)
+      (p.challenged ? out.first : out.challenge).push_back(p.key);
+  if (!out.first.empty() || !out.challenge.empty()) return out;
+  // 3. Those of the top whose standard error is still above top.std_error of their mean.
+  for (std::size_t k = 0; k < top.top && k < ranked.size(); ++k)
+    if (top.std_error > 0 && ranked[k].std_error > top.std_error * std::abs(ranked[k].mean))
+      out.more.push_back(ranked[k].key);
+  return out;
+}
 
 nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string& space,
                                     std::uint64_t replicates, std::size_t top, std::uint64_t top_replicates,
@@ -291,7 +311,8 @@ nlohmann::json compute_search_truth(const sim::A1Model& model, const std::string
   (void)run_sweep(spec, executor, o);
   TruthPool pool;
   pool.add(o.out_dir / "results.jsonl");
-  extend_top_points(pool, space, {top, top_replicates, top_std_error}, executor, scratch);
+  extend_top_points(pool, space, {.top = top, .replicates = top_replicates, .std_error = top_std_error},
+                    executor, scratch);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json points = nlohmann::json::array();
   double best = -1e300;
@@ -407,21 +428,28 @@ struct TruthPoint {
   }
 };
 
-// A pick whose truth rests on fewer than kPickRuns runs gets that many more (CPG starts of base seed 4000,
-// apart from the truth's and every strategy's), pooled: 16 runs of a chaotic point spread by +-30, and a
-// strategy must not be scored by that noise. The runs are kept under scratch/SPACE/truth-at-picks/, so the
-// next bench (and another strategy with the same pick) reuses them.
-constexpr std::uint64_t kPickRuns = 64;
+// A pick is scored on as many runs as the truth's best has: one whose truth rests on fewer gets the rest
+// (CPG starts of base seed 4000, apart from the truth's and every strategy's), pooled. 16 runs of a chaotic
+// point spread by +-30, and a strategy's regret must be measured as finely as the best it is measured
+// against. The runs are kept under scratch/SPACE/truth-at-picks/, so the next bench (and another strategy
+// with the same pick) reuses them.
+double best_runs(const nlohmann::json& truth) {
+  const std::string best = nlohmann::json::parse(truth.at("best_point").get<std::string>()).dump();
+  for (const nlohmann::json& p : truth.at("points"))
+    if (p["point"].dump() == best) return p.value("runs", truth.value("replicates", 16.0));
+  return truth.value("replicates", 16.0);
+}
 
-void extend_to_pick_runs(TruthPoint& t, const std::string& key, const std::string& space,
+void extend_to_pick_runs(TruthPoint& t, const std::string& key, const std::string& space, double target,
                          engine::Executor& executor, const std::filesystem::path& scratch) {
-  if (t.runs >= kPickRuns) return;
+  if (t.runs >= target) return;
+  const auto more = static_cast<std::uint64_t>(std::llround(target - t.runs));
   nlohmann::json j = search_bench_space(space);
-  j["replicates"] = kPickRuns;
+  j["replicates"] = more;
   j["base"]["seed"] = 4000;
   j["validate"] = false;
   const nlohmann::json point = nlohmann::json::parse(key);
-  std::string folder = "pick";
+  std::string folder = "pick" + std::to_string(more);
   for (nlohmann::json& d : j["dimensions"]) {
     const std::string name = d["name"].get<std::string>();
     d["values"] = nlohmann::json::array({point[name]});  // braces alone: an array or a copy, by compiler
@@ -451,7 +479,7 @@ PickTruth truth_at_pick(const sim::A1Model& model, const std::string& space, con
   if (t.runs == 0)
     throw engine::ConfigError("search bench: " + point + " is not a point of the " + space + " space");
   engine::LocalExecutor executor(model, threads);
-  extend_to_pick_runs(t, key, space, executor, scratch);
+  extend_to_pick_runs(t, key, space, best_runs(truth), executor, scratch);
   return {.mean = t.mean, .std_error = t.std_error, .runs = static_cast<std::uint64_t>(t.runs)};
 }
 
@@ -564,13 +592,13 @@ std::vector<Row> strategy_rows(const std::string& space, const std::string& name
   return out;
 }
 
-// The true best among the points the truth knows well (its top, and the picks extended), else the shipped
-// truth's best.
+// The true best among the points the truth knows well (its top, and the picks extended to `target` runs),
+// else the shipped truth's best.
 void find_true_best(SearchBenchResult& out, const std::map<std::string, TruthPoint>& known,
-                    const nlohmann::json& truth) {
+                    const nlohmann::json& truth, double target) {
   out.true_best = -1e300;
   for (const auto& [key, t] : known)
-    if ((t.runs >= kPickRuns || t.runs > 16) && t.mean > out.true_best) {
+    if ((t.runs >= target || t.runs > 16) && t.mean > out.true_best) {
       out.true_best = t.mean;
       out.true_best_point = key;
     }
@@ -634,11 +662,12 @@ SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string&
     for (Row& row : strategy_rows(space, s.name, keys, seeds, shipped, executor, scratch))
       rows.push_back(std::move(row));
   }
-  // Every pick's truth to kPickRuns runs, then the true best.
+  // Every pick's truth to as many runs as the truth's best has, then the true best.
+  const double target = best_runs(truth);
   for (const Row& row : rows)
     for (const std::string& pick : row.picks)
-      if (!pick.empty()) extend_to_pick_runs(known[pick], pick, space, executor, scratch);
-  find_true_best(out, known, truth);
+      if (!pick.empty()) extend_to_pick_runs(known[pick], pick, space, target, executor, scratch);
+  find_true_best(out, known, truth, target);
   std::map<std::string, double> true_se;
   for (const auto& [key, t] : known) true_se[key] = t.std_error;
   for (Row& row : rows) {

@@ -7,7 +7,8 @@
 //    one-run grid finds its best: it cannot tell a good strategy from a lucky one.
 //  - hard: trot with both trackers, 10 s runs, 324 points of the seed's ranges of g_c, h, d_step, w and
 //    alpha; a point's runs spread by tens of objective units, many points lie near the best. Its truth
-//    (16 CPG starts per point, then 176 more for the top 10 by pooled mean) ships in
+//    (16 CPG starts per point, then 176 more for the top 10 by pooled mean and for every point within two
+//    standard errors of the best) ships in
 //    search/bench/trot_both_hard_truth.json.
 //  - bound: bound with both trackers, 10 s runs, 243 points of the same five ranges; its best lies on faces
 //    (search/bench/bound_both_truth.json).
@@ -34,10 +35,41 @@ namespace gaitsweep::search {
 /// A benchmark space as a search specification (without a strategy). Throws ConfigError for an unknown name.
 [[nodiscard]] nlohmann::json search_bench_space(const std::string& name = "easy");
 
+/// What a truth's best points get beyond the grid's replicates.
+struct TruthTop {
+  std::size_t top = 0;           ///< the best points by pooled mean that get more runs
+  std::uint64_t replicates = 0;  ///< runs per batch
+  double std_error = 0.0;        ///< the top's batches go on while above this share of the mean
+  std::uint64_t challenge = 48;  ///< a challenger's first runs, before it may get a batch
+};
+
+/// A point of a truth in the making: its pooled mean, standard error, and what it had beyond the grid.
+struct TruthStanding {
+  std::string key;
+  double mean = 0, std_error = 0;
+  bool extended = false;    ///< it had a batch of TruthTop::replicates
+  bool challenged = false;  ///< it had its TruthTop::challenge runs
+};
+/// The points a truth re-runs next: `first` get their first batch (base seed 2000), `challenge` their
+/// challenge runs (base seed 2500), `more` one more batch each.
+struct TruthExtensions {
+  std::vector<std::string> first, challenge, more;
+};
+/// A point outside the top is a challenger while its mean plus this many standard errors reaches the best
+/// extended point's mean.
+inline constexpr double kChallengerStdErrors = 2.0;
+/// The next round of a truth, `ranked` best first by pooled mean: the `top` best without a batch; when they
+/// all have one, every challenger of the grid's runs alone gets its challenge runs; one that still
+/// challenges after them gets a batch as the top did; when no challenger is left, those of the top whose
+/// standard error is above `top.std_error` of their mean get one more; nothing when the truth is done.
+[[nodiscard]] TruthExtensions truth_extensions(const std::vector<TruthStanding>& ranked, const TruthTop& top);
+
 /// The truth: every point of the space over `replicates` CPG starts (base seed 1000, apart from every
 /// strategy's), then the `top` best by mean over `top_replicates` more (base seed 2000), pooled, until the
-/// top stays the top; then those of the top whose standard error exceeds `top_std_error` of their mean (0:
-/// none) over `top_replicates` more at a time (base seeds 3000, 3001, ...). Resumable: each batch is a
+/// top stays the top; then every challenger (a point whose mean lies within two standard errors of the best
+/// so extended) 48 runs (base seed 2500), and one that still challenges after them the top's batch; then
+/// those of the top whose standard error exceeds `top_std_error` of their mean (0: none) over
+/// `top_replicates` more at a time (base seeds 3000, 3001, ...): truth_extensions. Resumable: each batch is a
 /// search folder under `scratch`.
 /// {"replicates", "top", "top_replicates", "top_std_error", "points": [{"point", "runs", "mean",
 /// "std_error", "fall_rate"}], "best", "best_point", "wall_seconds", "command"}.
@@ -64,7 +96,7 @@ struct StrategyRun {
   std::size_t runs = 0;
   std::string pick;           ///< the point it reports (as JSON text)
   double true_score = 0;      ///< the truth's mean at the point the strategy reports
-  std::size_t true_runs = 0;  ///< the runs behind it (the shipped truth's, pooled with 64 more below 64)
+  std::size_t true_runs = 0;  ///< the runs behind it (the shipped truth's, pooled to the truth's best's)
   double regret = 0;          ///< (true best - true_score) / true best
   double claimed = 0;         ///< the score it reports for its pick (search-time score, or validated mean)
   double claimed_se = 0;      ///< the standard error of that claim (0 for one run)
@@ -118,9 +150,9 @@ void check_bench_strategy(const std::string& space, const BenchStrategy& s);
 [[nodiscard]] std::vector<std::string> search_bench_strategy_names(const std::string& space);
 
 /// A pick's truth as the bench scores every strategy's pick: the shipped truth's runs of `point` (a JSON
-/// object of the space's coordinates), pooled with 64 more (base seed 4000, kept under
-/// scratch/SPACE/truth-at-picks/) when it has fewer than 64. For the peers' picks (Optuna's), so that they
-/// are scored as ours are.
+/// object of the space's coordinates), pooled with more (base seed 4000, kept under
+/// scratch/SPACE/truth-at-picks/) up to as many runs as the truth's best has. For the peers' picks
+/// (Optuna's), so that they are scored as ours are.
 struct PickTruth {
   double mean = 0, std_error = 0;
   std::uint64_t runs = 0;
@@ -131,8 +163,9 @@ struct PickTruth {
 
 /// Runs every strategy of the space under `seeds` seeds (folders under `scratch`) on `threads` threads. A
 /// validated strategy gives two rows: "X" as its search ends (today's answer) and "X, validated". A pick
-/// whose truth has fewer than 64 runs first gets 64 more (kept under scratch), so that no strategy is scored
-/// by a 16-run mean; the true best is then the best of the points known to 64 runs or more.
+/// whose truth has fewer runs than the truth's best first gets the rest (kept under scratch), so that no
+/// strategy is scored by a 16-run mean where the best has 192; the true best is then the best of the points
+/// known to that many runs or more than 16.
 [[nodiscard]] SearchBenchResult run_search_bench(const sim::A1Model& model, const std::string& space,
                                                  const nlohmann::json& truth, int seeds, int threads,
                                                  const std::filesystem::path& scratch,
