@@ -212,25 +212,33 @@ struct TruthPool {
   }
 };
 
-// One point of the space re-run on `replicates` runs from the CPG starts of `seed`, its runs pooled.
-void extend_truth_point(TruthPool& pool, const std::string& space, const std::string& key,
-                        std::uint64_t replicates, std::uint64_t seed, const std::string& prefix,
-                        engine::LocalExecutor& executor, const std::filesystem::path& scratch) {
-  nlohmann::json t = search_bench_space(space);
-  t["replicates"] = replicates;
-  t["base"]["seed"] = seed;
-  t["validate"] = false;
-  const nlohmann::json point = pool.points[key].point;
+// One point of the bench space run on `replicates` runs from the CPG starts of `seed`, in the folder named
+// `prefix` and the point's coordinates under `parent` (resumable); its results file. The truth's batches and
+// a pick's runs alike: the folder names are what a kept run is found by.
+std::filesystem::path run_one_point(const std::string& space, const nlohmann::json& point,
+                                    std::uint64_t replicates, std::uint64_t seed, const std::string& prefix,
+                                    const std::filesystem::path& parent, engine::Executor& executor) {
+  nlohmann::json j = search_bench_space(space);
+  j["replicates"] = replicates;
+  j["base"]["seed"] = seed;
+  j["validate"] = false;
   std::string folder = prefix;
-  for (nlohmann::json& d : t["dimensions"]) {
+  for (nlohmann::json& d : j["dimensions"]) {
     const std::string name = d["name"].get<std::string>();
     d["values"] = nlohmann::json::array({point[name]});  // braces alone: an array or a copy, by compiler
     folder += "_" + name + "=" + point[name].dump();
   }
   SweepOptions o;
-  o.out_dir = scratch / folder;
-  (void)run_sweep(parse_search_spec(t, "search bench truth, top point"), executor, o);
-  pool.add(o.out_dir / "results.jsonl");
+  o.out_dir = parent / folder;
+  (void)run_sweep(parse_search_spec(j, "search bench, one point of " + space), executor, o);
+  return o.out_dir / "results.jsonl";
+}
+
+// One point of the truth re-run on `replicates` runs from the CPG starts of `seed`, its runs pooled.
+void extend_truth_point(TruthPool& pool, const std::string& space, const std::string& key,
+                        std::uint64_t replicates, std::uint64_t seed, const std::string& prefix,
+                        engine::LocalExecutor& executor, const std::filesystem::path& scratch) {
+  pool.add(run_one_point(space, pool.points[key].point, replicates, seed, prefix, scratch, executor));
 }
 
 // The top points again, from other CPG starts: selecting the best of hundreds of noisy means is itself a
@@ -444,24 +452,13 @@ void extend_to_pick_runs(TruthPoint& t, const std::string& key, const std::strin
                          engine::Executor& executor, const std::filesystem::path& scratch) {
   if (t.runs >= target) return;
   const auto more = static_cast<std::uint64_t>(std::llround(target - t.runs));
-  nlohmann::json j = search_bench_space(space);
-  j["replicates"] = more;
-  j["base"]["seed"] = 4000;
-  j["validate"] = false;
-  const nlohmann::json point = nlohmann::json::parse(key);
-  std::string folder = "pick" + std::to_string(more);
-  for (nlohmann::json& d : j["dimensions"]) {
-    const std::string name = d["name"].get<std::string>();
-    d["values"] = nlohmann::json::array({point[name]});  // braces alone: an array or a copy, by compiler
-    folder += "_" + name + "=" + point[name].dump();
-  }
-  SweepOptions o;
-  o.out_dir = scratch / space / "truth-at-picks" / folder;  // resumable; kept for the next bench
-  (void)run_sweep(parse_search_spec(j, "search bench truth at a pick"), executor, o);
+  // Kept for the next bench under scratch/SPACE/truth-at-picks/.
+  const std::filesystem::path log =
+      run_one_point(space, nlohmann::json::parse(key), more, 4000, "pick" + std::to_string(more),
+                    scratch / space / "truth-at-picks", executor);
   std::vector<double> x;
-  (void)engine::for_each_record_sorted(o.out_dir / "results.jsonl", [&](const engine::RunRecord& r) {
-    x.push_back(engine::replicate_objective(r));
-  });
+  (void)engine::for_each_record_sorted(
+      log, [&](const engine::RunRecord& r) { x.push_back(engine::replicate_objective(r)); });
   t.pool(x);
 }
 
@@ -596,9 +593,10 @@ std::vector<Row> strategy_rows(const std::string& space, const std::string& name
 // else the shipped truth's best.
 void find_true_best(SearchBenchResult& out, const std::map<std::string, TruthPoint>& known,
                     const nlohmann::json& truth, double target) {
+  const double grid_runs = truth.value("replicates", 16.0);  // what every point of the truth's grid has
   out.true_best = -1e300;
   for (const auto& [key, t] : known)
-    if ((t.runs >= target || t.runs > 16) && t.mean > out.true_best) {
+    if ((t.runs >= target || t.runs > grid_runs) && t.mean > out.true_best) {
       out.true_best = t.mean;
       out.true_best_point = key;
     }
